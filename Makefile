@@ -1,0 +1,64 @@
+# knotbench: `make demo` and `make test` are all a fresh Debian 12 machine needs.
+
+BUILD    ?= build
+JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
+CMAKE_FLAGS ?=
+OUT      ?= out
+KNOTBENCH = $(BUILD)/knotbench
+
+# Every Debian package the build, the demo and the tests use.
+PACKAGES := cmake g++ make pkg-config \
+  libeigen3-dev libcgal-dev libboost-dev libboost-graph-dev libgmp-dev libmpfr-dev \
+  libosmesa6-dev libassimp-dev libpng-dev libfreetype-dev fonts-dejavu-core \
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libreadline-dev \
+  libgtest-dev libgmock-dev libbenchmark-dev
+
+.PHONY: all deps configure build demo test asan bench clean format
+
+all: build
+
+# Installs what is missing, with apt; idempotent, runs apt-get update only when needed.
+deps:
+	@missing=""; \
+	for p in $(PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'install ok installed' || missing="$$missing $$p"; \
+	done; \
+	if [ -z "$$missing" ]; then echo "knotbench: all $(words $(PACKAGES)) build packages are installed"; exit 0; fi; \
+	echo "knotbench: installing missing packages:$$missing"; \
+	SUDO=""; if [ "$$(id -u)" -ne 0 ]; then \
+	  if command -v sudo >/dev/null 2>&1; then SUDO=sudo; else \
+	    echo "knotbench: error: packages missing ($$missing) and not root; run 'make deps' as root" >&2; exit 1; fi; fi; \
+	if ! $$SUDO apt-get update -qq || ! DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing; then \
+	  echo "knotbench: error: could not install:$$missing (is apt reachable? are you root?)" >&2; exit 1; fi
+
+configure: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS) >/dev/null
+
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS)
+
+# Renders the bundled demo into $(OUT)/.
+demo: build
+	@mkdir -p $(OUT)
+	@$(KNOTBENCH) info overhand > $(OUT)/overhand.txt
+	@$(KNOTBENCH) info figure-eight > $(OUT)/figure-eight.txt
+	@$(KNOTBENCH) info double-coin > $(OUT)/double-coin.txt
+	@$(KNOTBENCH) info double-coin --json > $(OUT)/double-coin.json
+	@cat $(OUT)/overhand.txt
+	@echo "knotbench: demo written to $(OUT)/"
+
+test: build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The whole suite under AddressSanitizer + UBSan, in its own build folder.
+asan:
+	@$(MAKE) test BUILD=build-asan CMAKE_FLAGS="-DKNOT_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo"
+
+bench: build
+	@for b in $(BUILD)/tests/bench/*_bench; do [ -x "$$b" ] && $$b; done; true
+
+format:
+	@clang-format -i $$(git ls-files '*.cpp' '*.hpp')
+
+clean:
+	@rm -rf $(BUILD) build-asan $(OUT)

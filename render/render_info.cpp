@@ -1,0 +1,1 @@
+#include "render/embedded_shaders.hpp"

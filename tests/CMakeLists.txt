@@ -1,0 +1,48 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Reference data beside the checkout; tests skip with a message when absent.
+get_filename_component(KNOT_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
+
+# One test executable per source folder; tests/<dir>/*_test.cpp mirror <dir>/*.cpp.
+# Files named *_gltest.cpp need a GL context and get the ctest label "gl".
+function(knot_add_test_dir dir libs)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  file(GLOB glsrcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_gltest.cpp)
+  foreach(kind plain gl)
+    if(kind STREQUAL "plain")
+      set(files ${srcs})
+      set(target knot_${dir}_tests)
+    else()
+      set(files ${glsrcs})
+      set(target knot_${dir}_gltests)
+    endif()
+    if(files)
+      add_executable(${target} ${files} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+      target_link_libraries(${target} PRIVATE ${libs} GTest::gtest GTest::gtest_main knot_warnings)
+      target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      target_compile_definitions(${target} PRIVATE
+        KNOT_SHARED_DATA="${KNOT_SHARED_DATA_DIR}"
+        KNOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        KNOT_BINARY="$<TARGET_FILE:knotbench>")
+      add_dependencies(${target} knotbench)
+      if(kind STREQUAL "gl")
+        gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
+      else()
+        gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+      endif()
+    endif()
+  endforeach()
+endfunction()
+
+knot_add_test_dir(core knot_core)
+knot_add_test_dir(render knot_render)
+knot_add_test_dir(app knot_app)
+
+# core/ must know nothing of GL, assimp, render/ or app/.
+add_test(NAME core_include_boundary
+         COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/core -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_includes.cmake)
+
+if(KNOT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,13 @@
+# Fails if any file under DIR includes GL, EGL, OSMesa, assimp, render/ or app/ headers.
+file(GLOB_RECURSE files ${DIR}/*.hpp ${DIR}/*.cpp ${DIR}/*.h)
+set(bad "")
+foreach(f ${files})
+  file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"](GL/|EGL/|GLES|KHR/|assimp/|render/|app/|png\\.h|ft2build)")
+  if(lines)
+    list(APPEND bad "${f}: ${lines}")
+  endif()
+endforeach()
+if(bad)
+  message(FATAL_ERROR "core/ includes forbidden headers:\n${bad}")
+endif()
+message(STATUS "core/ include boundary ok (${CMAKE_MATCH_COUNT} files checked)")

@@ -1,0 +1,85 @@
+#include "test_support.hpp"
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace knot::test {
+
+std::string sharedDataDir() {
+  std::string d = KNOT_SHARED_DATA;
+  if (std::filesystem::exists(d + "/knots_upto10.tsv")) return d;
+  return {};
+}
+
+std::vector<std::map<std::string, std::string>> sharedKnotTable() {
+  std::vector<std::map<std::string, std::string>> rows;
+  std::string d = sharedDataDir();
+  if (d.empty()) return rows;
+  std::ifstream in(d + "/knots_upto10.tsv");
+  std::string line;
+  std::vector<std::string> header;
+  auto split = [](const std::string& s) {
+    std::vector<std::string> out;
+    std::string cur;
+    for (char c : s) {
+      if (c == '\t') { out.push_back(cur); cur.clear(); }
+      else if (c != '\r') cur += c;
+    }
+    out.push_back(cur);
+    return out;
+  };
+  if (std::getline(in, line)) header = split(line);
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    auto cells = split(line);
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+namespace {
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+}  // namespace
+
+std::string tempDir(const std::string& tag) {
+  std::string base = std::filesystem::temp_directory_path().string() + "/knotbench-test-" + tag + "-XXXXXX";
+  std::vector<char> buf(base.begin(), base.end());
+  buf.push_back('\0');
+  char* d = mkdtemp(buf.data());
+  return d ? std::string(d) : std::string();
+}
+
+RunResult runKnotbench(const std::string& args, const std::string& stdinText) {
+  static const std::string dir = tempDir("run");
+  static int counter = 0;
+  const std::string base = dir + "/" + std::to_string(counter++);
+  std::string cmd = std::string("'") + KNOT_BINARY + "' " + args + " >" + base + ".out 2>" + base + ".err";
+  if (!stdinText.empty()) {
+    std::ofstream(base + ".in") << stdinText;
+    cmd += " <" + base + ".in";
+  } else {
+    cmd += " </dev/null";
+  }
+  int status = std::system(cmd.c_str());
+  RunResult r;
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(base + ".out");
+  r.err = slurp(base + ".err");
+  return r;
+}
+
+}  // namespace knot::test

@@ -1,0 +1,29 @@
+#pragma once
+// Helpers shared by the test executables.
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace knot::test {
+
+// The shared reference-data folder, or "" when it is absent (tests then skip).
+std::string sharedDataDir();
+
+// Rows of the shared knot table as column-name → value maps; empty if absent.
+std::vector<std::map<std::string, std::string>> sharedKnotTable();
+
+// Result of running the knotbench binary.
+struct RunResult {
+  int exitCode = -1;
+  std::string out;
+  std::string err;
+};
+
+// Runs the built knotbench with the given shell-quoted argument string.
+RunResult runKnotbench(const std::string& args, const std::string& stdinText = {});
+
+// A fresh empty temporary directory, removed at exit of the test binary.
+std::string tempDir(const std::string& tag);
+
+}  // namespace knot::test
