@@ -22,8 +22,12 @@ Result<Diagram> certifyDiagram(const GaussCode& code, std::vector<Eigen::Vector2
                                std::string method);
 
 // Certifies a 3D chain as a lift of `diagram`: its projection to z = 0 is the diagram's
-// polyline (same vertices, same order), the chain is simple, and at every crossing the
-// over pass is strictly above the under pass. Returns it with certified = true.
+// polyline — the same vertices in the same order, or a subdivision of it (extra vertices
+// on the diagram's segments, to rounding) — and that projection is itself certified
+// exactly as a diagram of the code; at every crossing the over pass is strictly above
+// the under pass (heights interpolated exactly along segments), which with the certified
+// projection makes the chain simple. Returns it with passes located on its own segments
+// and certified = true. On failure: Error::internal("certificate: …").
 Result<Lift> certifyLift(const Diagram& diagram, std::vector<Eigen::Vector3d> vertices, std::string method);
 
 }  // namespace knot::core
