@@ -154,7 +154,7 @@ int Timeline::frameOf(const Keyframe& k) const {
 
 Eigen::Vector3d CameraPose::eye() const {
   const double az = azimuth * kPi / 180, el = elevation * kPi / 180;
-  const Eigen::Vector3d dir(std::sin(az) * std::cos(el), -std::cos(az) * std::cos(el), std::sin(el));
+  const Eigen::Vector3d dir(std::cos(az) * std::cos(el), std::sin(az) * std::cos(el), std::sin(el));
   return target + distance * dir;
 }
 

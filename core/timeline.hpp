@@ -104,12 +104,13 @@ struct Timeline {
 };
 
 // Where the camera is, as plain data (no GL): it looks at `target` from `distance` away,
-// at `azimuth` degrees about +z (0 = looking along +y from -y) and `elevation` degrees
-// above the xy plane, with a vertical field of view of `fov` degrees.
+// from `azimuth` degrees about +z (measured from the +x axis) and `elevation` degrees above
+// the xy plane (z is up), with a vertical field of view of `fov` degrees. The fields and
+// defaults match render::Camera, which is built from a pose in render/.
 struct CameraPose {
-  double azimuth = 0;
-  double elevation = 30;
-  double distance = 5;
+  double azimuth = -60;
+  double elevation = 35;
+  double distance = 4;
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
   double fov = 35;
 

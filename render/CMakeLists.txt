@@ -2,6 +2,8 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+# In-process video encoding (render/video_writer.cpp).
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 find_package(PNG REQUIRED)
 find_package(assimp REQUIRED)
 
@@ -21,6 +23,7 @@ add_library(knot_render STATIC ${KNOT_RENDER_SOURCES} ${KNOT_EMBEDDED_SHADERS})
 target_include_directories(knot_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(knot_render
   PUBLIC knot_core
-  PRIVATE knot_warnings PkgConfig::OSMESA PkgConfig::FREETYPE PNG::PNG assimp::assimp)
+  PRIVATE knot_warnings PkgConfig::OSMESA PkgConfig::FREETYPE PNG::PNG assimp::assimp
+          PkgConfig::FFMPEG)
 target_compile_definitions(knot_render PRIVATE
   KNOT_FONT_PATH="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")

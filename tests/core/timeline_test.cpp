@@ -157,9 +157,11 @@ TEST(CameraPose, EyeFollowsAzimuthAndElevation) {
   p.distance = 2;
   p.elevation = 0;
   p.azimuth = 0;
-  EXPECT_TRUE(p.eye().isApprox(Eigen::Vector3d(0, -2, 0)));
+  EXPECT_TRUE(p.eye().isApprox(Eigen::Vector3d(2, 0, 0)));
   p.azimuth = 90;
-  EXPECT_NEAR((p.eye() - Eigen::Vector3d(2, 0, 0)).norm(), 0, 1e-12);
+  EXPECT_NEAR((p.eye() - Eigen::Vector3d(0, 2, 0)).norm(), 0, 1e-12);
+  p.azimuth = -90;
+  EXPECT_NEAR((p.eye() - Eigen::Vector3d(0, -2, 0)).norm(), 0, 1e-12);
   p.elevation = 90;
   EXPECT_NEAR((p.eye() - Eigen::Vector3d(0, 0, 2)).norm(), 0, 1e-12);
   p.target = Eigen::Vector3d(1, 1, 1);
