@@ -65,6 +65,21 @@ std::vector<std::string> ArgList::positionals() {
   return out;
 }
 
+bool readCutOption(ArgList& args, std::size_t& cut) {
+  cut = 0;
+  if (auto c = args.value("--cut")) {
+    try {
+      std::size_t used = 0;
+      const long v = std::stol(*c, &used);
+      if (v < 0 || used != c->size()) return false;
+      cut = static_cast<std::size_t>(v);
+    } catch (...) {
+      return false;
+    }
+  }
+  return true;
+}
+
 namespace {
 
 const char* kTopHelp =

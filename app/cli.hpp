@@ -45,6 +45,10 @@ class ArgList {
   std::string error_;
 };
 
+// Reads `--cut N` (a pass index, default 0) into `cut`; false if N is not a
+// non-negative integer.
+bool readCutOption(ArgList& args, std::size_t& cut);
+
 // One subcommand: name, one-line summary, full help text and its entry point.
 struct Subcommand {
   std::string name;
@@ -62,5 +66,6 @@ int runCli(int argc, char** argv);
 // Subcommand entry points, one file each (app/cmd_*.cpp).
 int cmdInfo(ArgList& args);
 int cmdList(ArgList& args);
+int cmdWeave(ArgList& args);
 
 }  // namespace knot::app

@@ -18,27 +18,12 @@ const char* formatName(core::CodeFormat f) {
   return "";
 }
 
-// Parses --cut N.
-bool readCut(ArgList& args, std::size_t& cut) {
-  cut = 0;
-  if (auto c = args.value("--cut")) {
-    try {
-      long v = std::stol(*c);
-      if (v < 0) return false;
-      cut = static_cast<std::size_t>(v);
-    } catch (...) {
-      return false;
-    }
-  }
-  return true;
-}
-
 }  // namespace
 
 int cmdInfo(ArgList& args) {
   const bool json = args.flag("--json");
   std::size_t cut = 0;
-  if (!readCut(args, cut)) return reportUsage("--cut takes a pass index (0, 1, ...)");
+  if (!readCutOption(args, cut)) return reportUsage("--cut takes a pass index (0, 1, ...)");
   auto pos = args.positionals();
   if (!args.error().empty()) return reportUsage(args.error());
   if (pos.size() != 1) return reportUsage("info takes one KNOT (see 'knotbench info --help')");

@@ -14,6 +14,17 @@ const std::vector<Subcommand>& subcommands() {
        cmdInfo},
       {"list", "list the built-in knot catalog",
        "usage: knotbench list [--json]\n\nLists every catalog name, its aliases and its code.\n", cmdList},
+      {"weave", "weaving sequences, warp and weft, re-grasps m and the best cut (paper §5, Algorithm 4)",
+       "usage: knotbench weave KNOT [--cut N] [--json]\n"
+       "\n"
+       "Runs Algorithm 4 (WEAVE) from the right and the left end of the open code and\n"
+       "prints the weaving sequences (labels in removal order), the weft and warp crossings,\n"
+       "m (re-grasps), the Lemma 20 warp check, the Lemma 16 verification and the counts of\n"
+       "Lemma 18 and Theorem 19. For closed codes (DT, signed, catalog) it also finds the\n"
+       "best cut. docs/weaving.md explains the reading of the algorithm.\n"
+       "  --cut N   for closed codes: cut before pass N (default 0)\n"
+       "  --json    machine-readable output (docs/json.md)\n",
+       cmdWeave},
   };
   return list;
 }

@@ -1,0 +1,35 @@
+#pragma once
+// The weaving analysis of a knot (paper §5) as JSON and as a readable table, shared by
+// `knotbench weave` and the `weaving` object of `knotbench analyze --json` (docs/json.md).
+
+#include <iosfwd>
+#include <optional>
+
+#include "core/gauss_parser.hpp"
+#include "core/json.hpp"
+#include "core/weaving.hpp"
+
+namespace knot::app {
+
+// Everything `weave` reports for one knot at one cut.
+struct WeaveReport {
+  core::GaussCode code;                     // the open code analysed (normalised)
+  core::WeaveResult right, left, best;      // WEAVE from each end, and the better one
+  std::optional<core::CutWeave> bestCut;    // over every cut, for closed inputs
+};
+
+// Runs WEAVE from both ends of the parsed code and, for closed inputs, over every cut.
+WeaveReport makeWeaveReport(const core::ParsedCode& code);
+
+// One WEAVE result: end, sequences, weft, warp, regrasps, steps, warp check, Lemma 16
+// and the Theorem 19 counts.
+core::Json weaveResultJson(const core::WeaveResult& r);
+
+// The `weaving` object: the best end's keys at top level, `ends` with both ends, and
+// `best_cut` for closed inputs. The `aligned` object is added by the caller.
+core::Json weavingJson(const WeaveReport& report);
+
+// The readable table printed by `knotbench weave`.
+void printWeaveReport(std::ostream& os, const WeaveReport& report);
+
+}  // namespace knot::app
