@@ -1,0 +1,26 @@
+#pragma once
+// Floating-point polyline geometry for metric checks (clearances, lengths). Topology is
+// never decided here: that is the exact certificate's job.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace knot::core {
+
+// Smallest distance between segments [p0, p1] and [q0, q1].
+double segmentSegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
+                              const Eigen::Vector3d& q1);
+
+// Distance from point x to segment [a, b].
+double pointSegmentDistance(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
+// Total length of a polyline.
+double polylineLength(const std::vector<Eigen::Vector3d>& chain);
+
+// Arc length at each vertex (first is 0, last is the total length).
+std::vector<double> cumulativeLengths(const std::vector<Eigen::Vector3d>& chain);
+
+// The point at arc length s along the chain (clamped to the ends).
+Eigen::Vector3d pointAtLength(const std::vector<Eigen::Vector3d>& chain, const std::vector<double>& cum, double s);
+
+}  // namespace knot::core
