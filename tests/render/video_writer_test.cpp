@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "render/gif_palette.hpp"
+#include "render/video_join.hpp"
 #include "render/video_probe.hpp"
 #include "test_support.hpp"
 
@@ -288,4 +289,46 @@ TEST(GifPalette, MedianCutSplitsTheBusiestRegion) {
   EXPECT_GT(hi, 243);
   GifMapper m(p, GifDither::None);
   for (int v = 0; v < 256; v += 5) EXPECT_LE(std::abs(int(p.colors[m.nearest(v, v, v)][0]) - v), 12) << v;
+}
+
+TEST(VideoJoin, Mp4SegmentsJoinIntoTheWholeAnimation) {
+  const std::string dir = knot::test::tempDir("join");
+  // The whole animation, and the same frames rendered as two parts 0-9 and 10-19.
+  writeFrames(dir + "/whole.mp4", 64, 48, 20);
+  writeFrames(dir + "/part-0000.mp4", 64, 48, 10, 0);
+  writeFrames(dir + "/part-0010.mp4", 64, 48, 10, 10);
+  auto n = joinVideos({dir + "/part-0000.mp4", dir + "/part-0010.mp4"}, dir + "/joined.mp4");
+  ASSERT_TRUE(n.ok()) << n.error().message;
+  EXPECT_EQ(*n, 20);
+  auto probe = probeVideo(dir + "/joined.mp4");
+  ASSERT_TRUE(probe.ok()) << probe.error().message;
+  EXPECT_EQ(probe->frames, 20);
+  EXPECT_EQ(probe->width, 64);
+  EXPECT_EQ(probe->height, 48);
+  EXPECT_NEAR(probe->duration, 20 / 24.0, 1e-3);  // time-base rounding at the seam, far below a frame
+  auto joined = decodeVideoFrames(dir + "/joined.mp4");
+  auto whole = decodeVideoFrames(dir + "/whole.mp4");
+  ASSERT_TRUE(joined.ok() && whole.ok());
+  ASSERT_EQ(joined->size(), 20u);
+  // Frame by frame, in order: each joined frame matches the source frame of its number
+  // (both are lossy encodes of it) and is far from its neighbours' sources.
+  for (int i = 0; i < 20; ++i) {
+    const auto src = syntheticFrame(64, 48, i);
+    EXPECT_LT(meanAbsDiff((*joined)[std::size_t(i)], src), 3.0) << i;
+    EXPECT_LT(meanAbsDiff((*joined)[std::size_t(i)], (*whole)[std::size_t(i)]), 3.0) << i;
+  }
+  EXPECT_GT(meanAbsDiff((*joined)[10], syntheticFrame(64, 48, 0)), 5.0);
+  // Only the inputs and the result remain: the list file and temporary output are gone.
+  EXPECT_EQ(listDir(dir), (std::vector<std::string>{"joined.mp4", "part-0000.mp4", "part-0010.mp4", "whole.mp4"}));
+}
+
+TEST(VideoJoin, RefusesMismatchedParts) {
+  const std::string dir = knot::test::tempDir("joinbad");
+  writeFrames(dir + "/a.mp4", 64, 48, 4);
+  writeFrames(dir + "/b.mp4", 32, 32, 4);
+  auto n = joinVideos({dir + "/a.mp4", dir + "/b.mp4"}, dir + "/j.mp4");
+  ASSERT_FALSE(n.ok());
+  EXPECT_NE(n.error().message.find("does not match"), std::string::npos) << n.error().message;
+  EXPECT_FALSE(joinVideos({dir + "/a.mp4"}, dir + "/j.gif").ok());
+  EXPECT_FALSE(fs::exists(dir + "/j.mp4"));
 }
