@@ -67,5 +67,6 @@ int runCli(int argc, char** argv);
 int cmdInfo(ArgList& args);
 int cmdList(ArgList& args);
 int cmdWeave(ArgList& args);
+int cmdJoin(ArgList& args);
 
 }  // namespace knot::app

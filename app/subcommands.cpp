@@ -25,6 +25,14 @@ const std::vector<Subcommand>& subcommands() {
        "  --cut N   for closed codes: cut before pass N (default 0)\n"
        "  --json    machine-readable output (docs/json.md)\n",
        cmdWeave},
+      {"join", "join the MP4/WebM parts of a split animation render without re-encoding",
+       "usage: knotbench join PART... -o OUT.mp4\n"
+       "\n"
+       "Copies the packets of each part, in the order given, into one file (libavformat's\n"
+       "concat demuxer; no re-encoding). The parts must share codec, size and frame rate,\n"
+       "as the parts of one 'knotbench animate --frames A-B' job do. Written atomically.\n"
+       "See docs/animation.md, \"Splitting a long render\".\n",
+       cmdJoin},
   };
   return list;
 }
