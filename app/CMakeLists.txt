@@ -8,3 +8,14 @@ target_link_libraries(knot_app PUBLIC knot_render knot_core PRIVATE knot_warning
 add_executable(knotbench main.cpp)
 target_link_libraries(knotbench PRIVATE knot_app knot_warnings)
 set_target_properties(knotbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Line editing and history for `knotbench repl` (libreadline-dev), when present.
+find_path(READLINE_INCLUDE_DIR readline/readline.h)
+find_library(READLINE_LIBRARY readline)
+if(READLINE_INCLUDE_DIR AND READLINE_LIBRARY)
+  target_include_directories(knot_app PRIVATE ${READLINE_INCLUDE_DIR})
+  target_link_libraries(knot_app PRIVATE ${READLINE_LIBRARY})
+  target_compile_definitions(knot_app PRIVATE KNOT_HAVE_READLINE=1)
+else()
+  message(STATUS "readline not found: knotbench repl reads plain lines")
+endif()

@@ -33,6 +33,37 @@ const std::vector<Subcommand>& subcommands() {
        "as the parts of one 'knotbench animate --frames A-B' job do. Written atomically.\n"
        "See docs/animation.md, \"Splitting a long render\".\n",
        cmdJoin},
+      {"run", "run a .kb script: render, export, print and check golden frames",
+       "usage: knotbench run SCRIPT|- [--out DIR] [--set NAME=VALUE]... [--update-goldens=none|missing|all]\n"
+       "                     [--golden-dir DIR]\n"
+       "\n"
+       "Runs a script of the command language (docs/language.md); '-' reads it from stdin.\n"
+       "Stops at the first error. Every file is written atomically.\n"
+       "  --out DIR              relative output paths resolve in DIR (default: the current folder)\n"
+       "  --set NAME=VALUE       defines $NAME; the script's own 'set NAME' does not change it\n"
+       "  --update-goldens=none|missing|all\n"
+       "                         none (default, and in CI): goldens are only read; missing: write\n"
+       "                         goldens that do not exist; all: also rewrite goldens that differ\n"
+       "  --golden-dir DIR       relative golden paths resolve in DIR (default: the script's folder)\n"
+       "Exit codes: 0 ok, 1 a golden frame did not match, 2 script or usage error, 3 render or\n"
+       "runtime error (docs/cli.md).\n",
+       cmdRun},
+      {"check", "parse and validate a .kb script without rendering",
+       "usage: knotbench check SCRIPT|- [--set NAME=VALUE]...\n"
+       "\n"
+       "Checks every command of a script (names, options, values, knot codes, includes) as\n"
+       "'run' would, without computing layouts or writing files, and reports every error.\n"
+       "Exit codes: 0 ok, 2 errors found.\n",
+       cmdCheck},
+      {"repl", "an interactive session of the command language, with a live preview image",
+       "usage: knotbench repl [--out DIR] [--preview FILE.png] [--no-preview] [--set NAME=VALUE]...\n"
+       "\n"
+       "Reads commands one entry at a time (a '{' block continues over lines). After each\n"
+       "command that changes the scene the preview image is rendered again; its path is\n"
+       "printed at the start (default: knotbench-preview.png in the --out folder). An error\n"
+       "is reported and the session goes on. 'help [COMMAND]' lists commands, 'quit' ends.\n"
+       "On a terminal, line editing and history (~/.knotbench_history) come from readline.\n",
+       cmdRepl},
   };
   return list;
 }

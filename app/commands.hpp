@@ -1,0 +1,162 @@
+#pragma once
+// The arguments of each command, decoded from a ParamDict into plain structs, and the
+// scene settings they accumulate. Shared by the Interpreter and the CheckTarget, so a
+// check accepts exactly what a run accepts.
+
+#include <array>
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/param_dict.hpp"
+#include "core/catalog.hpp"
+#include "core/result.hpp"
+
+namespace knot::app {
+
+// knot NAME | knot gauss "CODE" | knot dt "CODE" [cut=N]
+struct KnotArgs {
+  enum class Kind { Auto, Gauss, DT };
+  Kind kind = Kind::Auto;  // Auto: a catalog name or any code notation
+  Value spec;              // the name or the code, with its location
+  std::size_t cut = 0;     // closed codes: cut before this pass
+};
+KnotArgs decodeKnot(ParamDict& p);
+// Resolves the knot: catalog lookup or code parsing, with the cut applied. Errors point
+// into the code's text.
+core::ResolvedKnot resolveKnotArgs(const KnotArgs& k);
+
+// layout balanced|paper [step=exterior|interior|final|N]
+struct LayoutArgs {
+  std::string method = "balanced";
+  std::optional<std::string> step;  // paper: stop after this construction step (Figs. 3, 5, 6)
+  SourceLoc loc;
+};
+const std::vector<std::string>& layoutMethods();
+const std::vector<std::string>& paperSteps();
+LayoutArgs decodeLayout(ParamDict& p);
+
+// lift polygonal|smooth [height=H]
+struct LiftArgs {
+  std::string method = "polygonal";
+  std::optional<double> height;  // |z| at over and under passes (Theorem 11 uses 1)
+  SourceLoc loc;
+};
+LiftArgs decodeLift(ParamDict& p);
+
+// view diagram|lift|both|top
+const std::vector<std::string>& viewNames();
+std::string decodeView(ParamDict& p);
+
+// show/hide PART...: the parts a scene can show.
+const std::vector<std::string>& sceneParts();
+std::vector<std::string> decodeParts(ParamDict& p);
+
+// camera [orbit=DEG] [elevation=DEG] [distance=D] [fov=DEG] [height=H] [fit] [ortho|persp] [reset]
+struct CameraArgs {
+  std::optional<double> orbit;      // azimuth around z, degrees
+  std::optional<double> elevation;  // above the ground plane, degrees
+  std::optional<double> distance;   // eye to target; setting it turns fitting off
+  std::optional<double> fov;        // vertical field of view, degrees (perspective)
+  std::optional<double> height;     // visible height (orthographic); turns fitting off
+  std::optional<bool> ortho;        // ortho / persp
+  bool fit = false;                 // frame the whole scene again
+  bool reset = false;               // back to the defaults first
+};
+CameraArgs decodeCamera(ParamDict& p);
+
+// style [NAME=VALUE]...: colours, widths, the rope radius and finger markers.
+struct StyleArgs {
+  std::map<std::string, Rgba> colours;   // background, rope, start, end, diagram, labels, exterior, fingers
+  std::map<std::string, double> numbers;  // radius, stroke, label_size, finger_size, gap
+  std::optional<std::string> fingerShape;  // fingertip | sphere
+  std::optional<bool> gradient;             // colour along the string
+};
+const std::vector<std::string>& styleColourNames();
+const std::vector<std::string>& styleNumberNames();
+StyleArgs decodeStyle(ParamDict& p);
+
+// size WxH | size W H
+struct SizeArgs {
+  int width = 0;
+  int height = 0;
+};
+SizeArgs decodeSize(ParamDict& p);
+
+// msaa 0|1|2|4|off|on: samples per pixel (1 and 0 and off mean none).
+int decodeMsaa(ParamDict& p);
+
+// render "FILE.png"
+struct OutputArgs {
+  std::string path;
+  SourceLoc loc;
+};
+OutputArgs decodeRender(ParamDict& p);
+
+// export [svg|obj|glb|stl|ply|json] "FILE": the format word is optional when the
+// file's extension names it.
+struct ExportArgs {
+  std::string format;
+  std::string path;
+  SourceLoc loc;
+};
+const std::vector<std::string>& exportFormats();
+ExportArgs decodeExport(ParamDict& p);
+
+// print ITEM...: a bare word names an analysis value; anything else prints as text.
+struct PrintItem {
+  bool query = false;  // a bare word: an analysis value
+  std::string name;    // the query, or the text
+  SourceLoc loc;
+};
+const std::vector<std::string>& printQueries();
+std::vector<PrintItem> decodePrint(ParamDict& p);
+
+// The layered tolerance of a golden comparison (docs/language.md, "expect").
+struct Tolerance {
+  std::string preset = "default";  // exact | strict | default
+  int channelDelta = 3;            // a pixel differs if a channel moves by more than this
+  std::size_t maxPixels = 400;     // at most this many differing pixels ...
+  double maxRatio = 0.001;         // ... and at most this share of all pixels
+};
+// The named presets: exact (no change at all), strict (rounding only) and default.
+std::optional<Tolerance> tolerancePreset(const std::string& name);
+const std::vector<std::string>& tolerancePresetNames();
+
+// expect golden "NAME.png" [tolerance=PRESET] [channel=N] [pixels=N] [ratio=R]
+struct ExpectArgs {
+  std::string golden;
+  Tolerance tolerance;
+  SourceLoc loc;
+};
+ExpectArgs decodeExpect(ParamDict& p);
+
+// Everything the show/hide/view/camera/style/size/msaa commands set: what the next
+// render draws. Unset optionals keep the renderer's defaults.
+struct SceneSettings {
+  std::string view = "lift";
+  std::map<std::string, bool> parts;  // shown (true) or hidden (false); absent: default
+  CameraArgs camera;                  // accumulated (fit/reset are applied, then cleared)
+  StyleArgs style;                    // accumulated
+  int width = 800;
+  int height = 600;
+  int msaa = 4;
+
+  void apply(const CameraArgs& c);
+  void apply(const StyleArgs& s);
+  // Whether a part is shown, given the default when nothing was said.
+  bool shown(const std::string& part, bool def) const;
+};
+
+// The longest side an image may have, in pixels.
+constexpr int kMaxImageSide = 8192;
+
+// Throws ScriptError for a core error about `v`, pointing into v's text when the error
+// carries an offset and v is a plain literal. Exit 2 for input errors, 3 otherwise.
+[[noreturn]] void throwCoreError(const core::Error& e, const Value& v, const std::string& prefix = {});
+// The same, located at `loc`.
+[[noreturn]] void throwCoreError(const core::Error& e, const SourceLoc& loc, const std::string& prefix = {});
+
+}  // namespace knot::app

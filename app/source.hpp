@@ -1,0 +1,91 @@
+#pragma once
+// Script sources, source locations and located diagnostics (file:line:col: error: …).
+
+#include <cstddef>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace knot::app {
+
+// The text of one script and the name diagnostics call it by.
+struct SourceFile {
+  std::string name;  // as the user wrote it ("scene.kb", "<stdin>", "<repl>")
+  std::string dir;   // folder that relative includes and goldens resolve against
+  std::string text;
+
+  // Line n (1-based) without its newline; empty if out of range.
+  std::string_view line(int n) const;
+};
+
+// Shared ownership: tokens and diagnostics keep their file alive.
+using SourcePtr = std::shared_ptr<const SourceFile>;
+
+// Reads a script from disk; a missing or unreadable file gives an empty pointer.
+SourcePtr loadSourceFile(const std::string& path);
+// Wraps text (stdin, a REPL line, a test) as a source called `name`.
+SourcePtr makeSource(std::string name, std::string text, std::string dir = ".");
+
+// A position in a script: file, 1-based line and column (in characters), and the
+// length of the construct it points at, for the caret line.
+struct SourceLoc {
+  SourcePtr file;
+  int line = 0;
+  int col = 0;
+  std::size_t offset = 0;  // byte offset in file->text
+  std::size_t length = 1;  // bytes underlined
+
+  bool valid() const { return file != nullptr && line > 0; }
+  // "file:line:col", or "<unknown>" without a file.
+  std::string str() const;
+};
+
+// What failed, and the exit code it earns (docs/cli.md).
+enum class DiagnosticKind {
+  Script,    // a script or usage error: exit 2
+  Runtime,   // a render, file or internal error: exit 3
+  Mismatch,  // a failed expectation (golden frame): exit 1
+};
+
+// One located message, with notes such as "included from …" or "in loop iteration …".
+struct Diagnostic {
+  DiagnosticKind kind = DiagnosticKind::Script;
+  SourceLoc loc;
+  std::string message;
+  std::vector<std::pair<SourceLoc, std::string>> notes;
+
+  // The process exit code for this kind: 2, 3 or 1.
+  int exitCode() const;
+};
+
+// Formats "file:line:col: error: message", the source line and a caret under the
+// offending text, then the notes in the same form.
+std::string formatDiagnostic(const Diagnostic& d);
+
+// Thrown inside the language layer to unwind to the statement being run; the
+// evaluator turns it back into a Diagnostic value. It never leaves knot_app.
+class ScriptError : public std::runtime_error {
+ public:
+  explicit ScriptError(Diagnostic d) : std::runtime_error(d.message), diag_(std::move(d)) {}
+  ScriptError(const SourceLoc& loc, std::string message, DiagnosticKind kind = DiagnosticKind::Script)
+      : ScriptError(Diagnostic{kind, loc, std::move(message), {}}) {}
+  const Diagnostic& diagnostic() const { return diag_; }
+  Diagnostic& diagnostic() { return diag_; }
+
+ private:
+  Diagnostic diag_;
+};
+
+// Edit distance between two words (for "did you mean").
+std::size_t editDistance(std::string_view a, std::string_view b);
+
+// The candidate closest to `word`, if close enough to be a plausible typo; else "".
+std::string closestMatch(std::string_view word, const std::vector<std::string>& candidates);
+
+// " (did you mean 'x'?)" or "" when nothing is close.
+std::string didYouMean(std::string_view word, const std::vector<std::string>& candidates);
+
+}  // namespace knot::app
