@@ -17,6 +17,7 @@ enum class CodeFormat {
   OverUnder,  // O1 U2 O3 U1 O2 U3                 (open string)
   Signed,     // {1, -2, 3, -1, 2, -3}             (KnotInfo's closed Gauss code)
   DT,         // 4 6 2 or [4, 6, 2]                (Dowker–Thistlethwaite, closed)
+  PD,         // [[1,5,2,4],[3,1,4,6],[5,3,6,2]]   (planar diagram, closed; core/pd_code.hpp)
 };
 
 // A parsed code: always an open string, normalised (labels 1..k by first appearance), plus the closed code it was cut from when the
