@@ -8,6 +8,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/planar_embedding.hpp"
+
 namespace knot::core {
 
 // ---------------------------------------------------------------------------
@@ -354,6 +356,12 @@ Result<LaurentPolynomial> jonesPolynomial(const PlanarDiagram& pd) {
     v += LaurentPolynomial::monomial(sign * c, -e / 4);
   }
   return v;
+}
+
+Result<LaurentPolynomial> jonesPolynomial(const GaussCode& code) {
+  auto embedding = embedDiagram(code.normalized());
+  if (!embedding) return embedding.error();
+  return jonesPolynomial(planarDiagramFromPasses(embedding->code.passes(), embedding->sign));
 }
 
 }  // namespace knot::core

@@ -67,6 +67,12 @@ Result<LaurentPolynomial> kauffmanBracket(const PlanarDiagram& pd);
 // The Jones polynomial V(t) = (−A³)^(−w) ⟨D⟩ with A = t^(−1/4), w the writhe.
 Result<LaurentPolynomial> jonesPolynomial(const PlanarDiagram& pd);
 
+// The Jones polynomial of the closure of an open Gauss code, with the crossing signs of
+// its planar embedding (embedDiagram). A classical code fixes them only up to a mirror
+// image of each knot unit, so compare results with jonesUpToMirror. Error::input if the
+// code has no planar diagram.
+Result<LaurentPolynomial> jonesPolynomial(const GaussCode& code);
+
 // True if the two Jones polynomials are equal or mirror images (V(t) against V(1/t)).
 bool jonesUpToMirror(const LaurentPolynomial& a, const LaurentPolynomial& b);
 
