@@ -14,6 +14,7 @@ const char* formatName(core::CodeFormat f) {
     case core::CodeFormat::OverUnder: return "over-under";
     case core::CodeFormat::Signed: return "signed";
     case core::CodeFormat::DT: return "dt";
+    case core::CodeFormat::PD: return "pd";
   }
   return "";
 }

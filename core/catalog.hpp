@@ -9,6 +9,8 @@
 
 #include "core/gauss_code.hpp"
 #include "core/gauss_parser.hpp"
+#include "core/jones.hpp"
+#include "core/pd_code.hpp"
 #include "core/result.hpp"
 
 namespace knot::core {
@@ -20,6 +22,7 @@ struct CatalogEntry {
   std::string code;                  // the code as written (DT or Gauss), parsed on use
   std::string description;           // one line for listings
   std::string note;                  // caveats, e.g. granny/square indistinguishable
+  std::string pd;                    // optional PD code fixing the chirality ("" if none)
 };
 
 // Every built-in entry, in a stable order.
@@ -33,9 +36,24 @@ struct ResolvedKnot {
   std::string name;  // catalog name, or empty for a literal code
   ParsedCode code;
   const CatalogEntry* entry = nullptr;
+  // The diagram with its crossing signs, for a PD code or an entry with one.
+  std::optional<PlanarDiagram> diagram;
 };
 
-// Resolves a name or a code; `cut` applies to closed codes (see parseKnotCode).
+// Resolves a name or a code (any notation of parseKnotCode, or a PD code); `cut`
+// applies to closed codes (see parseKnotCode).
 Result<ResolvedKnot> resolveKnot(std::string_view nameOrCode, std::size_t cut = 0);
+
+// The Jones polynomial of a resolved knot.
+struct KnotJones {
+  LaurentPolynomial polynomial;
+  // true: computed from a PD diagram, exact; false: from the Gauss code's planar
+  // embedding, which fixes it only up to the mirror image of each knot unit.
+  bool exact = false;
+};
+
+// The Jones polynomial of the closure: from the diagram if there is one, else from the
+// code (Error::input if the code has no planar diagram).
+Result<KnotJones> knotJones(const ResolvedKnot& knot);
 
 }  // namespace knot::core

@@ -155,13 +155,8 @@ Result<ParsedCode> parseTableCode(std::string_view cell, TableCodeKind kind, std
     case TableCodeKind::PD: {
       auto pd = parsePDCode(cell);
       if (!pd) return pd.error();
-      auto g = gaussCodeFromPD(pd.value());
-      if (!g) return g.error();
-      out.format = CodeFormat::PD;
-      out.closed = g->code;
-      out.open = g->code.cut(0);
       if (diagram) *diagram = pd.value();
-      return out;
+      return parsedCodeOfPD(pd.value());
     }
     case TableCodeKind::DT: {
       auto closed = parseDTCode(cell);

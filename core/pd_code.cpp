@@ -314,4 +314,25 @@ Result<SignedGaussCode> gaussCodeFromPD(const PlanarDiagram& pd) {
   return SignedGaussCode{closed.value(), signs};
 }
 
+Result<ParsedCode> parsedCodeOfPD(const PlanarDiagram& pd, std::size_t cut) {
+  auto g = gaussCodeFromPD(pd);
+  if (!g) return g.error();
+  if (cut >= g->code.size())
+    return Error::input("cut point " + std::to_string(cut) + " is out of range 0.." +
+                        std::to_string(g->code.size() - 1));
+  ParsedCode out;
+  out.format = CodeFormat::PD;
+  out.closed = g->code;
+  out.open = g->code.cut(cut);
+  return out;
+}
+
+bool looksLikePDCode(std::string_view text) {
+  std::string s;
+  for (char c : text)
+    if (!std::isspace(static_cast<unsigned char>(c))) s += c;
+  return s.find("[[") != std::string::npos || s.find("{{") != std::string::npos ||
+         s.find("X[") != std::string::npos;
+}
+
 }  // namespace knot::core

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/gauss_code.hpp"
+#include "core/gauss_parser.hpp"
 #include "core/result.hpp"
 
 namespace knot::core {
@@ -65,5 +66,12 @@ struct SignedGaussCode {
 // each pass (over or under) and each crossing's sign; crossings are numbered by first
 // appearance. Requires at least one crossing.
 Result<SignedGaussCode> gaussCodeFromPD(const PlanarDiagram& pd);
+
+// The parsed form of a PD diagram: its walk from the smallest edge label (format PD),
+// cut just before pass `cut` (0 ≤ cut < 2k) and relabelled by first appearance.
+Result<ParsedCode> parsedCodeOfPD(const PlanarDiagram& pd, std::size_t cut = 0);
+
+// True if `text` looks like a PD code ("[[", "{{" or "X[" once blanks are removed).
+bool looksLikePDCode(std::string_view text);
 
 }  // namespace knot::core
