@@ -5,15 +5,22 @@ namespace knot::app {
 const std::vector<Subcommand>& subcommands() {
   static const std::vector<Subcommand> list = {
       {"info", "describe a knot: normalised code, crossings, knot units, closed code, Jones polynomial",
-       "usage: knotbench info KNOT [--cut N] [--json]\n"
+       "usage: knotbench info KNOT [--cut N] [--table FILE [--column NAME]] [--json]\n"
        "\n"
        "Prints the normalised open-string code, the crossing count k, the knot units,\n"
-       "the closed code and the Jones polynomial of the closure.\n"
-       "  --cut N   for closed codes (DT, signed, catalog): cut before pass N (default 0)\n"
-       "  --json    machine-readable output (docs/json.md)\n",
+       "the closed code and the Jones polynomial of the closure. KNOT is a catalog name,\n"
+       "a name in --table, or a code: paper, O/U, signed, DT or PD (docs/notation.md).\n"
+       "The Jones polynomial of a Gauss or DT code is fixed only up to mirror image;\n"
+       "a PD code fixes it exactly.\n"
+       "  --cut N        for closed codes (DT, signed, PD, catalog): cut before pass N (default 0)\n"
+       "  --table FILE   also look KNOT up in a CSV/TSV knot table in KnotInfo's style\n"
+       "  --column NAME  the table's code column (default: pd_notation, gauss_notation, dt_notation)\n"
+       "  --json         machine-readable output (docs/json.md)\n",
        cmdInfo},
       {"list", "list the built-in knot catalog",
-       "usage: knotbench list [--json]\n\nLists every catalog name, its aliases and its code.\n", cmdList},
+       "usage: knotbench list [--table FILE [--column NAME]] [--json]\n\n"
+       "Lists every catalog name, its aliases and its code; with --table, the table's knots.\n",
+       cmdList},
       {"weave", "weaving sequences, warp and weft, re-grasps m and the best cut (paper §5, Algorithm 4)",
        "usage: knotbench weave KNOT [--cut N] [--json]\n"
        "\n"

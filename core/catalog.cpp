@@ -112,6 +112,19 @@ Result<ResolvedKnot> resolveKnot(std::string_view nameOrCode, std::size_t cut) {
   return out;
 }
 
+Result<ResolvedKnot> resolveKnot(std::string_view nameOrCode, std::size_t cut, const KnotTable& table) {
+  const KnotTableRow* row = table.find(nameOrCode);
+  if (!row) return resolveKnot(nameOrCode, cut);
+  auto open = cutClosedCode(*row->code.closed, cut);
+  if (!open) return open.error();
+  ResolvedKnot out;
+  out.name = row->name;
+  out.code = row->code;
+  out.code.open = open.value();
+  out.diagram = row->diagram;
+  return out;
+}
+
 Result<KnotJones> knotJones(const ResolvedKnot& knot) {
   KnotJones out;
   if (knot.diagram) {

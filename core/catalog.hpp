@@ -10,6 +10,7 @@
 #include "core/gauss_code.hpp"
 #include "core/gauss_parser.hpp"
 #include "core/jones.hpp"
+#include "core/knot_table.hpp"
 #include "core/pd_code.hpp"
 #include "core/result.hpp"
 
@@ -43,6 +44,9 @@ struct ResolvedKnot {
 // Resolves a name or a code (any notation of parseKnotCode, or a PD code); `cut`
 // applies to closed codes (see parseKnotCode).
 Result<ResolvedKnot> resolveKnot(std::string_view nameOrCode, std::size_t cut = 0);
+
+// Resolves a name of a user table's row first, then as above.
+Result<ResolvedKnot> resolveKnot(std::string_view nameOrCode, std::size_t cut, const KnotTable& table);
 
 // The Jones polynomial of a resolved knot.
 struct KnotJones {

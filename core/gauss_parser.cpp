@@ -222,6 +222,13 @@ Result<ClosedGaussCode> parseDTCode(std::string_view text) {
   return closed;
 }
 
+Result<GaussCode> cutClosedCode(const ClosedGaussCode& closed, std::size_t cut) {
+  if (cut >= closed.size())
+    return Error::input("cut point " + std::to_string(cut) + " is out of range 0.." +
+                        std::to_string(closed.size() - 1));
+  return closed.cut(cut);
+}
+
 Result<ParsedCode> parseKnotCode(std::string_view text, std::size_t cut) {
   auto lx = lex(text);
   if (!lx) return lx.error();
@@ -243,10 +250,9 @@ Result<ParsedCode> parseKnotCode(std::string_view text, std::size_t cut) {
       out.format = CodeFormat::Signed;
       out.closed = closed.value();
     }
-    if (cut >= out.closed->size())
-      return Error::input("cut point " + std::to_string(cut) + " is out of range 0.." +
-                          std::to_string(out.closed->size() - 1));
-    out.open = out.closed->cut(cut);
+    auto open = cutClosedCode(*out.closed, cut);
+    if (!open) return open.error();
+    out.open = open.value();
     return out;
   }
   auto passes = readPasses(lx.value());
@@ -258,10 +264,9 @@ Result<ParsedCode> parseKnotCode(std::string_view text, std::size_t cut) {
   out.open = code.value().normalized();
   if (cut != 0) {
     // An open string is cut through its closure.
-    ClosedGaussCode closed = out.open.closure();
-    if (cut >= closed.size())
-      return Error::input("cut point " + std::to_string(cut) + " is out of range 0.." + std::to_string(closed.size() - 1));
-    out.open = closed.cut(cut);
+    auto open = cutClosedCode(out.open.closure(), cut);
+    if (!open) return open.error();
+    out.open = open.value();
   }
   return out;
 }

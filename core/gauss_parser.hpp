@@ -33,6 +33,9 @@ struct ParsedCode {
 // the byte offset of the offending token.
 Result<ParsedCode> parseKnotCode(std::string_view text, std::size_t cut = 0);
 
+// The open string cut from `closed` just before pass `cut`; an error if cut ≥ 2k.
+Result<GaussCode> cutClosedCode(const ClosedGaussCode& closed, std::size_t cut);
+
 // Parses an open-string Gauss code in paper, O/U or signed notation (no DT).
 Result<GaussCode> parseGaussCode(std::string_view text);
 

@@ -317,13 +317,12 @@ Result<SignedGaussCode> gaussCodeFromPD(const PlanarDiagram& pd) {
 Result<ParsedCode> parsedCodeOfPD(const PlanarDiagram& pd, std::size_t cut) {
   auto g = gaussCodeFromPD(pd);
   if (!g) return g.error();
-  if (cut >= g->code.size())
-    return Error::input("cut point " + std::to_string(cut) + " is out of range 0.." +
-                        std::to_string(g->code.size() - 1));
+  auto open = cutClosedCode(g->code, cut);
+  if (!open) return open.error();
   ParsedCode out;
   out.format = CodeFormat::PD;
   out.closed = g->code;
-  out.open = g->code.cut(cut);
+  out.open = open.value();
   return out;
 }
 

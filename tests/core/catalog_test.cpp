@@ -126,8 +126,9 @@ TEST(Catalog, PaperCodes) {
   auto v818 = knotJones(resolveKnot("8_18").value());
   ASSERT_TRUE(v818.ok());
   EXPECT_TRUE(jonesUpToMirror(vd->polynomial, v818->polynomial));
-  if (const auto* row = tableRow(table, "8_18"))
+  if (const auto* row = tableRow(table, "8_18")) {
     EXPECT_TRUE(jonesUpToMirror(vd->polynomial, poly(row->at("jones_polynomial_knotinfo"))));
+  }
 }
 
 TEST(Catalog, GrannyAndSquare) {

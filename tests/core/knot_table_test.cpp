@@ -152,7 +152,7 @@ TEST(KnotTable, SharedTableThroughPdCodesHasKnotInfosJonesPolynomials) {
   }
 }
 
-TEST(KnotTable, SharedTableThroughDtAndGaussColumns) {
+TEST(KnotTable, SharedTableThroughDtAndGaussColumnsUpToMirror) {
   const std::string path = sharedTablePath();
   if (path.empty()) GTEST_SKIP() << "shared knot table absent (../shared/data/knots_upto10.tsv)";
   for (const char* column : {"dt_notation", "gauss_over_plus", "open_string_gauss"}) {
@@ -162,7 +162,16 @@ TEST(KnotTable, SharedTableThroughDtAndGaussColumns) {
     auto t = loadKnotTable(path, o);
     ASSERT_TRUE(t.ok()) << t.error().message;
     ASSERT_EQ(t->rows.size(), 249u);
-    for (const KnotTableRow& row : t->rows)
-      EXPECT_EQ(std::to_string(row.code.open.crossingCount()), row.cells.at("crossings")) << row.name;
+    for (const KnotTableRow& row : t->rows) {
+      SCOPED_TRACE(row.name);
+      EXPECT_FALSE(row.diagram.has_value());
+      EXPECT_EQ(std::to_string(row.code.open.crossingCount()), row.cells.at("crossings"));
+      // Gauss and DT codes fix the knot only up to mirror image.
+      auto v = jonesPolynomial(row.code.open);
+      ASSERT_TRUE(v.ok()) << v.error().message;
+      auto expected = parseLaurentPolynomial(row.cells.at("jones_polynomial_knotinfo"));
+      ASSERT_TRUE(expected.ok());
+      EXPECT_TRUE(jonesUpToMirror(v.value(), expected.value())) << v->toString();
+    }
   }
 }
