@@ -225,8 +225,10 @@ std::vector<Point> toPoints(const std::vector<Eigen::Vector2d>& v) {
   return p;
 }
 
+// Passes are numbered from 1 as in the rest of knotbench; vertices and segments from 0,
+// as indices into the polyline.
 std::string describePass(const GaussCode& code, std::size_t i) {
-  return "pass " + str(i) + " (" + formatPass(code[i], Notation::Paper) + ")";
+  return "pass " + str(i + 1) + " (" + formatPass(code[i], Notation::Paper) + ")";
 }
 
 // Checks that the crossings, in string order, are the code's passes: as many, and each

@@ -36,6 +36,8 @@ function(knot_add_test_dir dir libs)
 endfunction()
 
 knot_add_test_dir(core knot_core)
+# The random knot generator is shared by the core tests and the benchmarks.
+target_sources(knot_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core/random_knots.cpp)
 knot_add_test_dir(render knot_render)
 knot_add_test_dir(app knot_app)
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/gauss_parser.hpp"
+#include "core/random_knots.hpp"
 
 namespace knot::core {
 namespace {
@@ -62,9 +63,9 @@ TEST(Certificate, OverUnderIsNotPartOfTheDiagram) {
 
 TEST(Certificate, RejectsWrongOrder) {
   expectRejected(certifyDiagram(code("1+ 2- 3+ 2+ 1- 3-"), overhand(), "hand"),
-                 "pass 0 (1+) at segment 0 at t≈0.518519 crosses pass 3 (2+) at segment 2");
+                 "pass 1 (1+) at segment 0 at t≈0.518519 crosses pass 4 (2+) at segment 2");
   expectRejected(certifyDiagram(code("1+ 2- 3+ 2+ 1- 3-"), overhand(), "hand"),
-                 "but the code pairs it with pass 4 (1-)");
+                 "but the code pairs it with pass 5 (1-)");
 }
 
 TEST(Certificate, RejectsMissingCrossing) {
@@ -200,7 +201,7 @@ TEST(CertificateLift, InterpolatesInsideSegments) {
   auto l = certifyLift(d, withHeights(d, {-1, 3, 0, 1, 0}), "test");
   ASSERT_FALSE(l.ok());
   EXPECT_EQ(l.error().message,
-            "certificate: at crossing 1 the over pass 0 (1+) (z=1) is not above the under pass 1 (1-) (z=1)");
+            "certificate: at crossing 1 the over pass 1 (1+) (z=1) is not above the under pass 2 (1-) (z=1)");
 }
 
 TEST(CertificateLift, RejectsWrongOverUnder) {
@@ -239,6 +240,48 @@ TEST(CertificateLift, RejectsAnUncertifiedDiagram) {
   Diagram d = vertexCrossing("1+ 1-");
   d.certified = false;
   EXPECT_FALSE(certifyLift(d, withHeights(d, {1, 1, 0, -1, 0}), "test").ok());
+}
+
+// The generator's own projection is a diagram of its code, and its polygon a lift: a
+// strong test on big inputs, since the generator reads the code by brute force.
+TEST(CertificateRandom, AcceptsTheGeneratorsProjectionsAndLifts) {
+  for (int k : {0, 1, 2, 5, 20, 60, 120, 250}) {
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      const test::RandomKnot knot = test::randomKnot(k, seed);
+      ASSERT_EQ(knot.code.crossingCount(), k);
+      auto d = certifyDiagram(knot.code, knot.projection(), "random");
+      ASSERT_TRUE(d.ok()) << "k=" << k << " seed=" << seed << ": " << d.error().message;
+      EXPECT_EQ(d->passes.size(), 2u * k);
+      auto l = certifyLift(*d, knot.polygon, "random");
+      ASSERT_TRUE(l.ok()) << "k=" << k << " seed=" << seed << ": " << l.error().message;
+      if (k == 0) continue;
+      // Mirrored heights lift the mirrored code, not this one.
+      auto flipped = knot.polygon;
+      for (auto& v : flipped) v.z() = -v.z();
+      auto bad = certifyLift(*d, flipped, "random");
+      ASSERT_FALSE(bad.ok());
+      EXPECT_NE(bad.error().message.find("is not above the under"), std::string::npos) << bad.error().message;
+      auto dm = certifyDiagram(knot.code.mirrored(), knot.projection(), "random");
+      ASSERT_TRUE(dm.ok());
+      EXPECT_TRUE(certifyLift(*dm, flipped, "random").ok());
+    }
+  }
+}
+
+TEST(CertificateRandom, RejectsTheGeneratorsProjectionWithOneVertexMoved) {
+  // Pulling one vertex far out of the disk changes the crossings; the certificate notices.
+  const test::RandomKnot knot = test::randomKnot(80, 7);
+  auto p = knot.projection();
+  p[p.size() / 2] = Eigen::Vector2d(0.0, 2.5);
+  auto d = certifyDiagram(knot.code, p, "random");
+  ASSERT_FALSE(d.ok());
+  EXPECT_EQ(d.error().message.rfind("certificate: ", 0), 0u);
+}
+
+TEST(CertificateRandom, GeneratorIsDeterministic) {
+  EXPECT_EQ(test::randomKnot(40, 11).code, test::randomKnot(40, 11).code);
+  EXPECT_NE(test::randomKnot(40, 11).code, test::randomKnot(40, 12).code);
+  EXPECT_EQ(test::randomKnot(40, 11).polygon, test::randomKnot(40, 11).polygon);
 }
 
 }  // namespace
