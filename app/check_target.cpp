@@ -1,5 +1,7 @@
 #include "app/check_target.hpp"
 
+#include "app/animate_command.hpp"
+
 namespace knot::app {
 
 void CheckTarget::needKnot(const ParamDict& p) const {
@@ -82,6 +84,33 @@ void CheckTarget::expect(ParamDict& p) {
   ++commands_;
   decodeExpect(p);
   needKnot(p);
+}
+
+void CheckTarget::animate(ParamDict& p) {
+  ++commands_;
+  AnimateArgs a = decodeAnimate(p);
+  needKnot(p);
+  a.options.cameraKeys = cameraKeys_;
+  a.options.keyframes = keyframes_;
+  cameraKeys_.clear();
+  keyframes_.clear();
+  // The same planning as a run, from a default camera: motion parameters, frame range.
+  auto plan = planAnimation(a.options, core::CameraPose{});
+  if (!plan) throw ScriptError(a.loc, plan.error().message);
+}
+
+void CheckTarget::camkey(ParamDict& p) {
+  ++commands_;
+  CamkeyArgs c = decodeCamkey(p);
+  if (c.clear) cameraKeys_.clear();
+  else cameraKeys_.push_back(c.resolve(core::CameraPose{}));
+}
+
+void CheckTarget::keyframe(ParamDict& p) {
+  ++commands_;
+  KeyframeArgs k = decodeKeyframe(p);
+  if (k.clear) keyframes_.clear();
+  else keyframes_.push_back(k.keyframe);
 }
 
 }  // namespace knot::app

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "core/timeline.hpp"
 #include "app/script_target.hpp"
 
 namespace knot::app {
@@ -27,6 +28,9 @@ class CheckTarget : public ScriptTarget {
   void exportScene(ParamDict& p) override;
   void print(ParamDict& p) override;
   void expect(ParamDict& p) override;
+  void animate(ParamDict& p) override;
+  void camkey(ParamDict& p) override;
+  void keyframe(ParamDict& p) override;
 
   // How many commands were checked.
   std::size_t commandCount() const { return commands_; }
@@ -36,6 +40,8 @@ class CheckTarget : public ScriptTarget {
   bool haveKnot_ = false;
   std::size_t commands_ = 0;
   SceneSettings settings_;
+  std::vector<core::CameraKey> cameraKeys_;  // gathered by camkey for the next animate
+  std::vector<core::Keyframe> keyframes_;    // gathered by keyframe for the next animate
 };
 
 }  // namespace knot::app

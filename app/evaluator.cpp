@@ -132,7 +132,7 @@ void Evaluator::runCommand(const Statement& s) {
   }
   ParamDict p(s.name, s.loc);
   for (const Arg& a : s.args) {
-    Value v = evalTop(a.value);
+    Value v = info->keepsTemplates ? evalKeepingTemplate(a.value) : evalTop(a.value);
     if (a.named) {
       p.addNamed(a.name, a.nameLoc, std::move(v));
     } else {
@@ -248,6 +248,16 @@ Value Evaluator::evalTop(const Expr& e) {
   v.loc = e.span;
   if (v.isTemplate) {
     v.text = formatTemplate(v.text, loopValues_, e.span);
+    v.isTemplate = false;
+  }
+  return v;
+}
+
+Value Evaluator::evalKeepingTemplate(const Expr& e) {
+  Value v = eval(e);
+  v.loc = e.span;
+  if (v.isTemplate) {
+    // The animation fills the one %d with the frame number; a literal %% stays %%.
     v.isTemplate = false;
   }
   return v;

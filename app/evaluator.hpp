@@ -67,6 +67,8 @@ class Evaluator {
   bool runScript(const SourcePtr& src, const SourceLoc& includedFrom);
 
   Value evalTop(const Expr& e);
+  // As evalTop, but a template keeps its conversions (frame templates of `animate`).
+  Value evalKeepingTemplate(const Expr& e);
   Value eval(const Expr& e);
   Value evalString(const Expr& e);
   Value evalBinary(const Expr& e);

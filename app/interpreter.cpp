@@ -120,4 +120,22 @@ void Interpreter::expect(ParamDict& p) {
   throw ScriptError(e.loc, "expect golden: no renderer in this build", DiagnosticKind::Runtime);
 }
 
+void Interpreter::animate(ParamDict& p) {
+  AnimateArgs a = decodeAnimate(p);
+  needKnot(p);
+  throw ScriptError(a.loc, "animate: no renderer in this build", DiagnosticKind::Runtime);
+}
+
+void Interpreter::camkey(ParamDict& p) {
+  CamkeyArgs c = decodeCamkey(p);
+  if (c.clear) camkeys_.clear();
+  else camkeys_.push_back(c);
+}
+
+void Interpreter::keyframe(ParamDict& p) {
+  KeyframeArgs k = decodeKeyframe(p);
+  if (k.clear) keyframes_.clear();
+  else keyframes_.push_back(k.keyframe);
+}
+
 }  // namespace knot::app

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "app/animate_command.hpp"
 #include "app/commands.hpp"
 #include "app/script_target.hpp"
 #include "core/catalog.hpp"
@@ -48,6 +49,9 @@ class Interpreter : public ScriptTarget {
   void exportScene(ParamDict& p) override;
   void print(ParamDict& p) override;
   void expect(ParamDict& p) override;
+  void animate(ParamDict& p) override;
+  void camkey(ParamDict& p) override;
+  void keyframe(ParamDict& p) override;
 
   // True once a knot is loaded (the REPL previews only then).
   bool hasKnot() const { return knot_.has_value(); }
@@ -71,6 +75,8 @@ class Interpreter : public ScriptTarget {
   LiftArgs lift_;
   SceneSettings settings_;
   std::vector<std::string> written_;
+  std::vector<CamkeyArgs> camkeys_;        // gathered by camkey for the next animate
+  std::vector<core::Keyframe> keyframes_;  // gathered by keyframe for the next animate
 };
 
 }  // namespace knot::app

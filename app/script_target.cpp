@@ -28,6 +28,13 @@ const std::vector<CommandInfo>& scriptCommands() {
        "print analysis values or text", false},
       {"expect", &ScriptTarget::expect, "expect golden \"NAME.png\" [tolerance=default|strict|exact] ...",
        "compare a render with a golden frame", false},
+      {"animate", &ScriptTarget::animate,
+       "animate MOTION \"OUT\"... [frames=N|A-B] [fps=F] [duration=S] [easing=E] [angle=DEG] ...",
+       "render an animation to MP4, GIF, WebM or PNG frames (docs/animation.md)", false, true},
+      {"camkey", &ScriptTarget::camkey, "camkey TIME [orbit=DEG] [elevation=DEG] [distance=D] [fov=DEG] | clear",
+       "add a key-framed camera pose for 'animate keys'", false},
+      {"keyframe", &ScriptTarget::keyframe, "keyframe TIME \"NAME\" [caption=\"TEXT\"] [hold=S] | clear",
+       "add a named keyframe, shown as a caption by 'animate'", false},
   };
   return list;
 }

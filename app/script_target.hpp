@@ -45,6 +45,12 @@ class ScriptTarget {
   virtual void print(ParamDict& p) = 0;
   // expect golden "name.png" [tolerance=…]: compares a render with a golden frame.
   virtual void expect(ParamDict& p) = 0;
+  // animate MOTION "out.mp4"... [frames=N|A-B] [fps=F] [duration=S] …: renders an animation.
+  virtual void animate(ParamDict& p) = 0;
+  // camkey TIME [orbit=…] [elevation=…] [distance=…] [fov=…]: a camera key for `animate keys`.
+  virtual void camkey(ParamDict& p) = 0;
+  // keyframe TIME "NAME" [caption="…"] [hold=S]: a named keyframe shown as a caption.
+  virtual void keyframe(ParamDict& p) = 0;
 };
 
 // One command of the language, for dispatch, "did you mean" and help.
@@ -54,6 +60,7 @@ struct CommandInfo {
   const char* usage;    // one line: "camera [orbit=DEG] …"
   const char* summary;  // one line: what it does
   bool changesScene;    // the REPL re-renders its preview after it
+  bool keepsTemplates = false;  // string arguments keep their %d (frame templates, filled per frame)
 };
 
 // Every command, in documentation order (docs/language.md).

@@ -32,6 +32,9 @@ class RecordingTarget : public app::ScriptTarget {
   void exportScene(app::ParamDict& p) override { record(p); }
   void print(app::ParamDict& p) override { record(p); }
   void expect(app::ParamDict& p) override { record(p); }
+  void animate(app::ParamDict& p) override { record(p); }
+  void camkey(app::ParamDict& p) override { record(p); }
+  void keyframe(app::ParamDict& p) override { record(p); }
 
  private:
   void record(app::ParamDict& p) {
