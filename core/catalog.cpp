@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <string>
+#include <vector>
 
 namespace knot::core {
 
@@ -62,6 +64,38 @@ std::string lower(std::string_view s) {
   std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
   return out;
 }
+// Levenshtein distance, for suggesting a name.
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The catalog name or alias nearest to `name` (at most 2 edits away), or "".
+std::string nearestName(std::string_view name) {
+  const std::string n = lower(name);
+  std::string best;
+  std::size_t bestDistance = 3;
+  for (const CatalogEntry& e : builtinCatalog()) {
+    std::vector<std::string> names = e.aliases;
+    names.insert(names.begin(), e.name);
+    for (const std::string& x : names) {
+      const std::size_t d = editDistance(n, lower(x));
+      if (d < bestDistance) best = x, bestDistance = d;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 const CatalogEntry* findCatalogEntry(std::string_view name) {
@@ -103,9 +137,12 @@ Result<ResolvedKnot> resolveKnot(std::string_view nameOrCode, std::size_t cut) {
     // A single word that is not a code is most likely a misspelt name.
     bool word = nameOrCode.find_first_of(" \t,{}[]()") == std::string_view::npos &&
                 parsed.error().message.rfind("unknown token", 0) == 0;
-    if (word)
+    if (word) {
+      const std::string near = nearestName(nameOrCode);
       return Error::input("unknown knot '" + std::string(nameOrCode) +
-                          "': not a catalog name (see 'knotbench list') nor a code");
+                          "': not a catalog name (see 'knotbench list') nor a code" +
+                          (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
+    }
     return parsed.error();
   }
   out.code = parsed.value();

@@ -101,9 +101,10 @@ Result<PlanarDiagram> buildDiagram(const std::vector<std::array<int, 4>>& x, int
     for (int s = 0; s < 4; ++s)
       if (!seen[i][s]) {
         badCrossing = i;
-        return Error::input("crossing " + std::to_string(i + 1) + " " + crossingText(x[i]) +
-                            ": not reached from edge " + std::to_string(x[0][kSlotA]) +
-                            "; the PD code has more than one component (a link), and knotbench reads knots");
+        return Error::input("crossing " + std::to_string(i + 1) + " " + crossingText(x[i]) + ": edge " +
+                            std::to_string(x[i][s]) + " is not on the strand through edge " +
+                            std::to_string(x[0][kSlotA]) +
+                            ": the PD code has more than one component (a link), and knotbench reads knots");
       }
   return pd;
 }

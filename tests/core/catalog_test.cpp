@@ -63,6 +63,12 @@ TEST(Catalog, UnknownNamesGiveAClearError) {
   EXPECT_EQ(r.error().message,
             "unknown knot 'granny-knot': not a catalog name (see 'knotbench list') nor a code");
   EXPECT_EQ(r.error().kind, ErrorKind::Input);
+  // A near miss gets a suggestion.
+  r = resolveKnot("trefoill");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message,
+            "unknown knot 'trefoill': not a catalog name (see 'knotbench list') nor a code; did you mean "
+            "'trefoil'?");
   // A code with a mistake keeps the code's own error.
   r = resolveKnot("1+ 2- 1+ 2+");
   ASSERT_FALSE(r.ok());
