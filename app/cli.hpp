@@ -72,5 +72,6 @@ int cmdRun(ArgList& args);      // app/cmd_run.cpp
 int cmdCheck(ArgList& args);    // app/cmd_run.cpp
 int cmdRepl(ArgList& args);     // app/cmd_repl.cpp
 int cmdCompare(ArgList& args);  // app/cmd_compare.cpp
+int cmdAnalyze(ArgList& args);  // app/cmd_analyze.cpp
 
 }  // namespace knot::app

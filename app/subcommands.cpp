@@ -21,6 +21,18 @@ const std::vector<Subcommand>& subcommands() {
        "usage: knotbench list [--table FILE [--column NAME]] [--json]\n\n"
        "Lists every catalog name, its aliases and its code; with --table, the table's knots.\n",
        cmdList},
+      {"analyze", "certified layout, Theorem 11 lift and the grasp/fold bounds of a knot (paper §3)",
+       "usage: knotbench analyze KNOT [--layout balanced|paper] [--cut N] [--json]\n"
+       "\n"
+       "Decides whether the open code has a diagram with both ends outside (exit 2,\n"
+       "'no planar diagram: ...', if not), lays it out with straight segments, certifies the\n"
+       "layout in exact arithmetic, lifts it to 3D (Theorem 11, certified too) and prints the\n"
+       "quality figures and the paper's bounds beside what the layout uses. A failed\n"
+       "certificate is a bug: exit 3.\n"
+       "  --layout M  balanced (default) or paper (Algorithms 1-3 and Lemma 9)\n"
+       "  --cut N     for closed codes (DT, signed, catalog): cut before pass N (default 0)\n"
+       "  --json      machine-readable output (docs/json.md)\n",
+       cmdAnalyze},
       {"weave", "weaving sequences, warp and weft, re-grasps m and the best cut (paper §5, Algorithm 4)",
        "usage: knotbench weave KNOT [--cut N] [--json]\n"
        "\n"
