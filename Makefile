@@ -9,9 +9,9 @@ KNOTBENCH = $(BUILD)/knotbench
 # Every Debian package the build, the demo and the tests use.
 PACKAGES := cmake g++ make pkg-config \
   libeigen3-dev libcgal-dev libboost-dev libboost-graph-dev libgmp-dev libmpfr-dev \
-  libosmesa6-dev libassimp-dev libpng-dev libfreetype-dev fonts-dejavu-core \
+  libosmesa6-dev libegl-dev libassimp-dev libpng-dev libfreetype-dev fonts-dejavu-core \
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libreadline-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libxml2-dev
 
 .PHONY: all deps configure build demo test asan bench clean format
 

@@ -38,7 +38,10 @@ endfunction()
 knot_add_test_dir(core knot_core)
 # The random knot generator is shared by the core tests and the benchmarks.
 target_sources(knot_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core/random_knots.cpp)
-knot_add_test_dir(render knot_render)
+# The render tests re-import exported meshes with assimp and parse SVG with libxml2.
+find_package(assimp REQUIRED)
+find_package(LibXml2 REQUIRED)
+knot_add_test_dir(render "knot_render;assimp::assimp;LibXml2::LibXml2")
 knot_add_test_dir(app knot_app)
 
 # core/ must know nothing of GL, assimp, render/ or app/.

@@ -1,0 +1,114 @@
+#include "render/camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/scene.hpp"
+
+namespace knot::render {
+
+using Eigen::Matrix4d;
+using Eigen::Vector3d;
+
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+// Unit vector from the target toward the eye.
+Vector3d backward(const Camera& c) {
+  const double az = c.azimuthDeg * kDeg, el = c.elevationDeg * kDeg;
+  return {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+}
+
+// Camera basis: right, up, back (toward the eye).
+void basis(const Camera& c, Vector3d& right, Vector3d& up, Vector3d& back) {
+  back = backward(c);
+  Vector3d worldUp = Vector3d::UnitZ();
+  if (std::abs(c.elevationDeg) > 89.9) {
+    // Looking straight down (or up): the screen's up is the horizontal direction of view.
+    const double az = c.azimuthDeg * kDeg;
+    worldUp = Vector3d(-std::cos(az), -std::sin(az), 0) * (c.elevationDeg > 0 ? 1 : -1);
+  }
+  right = worldUp.cross(back).normalized();
+  up = back.cross(right);
+}
+}  // namespace
+
+Vector3d Camera::eye() const { return target + distance * backward(*this); }
+
+Matrix4d Camera::viewMatrix() const {
+  Vector3d r, u, b;
+  basis(*this, r, u, b);
+  const Vector3d e = eye();
+  Matrix4d m = Matrix4d::Identity();
+  m.block<1, 3>(0, 0) = r.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = b.transpose();
+  m(0, 3) = -r.dot(e);
+  m(1, 3) = -u.dot(e);
+  m(2, 3) = -b.dot(e);
+  return m;
+}
+
+Matrix4d Camera::projectionMatrix(double aspect, double depthRadius) const {
+  const double R = std::max(depthRadius, 1e-6);
+  Matrix4d m = Matrix4d::Zero();
+  if (projection == Projection::Perspective) {
+    const double n = std::max({distance - R, 0.01 * R, 1e-5});
+    const double f = std::max(distance + R, n * 1.01);
+    const double t = 1.0 / std::tan(fovYDeg * kDeg / 2);
+    m(0, 0) = t / aspect;
+    m(1, 1) = t;
+    m(2, 2) = -(f + n) / (f - n);
+    m(2, 3) = -2 * f * n / (f - n);
+    m(3, 2) = -1;
+  } else {
+    const double n = distance - R, f = distance + R;
+    const double h = orthoHeight / 2, w = h * aspect;
+    m(0, 0) = 1 / w;
+    m(1, 1) = 1 / h;
+    m(2, 2) = -2 / (f - n);
+    m(2, 3) = -(f + n) / (f - n);
+    m(3, 3) = 1;
+  }
+  return m;
+}
+
+Camera fitToScene(const Camera& camera, const Scene& scene, double aspect, double margin) {
+  const Eigen::AlignedBox3d box = sceneBounds(scene);
+  if (box.isEmpty()) return camera;
+  Camera c = camera;
+  Vector3d r, u, b;
+  basis(c, r, u, b);
+  // Extents of the box's corners along the camera's right and up axes.
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (int i = 0; i < 8; ++i) {
+    const Vector3d p = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i));
+    x0 = std::min(x0, p.dot(r)), x1 = std::max(x1, p.dot(r));
+    y0 = std::min(y0, p.dot(u)), y1 = std::max(y1, p.dot(u));
+  }
+  const Vector3d center = box.center();
+  // Centre the projected box on the screen.
+  c.target = center + r * ((x0 + x1) / 2 - center.dot(r)) + u * ((y0 + y1) / 2 - center.dot(u));
+  if (c.projection == Projection::Orthographic) {
+    c.orthoHeight = std::max({(y1 - y0), (x1 - x0) / aspect, 1e-9}) * margin;
+    c.distance = std::max(box.diagonal().norm() * 2, 1e-6);
+    return c;
+  }
+  const double ty = std::tan(c.fovYDeg * kDeg / 2), tx = ty * aspect;
+  double d = 1e-6;
+  for (int i = 0; i < 8; ++i) {
+    const Vector3d q = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)) - c.target;
+    const double z = q.dot(b);
+    d = std::max({d, z + std::abs(q.dot(r)) * margin / tx, z + std::abs(q.dot(u)) * margin / ty});
+  }
+  c.distance = d;
+  return c;
+}
+
+Vector3d projectToPixels(const Matrix4d& viewProj, const Vector3d& p, int w, int h) {
+  const Eigen::Vector4d clip = viewProj * Eigen::Vector4d(p.x(), p.y(), p.z(), 1.0);
+  const double iw = std::abs(clip.w()) > 1e-300 ? 1.0 / clip.w() : 0.0;
+  return {(clip.x() * iw + 1) * 0.5 * w, (1 - clip.y() * iw) * 0.5 * h, clip.z() * iw};
+}
+
+}  // namespace knot::render

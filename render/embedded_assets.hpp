@@ -1,0 +1,12 @@
+#pragma once
+// Files from assets/ (meshes), embedded at build time (render/embed_files.cmake), so the
+// binary runs from any directory.
+
+#include <string>
+
+namespace knot::render {
+
+// The text of assets/<name> (e.g. "fingertip.obj"), or an empty string if unknown.
+std::string embeddedAsset(const std::string& name);
+
+}  // namespace knot::render

@@ -1,0 +1,207 @@
+#include "render/gl_context.hpp"
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GL/osmesa.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "render/gl_functions.hpp"
+
+namespace knot::render {
+
+using core::Error;
+using core::Result;
+
+std::string backendName(GlBackend b) { return b == GlBackend::OSMesa ? "osmesa" : "egl"; }
+
+Result<GlBackend> backendFromEnvironment() {
+  const char* v = std::getenv("KNOT_GL_BACKEND");
+  if (!v || !*v || std::strcmp(v, "osmesa") == 0) return GlBackend::OSMesa;
+  if (std::strcmp(v, "egl") == 0) return GlBackend::EglSurfaceless;
+  return Error::input(std::string("KNOT_GL_BACKEND: unknown back end '") + v + "' (osmesa or egl)");
+}
+
+GlContext::GlContext() : gl_(std::make_unique<GlFunctions>()) {}
+GlContext::~GlContext() = default;
+
+namespace {
+
+// Loads the table and the identification strings; an error names missing entry points.
+Result<bool> loadFunctions(GlFunctions& gl, void* (*getProc)(const char*), std::string& renderer,
+                           std::string& version) {
+  auto missing = gl.load(getProc);
+  if (!missing.empty()) {
+    std::string names;
+    for (const auto& m : missing) names += (names.empty() ? "" : ", ") + m;
+    return Error::runtime("GL context: missing entry points: " + names);
+  }
+  renderer = reinterpret_cast<const char*>(gl.GetString(GL_RENDERER));
+  version = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
+  return true;
+}
+
+// ---- OSMesa ---------------------------------------------------------------------------
+
+void* osmesaProc(const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
+
+class OsMesaContext final : public GlContext {
+ public:
+  ~OsMesaContext() override {
+    if (ctx_) OSMesaDestroyContext(ctx_);
+  }
+  GlBackend backend() const override { return GlBackend::OSMesa; }
+
+  Result<bool> init() {
+    const int attrs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
+                         OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    ctx_ = OSMesaCreateContextAttribs(attrs, nullptr);
+    if (!ctx_)
+      return Error::runtime(
+          "GL context: OSMesaCreateContextAttribs returned no OpenGL 3.3 core-profile context "
+          "(is libosmesa6 installed with the llvmpipe driver?)");
+    auto made = prepare(1, 1);
+    if (!made) return made.error();
+    return loadFunctions(*gl_, osmesaProc, renderer_, version_);
+  }
+
+  Result<bool> prepare(int width, int height) override {
+    if (width <= 0 || height <= 0) return Error::input("GL context: image size must be positive");
+    width_ = width;
+    height_ = height;
+    buffer_.assign(static_cast<std::size_t>(width) * height * 4, 0);
+    if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width, height))
+      return Error::runtime("GL context: OSMesaMakeCurrent failed for " + std::to_string(width) + "x" +
+                            std::to_string(height));
+    // Top row first, ready for PNG.
+    OSMesaPixelStore(OSMESA_Y_UP, 0);
+    return true;
+  }
+
+  unsigned resolveFramebuffer() const override { return 0; }
+
+  Result<std::vector<std::uint8_t>> readPixels() override {
+    // Pixels reach the client buffer only once rendering has finished.
+    gl_->Finish();
+    return buffer_;
+  }
+
+ private:
+  OSMesaContext ctx_ = nullptr;
+  std::vector<std::uint8_t> buffer_;
+  int width_ = 0, height_ = 0;
+};
+
+// ---- EGL surfaceless ------------------------------------------------------------------
+
+void* eglProc(const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); }
+
+class EglContext final : public GlContext {
+ public:
+  ~EglContext() override {
+    if (display_ != EGL_NO_DISPLAY) {
+      if (context_ != EGL_NO_CONTEXT) {
+        releaseTarget();
+        eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        eglDestroyContext(display_, context_);
+      }
+      eglTerminate(display_);
+    }
+  }
+  GlBackend backend() const override { return GlBackend::EglSurfaceless; }
+
+  Result<bool> init() {
+    auto getPlatformDisplay =
+        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    if (!getPlatformDisplay) return Error::runtime("GL context: EGL has no eglGetPlatformDisplayEXT");
+    display_ = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    EGLint major = 0, minor = 0;
+    if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, &major, &minor))
+      return Error::runtime("GL context: no EGL surfaceless display (EGL_MESA_platform_surfaceless)");
+    if (!eglBindAPI(EGL_OPENGL_API)) return Error::runtime("GL context: EGL cannot bind the OpenGL API");
+    const EGLint attrs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+                            EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    context_ = eglCreateContext(display_, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attrs);
+    if (context_ == EGL_NO_CONTEXT)
+      return Error::runtime("GL context: eglCreateContext gave no 3.3 core-profile context (error 0x" +
+                            hex(eglGetError()) + ")");
+    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+      return Error::runtime("GL context: eglMakeCurrent without a surface failed");
+    return loadFunctions(*gl_, eglProc, renderer_, version_);
+  }
+
+  Result<bool> prepare(int width, int height) override {
+    if (width <= 0 || height <= 0) return Error::input("GL context: image size must be positive");
+    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+      return Error::runtime("GL context: eglMakeCurrent failed");
+    if (width == width_ && height == height_ && fbo_) return true;
+    releaseTarget();
+    width_ = width;
+    height_ = height;
+    const GlFunctions& gl = *gl_;
+    gl.GenRenderbuffers(1, &color_);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, color_);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    gl.GenFramebuffers(1, &fbo_);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      return Error::runtime("GL context: the EGL resolve framebuffer is incomplete");
+    return true;
+  }
+
+  unsigned resolveFramebuffer() const override { return fbo_; }
+
+  Result<std::vector<std::uint8_t>> readPixels() override {
+    const GlFunctions& gl = *gl_;
+    gl.Finish();
+    const std::size_t row = static_cast<std::size_t>(width_) * 4;
+    std::vector<std::uint8_t> flipped(row * height_), out(row * height_);
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, flipped.data());
+    if (gl.GetError() != GL_NO_ERROR) return Error::runtime("GL context: glReadPixels failed");
+    // GL rows run bottom-up; images run top-down.
+    for (int y = 0; y < height_; ++y)
+      std::memcpy(out.data() + row * y, flipped.data() + row * (height_ - 1 - y), row);
+    return out;
+  }
+
+ private:
+  static std::string hex(EGLint v) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%x", static_cast<unsigned>(v));
+    return buf;
+  }
+  void releaseTarget() {
+    if (!gl_->DeleteFramebuffers) return;
+    if (fbo_) gl_->DeleteFramebuffers(1, &fbo_);
+    if (color_) gl_->DeleteRenderbuffers(1, &color_);
+    fbo_ = color_ = 0;
+  }
+  EGLDisplay display_ = EGL_NO_DISPLAY;
+  EGLContext context_ = EGL_NO_CONTEXT;
+  GLuint fbo_ = 0, color_ = 0;
+  int width_ = 0, height_ = 0;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<GlContext>> createGlContext(GlBackend backend) {
+  if (backend == GlBackend::OSMesa) {
+    auto c = std::make_unique<OsMesaContext>();
+    auto ok = c->init();
+    if (!ok) return ok.error();
+    return std::unique_ptr<GlContext>(std::move(c));
+  }
+  auto c = std::make_unique<EglContext>();
+  auto ok = c->init();
+  if (!ok) return ok.error();
+  return std::unique_ptr<GlContext>(std::move(c));
+}
+
+}  // namespace knot::render

@@ -1,1 +1,0 @@
-#include "render/embedded_shaders.hpp"

@@ -1,0 +1,88 @@
+#pragma once
+// Triangle meshes built from scene nodes (no GL): tubes along chains with adaptive
+// tessellation, spheres, cylinders and the fingertip asset.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/result.hpp"
+#include "render/scene.hpp"
+
+namespace knot::render {
+
+// An indexed triangle mesh with per-vertex normals and optional per-vertex colours.
+struct TriMesh {
+  std::vector<Eigen::Vector3f> positions;
+  std::vector<Eigen::Vector3f> normals;
+  std::vector<Color> colors;             // empty, or one per vertex
+  std::vector<std::uint32_t> indices;    // three per triangle, counter-clockwise outside
+
+  std::size_t vertexCount() const { return positions.size(); }
+  std::size_t triangleCount() const { return indices.size() / 3; }
+  // Appends `m` transformed by `xf` (normals by its linear part's inverse transpose).
+  void append(const TriMesh& m, const Eigen::Affine3d& xf = Eigen::Affine3d::Identity());
+  // Gives every vertex the colour `c` (fills colors).
+  void paint(const Color& c);
+};
+
+// A mesh with a name and a material (one exported object).
+struct NamedMesh {
+  std::string name;
+  TriMesh mesh;
+  Material material;
+};
+
+// How a tube is tessellated.
+struct TubeOptions {
+  double radius = 0.02;
+  int sides = 16;               // vertices around the tube
+  bool smooth = false;          // Catmull-Rom through the vertices instead of sharp bends
+  double angleTolerance = 8.0;  // degrees of turning per ring, at bends and along curves
+  bool caps = true;             // flat discs at both ends
+  bool gradient = false;        // per-vertex colour from startColor to endColor
+  Color startColor, endColor;
+};
+
+// Centre line samples of a chain: for sharp bends, straight runs joined by short fillet
+// arcs of 1.5 tube radii; for smooth, a centripetal Catmull-Rom spline. Sampled so
+// consecutive samples turn by at most `angleTolerance` degrees (adaptive tessellation).
+struct CenterLine {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector3d> tangents;  // unit tangent at each sample
+  std::vector<double> along;              // arc-length share of the original chain, 0 … 1
+};
+CenterLine tubeCenterLine(const std::vector<Eigen::Vector3d>& chain, const TubeOptions& options);
+
+// A tube along a chain (rotation-minimising frames, so it does not twist).
+TriMesh tubeMesh(const std::vector<Eigen::Vector3d>& chain, const TubeOptions& options);
+
+// The tube radius a rope node uses (its own, or 1.2 % of the chain's diameter).
+double ropeRadius(const RopeNode& rope);
+
+// Sides around a tube whose radius covers `radiusPixels` on screen: about one side per
+// 3 px of circumference, between 8 and 40.
+int adaptiveSides(double radiusPixels);
+
+// A UV sphere.
+TriMesh sphereMesh(const Eigen::Vector3d& center, double radius, int rings = 12, int segments = 20);
+// A capped cylinder from a to b.
+TriMesh cylinderMesh(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, int sides = 20);
+
+// The fingertip asset (assets/fingertip.obj, embedded at build time, read with assimp):
+// tip at the origin, the finger along +z, radius 1.
+core::Result<TriMesh> fingertipMesh();
+
+// The fingertip radius a fingers node uses (its own, or 2.2 % of its tips' diameter).
+double fingerSize(const FingersNode& fingers);
+
+// The world-space mesh of a fingers node: each marker scaled by `size`, its tip at the
+// contact point, pointing back along its direction.
+core::Result<TriMesh> fingersMesh(const FingersNode& fingers, double size);
+
+// The mesh of a fixtures node.
+TriMesh fixturesMesh(const FixturesNode& fixtures, int sides = 20);
+
+}  // namespace knot::render

@@ -1,0 +1,220 @@
+#include "render/views.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/renderer.hpp"
+#include "render/tessellate.hpp"
+
+namespace knot::render {
+
+using core::Error;
+using core::Result;
+using Eigen::Vector3d;
+
+Result<View> parseView(const std::string& name) {
+  if (name == "diagram") return View::Diagram;
+  if (name == "lift") return View::Lift;
+  if (name == "both") return View::Both;
+  if (name == "top") return View::Top;
+  return Error::input("unknown view '" + name + "' (diagram, lift, both or top)");
+}
+
+std::string viewName(View v) {
+  switch (v) {
+    case View::Diagram: return "diagram";
+    case View::Lift: return "lift";
+    case View::Both: return "both";
+    case View::Top: return "top";
+  }
+  return "";
+}
+
+std::vector<Vector3d> graspPoints(const core::Lift& lift) { return lift.vertices; }
+
+namespace {
+
+// A round grid spacing (1, 2 or 5 × 10^n) giving about `lines` lines over `extent`.
+double niceSpacing(double extent, double lines) {
+  const double raw = extent / std::max(lines, 1.0);
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (raw <= m * p) return m * p;
+  return 10 * p;
+}
+
+Material fingerMaterial(FingerShape shape) {
+  Material m;
+  m.color = shape == FingerShape::Fingertip ? Color::hex(0xe3b89a) : Color::hex(0x8a99b0);
+  m.specular = 0.15f;
+  m.shininess = 16;
+  m.rim = 0.3f;
+  return m;
+}
+
+// The rope (and fingers) of a lift.
+void addLift(Node& root, const core::Lift& lift, const ViewOptions& o, bool fingers) {
+  RopeNode rope;
+  rope.points = lift.vertices;
+  rope.smooth = o.smoothRope;
+  rope.gradient = o.ropeGradient;
+  const double radius = ropeRadius(rope);
+  rope.radius = radius;
+  Material ropeMat;
+  root.add(makeNode("rope", rope, ropeMat));
+  if (!fingers || lift.vertices.empty()) return;
+  // Each finger presses on the top of the rope at a grasp vertex, tilted outward from the
+  // knot's centre so the fingers do not hide one another.
+  Eigen::AlignedBox3d box;
+  for (const auto& p : lift.vertices) box.extend(p);
+  const Vector3d c = box.center();
+  const double span = std::max(box.diagonal().head<2>().norm(), 1e-9);
+  FingersNode f;
+  f.shape = o.fingerShape;
+  f.size = radius * 1.6;
+  for (const Vector3d& p : graspPoints(lift)) {
+    Vector3d out = p - c;
+    out.z() = 0;
+    const double r = out.norm() / (span / 2);
+    Vector3d dir = Vector3d::UnitZ() + (out.norm() > 1e-12 ? Vector3d(out.normalized() * 0.45 * std::min(1.0, r)) : Vector3d::Zero());
+    dir.normalize();
+    f.tips.push_back(p + dir * radius);
+    f.directions.push_back(dir);
+  }
+  root.add(makeNode("fingers", f, fingerMaterial(o.fingerShape)));
+}
+
+// A ground grid just below a lift.
+void addGround(Node& root, const core::Lift& lift, const ViewOptions& o) {
+  Eigen::AlignedBox3d box;
+  for (const auto& p : lift.vertices) box.extend(p);
+  if (box.isEmpty()) return;
+  RopeNode probe;
+  probe.points = lift.vertices;
+  const double radius = ropeRadius(probe);
+  if (o.grid) {
+    GridNode g;
+    const double extent = 0.75 * std::max(box.sizes().x(), box.sizes().y()) + 4 * radius;
+    g.spacing = niceSpacing(2 * extent, 16);
+    g.halfExtent = std::ceil(extent / g.spacing) * g.spacing;
+    Node n = makeNode("grid", g);
+    n.transform.translate(Vector3d(box.center().x(), box.center().y(), box.min().z() - 3 * radius));
+    root.add(std::move(n));
+  }
+  if (o.axes) {
+    AxesNode a;
+    a.length = 0.3 * std::max(box.sizes().x(), box.sizes().y());
+    Node n = makeNode("axes", a);
+    n.transform.translate(Vector3d(box.min().x(), box.min().y(), box.min().z() - 3 * radius));
+    root.add(std::move(n));
+  }
+}
+
+}  // namespace
+
+Scene diagramScene(const core::Diagram& diagram, const ViewOptions& o) {
+  Scene s;
+  s.root.name = "diagram-view";
+  DiagramNode d{diagram, o.diagramStyle};
+  s.root.add(makeNode("diagram", d));
+  return s;
+}
+
+Camera diagramCamera(const Scene& scene, const ViewOptions&, double aspect) {
+  Camera c;
+  c.projection = Projection::Orthographic;
+  c.azimuthDeg = -90;
+  c.elevationDeg = 90;
+  return fitToScene(c, scene, aspect, 1.16);
+}
+
+Scene liftScene(const core::Lift& lift, const ViewOptions& o) {
+  Scene s;
+  s.root.name = "lift-view";
+  addLift(s.root, lift, o, o.fingers);
+  addGround(s.root, lift, o);
+  return s;
+}
+
+Camera liftCamera(const Scene& scene, const ViewOptions& o, double aspect) {
+  Camera c;
+  c.projection = o.projection;
+  c.azimuthDeg = o.azimuthDeg;
+  c.elevationDeg = o.elevationDeg;
+  return fitToScene(c, scene, aspect, 1.08);
+}
+
+Scene topScene(const core::Diagram& diagram, const core::Lift& lift, const ViewOptions& o) {
+  Scene s;
+  s.root.name = "top-view";
+  addLift(s.root, lift, o, false);
+  double zmin = 0;
+  for (const auto& p : lift.vertices) zmin = std::min(zmin, p.z());
+  RopeNode probe;
+  probe.points = lift.vertices;
+  DiagramNode d{diagram, o.diagramStyle};
+  d.style.gradient = false;
+  // Wider than the rope and pale, so the diagram shows around the rope like a shadow,
+  // gaps included.
+  d.style.strokeColor = Color::hex(0xc3c8cf);
+  d.style.strokeWidth = 4.5 * ropeRadius(probe);
+  d.style.gapMargin = 0.35;
+  d.style.endMarkers = false;
+  Node n = makeNode("diagram", d);
+  n.transform.translate(Vector3d(0, 0, zmin - 4 * ropeRadius(probe)));
+  s.root.add(std::move(n));
+  return s;
+}
+
+Result<Image> renderView(Renderer& r, View view, const core::Diagram& diagram, const core::Lift* lift,
+                         const ViewOptions& o) {
+  if (view != View::Diagram && !lift)
+    return Error::input("the " + viewName(view) + " view needs a lift of the diagram");
+  RenderSettings rs;
+  rs.width = o.width;
+  rs.height = o.height;
+  rs.background = o.background;
+  rs.samples = o.samples;
+  auto renderOne = [&](const Scene& s, const Camera& c, int w, int h) {
+    RenderSettings x = rs;
+    x.width = w;
+    x.height = h;
+    return r.render(s, c, x);
+  };
+  const double aspect = double(o.width) / std::max(1, o.height);
+  switch (view) {
+    case View::Diagram: {
+      const Scene s = diagramScene(diagram, o);
+      return renderOne(s, diagramCamera(s, o, aspect), o.width, o.height);
+    }
+    case View::Lift: {
+      const Scene s = liftScene(*lift, o);
+      return renderOne(s, liftCamera(s, o, aspect), o.width, o.height);
+    }
+    case View::Top: {
+      const Scene s = topScene(diagram, *lift, o);
+      Camera c;
+      c.projection = Projection::Orthographic;
+      c.azimuthDeg = -90;
+      c.elevationDeg = 90;
+      return renderOne(s, fitToScene(c, s, aspect, 1.16), o.width, o.height);
+    }
+    case View::Both: {
+      if (o.width < 2) return Error::input("the both view needs an image at least 2 pixels wide");
+      const int wl = o.width / 2, wr = o.width - wl;
+      const Scene sd = diagramScene(diagram, o);
+      auto left = renderOne(sd, diagramCamera(sd, o, double(wl) / o.height), wl, o.height);
+      if (!left) return left.error();
+      const Scene sl = liftScene(*lift, o);
+      auto right = renderOne(sl, liftCamera(sl, o, double(wr) / o.height), wr, o.height);
+      if (!right) return right.error();
+      Image out(o.width, o.height);
+      blitImage(out, left.value(), 0, 0);
+      blitImage(out, right.value(), wl, 0);
+      return out;
+    }
+  }
+  return Error::internal("renderView(): unknown view");
+}
+
+}  // namespace knot::render

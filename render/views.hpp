@@ -1,0 +1,68 @@
+#pragma once
+// Standard views of a knot: the diagram alone, the lift alone, both side by side, and the
+// lift seen from above with the diagram beneath it. Builds scenes and cameras from core
+// data, so the CLI and the command language share one path.
+
+#include <optional>
+#include <string>
+
+#include "core/diagram.hpp"
+#include "core/result.hpp"
+#include "render/camera.hpp"
+#include "render/image.hpp"
+#include "render/scene.hpp"
+
+namespace knot::render {
+
+class Renderer;
+
+// Which view to draw.
+enum class View {
+  Diagram,  // the 2D diagram, orthographic from above
+  Lift,     // the 3D lift as a rope with fingers, perspective
+  Both,     // diagram left, lift right, in one image
+  Top,      // the lift seen from above, the diagram drawn beneath it
+};
+
+// Parses "diagram", "lift", "both" or "top".
+core::Result<View> parseView(const std::string& name);
+std::string viewName(View v);
+
+// Controls shared by every view.
+struct ViewOptions {
+  int width = 1280;
+  int height = 720;
+  Color background = Color::hex(0xffffff);
+  int samples = 4;
+  DiagramStyle diagramStyle;                 // strokes, gaps, labels of the diagram
+  bool smoothRope = false;                   // smoothed tube instead of sharp bends
+  bool ropeGradient = true;                  // colour along the string
+  bool fingers = true;                       // a marker at each grasp vertex
+  FingerShape fingerShape = FingerShape::Fingertip;
+  bool grid = true;                          // ground grid under the lift
+  bool axes = false;                         // x/y/z axes at the origin
+  double azimuthDeg = -60;                   // lift camera orbit
+  double elevationDeg = 35;                  // lift camera elevation
+  Projection projection = Projection::Perspective;
+};
+
+// The grasp vertices of a lift: every interior vertex of the chain (paper §3 grasps the
+// polygon at its vertices), plus the two ends.
+std::vector<Eigen::Vector3d> graspPoints(const core::Lift& lift);
+
+// A scene holding the diagram alone, and the camera that frames it from above.
+Scene diagramScene(const core::Diagram& diagram, const ViewOptions& options);
+Camera diagramCamera(const Scene& scene, const ViewOptions& options, double aspect);
+
+// A scene holding the lift as a rope, its fingers and the ground grid.
+Scene liftScene(const core::Lift& lift, const ViewOptions& options);
+Camera liftCamera(const Scene& scene, const ViewOptions& options, double aspect);
+
+// The lift from above with the diagram drawn flat beneath it.
+Scene topScene(const core::Diagram& diagram, const core::Lift& lift, const ViewOptions& options);
+
+// Renders a view. The Lift, Both and Top views need `lift`; Error::input otherwise.
+core::Result<Image> renderView(Renderer& renderer, View view, const core::Diagram& diagram,
+                               const core::Lift* lift, const ViewOptions& options);
+
+}  // namespace knot::render

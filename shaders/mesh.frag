@@ -1,0 +1,40 @@
+#version 330 core
+// Shading: ambient + a fixed key light (Lambert and Blinn-Phong highlight) + a rim light
+// that brightens silhouettes, so the tube reads as round. u_lit = 0 gives flat colour.
+in vec3 v_viewPosition;
+in vec3 v_normal;
+in vec4 v_color;
+
+uniform int u_lit;
+uniform int u_orthographic;
+uniform vec3 u_keyDirection;  // toward the key light, view space, unit
+uniform vec3 u_keyColor;
+uniform vec3 u_rimDirection;  // toward the rim light (behind the subject), view space, unit
+uniform vec3 u_rimColor;
+uniform float u_ambient;
+uniform float u_diffuse;
+uniform float u_specular;
+uniform float u_shininess;
+uniform float u_rim;
+
+out vec4 o_color;
+
+void main() {
+  if (u_lit == 0) {
+    o_color = v_color;
+    return;
+  }
+  vec3 n = normalize(v_normal);
+  if (!gl_FrontFacing) n = -n;
+  vec3 v = u_orthographic == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-v_viewPosition);
+  vec3 base = v_color.rgb;
+  float hemi = 0.8 + 0.2 * n.y;
+  float lambert = max(dot(n, u_keyDirection), 0.0);
+  vec3 h = normalize(u_keyDirection + v);
+  float highlight = lambert > 0.0 ? pow(max(dot(n, h), 0.0), u_shininess) : 0.0;
+  float fresnel = pow(1.0 - max(dot(n, v), 0.0), 3.0);
+  float rim = fresnel * (0.35 + 0.65 * max(dot(n, u_rimDirection) + 0.3, 0.0));
+  vec3 c = base * (u_ambient * hemi + u_diffuse * lambert * u_keyColor) + u_specular * highlight * u_keyColor +
+           u_rim * rim * u_rimColor * mix(vec3(1.0), base, 0.35);
+  o_color = vec4(min(c, vec3(1.0)), v_color.a);
+}

@@ -1,0 +1,147 @@
+// Renderer tests that need a GL context (ctest label "gl").
+#include "render/renderer.hpp"
+
+#include <gtest/gtest.h>
+
+#include "render/diagram_geometry.hpp"
+#include "render/views.hpp"
+#include "test_scenes.hpp"
+
+namespace knot::render {
+namespace {
+
+Renderer& sharedRenderer() {
+  static std::unique_ptr<Renderer> r = [] {
+    auto made = Renderer::create(GlBackend::OSMesa);
+    if (!made) ADD_FAILURE() << made.error().message;
+    return made ? std::move(made).value() : nullptr;
+  }();
+  if (!r) throw std::runtime_error("no renderer");
+  return *r;
+}
+
+bool near(const std::uint8_t* p, const Color& c, int tol) {
+  auto ch = [](float v) { return int(std::lround(v * 255)); };
+  return std::abs(p[0] - ch(c.r)) <= tol && std::abs(p[1] - ch(c.g)) <= tol && std::abs(p[2] - ch(c.b)) <= tol;
+}
+
+TEST(RendererGLTest, EveryShaderProgramCompilesAndLinks) {
+  Renderer& r = sharedRenderer();
+  EXPECT_NE(r.info().glVersion.find("Core Profile"), std::string::npos) << r.info().glVersion;
+  EXPECT_GE(r.info().maxSamples, 4);
+  auto ctx = createGlContext(GlBackend::OSMesa);
+  ASSERT_TRUE(ctx.ok()) << ctx.error().message;
+  ASSERT_TRUE(ctx.value()->prepare(8, 8).ok());
+  for (const std::string& name : shaderProgramNames()) {
+    auto prog = buildProgram(*ctx.value(), name);
+    EXPECT_TRUE(prog.ok()) << name << ": " << (prog.ok() ? "" : prog.error().message);
+  }
+  EXPECT_EQ(r.programNames().size(), shaderProgramNames().size());
+  auto missing = buildProgram(*ctx.value(), "no-such-program");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("no-such-program.vert"), std::string::npos);
+}
+
+TEST(RendererGLTest, LiftViewHasBackgroundCornersRopeColoursAndTheRequestedSize) {
+  ViewOptions o;
+  o.width = 320;
+  o.height = 200;
+  o.background = Color::hex(0xe8f0ff);
+  o.grid = false;
+  o.fingers = false;
+  const core::Diagram d = test::overhandDiagram();
+  const core::Lift l = test::simpleLift(d, 0.5);
+  auto img = renderView(sharedRenderer(), View::Lift, d, &l, o);
+  ASSERT_TRUE(img.ok()) << img.error().message;
+  ASSERT_EQ(img->width, 320);
+  ASSERT_EQ(img->height, 200);
+  ASSERT_EQ(img->rgba.size(), 320u * 200 * 4);
+  for (auto [x, y] : {std::pair{0, 0}, {319, 0}, {0, 199}, {319, 199}})
+    EXPECT_TRUE(near(img->at(x, y), o.background, 0)) << x << "," << y;
+  // The rope runs from blue to red: both ends of the gradient are on screen, shaded (more
+  // than one brightness level of each).
+  int blue = 0, red = 0, lightBlue = 0, darkBlue = 0;
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < 320; ++x) {
+      const std::uint8_t* p = img->at(x, y);
+      if (p[2] > p[0] + 60 && p[2] > p[1] + 20) {
+        ++blue;
+        (p[2] > 200 ? lightBlue : darkBlue) += p[2] > 200 || p[2] < 150;
+      }
+      if (p[0] > p[2] + 60 && p[0] > p[1] + 60) ++red;
+    }
+  EXPECT_GT(blue, 100);
+  EXPECT_GT(red, 100);
+  EXPECT_GT(lightBlue, 5);
+  EXPECT_GT(darkBlue, 5);
+}
+
+TEST(RendererGLTest, DiagramShowsGapsAtUnderCrossings) {
+  ViewOptions o;
+  o.width = 640;
+  o.height = 480;
+  o.diagramStyle.crossingLabels = false;
+  const core::Diagram d = test::overhandDiagram();
+  const Scene s = diagramScene(d, o);
+  const Camera cam = diagramCamera(s, o, 640.0 / 480.0);
+  RenderSettings rs;
+  rs.width = 640;
+  rs.height = 480;
+  auto img = sharedRenderer().render(s, cam, rs);
+  ASSERT_TRUE(img.ok()) << img.error().message;
+  const Eigen::Matrix4d vp = cam.projectionMatrix(640.0 / 480.0, 10) * cam.viewMatrix();
+  const double w = diagramStrokeWidth(d, o.diagramStyle);
+  auto px = [&](const Eigen::Vector2d& p) {
+    const auto q = projectToPixels(vp, Eigen::Vector3d(p.x(), p.y(), 0), 640, 480);
+    return img->at(int(q.x()), int(q.y()));
+  };
+  const Color ink = o.diagramStyle.strokeColor, paper = o.background;
+  for (std::size_t i = 0; i < d.code.size(); ++i) {
+    const std::size_t v = d.passes[i].segment;
+    // A point one stroke width from the crossing along this strand.
+    const Eigen::Vector2d c = d.vertices[v], dir = (d.vertices[v + 1] - c).normalized();
+    const Eigen::Vector2d probe = c + dir * 1.0 * w;
+    EXPECT_TRUE(near(px(c), ink, 40)) << "crossing of pass " << i << " is drawn";
+    if (d.code[i].over)
+      EXPECT_TRUE(near(px(probe), ink, 40)) << "over strand continues at pass " << i;
+    else
+      EXPECT_TRUE(near(px(probe), paper, 40)) << "under strand has a gap at pass " << i;
+  }
+}
+
+TEST(RendererGLTest, SameSceneGivesIdenticalBytes) {
+  ViewOptions o;
+  o.width = 256;
+  o.height = 160;
+  const core::Diagram d = test::overhandDiagram();
+  const core::Lift l = test::simpleLift(d, 0.5);
+  auto a = renderView(sharedRenderer(), View::Both, d, &l, o);
+  auto b = renderView(sharedRenderer(), View::Both, d, &l, o);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->rgba, b->rgba);
+}
+
+TEST(RendererGLTest, EglBackendMatchesOSMesa) {
+  auto egl = Renderer::create(GlBackend::EglSurfaceless);
+  if (!egl) GTEST_SKIP() << "no EGL surfaceless context here: " << egl.error().message;
+  ViewOptions o;
+  o.width = 200;
+  o.height = 120;
+  const core::Diagram d = test::overhandDiagram();
+  const core::Lift l = test::simpleLift(d, 0.5);
+  auto a = renderView(sharedRenderer(), View::Lift, d, &l, o);
+  auto b = renderView(*egl.value(), View::Lift, d, &l, o);
+  ASSERT_TRUE(a.ok() && b.ok()) << (a.ok() ? b.error().message : a.error().message);
+  EXPECT_EQ(a->rgba, b->rgba);  // same llvmpipe, same rows (top first)
+}
+
+TEST(RendererGLTest, BadSizeIsAnInputError) {
+  RenderSettings rs;
+  rs.width = 0;
+  auto r = sharedRenderer().render(Scene{}, Camera{}, rs);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().kind, core::ErrorKind::Input);
+}
+
+}  // namespace
+}  // namespace knot::render

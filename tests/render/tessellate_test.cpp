@@ -1,0 +1,131 @@
+#include "render/tessellate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "test_scenes.hpp"
+
+namespace knot::render {
+namespace {
+
+// Every edge (vertices welded by position) belongs to exactly two triangles.
+bool watertight(const TriMesh& m) {
+  std::map<std::array<float, 3>, std::uint32_t> weld;
+  std::vector<std::uint32_t> id(m.positions.size());
+  for (std::size_t i = 0; i < m.positions.size(); ++i) {
+    const auto& p = m.positions[i];
+    id[i] = weld.emplace(std::array<float, 3>{p.x(), p.y(), p.z()}, std::uint32_t(weld.size())).first->second;
+  }
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+  for (std::size_t t = 0; t < m.triangleCount(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t a = id[m.indices[3 * t + k]], b = id[m.indices[3 * t + (k + 1) % 3]];
+      if (a == b) return false;
+      ++edges[{std::min(a, b), std::max(a, b)}];
+    }
+  for (const auto& [e, n] : edges)
+    if (n != 2) return false;
+  return true;
+}
+
+TEST(TessellateTest, StraightTubeHasTwoRingsAndCaps) {
+  TubeOptions o;
+  o.radius = 0.1;
+  o.sides = 12;
+  const TriMesh m = tubeMesh({{0, 0, 0}, {1, 0, 0}}, o);
+  EXPECT_EQ(m.vertexCount(), 2u * 12 + 2u * 13);
+  EXPECT_EQ(m.triangleCount(), 2u * 12 + 2u * 12);
+  EXPECT_TRUE(watertight(m));
+  for (std::size_t i = 0; i < 24; ++i) EXPECT_NEAR(Eigen::Vector2f(m.positions[i].y(), m.positions[i].z()).norm(), 0.1f, 1e-6);
+}
+
+TEST(TessellateTest, SharperBendsGetMoreRings) {
+  TubeOptions o;
+  o.radius = 0.05;
+  o.sides = 8;
+  o.angleTolerance = 10;
+  const auto gentle = tubeCenterLine({{0, 0, 0}, {1, 0, 0}, {2, 0.2, 0}}, o);
+  const auto sharp = tubeCenterLine({{0, 0, 0}, {1, 0, 0}, {0.2, 0.6, 0}}, o);
+  EXPECT_LT(gentle.points.size(), sharp.points.size());
+  // A straight run costs nothing between its end rings.
+  const auto straight = tubeCenterLine({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}}, o);
+  EXPECT_EQ(straight.points.size(), 4u);
+}
+
+TEST(TessellateTest, PolygonalTubeKeepsSharpCornersNearTheVertex) {
+  TubeOptions o;
+  o.radius = 0.02;
+  const auto cl = tubeCenterLine({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}, o);
+  double nearest = 1e9;
+  for (const auto& p : cl.points) nearest = std::min(nearest, (p - Eigen::Vector3d(1, 0, 0)).norm());
+  EXPECT_LT(nearest, 0.02);  // the fillet hugs the corner (about one radius)
+  for (std::size_t i = 1; i < cl.along.size(); ++i) EXPECT_GE(cl.along[i], cl.along[i - 1]);
+}
+
+TEST(TessellateTest, SmoothTubePassesThroughTheVertices) {
+  TubeOptions o;
+  o.smooth = true;
+  const std::vector<Eigen::Vector3d> chain{{0, 0, 0}, {1, 0, 0}, {1, 1, 0.5}, {0, 1, 0}};
+  const auto cl = tubeCenterLine(chain, o);
+  EXPECT_GT(cl.points.size(), 8u);
+  for (const auto& v : chain) {
+    double best = 1e9;
+    for (const auto& p : cl.points) best = std::min(best, (p - v).norm());
+    EXPECT_LT(best, 0.1);
+  }
+}
+
+TEST(TessellateTest, LiftTubeIsWatertightWithGradient) {
+  const auto lift = test::simpleLift(test::overhandDiagram(), 0.5);
+  TubeOptions o;
+  o.radius = 0.05;
+  o.sides = 10;
+  o.gradient = true;
+  o.startColor = Color::hex(0x0000ff);
+  o.endColor = Color::hex(0xff0000);
+  const TriMesh m = tubeMesh(lift.vertices, o);
+  EXPECT_TRUE(watertight(m));
+  ASSERT_EQ(m.colors.size(), m.vertexCount());
+  EXPECT_GT(m.colors.front().b, 0.9f);
+  EXPECT_GT(m.colors.back().r, 0.9f);
+}
+
+TEST(TessellateTest, AdaptiveSidesFollowScreenSize) {
+  EXPECT_EQ(adaptiveSides(0.5), 8);
+  EXPECT_GT(adaptiveSides(10), adaptiveSides(4));
+  EXPECT_EQ(adaptiveSides(1000), 40);
+}
+
+TEST(TessellateTest, SphereAndCylinderAreWatertight) {
+  EXPECT_TRUE(watertight(sphereMesh({0, 0, 0}, 1, 8, 12)));
+  EXPECT_TRUE(watertight(cylinderMesh({0, 0, 0}, {0, 0, 2}, 0.3, 9)));
+}
+
+TEST(TessellateTest, FingertipAssetLoadsAndIsClosed) {
+  auto m = fingertipMesh();
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  EXPECT_GT(m->triangleCount(), 500u);
+  EXPECT_TRUE(watertight(m.value()));
+  // Pad at the origin, finger along +z, radius about 1.
+  float zmin = 1e9f, zmax = -1e9f, xmax = 0;
+  for (const auto& p : m->positions) zmin = std::min(zmin, p.z()), zmax = std::max(zmax, p.z()), xmax = std::max(xmax, p.x());
+  EXPECT_NEAR(zmin, 0.0f, 1e-5);
+  EXPECT_GT(zmax, 4.0f);
+  EXPECT_NEAR(xmax, 1.08f, 0.02);
+}
+
+TEST(TessellateTest, FingersAreOrientedAlongTheirDirections) {
+  FingersNode f;
+  f.tips = {{1, 2, 3}};
+  f.directions = {{1, 0, 0}};
+  f.shape = FingerShape::Sphere;
+  auto m = fingersMesh(f, 0.5);
+  ASSERT_TRUE(m.ok());
+  float xmin = 1e9f;
+  for (const auto& p : m->positions) xmin = std::min(xmin, p.x());
+  EXPECT_NEAR(xmin, 1.0f, 1e-5);  // the sphere touches the tip and lies along +x
+}
+
+}  // namespace
+}  // namespace knot::render
