@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cstdint>
 #include <map>
-#include <random>
 #include <set>
 
 #include "core/catalog.hpp"
 #include "core/gauss_parser.hpp"
+#include "random_polyline.hpp"
 #include "test_support.hpp"
 
 using namespace knot::core;
@@ -30,45 +30,9 @@ std::string passesString(const std::vector<Pass>& p) {
 
 using Seqs = std::vector<std::vector<int>>;
 
-// A seeded random realizable open code: the self-crossings of a random planar polyline
-// (generic position), in order along it, with random over/under. Portable: only mt19937's
-// raw output is used.
+// A seeded random realizable open code: the one a random polyline shows.
 GaussCode randomRealizableCode(std::uint32_t seed, int minCrossings = 1) {
-  std::mt19937 rng(seed);
-  auto unit = [&rng]() { return static_cast<double>(rng()) / 4294967296.0; };
-  for (;;) {
-    const int n = 5 + static_cast<int>(rng() % 9);
-    std::vector<std::array<double, 2>> v(static_cast<std::size_t>(n));
-    for (auto& p : v) p = {unit(), unit()};
-    struct Hit { double at; int label; };
-    std::vector<Hit> hits;
-    int label = 0;
-    for (int i = 0; i + 1 < n; ++i) {
-      for (int j = i + 2; j + 1 < n; ++j) {
-        const auto &a = v[i], &b = v[i + 1], &c = v[j], &d = v[j + 1];
-        const double rx = b[0] - a[0], ry = b[1] - a[1], sx = d[0] - c[0], sy = d[1] - c[1];
-        const double den = rx * sy - ry * sx;
-        if (den == 0) continue;
-        const double t = ((c[0] - a[0]) * sy - (c[1] - a[1]) * sx) / den;
-        const double u = ((c[0] - a[0]) * ry - (c[1] - a[1]) * rx) / den;
-        if (t <= 0 || t >= 1 || u <= 0 || u >= 1) continue;
-        ++label;
-        hits.push_back({i + t, label});
-        hits.push_back({j + u, label});
-      }
-    }
-    if (label < minCrossings) continue;
-    std::sort(hits.begin(), hits.end(), [](const Hit& x, const Hit& y) { return x.at < y.at; });
-    std::vector<bool> firstOver(static_cast<std::size_t>(label) + 1);
-    for (int l = 1; l <= label; ++l) firstOver[static_cast<std::size_t>(l)] = rng() & 1u;
-    std::vector<Pass> passes;
-    std::set<int> seen;
-    for (const Hit& h : hits) {
-      const bool first = seen.insert(h.label).second;
-      passes.push_back({h.label, first == firstOver[static_cast<std::size_t>(h.label)]});
-    }
-    return GaussCode::fromPasses(passes).value().normalized();
-  }
+  return knot::test::randomPolyline(seed, minCrossings).code;
 }
 
 // Independent formulation of WEAVE (paper §5.2's characterisation): from the right end,
