@@ -6,7 +6,7 @@
 
 #include "core/certificate.hpp"
 #include "core/gauss_parser.hpp"
-#include "random_polyline.hpp"
+#include "core/random_knots.hpp"
 
 using namespace knot::core;
 
@@ -42,8 +42,8 @@ void expectAligned(const AlignedDiagram& a, const WeaveResult& w, const std::str
 }  // namespace
 
 TEST(Align, RejectsBadInput) {
-  const auto rp = knot::test::randomPolyline(7, 3);
-  auto d = certifyDiagram(rp.code, rp.vertices, "random");
+  const auto rp = knot::test::randomKnot(5, 7);
+  auto d = certifyDiagram(rp.code, rp.projection(), "random");
   ASSERT_TRUE(d.ok()) << d.error().message;
   const WeaveResult w = weave(rp.code, WeaveEnd::Right);
   AlignOptions o;
@@ -61,8 +61,8 @@ TEST(Align, RejectsBadInput) {
 TEST(AlignProperty, RandomDiagramsBothMethods) {
   int straightened = 0, projected = 0, cases = 0;
   for (std::uint32_t seed = 1; seed <= 40; ++seed) {
-    const auto rp = knot::test::randomPolyline(seed, 2);
-    auto d = certifyDiagram(rp.code, rp.vertices, "random");
+    const auto rp = knot::test::randomKnot(2 + static_cast<int>(seed % 12), seed);
+    auto d = certifyDiagram(rp.code, rp.projection(), "random");
     ASSERT_TRUE(d.ok()) << d.error().message;
     for (WeaveEnd end : {WeaveEnd::Right, WeaveEnd::Left}) {
       const WeaveResult w = weave(rp.code, end);

@@ -9,7 +9,7 @@
 
 #include "core/catalog.hpp"
 #include "core/gauss_parser.hpp"
-#include "random_polyline.hpp"
+#include "core/random_knots.hpp"
 #include "test_support.hpp"
 
 using namespace knot::core;
@@ -30,9 +30,9 @@ std::string passesString(const std::vector<Pass>& p) {
 
 using Seqs = std::vector<std::vector<int>>;
 
-// A seeded random realizable open code: the one a random polyline shows.
+// A seeded random realizable open code with minCrossings to minCrossings + 15 crossings.
 GaussCode randomRealizableCode(std::uint32_t seed, int minCrossings = 1) {
-  return knot::test::randomPolyline(seed, minCrossings).code;
+  return knot::test::randomKnot(minCrossings + static_cast<int>(seed % 16), seed).code;
 }
 
 // Independent formulation of WEAVE (paper §5.2's characterisation): from the right end,
