@@ -191,7 +191,13 @@ Result<MotionCheckReport> certifyMotion(const Motion& m, double fps, const Motio
     while (!stack.empty()) {
       auto [tn, sn] = stack.back();
       const double d = std::max(maxDisplacement(prev.chain, sn.chain), fingerMaxDisplacement(prev, sn));
-      if (d > maxStep && tn - tcur > 1e-12 && ++guard < 2000000) {
+      if (d > maxStep) {
+        if (tn - tcur <= 1e-9 || ++guard > 4000000) {
+          std::ostringstream os;
+          os << "motion certificate (" << motionKindName(m.kind) << "): at t = " << fmt(tcur)
+             << " s: the string jumps by " << fmt(d) << " in " << fmt(tn - tcur) << " s (not continuous)";
+          return Error::internal(os.str());
+        }
         const double tm = 0.5 * (tcur + tn);
         stack.push_back({tm, m.at(tm)});
         continue;

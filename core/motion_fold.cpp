@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "core/certificate.hpp"
 #include "core/polyline_geometry.hpp"
 
 namespace knot::core {
@@ -27,6 +28,27 @@ double diameterOf(const std::vector<Eigen::Vector3d>& c) {
     hi = hi.cwiseMax(p);
   }
   return (hi - lo).norm();
+}
+
+// The straight string waits on a feed line behind the first vertex, pointing where it
+// stays clearest of the target chain and its vertices (deterministic search).
+Eigen::Vector3d feedDirection(const std::vector<Eigen::Vector3d>& P, double L) {
+  const Eigen::Vector3d v0 = P[0], first = (P[1] - P[0]).normalized();
+  Eigen::Vector3d best = -first;
+  double bestClear = -1;
+  for (const Eigen::Vector3d& d : sphereDirections(256)) {
+    if (d.dot(first) > -0.5) continue;  // leave the first link at an open angle
+    const Eigen::Vector3d far = v0 + L * d;
+    double clear = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 1; j + 1 < P.size(); ++j)
+      clear = std::min(clear, segmentSegmentDistance(v0 + 1e-9 * d, far, P[j], P[j + 1]));
+    for (std::size_t j = 2; j < P.size(); ++j) clear = std::min(clear, pointSegmentDistance(P[j], v0, far));
+    if (clear > bestClear) {
+      bestClear = clear;
+      best = d;
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -55,23 +77,7 @@ Result<Motion> foldSliding(const Lift& target, const FoldOptions& opt) {
   m.fingersUsed = static_cast<int>(P.size());
   m.regrasps = 0;
 
-  // The straight string waits on a feed line behind the first vertex, pointing where it
-  // stays clearest of the target chain and its fingers.
-  const Eigen::Vector3d v0 = P[0], first = (P[1] - P[0]).normalized();
-  Eigen::Vector3d best = -first;
-  double bestClear = -1;
-  for (const Eigen::Vector3d& d : sphereDirections(256)) {
-    if (d.dot(first) > -0.5) continue;  // leave the first link at an open angle
-    const Eigen::Vector3d far = v0 + L * d;
-    double clear = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 1; j + 1 < P.size(); ++j) clear = std::min(clear, segmentSegmentDistance(v0 + 1e-9 * d, far, P[j], P[j + 1]) + 0);
-    for (std::size_t j = 2; j < P.size(); ++j) clear = std::min(clear, pointSegmentDistance(P[j], v0, far));
-    if (clear > bestClear) {
-      bestClear = clear;
-      best = d;
-    }
-  }
-  const Eigen::Vector3d feed = best;
+  const Eigen::Vector3d feed = feedDirection(P, L);
   const double r = m.ropeRadius, rf = m.fingerRadius;
   auto pts = std::make_shared<std::vector<Eigen::Vector3d>>(P);
 
@@ -104,6 +110,159 @@ Result<Motion> foldSliding(const Lift& target, const FoldOptions& opt) {
     m.phases.push_back(ph);
   }
   return m;
+}
+
+namespace {
+
+// A path for chord following: the feed line (far end to P[0]) then P, by arc length.
+struct GuidePath {
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<double> cum;
+  Eigen::Vector3d at(double s) const { return pointAtLength(pts, cum, s); }
+};
+
+// The parameter s' < s of the point behind Π(s) at chord distance len: walks back
+// segment by segment and takes the first crossing of the distance (continuous in s for
+// paths whose corners the links can turn).
+double chordBehind(const GuidePath& g, double s, double len) {
+  const Eigen::Vector3d x = g.at(s);
+  auto it = std::upper_bound(g.cum.begin(), g.cum.end(), s);
+  std::size_t j = static_cast<std::size_t>(it - g.cum.begin());  // Π(s) lies on segment j-1..j
+  if (j >= g.pts.size()) j = g.pts.size() - 1;
+  double hiS = s;
+  for (std::size_t seg = j; seg-- > 0;) {
+    const double loS = g.cum[seg];
+    const Eigen::Vector3d a = g.pts[seg], b = g.pts[seg + 1];
+    const double segLen = g.cum[seg + 1] - g.cum[seg];
+    if ((g.at(loS) - x).norm() >= len) {
+      // Solve |a + u (b - a) - x| = len for the largest u in [lo, hi] on this segment.
+      const Eigen::Vector3d d = segLen > 0 ? Eigen::Vector3d((b - a) / segLen) : Eigen::Vector3d::Zero();
+      const Eigen::Vector3d w = a - x;
+      // |w + t d|^2 = len^2, t = arc length from a.
+      const double B = 2 * w.dot(d), C = w.squaredNorm() - len * len;
+      const double disc = std::max(0.0, B * B - 4 * C);
+      const double t1 = (-B + std::sqrt(disc)) / 2, t0 = (-B - std::sqrt(disc)) / 2;
+      const double tHi = hiS - loS;
+      double t = t1 <= tHi + 1e-12 ? t1 : t0;
+      t = std::clamp(t, 0.0, tHi);
+      return loS + t;
+    }
+    hiS = loS;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Result<Lift> cutAcuteCorners(const Lift& lift, double minAngleDeg) {
+  const double cosMax = std::cos(minAngleDeg * M_PI / 180);
+  for (double frac = 0.3; frac > 1e-4; frac *= 0.5) {
+    const auto& P = lift.vertices;
+    std::vector<Eigen::Vector3d> out{P.front()};
+    bool changed = false;
+    for (std::size_t i = 1; i + 1 < P.size(); ++i) {
+      const Eigen::Vector3d a = P[i - 1] - P[i], b = P[i + 1] - P[i];
+      const Eigen::Vector3d ua = a.normalized(), ub = b.normalized();
+      const double cosAngle = ua.dot(ub);
+      if (cosAngle <= cosMax) {
+        out.push_back(P[i]);
+        continue;
+      }
+      // A sharp corner becomes a chain of short chords, each turning by at most
+      // 180° − minAngleDeg, along a quadratic Bézier arc inside the corner; a
+      // crossing at the corner moves onto the arc at the same height.
+      const double e = frac * std::min(a.norm(), b.norm());
+      const Eigen::Vector3d p0 = P[i] + e * ua, p2 = P[i] + e * ub;
+      const double turn = std::acos(std::clamp(-cosAngle, -1.0, 1.0));  // total turning angle
+      const int pieces = std::max(2, static_cast<int>(std::ceil(turn / ((180 - minAngleDeg) * M_PI / 180))));
+      for (int q = 0; q <= pieces; ++q) {
+        const double u = double(q) / pieces;
+        out.push_back((1 - u) * (1 - u) * p0 + 2 * u * (1 - u) * P[i] + u * u * p2);
+      }
+      changed = true;
+    }
+    out.push_back(P.back());
+    if (!changed) return lift;
+    std::vector<Eigen::Vector2d> xy;
+    for (const auto& p : out) xy.emplace_back(p.x(), p.y());
+    auto d = certifyDiagram(lift.code, xy, "rounded");
+    if (!d) continue;
+    auto l = certifyLift(d.value(), out, "rounded");
+    if (l) return l;
+  }
+  return Error::internal("fold-fixed: could not round the sharp corners of the target without changing its diagram");
+}
+
+Result<Motion> foldFixed(const Lift& original, int split, const FoldOptions& opt) {
+  // Chord following turns only obtuse corners continuously: cut the acute ones first.
+  auto cut = cutAcuteCorners(original, 150.0);
+  if (!cut) return cut.error();
+  const Lift& target = cut.value();
+  const std::vector<Eigen::Vector3d>& P = target.vertices;
+  if (P.size() < 2) return Error::input("fold-fixed: the target chain is empty");
+  if (split < 1) return Error::input("fold-fixed: links split into at least one piece");
+  // The joints of the finished string: target vertices plus split points.
+  std::vector<Eigen::Vector3d> J{P[0]};
+  for (std::size_t i = 1; i < P.size(); ++i)
+    for (int q = 1; q <= split; ++q) J.push_back(P[i - 1] + (P[i] - P[i - 1]) * (double(q) / split));
+  const auto jcum = cumulativeLengths(J);
+  const double L = jcum.back();
+  auto lens = std::make_shared<std::vector<double>>();
+  for (std::size_t i = 1; i < J.size(); ++i) lens->push_back(jcum[i] - jcum[i - 1]);
+
+  Motion m;
+  m.kind = MotionKind::FoldFixed;
+  m.target = target.code;
+  m.ropeRadius = opt.ropeRadius > 0 ? opt.ropeRadius : suggestedRopeRadius(P);
+  m.fingerRadius = m.ropeRadius;
+  m.linkLengthsFixed = true;
+  m.links = static_cast<int>(J.size()) - 1;
+  m.fingersUsed = static_cast<int>(J.size());
+
+  const Eigen::Vector3d feed = feedDirection(P, L);
+  auto guide = std::make_shared<GuidePath>();
+  guide->pts.push_back(P[0] + L * feed);
+  for (const auto& p : P) guide->pts.push_back(p);
+  guide->cum = cumulativeLengths(guide->pts);
+  const double Lf = L;  // the feed line is as long as the string
+
+  // The leading end (the string's end) is at path parameter sigma; every joint behind it
+  // sits on the path one chord length back.
+  auto stateAt = [guide, lens](double sigma) {
+    MotionState st;
+    const std::size_t nj = lens->size() + 1;
+    std::vector<double> s(nj);
+    s[nj - 1] = sigma;
+    for (std::size_t k = nj - 1; k-- > 0;) s[k] = chordBehind(*guide, s[k + 1], (*lens)[k]);
+    for (std::size_t k = 0; k < nj; ++k) {
+      st.chain.push_back(guide->at(s[k]));
+      st.fingers.push_back({static_cast<int>(k), st.chain.back(), true});
+    }
+    return st;
+  };
+  // One phase per target link reached by the leading end.
+  const auto pcum = cumulativeLengths(P);
+  for (std::size_t j = 0; j + 1 < P.size(); ++j) {
+    const double a = Lf + pcum[j], b = Lf + pcum[j + 1];
+    MotionPhase ph;
+    ph.caption = "fold link " + std::to_string(j + 1) + " of " + std::to_string(P.size() - 1);
+    ph.duration = (b - a) / opt.speed;
+    ph.state = [stateAt, a, b](double u) { return stateAt(a + u * (b - a)); };
+    m.phases.push_back(ph);
+  }
+  return m;
+}
+
+Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt) {
+  Error last = Error::internal("fold-fixed: no attempt");
+  for (int split : {1, 2, 3, 4, 6, 8}) {
+    auto m = foldFixed(target, split, opt);
+    if (!m) return m.error();
+    auto cert = certifyMotion(m.value(), fps);
+    if (cert) return m;
+    last = cert.error();
+  }
+  return last;
 }
 
 }  // namespace knot::core

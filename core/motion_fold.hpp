@@ -23,4 +23,22 @@ double suggestedRopeRadius(const std::vector<Eigen::Vector3d>& chain);
 // the target chain exactly. The motion is not certified here: call certifyMotion.
 Result<Motion> foldSliding(const Lift& target, const FoldOptions& opt = {});
 
+// Theorem 12, with each finger holding one point of the string for the whole motion:
+// the string is a linkage whose joints are the target's vertices, each target link
+// split into `split` equal links. It is fed follow-the-leader from a straight
+// configuration: every joint travels along the target path behind the leading end and
+// each link is a chord of the path, so link lengths stay exactly constant. Sharp corners
+// of the target are first rounded (cutAcuteCorners), since a chord cannot follow a turn
+// sharper than 90° continuously. Ends at the (rounded) certified target. Not certified
+// here: call certifyMotion.
+Result<Motion> foldFixed(const Lift& target, int split = 1, const FoldOptions& opt = {});
+
+// The lift with every corner whose interior angle (in 3D) is below minAngleDeg replaced by
+// a short chord, certified again; crossings at such corners move onto the chords.
+Result<Lift> cutAcuteCorners(const Lift& lift, double minAngleDeg);
+
+// foldFixed with the smallest split (1, 2, 3, 4, 6, 8) whose motion passes certifyMotion at
+// `fps`; the last certificate error if none does.
+Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt = {});
+
 }  // namespace knot::core
