@@ -65,7 +65,10 @@ int cmdAnalyze(ArgList& args) {
     if (knot->code.closed) body["input"].set("cut", cut);
     // Keys in documented order: name, input, layout, lift, bounds, used, weaving.
     for (const char* key : {"input", "layout", "lift", "bounds", "used"}) j.set(key, body[key]);
-    j.set("weaving", weavingJson(makeWeaveReport(knot->code)));
+    const WeaveReport weaving = makeWeaveReport(knot->code);
+    core::Json w = weavingJson(weaving);
+    w.set("aligned", alignedJson(alignFirstSequence(report->diagram, weaving.best)));
+    j.set("weaving", w);
     std::cout << j.dump() << '\n';
     return kExitOk;
   }

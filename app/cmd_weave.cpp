@@ -1,14 +1,17 @@
 #include <iostream>
 
+#include "app/analyze_report.hpp"
 #include "app/cli.hpp"
 #include "app/weave_report.hpp"
 #include "core/catalog.hpp"
 
 namespace knot::app {
 
-// `knotbench weave KNOT [--cut N] [--json]`: Algorithm 4 from both ends (paper §5).
+// `knotbench weave KNOT [--cut N] [--layout M] [--json]`: Algorithm 4 from both ends and
+// Algorithm 5 on the chosen layout (paper §5).
 int cmdWeave(ArgList& args) {
   const bool json = args.flag("--json");
+  const std::string method = args.value("--layout").value_or("balanced");
   std::size_t cut = 0;
   if (!readCutOption(args, cut)) return reportUsage("--cut takes a pass index (0, 1, ...)");
   auto pos = args.positionals();
@@ -18,19 +21,33 @@ int cmdWeave(ArgList& args) {
   if (!knot) return reportError(knot.error(), pos[0]);
 
   const WeaveReport report = makeWeaveReport(knot->code);
+  // ALIGN needs a certified layout; a layout missing from this build leaves it out.
+  core::Result<core::AlignedDiagram> aligned = core::Error::runtime("no layout");
+  auto layout = layoutByMethod(report.code, method);
+  if (layout) {
+    aligned = alignFirstSequence(*layout, report.best);
+    if (!aligned && aligned.error().kind == core::ErrorKind::Internal) return reportError(aligned.error());
+  } else if (layout.error().kind == core::ErrorKind::Runtime) {
+    aligned = layout.error();
+  } else {
+    return reportError(layout.error());
+  }
   if (json) {
     core::Json j = core::Json::object();
     j.set("name", knot->name);
     j.set("code", report.code.toString());
     j.set("crossings", report.code.crossingCount());
     if (knot->code.closed) j.set("cut", cut);
-    j.set("weaving", weavingJson(report));
+    core::Json w = weavingJson(report);
+    w.set("aligned", alignedJson(aligned));
+    j.set("weaving", w);
     std::cout << j.dump() << '\n';
     return kExitOk;
   }
   if (!knot->name.empty()) std::cout << "name:        " << knot->name << '\n';
   if (knot->code.closed) std::cout << "cut:         " << cut << " of " << knot->code.closed->size() << '\n';
   printWeaveReport(std::cout, report);
+  std::cout << "aligned:     " << alignedSummary(aligned) << '\n';
   return kExitOk;
 }
 

@@ -34,15 +34,17 @@ const std::vector<Subcommand>& subcommands() {
        "  --json      machine-readable output (docs/json.md)\n",
        cmdAnalyze},
       {"weave", "weaving sequences, warp and weft, re-grasps m and the best cut (paper §5, Algorithm 4)",
-       "usage: knotbench weave KNOT [--cut N] [--json]\n"
+       "usage: knotbench weave KNOT [--cut N] [--layout balanced|paper] [--json]\n"
        "\n"
        "Runs Algorithm 4 (WEAVE) from the right and the left end of the open code and\n"
        "prints the weaving sequences (labels in removal order), the weft and warp crossings,\n"
        "m (re-grasps), the Lemma 20 warp check, the Lemma 16 verification and the counts of\n"
        "Lemma 18 and Theorem 19. For closed codes (DT, signed, catalog) it also finds the\n"
-       "best cut. docs/weaving.md explains the reading of the algorithm.\n"
-       "  --cut N   for closed codes: cut before pass N (default 0)\n"
-       "  --json    machine-readable output (docs/json.md)\n",
+       "best cut. Then it aligns the first weaving sequence of the better end on one\n"
+       "straight line in a certified layout (Algorithm 5). docs/weaving.md explains all.\n"
+       "  --cut N      for closed codes: cut before pass N (default 0)\n"
+       "  --layout M   the layout ALIGN starts from: balanced (default) or paper\n"
+       "  --json       machine-readable output (docs/json.md)\n",
        cmdWeave},
       {"join", "join the MP4/WebM parts of a split animation render without re-encoding",
        "usage: knotbench join PART... -o OUT.mp4\n"

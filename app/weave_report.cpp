@@ -130,6 +130,58 @@ core::Json weavingJson(const WeaveReport& report) {
   return j;
 }
 
+core::Result<core::AlignedDiagram> alignFirstSequence(const core::Diagram& diagram, const core::WeaveResult& weave) {
+  if (weave.regrasps() == 0) return core::Error::input("no weaving sequence to align (m = 0)");
+  return core::alignDiagram(diagram, weave);
+}
+
+core::Json alignedJson(const core::Result<core::AlignedDiagram>& aligned) {
+  core::Json j = core::Json::object();
+  if (!aligned) {
+    j.set("certified", false);
+    j.set("error", aligned.error().message);
+    return j;
+  }
+  const core::AlignedDiagram& a = aligned.value();
+  j.set("method", a.method);
+  j.set("sequence", a.sequence);
+  j.set("labels", labelsJson(a.aligned));
+  j.set("unaligned", labelsJson(a.unaligned));
+  core::Json v = core::Json::array();
+  for (const auto& p : a.lift.vertices) {
+    core::Json q = core::Json::array();
+    q.push(p.x());
+    q.push(p.y());
+    q.push(p.z());
+    v.push(q);
+  }
+  j.set("vertices", v);
+  core::Json line = core::Json::array();
+  for (const auto& p : a.line) {
+    core::Json q = core::Json::array();
+    q.push(p.x());
+    q.push(p.y());
+    q.push(p.z());
+    line.push(q);
+  }
+  j.set("line", line);
+  j.set("certified", a.diagram.certified && a.lift.certified);
+  j.set("segments", a.segments);
+  j.set("segment_bound", a.segmentBound);
+  return j;
+}
+
+std::string alignedSummary(const core::Result<core::AlignedDiagram>& aligned) {
+  if (!aligned) return "not aligned: " + aligned.error().message;
+  const core::AlignedDiagram& a = aligned.value();
+  std::string s = a.method + ", sequence " + std::to_string(a.sequence + 1) + " (" + labelsText(a.aligned) +
+                  ") on one line";
+  if (!a.unaligned.empty()) s += ", " + labelsText(a.unaligned) + " left off (self-crossing stretch)";
+  s += ", " + std::to_string(a.segments) + " segments (Lemma 18: 2k-1 = " + std::to_string(a.segmentBound) + "), " +
+       (a.diagram.certified && a.lift.certified ? "certified" : "NOT certified");
+  return s;
+}
+
 void printWeaveReport(std::ostream& os, const WeaveReport& report) {
   const core::WeaveResult& best = report.best;
   os << "code:        " << report.code.toString() << "   (k = " << report.code.crossingCount() << ")\n\n";

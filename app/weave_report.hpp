@@ -5,6 +5,7 @@
 #include <iosfwd>
 #include <optional>
 
+#include "core/align.hpp"
 #include "core/gauss_parser.hpp"
 #include "core/json.hpp"
 #include "core/weaving.hpp"
@@ -28,6 +29,19 @@ core::Json weaveResultJson(const core::WeaveResult& r);
 // The `weaving` object: the best end's keys at top level, `ends` with both ends, and
 // `best_cut` for closed inputs. The `aligned` object is added by the caller.
 core::Json weavingJson(const WeaveReport& report);
+
+// ALIGN (Algorithm 5) of the first weaving sequence of `weave` in `diagram`; an input
+// error when there is no weaving sequence (m = 0).
+core::Result<core::AlignedDiagram> alignFirstSequence(const core::Diagram& diagram, const core::WeaveResult& weave);
+
+// The `aligned` object: method, the labels on the line, the certified lift's `vertices`,
+// the `line` (two points), `certified`, and the segment count against Lemma 18; for a
+// failed alignment `certified` is false and `error` says why.
+core::Json alignedJson(const core::Result<core::AlignedDiagram>& aligned);
+
+// One line for the readable outputs, e.g. "straightened, 12 segments (Lemma 18: 2k-1 =
+// 15), certified".
+std::string alignedSummary(const core::Result<core::AlignedDiagram>& aligned);
 
 // The readable table printed by `knotbench weave`.
 void printWeaveReport(std::ostream& os, const WeaveReport& report);

@@ -33,6 +33,8 @@ TEST(WeaveCli, JsonKeys) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
   EXPECT_NE(r.out.find("\"sequences\": [\n      [3, 4, 1]\n    ]"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("best_cut"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"aligned\": {"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"certified\": "), std::string::npos) << r.out;
   const auto closed = runKnotbench("weave 8_18 --json");
   ASSERT_EQ(closed.exitCode, 0) << closed.err;
   EXPECT_NE(closed.out.find("\"best_cut\": {"), std::string::npos) << closed.out;
@@ -46,4 +48,5 @@ TEST(WeaveCli, UsageErrors) {
   EXPECT_EQ(bad.exitCode, 2);
   EXPECT_NE(bad.err.find("knotbench: error: unknown knot 'nosuchknot'"), std::string::npos) << bad.err;
   EXPECT_EQ(runKnotbench("weave overhand --bogus").exitCode, 2);
+  EXPECT_EQ(runKnotbench("weave overhand --layout nosuch").exitCode, 2);
 }
