@@ -21,6 +21,14 @@ core::Json sequencesJson(const std::vector<std::vector<int>>& seqs) {
   return a;
 }
 
+core::Json pointJson(const Eigen::Vector3d& p) {
+  core::Json q = core::Json::array();
+  q.push(p.x());
+  q.push(p.y());
+  q.push(p.z());
+  return q;
+}
+
 std::string joinPasses(const std::vector<core::Pass>& passes) {
   std::string s;
   for (const core::Pass& p : passes) s += (s.empty() ? "" : " ") + core::formatPass(p, core::Notation::Paper);
@@ -148,22 +156,10 @@ core::Json alignedJson(const core::Result<core::AlignedDiagram>& aligned) {
   j.set("labels", labelsJson(a.aligned));
   j.set("unaligned", labelsJson(a.unaligned));
   core::Json v = core::Json::array();
-  for (const auto& p : a.lift.vertices) {
-    core::Json q = core::Json::array();
-    q.push(p.x());
-    q.push(p.y());
-    q.push(p.z());
-    v.push(q);
-  }
+  for (const auto& p : a.lift.vertices) v.push(pointJson(p));
   j.set("vertices", v);
   core::Json line = core::Json::array();
-  for (const auto& p : a.line) {
-    core::Json q = core::Json::array();
-    q.push(p.x());
-    q.push(p.y());
-    q.push(p.z());
-    line.push(q);
-  }
+  for (const auto& p : a.line) line.push(pointJson(p));
   j.set("line", line);
   j.set("certified", a.diagram.certified && a.lift.certified);
   j.set("segments", a.segments);
