@@ -39,11 +39,15 @@ struct Gap {
 std::vector<Gap> crossingGaps(const Diagram& d) {
   std::vector<Gap> gaps;
   const GaussCode& code = d.code;
+  std::map<int, std::size_t> under;  // label -> position of its under pass
+  for (std::size_t i = 0; i < code.size(); ++i) {
+    if (!code[i].over) under[code[i].label] = i;
+  }
   for (std::size_t i = 0; i < code.size(); ++i) {
     if (!code[i].over) continue;
     Gap g;
     for (const auto& [v, c] : heightForm(d.passes[i])) g.coef[v] += c;
-    for (const auto& [v, c] : heightForm(d.passes[code.underPosition(code[i].label)])) g.coef[v] -= c;
+    for (const auto& [v, c] : heightForm(d.passes[under.at(code[i].label)])) g.coef[v] -= c;
     gaps.push_back(std::move(g));
   }
   return gaps;

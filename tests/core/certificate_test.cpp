@@ -268,6 +268,19 @@ TEST(CertificateRandom, AcceptsTheGeneratorsProjectionsAndLifts) {
   }
 }
 
+TEST(CertificateRandom, AcceptsCrossingsMovedToSharedVertices) {
+  // As in the paper's construction, every crossing at a vertex of both strands: the
+  // interleaving test decides each one.
+  for (int k : {10, 100, 300}) {
+    const test::RandomKnot knot = test::randomKnot(k, 3);
+    const auto p = knot.crossingsAtVertices();
+    ASSERT_EQ(p.size(), knot.polygon.size() + 2u * k);
+    auto d = certifyDiagram(knot.code, p, "random");
+    ASSERT_TRUE(d.ok()) << "k=" << k << ": " << d.error().message;
+    for (const PassSite& s : d->passes) EXPECT_TRUE(s.atVertex());
+  }
+}
+
 TEST(CertificateRandom, RejectsTheGeneratorsProjectionWithOneVertexMoved) {
   // Pulling one vertex far out of the disk changes the crossings; the certificate notices.
   const test::RandomKnot knot = test::randomKnot(80, 7);

@@ -118,6 +118,18 @@ TEST(LiftPolygonal, LiftsRandomDiagrams) {
   }
 }
 
+TEST(LiftPolygonal, Theorem11OnCrossingsAtVertices) {
+  // Every crossing at a shared vertex: exactly Theorem 11's heights, no linear program.
+  const auto knot = test::randomKnot(200, 4);
+  auto d = certifyDiagram(knot.code, knot.crossingsAtVertices(), "random");
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  auto l = liftPolygonal(*d);
+  ASSERT_TRUE(l.ok()) << l.error().message;
+  std::vector<double> expected(d->vertices.size(), 0.0);
+  for (std::size_t i = 0; i < d->passes.size(); ++i) expected[d->passes[i].segment] = d->code[i].over ? 1 : -1;
+  for (std::size_t v = 0; v < expected.size(); ++v) ASSERT_EQ(l->vertices[v].z(), expected[v]) << v;
+}
+
 TEST(LiftSmooth, SubdividesAndCertifies) {
   // The smooth lift bends between vertices, so even the 4-segment overhand lifts.
   Diagram d = diagram("1+ 2- 3+ 1- 2+ 3-", {{-2, 2}, {5, 3}, {1, 0}, {2, 4}, {2, 0}});

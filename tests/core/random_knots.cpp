@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <tuple>
 
@@ -74,8 +75,9 @@ Rational paramOn(const P2& p0, const P2& p1, const P2& q0, const P2& q1) {
   return (wx * ey - wy * ex) / (dx * ey - dy * ex);
 }
 
-// Reads the Gauss code off the projection by comparing every pair of segments.
-core::GaussCode readCode(const std::vector<Eigen::Vector3d>& poly) {
+// Reads the Gauss code off the projection by comparing every pair of segments, with the
+// site of each pass.
+core::GaussCode readCode(const std::vector<Eigen::Vector3d>& poly, std::vector<core::PassSite>& sites) {
   std::vector<P2> p;
   for (const auto& v : poly) p.emplace_back(v.x(), v.y());
   struct Visit {
@@ -106,7 +108,11 @@ core::GaussCode readCode(const std::vector<Eigen::Vector3d>& poly) {
   std::sort(visits.begin(), visits.end(),
             [](const Visit& a, const Visit& b) { return std::tie(a.seg, a.t) < std::tie(b.seg, b.t); });
   std::vector<core::Pass> passes;
-  for (const Visit& v : visits) passes.push_back({static_cast<int>(v.crossing) + 1, v.over});
+  sites.clear();
+  for (const Visit& v : visits) {
+    passes.push_back({static_cast<int>(v.crossing) + 1, v.over});
+    sites.push_back({v.seg, CGAL::to_double(v.t)});
+  }
   if (passes.empty()) return core::GaussCode();  // the unknotted string
   return core::GaussCode::fromPasses(passes).value().normalized();
 }
@@ -117,6 +123,28 @@ std::vector<Eigen::Vector2d> RandomKnot::projection() const {
   std::vector<Eigen::Vector2d> out;
   out.reserve(polygon.size());
   for (const auto& v : polygon) out.emplace_back(v.x(), v.y());
+  return out;
+}
+
+std::vector<Eigen::Vector2d> RandomKnot::crossingsAtVertices() const {
+  const std::vector<Eigen::Vector2d> p = projection();
+  std::vector<std::vector<std::pair<double, Eigen::Vector2d>>> inserts(p.size());
+  std::map<int, std::size_t> firstPass;  // label -> position of its first pass
+  for (std::size_t i = 0; i < code.size(); ++i) firstPass.emplace(code[i].label, i);
+  for (std::size_t i = 0; i < code.size(); ++i) {
+    const core::PassSite& first = passes[firstPass.at(code[i].label)];
+    // One rounded point per crossing, shared by both strands.
+    const Eigen::Vector2d point = (1 - first.t) * p[first.segment] + first.t * p[first.segment + 1];
+    inserts[passes[i].segment].emplace_back(passes[i].t, point);
+  }
+  std::vector<Eigen::Vector2d> out;
+  for (std::size_t s = 0; s < p.size(); ++s) {
+    out.push_back(p[s]);
+    if (s + 1 == p.size()) break;
+    std::sort(inserts[s].begin(), inserts[s].end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& x : inserts[s]) out.push_back(x.second);
+  }
   return out;
 }
 
@@ -169,7 +197,7 @@ RandomKnot randomKnot(int crossings, std::uint64_t seed, const RandomKnotOptions
     if (!done) continue;  // stuck: start again (the generator state has moved on)
     RandomKnot k;
     k.polygon = std::move(poly);
-    k.code = readCode(k.polygon);
+    k.code = readCode(k.polygon, k.passes);
     if (k.code.crossingCount() != crossings) throw std::logic_error("randomKnot: crossing count mismatch");
     return k;
   }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/diagram.hpp"
 #include "core/gauss_code.hpp"
 
 namespace knot::test {
@@ -16,8 +17,14 @@ namespace knot::test {
 struct RandomKnot {
   core::GaussCode code;                  // normalised
   std::vector<Eigen::Vector3d> polygon;  // the 3D chain, start of the string first
+  std::vector<core::PassSite> passes;    // where each pass of `code` lies on the polygon
   // The projection to z = 0, the diagram the code is read from.
   std::vector<Eigen::Vector2d> projection() const;
+  // The projection with every crossing point (rounded once) inserted as a vertex of both
+  // strands, as the paper's construction places crossings: 2k more vertices, and every
+  // crossing at a shared vertex. Shows the same code unless some other strand passes
+  // within rounding distance of a crossing.
+  std::vector<Eigen::Vector2d> crossingsAtVertices() const;
 };
 
 // Parameters of the random walk that draws the polygon.
