@@ -54,6 +54,14 @@ const std::vector<Subcommand>& subcommands() {
        "as the parts of one 'knotbench animate --frames A-B' job do. Written atomically.\n"
        "See docs/animation.md, \"Splitting a long render\".\n",
        cmdJoin},
+      {"encode", "encode a PNG frame sequence (e.g. the PNG parts of a split render) as MP4, GIF or WebM",
+       "usage: knotbench encode 'frames/%04d.png' -o OUT.mp4|.gif|.webm [--fps F] [--frames A-B]\n"
+       "\n"
+       "Reads the frames of the template in order (all present frames, or A..B; a missing\n"
+       "frame is an error) and encodes them in process, as 'animate' would (docs/animation.md).\n"
+       "  --fps F        frames per second (default 30)\n"
+       "  --frames A-B   only these frames\n",
+       cmdEncode},
       {"run", "run a .kb script: render, export, print and check golden frames",
        "usage: knotbench run SCRIPT|- [--out DIR] [--set NAME=VALUE]... [--update-goldens=none|missing|all]\n"
        "                     [--golden-dir DIR]\n"

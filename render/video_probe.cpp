@@ -104,7 +104,8 @@ Result<VideoProbe> probeVideo(const std::string& path) {
   return decodeAll(path, [](const AVFrame&) { return true; });
 }
 
-Result<std::vector<std::vector<std::uint8_t>>> decodeVideoFrames(const std::string& path, int maxFrames) {
+Result<std::vector<std::vector<std::uint8_t>>> decodeVideoFrames(const std::string& path, int maxFrames,
+                                                                 VideoProbe* probe) {
   std::vector<std::vector<std::uint8_t>> frames;
   SwsContext* sws = nullptr;
   auto r = decodeAll(path, [&](const AVFrame& f) {
@@ -125,6 +126,10 @@ Result<std::vector<std::vector<std::uint8_t>>> decodeVideoFrames(const std::stri
   });
   sws_freeContext(sws);
   if (!r) return r.error();
+  if (probe) {
+    *probe = *r;
+    probe->frames = static_cast<int>(frames.size());
+  }
   return frames;
 }
 

@@ -25,7 +25,9 @@ struct VideoProbe {
 // Opens, demuxes and decodes every frame of `path`.
 core::Result<VideoProbe> probeVideo(const std::string& path);
 
-// Decodes up to `maxFrames` frames of `path` (all if < 0) as tightly packed RGBA.
-core::Result<std::vector<std::vector<std::uint8_t>>> decodeVideoFrames(const std::string& path, int maxFrames = -1);
+// Decodes up to `maxFrames` frames of `path` (all if < 0) as tightly packed RGBA; fills
+// `probe` (frames = those decoded) when given.
+core::Result<std::vector<std::vector<std::uint8_t>>> decodeVideoFrames(const std::string& path, int maxFrames = -1,
+                                                                      VideoProbe* probe = nullptr);
 
 }  // namespace knot::render
