@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -46,14 +47,19 @@ std::vector<std::map<std::string, std::string>> sharedKnotTable() {
   return rows;
 }
 
-namespace {
-std::string slurp(const std::string& path) {
+std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
-}  // namespace
+
+std::vector<std::string> listDir(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
 
 std::string tempDir(const std::string& tag) {
   std::string base = std::filesystem::temp_directory_path().string() + "/knotbench-test-" + tag + "-XXXXXX";
@@ -77,8 +83,8 @@ RunResult runKnotbench(const std::string& args, const std::string& stdinText) {
   int status = std::system(cmd.c_str());
   RunResult r;
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(base + ".out");
-  r.err = slurp(base + ".err");
+  r.out = readFile(base + ".out");
+  r.err = readFile(base + ".err");
   return r;
 }
 

@@ -23,6 +23,12 @@ struct RunResult {
 // Runs the built knotbench with the given shell-quoted argument string.
 RunResult runKnotbench(const std::string& args, const std::string& stdinText = {});
 
+// The bytes of a file ("" if it cannot be read).
+std::string readFile(const std::string& path);
+
+// The names in a folder, sorted.
+std::vector<std::string> listDir(const std::string& dir);
+
 // A fresh empty temporary directory, removed at exit of the test binary.
 std::string tempDir(const std::string& tag);
 

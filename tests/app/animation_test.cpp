@@ -36,12 +36,6 @@ AnimationJob job(const std::vector<std::string>& outputs, int frames) {
   return j;
 }
 
-std::vector<std::string> listDir(const std::string& dir) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
 
 }  // namespace
 
@@ -77,7 +71,7 @@ TEST(Animation, RangeOutsideTheAnimationIsAnInputError) {
   auto r = runAnimation(j, greyFrames(32, 24), progress);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().kind, core::ErrorKind::Input);
-  EXPECT_TRUE(listDir(dir).empty());
+  EXPECT_TRUE(knot::test::listDir(dir).empty());
 }
 
 TEST(Animation, AFailingFrameLeavesNoVideo) {
@@ -91,7 +85,7 @@ TEST(Animation, AFailingFrameLeavesNoVideo) {
   auto r = runAnimation(j, source, progress);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message, "render failed at frame 6");
-  EXPECT_TRUE(listDir(dir).empty());
+  EXPECT_TRUE(knot::test::listDir(dir).empty());
 }
 
 TEST(Animation, InterruptBetweenFramesStopsCleanly) {
@@ -108,7 +102,7 @@ TEST(Animation, InterruptBetweenFramesStopsCleanly) {
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message, "animate: interrupted at frame 4; no partial video was left under its final name");
   EXPECT_NE(progress.str().find("\"event\":\"stopped\""), std::string::npos);
-  EXPECT_TRUE(listDir(dir).empty());
+  EXPECT_TRUE(knot::test::listDir(dir).empty());
 }
 
 TEST(Animation, BadOutputFailsBeforeRendering) {

@@ -39,12 +39,6 @@ void write(const std::string& path, int w, int h, int first, int count) {
   ASSERT_TRUE((*wr)->finish().ok());
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 }  // namespace
 
@@ -72,7 +66,7 @@ TEST(FrameSequence, PngPartsEncodeToTheSameBytesAsADirectEncode) {
   auto n = encodeSequence(dir + "/%04d.png", std::nullopt, dir + "/joined.mp4", o);
   ASSERT_TRUE(n.ok()) << n.error().message;
   EXPECT_EQ(*n, 12);
-  const std::string a = slurp(dir + "/direct.mp4"), b = slurp(dir + "/joined.mp4");
+  const std::string a = knot::test::readFile(dir + "/direct.mp4"), b = knot::test::readFile(dir + "/joined.mp4");
   EXPECT_GT(a.size(), 100u);
   EXPECT_TRUE(a == b) << "PNG parts -> MP4 differs from the direct MP4";
   // A sub-range, and GIF output.

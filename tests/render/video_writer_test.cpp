@@ -52,19 +52,7 @@ std::vector<std::string> writeFrames(const std::string& path, int w, int h, int 
   return files.ok() ? *files : std::vector<std::string>{};
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
-std::vector<std::string> listDir(const std::string& dir) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
 
 // Mean absolute RGB difference between two RGBA buffers.
 double meanAbsDiff(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
@@ -122,7 +110,7 @@ TEST(VideoWriter, Mp4FrameCountSizeAndContent) {
   for (int n : {0, 5, 11}) EXPECT_LT(meanAbsDiff((*decoded)[std::size_t(n)], syntheticFrame(96, 64, n)), 3.0) << n;
   EXPECT_GT(meanAbsDiff((*decoded)[0], syntheticFrame(96, 64, 11)), 5.0);
   // Only the output is left in the folder: no temporary files.
-  EXPECT_EQ(listDir(dir), std::vector<std::string>{"orbit.mp4"});
+  EXPECT_EQ(knot::test::listDir(dir), std::vector<std::string>{"orbit.mp4"});
 }
 
 TEST(VideoWriter, OddSizesAreRefusedForYuv420) {
@@ -141,7 +129,7 @@ TEST(VideoWriter, OddSizesAreRefusedForYuv420) {
   // GIF and PNG frames take any size.
   o.height = 361;
   EXPECT_TRUE(VideoWriter::open(dir + "/x.gif", o).ok());
-  EXPECT_TRUE(listDir(dir).empty());  // nothing written, not even a temporary file
+  EXPECT_TRUE(knot::test::listDir(dir).empty());  // nothing written, not even a temporary file
 }
 
 TEST(VideoWriter, EncodesAreDeterministic) {
@@ -150,7 +138,7 @@ TEST(VideoWriter, EncodesAreDeterministic) {
     const std::string a = dir + "/a." + ext, b = dir + "/b." + ext;
     writeFrames(a, 64, 48, 10);
     writeFrames(b, 64, 48, 10);
-    const std::string ba = slurp(a), bb = slurp(b);
+    const std::string ba = knot::test::readFile(a), bb = knot::test::readFile(b);
     EXPECT_GT(ba.size(), 100u) << ext;
     EXPECT_TRUE(ba == bb) << ext << ": two encodes of the same frames differ";
   }
@@ -177,7 +165,7 @@ TEST(VideoWriter, GifTwoPassPaletteDecodesCloseToTheSource) {
     EXPECT_EQ((*decoded)[std::size_t(n)][1], 255);
     EXPECT_EQ((*decoded)[std::size_t(n)][2], 255);
   }
-  EXPECT_EQ(listDir(dir), std::vector<std::string>{"slide.gif"});
+  EXPECT_EQ(knot::test::listDir(dir), std::vector<std::string>{"slide.gif"});
 }
 
 TEST(VideoWriter, WebMVp9) {
@@ -202,9 +190,9 @@ TEST(VideoWriter, AbortLeavesNothingUnderTheFinalName) {
     ASSERT_TRUE(w.ok()) << w.error().message;
     auto px = syntheticFrame(32, 32, 0);
     ASSERT_TRUE((*w)->write(0, FrameView{px.data(), 32, 32}).ok());
-    EXPECT_FALSE(listDir(dir).empty());  // the temporary file exists while writing
+    EXPECT_FALSE(knot::test::listDir(dir).empty());  // the temporary file exists while writing
     (*w)->abort();
-    EXPECT_TRUE(listDir(dir).empty()) << name;
+    EXPECT_TRUE(knot::test::listDir(dir).empty()) << name;
   }
   {
     // Destroying an unfinished writer aborts it too.
@@ -214,7 +202,7 @@ TEST(VideoWriter, AbortLeavesNothingUnderTheFinalName) {
     auto w = VideoWriter::open(dir + "/d.mp4", o);
     ASSERT_TRUE(w.ok());
   }
-  EXPECT_TRUE(listDir(dir).empty());
+  EXPECT_TRUE(knot::test::listDir(dir).empty());
 }
 
 TEST(VideoWriter, ErrorsNameTheProblem) {
@@ -232,7 +220,7 @@ TEST(VideoWriter, ErrorsNameTheProblem) {
   EXPECT_FALSE((*w)->write(0, FrameView{px.data(), 16, 16}).ok());  // wrong size
   auto empty = (*w)->finish();
   EXPECT_FALSE(empty.ok());  // no frames
-  EXPECT_TRUE(listDir(dir).empty());
+  EXPECT_TRUE(knot::test::listDir(dir).empty());
   o.fps = 0;
   EXPECT_FALSE(VideoWriter::open(dir + "/y.mp4", o).ok());
 }
@@ -243,8 +231,8 @@ TEST(VideoWriter, PngSequenceNamesFramesByNumber) {
   auto files = writeFrames(dir + "/frames/%04d.png", 40, 30, 3, 100);
   EXPECT_EQ(files, (std::vector<std::string>{dir + "/frames/0100.png", dir + "/frames/0101.png",
                                              dir + "/frames/0102.png"}));
-  EXPECT_EQ(listDir(dir + "/frames"), (std::vector<std::string>{"0100.png", "0101.png", "0102.png"}));
-  const std::string png = slurp(dir + "/frames/0100.png");
+  EXPECT_EQ(knot::test::listDir(dir + "/frames"), (std::vector<std::string>{"0100.png", "0101.png", "0102.png"}));
+  const std::string png = knot::test::readFile(dir + "/frames/0100.png");
   ASSERT_GT(png.size(), 8u);
   EXPECT_EQ(png.substr(1, 3), "PNG");
   auto missing = VideoWriter::open(dir + "/nope/%04d.png", VideoOptions{40, 30});
@@ -319,7 +307,7 @@ TEST(VideoJoin, Mp4SegmentsJoinIntoTheWholeAnimation) {
   }
   EXPECT_GT(meanAbsDiff((*joined)[10], syntheticFrame(64, 48, 0)), 5.0);
   // Only the inputs and the result remain: the list file and temporary output are gone.
-  EXPECT_EQ(listDir(dir), (std::vector<std::string>{"joined.mp4", "part-0000.mp4", "part-0010.mp4", "whole.mp4"}));
+  EXPECT_EQ(knot::test::listDir(dir), (std::vector<std::string>{"joined.mp4", "part-0000.mp4", "part-0010.mp4", "whole.mp4"}));
 }
 
 TEST(VideoJoin, RefusesMismatchedParts) {
