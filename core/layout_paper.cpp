@@ -19,6 +19,7 @@
 #include <utility>
 
 #include "core/certificate.hpp"
+#include "core/planar_embedding.hpp"
 
 namespace knot::core {
 
@@ -64,7 +65,7 @@ struct Draft {
   std::vector<int> passVertex;       // vertex of each pass, or -1 when it lies inside a segment
   std::vector<std::size_t> passIndex;  // the vertex that belongs to each pass (moved or not)
   std::vector<int> passSegment;      // segment holding the pass inside it, or -1
-  std::vector<int> interiorPass;     // per segment: the pass inside it, or -1
+  std::vector<std::vector<int>> interiorPass;  // per segment: the passes inside it, in string order
   std::vector<std::size_t> splitVertex;  // per split of the spec: the inserted vertex
 
   std::size_t size() const { return pts.size(); }
@@ -89,7 +90,7 @@ Draft straightDraft(const GaussCode& g) {
   d.passVertex.resize(n);
   d.passIndex.resize(n);
   d.passSegment.assign(n, -1);
-  d.interiorPass.assign(n ? n - 1 : 0, -1);
+  d.interiorPass.assign(n ? n - 1 : 0, {});
   for (std::size_t q = 0; q < n; ++q) {
     d.vertexPass[q] = static_cast<int>(q);
     d.passVertex[q] = static_cast<int>(q);
@@ -137,9 +138,6 @@ std::optional<Draft> buildDraft(const GaussCode& g, const std::vector<Eigen::Vec
     if (splitAt[spec.splits[s].pass] >= 0 || spec.splits[s].pass + 1 >= n) return std::nullopt;
     splitAt[spec.splits[s].pass] = static_cast<int>(s);
   }
-  for (const Move& mv : spec.moves) {
-    if (splitAt[std::min(mv.pass, mv.through)] >= 0) return std::nullopt;
-  }
   // Positions of the pass vertices (a moved vertex depends on its neighbour's).
   std::vector<Eigen::Vector2d> pos(n);
   std::vector<int> state(n, 0);
@@ -152,8 +150,20 @@ std::optional<Draft> buildDraft(const GaussCode& g, const std::vector<Eigen::Vec
       pos[q] = base;
     } else {
       const Move& mv = spec.moves[static_cast<std::size_t>(moveOf[q])];
-      if (!place(mv.through)) return false;
-      const Eigen::Vector2d dir = base - pos[mv.through];
+      // Both ends of one segment moved along it: both use the line through the crossings.
+      const bool mutual = moveOf[mv.through] >= 0 && spec.moves[static_cast<std::size_t>(moveOf[mv.through])].through == q;
+      Eigen::Vector2d ref = loc[static_cast<std::size_t>(g[mv.through].label)];
+      const int split = splitAt[std::min(q, mv.through)];
+      if (split >= 0) {
+        // The neighbouring vertex is a midpoint vertex (computed from the crossing).
+        if (mutual) return false;
+        if (!place(mv.through)) return false;
+        ref = spec.splits[static_cast<std::size_t>(split)].scale * 0.5 * (base + pos[mv.through]);
+      } else if (!mutual) {
+        if (!place(mv.through)) return false;
+        ref = pos[mv.through];
+      }
+      const Eigen::Vector2d dir = base - ref;
       if (!(dir.norm() > 0)) return false;
       pos[q] = base + mv.length * dir.normalized();
     }
@@ -187,15 +197,24 @@ std::optional<Draft> buildDraft(const GaussCode& g, const std::vector<Eigen::Vec
     if (splitAt[q] >= 0) {
       const Split& sp = spec.splits[static_cast<std::size_t>(splitAt[q])];
       d.splitVertex[static_cast<std::size_t>(splitAt[q])] = d.pts.size();
-      add(sp.scale * 0.5 * (pos[q] + pos[q + 1]), -1, "m" + pathName(g, q));
+      // An end moved along this path keeps the midpoint of its crossing.
+      auto endAt = [&](std::size_t e, std::size_t other) {
+        const bool along = moveOf[e] >= 0 && spec.moves[static_cast<std::size_t>(moveOf[e])].through == other;
+        return along ? loc[static_cast<std::size_t>(g[e].label)] : pos[e];
+      };
+      add(sp.scale * 0.5 * (endAt(q, q + 1) + endAt(q + 1, q)), -1, "m" + pathName(g, q));
     }
   }
-  d.interiorPass.assign(d.pts.size() - 1, -1);
+  d.interiorPass.assign(d.pts.size() - 1, {});
   for (const Move& mv : spec.moves) {
     const std::size_t v = d.passIndex[mv.pass];
     const std::size_t seg = mv.through > mv.pass ? v : v - 1;
-    if (d.interiorPass[seg] >= 0) return std::nullopt;
-    d.interiorPass[seg] = static_cast<int>(mv.pass);
+    auto& in = d.interiorPass[seg];
+    // Two passes inside one segment only when both its ends moved along it.
+    if (!in.empty() && !(moveOf[mv.through] >= 0 && spec.moves[static_cast<std::size_t>(moveOf[mv.through])].through == mv.pass)) {
+      return std::nullopt;
+    }
+    in.insert(std::upper_bound(in.begin(), in.end(), static_cast<int>(mv.pass)), static_cast<int>(mv.pass));
     d.passSegment[mv.pass] = static_cast<int>(seg);
   }
   return d;
@@ -261,6 +280,9 @@ class DraftChecker {
     for (int c = 1; c <= g_.crossingCount(); ++c) {
       if (auto why = checkCrossing(c)) return why;
     }
+    for (std::size_t s : segs) {
+      if (auto why = checkOrder(s)) return why;
+    }
     std::vector<std::size_t> all(d_.size());
     std::iota(all.begin(), all.end(), 0);
     return checkPoints(all);
@@ -287,6 +309,9 @@ class DraftChecker {
     for (int c : labels) {
       if (auto why = checkCrossing(c)) return why;
     }
+    for (std::size_t f : focus) {
+      if (auto why = checkOrder(f)) return why;
+    }
     return std::nullopt;
   }
 
@@ -307,7 +332,7 @@ class DraftChecker {
     std::vector<int> out;
     if (d_.vertexPass[s] >= 0) out.push_back(d_.vertexPass[s]);
     if (d_.vertexPass[s + 1] >= 0) out.push_back(d_.vertexPass[s + 1]);
-    if (d_.interiorPass[s] >= 0) out.push_back(d_.interiorPass[s]);
+    out.insert(out.end(), d_.interiorPass[s].begin(), d_.interiorPass[s].end());
     return out;
   }
 
@@ -365,6 +390,7 @@ class DraftChecker {
   }
 
   std::optional<std::string> checkPair(std::size_t s, std::size_t t) const {
+    if (t < s) std::swap(s, t);
     if (t == s + 1) {
       const EPoint &a = d_.exact[s], &b = d_.exact[s + 1], &c = d_.exact[s + 2];
       if (a == b || b == c) return seg(a == b ? s : t) + " has length zero";
@@ -445,6 +471,20 @@ class DraftChecker {
            " instead of crossing there";
   }
 
+  // Two crossings inside one segment must come in string order.
+  std::optional<std::string> checkOrder(std::size_t s) const {
+    const auto& in = d_.interiorPass[s];
+    if (in.size() < 2) return std::nullopt;
+    std::string why;
+    const auto x = crossingPoint(g_[static_cast<std::size_t>(in[0])].label, &why);
+    const auto y = crossingPoint(g_[static_cast<std::size_t>(in[1])].label, &why);
+    if (!x || !y) return why;
+    if (CGAL::compare_distance_to_point(d_.exact[s], *x, *y) != CGAL::SMALLER) {
+      return "the crossings inside " + seg(s) + " come in the wrong order";
+    }
+    return std::nullopt;
+  }
+
   std::optional<std::string> checkPoints(const std::vector<std::size_t>& vertices) const {
     for (std::size_t v : vertices) {
       if (!d_.known[v]) continue;
@@ -487,7 +527,6 @@ std::optional<std::string> findExterior(const GaussCode& g, ExteriorResult* out,
   std::vector<std::size_t> list;  // exterior knot path list, in insertion order
   std::set<std::size_t> inList;
   std::deque<std::size_t> queue;  // passes x^g
-  std::set<int> exterior;
   std::vector<int> dsu(static_cast<std::size_t>(k) + 1);
   std::iota(dsu.begin(), dsu.end(), 0);
   std::function<int(int)> find = [&](int x) { return dsu[static_cast<std::size_t>(x)] == x ? x : dsu[static_cast<std::size_t>(x)] = find(dsu[static_cast<std::size_t>(x)]); };
@@ -577,13 +616,14 @@ std::optional<std::string> findExterior(const GaussCode& g, ExteriorResult* out,
   say("step 1: the knot paths at " + passName(g, o1) + ": " + listText(first));
   for (std::size_t p : last) addPath(p);
   say("step 2: the knot paths at " + passName(g, ol) + ": " + listText(last));
-  exterior.insert(g[0].label);
-  exterior.insert(g[n - 1].label);
+  // Crossings 1 and l are complete from the start: their exterior knot paths are the
+  // ones just added (Lemma 6; Lemma 5 does not apply to them). So they are never queued,
+  // and no other knot path to them is taken as exterior.
+  auto endLabel = [&](int label) { return label == g[0].label || label == g[n - 1].label; };
   // s, t, p, q: the far ends of those knot paths (unsigned wrap-around drops missing ones).
   for (std::size_t q : {ol - 1, ol + 1, o1 - 1, o1 + 1}) {
-    if (q >= n) continue;
+    if (q >= n || endLabel(g[q].label)) continue;
     if (std::find(queue.begin(), queue.end(), q) == queue.end()) queue.push_back(q);
-    exterior.insert(g[q].label);
   }
   say("step 3: queue: " + queueText());
   pruneQueue();
@@ -606,22 +646,27 @@ std::optional<std::string> findExterior(const GaussCode& g, ExteriorResult* out,
       // Step 6.
       if (uIn) added.push_back(po - 1);
       if (vIn) added.push_back(po);
-      for (std::size_t p : added) {
-        addPath(p);
-        exterior.insert(g[p == po ? po + 1 : po - 1].label);
-      }
+      for (std::size_t p : added) addPath(p);
       s += "; step 6: in the queue, add " + listText(added);
     } else {
       // Step 7.
-      if (hasU) {
+      // A crossing that already has its two exterior knot paths (Lemma 5) gets no third.
+      auto complete = [&](int label) {
+        if (endLabel(label)) return true;
+        std::set<bool> sups;
+        for (std::size_t p : list) {
+          if (g[p].label == label) sups.insert(g[p].over);
+          if (g[p + 1].label == label) sups.insert(g[p + 1].over);
+        }
+        return sups.size() == 2;
+      };
+      if (hasU && !complete(g[po - 1].label)) {
         queue.push_back(po - 1);
         added.push_back(po - 1);
-        exterior.insert(g[po - 1].label);
       }
-      if (hasV) {
+      if (hasV && !complete(g[po + 1].label)) {
         queue.push_back(po + 1);
         added.push_back(po);
-        exterior.insert(g[po + 1].label);
       }
       for (std::size_t p : added) addPath(p);
       s += "; step 7: neither in the queue, add " + listText(added) + "; queue: " + queueText();
@@ -646,7 +691,6 @@ std::optional<std::string> findExterior(const GaussCode& g, ExteriorResult* out,
     labels.insert(g[p + 1].label);
   }
   out->crossings.assign(labels.begin(), labels.end());
-  (void)exterior;
   return std::nullopt;
 }
 
@@ -810,8 +854,10 @@ class PaperBuilder {
 
   // Algorithm 3 (paper §3.2): rings V_1, V_2, … of interior crossings, each crossing at
   // the midpoint of the chord a′b′ of the smallest sector aob holding the crossings of the
-  // previous ring it joins, on the circle of radius 1/2^i, pushed out along ov by the
-  // first ε (Lemma 8) for which its connections meet nothing but crossings.
+  // previous ring it joins, on the circle of radius 1/2^i. Lemma 8: each v may be pushed
+  // out along ov by some ε ≥ 0 so that its connections meet nothing but crossings; the
+  // ε are searched depth-first in placement order (an ε changes only the radius, so the
+  // sectors are fixed before any is chosen).
   std::optional<std::string> algorithm3() {
     const int k = g_.crossingCount();
     std::vector<std::set<int>> adj(static_cast<std::size_t>(k) + 1);
@@ -819,66 +865,105 @@ class PaperBuilder {
       adj[static_cast<std::size_t>(g_[p].label)].insert(g_[p + 1].label);
       adj[static_cast<std::size_t>(g_[p + 1].label)].insert(g_[p].label);
     }
+    struct Slot {
+      PaperPlacement pl;
+      Eigen::Vector2d dir;
+      double base = 0;
+    };
+    std::vector<Slot> slots;
+    std::vector<Eigen::Vector2d> dirOf(loc_.size(), Eigen::Vector2d::Zero());
+    std::vector<char> layered(loc_.size(), 0);
+    for (int e : exteriorCrossings_) {
+      dirOf[static_cast<std::size_t>(e)] = loc_[static_cast<std::size_t>(e)];
+      layered[static_cast<std::size_t>(e)] = 1;
+    }
     std::set<int> frontier(exteriorCrossings_.begin(), exteriorCrossings_.end());
-    std::size_t placedCount = exteriorCrossings_.size();
-    static const double kEpsilons[] = {0.0, 1.0 / 16, 1.0 / 8, 1.0 / 4, 3.0 / 8, 1.0 / 2};
-    for (int ring = 1; placedCount < static_cast<std::size_t>(k); ++ring) {
+    std::size_t count = exteriorCrossings_.size();
+    for (int ring = 1; count < static_cast<std::size_t>(k); ++ring) {
       std::set<int> next;
       for (int f : frontier) {
         for (int w : adj[static_cast<std::size_t>(f)]) {
-          if (!placed_[static_cast<std::size_t>(w)]) next.insert(w);
+          if (!layered[static_cast<std::size_t>(w)]) next.insert(w);
         }
       }
       if (next.empty()) return "Algorithm 3: some crossings are joined to no placed crossing (internal)";
       const double r = std::ldexp(1.0, -ring);
-      if (trace_) trace_->rings.emplace_back();
       for (int v : next) {
-        PaperPlacement pl;
-        pl.label = v;
-        pl.ring = ring;
-        pl.radius = r;
+        Slot sl;
+        sl.pl.label = v;
+        sl.pl.ring = ring;
+        sl.pl.radius = r;
         std::vector<double> angles;
         for (int a : adj[static_cast<std::size_t>(v)]) {
           if (!frontier.count(a)) continue;
-          pl.anchors.push_back(a);
-          const Eigen::Vector2d& pa = loc_[static_cast<std::size_t>(a)];
-          angles.push_back(std::atan2(pa.y(), pa.x()));
+          sl.pl.anchors.push_back(a);
+          const Eigen::Vector2d& da = dirOf[static_cast<std::size_t>(a)];
+          angles.push_back(std::atan2(da.y(), da.x()));
         }
         const Sector sec = smallestSector(angles);
-        pl.sectorFrom = sec.from;
-        pl.sectorSpan = sec.span;
+        sl.pl.sectorFrom = sec.from;
+        sl.pl.sectorSpan = sec.span;
         const double beta = sec.from + sec.span / 2;
-        const Eigen::Vector2d dir(std::cos(beta), std::sin(beta));
+        sl.dir = Eigen::Vector2d(std::cos(beta), std::sin(beta));
         const double c = r * std::cos(sec.span / 2);
-        pl.chordMidpoint = c * dir;
+        sl.pl.chordMidpoint = c * sl.dir;
         // A sector wider than π has its chord midpoint behind o; the paper places v
         // "within aob", so we take the same distance along the bisector.
-        const double base = std::abs(c);
-        std::string firstWhy;
-        bool done = false;
-        for (double eps : kEpsilons) {
-          const Eigen::Vector2d pos = (base + eps * r) * dir;
-          if (!(pos.norm() > 0)) continue;
-          place(v, pos);
-          const auto pos2 = g_.positionsOf(v);
-          const auto why = DraftChecker(g_, draft_, true).checkAround({pos2[0], pos2[1]});
-          if (!why) {
-            pl.epsilon = eps;
-            pl.point = pos;
-            done = true;
-            break;
-          }
-          if (firstWhy.empty()) firstWhy = *why;
-          unplace(v);
-        }
-        if (!done) {
-          return "Algorithm 3 (ring V_" + std::to_string(ring) + ", crossing " + std::to_string(v) +
-                 ", Lemma 8): no ε perturbation along ov avoids an unwanted intersection: " + firstWhy;
-        }
-        if (trace_) trace_->rings.back().push_back(pl);
+        sl.base = std::abs(c);
+        dirOf[static_cast<std::size_t>(v)] = sl.dir;
+        slots.push_back(sl);
       }
-      placedCount += next.size();
+      for (int v : next) layered[static_cast<std::size_t>(v)] = 1;
+      count += next.size();
       frontier = next;
+    }
+
+    static const double kEpsilons[] = {0.0, 1.0 / 16, 1.0 / 8, 1.0 / 4, 3.0 / 8, 1.0 / 2};
+    const int nEps = static_cast<int>(sizeof(kEpsilons) / sizeof(kEpsilons[0]));
+    std::vector<int> choice(slots.size(), -1);
+    std::size_t i = 0, deepest = 0, tries = 0;
+    std::string deepestWhy;
+    while (i < slots.size()) {
+      Slot& sl = slots[i];
+      if (++choice[i] >= nEps) {
+        unplace(sl.pl.label);
+        choice[i] = -1;
+        if (i == 0) break;
+        --i;
+        unplace(slots[i].pl.label);
+        continue;
+      }
+      if (++tries > kPlacementBudget) {
+        deepestWhy += " (the search over ε gives up after " + std::to_string(kPlacementBudget) + " tries)";
+        break;
+      }
+      const double eps = kEpsilons[choice[i]];
+      const Eigen::Vector2d pos = (sl.base + eps * sl.pl.radius) * sl.dir;
+      if (!(pos.norm() > 0)) continue;
+      place(sl.pl.label, pos);
+      const auto ps = g_.positionsOf(sl.pl.label);
+      if (auto why = DraftChecker(g_, draft_, true).checkAround({ps[0], ps[1]})) {
+        if (i >= deepest) {
+          deepest = i;
+          deepestWhy = *why;
+        }
+        unplace(sl.pl.label);
+        continue;
+      }
+      sl.pl.epsilon = eps;
+      sl.pl.point = pos;
+      ++i;
+    }
+    if (i < slots.size()) {
+      const Slot& sl = slots[deepest];
+      return "Algorithm 3 (ring V_" + std::to_string(sl.pl.ring) + ", crossing " + std::to_string(sl.pl.label) +
+             ", Lemma 8): no ε perturbation along ov avoids an unwanted intersection: " + deepestWhy;
+    }
+    if (trace_) {
+      for (const Slot& sl : slots) {
+        if (static_cast<std::size_t>(sl.pl.ring) > trace_->rings.size()) trace_->rings.emplace_back();
+        trace_->rings.back().push_back(sl.pl);
+      }
     }
     if (auto why = DraftChecker(g_, draft_, true).checkAll()) return "Algorithm 3: " + *why;
     return std::nullopt;
@@ -1034,21 +1119,32 @@ class PaperBuilder {
                               " and " + pathName(g_, static_cast<std::size_t>(d->vertexPass[ov->second])) +
                               " coincide";
     bool any = false;
+    std::string extWhy, midWhy;
     for (const Spec& c : candidates(*d, ov->first, ov->second, spec)) {
       if (++*nodes > kSearchBudget) {
         if (why->empty()) *why = "the search over reroutings gives up after " + std::to_string(kSearchBudget) + " tries";
         return std::nullopt;
       }
+      std::string& kindWhy = c.midpoints > spec.midpoints ? midWhy : extWhy;
       const auto d2 = buildDraft(g_, loc_, c);
-      if (!d2) continue;
+      if (!d2) {
+        if (kindWhy.empty()) kindWhy = "it would move a crossing twice";
+        continue;
+      }
       if (auto w = DraftChecker(g_, *d2, true).checkAll()) {
-        if (why->empty()) *why = which + "; rerouting them: " + *w;
+        if (kindWhy.empty()) kindWhy = *w;
         continue;
       }
       any = true;
       if (auto r = search(c, depth + 1, nodes, why)) return r;
     }
-    if (!any && why->empty()) *why = which + " and no rerouting applies";
+    if (!any && why->empty()) {
+      *why = which + "; ";
+      if (options_.rerouting == PaperRerouting::Tight) {
+        *why += "the j'/j'' extension points fail (" + (extWhy.empty() ? std::string("none applies") : extWhy) + "); ";
+      }
+      *why += "the midpoint vertex fails (" + midWhy + ")";
+    }
     return std::nullopt;
   }
 
@@ -1100,6 +1196,13 @@ class PaperBuilder {
   }
 
   static constexpr std::size_t kSearchBudget = 20000;
+  static constexpr std::size_t kPlacementBudget = 3000;
+
+ public:
+  // Algorithm 1's exterior knot paths (empty if it failed).
+  const std::vector<std::size_t>& exteriorPaths() const { return exteriorPaths_; }
+
+ private:
 
   const GaussCode& g_;
   PaperLayoutOptions options_;
@@ -1110,6 +1213,43 @@ class PaperBuilder {
   std::vector<std::size_t> exteriorPaths_;
   std::vector<int> exteriorCrossings_;
 };
+
+// The exterior knot paths of the diagram itself (paper §2.2): knot paths with the exterior
+// cell on exactly one side, read from the planar embedding (the trimmed end links lie
+// in the exterior cell).
+std::vector<std::size_t> trueExteriorPaths(const GaussCode& g, const DiagramEmbedding& e) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 1; i < g.size(); ++i) {
+    const bool left = e.faceOf[2 * i] == e.outerFace, right = e.faceOf[2 * i + 1] == e.outerFace;
+    if (left != right) out.push_back(i - 1);
+  }
+  return out;
+}
+
+// The failure message, naming Algorithm 1 when its exterior differs from the diagram's:
+// the later steps then fail because of it.
+std::string diagnose(const GaussCode& g, const DiagramEmbedding& e, std::vector<std::size_t> found,
+                     const std::string& why) {
+  const std::vector<std::size_t> truth = trueExteriorPaths(g, e);
+  auto text = [&](const std::vector<std::size_t>& ps) {
+    std::string s;
+    for (std::size_t p : ps) s += (s.empty() ? "" : ", ") + pathName(g, p);
+    return s;
+  };
+  if (found.empty()) {
+    if (why.rfind("Algorithm 1", 0) != 0) return why;
+    return why + "; the diagram's exterior knot paths are " + text(truth);
+  }
+  std::sort(found.begin(), found.end());
+  if (found == truth) return why;
+  std::vector<std::size_t> extra, missing;
+  std::set_difference(found.begin(), found.end(), truth.begin(), truth.end(), std::back_inserter(extra));
+  std::set_difference(truth.begin(), truth.end(), found.begin(), found.end(), std::back_inserter(missing));
+  std::string s = "Algorithm 1 finds the wrong exterior: it takes " + (extra.empty() ? "nothing extra" : text(extra)) +
+                  " and misses " + (missing.empty() ? "nothing" : text(missing)) +
+                  " (the diagram's exterior knot paths are " + text(truth) + "); the construction then stops at " + why;
+  return s;
+}
 
 Json point(const Eigen::Vector2d& p) {
   Json a = Json::array();
@@ -1166,8 +1306,15 @@ Result<Diagram> layoutPaper(const GaussCode& code, const PaperLayoutOptions& opt
   std::vector<Eigen::Vector2d> vertices;
   PaperBuilder builder(g, options, trace);
   if (auto why = builder.run(&vertices)) {
-    if (trace) trace->failure = *why;
-    return Error::runtime(kFails + *why);
+    // A code with no diagram is bad input, whatever step noticed it.
+    const auto emb = embedDiagram(g);
+    if (!emb.ok()) {
+      if (trace) trace->failure = emb.error().message;
+      return emb.error();
+    }
+    const std::string msg = diagnose(g, *emb, builder.exteriorPaths(), *why);
+    if (trace) trace->failure = msg;
+    return Error::runtime(kFails + msg);
   }
   auto d = certifyDiagram(g, vertices, "paper");
   if (!d.ok()) {
