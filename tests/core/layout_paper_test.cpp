@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <set>
@@ -211,6 +213,7 @@ struct TableCounts {
   int handled = 0;
   int withinTheorem10 = 0;  // handled with at most 2k − 1 segments
   std::map<std::string, int> failures;  // by failing step
+  std::array<int, 3> handledAtCut{};     // cut 0, cut k, cut 2k − 1
 };
 
 // Every row of the shared table, cut before its first pass (open_string_gauss), before
@@ -232,7 +235,13 @@ TableCounts runTable(const PaperLayoutOptions& options, bool print) {
         EXPECT_TRUE(d->certified) << row.at("name") << " cut " << cut;
         EXPECT_EQ(d->method, "paper");
         EXPECT_LE(d->segmentCount(), 3 * k - 2) << row.at("name") << " cut " << cut;  // Lemma 9, loose
-        if (d->segmentCount() <= 2 * k - 1) ++c.withinTheorem10;
+        if (d->segmentCount() <= 2 * k - 1) {
+          ++c.withinTheorem10;
+        } else if (print) {
+          std::cout << "  " << row.at("name") << " cut " << cut << " " << g.toString() << ": " << d->segmentCount()
+                    << " segments\n";
+        }
+        ++c.handledAtCut[cut == 0 ? 0 : cut == k ? 1 : 2];
         continue;
       }
       const std::string& m = d.error().message;
@@ -253,9 +262,11 @@ TableCounts runTable(const PaperLayoutOptions& options, bool print) {
 // Measured on this implementation (see docs/diagrams.md): the counts must not regress.
 TEST(LayoutPaper, SharedTableTight) {
   if (test::sharedKnotTable().empty()) GTEST_SKIP() << "shared knot table absent (../shared/data/knots_upto10.tsv)";
-  const TableCounts c = runTable({}, false);
+  // KNOT_PAPER_FAILURES=1 lists every failing code (used for docs/diagrams.md).
+  const TableCounts c = runTable({}, std::getenv("KNOT_PAPER_FAILURES") != nullptr);
   std::cout << "paper layout (Lemma 9 tight): " << c.handled << " of " << c.total << " handled, "
-            << c.withinTheorem10 << " within 2k - 1 segments\n";
+            << c.withinTheorem10 << " within 2k - 1 segments; by cut point (0, k, 2k - 1): " << c.handledAtCut[0]
+            << ", " << c.handledAtCut[1] << ", " << c.handledAtCut[2] << " of 249\n";
   for (const auto& [step, n] : c.failures) std::cout << "  fails at " << step << ": " << n << "\n";
   EXPECT_EQ(c.total, 249 * 3);
   EXPECT_GE(c.handled, 618);
