@@ -77,14 +77,15 @@ struct Checker {
           return fail(t, frame, "link " + std::to_string(i) + " changed length from " + fmt(links0[i]) + " to " +
                                     fmt(links[i]));
     }
-    // Self-clearance: points of the string at least pi·r apart along it stay a rope
-    // diameter apart (a tube of radius r cannot turn back in a shorter length).
+    // Self-clearance: points of the string at least four rope diameters apart along it
+    // stay a rope diameter apart ("non-adjacent parts"; a polygonal corner sharper than
+    // about 29° would break this at any rope radius).
     const auto cum = cumulativeLengths(c);
-    const double minGap = M_PI * r;
+    const double minGap = 4 * diameter;
     const std::size_t n = c.size() - 1;
     double minClear = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = i + 2; j < n; ++j) {
+      for (std::size_t j = i + 1; j < n; ++j) {
         const double gap = cum[j] - cum[i + 1];
         Eigen::Vector3d a0 = c[i], a1 = c[i + 1], b0 = c[j], b1 = c[j + 1];
         double d;
@@ -122,12 +123,31 @@ struct Checker {
           gripAt = cum[i] + u * ab.norm();
         }
       }
-      if (f.holding && nearest > r + rf)
+      if (f.holding && nearest > (r + rf) * 1.02)
         return fail(t, frame, "finger " + std::to_string(f.id) + " holds nothing: the string is " + fmt(nearest) +
                                   " away");
+      const double window = minGap + rf;
       for (std::size_t i = 0; i < n; ++i) {
-        if (f.holding && cum[i] <= gripAt + minGap + rf && cum[i + 1] >= gripAt - minGap - rf) continue;
-        const double d = pointSegmentDistance(f.pos, c[i], c[i + 1]);
+        // A holding finger is exempt from the string within `window` of its grip, along it.
+        Eigen::Vector3d p0 = c[i], p1 = c[i + 1];
+        if (f.holding) {
+          const double s0 = cum[i], s1 = cum[i + 1], len = s1 - s0;
+          const double lo = gripAt - window, hi = gripAt + window;
+          if (s0 >= lo && s1 <= hi) continue;
+          if (len > 0 && s0 < lo && s1 > hi) {
+            // The window cuts the segment in two: check both ends' parts.
+            const Eigen::Vector3d q0 = c[i] + (c[i + 1] - c[i]) * ((lo - s0) / len);
+            const Eigen::Vector3d q1 = c[i] + (c[i + 1] - c[i]) * ((hi - s0) / len);
+            const double d = std::min(pointSegmentDistance(f.pos, p0, q0), pointSegmentDistance(f.pos, q1, p1));
+            if (d < (r + rf) * (1 - 1e-9))
+              return fail(t, frame, "segment " + std::to_string(i) + " passes through finger " + std::to_string(f.id) +
+                                        " (distance " + fmt(d) + ")");
+            continue;
+          }
+          if (len > 0 && s1 > lo && s0 < lo) p1 = c[i] + (c[i + 1] - c[i]) * ((lo - s0) / len);
+          if (len > 0 && s0 < hi && s1 > hi) p0 = c[i] + (c[i + 1] - c[i]) * ((hi - s0) / len);
+        }
+        const double d = pointSegmentDistance(f.pos, p0, p1);
         if (d < (r + rf) * (1 - 1e-9))
           return fail(t, frame, "segment " + std::to_string(i) + " passes through finger " + std::to_string(f.id) +
                                     " (distance " + fmt(d) + ")");

@@ -81,22 +81,21 @@ Result<Motion> foldSliding(const Lift& target, const FoldOptions& opt) {
   const double r = m.ropeRadius, rf = m.fingerRadius;
   auto pts = std::make_shared<std::vector<Eigen::Vector3d>>(P);
 
-  auto stateAt = [pts, cum, L, feed, r, rf](double sigma) {
-    const auto& Q = *pts;
-    const auto& C = *cum;
+  // The string lies on the feed line followed by the target path, a window of length L
+  // whose far end moves from the feed line onto the target (follow-the-leader).
+  auto path = std::make_shared<std::vector<Eigen::Vector3d>>();
+  path->push_back(P[0] + L * feed);
+  path->insert(path->end(), P.begin(), P.end());
+  auto pathCum = std::make_shared<std::vector<double>>(cumulativeLengths(*path));
+  auto stateAt = [pts, cum, path, pathCum, L, r, rf](double sigma) {
     MotionState st;
-    st.chain.push_back(Q[0] + (L - sigma) * feed);  // the string's start, on the feed line
-    if (L - sigma > 1e-12) st.chain.push_back(Q[0]);
-    for (std::size_t j = 1; j < Q.size() && C[j] < sigma; ++j) st.chain.push_back(Q[j]);
-    const Eigen::Vector3d tip = pointAtLength(Q, C, sigma);
-    if ((tip - st.chain.back()).norm() > 1e-12) st.chain.push_back(tip);
-    if (st.chain.size() < 2) st.chain.push_back(tip);
-    for (std::size_t j = 0; j < Q.size(); ++j) {
+    st.chain = pathWindow(*path, *pathCum, sigma, L);
+    for (std::size_t j = 0; j < pts->size(); ++j) {
       FingerState f;
       f.id = static_cast<int>(j);
-      f.pos = Q[j];
+      f.pos = (*pts)[j];
       // A finger closes on the string as its end arrives, then lets it slide through.
-      f.holding = j == 0 || sigma >= C[j] - (r + rf);
+      f.holding = j == 0 || sigma >= (*cum)[j] - (r + rf);
       st.fingers.push_back(f);
     }
     return st;

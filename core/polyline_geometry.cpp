@@ -70,3 +70,18 @@ Eigen::Vector3d pointAtLength(const std::vector<Eigen::Vector3d>& chain, const s
 }
 
 }  // namespace knot::core
+
+namespace knot::core {
+
+std::vector<Eigen::Vector3d> pathWindow(const std::vector<Eigen::Vector3d>& path, const std::vector<double>& cum,
+                                        double w, double len) {
+  std::vector<Eigen::Vector3d> out{pointAtLength(path, cum, w)};
+  const double end = w + len;
+  for (std::size_t j = 0; j < path.size(); ++j)
+    if (cum[j] > w + 1e-12 && cum[j] < end - 1e-12) out.push_back(path[j]);
+  const Eigen::Vector3d last = pointAtLength(path, cum, end);
+  if ((last - out.back()).norm() > 1e-12 || out.size() < 2) out.push_back(last);
+  return out;
+}
+
+}  // namespace knot::core

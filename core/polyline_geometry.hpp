@@ -24,3 +24,13 @@ std::vector<double> cumulativeLengths(const std::vector<Eigen::Vector3d>& chain)
 Eigen::Vector3d pointAtLength(const std::vector<Eigen::Vector3d>& chain, const std::vector<double>& cum, double s);
 
 }  // namespace knot::core
+
+namespace knot::core {
+
+// The part of polyline `path` (with cumulative lengths `cum`) between arc lengths w and
+// w + len, as a polyline: the configuration of a string of length len lying on the path
+// (follow-the-leader motions move w).
+std::vector<Eigen::Vector3d> pathWindow(const std::vector<Eigen::Vector3d>& path, const std::vector<double>& cum,
+                                        double w, double len);
+
+}  // namespace knot::core

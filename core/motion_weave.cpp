@@ -1,0 +1,358 @@
+#include "core/motion_weave.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "core/polyline_geometry.hpp"
+
+namespace knot::core {
+namespace {
+
+// The aligned chain oriented so that the weft stretch is at the end of the string (the
+// weaving end); `reversed` says whether states must be flipped back.
+struct Oriented {
+  std::vector<Eigen::Vector3d> chain;
+  std::size_t stretchBegin = 0;  // first vertex of the straight stretch on the drag line
+  bool reversed = false;
+};
+
+Oriented orient(const AlignedDiagram& a, const WeaveResult& w) {
+  Oriented o;
+  o.chain = a.lift.vertices;
+  // The lift may subdivide the diagram: walk both in string order to map vertices (a
+  // crossing at a shared vertex puts two lift vertices over one point).
+  std::vector<std::size_t> toLift(a.diagram.vertices.size(), 0);
+  for (std::size_t i = 0, j = 0; i < a.diagram.vertices.size(); ++i) {
+    while (j + 1 < o.chain.size() && (o.chain[j].head<2>() - a.diagram.vertices[i]).norm() > 1e-9) ++j;
+    toLift[i] = j;
+    if (j + 1 < o.chain.size()) ++j;
+  }
+  std::size_t b = toLift[a.stretchBegin], e = toLift[a.stretchEnd];
+  if (w.end == WeaveEnd::Left) {
+    std::reverse(o.chain.begin(), o.chain.end());
+    const std::size_t n = o.chain.size() - 1;
+    std::size_t nb = n - e;
+    e = n - b;
+    b = nb;
+    o.reversed = true;
+  }
+  o.stretchBegin = b;
+  (void)e;
+  return o;
+}
+
+MotionState flipped(MotionState st, bool reversed) {
+  if (reversed) std::reverse(st.chain.begin(), st.chain.end());
+  return st;
+}
+
+// Posts beside the warp's bends, on the outside of each corner, touching the rope; a post
+// that would come near any other part of the finished string is left out.
+std::vector<Fixture> warpPosts(const std::vector<Eigen::Vector3d>& c, std::size_t warpEnd, double r) {
+  std::vector<Fixture> posts;
+  const double rp = r;
+  for (std::size_t i = 1; i < warpEnd && i + 1 < c.size(); ++i) {
+    Eigen::Vector3d a = (c[i - 1] - c[i]), b = (c[i + 1] - c[i]);
+    a.z() = 0;
+    b.z() = 0;
+    if (a.norm() < 1e-12 || b.norm() < 1e-12) continue;
+    Eigen::Vector3d out = -(a.normalized() + b.normalized());
+    if (out.norm() < 1e-6) continue;
+    out.normalize();
+    Fixture f;
+    f.kind = Fixture::Kind::Post;
+    f.radius = rp;
+    const Eigen::Vector3d base = c[i] + out * (r + rp) * 1.05;
+    f.a = Eigen::Vector3d(base.x(), base.y(), c[i].z() - 4 * r);
+    f.b = Eigen::Vector3d(base.x(), base.y(), c[i].z() - 1.5 * r);  // a post under the string's bend
+    bool clear = true;
+    for (std::size_t j = 0; j + 1 < c.size() && clear; ++j)
+      clear = segmentSegmentDistance(f.a, f.b, c[j], c[j + 1]) >= (r + rp) * 1.02;
+    if (clear) posts.push_back(f);
+  }
+  return posts;
+}
+
+Eigen::Vector3d upPerpendicular(const Eigen::Vector3d& d) {
+  Eigen::Vector3d u = Eigen::Vector3d::UnitZ() - d * d.dot(Eigen::Vector3d::UnitZ());
+  if (u.norm() < 1e-9) u = Eigen::Vector3d::UnitY() - d * d.dot(Eigen::Vector3d::UnitY());
+  return u.normalized();
+}
+
+}  // namespace
+
+Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, const FoldOptions& opt) {
+  Oriented o = orient(aligned, w);
+  const auto& A = o.chain;
+  const std::size_t sb = o.stretchBegin, n = A.size() - 1;
+  if (sb >= n) return Error::internal("weave: the aligned stretch is not inside the string");
+  Motion m;
+  m.kind = MotionKind::Weave;
+  m.target = aligned.lift.code;
+  m.ropeRadius = opt.ropeRadius > 0 ? opt.ropeRadius : suggestedRopeRadius(A);
+  m.fingerRadius = m.ropeRadius;
+  const double r = m.ropeRadius;
+
+  // The drag line starts at h, just after the stretch's first vertex.
+  const Eigen::Vector3d a0 = A[sb];
+  const Eigen::Vector3d dir = (A[sb + 1] - A[sb]).normalized();
+  const double firstLen = (A[sb + 1] - A[sb]).norm();
+  const Eigen::Vector3d h = a0 + dir * std::min(0.5 * firstLen, 6 * r);
+  const double base = (h - a0).norm();
+  // The weft path the tip follows from h to the end of the string.
+  auto weftPath = std::make_shared<std::vector<Eigen::Vector3d>>();
+  weftPath->push_back(h);
+  for (std::size_t j = sb + 1; j <= n; ++j) weftPath->push_back(A[j]);
+  auto weftCum = std::make_shared<std::vector<double>>(cumulativeLengths(*weftPath));
+  const double D = weftCum->back();   // tip travel of the weft stage
+  const double weftLen = base + D;    // string from a0 to the end
+  // The loop rises on the side away from the last warp link, so it never folds back on it.
+  const Eigen::Vector3d back = sb > 0 ? Eigen::Vector3d((A[sb] - A[sb - 1]).normalized()) : Eigen::Vector3d::Zero();
+  Eigen::Vector3d upv = Eigen::Vector3d::UnitZ() + back;
+  upv -= dir * dir.dot(upv);
+  const Eigen::Vector3d up = upv.norm() > 1e-6 ? Eigen::Vector3d(upv.normalized()) : upPerpendicular(dir);
+    // The slack loop a0 → g1 → g2 → h holds the weft material not yet dragged: a U of
+  // height H above the start of the drag line, held at its top corners by sliding fingers.
+  auto loopHeight = [=](double travelled) { return std::max(0.0, 0.5 * (weftLen - travelled - base)); };
+  auto warp = std::make_shared<std::vector<Eigen::Vector3d>>(A.begin(), A.begin() + sb + 1);
+  const double H0 = loopHeight(0);
+  const Eigen::Vector3d g1 = a0 + up * H0, g2 = h + up * H0;
+  const std::vector<Fixture> posts = warpPosts(A, sb, r);
+  const bool rev = o.reversed;
+
+  // Warp stage: follow-the-leader feed along warp + loop, the string's end leading.
+  std::vector<Eigen::Vector3d> warpPath(*warp);
+  warpPath.push_back(g1);
+  warpPath.push_back(g2);
+  warpPath.push_back(h);
+  const double L = polylineLength(warpPath);
+  auto feedPath = std::make_shared<std::vector<Eigen::Vector3d>>();
+  // Feed line behind the first vertex, pointing away from the first link and upwards.
+  Eigen::Vector3d behind = (A[0] - A[1]).normalized();
+  behind = (behind + Eigen::Vector3d(0, 0, 0.5)).normalized();
+  feedPath->push_back(A[0] + L * behind);
+  feedPath->insert(feedPath->end(), warpPath.begin(), warpPath.end());
+  auto feedCum = std::make_shared<std::vector<double>>(cumulativeLengths(*feedPath));
+  const auto warpCum = cumulativeLengths(*warp);
+  const double warpLen = warpCum.back();
+  auto feedState = [=](double sigma) {
+    MotionState st;
+    st.chain = pathWindow(*feedPath, *feedCum, sigma, L);
+    st.fingers.push_back({0, st.chain.back(), true});  // the arm holds the leading end
+    st.fixtures = posts;
+    return flipped(st, rev);
+  };
+  const int segs = static_cast<int>(warp->size()) - 1;
+  for (int j = 0; j < segs; ++j) {
+    const double a = warpCum[j], b = warpCum[j + 1];
+    MotionPhase ph;
+    ph.caption = "warp: lay link " + std::to_string(j + 1) + " of " + std::to_string(segs);
+    ph.duration = (b - a) / opt.speed;
+    ph.state = [feedState, a, b](double s) { return feedState(a + s * (b - a)); };
+    m.phases.push_back(ph);
+  }
+  {
+    const double a = warpLen, b = L;
+    MotionPhase ph;
+    ph.caption = "warp: hold the weft as a loop";
+    ph.duration = (b - a) / opt.speed;
+    ph.state = [feedState, a, b](double s) { return feedState(a + s * (b - a)); };
+    m.phases.push_back(ph);
+  }
+  // Re-grasp: the arm lets go of the end and a second finger takes the loop; the arm
+  // takes the end again for the drag (one re-grasp for the weaving sequence).
+  const std::vector<Eigen::Vector3d> loop = [&] {
+    std::vector<Eigen::Vector3d> c(*warp);
+    c.push_back(g1);
+    c.push_back(g2);
+    c.push_back(h);
+    return c;
+  }();
+  const double reach = 2 * r;  // rope radius + finger radius
+  const Eigen::Vector3d awayDir = dir;  // forward along the drag line, away from the loop
+  // Offset of a finger that lets go in [0, 0.3] (holding), backs off in [0.3, 0.5], and
+  // comes back in [0.5, 1] to close again (one re-grasp).
+  auto regraspOffset = [reach](double s) {
+    const double far = 4 * reach, near = 1.01 * reach;
+    if (s < 0.3) return near * (s / 0.3);
+    if (s < 0.5) return near + (far - near) * ((s - 0.3) / 0.2);
+    if (s < 0.7) return far - (far - near) * ((s - 0.5) / 0.2);
+    return near * (1 - (s - 0.7) / 0.3);
+  };
+  {
+    MotionPhase ph;
+    ph.caption = "re-grasp 1: release the end, take the loop, grasp the end again";
+    ph.duration = 1.5;
+    ph.state = [=](double s) {
+      MotionState st;
+      st.chain = loop;
+      const bool closed = s < 0.3 || s >= 0.7;
+      st.fingers.push_back({0, h + awayDir * regraspOffset(s), closed});
+      // Two more fingers come down onto the loop's top corners while the arm is away.
+      const double u = std::clamp((s - 0.3) / 0.7, 0.0, 1.0);
+      const double off = u < 0.5 ? 4 * reach - (4 * reach - 1.01 * reach) * (u / 0.5) : 1.01 * reach * (1 - (u - 0.5) / 0.5);
+      st.fingers.push_back({1, g1 + up * off, u >= 0.5});
+      st.fingers.push_back({2, g2 + up * off, u >= 0.5});
+      st.fixtures = posts;
+      return flipped(st, rev);
+    };
+    m.phases.push_back(ph);
+  }
+  // Weft stage: the end is dragged along the drag line through the aligned crossings.
+  auto weftState = [=](double travelled) {
+    MotionState st;
+    st.chain = *warp;
+    const double H = loopHeight(travelled);
+    const Eigen::Vector3d c1 = a0 + up * H, c2 = h + up * H;
+    if (H > 1e-12) {
+      st.chain.push_back(c1);
+      st.chain.push_back(c2);
+    }
+    auto rest = pathWindow(*weftPath, *weftCum, 0, std::max(travelled, 0.0));
+    if (travelled <= 1e-12) rest = {h};
+    for (const auto& p : rest)
+      if ((p - st.chain.back()).norm() > 1e-12) st.chain.push_back(p);
+    st.fingers.push_back({0, st.chain.back(), true});
+    st.fingers.push_back({1, c1, true});
+    st.fingers.push_back({2, c2, true});
+    st.fixtures = posts;
+    return flipped(st, rev);
+  };
+  const auto& wc = *weftCum;
+  for (std::size_t j = 0; j + 1 < weftPath->size(); ++j) {
+    const double a = wc[j], b = wc[j + 1];
+    MotionPhase ph;
+    ph.caption = "weft: drag the end along link " + std::to_string(j + 1);
+    ph.duration = (b - a) / opt.speed;
+    ph.state = [weftState, a, b](double s) { return weftState(a + s * (b - a)); };
+    m.phases.push_back(ph);
+  }
+  // The loop is gone: the two loop fingers let go and rise; the string is the aligned lift.
+  {
+    const std::vector<Eigen::Vector3d> exact = aligned.lift.vertices;
+    MotionPhase ph;
+    ph.caption = "weft: release the loop fingers";
+    ph.duration = 1.0;
+    ph.state = [=](double s) {
+      MotionState st;
+      st.chain = exact;
+      const double off = s < 0.4 ? 1.01 * reach * (s / 0.4) : 1.01 * reach + 3 * reach * ((s - 0.4) / 0.6);
+      st.fingers.push_back({0, rev ? exact.front() : exact.back(), true});
+      st.fingers.push_back({1, a0 + up * off, s < 0.4});
+      st.fingers.push_back({2, h + up * off, s < 0.4});
+      st.fixtures = posts;
+      return st;  // the exact lift is already in the string's order
+    };
+    m.phases.push_back(ph);
+  }
+  m.links = static_cast<int>(A.size()) - 1 + 2;  // the aligned links plus the loop's two
+  m.fingersUsed = 3;
+  m.regrasps = 1;
+  return m;
+}
+
+Result<Motion> untangleMotion(const AlignedDiagram& aligned, const WeaveResult& w, const FoldOptions& opt) {
+  Oriented o = orient(aligned, w);
+  const auto& A = o.chain;
+  const std::size_t sb = o.stretchBegin, n = A.size() - 1;
+  if (sb >= n) return Error::internal("untangle: the aligned stretch is not inside the string");
+  Motion m;
+  m.kind = MotionKind::Untangle;
+  m.target = aligned.lift.code;
+  m.finalIsUnknot = true;
+  m.ropeRadius = opt.ropeRadius > 0 ? opt.ropeRadius : suggestedRopeRadius(A);
+  m.fingerRadius = m.ropeRadius;
+  const double r = m.ropeRadius, L = polylineLength(A);
+  const Eigen::Vector3d dir = (A[n] - A[sb]).normalized();
+  // Pull: the string slides along its own path and out along the drag line.
+  auto path = std::make_shared<std::vector<Eigen::Vector3d>>(A);
+  path->push_back(A[n] + dir * (L + 1));
+  auto cum = std::make_shared<std::vector<double>>(cumulativeLengths(*path));
+  // The rod lies beside the drag line and slides in along its own axis: choose the offset
+  // (side or height, growing) whose whole swept line stays clear of the path the string
+  // occupies during the motion.
+  const double rodR = r;
+  const Eigen::Vector3d sideDir = dir.cross(upPerpendicular(dir)).normalized(), upDir = upPerpendicular(dir);
+  const double rodLen = (A[n] - A[sb]).norm() + 8 * r;
+  Eigen::Vector3d rodA, rodB;
+  bool placed = false;
+  for (double scale : {1.6, 2.5, 4.0, 6.0, 9.0}) {
+    for (const Eigen::Vector3d& offDir : {sideDir, Eigen::Vector3d(-sideDir), upDir, Eigen::Vector3d(-upDir)}) {
+      const Eigen::Vector3d a = A[sb] + offDir * ((r + rodR) * scale) - dir * (4 * r);
+      const Eigen::Vector3d b = a + dir * rodLen;
+      const Eigen::Vector3d sweptEnd = b + dir * rodLen;
+      double clear = std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j + 1 < path->size(); ++j)
+        clear = std::min(clear, segmentSegmentDistance(a, sweptEnd, (*path)[j], (*path)[j + 1]));
+      if (clear >= (r + rodR) * 1.05) {
+        rodA = a;
+        rodB = b;
+        placed = true;
+        break;
+      }
+    }
+    if (placed) break;
+  }
+  if (!placed) return Error::internal("untangle: no clear place for the rod beside the drag line");
+  // extent in [0, 1]: how far the rod has slid in from beyond the end of the line.
+  auto rodAt = [=](double extent) {
+    Fixture f;
+    f.kind = Fixture::Kind::Rod;
+    f.radius = rodR;
+    const Eigen::Vector3d shift = dir * (rodLen * (1 - extent));
+    f.a = rodA + shift;
+    f.b = rodB + shift;
+    return f;
+  };
+  const bool rev = o.reversed;
+  {
+    MotionPhase ph;
+    ph.caption = "lay the rod along the weft crossings";
+    ph.duration = 1.5;
+    ph.state = [=](double s) {
+      MotionState st;
+      st.chain = A;
+      st.fixtures.push_back(rodAt(s));
+      // The arm comes in along the line and closes on the end of the string.
+      const double reach = 2 * r;
+      const double off = s < 0.6 ? reach * (1.01 + 3 * (1 - s / 0.6)) : reach * 1.01 * (1 - (s - 0.6) / 0.4);
+      st.fingers.push_back({0, A[n] + dir * off, s >= 0.6});
+      return flipped(st, rev);
+    };
+    m.phases.push_back(ph);
+  }
+  {
+    MotionPhase ph;
+    ph.caption = "pull the end along the rod";
+    ph.duration = L / opt.speed;
+    ph.state = [=](double s) {
+      MotionState st;
+      st.chain = pathWindow(*path, *cum, s * L, L);
+      st.fixtures.push_back(rodAt(1));
+      st.fingers.push_back({0, st.chain.back(), true});
+      return flipped(st, rev);
+    };
+    m.phases.push_back(ph);
+  }
+  {
+    MotionPhase ph;
+    ph.caption = "withdraw the rod";
+    ph.duration = 1.5;
+    ph.state = [=](double s) {
+      MotionState st;
+      st.chain = pathWindow(*path, *cum, L, L);
+      if (s < 1) st.fixtures.push_back(rodAt(1 - s));
+      st.fingers.push_back({0, st.chain.back(), true});
+      return flipped(st, rev);
+    };
+    m.phases.push_back(ph);
+  }
+  m.links = static_cast<int>(A.size()) - 1;
+  m.fingersUsed = 1;
+  m.regrasps = 1;
+  return m;
+}
+
+}  // namespace knot::core
