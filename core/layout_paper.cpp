@@ -8,6 +8,7 @@
 #include <CGAL/intersections.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <functional>
@@ -60,13 +61,13 @@ struct Draft {
   std::vector<Eigen::Vector2d> pts;
   std::vector<EPoint> exact;
   std::vector<char> known;
-  std::vector<int> vertexPass;       // the pass sitting at this vertex, or -1
-  std::vector<std::string> name;     // for messages: "4-", "4-′" (moved), "m(4-,5+)"
-  std::vector<int> passVertex;       // vertex of each pass, or -1 when it lies inside a segment
-  std::vector<std::size_t> passIndex;  // the vertex that belongs to each pass (moved or not)
-  std::vector<int> passSegment;      // segment holding the pass inside it, or -1
+  std::vector<int> vertexPass;                 // the pass sitting at this vertex, or -1
+  std::vector<std::string> name;               // for messages: "4-", "4-′" (moved), "m(4-,5+)"
+  std::vector<int> passVertex;                 // vertex of each pass, or -1 when it lies inside a segment
+  std::vector<std::size_t> passIndex;          // the vertex that belongs to each pass (moved or not)
+  std::vector<int> passSegment;                // segment holding the pass inside it, or -1
   std::vector<std::vector<int>> interiorPass;  // per segment: the passes inside it, in string order
-  std::vector<std::size_t> splitVertex;  // per split of the spec: the inserted vertex
+  std::vector<std::size_t> splitVertex;        // per split of the spec: the inserted vertex
 
   std::size_t size() const { return pts.size(); }
   bool drawn(std::size_t s) const { return known[s] && known[s + 1]; }
@@ -151,7 +152,8 @@ std::optional<Draft> buildDraft(const GaussCode& g, const std::vector<Eigen::Vec
     } else {
       const Move& mv = spec.moves[static_cast<std::size_t>(moveOf[q])];
       // Both ends of one segment moved along it: both use the line through the crossings.
-      const bool mutual = moveOf[mv.through] >= 0 && spec.moves[static_cast<std::size_t>(moveOf[mv.through])].through == q;
+      const bool mutual =
+          moveOf[mv.through] >= 0 && spec.moves[static_cast<std::size_t>(moveOf[mv.through])].through == q;
       Eigen::Vector2d ref = loc[static_cast<std::size_t>(g[mv.through].label)];
       const int split = splitAt[std::min(q, mv.through)];
       if (split >= 0) {
@@ -211,7 +213,8 @@ std::optional<Draft> buildDraft(const GaussCode& g, const std::vector<Eigen::Vec
     const std::size_t seg = mv.through > mv.pass ? v : v - 1;
     auto& in = d.interiorPass[seg];
     // Two passes inside one segment only when both its ends moved along it.
-    if (!in.empty() && !(moveOf[mv.through] >= 0 && spec.moves[static_cast<std::size_t>(moveOf[mv.through])].through == mv.pass)) {
+    if (!in.empty() && !(moveOf[mv.through] >= 0 &&
+                         spec.moves[static_cast<std::size_t>(moveOf[mv.through])].through == mv.pass)) {
       return std::nullopt;
     }
     in.insert(std::upper_bound(in.begin(), in.end(), static_cast<int>(mv.pass)), static_cast<int>(mv.pass));
@@ -354,7 +357,8 @@ class DraftChecker {
     for (std::size_t q : g_.positionsOf(c)) {
       if (d_.passVertex[q] >= 0) {
         const auto v = static_cast<std::size_t>(d_.passVertex[q]);
-        if (!d_.known[v] || (v >= 1 && !d_.known[v - 1]) || (v + 1 < d_.size() && !d_.known[v + 1])) return false;
+        if (!d_.known[v] || (v >= 1 && !d_.known[v - 1]) || (v + 1 < d_.size() && !d_.known[v + 1]))
+          return false;
       } else if (!d_.drawn(static_cast<std::size_t>(d_.passSegment[q]))) {
         return false;
       }
@@ -403,12 +407,14 @@ class DraftChecker {
     const auto x = CGAL::intersection(a, b);
     const EPoint* p = boost::get<EPoint>(&*x);
     if (!p) {
-      if (tolerate_ && coinciding_.count(s) && coinciding_.count(t) && endsKey(s) == endsKey(t)) return std::nullopt;
+      if (tolerate_ && coinciding_.count(s) && coinciding_.count(t) && endsKey(s) == endsKey(t))
+        return std::nullopt;
       return seg(s) + " overlaps " + seg(t);
     }
     for (int q : passesOn(s)) {
       for (int r : passesOn(t)) {
-        if (q == r || g_[static_cast<std::size_t>(q)].label != g_[static_cast<std::size_t>(r)].label) continue;
+        if (q == r || g_[static_cast<std::size_t>(q)].label != g_[static_cast<std::size_t>(r)].label)
+          continue;
         std::string why;
         const auto cp = crossingPoint(g_[static_cast<std::size_t>(q)].label, &why);
         if (!cp) return why;
@@ -458,7 +464,8 @@ class DraftChecker {
     std::vector<std::pair<EVector, int>> all;
     for (const auto& r : r1) all.emplace_back(r, 1);
     for (const auto& r : r2) all.emplace_back(r, 2);
-    std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return angleLess(a.first, b.first); });
+    std::sort(all.begin(), all.end(),
+              [](const auto& a, const auto& b) { return angleLess(a.first, b.first); });
     bool ok = true;
     for (std::size_t i = 0; i < all.size(); ++i) {
       const auto& a = all[i];
@@ -491,10 +498,10 @@ class DraftChecker {
       const auto it = at_.find({d_.pts[v].x(), d_.pts[v].y()});
       if (it == at_.end() || it->second.size() < 2) continue;
       const auto& same = it->second;
-      const bool pairOfOneCrossing =
-          same.size() == 2 && d_.vertexPass[same[0]] >= 0 && d_.vertexPass[same[1]] >= 0 &&
-          g_[static_cast<std::size_t>(d_.vertexPass[same[0]])].label ==
-              g_[static_cast<std::size_t>(d_.vertexPass[same[1]])].label;
+      const bool pairOfOneCrossing = same.size() == 2 && d_.vertexPass[same[0]] >= 0 &&
+                                     d_.vertexPass[same[1]] >= 0 &&
+                                     g_[static_cast<std::size_t>(d_.vertexPass[same[0]])].label ==
+                                         g_[static_cast<std::size_t>(d_.vertexPass[same[1]])].label;
       if (!pairOfOneCrossing) {
         std::string who;
         for (std::size_t w : same) who += (who.empty() ? "" : ", ") + d_.name[w];
@@ -521,7 +528,8 @@ struct ExteriorResult {
   std::vector<int> crossings;      // ascending
 };
 
-std::optional<std::string> findExterior(const GaussCode& g, ExteriorResult* out, std::vector<std::string>* log) {
+std::optional<std::string> findExterior(const GaussCode& g, ExteriorResult* out,
+                                        std::vector<std::string>* log) {
   const std::size_t n = g.size();
   const int k = g.crossingCount();
   std::vector<std::size_t> list;  // exterior knot path list, in insertion order
@@ -529,7 +537,11 @@ std::optional<std::string> findExterior(const GaussCode& g, ExteriorResult* out,
   std::deque<std::size_t> queue;  // passes x^g
   std::vector<int> dsu(static_cast<std::size_t>(k) + 1);
   std::iota(dsu.begin(), dsu.end(), 0);
-  std::function<int(int)> find = [&](int x) { return dsu[static_cast<std::size_t>(x)] == x ? x : dsu[static_cast<std::size_t>(x)] = find(dsu[static_cast<std::size_t>(x)]); };
+  std::function<int(int)> find = [&](int x) {
+    return dsu[static_cast<std::size_t>(x)] == x
+               ? x
+               : dsu[static_cast<std::size_t>(x)] = find(dsu[static_cast<std::size_t>(x)]);
+  };
   std::optional<std::vector<std::size_t>> cycle;
 
   auto joined = [&](std::size_t p) { return std::make_pair(g[p].label, g[p + 1].label); };
@@ -832,7 +844,8 @@ class PaperBuilder {
     int p = 1;
     while (rest.size() > 1) {
       const auto q = take(p);
-      if (!q) return "Algorithm 2: no exterior knot path continues the cycle at crossing " + std::to_string(p);
+      if (!q)
+        return "Algorithm 2: no exterior knot path continues the cycle at crossing " + std::to_string(p);
       if (placed_[static_cast<std::size_t>(*q)]) {
         return "Algorithm 2: the exterior cycle returns to crossing " + std::to_string(*q) + " early";
       }
@@ -956,7 +969,8 @@ class PaperBuilder {
     }
     if (i < slots.size()) {
       const Slot& sl = slots[deepest];
-      return "Algorithm 3 (ring V_" + std::to_string(sl.pl.ring) + ", crossing " + std::to_string(sl.pl.label) +
+      return "Algorithm 3 (ring V_" + std::to_string(sl.pl.ring) + ", crossing " +
+             std::to_string(sl.pl.label) +
              ", Lemma 8): no ε perturbation along ov avoids an unwanted intersection: " + deepestWhy;
     }
     if (trace_) {
@@ -1005,7 +1019,8 @@ class PaperBuilder {
   std::vector<Spec> candidates(const Draft& d, std::size_t s, std::size_t t, const Spec& spec) const {
     std::vector<Spec> out;
     const std::size_t n = g_.size();
-    if (d.vertexPass[s] < 0 || d.vertexPass[s + 1] < 0 || d.vertexPass[t] < 0 || d.vertexPass[t + 1] < 0) return out;
+    if (d.vertexPass[s] < 0 || d.vertexPass[s + 1] < 0 || d.vertexPass[t] < 0 || d.vertexPass[t + 1] < 0)
+      return out;
     const auto ps = static_cast<std::size_t>(d.vertexPass[s]);  // knot path (ps, ps + 1)
     const auto pt = static_cast<std::size_t>(d.vertexPass[t]);
     auto beyond = [&](std::size_t q, std::size_t partner) -> std::optional<std::size_t> {
@@ -1115,14 +1130,15 @@ class PaperBuilder {
       return spec;
     }
     if (depth > g_.size()) return std::nullopt;
-    const std::string which = "the knot paths " + pathName(g_, static_cast<std::size_t>(d->vertexPass[ov->first])) +
-                              " and " + pathName(g_, static_cast<std::size_t>(d->vertexPass[ov->second])) +
-                              " coincide";
+    const std::string which = "the knot paths " +
+                              pathName(g_, static_cast<std::size_t>(d->vertexPass[ov->first])) + " and " +
+                              pathName(g_, static_cast<std::size_t>(d->vertexPass[ov->second])) + " coincide";
     bool any = false;
     std::string extWhy, midWhy;
     for (const Spec& c : candidates(*d, ov->first, ov->second, spec)) {
       if (++*nodes > kSearchBudget) {
-        if (why->empty()) *why = "the search over reroutings gives up after " + std::to_string(kSearchBudget) + " tries";
+        if (why->empty())
+          *why = "the search over reroutings gives up after " + std::to_string(kSearchBudget) + " tries";
         return std::nullopt;
       }
       std::string& kindWhy = c.midpoints > spec.midpoints ? midWhy : extWhy;
@@ -1141,7 +1157,8 @@ class PaperBuilder {
     if (!any && why->empty()) {
       *why = which + "; ";
       if (options_.rerouting == PaperRerouting::Tight) {
-        *why += "the j'/j'' extension points fail (" + (extWhy.empty() ? std::string("none applies") : extWhy) + "); ";
+        *why += "the j'/j'' extension points fail (" +
+                (extWhy.empty() ? std::string("none applies") : extWhy) + "); ";
       }
       *why += "the midpoint vertex fails (" + midWhy + ")";
     }
@@ -1165,7 +1182,8 @@ class PaperBuilder {
     const std::size_t n = g_.size();
     static const double kLambdas[] = {1.0 / 2, 1.0 / 4, 1.0 / 8, 1.0 / 16};
     for (std::size_t e : {std::size_t{0}, n - 1}) {
-      if (std::any_of(spec->moves.begin(), spec->moves.end(), [&](const Move& m) { return m.pass == e; })) continue;
+      if (std::any_of(spec->moves.begin(), spec->moves.end(), [&](const Move& m) { return m.pass == e; }))
+        continue;
       const std::size_t nb = e == 0 ? 1 : n - 2;
       std::string firstWhy;
       bool done = false;
@@ -1203,13 +1221,12 @@ class PaperBuilder {
   const std::vector<std::size_t>& exteriorPaths() const { return exteriorPaths_; }
 
  private:
-
   const GaussCode& g_;
   PaperLayoutOptions options_;
   PaperLayoutTrace* trace_;
   std::vector<Eigen::Vector2d> loc_;  // crossing positions, by label
   std::vector<char> placed_;
-  Draft draft_;                       // the straight drawing while crossings are placed
+  Draft draft_;  // the straight drawing while crossings are placed
   std::vector<std::size_t> exteriorPaths_;
   std::vector<int> exteriorCrossings_;
 };
@@ -1245,9 +1262,10 @@ std::string diagnose(const GaussCode& g, const DiagramEmbedding& e, std::vector<
   std::vector<std::size_t> extra, missing;
   std::set_difference(found.begin(), found.end(), truth.begin(), truth.end(), std::back_inserter(extra));
   std::set_difference(truth.begin(), truth.end(), found.begin(), found.end(), std::back_inserter(missing));
-  std::string s = "Algorithm 1 finds the wrong exterior: it takes " + (extra.empty() ? "nothing extra" : text(extra)) +
-                  " and misses " + (missing.empty() ? "nothing" : text(missing)) +
-                  " (the diagram's exterior knot paths are " + text(truth) + "); the construction then stops at " + why;
+  std::string s = "Algorithm 1 finds the wrong exterior: it takes " +
+                  (extra.empty() ? "nothing extra" : text(extra)) + " and misses " +
+                  (missing.empty() ? "nothing" : text(missing)) + " (the diagram's exterior knot paths are " +
+                  text(truth) + "); the construction then stops at " + why;
   return s;
 }
 
@@ -1288,10 +1306,14 @@ Json placement(const PaperPlacement& p) {
 
 std::string paperRerouteKindName(PaperRerouteKind kind) {
   switch (kind) {
-    case PaperRerouteKind::Extension: return "extension";
-    case PaperRerouteKind::ExtensionPair: return "extension-pair";
-    case PaperRerouteKind::Midpoint: return "midpoint";
-    case PaperRerouteKind::FreeEnd: return "free-end";
+    case PaperRerouteKind::Extension:
+      return "extension";
+    case PaperRerouteKind::ExtensionPair:
+      return "extension-pair";
+    case PaperRerouteKind::Midpoint:
+      return "midpoint";
+    case PaperRerouteKind::FreeEnd:
+      return "free-end";
   }
   return "?";
 }
@@ -1300,7 +1322,8 @@ Result<Diagram> layoutPaper(const GaussCode& code, PaperLayoutTrace* trace) {
   return layoutPaper(code, PaperLayoutOptions{}, trace);
 }
 
-Result<Diagram> layoutPaper(const GaussCode& code, const PaperLayoutOptions& options, PaperLayoutTrace* trace) {
+Result<Diagram> layoutPaper(const GaussCode& code, const PaperLayoutOptions& options,
+                            PaperLayoutTrace* trace) {
   const GaussCode g = code.normalized();
   if (trace) *trace = PaperLayoutTrace{};
   std::vector<Eigen::Vector2d> vertices;
@@ -1319,7 +1342,8 @@ Result<Diagram> layoutPaper(const GaussCode& code, const PaperLayoutOptions& opt
   auto d = certifyDiagram(g, vertices, "paper");
   if (!d.ok()) {
     const std::string msg =
-        "paper layout: the construction passed its exact checks but the certificate rejects it: " + d.error().message;
+        "paper layout: the construction passed its exact checks but the certificate rejects it: " +
+        d.error().message;
     if (trace) trace->failure = msg;
     return Error::internal(msg);
   }

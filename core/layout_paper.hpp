@@ -26,13 +26,13 @@ struct PaperKnotPath {
 // Where Algorithm 2 or 3 put one crossing.
 struct PaperPlacement {
   int label = 0;
-  int ring = 0;                  // 0: exterior crossing on the unit circle; i ≥ 1: ring V_i
-  double radius = 1.0;           // radius of the ring's circle: 1, 1/2, 1/4, …
-  std::vector<int> anchors;      // Algorithm 3: the crossings E_v (ring 1) or of V_{i−1} it joins
-  double sectorFrom = 0.0;       // smallest sector aob holding the anchors: start angle (radians)
-  double sectorSpan = 0.0;       // and its opening angle (radians, counter-clockwise)
+  int ring = 0;              // 0: exterior crossing on the unit circle; i ≥ 1: ring V_i
+  double radius = 1.0;       // radius of the ring's circle: 1, 1/2, 1/4, …
+  std::vector<int> anchors;  // Algorithm 3: the crossings E_v (ring 1) or of V_{i−1} it joins
+  double sectorFrom = 0.0;   // smallest sector aob holding the anchors: start angle (radians)
+  double sectorSpan = 0.0;   // and its opening angle (radians, counter-clockwise)
   Eigen::Vector2d chordMidpoint = Eigen::Vector2d::Zero();  // midpoint of a′b′ (Algorithm 3 step 3)
-  double epsilon = 0.0;          // Lemma 8: shift along ov away from o, in units of `radius`
+  double epsilon = 0.0;  // Lemma 8: shift along ov away from o, in units of `radius`
   Eigen::Vector2d point = Eigen::Vector2d::Zero();  // the position used
 };
 
@@ -55,27 +55,27 @@ struct PaperExtensionPoint {
 // One rerouting step.
 struct PaperReroute {
   PaperRerouteKind kind = PaperRerouteKind::Extension;
-  int a = 0;                            // the crossing pair whose connections overlapped (a = i)
-  int b = 0;                            // (b = j, the crossing that is moved off a vertex)
-  std::vector<std::size_t> paths;       // first passes of the overlapping knot paths
+  int a = 0;                                    // the crossing pair whose connections overlapped (a = i)
+  int b = 0;                                    // (b = j, the crossing that is moved off a vertex)
+  std::vector<std::size_t> paths;               // first passes of the overlapping knot paths
   std::vector<PaperExtensionPoint> extensions;  // Extension, ExtensionPair, FreeEnd
-  std::size_t splitPath = 0;            // Midpoint: first pass of the knot path that is split
-  double epsilon = 0.0;                 // Midpoint: ε (outwards if the path is exterior)
+  std::size_t splitPath = 0;                    // Midpoint: first pass of the knot path that is split
+  double epsilon = 0.0;                         // Midpoint: ε (outwards if the path is exterior)
   Eigen::Vector2d midpoint = Eigen::Vector2d::Zero();  // Midpoint: the inserted vertex
 };
 
 // The intermediate steps of the paper layout (Figs. 3, 5, 6). Filled as far as the
 // construction gets, so a failing code still shows where it stopped.
 struct PaperLayoutTrace {
-  std::vector<std::string> algorithm1Steps;  // Algorithm 1, one line per step (queue, list)
-  std::vector<PaperKnotPath> exteriorPaths;  // Algorithm 1: the exterior knot paths (the cycle)
-  std::vector<int> exteriorCrossings;        // Algorithm 1: the exterior crossings, ascending
-  std::vector<PaperPlacement> exterior;      // Algorithm 2: in placement order around the circle
+  std::vector<std::string> algorithm1Steps;        // Algorithm 1, one line per step (queue, list)
+  std::vector<PaperKnotPath> exteriorPaths;        // Algorithm 1: the exterior knot paths (the cycle)
+  std::vector<int> exteriorCrossings;              // Algorithm 1: the exterior crossings, ascending
+  std::vector<PaperPlacement> exterior;            // Algorithm 2: in placement order around the circle
   std::vector<std::vector<PaperPlacement>> rings;  // Algorithm 3: V_1, V_2, …
   std::vector<Eigen::Vector2d> straightVertices;   // one vertex per pass, before Lemma 9 (Fig. 6)
-  std::vector<PaperReroute> reroutes;        // Lemma 9 and the free ends, in order
-  std::vector<Eigen::Vector2d> vertices;     // the final polyline, string order
-  std::string failure;                       // the failing step and why; empty on success
+  std::vector<PaperReroute> reroutes;              // Lemma 9 and the free ends, in order
+  std::vector<Eigen::Vector2d> vertices;           // the final polyline, string order
+  std::string failure;                             // the failing step and why; empty on success
 };
 
 // How Lemma 9 removes overlapping connections.

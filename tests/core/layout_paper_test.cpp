@@ -71,7 +71,8 @@ TEST(LayoutPaper, DoubleCoinPlacementFollowsAlgorithms2And3) {
     const auto& p = t.exterior[i];
     order.push_back(p.label);
     EXPECT_NEAR(p.point.norm(), 1.0, 1e-12);
-    EXPECT_NEAR(std::remainder(angleOf(p.point) - (kPi - 2 * kPi / 5 * static_cast<double>(i)), 2 * kPi), 0, 1e-12);
+    EXPECT_NEAR(std::remainder(angleOf(p.point) - (kPi - 2 * kPi / 5 * static_cast<double>(i)), 2 * kPi), 0,
+                1e-12);
   }
   EXPECT_EQ(order, (std::vector<int>{1, 6, 5, 4, 7}));
   // Algorithm 3: one ring V_1 = {2, 3, 8} on the circle of radius 1/2 (Fig. 5).
@@ -84,7 +85,8 @@ TEST(LayoutPaper, DoubleCoinPlacementFollowsAlgorithms2And3) {
     EXPECT_EQ(p.radius, 0.5);
     // The chord midpoint of the smallest sector holding the anchors.
     EXPECT_NEAR(p.chordMidpoint.norm(), 0.5 * std::cos(p.sectorSpan / 2), 1e-12);
-    EXPECT_NEAR(std::remainder(angleOf(p.chordMidpoint) - (p.sectorFrom + p.sectorSpan / 2), 2 * kPi), 0, 1e-12);
+    EXPECT_NEAR(std::remainder(angleOf(p.chordMidpoint) - (p.sectorFrom + p.sectorSpan / 2), 2 * kPi), 0,
+                1e-12);
     EXPECT_EQ(p.epsilon, 0.0) << "no perturbation is needed for the double coin";
     EXPECT_EQ(p.point, p.chordMidpoint);
   }
@@ -168,9 +170,11 @@ TEST(LayoutPaper, KinkIsAConstructionFailure) {
   const auto d = layoutPaper(code("1+ 2- 3+ 1- 2+ 4- 4+ 3-"), &t);
   ASSERT_FALSE(d.ok());
   EXPECT_EQ(d.error().kind, ErrorKind::Runtime);
-  EXPECT_EQ(d.error().message,
-            kFails + "the knot path (4-, 4+) joins crossing 4 to itself (a Reidemeister I kink), which no straight "
-                     "segment can draw");
+  EXPECT_EQ(
+      d.error().message,
+      kFails +
+          "the knot path (4-, 4+) joins crossing 4 to itself (a Reidemeister I kink), which no straight "
+          "segment can draw");
   EXPECT_EQ(kFails + t.failure, d.error().message);
 }
 
@@ -192,8 +196,10 @@ TEST(LayoutPaper, Algorithm1CanFindTheWrongExterior) {
   const auto d = layoutPaper(code("1- 2+ 3- 4+ 5- 6+ 4- 7+ 2- 1+ 7- 3+ 6- 5+"), &t);
   ASSERT_FALSE(d.ok());
   EXPECT_EQ(d.error().kind, ErrorKind::Runtime);
-  EXPECT_EQ(d.error().message.rfind(kFails + "Algorithm 1 finds the wrong exterior", 0), 0u) << d.error().message;
-  EXPECT_NE(d.error().message.find("Algorithm 2: crossing 1 is not on the exterior cycle"), std::string::npos);
+  EXPECT_EQ(d.error().message.rfind(kFails + "Algorithm 1 finds the wrong exterior", 0), 0u)
+      << d.error().message;
+  EXPECT_NE(d.error().message.find("Algorithm 2: crossing 1 is not on the exterior cycle"),
+            std::string::npos);
   EXPECT_EQ(t.exteriorCrossings, (std::vector<int>{4, 5, 6}));
 }
 
@@ -211,9 +217,9 @@ TEST(LayoutPaper, TraceAsJson) {
 struct TableCounts {
   int total = 0;
   int handled = 0;
-  int withinTheorem10 = 0;  // handled with at most 2k − 1 segments
+  int withinTheorem10 = 0;              // handled with at most 2k − 1 segments
   std::map<std::string, int> failures;  // by failing step
-  std::array<int, 3> handledAtCut{};     // cut 0, cut k, cut 2k − 1
+  std::array<int, 3> handledAtCut{};    // cut 0, cut k, cut 2k − 1
 };
 
 // Every row of the shared table, cut before its first pass (open_string_gauss), before
@@ -238,8 +244,8 @@ TableCounts runTable(const PaperLayoutOptions& options, bool print) {
         if (d->segmentCount() <= 2 * k - 1) {
           ++c.withinTheorem10;
         } else if (print) {
-          std::cout << "  " << row.at("name") << " cut " << cut << " " << g.toString() << ": " << d->segmentCount()
-                    << " segments\n";
+          std::cout << "  " << row.at("name") << " cut " << cut << " " << g.toString() << ": "
+                    << d->segmentCount() << " segments\n";
         }
         ++c.handledAtCut[cut == 0 ? 0 : cut == k ? 1 : 2];
         continue;
@@ -248,12 +254,16 @@ TableCounts runTable(const PaperLayoutOptions& options, bool print) {
       EXPECT_EQ(d.error().kind, ErrorKind::Runtime) << row.at("name") << " cut " << cut << ": " << m;
       EXPECT_EQ(m.rfind(kFails, 0), 0u) << m;
       std::string step = m.substr(std::min(m.size(), kFails.size()));
-      if (step.rfind("Algorithm 1 finds the wrong exterior", 0) == 0) step = "Algorithm 1 (wrong exterior)";
-      else if (step.rfind("Algorithm 1", 0) == 0) step = "Algorithm 1 (no cycle)";
-      else step = step.substr(0, std::min(step.find_first_of(" :("), step.size())) + " " +
-                  step.substr(std::min(step.find_first_of(" :(") + 1, step.size()), 1);
+      if (step.rfind("Algorithm 1 finds the wrong exterior", 0) == 0)
+        step = "Algorithm 1 (wrong exterior)";
+      else if (step.rfind("Algorithm 1", 0) == 0)
+        step = "Algorithm 1 (no cycle)";
+      else
+        step = step.substr(0, std::min(step.find_first_of(" :("), step.size())) + " " +
+               step.substr(std::min(step.find_first_of(" :(") + 1, step.size()), 1);
       ++c.failures[step];
-      if (print) std::cout << "  " << row.at("name") << " cut " << cut << " " << g.toString() << ": " << m << "\n";
+      if (print)
+        std::cout << "  " << row.at("name") << " cut " << cut << " " << g.toString() << ": " << m << "\n";
     }
   }
   return c;
@@ -261,12 +271,14 @@ TableCounts runTable(const PaperLayoutOptions& options, bool print) {
 
 // Measured on this implementation (see docs/diagrams.md): the counts must not regress.
 TEST(LayoutPaper, SharedTableTight) {
-  if (test::sharedKnotTable().empty()) GTEST_SKIP() << "shared knot table absent (../shared/data/knots_upto10.tsv)";
+  if (test::sharedKnotTable().empty())
+    GTEST_SKIP() << "shared knot table absent (../shared/data/knots_upto10.tsv)";
   // KNOT_PAPER_FAILURES=1 lists every failing code (used for docs/diagrams.md).
   const TableCounts c = runTable({}, std::getenv("KNOT_PAPER_FAILURES") != nullptr);
   std::cout << "paper layout (Lemma 9 tight): " << c.handled << " of " << c.total << " handled, "
-            << c.withinTheorem10 << " within 2k - 1 segments; by cut point (0, k, 2k - 1): " << c.handledAtCut[0]
-            << ", " << c.handledAtCut[1] << ", " << c.handledAtCut[2] << " of 249\n";
+            << c.withinTheorem10
+            << " within 2k - 1 segments; by cut point (0, k, 2k - 1): " << c.handledAtCut[0] << ", "
+            << c.handledAtCut[1] << ", " << c.handledAtCut[2] << " of 249\n";
   for (const auto& [step, n] : c.failures) std::cout << "  fails at " << step << ": " << n << "\n";
   EXPECT_EQ(c.total, 249 * 3);
   EXPECT_GE(c.handled, 618);
@@ -274,7 +286,8 @@ TEST(LayoutPaper, SharedTableTight) {
 }
 
 TEST(LayoutPaper, SharedTableLoose) {
-  if (test::sharedKnotTable().empty()) GTEST_SKIP() << "shared knot table absent (../shared/data/knots_upto10.tsv)";
+  if (test::sharedKnotTable().empty())
+    GTEST_SKIP() << "shared knot table absent (../shared/data/knots_upto10.tsv)";
   PaperLayoutOptions o;
   o.rerouting = PaperRerouting::Loose;
   const TableCounts c = runTable(o, false);
