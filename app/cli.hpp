@@ -68,6 +68,7 @@ int cmdInfo(ArgList& args);
 int cmdList(ArgList& args);
 int cmdWeave(ArgList& args);
 int cmdJoin(ArgList& args);
+int cmdAnimate(ArgList& args);
 int cmdEncode(ArgList& args);
 int cmdRun(ArgList& args);      // app/cmd_run.cpp
 int cmdCheck(ArgList& args);    // app/cmd_run.cpp

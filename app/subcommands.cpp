@@ -46,6 +46,35 @@ const std::vector<Subcommand>& subcommands() {
        "  --layout M   the layout ALIGN starts from: balanced (default) or paper\n"
        "  --json       machine-readable output (docs/json.md)\n",
        cmdWeave},
+      {"animate", "render an animation of a knot (orbit, elevation, zoom, keys) to MP4, GIF, WebM or PNG frames",
+       "usage: knotbench animate KNOT --motion orbit -o out.mp4 [-o more.gif ...] [--frames N|A-B]\n"
+       "                         [--fps F] [--duration S] [--size WxH] [--progress=auto|bar|json|none]\n"
+       "\n"
+       "Renders the knot's certified lift (paper §3) while the camera moves, sampling\n"
+       "t = n / fps, and encodes in process. Outputs: .mp4 (H.264, even sizes), .gif,\n"
+       ".webm (VP9) or a PNG template such as 'frames/%04d.png'; written atomically.\n"
+       "  --motion M        orbit (default), elevation, zoom, keys, still\n"
+       "  --frames N|A-B    N frames, or only frames A..B of the whole animation (split renders)\n"
+       "  --fps F           frames per second (default 30)\n"
+       "  --duration S      seconds (default 4, or the motion's own length)\n"
+       "  --easing E        linear (default), ease-in, ease-out, ease-in-out\n"
+       "  --loop, --no-loop whether the last frame leads back to the first (full orbits loop)\n"
+       "  --angle DEG       orbit: degrees to turn (default 360)\n"
+       "  --elevation-to D  orbit: rise or sink to this elevation;  --zoom F  orbit: zoom by F\n"
+       "  --from D --to D   elevation: the sweep (default 10 to 80)\n"
+       "  --factor F        zoom: distance factor (default 0.5 = twice as close)\n"
+       "  --key T:AZ:EL[:DIST]  keys: a camera key (repeat); --interpolation smooth|linear\n"
+       "  --caption T:TEXT  a named keyframe at T seconds, drawn as a caption (repeat)\n"
+       "  --no-captions     do not draw captions\n"
+       "  --size WxH        image size (default 1280x720)\n"
+       "  --azimuth DEG --elevation DEG  the starting camera direction (default -60, 35)\n"
+       "  --samples N       MSAA samples (default 4)   --background RRGGBB\n"
+       "  --layout balanced|paper   --cut N   --smooth   --spheres   --no-fingers   --no-grid\n"
+       "  --crf N           H.264 quality (default 18)\n"
+       "  --progress MODE   auto: a bar if stderr is a terminal; json: one JSON line per frame\n"
+       "Ctrl-C stops between frames and leaves no partial video. Exit 0 ok, 2 usage, 3 runtime.\n"
+       "See docs/animation.md.\n",
+       cmdAnimate},
       {"join", "join the MP4/WebM parts of a split animation render without re-encoding",
        "usage: knotbench join PART... -o OUT.mp4\n"
        "\n"

@@ -1,9 +1,8 @@
 #include "render/png_sequence.hpp"
 
-#include <png.h>
-
-#include <cstdio>
 #include <filesystem>
+
+#include "render/image.hpp"
 
 namespace knot::render {
 
@@ -11,43 +10,6 @@ using core::Error;
 using core::Result;
 
 namespace {
-
-// Encodes one RGBA frame into an open file; false on any libpng error.
-bool encodePngTo(std::FILE* fp, const FrameView& f) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  if (!png) return false;
-  png_infop info = png_create_info_struct(png);
-  if (!info || setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return false;
-  }
-  png_init_io(png, fp);
-  png_set_compression_level(png, 6);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(f.width), static_cast<png_uint_32>(f.height), 8,
-               PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  for (int y = 0; y < f.height; ++y) png_write_row(png, const_cast<png_bytep>(f.rgba + std::size_t(y) * f.width * 4));
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return true;
-}
-
-// Interim PNG writer (libpng, fixed compression, no timestamps), written atomically;
-// replaced by the renderer's writePng once render/image.hpp is on main.
-Result<bool> writePngFile(const FrameView& f, const std::string& path) {
-  auto tmp = makeTempPathBeside(path);
-  if (!tmp) return tmp.error();
-  std::FILE* fp = std::fopen(tmp->c_str(), "wb");
-  bool ok = fp && encodePngTo(fp, f);
-  if (fp && std::fclose(fp) != 0) ok = false;
-  std::error_code ec;
-  if (ok) std::filesystem::rename(*tmp, path, ec);
-  if (!ok || ec) {
-    std::filesystem::remove(*tmp, ec);
-    return Error::runtime("cannot write '" + path + "'");
-  }
-  return true;
-}
 
 class PngSequenceWriter : public VideoWriter {
  public:
@@ -58,7 +20,12 @@ class PngSequenceWriter : public VideoWriter {
       return Error::internal("VideoWriter::write(): frame size differs from the output's");
     auto name = expandFrameTemplate(path_, frameNumber);
     if (!name) return name.error();
-    auto ok = writePngFile(f, *name);
+    // The renderer's PNG writer: deterministic bytes, written atomically.
+    Image image;
+    image.width = f.width;
+    image.height = f.height;
+    image.rgba.assign(f.rgba, f.rgba + std::size_t(f.width) * f.height * 4);
+    auto ok = writePng(image, *name);
     if (!ok) return ok;
     files_.push_back(*name);
     ++frames_;

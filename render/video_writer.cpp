@@ -1,6 +1,7 @@
 #include "render/video_writer.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -129,6 +130,10 @@ Result<std::string> makeTempPathBeside(const std::string& path) {
   buf.push_back('\0');
   const int fd = mkstemp(buf.data());
   if (fd < 0) return Error::runtime("cannot write '" + path + "': " + std::strerror(errno));
+  // mkstemp makes the file private (0600); the final file gets the usual 0666 & ~umask.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
   ::close(fd);
   return std::string(buf.data());
 }

@@ -1,0 +1,68 @@
+#include "app/animate_render.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/camera_pose.hpp"
+
+namespace knot::app {
+
+using core::Error;
+using core::Result;
+
+Result<AnimationPlan> planForScene(const AnimateOptions& options, const render::Scene& scene,
+                                   const core::CameraPose& start, double aspect, bool fit) {
+  core::CameraPose base = start;
+  const Eigen::AlignedBox3d box = render::sceneBounds(scene);
+  if (fit && !box.isEmpty()) {
+    base.target = box.center();
+    base.distance = 1;
+  }
+  auto plan = planAnimation(options, base);
+  if (!plan || !fit || box.isEmpty()) return plan;
+  // The distance that fits every sampled direction of the whole timeline. Paths that
+  // change the distance (zoom, keys) scale from it.
+  const core::Timeline& tl = plan->timeline;
+  const int samples = std::min(tl.frameCount, 97);
+  double need = 0;
+  for (int i = 0; i < samples; ++i) {
+    const int n = samples > 1 ? static_cast<int>(std::lround(double(i) * (tl.frameCount - 1) / (samples - 1))) : 0;
+    core::CameraPose p = plan->camera.poseAt(tl, tl.at(n));
+    // Only the direction counts here; the distance the paths give is relative to 1.
+    need = std::max(need, render::fitDistance(scene, p, aspect) / p.distance);
+  }
+  base.distance = need;
+  return planAnimation(options, base);
+}
+
+render::Camera frameCamera(const AnimationPlan& plan, const core::FrameTime& ft, const AnimationLook& look) {
+  return render::cameraFromPose(plan.camera.poseAt(plan.timeline, ft), look.projection, look.orthoHeight);
+}
+
+render::Scene frameScene(const render::Scene& scene, const AnimationPlan& plan, const core::FrameTime& ft,
+                         const render::Camera& camera, const AnimationLook& look) {
+  render::Scene s = scene;
+  if (!look.captions) return s;
+  const std::string caption = plan.timeline.captionAt(ft.t);
+  if (caption.empty()) return s;
+  const int w = look.settings.width, h = look.settings.height;
+  const float px = look.captionPixels > 0 ? look.captionPixels : std::max(12.0f, h / 20.0f);
+  render::LabelsNode labels;
+  labels.labels.push_back(render::screenLabel(camera, w, h, w / 2.0, h - 1.6 * px, caption, px));
+  s.root.add(render::makeNode("caption", labels));
+  return s;
+}
+
+FrameSource renderedFrames(render::Renderer& renderer, const render::Scene& scene, const AnimationPlan& plan,
+                           const AnimationLook& look) {
+  return [&renderer, &scene, plan, look](const core::FrameTime& ft) -> Result<std::vector<std::uint8_t>> {
+    if (plan.motion)
+      return Error::input("this motion moves the string; its frames need the motion's own scene builder");
+    const render::Camera camera = frameCamera(plan, ft, look);
+    auto image = renderer.render(frameScene(scene, plan, ft, camera, look), camera, look.settings);
+    if (!image) return image.error();
+    return std::move(image).value().rgba;
+  };
+}
+
+}  // namespace knot::app
