@@ -313,12 +313,20 @@ class YuvVideoWriter : public VideoWriter {
     if (!sws_) return Error::runtime(std::string(what) + " '" + path_ + "': cannot create the colour converter");
     const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
     sws_setColorspaceDetails(sws_, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+    rgba_ = av_frame_alloc();
+    if (!rgba_) return Error::runtime(std::string(what) + ": out of memory");
+    rgba_->format = AV_PIX_FMT_RGBA;
+    rgba_->width = o_.width;
+    rgba_->height = o_.height + 1;  // one spare row of zeros below the picture
+    if (av_frame_get_buffer(rgba_, 64) < 0) return Error::runtime(std::string(what) + ": out of memory");
+    std::memset(rgba_->buf[0]->data, 0, rgba_->buf[0]->size);
     frame_ = av_frame_alloc();
     if (!frame_) return Error::runtime(std::string(what) + ": out of memory");
     frame_->format = AV_PIX_FMT_YUV420P;
     frame_->width = o_.width;
     frame_->height = o_.height;
     if (av_frame_get_buffer(frame_, 0) < 0) return Error::runtime(std::string(what) + ": out of memory");
+    for (int i = 0; i < AV_NUM_DATA_POINTERS && frame_->buf[i]; ++i) std::memset(frame_->buf[i]->data, 0, frame_->buf[i]->size);
     open_ = true;
     return true;
   }
@@ -329,9 +337,13 @@ class YuvVideoWriter : public VideoWriter {
     auto ok = checkFrame(f, o_, path_);
     if (!ok) return ok;
     if (av_frame_make_writable(frame_) < 0) return Error::runtime(std::string(what) + ": out of memory");
-    const std::uint8_t* src[1] = {f.rgba};
-    const int srcStride[1] = {4 * f.width};
-    sws_scale(sws_, src, srcStride, 0, f.height, frame_->data, frame_->linesize);
+    // swscale may read a little past the end of each input row, so the frame is copied
+    // into a padded buffer whose padding stays zero: the output never depends on whatever
+    // memory follows the caller's pixels.
+    for (int y = 0; y < f.height; ++y)
+      std::memcpy(rgba_->data[0] + std::size_t(y) * rgba_->linesize[0], f.rgba + std::size_t(y) * f.width * 4,
+                  std::size_t(f.width) * 4);
+    sws_scale(sws_, rgba_->data, rgba_->linesize, 0, f.height, frame_->data, frame_->linesize);
     auto sent = out_.send(frame_, what);
     if (!sent) {
       abort();
@@ -366,12 +378,14 @@ class YuvVideoWriter : public VideoWriter {
     if (sws_) sws_freeContext(sws_);
     sws_ = nullptr;
     if (frame_) av_frame_free(&frame_);
+    if (rgba_) av_frame_free(&rgba_);
   }
 
   VideoOptions o_;
   AvOutput out_;
   SwsContext* sws_ = nullptr;
   AVFrame* frame_ = nullptr;
+  AVFrame* rgba_ = nullptr;  // padded copy of the input frame
   bool open_ = false;
 };
 

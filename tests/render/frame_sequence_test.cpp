@@ -87,3 +87,4 @@ TEST(FrameSequence, AGapIsAnError) {
   EXPECT_EQ(n.error().message, "frame 3 (" + dir + "/0003.png) is missing from the sequence 0-5");
   EXPECT_FALSE(fs::exists(dir + "/x.mp4"));
 }
+
