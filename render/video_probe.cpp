@@ -1,5 +1,6 @@
 #include "render/video_probe.hpp"
 
+#include <cstring>
 #include <functional>
 
 extern "C" {
@@ -109,6 +110,15 @@ Result<std::vector<std::vector<std::uint8_t>>> decodeVideoFrames(const std::stri
   std::vector<std::vector<std::uint8_t>> frames;
   SwsContext* sws = nullptr;
   auto r = decodeAll(path, [&](const AVFrame& f) {
+    std::vector<std::uint8_t> rgba(std::size_t(f.width) * f.height * 4);
+    if (f.format == AV_PIX_FMT_RGBA) {
+      // Already RGBA (PNG): copy the rows exactly.
+      for (int y = 0; y < f.height; ++y)
+        std::memcpy(rgba.data() + std::size_t(y) * f.width * 4, f.data[0] + std::size_t(y) * f.linesize[0],
+                    std::size_t(f.width) * 4);
+      frames.push_back(std::move(rgba));
+      return maxFrames < 0 || static_cast<int>(frames.size()) < maxFrames;
+    }
     sws = sws_getCachedContext(sws, f.width, f.height, static_cast<AVPixelFormat>(f.format), f.width, f.height,
                                AV_PIX_FMT_RGBA, SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT, nullptr,
                                nullptr, nullptr);
@@ -117,7 +127,6 @@ Result<std::vector<std::vector<std::uint8_t>>> decodeVideoFrames(const std::stri
       const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
       sws_setColorspaceDetails(sws, bt709, f.color_range == AVCOL_RANGE_JPEG, bt709, 1, 0, 1 << 16, 1 << 16);
     }
-    std::vector<std::uint8_t> rgba(std::size_t(f.width) * f.height * 4);
     std::uint8_t* dst[1] = {rgba.data()};
     const int dstStride[1] = {4 * f.width};
     sws_scale(sws, f.data, f.linesize, 0, f.height, dst, dstStride);
