@@ -170,6 +170,8 @@ int cmdAnimate(ArgList& args) {
   if (const std::string err = readArgs(args, a); !err.empty()) return reportUsage("animate: " + err);
   for (const std::string& o : a.outputs)
     if (auto kind = render::videoKindForPath(o); !kind) return reportError(kind.error());
+  // Motion, parameters and frame range are checked before any layout or rendering.
+  if (auto early = planAnimation(a.options, core::CameraPose{}); !early) return reportError(early.error());
   auto knot = core::resolveKnot(a.knot, a.cut);
   if (!knot) return reportError(knot.error(), a.knot);
   // The certified diagram and its lift (paper §3): nothing uncertified is drawn.
