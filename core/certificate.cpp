@@ -347,7 +347,9 @@ DiagramQuality measureQuality(const std::vector<Eigen::Vector2d>& v, const Polyl
                                        std::max(v[i].x(), v[i + 1].x()), std::max(v[i].y(), v[i + 1].y())),
                           i);
   }
-  double r = diameter / std::sqrt(static_cast<double>(v.size()));
+  // Start near the spacing of n points on a curve of that size: few candidates, and
+  // usually a hit within a couple of rounds.
+  double r = diameter / static_cast<double>(v.size());
   double best = std::numeric_limits<double>::infinity();
   while (true) {
     std::vector<VBox> vertBoxes;
