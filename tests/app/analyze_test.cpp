@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include "core/certificate.hpp"
 #include "core/gauss_parser.hpp"
 #include "core/lift.hpp"
@@ -66,10 +68,76 @@ TEST(AnalyzeCli, AMissingLayoutIsARuntimeError) {
   EXPECT_TRUE(has(r.err, "knotbench: error: the balanced layout is not part of this build yet")) << r.err;
 }
 
+TEST(AnalyzeCli, PaperLayoutOfTheDoubleCoinUsesFifteenSegments) {
+  // Fig. 6: the paper layout of the double-coin code uses 15 segments, 2k − 1 for k = 8.
+  auto t = runKnotbench("analyze double-coin-paper --layout paper");
+  ASSERT_EQ(t.exitCode, 0) << t.err;
+  EXPECT_TRUE(has(t.out, "code:         1+ 2- 3+ 4- 5+ 6- 2+ 7- 4+ 8- 6+ 1- 7+ 3- 8+ 5-\n")) << t.out;
+  EXPECT_TRUE(has(t.out, "layout:       paper, 15 segments, certified\n")) << t.out;
+  EXPECT_TRUE(has(t.out, "lift:         polygonal (Theorem 11), 16 vertices, certified\n")) << t.out;
+  EXPECT_TRUE(has(t.out, "segments:     15 used; bounds 6 .. 15 (Theorem 10), within\n")) << t.out;
+  EXPECT_TRUE(has(t.out, "fingers:      16 to immobilise; bounds 7 .. 16 (Corollary 1), within\n")) << t.out;
+  EXPECT_TRUE(has(t.out, "folding:      45 links and 46 fixed fingers (Theorem 12), 16 sliding fingers (Theorem 15)\n"))
+      << t.out;
+}
+
+TEST(AnalyzeCli, PaperLayoutJson) {
+  auto r = runKnotbench("analyze figure-eight --layout paper --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const char* key : {"\"name\": \"4_1\"", "\"code\": \"1+ 2- 3+ 1- 4+ 3- 2+ 4-\"", "\"crossings\": 4",
+                          "\"cut\": 0", "\"method\": \"paper\"", "\"segments\": 7,", "\"certified\": true",
+                          "\"min_crossing_angle_deg\": ", "\"min_clearance\": ", "\"method\": \"polygonal\"",
+                          "\"segments_lower\": 5,", "\"segments_upper\": 7,", "\"fingers_lower\": 6,",
+                          "\"fingers_upper\": 8,", "\"fold_links\": 21,", "\"fold_fingers\": 22,",
+                          "\"sliding_fingers\": 8", "\"fingers\": 8,", "\"segments_within_bounds\": true",
+                          "\"fingers_within_bounds\": true", "\"weaving\": {"}) {
+    EXPECT_TRUE(has(r.out, key)) << key << "\n" << r.out;
+  }
+  EXPECT_FALSE(has(r.out, "\"certified\": false")) << r.out;
+  // Keys in the documented order.
+  EXPECT_LT(r.out.find("\"input\""), r.out.find("\"layout\""));
+  EXPECT_LT(r.out.find("\"layout\""), r.out.find("\"lift\""));
+  EXPECT_LT(r.out.find("\"lift\""), r.out.find("\"bounds\""));
+  EXPECT_LT(r.out.find("\"bounds\""), r.out.find("\"used\""));
+  EXPECT_LT(r.out.find("\"used\""), r.out.find("\"weaving\""));
+}
+
 TEST(AnalyzeCli, HelpNamesTheOptions) {
   auto r = runKnotbench("analyze --help");
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(has(r.out, "--layout M")) << r.out;
+}
+
+// Every row of the shared table, cut at its first pass and two other cut points: the
+// paper layout either succeeds, with a certified layout and lift, or says that the
+// construction fails for the code (a runtime error); a certificate or lift failure (an
+// internal error) is a bug.
+TEST(AnalyzeTable, PaperLayoutOnEveryRow) {
+  const auto rows = knot::test::sharedKnotTable();
+  if (rows.empty()) GTEST_SKIP() << "shared knot table not found (../shared/data/knots_upto10.tsv)";
+  int total = 0, laidOut = 0;
+  for (const auto& row : rows) {
+    const std::string closed = row.at("gauss_over_plus");
+    const std::size_t passes = 2 * static_cast<std::size_t>(std::stoi(row.at("crossings")));
+    for (std::size_t cut : {std::size_t(0), passes / 3, 2 * passes / 3}) {
+      auto parsed = core::parseKnotCode(closed, cut);
+      ASSERT_TRUE(parsed.ok()) << row.at("name");
+      ++total;
+      auto r = analyzeCode(parsed->open, "paper");
+      if (!r.ok()) {
+        EXPECT_EQ(r.error().kind, core::ErrorKind::Runtime) << row.at("name") << " cut " << cut << ": " << r.error().message;
+        EXPECT_EQ(r.error().message.rfind("paper layout:", 0), 0u) << r.error().message;
+        continue;
+      }
+      ++laidOut;
+      EXPECT_TRUE(r->diagram.certified && r->lift.certified);
+      EXPECT_GE(r->used.segments, r->bounds.segmentsLower) << row.at("name");
+    }
+  }
+  EXPECT_EQ(total, 747);
+  // 581 when this test was written (cuts 0, N/3, 2N/3); a drop is a regression.
+  EXPECT_GE(laidOut, 581) << laidOut << " of " << total;
+  std::cout << "[ info ] paper layout: " << laidOut << " of " << total << " cut codes\n";
 }
 
 }  // namespace
