@@ -271,38 +271,11 @@ double toSiteParam(const Rational& t) {
   return d;
 }
 
-// A crossing visit as the quality figures see it: a pass inside a segment within
-// rounding of one of its ends (as in layouts that mean to put the crossing at that
-// vertex) counts as at that vertex.
-struct StrandAt {
-  std::vector<std::size_t> vertices;  // vertices the crossing is at (none, or one)
-  std::vector<std::size_t> segments;  // the strand's segments through the crossing
-  std::vector<Eigen::Vector2d> rays;  // the strand's directions away from the crossing
-};
-
-StrandAt strandAt(const std::vector<Eigen::Vector2d>& v, const Visit& x, double tol) {
-  std::size_t m = x.seg;
-  bool atVertex = x.atVertex();
-  if (!atVertex) {
-    const double len = (v[x.seg + 1] - v[x.seg]).norm(), t = CGAL::to_double(x.t);
-    if (t * len <= tol && x.seg > 0) {
-      atVertex = true;
-    } else if ((1 - t) * len <= tol && x.seg + 2 < v.size()) {
-      atVertex = true;
-      m = x.seg + 1;
-    }
-  }
-  StrandAt s;
-  if (atVertex) {
-    s.vertices = {m};
-    s.segments = {m - 1, m};
-    s.rays = {v[m - 1] - v[m], v[m + 1] - v[m]};
-  } else {
-    s.segments = {x.seg};
-    const Eigen::Vector2d d = v[x.seg + 1] - v[x.seg];
-    s.rays = {d, -d};
-  }
-  return s;
+// The rays (directions away from the point) of the strand at a visit.
+std::vector<Eigen::Vector2d> strandRays(const std::vector<Eigen::Vector2d>& v, const Visit& x) {
+  if (x.atVertex()) return {v[x.seg - 1] - v[x.seg], v[x.seg + 1] - v[x.seg]};
+  const Eigen::Vector2d d = v[x.seg + 1] - v[x.seg];
+  return {d, -d};
 }
 
 double angleDeg(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -321,6 +294,15 @@ double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, 
 DiagramQuality measureQuality(const std::vector<Eigen::Vector2d>& v, const PolylineCrossings& c) {
   DiagramQuality q;
   q.segments = v.size() - 1;
+  double minAngle = 90.0;
+  for (std::size_t k = 0; k < c.visits.size(); ++k) {
+    const std::size_t l = c.partner[k];
+    if (l < k) continue;
+    for (const auto& a : strandRays(v, c.visits[k])) {
+      for (const auto& b : strandRays(v, c.visits[l])) minAngle = std::min(minAngle, angleDeg(a, b));
+    }
+  }
+  q.minCrossingAngleDeg = c.visits.empty() ? 90.0 : minAngle;
 
   // Diameter: the largest distance between convex-hull vertices.
   std::vector<Kernel::Point_2> pts = toPoints(v), hull;
@@ -331,32 +313,24 @@ DiagramQuality measureQuality(const std::vector<Eigen::Vector2d>& v, const Polyl
       diameter = std::max(diameter, std::sqrt(CGAL::to_double(CGAL::squared_distance(hull[i], hull[j]))));
     }
   }
-  const double tol = 1e-12 * diameter;
-
-  // Crossing angles, and the segments a vertex may touch beyond its own two: the other
-  // strand's at a crossing placed at that vertex.
-  double minAngle = 90.0;
-  std::map<std::size_t, std::vector<std::size_t>> crossingSegments;
-  for (std::size_t k = 0; k < c.visits.size(); ++k) {
-    const std::size_t l = c.partner[k];
-    if (l < k) continue;
-    const StrandAt a = strandAt(v, c.visits[k], tol), b = strandAt(v, c.visits[l], tol);
-    for (const auto& ra : a.rays) {
-      for (const auto& rb : b.rays) minAngle = std::min(minAngle, angleDeg(ra, rb));
-    }
-    for (std::size_t m : a.vertices) {
-      auto& e = crossingSegments[m];
-      e.insert(e.end(), b.segments.begin(), b.segments.end());
-    }
-    for (std::size_t m : b.vertices) {
-      auto& e = crossingSegments[m];
-      e.insert(e.end(), a.segments.begin(), a.segments.end());
-    }
-  }
-  q.minCrossingAngleDeg = c.visits.empty() ? 90.0 : minAngle;
   if (v.size() < 3 || diameter <= 0) {
     q.minClearance = 1.0;
     return q;
+  }
+
+  // Segments a vertex is allowed to touch: its own two, and the other strand's at a
+  // crossing placed at that vertex.
+  std::map<std::size_t, std::vector<std::size_t>> crossingSegments;
+  for (std::size_t k = 0; k < c.visits.size(); ++k) {
+    if (!c.visits[k].atVertex()) continue;
+    const Visit& o = c.visits[c.partner[k]];
+    auto& s = crossingSegments[c.visits[k].seg];
+    if (o.atVertex()) {
+      s.push_back(o.seg - 1);
+      s.push_back(o.seg);
+    } else {
+      s.push_back(o.seg);
+    }
   }
   auto excluded = [&](std::size_t vert, std::size_t seg) {
     if (seg == vert || seg + 1 == vert) return true;

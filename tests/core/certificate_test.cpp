@@ -89,20 +89,6 @@ TEST(Certificate, AcceptsCrossingAtAVertex) {
   EXPECT_EQ(d->passes[1].segment, 3u);
 }
 
-TEST(Certificate, QualityTreatsACrossingWithinRoundingOfAVertexAsAtIt) {
-  // Vertex 3 1e-17 above segment 0: exactly, the crossing lies inside segment 3 right
-  // after the vertex; for the quality figures it is the crossing at vertex 3.
-  auto exact = certifyDiagram(code("1+ 1-"), poly({{0, 0}, {4, 0}, {4, 2}, {2, 0}, {1, -2}}), "hand");
-  auto near = certifyDiagram(code("1+ 1-"), poly({{0, 0}, {4, 0}, {4, 2}, {2, 1e-17}, {1, -2}}), "hand");
-  ASSERT_TRUE(exact.ok() && near.ok());
-  EXPECT_FALSE(near->passes[1].atVertex());
-  EXPECT_EQ(near->passes[1].segment, 3u);
-  EXPECT_LT(near->passes[1].t, 1e-15);
-  EXPECT_NEAR(near->quality.minClearance, exact->quality.minClearance, 1e-12);
-  EXPECT_NEAR(near->quality.minCrossingAngleDeg, exact->quality.minCrossingAngleDeg, 1e-9);
-  EXPECT_GT(near->quality.minClearance, 0.1);
-}
-
 TEST(Certificate, AcceptsCrossingAtASharedVertex) {
   // Vertices 1 and 4 coincide; the strands interleave around the point.
   auto d = certifyDiagram(code("1+ 1-"), poly({{-2, 0}, {0, 0}, {2, 1}, {1, -2}, {0, 0}, {-1, 2}}), "hand");
