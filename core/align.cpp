@@ -46,30 +46,20 @@ std::size_t removalPass(const GaussCode& code, int label, WeaveEnd end) {
 }
 
 // The longest start of the sequence (in removal order) whose stretch of string does not
-// cross itself: a straight line cannot. Lemma 17 says labels do not repeat in a sequence;
-// the stretch between its passes may still hold both passes of one of its labels.
+// cross itself (stretchIsSimple): a straight line cannot.
 Stretch sequenceStretch(const WeaveResult& w, int seq) {
   Stretch s;
   const auto& labels = w.sequences[static_cast<std::size_t>(seq)];
-  std::size_t lo = removalPass(w.code, labels[0], w.end), hi = lo;
-  s.lo = s.hi = lo;
-  s.aligned.push_back(labels[0]);
-  for (std::size_t j = 1; j < labels.size(); ++j) {
-    const std::size_t p = removalPass(w.code, labels[j], w.end);
-    const std::size_t nlo = std::min(lo, p), nhi = std::max(hi, p);
-    std::map<int, int> count;
-    bool simple = true;
-    for (std::size_t i = nlo; i <= nhi && simple; ++i) simple = ++count[w.code[i].label] < 2;
-    if (!simple) {
-      s.unaligned.assign(labels.begin() + static_cast<long>(j), labels.end());
-      break;
-    }
-    lo = nlo;
-    hi = nhi;
-    s.aligned.push_back(labels[j]);
+  std::size_t j = 1;
+  while (j < labels.size() && stretchIsSimple(w.code, std::vector<int>(labels.begin(), labels.begin() + static_cast<long>(j) + 1), w.end)) ++j;
+  s.aligned.assign(labels.begin(), labels.begin() + static_cast<long>(j));
+  s.unaligned.assign(labels.begin() + static_cast<long>(j), labels.end());
+  s.lo = w.code.size();
+  for (int l : s.aligned) {
+    const std::size_t p = removalPass(w.code, l, w.end);
+    s.lo = std::min(s.lo, p);
+    s.hi = std::max(s.hi, p);
   }
-  s.lo = lo;
-  s.hi = hi;
   return s;
 }
 
@@ -225,7 +215,7 @@ Candidate projectOntoChord(const Diagram& d, const Stretch& s) {
 // polygon). The diagram is the image of its segments under this homeomorphism.
 class Straightener {
  public:
-  Straightener(const Diagram& d, const Stretch& s) : d_(d), s_(s) {}
+  Straightener(const Diagram& d, const Stretch& s, double penalty) : d_(d), s_(s), penalty_(penalty) {}
 
   Result<Candidate> run() {
     buildPolyline();
@@ -314,6 +304,20 @@ class Straightener {
   // the triangles and the midpoints of the edges crossed, to the midpoint of a frame edge.
   Result<std::vector<KPoint>> route(VH from) {
     const auto tag = tags();
+    // Vertices already on the chord (the stretch, the other extension): a route that runs
+    // along them would leave pockets between them that the straight chord flattens.
+    std::set<const void*> onChord;
+    for (const auto& [k, t] : tag) {
+      if (t & (kStretch | kExt)) {
+        onChord.insert(k.first);
+        onChord.insert(k.second);
+      }
+    }
+    auto touchesChord = [&](FH f) {
+      for (int i = 0; i < 3; ++i)
+        if (onChord.count(&*f->vertex(i))) return true;
+      return false;
+    };
     std::unordered_map<const void*, int> index;
     std::vector<FH> faces;
     for (auto f = ct_.finite_faces_begin(); f != ct_.finite_faces_end(); ++f) {
@@ -356,7 +360,7 @@ class Straightener {
         auto it = tag.find(key(f->vertex(Ct::ccw(e)), f->vertex(Ct::cw(e))));
         const int t = it == tag.end() ? 0 : it->second;
         if (t & (kStretch | kExt)) continue;
-        const double w = (t & kString) ? 1.0 : 1e-3;
+        const double w = ((t & kString) ? 1.0 : 1e-3) + (touchesChord(g) ? penalty_ : 0.0);
         const int gi = index[&*g];
         if (dv + w < dist[static_cast<std::size_t>(gi)]) {
           dist[static_cast<std::size_t>(gi)] = dv + w;
@@ -409,11 +413,23 @@ class Straightener {
       std::unordered_map<const void*, long> pos;
       for (std::size_t i = 0; i < c.size(); ++i) pos[&*c[i]] = static_cast<long>(i);
       std::optional<KPoint> split;
+      auto bad = [&](VH a, VH b) {
+        auto pa = pos.find(&*a), pb = pos.find(&*b);
+        return pa != pos.end() && pb != pos.end() && std::labs(pa->second - pb->second) != 1;
+      };
       for (auto e = ct_.finite_edges_begin(); e != ct_.finite_edges_end() && !split; ++e) {
         const VH a = e->first->vertex(Ct::ccw(e->second)), b = e->first->vertex(Ct::cw(e->second));
-        auto pa = pos.find(&*a), pb = pos.find(&*b);
-        if (pa == pos.end() || pb == pos.end() || std::labs(pa->second - pb->second) == 1) continue;
-        split = CGAL::midpoint(a->point(), b->point());
+        if (bad(a, b)) split = CGAL::midpoint(a->point(), b->point());
+      }
+      // The string's own pieces too, as the constraints list them.
+      for (std::size_t i = 0; i < strCids_.size() && !split; ++i) {
+        VH prev;
+        for (auto it = ct_.vertices_in_constraint_begin(strCids_[i]); it != ct_.vertices_in_constraint_end(strCids_[i]) && !split; ++it) {
+          if (prev != VH() && bad(prev, *it)) {
+            split = CGAL::midpoint(prev->point(), (*it)->point());
+          }
+          prev = *it;
+        }
       }
       if (!split) return std::nullopt;
       ct_.insert(*split);
@@ -493,6 +509,10 @@ class Straightener {
         if (fi >= 0) pos[static_cast<std::size_t>(i)] = x.row(fi).transpose();
       }
     }
+    for (int i = 0; i < n; ++i) {
+      if (freeIndex[static_cast<std::size_t>(i)] >= 0 && std::abs(pos[static_cast<std::size_t>(i)].y()) < 1e-13 * R)
+        return Error::internal("align: the straightening flattened a vertex onto the chord");
+    }
     for (auto f = ct_.finite_faces_begin(); f != ct_.finite_faces_end(); ++f) {
       const Eigen::Vector2d a = pos[static_cast<std::size_t>(f->vertex(0)->info())],
                             b = pos[static_cast<std::size_t>(f->vertex(1)->info())],
@@ -518,6 +538,7 @@ class Straightener {
 
   const Diagram& d_;
   const Stretch& s_;
+  double penalty_ = 5;  // extra cost of a route through a triangle touching the chord
   std::vector<KPoint> ev_;  // the string with the stretch's two ends inserted
   std::size_t iB_ = 0, iBp_ = 0;
   std::vector<KPoint> frame_;
@@ -590,8 +611,13 @@ Result<AlignedDiagram> alignDiagram(const Diagram& diagram, const WeaveResult& w
     }
   }
   if (!result) {
-    Straightener st(diagram, s);
-    auto c = st.run();
+    // Routes that keep further from the chord if the first one leaves a pocket that the
+    // barycentric map flattens.
+    Result<Candidate> c = Error::internal("align: no straightening attempted");
+    for (double penalty : {5.0, 50.0, 0.5, 500.0}) {
+      c = Straightener(diagram, s, penalty).run();
+      if (c) break;
+    }
     if (!c) return c.error();
     cand = std::move(c.value());
     auto r = certifyCandidate(weave.code, cand, s);

@@ -61,6 +61,21 @@ bool WarpCheck::layable() const {
   return true;
 }
 
+bool stretchIsSimple(const GaussCode& code, const std::vector<int>& labels, WeaveEnd end) {
+  if (labels.empty()) return true;
+  std::size_t lo = code.size(), hi = 0;
+  for (int l : labels) {
+    const auto pos = code.positionsOf(l);
+    const std::size_t p = end == WeaveEnd::Right ? pos[1] : pos[0];
+    lo = std::min(lo, p);
+    hi = std::max(hi, p);
+  }
+  std::set<int> seen;
+  for (std::size_t i = lo; i <= hi; ++i)
+    if (!seen.insert(code[i].label).second) return false;
+  return true;
+}
+
 namespace {
 
 // The pass Algorithm 4 removes next from `end` of `code`, skipping passes of `skip`:
@@ -118,6 +133,7 @@ WeaveResult weave(const GaussCode& input, WeaveEnd end) {
                     remaining.end());
   }
   assert(out.steps.size() == static_cast<std::size_t>(k));
+  for (const auto& seq : out.sequences) out.straight.push_back(stretchIsSimple(out.code, seq, end));
 
   // The warp is laid first, starting from the end that the weaving does not use.
   std::vector<Pass> warpCode;
@@ -138,7 +154,11 @@ WeaveResult weave(const GaussCode& input, WeaveEnd end) {
 bool betterWeave(const WeaveResult& a, const WeaveResult& b) {
   if (a.regrasps() != b.regrasps()) return a.regrasps() < b.regrasps();
   const bool wa = a.warpCheck.layable(), wb = b.warpCheck.layable();
-  return wa && !wb;
+  if (wa != wb) return wa;
+  auto allStraight = [](const WeaveResult& r) {
+    return std::all_of(r.straight.begin(), r.straight.end(), [](bool s) { return s; });
+  };
+  return allStraight(a) && !allStraight(b);
 }
 
 WeaveResult weaveBest(const GaussCode& code) {

@@ -69,6 +69,9 @@ struct WeaveResult {
   WeaveEnd end = WeaveEnd::Right;
   std::vector<WeaveStep> steps;            // the k removals, in removal order
   std::vector<std::vector<int>> sequences; // weaving sequences, labels in removal order
+  std::vector<bool> straight;              // straight[i]: the stretch of string through
+                                           // sequence i does not cross itself (see
+                                           // stretchIsSimple), so one straight drag forms it
   std::vector<int> weft;                   // weft labels in removal order
   std::vector<int> warp;                   // warp labels in removal order
   std::vector<CrossingRole> roles;         // roles[label - 1]
@@ -88,11 +91,17 @@ struct WeaveResult {
   int alignedSegmentBound() const { return 2 * code.crossingCount() - 1; }
 };
 
+// Lemma 17 at the level of passes: the stretch of the code from the first to the last of
+// the passes removed for `labels` (WEAVE from `end`) holds no label twice. Lemma 17 says a
+// label appears once in a sequence; this stretch can still cross itself (6_1's code).
+bool stretchIsSimple(const GaussCode& code, const std::vector<int>& labels, WeaveEnd end);
+
 // Algorithm 4 (paper §5.3): WEAVE from one end. The code is normalised first.
 WeaveResult weave(const GaussCode& code, WeaveEnd end);
 
-// True if `a` is a strictly better plan than `b`: fewer re-grasps, or as many and a warp
-// layable from its laying end (WarpCheck::layable) where b's is not.
+// True if `a` is a strictly better plan than `b`: fewer re-grasps; or as many and a warp
+// layable from its laying end (WarpCheck::layable) where b's is not; or, that too equal,
+// every sequence straight where b has one that is not.
 bool betterWeave(const WeaveResult& a, const WeaveResult& b);
 
 // The better of WEAVE from the left and from the right end; the right end (the paper's

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "test_support.hpp"
 
 using knot::test::runKnotbench;
@@ -49,4 +52,26 @@ TEST(WeaveCli, UsageErrors) {
   EXPECT_NE(bad.err.find("knotbench: error: unknown knot 'nosuchknot'"), std::string::npos) << bad.err;
   EXPECT_EQ(runKnotbench("weave overhand --bogus").exitCode, 2);
   EXPECT_EQ(runKnotbench("weave overhand --layout nosuch").exitCode, 2);
+}
+
+// Algorithm 5 on the default layout for every catalog knot: certified, on one line.
+TEST(WeaveCli, CatalogAlignsCertified) {
+  const auto list = runKnotbench("list");
+  ASSERT_EQ(list.exitCode, 0);
+  std::vector<std::string> names;
+  for (std::size_t at = 0; at < list.out.size();) {
+    const std::size_t eol = list.out.find('\n', at);
+    const std::string line = list.out.substr(at, eol - at);
+    if (!line.empty()) names.push_back(line.substr(0, line.find(' ')));
+    at = eol == std::string::npos ? list.out.size() : eol + 1;
+  }
+  ASSERT_GT(names.size(), 20u);
+  for (const std::string& name : names) {
+    const auto r = runKnotbench("weave " + name);
+    ASSERT_EQ(r.exitCode, 0) << name << ": " << r.err;
+    if (r.out.find("is not part of this build") != std::string::npos)
+      GTEST_SKIP() << "no layout in this build yet: " << r.out.substr(r.out.find("aligned:"));
+    EXPECT_NE(r.out.find("on one line"), std::string::npos) << name << "\n" << r.out;
+    EXPECT_NE(r.out.find(", certified\n"), std::string::npos) << name << "\n" << r.out;
+  }
 }

@@ -60,7 +60,7 @@ TEST(Align, RejectsBadInput) {
 
 TEST(AlignProperty, RandomDiagramsBothMethods) {
   int straightened = 0, projected = 0, cases = 0;
-  for (std::uint32_t seed = 1; seed <= 40; ++seed) {
+  for (std::uint32_t seed = 1; seed <= 100; ++seed) {
     const auto rp = knot::test::randomKnot(2 + static_cast<int>(seed % 12), seed);
     auto d = certifyDiagram(rp.code, rp.projection(), "random");
     ASSERT_TRUE(d.ok()) << d.error().message;
@@ -82,6 +82,6 @@ TEST(AlignProperty, RandomDiagramsBothMethods) {
       }
     }
   }
-  EXPECT_GT(cases, 40);
+  EXPECT_GT(cases, 150);
   EXPECT_GT(straightened, 0);
 }

@@ -141,6 +141,19 @@ TEST(Weave, SameLabelComparesWithFirstDifferentLabel) {
   EXPECT_EQ(l.sequences, (Seqs{{2, 3}}));
 }
 
+// Lemma 17 holds for labels, but the stretch of string through a sequence may still cross
+// itself: 6_1's right-end sequence 5 6 3 4 1 runs 1+ 5- 6+ 4- 3+ 6- 5+.
+TEST(Weave, StretchOfASequenceMayCrossItself) {
+  const GaussCode g = code("1- 2+ 3- 4+ 2- 1+ 5- 6+ 4- 3+ 6- 5+");
+  const WeaveResult r = weave(g, WeaveEnd::Right);
+  EXPECT_EQ(r.sequences, (Seqs{{5, 6, 3, 4, 1}}));
+  EXPECT_EQ(r.straight, (std::vector<bool>{false}));
+  EXPECT_TRUE(stretchIsSimple(g, {5, 6, 3, 4}, WeaveEnd::Right));
+  EXPECT_FALSE(stretchIsSimple(g, {5, 6, 3, 4, 1}, WeaveEnd::Right));
+  const WeaveResult dc = weave(code("1+ 2- 3+ 4- 5+ 6- 2+ 7- 4+ 8- 6+ 1- 7+ 3- 8+ 5-"), WeaveEnd::Right);
+  EXPECT_EQ(dc.straight, (std::vector<bool>{true}));
+}
+
 // Paper §2.2's three overhand knots in a row: one weaving sequence per knot unit.
 TEST(Weave, ThreeOverhandsNeedThreeRegrasps) {
   const WeaveResult r =
@@ -267,6 +280,7 @@ TEST(WeaveProperty, SequencesPartitionTheWeftCrossings) {
         fromSeqs.insert(fromSeqs.end(), s.begin(), s.end());
       }
       EXPECT_EQ(fromSeqs, r.weft) << g.toString();
+      EXPECT_EQ(r.straight.size(), r.sequences.size());
       std::set<int> all(r.weft.begin(), r.weft.end());
       for (int w : r.warp) EXPECT_TRUE(all.insert(w).second) << "label " << w << " both warp and weft";
       EXPECT_EQ(static_cast<int>(all.size()), k);
