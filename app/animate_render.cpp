@@ -3,17 +3,50 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/analyze_report.hpp"
+#include "core/certificate.hpp"
+#include "core/lift.hpp"
 #include "render/camera_pose.hpp"
+#include "render/views.hpp"
 
 namespace knot::app {
 
 using core::Error;
 using core::Result;
 
-Result<AnimationPlan> planForScene(const AnimateOptions& options, const render::Scene& scene,
+Result<render::Scene> liftSceneFor(const core::GaussCode& code, const std::string& layout, bool smooth,
+                                   const render::ViewOptions& view) {
+  auto laid = layoutByMethod(code, layout);
+  if (!laid) return laid.error();
+  // Nothing uncertified is drawn: the layout is certified again here.
+  auto diagram = core::certifyDiagram(code, laid->vertices, laid->method);
+  if (!diagram) return diagram.error();
+  auto lift = smooth ? core::liftSmooth(*diagram) : core::liftPolygonal(*diagram);
+  if (!lift) return lift.error();
+  return render::liftScene(*lift, view);
+}
+
+Result<AnimationPlan> planForScene(const AnimateOptions& given, const render::Scene& scene,
                                    const core::CameraPose& start, double aspect, bool fit) {
   core::CameraPose base = start;
   const Eigen::AlignedBox3d box = render::sceneBounds(scene);
+  AnimateOptions options = given;
+  if (fit && !box.isEmpty()) {
+    // Keys without a distance: the distance that fits every key's direction.
+    double keyDistance = 1e-6;
+    bool keysNeedDistance = false;
+    for (core::CameraKey& k : options.cameraKeys) {
+      if (k.pose.distance > 0) continue;
+      keysNeedDistance = true;
+      k.pose.target = box.center();
+      core::CameraPose p = k.pose;
+      p.distance = 1;
+      keyDistance = std::max(keyDistance, render::fitDistance(scene, p, aspect));
+    }
+    if (keysNeedDistance)
+      for (core::CameraKey& k : options.cameraKeys)
+        if (k.pose.distance <= 0) k.pose.distance = keyDistance;
+  }
   if (fit && !box.isEmpty()) {
     base.target = box.center();
     base.distance = 1;

@@ -7,6 +7,7 @@
 #include "app/motions.hpp"
 #include "render/renderer.hpp"
 #include "render/scene.hpp"
+#include "render/views.hpp"
 
 namespace knot::app {
 
@@ -19,10 +20,17 @@ struct AnimationLook {
   float captionPixels = 0;                                 // glyph size; 0 = height / 20
 };
 
+// The scene of a knot's certified lift (paper §3): layout by `layout` (balanced|paper),
+// re-certified, lifted (Theorem 11, or smoothed), drawn as render::liftScene draws it.
+core::Result<render::Scene> liftSceneFor(const core::GaussCode& code, const std::string& layout, bool smooth,
+                                         const render::ViewOptions& view);
+
 // Plans an animation whose camera looks at the centre of the scene's bounds from
 // `start` (azimuth, elevation, fov; distance ignored unless fitting is off), at a distance
 // that keeps the scene in view at every sampled frame of the whole timeline (so every
 // part of a split render gets the same camera). With `fit` false, `start` is used as is.
+// Camera keys with distance <= 0 get the distance that fits every key's direction, and
+// look at the centre too.
 core::Result<AnimationPlan> planForScene(const AnimateOptions& options, const render::Scene& scene,
                                          const core::CameraPose& start, double aspect, bool fit = true);
 

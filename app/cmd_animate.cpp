@@ -2,14 +2,10 @@
 // and encoded in process (docs/animation.md).
 #include <iostream>
 
-#include "app/analyze_report.hpp"
 #include "app/animate_render.hpp"
 #include "app/cli.hpp"
 #include "app/interrupt.hpp"
 #include "core/catalog.hpp"
-#include "core/certificate.hpp"
-#include "core/lift.hpp"
-#include "render/camera_pose.hpp"
 #include "render/views.hpp"
 
 namespace knot::app {
@@ -175,34 +171,14 @@ int cmdAnimate(ArgList& args) {
   auto knot = core::resolveKnot(a.knot, a.cut);
   if (!knot) return reportError(knot.error(), a.knot);
   // The certified diagram and its lift (paper §3): nothing uncertified is drawn.
-  auto layout = layoutByMethod(knot->code.open, a.layout);
-  if (!layout) return reportError(layout.error(), a.knot);
-  auto diagram = core::certifyDiagram(knot->code.open, layout->vertices, layout->method);
-  if (!diagram) return reportError(diagram.error());
-  auto lift = a.view.smoothRope ? core::liftSmooth(*diagram) : core::liftPolygonal(*diagram);
-  if (!lift) return reportError(lift.error());
-  const render::Scene scene = render::liftScene(*lift, a.view);
+  auto built = liftSceneFor(knot->code.open, a.layout, a.view.smoothRope, a.view);
+  if (!built) return reportError(built.error(), a.knot);
+  const render::Scene scene = std::move(built).value();
 
   const double aspect = double(a.view.width) / a.view.height;
   core::CameraPose start;
   start.azimuth = a.view.azimuthDeg;
   start.elevation = a.view.elevationDeg;
-  // Camera keys without a distance take the fitted one.
-  const bool keysNeedDistance =
-      std::any_of(a.options.cameraKeys.begin(), a.options.cameraKeys.end(),
-                  [](const core::CameraKey& k) { return k.pose.distance <= 0; });
-  if (keysNeedDistance) {
-    double fitted = 1e-6;
-    const Eigen::AlignedBox3d box = render::sceneBounds(scene);
-    for (core::CameraKey& k : a.options.cameraKeys) {
-      k.pose.target = box.center();
-      core::CameraPose p = k.pose;
-      p.distance = 1;
-      fitted = std::max(fitted, render::fitDistance(scene, p, aspect));
-    }
-    for (core::CameraKey& k : a.options.cameraKeys)
-      if (k.pose.distance <= 0) k.pose.distance = fitted;
-  }
   auto plan = planForScene(a.options, scene, start, aspect);
   if (!plan) return reportError(plan.error());
 

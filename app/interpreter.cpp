@@ -1,5 +1,8 @@
 #include "app/interpreter.hpp"
 
+#include "app/animate_render.hpp"
+#include "app/interrupt.hpp"
+
 #include <filesystem>
 #include <iostream>
 
@@ -123,7 +126,67 @@ void Interpreter::expect(ParamDict& p) {
 void Interpreter::animate(ParamDict& p) {
   AnimateArgs a = decodeAnimate(p);
   needKnot(p);
-  throw ScriptError(a.loc, "animate: no renderer in this build", DiagnosticKind::Runtime);
+  auto fail = [&](const core::Error& e) {
+    throw ScriptError(a.loc, e.message,
+                      e.kind == core::ErrorKind::Input ? DiagnosticKind::Script : DiagnosticKind::Runtime);
+  };
+  if (settings_.view != "lift")
+    throw ScriptError(a.loc, "animate draws the lift view; say 'view lift' before it (view " + settings_.view +
+                                 " is not animated)");
+  // The scene of the current knot, layout, lift, size, parts and camera direction.
+  render::ViewOptions view;
+  view.width = settings_.width;
+  view.height = settings_.height;
+  view.samples = std::max(1, settings_.msaa);
+  view.smoothRope = lift_.method == "smooth";
+  view.fingers = settings_.shown("fingers", true);
+  view.grid = settings_.shown("grid", true);
+  view.axes = settings_.shown("axes", false);
+  if (settings_.camera.orbit) view.azimuthDeg = *settings_.camera.orbit;
+  if (settings_.camera.elevation) view.elevationDeg = *settings_.camera.elevation;
+  if (settings_.camera.ortho && *settings_.camera.ortho) view.projection = render::Projection::Orthographic;
+  auto bg = settings_.style.colours.find("background");
+  if (bg != settings_.style.colours.end())
+    view.background = render::Color{bg->second[0], bg->second[1], bg->second[2], bg->second[3]};
+  auto scene = liftSceneFor(knot_->code.open, layout_.method, view.smoothRope, view);
+  if (!scene) fail(scene.error());
+  core::CameraPose start;
+  start.azimuth = view.azimuthDeg;
+  start.elevation = view.elevationDeg;
+  if (settings_.camera.fov) start.fov = *settings_.camera.fov;
+  // Camera keys: fields not given are the starting camera's; no distance = fitted.
+  core::CameraPose keyBase = start;
+  keyBase.distance = settings_.camera.distance ? *settings_.camera.distance : 0;
+  for (const CamkeyArgs& c : camkeys_) a.options.cameraKeys.push_back(c.resolve(keyBase));
+  a.options.keyframes.insert(a.options.keyframes.end(), keyframes_.begin(), keyframes_.end());
+  camkeys_.clear();
+  keyframes_.clear();
+  const double aspect = double(view.width) / view.height;
+  auto plan = planForScene(a.options, *scene, start, aspect);
+  if (!plan) fail(plan.error());
+  auto backend = render::backendFromEnvironment();
+  if (!backend) fail(backend.error());
+  auto renderer = render::Renderer::create(*backend);
+  if (!renderer) fail(renderer.error());
+  AnimationLook look;
+  look.settings.width = view.width;
+  look.settings.height = view.height;
+  look.settings.background = view.background;
+  look.settings.samples = view.samples;
+  look.projection = view.projection;
+  look.captions = a.captions;
+  AnimationJob job;
+  job.timeline = plan->timeline;
+  job.range = plan->range;
+  for (const OutputArgs& o : a.outputs) job.outputs.push_back(outputPath(o.path));
+  job.video.width = view.width;
+  job.video.height = view.height;
+  job.progress = a.progress;
+  InterruptGuard guard;
+  auto report = runAnimation(job, renderedFrames(**renderer, *scene, *plan, look), std::cerr);
+  if (!report) fail(report.error());
+  written_.insert(written_.end(), report->files.begin(), report->files.end());
+  for (const std::string& line : report->summary) out() << line << '\n';
 }
 
 void Interpreter::camkey(ParamDict& p) {

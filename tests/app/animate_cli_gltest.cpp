@@ -201,11 +201,18 @@ TEST_F(AnimateCli, GoldenKeyframes) {
 TEST_F(AnimateCli, TwoRendersGiveIdenticalFrames) {
   ASSERT_EQ(result_.exitCode, 0) << result_.err;
   const std::string again = knot::test::tempDir("animate-again");
-  auto r = animate(again, "-o " + q(again + "/orbit.mp4"));
+  auto r = animate(again, "-o " + q(again + "/orbit.mp4") + " -o " + q(again + "/orbit.gif"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   for (int n = 0; n < kFrames; ++n)
     EXPECT_EQ(readFile(again + "/frames/" + frameName(n)), readFile(whole_ + "/frames/" + frameName(n))) << n;
-  EXPECT_TRUE(readFile(again + "/orbit.mp4") == readFile(whole_ + "/orbit.mp4")) << "two MP4 encodes differ";
+  // The GIF bytes are identical too; the MP4s decode to identical frames (x264 may set a
+  // few different but equivalent bits in another process: docs/animation.md).
+  EXPECT_TRUE(readFile(again + "/orbit.gif") == readFile(whole_ + "/orbit.gif")) << "two GIF encodes differ";
+  auto a = render::decodeVideoFrames(again + "/orbit.mp4");
+  auto b = render::decodeVideoFrames(whole_ + "/orbit.mp4");
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a->size(), std::size_t(kFrames));
+  EXPECT_TRUE(*a == *b) << "two MP4 encodes decode to different frames";
 }
 
 TEST_F(AnimateCli, TwoHalvesEqualTheWhole) {
@@ -309,6 +316,40 @@ TEST(AnimateCliErrors, CtrlCStopsCleanlyAndLeavesNoVideo) {
   EXPECT_NE(err.find("knotbench: error: animate: interrupted at frame"), std::string::npos) << err;
   EXPECT_NE(err.find("\"event\":\"stopped\""), std::string::npos) << err;
   EXPECT_TRUE(listDir(dir).empty()) << "left behind: " << (listDir(dir).empty() ? "" : listDir(dir)[0]);
+}
+
+}  // namespace
+}  // namespace knot::app
+
+namespace knot::app {
+namespace {
+
+TEST_F(AnimateCli, ScriptAnimateMatchesTheCli) {
+  ASSERT_EQ(result_.exitCode, 0) << result_.err;
+  // The same animation from a script, frames 3-5 only: the same PNG bytes as the CLI's.
+  const std::string dir = knot::test::tempDir("animate-script");
+  fs::create_directories(dir + "/f");
+  std::ofstream(dir + "/orbit.kb") << "knot double-coin\n"
+                                      "layout paper\n"
+                                      "size 160x120\n"
+                                      "keyframe 0.1 \"The double coin\"\n"
+                                      "animate orbit \"f/%04d.png\" \"part.gif\" duration=0.4 frames=3-5\n";
+  auto r = runKnotbench("run " + q(dir + "/orbit.kb") + " --out " + q(dir));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(listDir(dir + "/f"), (std::vector<std::string>{"0003.png", "0004.png", "0005.png"}));
+  for (int n = 3; n <= 5; ++n)
+    EXPECT_EQ(readFile(dir + "/f/" + frameName(n)), readFile(whole_ + "/frames/" + frameName(n))) << n;
+  auto gif = render::probeVideo(dir + "/part.gif");
+  ASSERT_TRUE(gif.ok());
+  EXPECT_EQ(gif->frames, 3);
+  // An error in the script leaves no output.
+  std::ofstream(dir + "/bad.kb") << "knot double-coin\nlayout paper\nanimate orbit \"bad.mp4\" frames=100-199\n";
+  auto bad = runKnotbench("run " + q(dir + "/bad.kb") + " --out " + q(dir));
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("bad.kb:3:1: error: frame range 100-199 is outside the animation's frames 0-119"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(fs::exists(dir + "/bad.mp4"));
 }
 
 }  // namespace
