@@ -76,15 +76,21 @@ KPoint exactAt(const std::vector<Eigen::Vector2d>& v, double u) {
 }
 
 // Where the straight stretch begins and ends along the string: halfway between the first
-// (last) pass of the stretch and the vertex or pass before (after) it.
+// (last) pass of the stretch and the vertex or pass before (after) it. A pass within
+// rounding of a vertex (layouts put crossings at vertices) counts as at that vertex.
 std::array<double, 2> stretchEnds(const Diagram& d, const Stretch& s) {
-  const PassSite& first = d.passes[s.lo];
-  double prev = first.atVertex() ? static_cast<double>(first.segment) - 1 : static_cast<double>(first.segment);
-  if (s.lo > 0) prev = std::max(prev, along(d.passes[s.lo - 1]));
-  const PassSite& last = d.passes[s.hi];
-  double next = static_cast<double>(last.segment) + 1;
-  if (s.hi + 1 < d.passes.size()) next = std::min(next, along(d.passes[s.hi + 1]));
-  return {(prev + along(first)) / 2, (along(last) + next) / 2};
+  const double eps = 1e-9;
+  auto effective = [&](std::size_t i) {
+    const double u = along(d.passes[i]);
+    const double r = std::round(u);
+    return std::abs(u - r) < eps ? r : u;
+  };
+  const double first = effective(s.lo), last = effective(s.hi);
+  double prev = std::ceil(first) - 1;  // the vertex before the first pass
+  if (s.lo > 0) prev = std::max(prev, effective(s.lo - 1));
+  double next = std::floor(last) + 1;  // the vertex after the last pass
+  if (s.hi + 1 < d.passes.size()) next = std::min(next, effective(s.hi + 1));
+  return {(prev + first) / 2, (last + next) / 2};
 }
 
 // Checks that every pass of the stretch lies on a segment of vertices begin..end.
@@ -218,12 +224,13 @@ class Straightener {
   Straightener(const Diagram& d, const Stretch& s, double penalty) : d_(d), s_(s), penalty_(penalty) {}
 
   Result<Candidate> run() {
-    buildPolyline();
+    if (auto err = buildPolyline()) return *err;
     buildFrame();
     for (std::size_t i = 0; i + 1 < ev_.size(); ++i) strCids_.push_back(ct_.insert_constraint(ev_[i], ev_[i + 1]));
     frameCid_ = ct_.insert_constraint(frame_.begin(), frame_.end(), true);
     vB_ = findVertex(ev_[iB_]);
     vBp_ = findVertex(ev_[iBp_]);
+    if (vB_ == VH() || vBp_ == VH()) return Error::internal("align: the stretch's ends are not in the triangulation");
     auto e2 = route(vBp_);
     if (!e2) return e2.error();
     ext2_ = ct_.insert_constraint(e2->begin(), e2->end());
@@ -245,7 +252,7 @@ class Straightener {
     return x < y ? Key{x, y} : Key{y, x};
   }
 
-  void buildPolyline() {
+  std::optional<Error> buildPolyline() {
     const auto ends = stretchEnds(d_, s_);
     const std::size_t n = d_.vertices.size();
     std::vector<std::pair<double, KPoint>> pts;
@@ -258,6 +265,9 @@ class Straightener {
       if (pts[i].first == ends[1]) iBp_ = i;
       ev_.push_back(pts[i].second);
     }
+    for (std::size_t i = 0; i + 1 < ev_.size(); ++i)
+      if (ev_[i] == ev_[i + 1]) return Error::internal("align: the stretch's end falls on a vertex");
+    return std::nullopt;
   }
 
   void buildFrame() {

@@ -54,7 +54,9 @@ TEST(WeaveCli, UsageErrors) {
   EXPECT_EQ(runKnotbench("weave overhand --layout nosuch").exitCode, 2);
 }
 
-// Algorithm 5 on the default layout for every catalog knot: certified, on one line.
+// Algorithm 5 for every catalog knot: certified, on one line. The default (balanced)
+// layout when the build has it, else the paper layout; knots that layout cannot draw are
+// counted, not aligned.
 TEST(WeaveCli, CatalogAlignsCertified) {
   const auto list = runKnotbench("list");
   ASSERT_EQ(list.exitCode, 0);
@@ -66,12 +68,17 @@ TEST(WeaveCli, CatalogAlignsCertified) {
     at = eol == std::string::npos ? list.out.size() : eol + 1;
   }
   ASSERT_GT(names.size(), 20u);
+  std::string layout;
+  if (runKnotbench("weave overhand").out.find("is not part of this build") != std::string::npos)
+    layout = " --layout paper";
+  int aligned = 0;
   for (const std::string& name : names) {
-    const auto r = runKnotbench("weave " + name);
+    const auto r = runKnotbench("weave " + name + layout);
     ASSERT_EQ(r.exitCode, 0) << name << ": " << r.err;
-    if (r.out.find("is not part of this build") != std::string::npos)
-      GTEST_SKIP() << "no layout in this build yet: " << r.out.substr(r.out.find("aligned:"));
+    if (r.out.find("not aligned: paper layout: construction fails") != std::string::npos) continue;
     EXPECT_NE(r.out.find("on one line"), std::string::npos) << name << "\n" << r.out;
     EXPECT_NE(r.out.find(", certified\n"), std::string::npos) << name << "\n" << r.out;
+    ++aligned;
   }
+  EXPECT_GE(aligned, 20) << "layout:" << layout;
 }
