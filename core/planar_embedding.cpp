@@ -6,6 +6,8 @@
 // Boost's planarity test trips GCC's -Wmaybe-uninitialized inside its own headers.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+// Plain std::list storage for the embedding is faster here than Boost's lazy lists.
+#define BOOST_GRAPH_PREFER_STD_LIB
 #include <boost/graph/boyer_myrvold_planar_test.hpp>
 #pragma GCC diagnostic pop
 #include <cassert>
@@ -80,7 +82,7 @@ Result<DiagramEmbedding> embedDiagram(const GaussCode& input) {
   const int n = static_cast<int>(g.size());  // 2k passes, arcs 0..2k
   if (auto err = parityViolation(g)) return *err;
 
-  // passIndexAt[c][s]: the s-th pass (s = 0 first, 1 second) through crossing c.
+  // passAt[c][s]: the s-th pass (s = 0 first, 1 second) through crossing c.
   std::vector<std::array<int, 2>> passAt(static_cast<std::size_t>(k), {-1, -1});
   std::vector<int> slot(static_cast<std::size_t>(n));  // 0: first pass of its crossing, 1: second
   for (int i = 0; i < n; ++i) {
@@ -173,8 +175,9 @@ Result<DiagramEmbedding> embedDiagram(const GaussCode& input) {
                                                       : std::array<int, 4>{2 * i + 1, 2 * j + 2, 2 * i + 2, 2 * j + 1};
     // Positive (right-handed) iff the leaving under strand follows the leaving over
     // strand counter-clockwise.
-    const int overOut = 2 * static_cast<int>(g.overPosition(c + 1)) + 2;
-    const int underOut = 2 * static_cast<int>(g.underPosition(c + 1)) + 2;
+    const bool firstOver = g[static_cast<std::size_t>(i)].over;
+    const int overOut = 2 * (firstOver ? i : j) + 2;
+    const int underOut = 2 * (firstOver ? j : i) + 2;
     const auto& r = e.rotation[static_cast<std::size_t>(c)];
     const std::size_t po = static_cast<std::size_t>(std::find(r.begin(), r.end(), overOut) - r.begin());
     e.sign[static_cast<std::size_t>(c)] = r[(po + 1) % 4] == underOut ? +1 : -1;
