@@ -1,6 +1,7 @@
 #include "app/analyze_report.hpp"
 
 #include "core/certificate.hpp"
+#include "core/layout_balanced.hpp"
 #include "core/layout_paper.hpp"
 #include "core/lift.hpp"
 #include "core/planar_embedding.hpp"
@@ -47,9 +48,7 @@ core::Json passSites(const std::vector<core::PassSite>& passes) {
 
 core::Result<core::Diagram> layoutByMethod(const core::GaussCode& code, const std::string& method) {
   if (method == "paper") return core::layoutPaper(code);
-  if (method == "balanced") {
-    return core::Error::runtime("the " + method + " layout is not part of this build yet");
-  }
+  if (method == "balanced") return core::layoutBalanced(code);
   return core::Error::input("unknown layout '" + method + "' (balanced or paper)");
 }
 

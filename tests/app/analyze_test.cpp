@@ -61,11 +61,11 @@ TEST(AnalyzeCli, UsageErrors) {
   EXPECT_EQ(runKnotbench("analyze 'not a knot'").exitCode, 2);
 }
 
-TEST(AnalyzeCli, AMissingLayoutIsARuntimeError) {
-  // Until the layouts are part of the build, analyze says so (no silent fallback).
-  auto r = runKnotbench("analyze overhand");
-  EXPECT_EQ(r.exitCode, 3) << r.err;
-  EXPECT_TRUE(has(r.err, "knotbench: error: the balanced layout is not part of this build yet")) << r.err;
+TEST(AnalyzeCli, BalancedIsTheDefaultLayout) {
+  auto r = runKnotbench("analyze overhand --json");
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "\"method\": \"balanced\"")) << r.out;
+  EXPECT_TRUE(has(r.out, "\"certified\": true")) << r.out;
 }
 
 TEST(AnalyzeCli, PaperLayoutOfTheDoubleCoinUsesFifteenSegments) {

@@ -1,0 +1,31 @@
+#pragma once
+// The balanced layout, knotbench's default: a certified straight-line drawing for every
+// realizable code, built from its planar embedding (Tutte placement, relaxation that
+// keeps the embedding, bend removal). See docs/diagrams.md.
+
+#include "core/diagram.hpp"
+#include "core/gauss_code.hpp"
+#include "core/result.hpp"
+
+namespace knot::core {
+
+// Knobs of the balanced layout. The defaults are what `analyze` uses.
+struct BalancedOptions {
+  // Relaxation sweeps after the Tutte placement (0: keep it). Drawings of more than 1000
+  // vertices get proportionally fewer (at least 20), which keeps the layout near-linear;
+  // bend removal adds a third and a quarter as many again.
+  int relaxIterations = 120;
+  // Delete bend vertices whose straightened segment leaves the drawing valid.
+  bool removeBends = true;
+  // Length of each free end of the string, in units of the typical edge length.
+  double tailLength = 0.8;
+};
+
+// Lays out a realizable open Gauss code: crossings are polyline vertices (each visited
+// twice by the string), with bend vertices where the drawing needs them; the two ends
+// lie in the outer face (Lemma 6). The result is certified exactly (certifyDiagram)
+// with method "balanced". Error::input for a code with no planar diagram;
+// Error::internal if the certificate fails (a bug).
+Result<Diagram> layoutBalanced(const GaussCode& code, const BalancedOptions& options = {});
+
+}  // namespace knot::core

@@ -1,0 +1,203 @@
+#include "core/layout_balanced.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/certificate.hpp"
+#include "core/gauss_parser.hpp"
+#include "core/planar_embedding.hpp"
+#include "core/random_knots.hpp"
+#include "test_support.hpp"
+
+using namespace knot::core;
+
+namespace {
+
+// Documented quality floors (docs/diagrams.md): every balanced layout of a knot in the
+// shared table has crossing angles of at least this many degrees, and vertex–edge
+// clearance of at least this fraction of the diameter.
+constexpr double kTableMinAngleDeg = 10.0;
+constexpr double kTableMinClearance = 0.02;
+
+GaussCode code(const std::string& s) {
+  auto r = parseGaussCode(s);
+  EXPECT_TRUE(r.ok()) << s << ": " << (r.ok() ? "" : r.error().message);
+  return r.ok() ? r.value() : GaussCode();
+}
+
+// Lemma 4's lower bound on the segments of any polygonal diagram with k crossings.
+std::size_t lemma4Bound(int k) {
+  return static_cast<std::size_t>(std::ceil((3.0 + std::sqrt(8.0 * k + 1.0)) / 2.0));
+}
+
+// The sign of each crossing as drawn (+1 right-handed), the string oriented start to end.
+// Strands may bend at a crossing vertex, so each strand's direction there is the chord
+// from its incoming to its outgoing unit direction; the under strand then crosses the
+// over strand from right to left exactly when the crossing is positive.
+std::vector<int> drawnSigns(const Diagram& d) {
+  const GaussCode& g = d.code;
+  std::vector<int> sign(static_cast<std::size_t>(g.crossingCount()));
+  for (int c = 1; c <= g.crossingCount(); ++c) {
+    auto through = [&](std::size_t pass) {
+      const PassSite& s = d.passes[pass];  // at a vertex: s.segment is the crossing vertex
+      const Eigen::Vector2d p = d.vertices[s.segment];
+      return Eigen::Vector2d((d.vertices[s.segment + 1] - p).normalized() - (d.vertices[s.segment - 1] - p).normalized());
+    };
+    const Eigen::Vector2d o = through(g.overPosition(c)), u = through(g.underPosition(c));
+    sign[static_cast<std::size_t>(c - 1)] = o.x() * u.y() - o.y() * u.x() > 0 ? 1 : -1;
+  }
+  return sign;
+}
+
+// Checks everything a balanced layout promises for `g`.
+void expectGoodLayout(const GaussCode& g, const Diagram& d) {
+  EXPECT_TRUE(d.certified);
+  EXPECT_EQ(d.method, "balanced");
+  EXPECT_EQ(d.code, g.normalized());
+  ASSERT_EQ(d.passes.size(), g.size());
+  // Crossings are polyline vertices, each visited twice by the string.
+  for (std::size_t i = 0; i < d.passes.size(); ++i) EXPECT_TRUE(d.passes[i].atVertex()) << "pass " << i;
+  EXPECT_EQ(d.quality.segments, d.segmentCount());
+  EXPECT_GE(d.quality.segments, lemma4Bound(g.crossingCount()));
+  // At most two bends per arc (three segments), one more pair for a kink's loop.
+  EXPECT_LE(d.quality.segments, 3 * (g.size() + 1));
+  EXPECT_GT(d.quality.minCrossingAngleDeg, 0.0);
+  EXPECT_LE(d.quality.minCrossingAngleDeg, 90.0);
+  EXPECT_GT(d.quality.minClearance, 0.0);
+  // The drawing shows the embedding's signs (same orientation, no mirror).
+  auto e = embedDiagram(g);
+  ASSERT_TRUE(e.ok());
+  EXPECT_EQ(drawnSigns(d), e->sign);
+  // Re-certifying the returned vertices gives the same verdict and figures.
+  auto again = certifyDiagram(d.code, d.vertices, "balanced");
+  ASSERT_TRUE(again.ok()) << again.error().message;
+  EXPECT_EQ(again->quality.segments, d.quality.segments);
+}
+
+Diagram layout(const std::string& s) {
+  const GaussCode g = code(s);
+  auto d = layoutBalanced(g);
+  EXPECT_TRUE(d.ok()) << s << ": " << (d.ok() ? "" : d.error().message);
+  if (!d.ok()) return Diagram();
+  expectGoodLayout(g, d.value());
+  return d.value();
+}
+
+}  // namespace
+
+TEST(LayoutBalanced, Overhand) {
+  Diagram d = layout("1+ 2- 3+ 1- 2+ 3-");
+  EXPECT_GT(d.quality.minCrossingAngleDeg, 45.0);
+  EXPECT_GT(d.quality.minClearance, 0.1);
+  // The two ends are the polyline's ends and lie on short tails.
+  ASSERT_GE(d.vertices.size(), 3u);
+  EXPECT_LT((d.vertices[0] - d.vertices[1]).norm(), (d.vertices[1] - d.vertices[2]).norm() * 2);
+}
+
+TEST(LayoutBalanced, FigureEight) {
+  Diagram d = layout("1+ 2- 3+ 1- 4+ 3- 2+ 4-");
+  EXPECT_GT(d.quality.minCrossingAngleDeg, 40.0);
+}
+
+TEST(LayoutBalanced, DoubleCoin) {
+  // The paper's worked example (§3.2, Fig. 6).
+  Diagram d = layout("1+ 2- 3+ 4- 5+ 6- 2+ 7- 4+ 8- 6+ 1- 7+ 3- 8+ 5-");
+  EXPECT_GT(d.quality.minCrossingAngleDeg, 40.0);
+}
+
+TEST(LayoutBalanced, Composites) {
+  // Granny: two overhand units joined by a bridge; three units; trefoil, kink, figure-eight.
+  for (const char* s : {"1+ 2- 3+ 1- 2+ 3- 4+ 5- 6+ 4- 5+ 6-",
+                        "1+ 2- 3+ 1- 2+ 3- 4+ 5- 6+ 4- 5+ 6- 7+ 8- 9+ 7- 8+ 9-",
+                        "1+ 2- 3+ 1- 2+ 3- 4+ 4- 5+ 6- 7+ 5- 8+ 7- 6+ 8-"}) {
+    SCOPED_TRACE(s);
+    Diagram d = layout(s);
+    EXPECT_GT(d.quality.minCrossingAngleDeg, 20.0);
+  }
+}
+
+TEST(LayoutBalanced, KinksAndBigons) {
+  for (const char* s : {"1+ 1-", "1- 1+", "1+ 1- 2+ 2-", "1+ 2+ 2- 1-", "1+ 2- 3+ 1- 2+ 4+ 4- 3-",
+                        "1+ 1- 2+ 3- 4+ 2- 3+ 4-", "1+ 2+ 3+ 1- 2- 3-", "1- 2- 3+ 1+ 2+ 3-"}) {
+    SCOPED_TRACE(s);
+    layout(s);
+  }
+}
+
+TEST(LayoutBalanced, DeeplyNestedLoops) {
+  // 1+ 2+ … n+ n- … 1-: each loop inside the last. Tutte's placement shrinks nested cells
+  // exponentially, below double precision here; the layout must still certify.
+  std::string s;
+  const int n = 24;
+  for (int i = 1; i <= n; ++i) s += std::to_string(i) + "+ ";
+  for (int i = n; i >= 1; --i) s += std::to_string(i) + "- ";
+  layout(s);
+}
+
+TEST(LayoutBalanced, NonRealizableIsRejected) {
+  auto d = layoutBalanced(code("1+ 2- 1- 2+"));
+  ASSERT_FALSE(d.ok());
+  EXPECT_EQ(d.error().kind, ErrorKind::Input);
+  EXPECT_EQ(d.error().message.rfind("no planar diagram: ", 0), 0u) << d.error().message;
+}
+
+TEST(LayoutBalanced, Deterministic) {
+  const GaussCode g = code("1+ 2- 3+ 4- 5+ 6- 2+ 7- 4+ 8- 6+ 1- 7+ 3- 8+ 5-");
+  auto a = layoutBalanced(g), b = layoutBalanced(g);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->vertices, b->vertices);
+}
+
+TEST(LayoutBalanced, OptionsAreHonoured) {
+  const GaussCode g = code("1+ 2- 3+ 4- 5+ 6- 2+ 7- 4+ 8- 6+ 1- 7+ 3- 8+ 5-");
+  BalancedOptions keep;
+  keep.removeBends = false;
+  auto all = layoutBalanced(g, keep);
+  auto fewer = layoutBalanced(g);
+  ASSERT_TRUE(all.ok() && fewer.ok());
+  // Without bend removal every arc keeps its bend: two segments per arc.
+  EXPECT_EQ(all->quality.segments, 2 * (g.size() + 1));
+  EXPECT_LT(fewer->quality.segments, all->quality.segments);
+  BalancedOptions tutteOnly;
+  tutteOnly.relaxIterations = 0;
+  tutteOnly.removeBends = false;
+  auto raw = layoutBalanced(g, tutteOnly);
+  ASSERT_TRUE(raw.ok()) << raw.error().message;
+  expectGoodLayout(g, raw.value());
+}
+
+TEST(LayoutBalanced, EveryTableRowAtThreeCuts) {
+  auto rows = knot::test::sharedKnotTable();
+  if (rows.empty()) GTEST_SKIP() << "shared knot table absent";
+  int laidOut = 0;
+  for (const auto& row : rows) {
+    const GaussCode g = code(row.at("open_string_gauss"));
+    const ClosedGaussCode closed = g.closure();
+    for (std::size_t cut : {std::size_t{0}, closed.size() / 3, 2 * closed.size() / 3}) {
+      SCOPED_TRACE(row.at("name") + " cut " + std::to_string(cut));
+      const GaussCode open = closed.cut(cut);
+      auto d = layoutBalanced(open);
+      ASSERT_TRUE(d.ok()) << d.error().message;
+      expectGoodLayout(open, d.value());
+      EXPECT_GE(d->quality.minCrossingAngleDeg, kTableMinAngleDeg);
+      EXPECT_GE(d->quality.minClearance, kTableMinClearance);
+      ++laidOut;
+    }
+  }
+  EXPECT_GT(laidOut, 600);
+}
+
+TEST(LayoutBalanced, RandomProjectedPolygons) {
+  // Seeded random realizable codes (projections of random 3D polygons), up to 200 crossings.
+  for (int k : {5, 20, 50, 100, 200}) {
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      SCOPED_TRACE("k " + std::to_string(k) + " seed " + std::to_string(seed));
+      const GaussCode g = knot::test::randomKnot(k, seed).code;
+      auto d = layoutBalanced(g);
+      ASSERT_TRUE(d.ok()) << d.error().message;
+      expectGoodLayout(g, d.value());
+    }
+  }
+}
