@@ -66,6 +66,7 @@ int runCli(int argc, char** argv);
 // Subcommand entry points, one file each (app/cmd_*.cpp).
 int cmdInfo(ArgList& args);
 int cmdList(ArgList& args);
+int cmdMotion(ArgList& args);
 int cmdWeave(ArgList& args);
 int cmdJoin(ArgList& args);
 int cmdAnimate(ArgList& args);

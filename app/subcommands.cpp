@@ -17,6 +17,17 @@ const std::vector<Subcommand>& subcommands() {
        "  --column NAME  the table's code column (default: pd_notation, gauss_notation, dt_notation)\n"
        "  --json         machine-readable output (docs/json.md)\n",
        cmdInfo},
+      {"motion", "plan and certify a tying motion (fold-sliding, fold-fixed, weave, untangle), export it as JSON",
+       "usage: knotbench motion KNOT [--motion fold-sliding|fold-fixed|weave|untangle] [--layout paper|balanced]\n"
+       "                        [--cut N] [--fps F] [-o motion.json] [--json]\n"
+       "\n"
+       "Plans the motion from a straight string to the certified lift (folding, paper §4),\n"
+       "to the aligned configuration (weaving, §5), or from it to a straight string\n"
+       "(untangling, §6), certifies it (continuous collision check, constant length, the\n"
+       "final knot in exact arithmetic) and reports links, fingers and re-grasps beside the\n"
+       "paper's bounds. -o writes every frame (docs/json.md). A failed certificate is a bug:\n"
+       "exit 3, naming the frame and the segments.\n",
+       cmdMotion},
       {"list", "list the built-in knot catalog",
        "usage: knotbench list [--table FILE [--column NAME]] [--json]\n\n"
        "Lists every catalog name, its aliases and its code; with --table, the table's knots.\n",

@@ -72,7 +72,7 @@ Result<Motion> foldSliding(const Lift& target, const FoldOptions& opt) {
   m.kind = MotionKind::FoldSliding;
   m.target = target.code;
   m.ropeRadius = opt.ropeRadius > 0 ? opt.ropeRadius : suggestedRopeRadius(P);
-  m.fingerRadius = m.ropeRadius;
+  m.fingerRadius = 0.5 * m.ropeRadius;  // fingertips are thinner than the rope
   m.links = static_cast<int>(P.size()) - 1;
   m.fingersUsed = static_cast<int>(P.size());
   m.regrasps = 0;
@@ -213,7 +213,7 @@ Result<Motion> foldFixed(const Lift& original, int split, const FoldOptions& opt
   m.kind = MotionKind::FoldFixed;
   m.target = target.code;
   m.ropeRadius = opt.ropeRadius > 0 ? opt.ropeRadius : suggestedRopeRadius(P);
-  m.fingerRadius = m.ropeRadius;
+  m.fingerRadius = 0.5 * m.ropeRadius;  // fingertips are thinner than the rope
   m.linkLengthsFixed = true;
   m.links = static_cast<int>(J.size()) - 1;
   m.fingersUsed = static_cast<int>(J.size());

@@ -92,7 +92,7 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
   m.kind = MotionKind::Weave;
   m.target = aligned.lift.code;
   m.ropeRadius = opt.ropeRadius > 0 ? opt.ropeRadius : suggestedRopeRadius(A);
-  m.fingerRadius = m.ropeRadius;
+  m.fingerRadius = 0.5 * m.ropeRadius;  // fingertips are thinner than the rope
   const double r = m.ropeRadius;
 
   // The drag line starts at h, just after the stretch's first vertex.
@@ -170,7 +170,7 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
     c.push_back(h);
     return c;
   }();
-  const double reach = 2 * r;  // rope radius + finger radius
+  const double reach = r + m.fingerRadius;  // rope radius + finger radius
   const Eigen::Vector3d awayDir = dir;  // forward along the drag line, away from the loop
   // Offset of a finger that lets go in [0, 0.3] (holding), backs off in [0.3, 0.5], and
   // comes back in [0.5, 1] to close again (one re-grasp).
@@ -263,8 +263,8 @@ Result<Motion> untangleMotion(const AlignedDiagram& aligned, const WeaveResult& 
   m.target = aligned.lift.code;
   m.finalIsUnknot = true;
   m.ropeRadius = opt.ropeRadius > 0 ? opt.ropeRadius : suggestedRopeRadius(A);
-  m.fingerRadius = m.ropeRadius;
-  const double r = m.ropeRadius, L = polylineLength(A);
+  m.fingerRadius = 0.5 * m.ropeRadius;  // fingertips are thinner than the rope
+  const double r = m.ropeRadius, rf = m.fingerRadius, L = polylineLength(A);
   const Eigen::Vector3d dir = (A[n] - A[sb]).normalized();
   // Pull: the string slides along its own path and out along the drag line.
   auto path = std::make_shared<std::vector<Eigen::Vector3d>>(A);
@@ -316,7 +316,7 @@ Result<Motion> untangleMotion(const AlignedDiagram& aligned, const WeaveResult& 
       st.chain = A;
       st.fixtures.push_back(rodAt(s));
       // The arm comes in along the line and closes on the end of the string.
-      const double reach = 2 * r;
+      const double reach = r + rf;
       const double off = s < 0.6 ? reach * (1.01 + 3 * (1 - s / 0.6)) : reach * 1.01 * (1 - (s - 0.6) / 0.4);
       st.fingers.push_back({0, A[n] + dir * off, s >= 0.6});
       return flipped(st, rev);

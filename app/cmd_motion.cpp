@@ -1,0 +1,82 @@
+#include <cmath>
+#include <iostream>
+
+#include "app/analyze_report.hpp"
+#include "app/cli.hpp"
+#include "core/catalog.hpp"
+#include "core/motion_plan.hpp"
+#include "render/image.hpp"
+
+namespace knot::app {
+
+int cmdMotion(ArgList& args) {
+  const std::string kindName = args.value("--motion").value_or("fold-sliding");
+  const std::string layout = args.value("--layout").value_or("paper");
+  const auto out = args.value("-o");
+  const bool json = args.flag("--json");
+  double fps = 30;
+  if (auto f = args.value("--fps")) {
+    try {
+      fps = std::stod(*f);
+    } catch (...) {
+      fps = -1;
+    }
+    if (!(fps > 0) || !std::isfinite(fps)) return reportUsage("--fps takes a positive number");
+  }
+  std::size_t cut = 0;
+  if (auto c = args.value("--cut")) {
+    try {
+      cut = static_cast<std::size_t>(std::stoul(*c));
+    } catch (...) {
+      return reportUsage("--cut takes a pass index (0, 1, ...)");
+    }
+  }
+  auto pos = args.positionals();
+  if (!args.error().empty()) return reportUsage(args.error());
+  if (pos.size() != 1) return reportUsage("motion takes one KNOT (see 'knotbench motion --help')");
+  auto kind = core::parseMotionKind(kindName);
+  if (!kind) return reportError(kind.error());
+  auto knot = core::resolveKnot(pos[0], cut);
+  if (!knot) return reportError(knot.error(), pos[0]);
+  auto diagram = layoutByMethod(knot->code.open, layout);
+  if (!diagram) return reportError(diagram.error());
+  auto planned = core::planMotion(kind.value(), diagram.value(), fps);
+  if (!planned) return reportError(planned.error());
+  const core::Motion& m = planned->motion;
+  const int k = knot->code.open.crossingCount();
+  if (out) {
+    auto w = render::writeFileAtomic(*out, core::motionJson(planned.value()).dump() + "\n");
+    if (!w) return reportError(w.error());
+  }
+  if (json) {
+    core::Json j = core::Json::object();
+    j.set("motion", core::motionKindName(m.kind));
+    j.set("target_code", m.target.toString());
+    j.set("links", m.links);
+    j.set("fingers_used", m.fingersUsed);
+    j.set("regrasps", m.regrasps);
+    j.set("duration", m.duration());
+    j.set("states_checked", static_cast<long long>(planned->statesChecked));
+    j.set("min_clearance", planned->minClearance);
+    core::Json b = core::Json::object();
+    b.set("fold_fixed_links", 6 * k - 3);
+    b.set("fold_fixed_fingers", 6 * k - 2);
+    b.set("sliding_fingers", 2 * k);
+    b.set("weave_regrasps", planned->weaveRegrasps);
+    j.set("bounds", b);
+    std::cout << j.dump() << '\n';
+    return kExitOk;
+  }
+  std::cout << "motion:          " << core::motionKindName(m.kind) << " (certified: " << planned->statesChecked
+            << " states checked)\n"
+            << "target:          " << m.target.toString() << '\n'
+            << "duration:        " << m.duration() << " s at " << fps << " fps\n"
+            << "links:           " << m.links << "   (fixed fingers, Theorem 12: at most " << 6 * k - 3 << ")\n"
+            << "fingers:         " << m.fingersUsed << "   (sliding, Theorem 15: " << 2 * k
+            << "; fixed, Theorem 12: " << 6 * k - 2 << ")\n"
+            << "re-grasps shown: " << m.regrasps << '\n';
+  if (out) std::cout << "wrote " << *out << '\n';
+  return kExitOk;
+}
+
+}  // namespace knot::app

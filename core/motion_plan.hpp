@@ -1,0 +1,35 @@
+#pragma once
+// Planning a tying motion for a code: the certified target, the motion and its
+// certificate (paper §4–§6), and the motion's stable JSON form.
+
+#include <string>
+
+#include "core/diagram.hpp"
+#include "core/json.hpp"
+#include "core/motion.hpp"
+#include "core/result.hpp"
+
+namespace knot::core {
+
+// Parses "fold-sliding", "fold-fixed", "weave" or "untangle".
+Result<MotionKind> parseMotionKind(const std::string& name);
+
+// A certified motion with what it was planned from.
+struct PlannedMotion {
+  Motion motion;
+  Lift target;              // the certified lift (or aligned lift) it ends at / starts from
+  double fps = 30;
+  std::size_t statesChecked = 0;
+  double minClearance = 0;  // smallest non-adjacent distance over the rope diameter
+  int weaveRegrasps = 0;    // m of Algorithm 4 for the code (weave and untangle)
+};
+
+// Plans a motion of `kind` for the certified diagram and certifies it with certifyMotion
+// at `fps`. A failed certificate is Error::internal naming the frame and segments.
+Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double fps);
+
+// The stable JSON of a certified motion (docs/json.md): fps, target_code, links,
+// fingers_used, regrasps, frames [{t, chain, fingers [{id, pos, holding}]}].
+Json motionJson(const PlannedMotion& planned);
+
+}  // namespace knot::core

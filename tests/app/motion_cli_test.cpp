@@ -1,0 +1,35 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "test_support.hpp"
+
+using knot::test::runKnotbench;
+
+TEST(MotionCli, UnknownMotionIsAUsageError) {
+  auto r = runKnotbench("motion overhand --motion spin");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("knotbench: error: unknown motion 'spin'"), std::string::npos) << r.err;
+}
+
+TEST(MotionCli, ExportsACertifiedSlidingFold) {
+  const std::string dir = knot::test::tempDir("motion");
+  auto r = runKnotbench("motion overhand --motion fold-sliding --fps 12 -o " + dir + "/m.json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("certified"), std::string::npos);
+  std::ifstream in(dir + "/m.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string j = ss.str();
+  for (const char* key : {"\"fps\"", "\"target_code\"", "\"links\"", "\"fingers_used\"", "\"regrasps\"", "\"frames\"",
+                          "\"chain\"", "\"holding\""})
+    EXPECT_NE(j.find(key), std::string::npos) << key;
+  EXPECT_NE(j.find("\"target_code\": \"1+ 2- 3+ 1- 2+ 3-\""), std::string::npos);
+}
+
+TEST(MotionCli, WeaveShowsOneRegrasp) {
+  auto r = runKnotbench("motion 8_18 --motion weave --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("\"regrasps\": 1"), std::string::npos) << r.out;
+}
