@@ -44,6 +44,11 @@ demo: build
 	@$(KNOTBENCH) info figure-eight > $(OUT)/figure-eight.txt
 	@$(KNOTBENCH) info double-coin > $(OUT)/double-coin.txt
 	@$(KNOTBENCH) info double-coin --json > $(OUT)/double-coin.json
+	@$(KNOTBENCH) analyze double-coin --layout paper --json > $(OUT)/double-coin-analyze.json
+	@$(KNOTBENCH) weave double-coin > $(OUT)/double-coin-weave.txt
+	@$(KNOTBENCH) motion overhand --motion fold-sliding -o $(OUT)/overhand-fold-sliding.json
+	@$(KNOTBENCH) motion double-coin --motion weave -o $(OUT)/double-coin-weave-motion.json
+	@$(KNOTBENCH) motion 7_1 --motion untangle -o $(OUT)/7_1-untangle.json
 	@cat $(OUT)/overhand.txt
 	@echo "knotbench: demo written to $(OUT)/"
 
