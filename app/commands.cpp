@@ -50,6 +50,8 @@ KnotArgs decodeKnot(ParamDict& p) {
     k.spec = Value::makeString(k.spec.toString(), k.spec.loc);
   }
   if (k.spec.text.empty()) throw ScriptError(k.spec.loc, "the knot's name or code is empty");
+  k.cutLoc = k.spec.loc;
+  if (const Value* c = p.find("cut")) k.cutLoc = c->loc;
   k.cut = static_cast<std::size_t>(p.getInt("cut", 0, 0, 1000000));
   p.finish();
   return k;
@@ -59,12 +61,13 @@ core::ResolvedKnot resolveKnotArgs(const KnotArgs& k) {
   const std::string& text = k.spec.text;
   auto cutOf = [&](const core::ClosedGaussCode& closed) {
     if (k.cut >= closed.size())
-      throw ScriptError(k.spec.loc, "cut point " + std::to_string(k.cut) + " is out of range 0.." +
+      throw ScriptError(k.cutLoc, "cut point " + std::to_string(k.cut) + " is out of range 0.." +
                                         std::to_string(closed.size() - 1));
     return closed.cut(k.cut);
   };
   if (k.kind == KnotArgs::Kind::Auto) {
     auto r = core::resolveKnot(text, k.cut);
+    if (!r && r.error().message.rfind("cut point", 0) == 0) throwCoreError(r.error(), k.cutLoc);
     if (!r) throwCoreError(r.error(), k.spec);
     return r.value();
   }
@@ -101,7 +104,13 @@ LayoutArgs decodeLayout(ParamDict& p) {
   const Value& m = p.requirePositional("a method: layout balanced or layout paper");
   a.method = ParamDict::asEnum(m, "the layout method", layoutMethods());
   if (a.method == "paper") {
+    a.looseRerouting = p.getEnum("rerouting", {"tight", "loose"}, "tight") == "loose";
     a.step = p.findEnum("step", paperSteps());
+  } else {
+    a.relax = p.findInt("relax", 0, 100000);
+    a.removeBends = p.findBool("bends");
+    a.tail = p.findNumber("tail");
+    if (a.tail && *a.tail <= 0) throw ScriptError(p.find("tail")->loc, "option 'tail' of 'layout' must be positive");
   }
   p.finish();
   return a;
@@ -111,10 +120,7 @@ LiftArgs decodeLift(ParamDict& p) {
   LiftArgs a;
   a.loc = p.loc();
   if (const Value* m = p.nextPositional()) a.method = ParamDict::asEnum(*m, "the lift method", {"polygonal", "smooth"});
-  if (auto h = p.findNumber("height")) {
-    if (*h <= 0) throw ScriptError(p.find("height")->loc, "option 'height' of 'lift' must be positive");
-    a.height = h;
-  }
+  if (a.method == "smooth") a.samples = p.findInt("samples", 1, 256);
   p.finish();
   return a;
 }

@@ -22,26 +22,32 @@ struct KnotArgs {
   Kind kind = Kind::Auto;  // Auto: a catalog name or any code notation
   Value spec;              // the name or the code, with its location
   std::size_t cut = 0;     // closed codes: cut before this pass
+  SourceLoc cutLoc;        // where cut= was written (the knot's name if it was not)
 };
 KnotArgs decodeKnot(ParamDict& p);
 // Resolves the knot: catalog lookup or code parsing, with the cut applied. Errors point
 // into the code's text.
 core::ResolvedKnot resolveKnotArgs(const KnotArgs& k);
 
-// layout balanced|paper [step=exterior|interior|final|N]
+// layout balanced [relax=N] [bends=on|off] [tail=L]
+// layout paper [rerouting=tight|loose] [step=exterior|interior|final]
 struct LayoutArgs {
   std::string method = "balanced";
-  std::optional<std::string> step;  // paper: stop after this construction step (Figs. 3, 5, 6)
+  std::optional<long> relax;        // balanced: relaxation iterations
+  std::optional<bool> removeBends;  // balanced: remove bends that are not needed
+  std::optional<double> tail;       // balanced: length of the two free ends
+  bool looseRerouting = false;      // paper: Lemma 9's midpoint rerouting (3k − 2) instead of j′/j″
+  std::optional<std::string> step;  // paper: draw the construction up to this step (Figs. 3, 5, 6)
   SourceLoc loc;
 };
 const std::vector<std::string>& layoutMethods();
 const std::vector<std::string>& paperSteps();
 LayoutArgs decodeLayout(ParamDict& p);
 
-// lift polygonal|smooth [height=H]
+// lift polygonal|smooth [samples=N]
 struct LiftArgs {
-  std::string method = "polygonal";
-  std::optional<double> height;  // |z| at over and under passes (Theorem 11 uses 1)
+  std::string method = "polygonal";  // Theorem 11's chain, or a smooth rope for rendering
+  std::optional<long> samples;       // smooth: pieces per segment
   SourceLoc loc;
 };
 LiftArgs decodeLift(ParamDict& p);
