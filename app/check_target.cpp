@@ -77,13 +77,15 @@ void CheckTarget::exportScene(ParamDict& p) {
 void CheckTarget::print(ParamDict& p) {
   ++commands_;
   for (const PrintItem& it : decodePrint(p))
-    if (it.query) needKnot(p);
+    if (it.query && queryNeedsKnot(it.name)) needKnot(p);
 }
 
 void CheckTarget::expect(ParamDict& p) {
   ++commands_;
-  decodeExpect(p);
-  needKnot(p);
+  ExpectArgs e = decodeExpect(p);
+  if (!e.golden.empty()) needKnot(p);
+  for (const auto& v : e.values)
+    if (queryNeedsKnot(v.query)) needKnot(p);
 }
 
 void CheckTarget::animate(ParamDict& p) {

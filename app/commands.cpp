@@ -289,6 +289,8 @@ const std::vector<std::string>& printQueries() {
   return q;
 }
 
+bool queryNeedsKnot(const std::string& query) { return query != "view" && query != "size" && query != "camera"; }
+
 std::vector<PrintItem> decodePrint(ParamDict& p) {
   std::vector<Value> vals = p.takeAllPositionals();
   if (vals.empty()) throw ScriptError(p.loc(), "'print' needs something to print: print crossings, print \"text\"");
@@ -332,6 +334,21 @@ std::optional<Tolerance> tolerancePreset(const std::string& name) {
 
 ExpectArgs decodeExpect(ParamDict& p) {
   ExpectArgs e;
+  e.loc = p.loc();
+  if (p.positionalCount() == 0) {
+    // expect segments=15 exterior="1 4 5 6 7"
+    for (const std::string& name : p.optionNames()) {
+      const Value* v = p.find(name);
+      if (std::find(printQueries().begin(), printQueries().end(), name) == printQueries().end())
+        throw ScriptError(v->loc, "'expect " + name + "=…' names no value that print knows" +
+                                      didYouMean(name, printQueries()));
+      e.values.push_back({name, v->toString(), v->loc});
+    }
+    if (e.values.empty())
+      throw ScriptError(p.loc(), "'expect' needs golden \"name.png\" or values to check, e.g. expect segments=15");
+    p.finish();
+    return e;
+  }
   const Value& what = p.requirePositional("what to expect: expect golden \"name.png\"");
   ParamDict::asEnum(what, "'expect'", {"golden"});
   OutputArgs o = filePositional(p, "a golden file name: expect golden \"name.png\"");

@@ -118,6 +118,8 @@ struct PrintItem {
   SourceLoc loc;
 };
 const std::vector<std::string>& printQueries();
+// False for the queries about settings (view, size, camera), which need no knot.
+bool queryNeedsKnot(const std::string& query);
 std::vector<PrintItem> decodePrint(ParamDict& p);
 
 // The layered tolerance of a golden comparison (docs/language.md, "expect").
@@ -132,10 +134,17 @@ std::optional<Tolerance> tolerancePreset(const std::string& name);
 const std::vector<std::string>& tolerancePresetNames();
 
 // expect golden "NAME.png" [tolerance=PRESET] [channel=N] [pixels=N] [ratio=R]
+// expect QUERY=VALUE...: analysis values, as `print QUERY` prints them.
 struct ExpectArgs {
-  std::string golden;
+  std::string golden;  // empty for value expectations
   Tolerance tolerance;
   SourceLoc loc;
+  struct ValueCheck {
+    std::string query;
+    std::string expected;
+    SourceLoc loc;
+  };
+  std::vector<ValueCheck> values;
 };
 ExpectArgs decodeExpect(ParamDict& p);
 

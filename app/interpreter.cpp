@@ -1,10 +1,20 @@
 #include "app/interpreter.hpp"
 
-#include "app/animate_render.hpp"
-#include "app/interrupt.hpp"
-
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
+
+#include "app/analyze_report.hpp"
+#include "app/animate_render.hpp"
+#include "app/construction_scene.hpp"
+#include "app/interrupt.hpp"
+#include "core/bounds.hpp"
+#include "core/lift.hpp"
+#include "core/planar_embedding.hpp"
+#include "render/mesh_export.hpp"
+#include "render/renderer.hpp"
+#include "render/svg_export.hpp"
 
 namespace knot::app {
 
@@ -33,27 +43,103 @@ std::string Interpreter::goldenPath(const std::string& path, const SourceLoc& lo
 }
 
 void Interpreter::needKnot(const ParamDict& p) const {
-  if (!knot_) throw ScriptError(p.loc(), "'" + p.command() + "' needs a knot first (e.g. knot overhand)");
+  if (!state_) throw ScriptError(p.loc(), "'" + p.command() + "' needs a knot first (e.g. knot overhand)");
 }
 
-void Interpreter::recompute(const SourceLoc& loc) {
-  (void)loc;
+namespace {
+
+std::string fmt(double x, const char* spec = "%.4g") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, spec, x);
+  return buf;
+}
+
+render::Color colourOf(const Rgba& c) { return {c[0], c[1], c[2], c[3]}; }
+
+// Creates the folders above `path`; throws a runtime error at `loc` if it cannot.
+void makeParents(const std::string& path, const SourceLoc& loc) {
+  fs::path parent = fs::path(path).parent_path();
+  if (parent.empty()) return;
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec) throw ScriptError(loc, "cannot create folder '" + parent.string() + "': " + ec.message(), DiagnosticKind::Runtime);
+}
+
+// Runs a core writer and turns its error into a located runtime error.
+template <class T>
+void check(const core::Result<T>& r, const SourceLoc& loc) {
+  if (!r) throwCoreError(r.error(), loc);
+}
+
+// The node called `name` among the root's children, or nullptr.
+render::Node* childNamed(render::Scene& s, const std::string& name) {
+  for (render::Node& n : s.root.children)
+    if (n.name == name) return &n;
+  return nullptr;
+}
+
+}  // namespace
+
+KnotState Interpreter::compute(const core::ResolvedKnot& knot, const SourceLoc& loc) const {
+  KnotState st;
+  st.knot = knot;
+  const core::GaussCode& code = knot.code.open;
+  // Realizability first (Lemma 6: both ends in the outer face), whatever the layout.
+  if (auto embedding = core::embedDiagram(code); !embedding) throwCoreError(embedding.error(), loc);
+  core::Result<core::Diagram> diagram = core::Error::internal("no layout");
+  if (layout_.method == "paper") {
+    core::PaperLayoutOptions po;
+    po.rerouting = layout_.looseRerouting ? core::PaperRerouting::Loose : core::PaperRerouting::Tight;
+    core::PaperLayoutTrace trace;
+    diagram = core::layoutPaper(code, po, &trace);
+    st.trace = std::move(trace);
+  } else {
+    diagram = layoutByMethod(code, layout_.method);
+  }
+  if (!diagram) throwCoreError(diagram.error(), loc);
+  st.diagram = std::move(diagram).value();
+  if (!st.diagram.certified) throw ScriptError(loc, "the " + layout_.method + " layout returned an uncertified diagram", DiagnosticKind::Runtime);
+  auto grasp = core::liftPolygonal(st.diagram);
+  if (!grasp) throwCoreError(grasp.error(), loc);
+  st.grasp = std::move(grasp).value();
+  if (lift_.method == "smooth") {
+    auto smooth = core::liftSmooth(st.diagram, static_cast<int>(lift_.samples.value_or(8)));
+    if (!smooth) throwCoreError(smooth.error(), loc);
+    st.lift = std::move(smooth).value();
+  } else {
+    st.lift = st.grasp;
+  }
+  if (!st.lift.certified) throw ScriptError(loc, "the " + lift_.method + " lift is not certified", DiagnosticKind::Runtime);
+  return st;
 }
 
 void Interpreter::knot(ParamDict& p) {
   KnotArgs k = decodeKnot(p);
-  knot_ = resolveKnotArgs(k);
-  recompute(k.spec.loc);
+  state_ = compute(resolveKnotArgs(k), k.spec.loc);
 }
 
 void Interpreter::layout(ParamDict& p) {
-  layout_ = decodeLayout(p);
-  if (knot_) recompute(layout_.loc);
+  LayoutArgs a = decodeLayout(p);
+  const LayoutArgs old = layout_;
+  layout_ = a;
+  try {
+    if (state_) state_ = compute(state_->knot, a.loc);
+  } catch (...) {
+    layout_ = old;
+    throw;
+  }
 }
 
 void Interpreter::lift(ParamDict& p) {
-  lift_ = decodeLift(p);
-  if (knot_) recompute(lift_.loc);
+  LiftArgs a = decodeLift(p);
+  const LiftArgs old = lift_;
+  lift_ = a;
+  try {
+    if (state_) state_ = compute(state_->knot, a.loc);
+  } catch (...) {
+    lift_ = old;
+    throw;
+  }
 }
 
 void Interpreter::view(ParamDict& p) { settings_.view = decodeView(p); }
@@ -78,8 +164,201 @@ void Interpreter::size(ParamDict& p) {
 
 void Interpreter::msaa(ParamDict& p) { settings_.msaa = decodeMsaa(p); }
 
+// ---- rendering ----
+
+render::Renderer& Interpreter::renderer(const SourceLoc& loc) {
+  if (!renderer_) {
+    auto backend = render::backendFromEnvironment();
+    if (!backend) throwCoreError(backend.error(), loc);
+    auto r = render::Renderer::create(backend.value());
+    if (!r) throw ScriptError(loc, "cannot render: " + r.error().message, DiagnosticKind::Runtime);
+    renderer_ = std::move(r).value();
+  }
+  return *renderer_;
+}
+
+const render::RendererInfo& Interpreter::rendererInfo(const SourceLoc& loc) { return renderer(loc).info(); }
+
+render::ViewOptions Interpreter::viewOptions() const {
+  render::ViewOptions o;
+  const StyleArgs& st = settings_.style;
+  o.width = settings_.width;
+  o.height = settings_.height;
+  o.samples = settings_.msaa;
+  if (auto it = st.colours.find("background"); it != st.colours.end()) o.background = colourOf(it->second);
+  render::DiagramStyle& ds = o.diagramStyle;
+  ds.crossingLabels = settings_.shown("labels", true);
+  ds.cellLabels = settings_.shown("cells", false);
+  ds.highlightExterior = settings_.shown("exterior", false);
+  ds.endMarkers = settings_.shown("ends", true);
+  if (st.gradient) ds.gradient = *st.gradient;
+  auto colour = [&](const char* name, render::Color& dst) {
+    if (auto it = st.colours.find(name); it != st.colours.end()) dst = colourOf(it->second);
+  };
+  colour("diagram", ds.strokeColor);
+  colour("start", ds.startColor);
+  colour("end", ds.endColor);
+  colour("exterior", ds.exteriorColor);
+  colour("labels", ds.labelColor);
+  auto number = [&](const char* name) -> std::optional<double> {
+    auto it = st.numbers.find(name);
+    return it == st.numbers.end() ? std::nullopt : std::optional<double>(it->second);
+  };
+  if (auto w = number("stroke")) ds.strokeWidth = *w;
+  if (auto g = number("gap")) ds.gapMargin = *g;
+  if (auto l = number("label_size")) ds.labelPixelSize = static_cast<float>(*l);
+  o.smoothRope = lift_.method == "smooth";
+  o.ropeGradient = st.gradient.value_or(true);
+  if (st.fingerShape) o.fingerShape = *st.fingerShape == "sphere" ? render::FingerShape::Sphere : render::FingerShape::Fingertip;
+  const bool top = settings_.view == "top";
+  o.fingers = settings_.shown("fingers", !top);
+  o.grid = settings_.shown("grid", !top);
+  o.axes = settings_.shown("axes", false);
+  const CameraArgs& cam = settings_.camera;
+  if (cam.orbit) o.azimuthDeg = *cam.orbit;
+  if (cam.elevation) o.elevationDeg = *cam.elevation;
+  if (cam.ortho) o.projection = *cam.ortho ? render::Projection::Orthographic : render::Projection::Perspective;
+  return o;
+}
+
+render::Scene Interpreter::sceneFor(render::View view, const render::ViewOptions& o) const {
+  const KnotState& st = *state_;
+  const StyleArgs& style = settings_.style;
+  if (view == render::View::Diagram && layout_.step && st.trace) {
+    ConstructionStep step = ConstructionStep::Final;
+    parseConstructionStep(*layout_.step, step);
+    return constructionScene(*st.trace, st.knot.code.open, step, o.diagramStyle);
+  }
+  if (view == render::View::Diagram) {
+    render::Scene s = render::diagramScene(st.diagram, o);
+    if (render::Node* d = childNamed(s, "diagram")) d->visible = settings_.shown("diagram", true);
+    return s;
+  }
+  render::ViewOptions noFingers = o;
+  noFingers.fingers = false;
+  render::Scene s = render::liftScene(st.lift, noFingers);
+  // Fingers grasp the vertices of Theorem 11's chain, also when the rope is smoothed.
+  if (o.fingers) {
+    render::ViewOptions onlyFingers = o;
+    onlyFingers.grid = onlyFingers.axes = false;
+    render::Scene g = render::liftScene(st.grasp, onlyFingers);
+    if (render::Node* f = childNamed(g, "fingers")) {
+      if (st.lift.method == "smooth") {
+        // Put each fingertip on the smoothed rope: same x and y, the smooth lift's height.
+        auto& fn = std::get<render::FingersNode>(f->kind);
+        for (std::size_t i = 0; i < fn.tips.size() && i < st.grasp.vertices.size(); ++i) {
+          const Eigen::Vector3d& v = st.grasp.vertices[i];
+          for (const Eigen::Vector3d& w : st.lift.vertices)
+            if (w.x() == v.x() && w.y() == v.y()) {
+              fn.tips[i].z() += w.z() - v.z();
+              break;
+            }
+        }
+      }
+      s.root.add(*f);
+    }
+  }
+  const bool diagramDefault = view == render::View::Top;
+  if (settings_.shown("diagram", diagramDefault)) {
+    render::Scene t = render::topScene(st.diagram, st.lift, o);
+    if (render::Node* d = childNamed(t, "diagram")) s.root.add(*d);
+  }
+  if (render::Node* rope = childNamed(s, "rope")) {
+    rope->visible = settings_.shown("rope", true);
+    auto& rn = std::get<render::RopeNode>(rope->kind);
+    if (auto it = style.colours.find("rope"); it != style.colours.end()) {
+      rope->material.color = colourOf(it->second);
+      rn.gradient = style.gradient.value_or(false);
+    }
+    if (auto it = style.colours.find("start"); it != style.colours.end()) rn.startColor = colourOf(it->second);
+    if (auto it = style.colours.find("end"); it != style.colours.end()) rn.endColor = colourOf(it->second);
+    if (auto it = style.numbers.find("radius"); it != style.numbers.end()) rn.radius = it->second;
+  }
+  if (render::Node* f = childNamed(s, "fingers")) {
+    auto& fn = std::get<render::FingersNode>(f->kind);
+    if (auto it = style.colours.find("fingers"); it != style.colours.end()) f->material.color = colourOf(it->second);
+    if (auto it = style.numbers.find("finger_size"); it != style.numbers.end()) fn.size = it->second;
+  }
+  return s;
+}
+
+render::Camera Interpreter::cameraFor(const render::Scene& scene, const render::ViewOptions& o, double aspect) const {
+  const CameraArgs& cam = settings_.camera;
+  render::Camera c;
+  if (settings_.view == "top") {
+    c.projection = render::Projection::Orthographic;
+    c.azimuthDeg = -90;
+    c.elevationDeg = 90;
+    return render::fitToScene(c, scene, aspect, 1.16);
+  }
+  c.projection = o.projection;
+  c.azimuthDeg = o.azimuthDeg;
+  c.elevationDeg = o.elevationDeg;
+  if (cam.fov) c.fovYDeg = *cam.fov;
+  c = render::fitToScene(c, scene, aspect, 1.08);
+  if (cam.distance) c.distance = *cam.distance;
+  if (cam.height) c.orthoHeight = *cam.height;
+  return c;
+}
+
+render::Image Interpreter::renderView(render::View view, const SourceLoc& loc, const render::Camera* camera) {
+  render::Renderer& r = renderer(loc);
+  const render::ViewOptions o = viewOptions();
+  render::RenderSettings rs;
+  rs.background = o.background;
+  rs.samples = o.samples;
+  auto one = [&](render::View v, int w, int h) {
+    rs.width = w;
+    rs.height = h;
+    render::Scene s = sceneFor(v, o);
+    const double aspect = double(w) / std::max(1, h);
+    render::Camera c = v == render::View::Diagram ? render::diagramCamera(s, o, aspect)
+                                                  : (camera ? *camera : cameraFor(s, o, aspect));
+    auto img = r.render(s, c, rs);
+    if (!img) throw ScriptError(loc, "cannot render: " + img.error().message, DiagnosticKind::Runtime);
+    return std::move(img).value();
+  };
+  if (view != render::View::Both) return one(view, o.width, o.height);
+  if (o.width < 2) throw ScriptError(loc, "the both view needs an image at least 2 pixels wide");
+  const int wl = o.width / 2;
+  render::Image left = one(render::View::Diagram, wl, o.height);
+  render::Image right = one(render::View::Lift, o.width - wl, o.height);
+  render::Image img(o.width, o.height);
+  render::blitImage(img, left, 0, 0);
+  render::blitImage(img, right, wl, 0);
+  return img;
+}
+
+render::Image Interpreter::renderImage(const SourceLoc& loc) {
+  auto view = render::parseView(settings_.view);
+  if (!view) throwCoreError(view.error(), loc);
+  if (layout_.step && view.value() != render::View::Diagram)
+    throw ScriptError(loc, "'layout paper step=" + *layout_.step + "' draws a construction step, which only view "
+                           "diagram shows (or drop step= for the finished layout)");
+  return renderView(view.value(), loc, nullptr);
+}
+
+render::Image Interpreter::renderImage(const SourceLoc& loc, const render::Camera& camera) {
+  auto view = render::parseView(settings_.view);
+  if (!view) throwCoreError(view.error(), loc);
+  return renderView(view.value(), loc, &camera);
+}
+
+render::Camera Interpreter::liftCamera(const SourceLoc& loc) {
+  if (!state_) throw ScriptError(loc, "the camera needs a knot first (e.g. knot overhand)");
+  const render::ViewOptions o = viewOptions();
+  render::Scene s = sceneFor(render::View::Lift, o);
+  int w = settings_.view == "both" ? o.width - o.width / 2 : o.width;
+  return cameraFor(s, o, double(w) / std::max(1, o.height));
+}
+
+void Interpreter::written(const std::string& path) { written_.push_back(path); }
+
 void Interpreter::renderTo(const std::string& path, const SourceLoc& loc) {
-  throw ScriptError(loc, "rendering '" + path + "': no renderer in this build", DiagnosticKind::Runtime);
+  render::Image img = renderImage(loc);
+  makeParents(path, loc);
+  check(render::writePng(img, path), loc);
+  written(path);
 }
 
 void Interpreter::render(ParamDict& p) {
@@ -91,19 +370,92 @@ void Interpreter::render(ParamDict& p) {
 void Interpreter::exportScene(ParamDict& p) {
   ExportArgs e = decodeExport(p);
   needKnot(p);
-  throw ScriptError(e.loc, "export " + e.format + ": not available in this build", DiagnosticKind::Runtime);
+  const std::string path = outputPath(e.path);
+  makeParents(path, e.loc);
+  const KnotState& st = *state_;
+  if (e.format == "svg") {
+    const render::ViewOptions o = viewOptions();
+    render::SvgOptions so;
+    so.width = o.width;
+    so.height = o.height;
+    so.background = o.background;
+    check(render::writeDiagramSvg(st.diagram, o.diagramStyle, path, so), e.loc);
+  } else if (e.format == "json") {
+    AnalyzeReport r;
+    r.code = st.knot.code.open;
+    r.diagram = st.diagram;
+    r.lift = st.grasp;
+    r.bounds = core::graspBounds(r.code.crossingCount());
+    r.used = core::graspUse(r.diagram);
+    check(render::writeFileAtomic(path, analyzeJson(r).dump() + "\n"), e.loc);
+  } else {
+    auto format = render::meshFormatFromPath(path);
+    if (!format) throwCoreError(format.error(), e.loc);
+    render::ViewOptions o = viewOptions();
+    o.grid = o.axes = false;
+    check(render::exportMeshes(sceneFor(render::View::Lift, o), path, format.value()), e.loc);
+  }
+  written(path);
 }
+
+// ---- print ----
 
 std::string Interpreter::query(const std::string& name, const SourceLoc& loc) {
   if (name == "view") return settings_.view;
   if (name == "size") return std::to_string(settings_.width) + "x" + std::to_string(settings_.height);
-  if (!knot_) throw ScriptError(loc, "'print " + name + "' needs a knot first (e.g. knot overhand)");
-  const core::GaussCode& code = knot_->code.open;
-  if (name == "name") return knot_->name.empty() ? "(code)" : knot_->name;
+  if (name == "camera") {
+    const CameraArgs& c = settings_.camera;
+    const render::ViewOptions o = viewOptions();
+    std::string s = "orbit=" + fmt(o.azimuthDeg) + " elevation=" + fmt(o.elevationDeg);
+    if (c.distance) s += " distance=" + fmt(*c.distance);
+    if (c.height) s += " height=" + fmt(*c.height);
+    if (!c.distance && !c.height) s += " fit";
+    if (c.fov) s += " fov=" + fmt(*c.fov);
+    s += o.projection == render::Projection::Orthographic ? " ortho" : " persp";
+    return s;
+  }
+  if (!state_) throw ScriptError(loc, "'print " + name + "' needs a knot first (e.g. knot overhand)");
+  const KnotState& st = *state_;
+  const core::GaussCode& code = st.knot.code.open;
+  if (name == "name") return st.knot.name.empty() ? "(code)" : st.knot.name;
   if (name == "code") return code.toString();
   if (name == "closed") return code.closure().toString(core::Notation::Signed);
   if (name == "crossings") return std::to_string(code.crossingCount());
   if (name == "units") return std::to_string(code.knotUnits().size());
+  if (name == "layout") return st.diagram.method;
+  if (name == "segments") return std::to_string(st.diagram.segmentCount());
+  if (name == "vertices") return std::to_string(st.diagram.vertices.size());
+  if (name == "fingers") return std::to_string(core::graspUse(st.diagram).fingers);
+  if (name == "bounds") {
+    const core::GraspBounds b = core::graspBounds(code.crossingCount());
+    return "segments=" + std::to_string(b.segmentsLower) + ".." + std::to_string(b.segmentsUpper) +
+           " fingers=" + std::to_string(b.fingersLower) + ".." + std::to_string(b.fingersUpper) +
+           " fold_links=" + std::to_string(b.foldLinks) + " fold_fingers=" + std::to_string(b.foldFingers) +
+           " sliding_fingers=" + std::to_string(b.slidingFingers);
+  }
+  if (name == "used") {
+    const core::GraspUse u = core::graspUse(st.diagram);
+    return "segments=" + std::to_string(u.segments) + " fingers=" + std::to_string(u.fingers) +
+           " within_bounds=" + (u.segmentsWithinBounds && u.fingersWithinBounds ? "yes" : "no");
+  }
+  if (name == "quality")
+    return "min_angle=" + fmt(st.diagram.quality.minCrossingAngleDeg, "%.1f") +
+           " min_clearance=" + fmt(st.diagram.quality.minClearance);
+  if (name == "certified")
+    return std::string("diagram=") + (st.diagram.certified ? "yes" : "no") + " lift=" + (st.lift.certified ? "yes" : "no");
+  if (name == "exterior") {
+    // Algorithm 1 (paper §3.2): the exterior crossings, from the paper layout's trace.
+    core::PaperLayoutTrace trace;
+    if (st.trace) trace = *st.trace;
+    else (void)core::layoutPaper(st.knot.code.open, &trace);
+    if (trace.exteriorCrossings.empty())
+      throw ScriptError(loc, "Algorithm 1 found no exterior crossings for this code" +
+                                 (trace.failure.empty() ? std::string() : ": " + trace.failure), DiagnosticKind::Runtime);
+    std::string out;
+    for (int c : trace.exteriorCrossings) out += (out.empty() ? "" : " ") + std::to_string(c);
+    return out;
+  }
+  if (name == "lift") return st.lift.method + " " + std::to_string(st.lift.vertices.size()) + " vertices";
   throw ScriptError(loc, "'print " + name + "' is not available in this build", DiagnosticKind::Runtime);
 }
 
@@ -117,39 +469,57 @@ void Interpreter::print(ParamDict& p) {
   out() << line << '\n';
 }
 
+// ---- golden frames ----
+
 void Interpreter::expect(ParamDict& p) {
   ExpectArgs e = decodeExpect(p);
+  if (!e.values.empty()) {
+    std::string failed;
+    for (const auto& v : e.values) {
+      const std::string got = query(v.query, v.loc);
+      if (got != v.expected) failed += (failed.empty() ? "" : "; ") + v.query + " is '" + got + "', not '" + v.expected + "'";
+    }
+    if (!failed.empty()) throw ScriptError(e.loc, "expectation failed: " + failed, DiagnosticKind::Mismatch);
+    return;
+  }
   needKnot(p);
-  throw ScriptError(e.loc, "expect golden: no renderer in this build", DiagnosticKind::Runtime);
+  render::Image img = renderImage(e.loc);
+  const render::RendererInfo& info = rendererInfo(e.loc);
+  GoldenRequest rq;
+  rq.goldenPath = goldenPath(e.golden, e.loc);
+  rq.outStem = outputPath(fs::path(e.golden).replace_extension().string());
+  rq.tolerance = e.tolerance;
+  rq.update = opt_.update;
+  rq.sidecar.glRenderer = info.glRenderer;
+  rq.sidecar.glVersion = info.glVersion;
+  rq.sidecar.backend = info.backend;
+  rq.sidecar.width = img.width;
+  rq.sidecar.height = img.height;
+  rq.sidecar.msaa = settings_.msaa;
+  rq.sidecar.knotbench = KNOTBENCH_VERSION;
+  auto r = checkGolden(img, rq);
+  if (!r) throwCoreError(r.error(), e.loc);
+  if (r->passed()) {
+    out() << r->message << '\n';
+    return;
+  }
+  Diagnostic d{DiagnosticKind::Mismatch, e.loc, r->message, {}};
+  for (const std::string& n : r->notes) d.notes.emplace_back(SourceLoc{}, n);
+  throw ScriptError(d);
 }
+
+// ---- animation (docs/animation.md) ----
 
 void Interpreter::animate(ParamDict& p) {
   AnimateArgs a = decodeAnimate(p);
   needKnot(p);
-  auto fail = [&](const core::Error& e) {
-    throw ScriptError(a.loc, e.message,
-                      e.kind == core::ErrorKind::Input ? DiagnosticKind::Script : DiagnosticKind::Runtime);
-  };
+  auto fail = [&](const core::Error& e) { throwCoreError(e, a.loc); };
   if (settings_.view != "lift")
     throw ScriptError(a.loc, "animate draws the lift view; say 'view lift' before it (view " + settings_.view +
                                  " is not animated)");
-  // The scene of the current knot, layout, lift, size, parts and camera direction.
-  render::ViewOptions view;
-  view.width = settings_.width;
-  view.height = settings_.height;
-  view.samples = std::max(1, settings_.msaa);
-  view.smoothRope = lift_.method == "smooth";
-  view.fingers = settings_.shown("fingers", true);
-  view.grid = settings_.shown("grid", true);
-  view.axes = settings_.shown("axes", false);
-  if (settings_.camera.orbit) view.azimuthDeg = *settings_.camera.orbit;
-  if (settings_.camera.elevation) view.elevationDeg = *settings_.camera.elevation;
-  if (settings_.camera.ortho && *settings_.camera.ortho) view.projection = render::Projection::Orthographic;
-  auto bg = settings_.style.colours.find("background");
-  if (bg != settings_.style.colours.end())
-    view.background = render::Color{bg->second[0], bg->second[1], bg->second[2], bg->second[3]};
-  auto scene = liftSceneFor(knot_->code.open, layout_.method, view.smoothRope, view);
-  if (!scene) fail(scene.error());
+  // The scene of the current knot, layout, lift, size, parts, style and camera direction.
+  const render::ViewOptions view = viewOptions();
+  const render::Scene scene = sceneFor(render::View::Lift, view);
   core::CameraPose start;
   start.azimuth = view.azimuthDeg;
   start.elevation = view.elevationDeg;
@@ -162,12 +532,8 @@ void Interpreter::animate(ParamDict& p) {
   camkeys_.clear();
   keyframes_.clear();
   const double aspect = double(view.width) / view.height;
-  auto plan = planForScene(a.options, *scene, start, aspect);
+  auto plan = planForScene(a.options, scene, start, aspect);
   if (!plan) fail(plan.error());
-  auto backend = render::backendFromEnvironment();
-  if (!backend) fail(backend.error());
-  auto renderer = render::Renderer::create(*backend);
-  if (!renderer) fail(renderer.error());
   AnimationLook look;
   look.settings.width = view.width;
   look.settings.height = view.height;
@@ -178,12 +544,15 @@ void Interpreter::animate(ParamDict& p) {
   AnimationJob job;
   job.timeline = plan->timeline;
   job.range = plan->range;
-  for (const OutputArgs& o : a.outputs) job.outputs.push_back(outputPath(o.path));
+  for (const OutputArgs& o : a.outputs) {
+    job.outputs.push_back(outputPath(o.path));
+    makeParents(job.outputs.back(), o.loc);
+  }
   job.video.width = view.width;
   job.video.height = view.height;
   job.progress = a.progress;
   InterruptGuard guard;
-  auto report = runAnimation(job, renderedFrames(**renderer, *scene, *plan, look), std::cerr);
+  auto report = runAnimation(job, renderedFrames(renderer(a.loc), scene, *plan, look), std::cerr);
   if (!report) fail(report.error());
   written_.insert(written_.end(), report->files.begin(), report->files.end());
   for (const std::string& line : report->summary) out() << line << '\n';

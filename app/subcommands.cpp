@@ -133,6 +133,21 @@ const std::vector<Subcommand>& subcommands() {
        "is reported and the session goes on. 'help [COMMAND]' lists commands, 'quit' ends.\n"
        "On a terminal, line editing and history (~/.knotbench_history) come from readline.\n",
        cmdRepl},
+      {"compare", "compare two PNG images with the layered golden-frame tolerance",
+       "usage: knotbench compare ACTUAL.png EXPECTED.png [--tolerance exact|strict|default] [--channel N]\n"
+       "                         [--max-pixels N] [--max-ratio R] [--diff DIFF.png]\n"
+       "\n"
+       "Compares in layers: identical pixels pass; images of different sizes fail; a pixel\n"
+       "differs only if a channel moves by more than --channel levels; at most --max-pixels\n"
+       "pixels and at most --max-ratio of all pixels may differ (docs/cli.md).\n"
+       "  --tolerance P    preset: exact (0, 0, 0), strict (1, 0, 0), default (3, 400, 0.001)\n"
+       "  --channel N      per-channel delta ignored (overrides the preset)\n"
+       "  --max-pixels N   differing pixels allowed\n"
+       "  --max-ratio R    share of differing pixels allowed, 0..1\n"
+       "  --diff FILE      write the diff image: the expected image in grey, differences in red\n"
+       "Prints the metric and the thresholds. Exit codes: 0 match, 1 mismatch, 2 unreadable\n"
+       "image or usage error.\n",
+       cmdCompare},
   };
   return list;
 }

@@ -44,6 +44,18 @@ find_package(LibXml2 REQUIRED)
 knot_add_test_dir(render "knot_render;assimp::assimp;LibXml2::LibXml2")
 knot_add_test_dir(app knot_app)
 
+# Every script in tests/scripts/ is checked, then run against the goldens in tests/golden/
+# (docs/cli.md). Goldens are never updated here; failures leave actual, expected and diff
+# images in golden-out/.
+file(GLOB KNOT_TEST_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*.kb)
+foreach(script ${KNOT_TEST_SCRIPTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME script_check_${name} COMMAND knotbench check ${script})
+  add_test(NAME script_${name} COMMAND knotbench run ${script} --golden-dir ${CMAKE_CURRENT_SOURCE_DIR}/golden
+                                       --out ${CMAKE_CURRENT_BINARY_DIR}/golden-out)
+  set_tests_properties(script_${name} PROPERTIES LABELS gl)
+endforeach()
+
 # core/ must know nothing of GL, assimp, render/ or app/.
 add_test(NAME core_include_boundary
          COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/core -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_includes.cmake)

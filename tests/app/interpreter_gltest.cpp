@@ -1,0 +1,171 @@
+// Rendering through the language: views, determinism, golden frames and their tolerance
+// on real renders (needs a GL context: ctest label "gl").
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/golden.hpp"
+#include "test_support.hpp"
+
+using knot::test::runKnotbench;
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string script(const std::string& dir, const std::string& name, const std::string& text) {
+  std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* kScene =
+    "layout paper\n"
+    "knot overhand\n"
+    "size 240x180\n"
+    "view lift\n"
+    "camera orbit=-50 elevation=40\n";
+
+TEST(ScriptRenderGL, ViewsHaveTheRequestedSizeAndContent) {
+  std::string dir = knot::test::tempDir("views");
+  std::string s = script(dir, "v.kb", std::string(kScene) + "for v in diagram lift both top { view $v; render \"%s.png\" }\n");
+  auto r = runKnotbench("run '" + s + "' --out '" + dir + "/out'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const char* v : {"diagram", "lift", "both", "top"}) {
+    auto img = knot::render::readPng(dir + "/out/" + v + ".png");
+    ASSERT_TRUE(img.ok()) << v;
+    EXPECT_EQ(img->width, 240);
+    EXPECT_EQ(img->height, 180);
+    // The background at a corner, and something drawn in the middle third.
+    const std::uint8_t* corner = img->at(0, 0);
+    EXPECT_EQ(corner[0], 255);
+    std::size_t ink = 0;
+    for (int y = 60; y < 120; ++y)
+      for (int x = 0; x < 240; ++x) ink += img->at(x, y)[0] < 200;
+    EXPECT_GT(ink, 50u) << v;
+  }
+}
+
+TEST(ScriptRenderGL, RenderingTheSameScriptTwiceGivesIdenticalBytes) {
+  std::string dir = knot::test::tempDir("determinism");
+  std::string s = script(dir, "d.kb", std::string(kScene) + "render \"a.png\"\nrender \"b.png\"\n");
+  ASSERT_EQ(runKnotbench("run '" + s + "' --out '" + dir + "/1'").exitCode, 0);
+  ASSERT_EQ(runKnotbench("run '" + s + "' --out '" + dir + "/2'").exitCode, 0);
+  const std::string a = slurp(dir + "/1/a.png");
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, slurp(dir + "/1/b.png"));
+  EXPECT_EQ(a, slurp(dir + "/2/a.png"));
+}
+
+class GoldenFlowGL : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = knot::test::tempDir("goldenflow");
+    std::filesystem::create_directories(dir_ + "/golden");
+  }
+  knot::test::RunResult run(const std::string& expect, const std::string& extra = "") {
+    std::string s = script(dir_, "g.kb", std::string(kScene) + extra + expect + "\n");
+    return runKnotbench("run '" + s + "' --golden-dir '" + dir_ + "/golden' --out '" + dir_ + "/out'");
+  }
+  knot::test::RunResult update(const std::string& policy) {
+    std::string s = script(dir_, "g.kb", std::string(kScene) + "expect golden \"g.png\"\n");
+    return runKnotbench("run '" + s + "' --golden-dir '" + dir_ + "/golden' --out '" + dir_ + "/out' --update-goldens=" + policy);
+  }
+  bool exists(const std::string& rel) const { return std::filesystem::exists(dir_ + "/" + rel); }
+  std::string dir_;
+};
+
+TEST_F(GoldenFlowGL, MissingGoldenFailsWritesACandidateThenUpdateAccepts) {
+  auto miss = run("expect golden \"g.png\"");
+  EXPECT_EQ(miss.exitCode, 1) << miss.err;
+  EXPECT_NE(miss.err.find("error: golden '" + dir_ + "/golden/g.png' does not exist; a candidate was written"),
+            std::string::npos)
+      << miss.err;
+  EXPECT_TRUE(exists("out/g.candidate.png"));
+  EXPECT_FALSE(exists("golden/g.png"));
+  auto upd = update("missing");
+  ASSERT_EQ(upd.exitCode, 0) << upd.err;
+  ASSERT_TRUE(exists("golden/g.png"));
+  ASSERT_TRUE(exists("golden/g.json"));
+  auto side = knot::app::readSidecar(dir_ + "/golden/g.json");
+  ASSERT_TRUE(side.has_value());
+  EXPECT_NE(side->glRenderer, "");
+  EXPECT_NE(side->glVersion, "");
+  EXPECT_EQ(side->width, 240);
+  EXPECT_EQ(side->height, 180);
+  EXPECT_EQ(side->msaa, 4);
+  auto pass = run("expect golden \"g.png\"");
+  EXPECT_EQ(pass.exitCode, 0) << pass.err;
+  EXPECT_EQ(pass.out, "golden 'g.png': identical pixels\n");
+}
+
+TEST_F(GoldenFlowGL, ToleranceOnARealRender) {
+  ASSERT_EQ(update("missing").exitCode, 0);
+  auto golden = knot::render::readPng(dir_ + "/golden/g.png");
+  ASSERT_TRUE(golden.ok());
+  const knot::render::Image original = golden.value();
+
+  // One pixel changed: fails under strict, passes under the default.
+  knot::render::Image one = original;
+  one.at(120, 90)[0] ^= 0x80;
+  ASSERT_TRUE(knot::render::writePng(one, dir_ + "/golden/g.png").ok());
+  auto strict = run("expect golden \"g.png\" tolerance=strict");
+  EXPECT_EQ(strict.exitCode, 1) << strict.err;
+  EXPECT_NE(strict.err.find("1 pixel differs"), std::string::npos) << strict.err;
+  EXPECT_NE(strict.err.find("allowed: channel delta > 1 on at most 0 pixels"), std::string::npos) << strict.err;
+  EXPECT_TRUE(exists("out/g.actual.png"));
+  EXPECT_TRUE(exists("out/g.expected.png"));
+  EXPECT_TRUE(exists("out/g.diff.png"));
+  EXPECT_EQ(run("expect golden \"g.png\"").exitCode, 0);
+
+  // Every pixel moved by 2 levels: passes under the default tolerance.
+  knot::render::Image two = original;
+  for (std::size_t i = 0; i < two.rgba.size(); i += 4)
+    for (int k = 0; k < 3; ++k) two.rgba[i + k] = static_cast<std::uint8_t>(two.rgba[i + k] >= 128 ? two.rgba[i + k] - 2 : two.rgba[i + k] + 2);
+  ASSERT_TRUE(knot::render::writePng(two, dir_ + "/golden/g.png").ok());
+  auto dflt = run("expect golden \"g.png\"");
+  EXPECT_EQ(dflt.exitCode, 0) << dflt.err;
+  EXPECT_NE(dflt.out.find("within tolerance, 0 pixels differ"), std::string::npos) << dflt.out;
+  EXPECT_EQ(run("expect golden \"g.png\" tolerance=strict").exitCode, 1);
+
+  // The same scene without anti-aliasing fails under the default tolerance.
+  ASSERT_TRUE(knot::render::writePng(original, dir_ + "/golden/g.png").ok());
+  auto noaa = run("expect golden \"g.png\"", "msaa off\n");
+  EXPECT_EQ(noaa.exitCode, 1) << noaa.err;
+  EXPECT_NE(noaa.err.find("does not match"), std::string::npos) << noaa.err;
+  EXPECT_NE(noaa.err.find("note: the golden was made with msaa 4, this run uses msaa 1"), std::string::npos) << noaa.err;
+}
+
+TEST_F(GoldenFlowGL, AMismatchDoesNotStopTheScript) {
+  ASSERT_EQ(update("missing").exitCode, 0);
+  auto r = run("expect golden \"g.png\"\nprint \"after\"", "camera orbit=40\n");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.out.find("after"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("knotbench: 1 expectation failed"), std::string::npos) << r.err;
+  // --update-goldens=all rewrites it; then it passes.
+  std::string s = script(dir_, "h.kb", std::string(kScene) + "camera orbit=40\nexpect golden \"g.png\"\n");
+  EXPECT_EQ(runKnotbench("run '" + s + "' --golden-dir '" + dir_ + "/golden' --out '" + dir_ +
+                         "/out' --update-goldens=all").exitCode,
+            0);
+  EXPECT_EQ(runKnotbench("run '" + s + "' --golden-dir '" + dir_ + "/golden' --out '" + dir_ + "/out'").exitCode, 0);
+}
+
+TEST(ScriptRenderGL, ReplRerendersThePreviewAfterSceneChanges) {
+  std::string dir = knot::test::tempDir("replpreview");
+  auto r = runKnotbench("repl --out '" + dir + "' --preview p.png",
+                        "layout paper\nprint \"no knot yet\"\nknot overhand\nsize 64x48\n");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto img = knot::render::readPng(dir + "/p.png");
+  ASSERT_TRUE(img.ok());
+  EXPECT_EQ(img->width, 64);
+}
+
+}  // namespace

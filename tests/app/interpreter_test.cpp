@@ -1,0 +1,113 @@
+// The executing target without rendering: knot state, print, exports that need no GL.
+
+#include "app/interpreter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/evaluator.hpp"
+#include "recording_target.hpp"
+#include "test_support.hpp"
+
+namespace knot::app {
+namespace {
+
+struct Session {
+  std::ostringstream out;
+  std::string dir = knot::test::tempDir("interp");
+  Interpreter target;
+  Evaluator ev;
+  Session() : target(options()), ev(target) {}
+  InterpreterOptions options() {
+    InterpreterOptions o;
+    o.outDir = dir;
+    o.out = &out;
+    return o;
+  }
+  std::vector<std::string> operator()(const std::string& text) { return knot::test::runText(ev, text); }
+};
+
+TEST(Interpreter, PrintsTheAnalysisOfThePapersDoubleCoin) {
+  Session run;
+  auto errs = run("layout paper\nknot double-coin-paper\nprint name code crossings units\nprint layout segments "
+                  "exterior\nprint bounds\nprint certified\n");
+  ASSERT_TRUE(errs.empty()) << errs[0];
+  std::istringstream lines(run.out.str());
+  std::string l1, l2, l3, l4;
+  std::getline(lines, l1);
+  std::getline(lines, l2);
+  std::getline(lines, l3);
+  std::getline(lines, l4);
+  EXPECT_EQ(l1, "double-coin-paper 1+ 2- 3+ 4- 5+ 6- 2+ 7- 4+ 8- 6+ 1- 7+ 3- 8+ 5- 8 1");
+  // Algorithm 1 finds the exterior crossings {1, 4, 5, 6, 7} (paper §3.2).
+  EXPECT_EQ(l2.substr(0, 6), "paper ");
+  EXPECT_NE(l2.find(" 1 4 5 6 7"), std::string::npos) << l2;
+  // Theorem 10 and Corollary 1 for k = 8: 6..15 segments, 7..16 fingers; Theorem 12: 45
+  // links and 46 fingers; Theorem 15: 16 sliding fingers.
+  EXPECT_EQ(l3, "segments=6..15 fingers=7..16 fold_links=45 fold_fingers=46 sliding_fingers=16");
+  EXPECT_EQ(l4, "diagram=yes lift=yes");
+}
+
+TEST(Interpreter, SettingsQueriesNeedNoKnot) {
+  Session run;
+  auto errs = run("size 320x200\nview both\ncamera orbit=10 elevation=20 distance=5 ortho\nprint size view camera\n");
+  ASSERT_TRUE(errs.empty()) << errs[0];
+  EXPECT_EQ(run.out.str(), "320x200 both orbit=10 elevation=20 distance=5 ortho\n");
+}
+
+TEST(Interpreter, AnalysisQueriesNeedAKnot) {
+  Session run;
+  EXPECT_EQ(run("print segments\n"),
+            (std::vector<std::string>{"t.kb:1:7: error: 'print segments' needs a knot first (e.g. knot overhand)"}));
+  Session r2;
+  EXPECT_EQ(r2("render \"x.png\"\n"),
+            (std::vector<std::string>{"t.kb:1:1: error: 'render' needs a knot first (e.g. knot overhand)"}));
+}
+
+TEST(Interpreter, AnUnrealizableCodeIsAScriptErrorAndKeepsThePreviousKnot) {
+  Session run;
+  auto errs = run("layout paper\nknot overhand\n");
+  ASSERT_TRUE(errs.empty()) << errs[0];
+  // 1+ 2- 1- 2+ can only be drawn with an end trapped inside a loop.
+  run.ev.clearDiagnostics();
+  errs = run("knot gauss \"1+ 2- 1- 2+\"\n");
+  ASSERT_EQ(errs.size(), 1u);
+  EXPECT_EQ(errs[0].rfind("t.kb:1:12: error: no planar diagram", 0), 0u) << errs[0];
+  EXPECT_EQ(run.ev.exitCode(), 2);
+  run.ev.clearDiagnostics();
+  errs = run("print code\n");
+  ASSERT_TRUE(errs.empty());
+  EXPECT_NE(run.out.str().find("1+ 2- 3+ 1- 2+ 3-"), std::string::npos);
+}
+
+TEST(Interpreter, ExportsSvgJsonAndMeshesAtomically) {
+  Session run;
+  auto errs = run("layout paper\nknot overhand\nexport svg \"d/o.svg\"\nexport \"o.json\"\nexport glb \"m/o.glb\"\n"
+                  "export \"o.stl\"\n");
+  ASSERT_TRUE(errs.empty()) << errs[0];
+  for (const char* f : {"d/o.svg", "o.json", "m/o.glb", "o.stl"})
+    EXPECT_TRUE(std::filesystem::exists(run.dir + "/" + f)) << f;
+  std::ifstream json(run.dir + "/o.json");
+  std::stringstream ss;
+  ss << json.rdbuf();
+  EXPECT_NE(ss.str().find("\"code\": \"1+ 2- 3+ 1- 2+ 3-\""), std::string::npos);
+  EXPECT_NE(ss.str().find("\"certified\": true"), std::string::npos);
+  // No temporary file is left behind.
+  for (const auto& e : std::filesystem::recursive_directory_iterator(run.dir))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+  EXPECT_EQ(run.target.written().size(), 4u);
+}
+
+TEST(Interpreter, ExportFormatErrors) {
+  Session run;
+  EXPECT_EQ(run("export \"x.pdf\"\n").at(0).substr(0, 51), "t.kb:1:8: error: cannot tell the export format from");
+  Session r2;
+  EXPECT_EQ(r2("export svg \"x.glb\"\n"),
+            (std::vector<std::string>{"t.kb:1:12: error: the file name 'x.glb' does not end in .svg"}));
+}
+
+}  // namespace
+}  // namespace knot::app
