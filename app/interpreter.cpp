@@ -118,29 +118,22 @@ void Interpreter::knot(ParamDict& p) {
   state_ = compute(resolveKnotArgs(k), k.spec.loc);
 }
 
-void Interpreter::layout(ParamDict& p) {
-  LayoutArgs a = decodeLayout(p);
-  const LayoutArgs old = layout_;
-  layout_ = a;
+// Sets a method and recomputes the knot with it; on failure the old method and state stay.
+template <class Args>
+void Interpreter::changeMethod(Args& member, const Args& value) {
+  const Args old = member;
+  member = value;
   try {
-    if (state_) state_ = compute(state_->knot, a.loc);
+    if (state_) state_ = compute(state_->knot, value.loc);
   } catch (...) {
-    layout_ = old;
+    member = old;
     throw;
   }
 }
 
-void Interpreter::lift(ParamDict& p) {
-  LiftArgs a = decodeLift(p);
-  const LiftArgs old = lift_;
-  lift_ = a;
-  try {
-    if (state_) state_ = compute(state_->knot, a.loc);
-  } catch (...) {
-    lift_ = old;
-    throw;
-  }
-}
+void Interpreter::layout(ParamDict& p) { changeMethod(layout_, decodeLayout(p)); }
+
+void Interpreter::lift(ParamDict& p) { changeMethod(lift_, decodeLift(p)); }
 
 void Interpreter::view(ParamDict& p) { settings_.view = decodeView(p); }
 

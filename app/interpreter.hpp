@@ -92,6 +92,8 @@ class Interpreter : public ScriptTarget {
   void needKnot(const ParamDict& p) const;
   // Lays out, lifts and certifies `knot` with the current methods; throws at `loc`.
   KnotState compute(const core::ResolvedKnot& knot, const SourceLoc& loc) const;
+  template <class Args>
+  void changeMethod(Args& member, const Args& value);
   render::Renderer& renderer(const SourceLoc& loc);
   render::ViewOptions viewOptions() const;
   render::Scene sceneFor(render::View view, const render::ViewOptions& o) const;

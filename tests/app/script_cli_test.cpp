@@ -18,7 +18,7 @@ std::string writeScript(const std::string& dir, const std::string& name, const s
 }
 
 TEST(RunCli, PrintsFromStdin) {
-  auto r = runKnotbench("run -", "set k = overhand\nknot $k\nprint name crossings code\nprint \"k is\" 2+1\n");
+  auto r = runKnotbench("run -", "layout paper\nset k = overhand\nknot $k\nprint name crossings code\nprint \"k is\" 2+1\n");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(r.out, "3_1 3 1+ 2- 3+ 1- 2+ 3-\nk is 3\n");
   EXPECT_EQ(r.err, "");
@@ -54,7 +54,7 @@ TEST(RunCli, ABadKnotCodeIsAScriptErrorPointingIntoTheCode) {
 }
 
 TEST(RunCli, SetOverridesTheScript) {
-  auto r = runKnotbench("run - --set n=7 --set name=figure-eight", "set n = 1\nknot $name\nprint $n crossings\n");
+  auto r = runKnotbench("run - --set n=7 --set name=figure-eight", "layout paper\nset n = 1\nknot $name\nprint $n crossings\n");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(r.out, "7 4\n");
   auto bad = runKnotbench("run - --set 9x=1", "print 1\n");
@@ -66,7 +66,7 @@ TEST(RunCli, ScriptFilesAndIncludes) {
   std::string dir = knot::test::tempDir("runcli");
   std::filesystem::create_directories(dir + "/lib");
   writeScript(dir + "/lib", "knots.kb", "set first = overhand\n");
-  std::string main = writeScript(dir, "main.kb", "include \"lib/knots.kb\"\nknot $first\nprint crossings\n");
+  std::string main = writeScript(dir, "main.kb", "layout paper\ninclude \"lib/knots.kb\"\nknot $first\nprint crossings\n");
   auto r = runKnotbench("run '" + main + "'");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(r.out, "3\n");
@@ -114,6 +114,7 @@ TEST(CheckCli, ReportsEveryErrorWithoutRunning) {
 
 TEST(ReplCli, AnErrorNeverEndsTheSession) {
   auto r = runKnotbench("repl --no-preview",
+                        "layout paper\n"
                         "knot overhand\n"
                         "bogus 1\n"
                         "print crossings\n"
