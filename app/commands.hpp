@@ -29,13 +29,10 @@ KnotArgs decodeKnot(ParamDict& p);
 // into the code's text.
 core::ResolvedKnot resolveKnotArgs(const KnotArgs& k);
 
-// layout balanced [relax=N] [bends=on|off] [tail=L]
+// layout balanced
 // layout paper [rerouting=tight|loose] [step=exterior|interior|final]
 struct LayoutArgs {
   std::string method = "balanced";
-  std::optional<long> relax;        // balanced: relaxation iterations
-  std::optional<bool> removeBends;  // balanced: remove bends that are not needed
-  std::optional<double> tail;       // balanced: length of the two free ends
   bool looseRerouting = false;      // paper: Lemma 9's midpoint rerouting (3k − 2) instead of j′/j″
   std::optional<std::string> step;  // paper: draw the construction up to this step (Figs. 3, 5, 6)
   SourceLoc loc;
