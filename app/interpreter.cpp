@@ -43,7 +43,7 @@ std::string Interpreter::goldenPath(const std::string& path, const SourceLoc& lo
 }
 
 void Interpreter::needKnot(const ParamDict& p) const {
-  if (!state_) throw ScriptError(p.loc(), "'" + p.command() + "' needs a knot first (e.g. knot overhand)");
+  if (!knot_) throw ScriptError(p.loc(), "'" + p.command() + "' needs a knot first (e.g. knot overhand)");
 }
 
 namespace {
@@ -84,8 +84,6 @@ KnotState Interpreter::compute(const core::ResolvedKnot& knot, const SourceLoc& 
   KnotState st;
   st.knot = knot;
   const core::GaussCode& code = knot.code.open;
-  // Realizability first (Lemma 6: both ends in the outer face), whatever the layout.
-  if (auto embedding = core::embedDiagram(code); !embedding) throwCoreError(embedding.error(), loc);
   core::Result<core::Diagram> diagram = core::Error::internal("no layout");
   if (layout_.method == "paper") {
     core::PaperLayoutOptions po;
@@ -115,25 +113,38 @@ KnotState Interpreter::compute(const core::ResolvedKnot& knot, const SourceLoc& 
 
 void Interpreter::knot(ParamDict& p) {
   KnotArgs k = decodeKnot(p);
-  state_ = compute(resolveKnotArgs(k), k.spec.loc);
+  core::ResolvedKnot knot = resolveKnotArgs(k);
+  // Realizability now (Lemma 6: both ends in the outer face), whatever the layout.
+  if (auto embedding = core::embedDiagram(knot.code.open); !embedding) throwCoreError(embedding.error(), k.spec);
+  knot_ = std::move(knot);
+  knotLoc_ = k.spec.loc;
+  state_.reset();
 }
 
-// Sets a method and recomputes the knot with it; on failure the old method and state stay.
-template <class Args>
-void Interpreter::changeMethod(Args& member, const Args& value) {
-  const Args old = member;
-  member = value;
-  try {
-    if (state_) state_ = compute(state_->knot, value.loc);
-  } catch (...) {
-    member = old;
-    throw;
+const KnotState& Interpreter::state(const SourceLoc& loc) {
+  if (!knot_) throw ScriptError(loc, "this needs a knot first (e.g. knot overhand)");
+  if (!state_) {
+    try {
+      state_ = compute(*knot_, loc);
+    } catch (ScriptError& e) {
+      e.diagnostic().notes.emplace_back(knotLoc_, "the knot was chosen here");
+      if (layout_.loc.valid()) e.diagnostic().notes.emplace_back(layout_.loc, "the " + layout_.method + " layout was chosen here");
+      if (lift_.loc.valid()) e.diagnostic().notes.emplace_back(lift_.loc, "the " + lift_.method + " lift was chosen here");
+      throw;
+    }
   }
+  return *state_;
 }
 
-void Interpreter::layout(ParamDict& p) { changeMethod(layout_, decodeLayout(p)); }
+void Interpreter::layout(ParamDict& p) {
+  layout_ = decodeLayout(p);
+  state_.reset();
+}
 
-void Interpreter::lift(ParamDict& p) { changeMethod(lift_, decodeLift(p)); }
+void Interpreter::lift(ParamDict& p) {
+  lift_ = decodeLift(p);
+  state_.reset();
+}
 
 void Interpreter::view(ParamDict& p) { settings_.view = decodeView(p); }
 
@@ -215,7 +226,7 @@ render::ViewOptions Interpreter::viewOptions() const {
 }
 
 render::Scene Interpreter::sceneFor(render::View view, const render::ViewOptions& o) const {
-  const KnotState& st = *state_;
+  const KnotState& st = *state_;  // callers made it current with state()
   const StyleArgs& style = settings_.style;
   if (view == render::View::Diagram && layout_.step && st.trace) {
     ConstructionStep step = ConstructionStep::Final;
@@ -295,6 +306,7 @@ render::Camera Interpreter::cameraFor(const render::Scene& scene, const render::
 }
 
 render::Image Interpreter::renderView(render::View view, const SourceLoc& loc, const render::Camera* camera) {
+  state(loc);
   render::Renderer& r = renderer(loc);
   const render::ViewOptions o = viewOptions();
   render::RenderSettings rs;
@@ -338,7 +350,8 @@ render::Image Interpreter::renderImage(const SourceLoc& loc, const render::Camer
 }
 
 render::Camera Interpreter::liftCamera(const SourceLoc& loc) {
-  if (!state_) throw ScriptError(loc, "the camera needs a knot first (e.g. knot overhand)");
+  if (!knot_) throw ScriptError(loc, "the camera needs a knot first (e.g. knot overhand)");
+  state(loc);
   const render::ViewOptions o = viewOptions();
   render::Scene s = sceneFor(render::View::Lift, o);
   int w = settings_.view == "both" ? o.width - o.width / 2 : o.width;
@@ -364,8 +377,8 @@ void Interpreter::exportScene(ParamDict& p) {
   ExportArgs e = decodeExport(p);
   needKnot(p);
   const std::string path = outputPath(e.path);
+  const KnotState& st = state(p.loc());
   makeParents(path, e.loc);
-  const KnotState& st = *state_;
   if (e.format == "svg") {
     const render::ViewOptions o = viewOptions();
     render::SvgOptions so;
@@ -407,14 +420,14 @@ std::string Interpreter::query(const std::string& name, const SourceLoc& loc) {
     s += o.projection == render::Projection::Orthographic ? " ortho" : " persp";
     return s;
   }
-  if (!state_) throw ScriptError(loc, "'print " + name + "' needs a knot first (e.g. knot overhand)");
-  const KnotState& st = *state_;
-  const core::GaussCode& code = st.knot.code.open;
-  if (name == "name") return st.knot.name.empty() ? "(code)" : st.knot.name;
+  if (!knot_) throw ScriptError(loc, "'print " + name + "' needs a knot first (e.g. knot overhand)");
+  const core::GaussCode& code = knot_->code.open;
+  if (name == "name") return knot_->name.empty() ? "(code)" : knot_->name;
   if (name == "code") return code.toString();
   if (name == "closed") return code.closure().toString(core::Notation::Signed);
   if (name == "crossings") return std::to_string(code.crossingCount());
   if (name == "units") return std::to_string(code.knotUnits().size());
+  const KnotState& st = state(loc);
   if (name == "layout") return st.diagram.method;
   if (name == "segments") return std::to_string(st.diagram.segmentCount());
   if (name == "vertices") return std::to_string(st.diagram.vertices.size());
@@ -511,6 +524,7 @@ void Interpreter::animate(ParamDict& p) {
     throw ScriptError(a.loc, "animate draws the lift view; say 'view lift' before it (view " + settings_.view +
                                  " is not animated)");
   // The scene of the current knot, layout, lift, size, parts, style and camera direction.
+  state(a.loc);
   const render::ViewOptions view = viewOptions();
   const render::Scene scene = sceneFor(render::View::Lift, view);
   core::CameraPose start;

@@ -41,8 +41,9 @@ struct KnotState {
   std::optional<core::PaperLayoutTrace> trace;  // the paper layout's steps (Figs. 3, 5, 6)
 };
 
-// Runs commands for real. Layouts and lifts are computed when the knot or a method
-// changes, so that an error points at the command that caused it.
+// Runs commands for real. The knot's code and realizability are checked when it is
+// chosen; its layout and lift are computed when first needed (render, print, export,
+// expect, animate), so that `knot X` then `layout paper` lays out once.
 class Interpreter : public ScriptTarget {
  public:
   explicit Interpreter(InterpreterOptions options = {});
@@ -67,10 +68,12 @@ class Interpreter : public ScriptTarget {
   void keyframe(ParamDict& p) override;
 
   // True once a knot is loaded (the REPL previews only then).
-  bool hasKnot() const { return state_.has_value(); }
+  bool hasKnot() const { return knot_.has_value(); }
   const SceneSettings& settings() const { return settings_; }
-  // The current knot state; requires hasKnot().
-  const KnotState& state() const { return *state_; }
+  // The current knot with its layout and lift, computed on first use after the knot or
+  // a method changed. Requires hasKnot(); throws ScriptError at `loc` (with notes naming
+  // where the knot and the methods were chosen) if the layout or the lift fails.
+  const KnotState& state(const SourceLoc& loc);
 
   // Renders the current scene as the next `render` would; throws ScriptError at `loc`.
   render::Image renderImage(const SourceLoc& loc);
@@ -92,8 +95,6 @@ class Interpreter : public ScriptTarget {
   void needKnot(const ParamDict& p) const;
   // Lays out, lifts and certifies `knot` with the current methods; throws at `loc`.
   KnotState compute(const core::ResolvedKnot& knot, const SourceLoc& loc) const;
-  template <class Args>
-  void changeMethod(Args& member, const Args& value);
   render::Renderer& renderer(const SourceLoc& loc);
   render::ViewOptions viewOptions() const;
   render::Scene sceneFor(render::View view, const render::ViewOptions& o) const;
@@ -103,7 +104,9 @@ class Interpreter : public ScriptTarget {
   std::string query(const std::string& name, const SourceLoc& loc);
 
   InterpreterOptions opt_;
-  std::optional<KnotState> state_;
+  std::optional<core::ResolvedKnot> knot_;
+  SourceLoc knotLoc_;
+  std::optional<KnotState> state_;  // of knot_ with the current methods; reset when they change
   LayoutArgs layout_;
   LiftArgs lift_;
   SceneSettings settings_;
