@@ -79,7 +79,7 @@ enum class Role : unsigned char {
   End,         // one of the two free ends of the string
   Bend,        // a degree-2 vertex subdividing an arc
   FaceCentre,  // scaffold: the centre of a cell's triangulation
-  Ring,        // scaffold: a ring around a cell whose boundary repeats a vertex
+  Ring,        // scaffold: a proxy between a cell's centre and a corner met twice
   Frame,       // scaffold: the fixed convex frame around the diagram
 };
 
@@ -122,27 +122,24 @@ std::vector<int> cellCorners(const Working& w, const std::vector<int>& face) {
   return out;
 }
 
-bool allDistinct(std::vector<int> v) {
-  std::sort(v.begin(), v.end());
-  return std::adjacent_find(v.begin(), v.end()) == v.end();
-}
-
-// Triangulates an interior cell: a centre joined to every corner, or, when the boundary
-// walk repeats a vertex, a ring of new vertices (one per boundary edge) and a centre.
+// Triangulates an interior cell: a centre joined to every corner. A corner whose vertex
+// the boundary walk meets more than once (a loop hangs inside the cell there) is joined to
+// the centre through a proxy vertex of its own, so that the triangulation stays simple.
 void scaffoldInteriorCell(Working& w, const std::vector<int>& c) {
   const std::size_t n = c.size();
   const int centre = w.add(Role::FaceCentre);
-  if (allDistinct(c)) {
-    for (std::size_t i = 0; i < n; ++i) w.addTriangle(c[i], c[(i + 1) % n], centre);
-    return;
+  std::vector<int> sorted = c;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<int> attach(n);  // the corner itself, or its proxy
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto range = std::equal_range(sorted.begin(), sorted.end(), c[i]);
+    attach[i] = range.second - range.first > 1 ? w.add(Role::Ring) : c[i];
   }
-  std::vector<int> ring(n);
-  for (auto& r : ring) r = w.add(Role::Ring);
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t j = (i + 1) % n;
-    w.addTriangle(c[i], c[j], ring[i]);
-    w.addTriangle(ring[i], c[j], ring[j]);
-    w.addTriangle(ring[i], ring[j], centre);
+    if (attach[j] != c[j]) w.addTriangle(c[i], c[j], attach[j]);
+    if (attach[i] != c[i]) w.addTriangle(c[i], attach[j], attach[i]);
+    w.addTriangle(attach[i], attach[j], centre);
   }
 }
 
