@@ -8,6 +8,7 @@
 #include <map>
 
 #include "core/certificate.hpp"
+#include "core/layout_balanced.hpp"
 #include "core/lift.hpp"
 #include "core/random_knots.hpp"
 
@@ -117,12 +118,30 @@ void BM_LiftPolygonalCrossingsAtVertices(benchmark::State& state) {
   setCounters(state, d->vertices.size());
 }
 
+// The balanced layout from the code alone: embedding, Tutte placement, relaxation, bend
+// removal and its certificate.
+void BM_LayoutBalanced(benchmark::State& state) {
+  const RandomKnot& knot = knotFor(static_cast<int>(state.range(0)));
+  std::size_t vertices = 0;
+  for (auto _ : state) {
+    auto d = knot::core::layoutBalanced(knot.code);
+    if (!d) {
+      state.SkipWithError(d.error().message.c_str());
+      break;
+    }
+    vertices = d->vertices.size();
+    benchmark::DoNotOptimize(d);
+  }
+  setCounters(state, vertices);
+}
+
 #define KNOT_SIZES RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMillisecond)->Complexity()
 BENCHMARK(BM_CertifyProjection)->KNOT_SIZES;
 BENCHMARK(BM_FloatCountProjection)->KNOT_SIZES;
 BENCHMARK(BM_CertifyCrossingsAtVertices)->KNOT_SIZES;
 BENCHMARK(BM_FloatCountCrossingsAtVertices)->KNOT_SIZES;
 BENCHMARK(BM_LiftPolygonalCrossingsAtVertices)->KNOT_SIZES;
+BENCHMARK(BM_LayoutBalanced)->KNOT_SIZES;
 
 }  // namespace
 
