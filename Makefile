@@ -37,7 +37,7 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# Renders the bundled demo into $(OUT)/.
+# Renders the bundled demo into $(OUT)/, including the paper's figures (assets/scripts/*.kb).
 demo: build
 	@mkdir -p $(OUT)
 	@$(KNOTBENCH) info overhand > $(OUT)/overhand.txt
@@ -49,6 +49,7 @@ demo: build
 	@$(KNOTBENCH) motion overhand --motion fold-sliding -o $(OUT)/overhand-fold-sliding.json
 	@$(KNOTBENCH) motion double-coin --motion weave -o $(OUT)/double-coin-weave-motion.json
 	@$(KNOTBENCH) motion 7_1 --motion untangle -o $(OUT)/7_1-untangle.json
+	@for s in assets/scripts/*.kb; do $(KNOTBENCH) run $$s --out $(OUT) || exit 1; done
 	@cat $(OUT)/overhand.txt
 	@echo "knotbench: demo written to $(OUT)/"
 

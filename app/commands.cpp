@@ -106,6 +106,11 @@ LayoutArgs decodeLayout(ParamDict& p) {
   if (a.method == "paper") {
     a.looseRerouting = p.getEnum("rerouting", {"tight", "loose"}, "tight") == "loose";
     a.step = p.findEnum("step", paperSteps());
+  } else {
+    a.relax = p.findInt("relax", 0, 100000);
+    a.removeBends = p.findBool("bends");
+    a.tail = p.findNumber("tail");
+    if (a.tail && *a.tail <= 0) throw ScriptError(p.find("tail")->loc, "option 'tail' of 'layout' must be positive");
   }
   p.finish();
   return a;
@@ -133,8 +138,8 @@ std::string decodeView(ParamDict& p) {
 }
 
 const std::vector<std::string>& sceneParts() {
-  static const std::vector<std::string> parts = {"diagram", "rope",  "fingers",  "labels", "cells",
-                                                 "grid",    "axes",  "exterior", "ends"};
+  static const std::vector<std::string> parts = {"diagram", "rope",     "fingers", "labels",  "cells",
+                                                 "grid",    "axes",     "exterior", "ends",   "vertices"};
   return parts;
 }
 

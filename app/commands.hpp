@@ -29,10 +29,13 @@ KnotArgs decodeKnot(ParamDict& p);
 // into the code's text.
 core::ResolvedKnot resolveKnotArgs(const KnotArgs& k);
 
-// layout balanced
+// layout balanced [relax=N] [bends=on|off] [tail=L]
 // layout paper [rerouting=tight|loose] [step=exterior|interior|final]
 struct LayoutArgs {
   std::string method = "balanced";
+  std::optional<long> relax;        // balanced: relaxation sweeps after the Tutte placement
+  std::optional<bool> removeBends;  // balanced: delete bends that are not needed
+  std::optional<double> tail;       // balanced: length of each free end, in edge lengths
   bool looseRerouting = false;      // paper: Lemma 9's midpoint rerouting (3k − 2) instead of j′/j″
   std::optional<std::string> step;  // paper: draw the construction up to this step (Figs. 3, 5, 6)
   SourceLoc loc;

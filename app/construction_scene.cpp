@@ -1,7 +1,9 @@
 #include "app/construction_scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <vector>
 
 namespace knot::app {
 
@@ -44,16 +46,34 @@ std::vector<Vector2d> circle(double r) {
   return pts;
 }
 
-void addLabel(render::LabelsNode& labels, const Vector2d& p, const std::string& text, const render::DiagramStyle& st) {
+// A crossing number beside `p`, pushed along `away` (off the strokes that meet there).
+void addLabel(render::LabelsNode& labels, const Vector2d& p, const Vector2d& away, const std::string& text,
+              const render::DiagramStyle& st) {
   render::Label l;
   l.position = Vector3d(p.x(), p.y(), 0);
   l.text = text;
   l.pixelSize = st.labelPixelSize;
   l.color = st.labelColor;
-  const double n = p.norm();
-  l.offsetDirection = n > 1e-9 ? Vector3d(p.x() / n, p.y() / n, 0) : Vector3d(0, 1, 0);
+  const double n = away.norm();
+  l.offsetDirection = n > 1e-9 ? Vector3d(away.x() / n, away.y() / n, 0) : Vector3d(0, 1, 0);
   l.offsetPixels = st.labelPixelSize * 0.9f + 4;
   labels.labels.push_back(l);
+}
+
+// The bisector of the widest angular gap between `angles` (radians); `fallback` if none.
+Vector2d widestGapDirection(std::vector<double> angles, const Vector2d& fallback) {
+  if (angles.empty()) return fallback;
+  std::sort(angles.begin(), angles.end());
+  double best = -1, at = 0;
+  for (std::size_t i = 0; i < angles.size(); ++i) {
+    const double a = angles[i];
+    const double b = i + 1 < angles.size() ? angles[i + 1] : angles[0] + 2 * M_PI;
+    if (b - a > best) {
+      best = b - a;
+      at = (a + b) / 2;
+    }
+  }
+  return {std::cos(at), std::sin(at)};
 }
 
 }  // namespace
@@ -66,6 +86,8 @@ render::Scene constructionScene(const core::PaperLayoutTrace& trace, const core:
   const render::Color accent = style.exteriorColor;
   // The circles the crossings are placed on: radius 1 (Algorithm 2), 1/2, 1/4, ... (Algorithm 3).
   s.root.add(polylineNode("circle-1", circle(1.0), kStroke * 0.35, faint));
+  // An invisible ring just outside, so that framing the scene leaves room for the labels.
+  s.root.add(polylineNode("frame", circle(1.18), kStroke * 0.35, render::Color{1, 1, 1, 0}));
   const std::size_t rings = step == ConstructionStep::Exterior ? 0 : trace.rings.size();
   for (std::size_t i = 0; i < rings; ++i)
     s.root.add(polylineNode("circle-" + std::to_string(i + 2), circle(std::ldexp(1.0, -int(i) - 1)), kStroke * 0.35, faint));
@@ -100,7 +122,7 @@ render::Scene constructionScene(const core::PaperLayoutTrace& trace, const core:
   }
   for (const auto& [label, p] : at) {
     exteriorMarks.points.emplace_back(p.x(), p.y(), 0);
-    addLabel(labels, p, std::to_string(label), style);
+    addLabel(labels, p, p, std::to_string(label), style);  // outwards from the centre o
   }
   // Fig. 5: each crossing of V_i on its circle, joined to the crossings it connects to.
   if (step == ConstructionStep::Interior) {
@@ -113,7 +135,14 @@ render::Scene constructionScene(const core::PaperLayoutTrace& trace, const core:
           if (it != placed.end()) s.root.add(polylineNode("ring-path", {v.point, it->second}, kStroke, accent));
         }
         ringMarks.points.emplace_back(v.point.x(), v.point.y(), 0);
-        addLabel(labels, v.point, std::to_string(v.label), style);
+        // In the widest wedge between the strokes that meet at v, so the number stays clear.
+        std::vector<double> angles;
+        for (int a : v.anchors)
+          if (auto it = placed.find(a); it != placed.end()) {
+            const Vector2d d = it->second - v.point;
+            angles.push_back(std::atan2(d.y(), d.x()));
+          }
+        addLabel(labels, v.point, widestGapDirection(angles, v.point), std::to_string(v.label), style);
       }
     }
   }

@@ -10,6 +10,7 @@
 #include "app/construction_scene.hpp"
 #include "app/interrupt.hpp"
 #include "core/bounds.hpp"
+#include "core/layout_balanced.hpp"
 #include "core/lift.hpp"
 #include "core/planar_embedding.hpp"
 #include "render/mesh_export.hpp"
@@ -92,7 +93,11 @@ KnotState Interpreter::compute(const core::ResolvedKnot& knot, const SourceLoc& 
     diagram = core::layoutPaper(code, po, &trace);
     st.trace = std::move(trace);
   } else {
-    diagram = layoutByMethod(code, layout_.method);
+    core::BalancedOptions bo;
+    if (layout_.relax) bo.relaxIterations = static_cast<int>(*layout_.relax);
+    if (layout_.removeBends) bo.removeBends = *layout_.removeBends;
+    if (layout_.tail) bo.tailLength = *layout_.tail;
+    diagram = core::layoutBalanced(code, bo);
   }
   if (!diagram) throwCoreError(diagram.error(), loc);
   st.diagram = std::move(diagram).value();
@@ -236,6 +241,15 @@ render::Scene Interpreter::sceneFor(render::View view, const render::ViewOptions
   if (view == render::View::Diagram) {
     render::Scene s = render::diagramScene(st.diagram, o);
     if (render::Node* d = childNamed(s, "diagram")) d->visible = settings_.shown("diagram", true);
+    if (settings_.shown("vertices", false)) {
+      // The polygon's vertices: where fingers grasp it (paper §3).
+      render::MarkersNode m;
+      for (const Eigen::Vector2d& v : st.diagram.vertices) m.points.emplace_back(v.x(), v.y(), 0);
+      m.pixelRadius = 5;
+      m.color = render::Color::hex(0xe08a00);
+      if (auto it = style.colours.find("fingers"); it != style.colours.end()) m.color = colourOf(it->second);
+      s.root.add(render::makeNode("vertices", m));
+    }
     return s;
   }
   render::ViewOptions noFingers = o;
