@@ -43,6 +43,7 @@ find_package(assimp REQUIRED)
 find_package(LibXml2 REQUIRED)
 knot_add_test_dir(render "knot_render;assimp::assimp;LibXml2::LibXml2")
 knot_add_test_dir(app knot_app)
+target_sources(knot_app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core/random_knots.cpp)
 
 # Every script in tests/scripts/ is checked, then run against the goldens in tests/golden/
 # (docs/cli.md). Goldens are never updated here; failures leave actual, expected and diff

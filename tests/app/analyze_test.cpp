@@ -8,6 +8,7 @@
 #include "core/certificate.hpp"
 #include "core/gauss_parser.hpp"
 #include "core/lift.hpp"
+#include "core/random_knots.hpp"
 #include "test_support.hpp"
 
 namespace knot::app {
@@ -138,6 +139,40 @@ TEST(AnalyzeTable, PaperLayoutOnEveryRow) {
   // 581 when this test was written (cuts 0, N/3, 2N/3); a drop is a regression.
   EXPECT_GE(laidOut, 581) << laidOut << " of " << total;
   std::cout << "[ info ] paper layout: " << laidOut << " of " << total << " cut codes\n";
+}
+
+// The balanced layout draws every row at every tested cut; each layout and lift certified.
+TEST(AnalyzeTable, BalancedLayoutOnEveryRow) {
+  const auto rows = knot::test::sharedKnotTable();
+  if (rows.empty()) GTEST_SKIP() << "shared knot table not found (../shared/data/knots_upto10.tsv)";
+  int total = 0;
+  for (const auto& row : rows) {
+    const std::size_t passes = 2 * static_cast<std::size_t>(std::stoi(row.at("crossings")));
+    for (std::size_t cut : {std::size_t(0), passes / 3, 2 * passes / 3}) {
+      auto parsed = core::parseKnotCode(row.at("gauss_over_plus"), cut);
+      ASSERT_TRUE(parsed.ok()) << row.at("name");
+      auto r = analyzeCode(parsed->open, "balanced");
+      ASSERT_TRUE(r.ok()) << row.at("name") << " cut " << cut << ": " << r.error().message;
+      ++total;
+      EXPECT_TRUE(r->diagram.certified && r->lift.certified);
+      EXPECT_EQ(r->lift.vertices.size(), r->diagram.vertices.size());
+      EXPECT_GE(r->used.segments, r->bounds.segmentsLower) << row.at("name");
+      EXPECT_GT(r->diagram.quality.minCrossingAngleDeg, 0.0);
+      EXPECT_GT(r->diagram.quality.minClearance, 0.0);
+    }
+  }
+  EXPECT_EQ(total, 747);
+}
+
+// Random realizable codes from projected 3D polygons, through the whole analysis.
+TEST(AnalyzeRandom, BalancedLayoutOfRandomCodes) {
+  for (int k : {5, 30, 120, 220}) {
+    const auto knot = knot::test::randomKnot(k, 21);
+    auto r = analyzeCode(knot.code, "balanced");
+    ASSERT_TRUE(r.ok()) << "k=" << k << ": " << r.error().message;
+    EXPECT_EQ(r->code.crossingCount(), k);
+    EXPECT_TRUE(r->lift.certified);
+  }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <map>
 
+#include "app/analyze_report.hpp"
 #include "core/certificate.hpp"
 #include "core/layout_balanced.hpp"
 #include "core/lift.hpp"
@@ -135,6 +136,39 @@ void BM_LayoutBalanced(benchmark::State& state) {
   setCounters(state, vertices);
 }
 
+// The certificate alone on the balanced layout's polyline (measured apart from the layout).
+void BM_CertifyBalanced(benchmark::State& state) {
+  const RandomKnot& knot = knotFor(static_cast<int>(state.range(0)));
+  auto layout = knot::core::layoutBalanced(knot.code);
+  if (!layout) {
+    state.SkipWithError(layout.error().message.c_str());
+    return;
+  }
+  for (auto _ : state) {
+    auto d = knot::core::certifyDiagram(knot.code, layout->vertices, "balanced");
+    if (!d) state.SkipWithError(d.error().message.c_str());
+    benchmark::DoNotOptimize(d);
+  }
+  setCounters(state, layout->vertices.size());
+}
+
+// Everything `knotbench analyze` computes: realizability, balanced layout, certificate
+// again, Theorem 11 lift with its certificate, bounds.
+void BM_AnalyzeBalanced(benchmark::State& state) {
+  const RandomKnot& knot = knotFor(static_cast<int>(state.range(0)));
+  std::size_t vertices = 0;
+  for (auto _ : state) {
+    auto r = knot::app::analyzeCode(knot.code, "balanced");
+    if (!r) {
+      state.SkipWithError(r.error().message.c_str());
+      break;
+    }
+    vertices = r->diagram.vertices.size();
+    benchmark::DoNotOptimize(r);
+  }
+  setCounters(state, vertices);
+}
+
 #define KNOT_SIZES RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMillisecond)->Complexity()
 BENCHMARK(BM_CertifyProjection)->KNOT_SIZES;
 BENCHMARK(BM_FloatCountProjection)->KNOT_SIZES;
@@ -142,6 +176,8 @@ BENCHMARK(BM_CertifyCrossingsAtVertices)->KNOT_SIZES;
 BENCHMARK(BM_FloatCountCrossingsAtVertices)->KNOT_SIZES;
 BENCHMARK(BM_LiftPolygonalCrossingsAtVertices)->KNOT_SIZES;
 BENCHMARK(BM_LayoutBalanced)->KNOT_SIZES;
+BENCHMARK(BM_CertifyBalanced)->KNOT_SIZES;
+BENCHMARK(BM_AnalyzeBalanced)->KNOT_SIZES;
 
 }  // namespace
 
