@@ -388,6 +388,7 @@ struct Drawing {
   std::vector<Vec> pos;
   std::vector<Role> role;
   std::vector<std::array<int, 2>> edges;    // string edges; a removed edge is {-1, -1}
+  std::vector<int> edgeArc;                 // the arc each edge belongs to
   std::vector<std::vector<int>> edgesAt;    // live edges at each vertex
   std::vector<std::vector<int>> arcs;       // arcs[a]: vertices of arc a in string order
   std::vector<int> crossingVertex;          // vertex of crossing c (label c + 1)
@@ -398,8 +399,9 @@ struct Drawing {
     const auto& e = edges[static_cast<std::size_t>(edge)];
     return e[0] == v ? e[1] : e[0];
   }
-  int addEdge(int a, int b) {
+  int addEdge(int a, int b, int arc) {
     edges.push_back({a, b});
+    edgeArc.push_back(arc);
     const int id = static_cast<int>(edges.size()) - 1;
     edgesAt[static_cast<std::size_t>(a)].push_back(id);
     edgesAt[static_cast<std::size_t>(b)].push_back(id);
@@ -470,14 +472,16 @@ Drawing extractDrawing(const Working& w, const DiagramEmbedding& e) {
     d.crossingOf[static_cast<std::size_t>(renumber[static_cast<std::size_t>(c)])] = c;
   }
   d.arcs = w.arcs;
-  std::vector<std::array<int, 2>> edges;
-  for (auto& arc : d.arcs) {
+  std::vector<std::array<int, 3>> edges;  // (lower end, upper end, arc)
+  for (std::size_t a = 0; a < d.arcs.size(); ++a) {
+    auto& arc = d.arcs[a];
     for (int& v : arc) v = renumber[static_cast<std::size_t>(v)];
-    for (std::size_t i = 0; i + 1 < arc.size(); ++i) edges.push_back({std::min(arc[i], arc[i + 1]), std::max(arc[i], arc[i + 1])});
+    for (std::size_t i = 0; i + 1 < arc.size(); ++i)
+      edges.push_back({std::min(arc[i], arc[i + 1]), std::max(arc[i], arc[i + 1]), static_cast<int>(a)});
   }
   std::sort(edges.begin(), edges.end());
   d.edgesAt.assign(n, {});
-  for (const auto& ed : edges) d.addEdge(ed[0], ed[1]);
+  for (const auto& ed : edges) d.addEdge(ed[0], ed[1], ed[2]);
   d.computeAround(e);
   return d;
 }
@@ -903,16 +907,58 @@ std::size_t removeBends(Drawing& d, SegmentGrid& grid, Guard& guard, double len,
       }
       for (const auto& [c, from, to] : {std::array<int, 3>{u, m, w}, std::array<int, 3>{w, m, u}})
         if (d.role[static_cast<std::size_t>(c)] == Role::Crossing) aroundOf(c) = replaced(c, from, to);
+      const int arcId = d.edgeArc[static_cast<std::size_t>(d.edgesAt[static_cast<std::size_t>(m)].front())];
       for (int id : std::vector<int>(d.edgesAt[static_cast<std::size_t>(m)])) {
         grid.erase(id);
         d.removeEdge(id);
       }
-      grid.insert(d.addEdge(u, w));
+      grid.insert(d.addEdge(u, w, arcId));
       arc.erase(arc.begin() + static_cast<std::ptrdiff_t>(i));
       ++removed;
     }
   }
   return removed;
+}
+
+// Splits each edge longer than `limit` at its midpoint (a new bend), so that the edge can
+// bend around what it passes; up to `budget` of them. A split is kept only if the old
+// segment and the new two-edge path enclose nothing, decided exactly.
+std::size_t splitLongEdges(Drawing& d, SegmentGrid& grid, Guard& guard, const DiagramEmbedding& e, double limit,
+                           std::size_t budget) {
+  std::size_t split = 0;
+  const std::size_t count = d.edges.size();
+  for (std::size_t id = 0; id < count && split < budget; ++id) {
+    const auto ends = d.edges[id];
+    if (ends[0] < 0) continue;
+    const int a = ends[0], b = ends[1];
+    const Vec pa = d.pos[static_cast<std::size_t>(a)], pb = d.pos[static_cast<std::size_t>(b)];
+    if ((pb - pa).norm() <= limit) continue;
+    const Vec m = 0.5 * (pa + pb);  // rounded, so possibly just off the segment
+    grid.erase(static_cast<int>(id));  // the old edge must not block its own replacement
+    // Collinear means on the segment: a rounded midpoint stays within the coordinates' range.
+    if (!(orient(pa, m, pb) == 0 || guard.triangleClear(pa, m, pb, a, b, -1))) {
+      grid.insert(static_cast<int>(id));
+      continue;
+    }
+    const int arcId = d.edgeArc[id];
+    d.removeEdge(static_cast<int>(id));
+    const int v = static_cast<int>(d.pos.size());
+    d.pos.push_back(m);
+    d.role.push_back(Role::Bend);
+    d.edgesAt.emplace_back();
+    d.crossingOf.push_back(-1);
+    auto& arc = d.arcs[static_cast<std::size_t>(arcId)];
+    for (std::size_t i = 0; i + 1 < arc.size(); ++i)
+      if ((arc[i] == a && arc[i + 1] == b) || (arc[i] == b && arc[i + 1] == a)) {
+        arc.insert(arc.begin() + static_cast<std::ptrdiff_t>(i) + 1, v);
+        break;
+      }
+    grid.insert(d.addEdge(a, v, arcId));
+    grid.insert(d.addEdge(v, b, arcId));
+    ++split;
+  }
+  if (split > 0) d.computeAround(e);
+  return split;
 }
 
 // Shortens the string's free ends to `length` along their last segment (a sub-segment of
@@ -959,7 +1005,13 @@ Result<Diagram> layoutBalanced(const GaussCode& input, const BalancedOptions& op
   // Large drawings get fewer sweeps (at least 20) so that the work stays near-linear.
   const double scale = std::min(1.0, 1000.0 / static_cast<double>(d.pos.size()));
   const int sweeps = std::max(std::min(options.relaxIterations, 20), static_cast<int>(options.relaxIterations * scale));
-  relax.run(sweeps, options.tailLength);
+  // Long edges get a midpoint bend between rounds, so that arcs which must go far (round
+  // nested loops, say) can bend instead of crowding.
+  for (int round = 0; round < 3; ++round) {
+    relax.run(sweeps / 3, options.tailLength);
+    if (round < 2 && options.relaxIterations > 0)
+      splitLongEdges(d, grid, guard, e, 2.5 * len, d.pos.size() / 2);
+  }
   if (options.removeBends) {
     // Remove what is not needed, let the rest settle, and look again.
     removeBends(d, grid, guard, len, {});

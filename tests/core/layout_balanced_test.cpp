@@ -18,8 +18,8 @@ namespace {
 // Documented quality floors (docs/diagrams.md): every balanced layout of a knot in the
 // shared table has crossing angles of at least this many degrees, and vertex–edge
 // clearance of at least this fraction of the diameter.
-constexpr double kTableMinAngleDeg = 10.0;
-constexpr double kTableMinClearance = 0.02;
+constexpr double kTableMinAngleDeg = 25.0;
+constexpr double kTableMinClearance = 0.03;
 
 GaussCode code(const std::string& s) {
   auto r = parseGaussCode(s);
@@ -61,8 +61,9 @@ void expectGoodLayout(const GaussCode& g, const Diagram& d) {
   for (std::size_t i = 0; i < d.passes.size(); ++i) EXPECT_TRUE(d.passes[i].atVertex()) << "pass " << i;
   EXPECT_EQ(d.quality.segments, d.segmentCount());
   EXPECT_GE(d.quality.segments, lemma4Bound(g.crossingCount()));
-  // At most two bends per arc (three segments), one more pair for a kink's loop.
-  EXPECT_LE(d.quality.segments, 3 * (g.size() + 1));
+  // Each arc starts with one bend (two on a kink's loop) and the relaxation splits long
+  // edges at most twice, each time adding at most half the vertices: a linear bound.
+  EXPECT_LE(d.quality.segments, 6 * (g.size() + 1));
   EXPECT_GT(d.quality.minCrossingAngleDeg, 0.0);
   EXPECT_LE(d.quality.minCrossingAngleDeg, 90.0);
   EXPECT_GT(d.quality.minClearance, 0.0);
@@ -157,8 +158,8 @@ TEST(LayoutBalanced, OptionsAreHonoured) {
   auto all = layoutBalanced(g, keep);
   auto fewer = layoutBalanced(g);
   ASSERT_TRUE(all.ok() && fewer.ok());
-  // Without bend removal every arc keeps its bend: two segments per arc.
-  EXPECT_EQ(all->quality.segments, 2 * (g.size() + 1));
+  // Without bend removal every arc keeps its bend: at least two segments per arc.
+  EXPECT_GE(all->quality.segments, 2 * (g.size() + 1));
   EXPECT_LT(fewer->quality.segments, all->quality.segments);
   BalancedOptions tutteOnly;
   tutteOnly.relaxIterations = 0;
