@@ -30,6 +30,8 @@ bool parseSetOption(const std::string& arg, std::string& name, Value& value, std
     value = Value::makeNumber(d);
   else
     value = Value::makeWord(text);
+  // "--set frames=out/%04d.png" is a template, as the same text in a script would be.
+  value.isTemplate = value.isText() && text.find('%') != std::string::npos;
   return true;
 }
 

@@ -298,7 +298,7 @@ std::vector<PrintItem> decodePrint(ParamDict& p) {
   for (const Value& v : vals) {
     PrintItem it;
     it.loc = v.loc;
-    if (v.type == Value::Type::Word) {
+    if (v.type == Value::Type::Word && v.literal) {  // a word from a variable prints as text
       it.query = true;
       it.name = ParamDict::asEnum(v, "the value to print", printQueries());
     } else {

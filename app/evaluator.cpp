@@ -266,7 +266,11 @@ Value Evaluator::evalKeepingTemplate(const Expr& e) {
 Value Evaluator::eval(const Expr& e) {
   switch (e.kind) {
     case Expr::Kind::Number: return Value::makeNumber(e.tok.number, e.span);
-    case Expr::Kind::Word: return Value::makeWord(e.tok.text, e.span);
+    case Expr::Kind::Word: {
+      Value w = Value::makeWord(e.tok.text, e.span);
+      w.literal = true;
+      return w;
+    }
     case Expr::Kind::String: return evalString(e);
     case Expr::Kind::Variable: return lookupVariable(e.tok.text, e.span);
     case Expr::Kind::Unary: {

@@ -19,7 +19,8 @@ struct Value {
   double number = 0;
   std::string text;  // String/Word: the text
   SourceLoc loc;     // where the expression that produced it was written
-  bool literal = false;     // String: one literal with no variables or escapes (offsets map to columns)
+  bool literal = false;     // written as is in the script: a bare word, or a string with no variables
+                            // or escapes (then offsets in it map to columns); false from a variable
   bool isTemplate = false;  // String: has printf conversions (%04d) still to fill (docs/language.md)
 
   static Value makeNumber(double d, SourceLoc l = {});

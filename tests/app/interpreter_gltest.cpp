@@ -158,6 +158,25 @@ TEST_F(GoldenFlowGL, AMismatchDoesNotStopTheScript) {
   EXPECT_EQ(runKnotbench("run '" + s + "' --golden-dir '" + dir_ + "/golden' --out '" + dir_ + "/out'").exitCode, 0);
 }
 
+TEST(ScriptRenderGL, AScriptFailingHalfwayLeavesOnlyWholeFiles) {
+  std::string dir = knot::test::tempDir("halfway");
+  std::string s = script(dir, "h.kb", std::string(kScene) + "render \"a.png\"\nexport \"a.glb\"\nstyle radius=-1\nrender \"b.png\"\n");
+  auto r = runKnotbench("run '" + s + "' --out '" + dir + "/out'");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("h.kb:8:14: error: option 'radius' of 'style' must be positive"), std::string::npos) << r.err;
+  auto a = knot::render::readPng(dir + "/out/a.png");
+  ASSERT_TRUE(a.ok());
+  EXPECT_EQ(a->width, 240);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/out/a.glb"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/b.png"));
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/out")) {
+    ++files;
+    EXPECT_EQ(e.path().filename().string().find("tmp"), std::string::npos) << e.path();
+  }
+  EXPECT_EQ(files, 2u);
+}
+
 TEST(ScriptRenderGL, ReplRerendersThePreviewAfterSceneChanges) {
   std::string dir = knot::test::tempDir("replpreview");
   auto r = runKnotbench("repl --out '" + dir + "' --preview p.png",

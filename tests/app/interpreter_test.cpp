@@ -58,6 +58,13 @@ TEST(Interpreter, SettingsQueriesNeedNoKnot) {
   EXPECT_EQ(run.out.str(), "320x200 both orbit=10 elevation=20 distance=5 ortho\n");
 }
 
+TEST(Interpreter, OnlyWordsWrittenInTheScriptAreQueries) {
+  Session run;
+  auto errs = run("size 10x10\nset w = size\nfor k in view { print $w $k size }\n");
+  ASSERT_TRUE(errs.empty()) << errs[0];
+  EXPECT_EQ(run.out.str(), "size view 10x10\n");
+}
+
 TEST(Interpreter, AnalysisQueriesNeedAKnot) {
   Session run;
   EXPECT_EQ(run("print segments\n"),

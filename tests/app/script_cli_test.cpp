@@ -57,6 +57,9 @@ TEST(RunCli, SetOverridesTheScript) {
   auto r = runKnotbench("run - --set n=7 --set name=figure-eight", "layout paper\nset n = 1\nknot $name\nprint $n crossings\n");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(r.out, "7 4\n");
+  auto tmpl = runKnotbench("run - --set 'pattern=f%03d.png'", "for i in 7..8 { print $pattern }\n");
+  EXPECT_EQ(tmpl.exitCode, 0) << tmpl.err;
+  EXPECT_EQ(tmpl.out, "f007.png\nf008.png\n");
   auto bad = runKnotbench("run - --set 9x=1", "print 1\n");
   EXPECT_EQ(bad.exitCode, 2);
   EXPECT_NE(bad.err.find("knotbench: error: --set takes NAME=VALUE"), std::string::npos) << bad.err;
