@@ -18,7 +18,7 @@ std::string writeScript(const std::string& dir, const std::string& name, const s
 }
 
 TEST(RunCli, PrintsFromStdin) {
-  auto r = runKnotbench("run -", "layout paper\nset k = overhand\nknot $k\nprint name crossings code\nprint \"k is\" 2+1\n");
+  auto r = runKnotbench("run -", "set k = overhand\nknot $k\nprint name crossings code\nprint \"k is\" 2+1\n");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(r.out, "3_1 3 1+ 2- 3+ 1- 2+ 3-\nk is 3\n");
   EXPECT_EQ(r.err, "");
