@@ -51,8 +51,8 @@ int orient(const Vec& a, const Vec& b, const Vec& c) {
   constexpr double kBound = (3.0 + 16.0 * kEps) * kEps;
   if (det >= kBound * detSum) return 1;
   if (-det >= kBound * detSum) return -1;
-  return static_cast<int>(
-      CGAL::orientation(Kernel::Point_2(a.x(), a.y()), Kernel::Point_2(b.x(), b.y()), Kernel::Point_2(c.x(), c.y())));
+  return static_cast<int>(CGAL::orientation(Kernel::Point_2(a.x(), a.y()), Kernel::Point_2(b.x(), b.y()),
+                                            Kernel::Point_2(c.x(), c.y())));
 }
 
 // Whether segment pq meets the closed counter-clockwise triangle t (not degenerate),
@@ -88,15 +88,15 @@ enum class Role : unsigned char {
 // the triangulation is embedded, so the diagram graph is drawn planar with its embedding.
 struct Working {
   int k = 0;
-  int start = -1, end = -1;               // the string's free ends
-  std::vector<Vec> pos;                   // every vertex, diagram and scaffold
+  int start = -1, end = -1;  // the string's free ends
+  std::vector<Vec> pos;      // every vertex, diagram and scaffold
   std::vector<Role> role;
-  std::vector<char> fixed;                // boundary of the disk: never moves
-  std::vector<std::vector<int>> arcs;     // arcs[a]: diagram vertices of arc a in string order
-  std::vector<std::array<int, 3>> tris;   // scaffold triangles, counter-clockwise
-  std::vector<std::vector<int>> trisOf;   // triangles at each vertex
-  std::vector<std::vector<int>> nbrs;     // triangulation neighbours
-  std::vector<int> boundary;              // the disk's boundary, clockwise
+  std::vector<char> fixed;               // boundary of the disk: never moves
+  std::vector<std::vector<int>> arcs;    // arcs[a]: diagram vertices of arc a in string order
+  std::vector<std::array<int, 3>> tris;  // scaffold triangles, counter-clockwise
+  std::vector<std::vector<int>> trisOf;  // triangles at each vertex
+  std::vector<std::vector<int>> nbrs;    // triangulation neighbours
+  std::vector<int> boundary;             // the disk's boundary, clockwise
 
   int add(Role r) {
     pos.emplace_back(0.0, 0.0);
@@ -313,7 +313,8 @@ bool placeOnGrid(Working& w) {
       embedding[static_cast<std::size_t>(v)].push_back(e->second);
     }
   }
-  auto embeddingMap = boost::make_iterator_property_map(embedding.begin(), boost::get(boost::vertex_index, g));
+  auto embeddingMap =
+      boost::make_iterator_property_map(embedding.begin(), boost::get(boost::vertex_index, g));
   std::vector<std::size_t> ordering;
   boost::planar_canonical_ordering(g, embeddingMap, std::back_inserter(ordering));
   if (ordering.size() != static_cast<std::size_t>(n) + 1) return false;
@@ -321,8 +322,9 @@ bool placeOnGrid(Working& w) {
     std::size_t x = 0, y = 0;
   };
   std::vector<Coord> coords(static_cast<std::size_t>(n) + 1);
-  boost::chrobak_payne_straight_line_drawing(g, embeddingMap, ordering.begin(), ordering.end(),
-                                             boost::make_iterator_property_map(coords.begin(), boost::get(boost::vertex_index, g)));
+  boost::chrobak_payne_straight_line_drawing(
+      g, embeddingMap, ordering.begin(), ordering.end(),
+      boost::make_iterator_property_map(coords.begin(), boost::get(boost::vertex_index, g)));
   // Centre on an integer and scale by a power of two into the unit disk (both exact).
   std::size_t maxX = 0, maxY = 0;
   for (int v = 0; v < n; ++v) {
@@ -330,14 +332,17 @@ bool placeOnGrid(Working& w) {
     maxY = std::max(maxY, coords[static_cast<std::size_t>(v) + 1].y);
   }
   const double cx = static_cast<double>(maxX / 2), cy = static_cast<double>(maxY / 2);
-  const double scale = std::ldexp(1.0, -static_cast<int>(std::ceil(std::log2(static_cast<double>(std::max(maxX, maxY) + 2)))));
+  const double scale =
+      std::ldexp(1.0, -static_cast<int>(std::ceil(std::log2(static_cast<double>(std::max(maxX, maxY) + 2)))));
   for (int v = 0; v < n; ++v) {
     const Coord& c = coords[static_cast<std::size_t>(v) + 1];
-    w.pos[static_cast<std::size_t>(v)] = Vec((static_cast<double>(c.x) - cx) * scale, (static_cast<double>(c.y) - cy) * scale);
+    w.pos[static_cast<std::size_t>(v)] =
+        Vec((static_cast<double>(c.x) - cx) * scale, (static_cast<double>(c.y) - cy) * scale);
   }
   // Boost's rotation is clockwise, so the picture may come out mirrored: mirror it back.
   const auto& t0 = w.tris.front();
-  if (orient(w.pos[static_cast<std::size_t>(t0[0])], w.pos[static_cast<std::size_t>(t0[1])], w.pos[static_cast<std::size_t>(t0[2])]) < 0)
+  if (orient(w.pos[static_cast<std::size_t>(t0[0])], w.pos[static_cast<std::size_t>(t0[1])],
+             w.pos[static_cast<std::size_t>(t0[2])]) < 0)
     for (auto& p : w.pos) p.x() = -p.x();
   return true;
 }
@@ -351,7 +356,8 @@ void smoothScaffold(Working& w, int sweeps) {
     for (int t : w.trisOf[v]) {
       const auto& tri = w.tris[static_cast<std::size_t>(t)];
       std::array<Vec, 3> c;
-      for (std::size_t q = 0; q < 3; ++q) c[q] = static_cast<std::size_t>(tri[q]) == v ? p : w.pos[static_cast<std::size_t>(tri[q])];
+      for (std::size_t q = 0; q < 3; ++q)
+        c[q] = static_cast<std::size_t>(tri[q]) == v ? p : w.pos[static_cast<std::size_t>(tri[q])];
       if (orient(c[0], c[1], c[2]) <= 0) return false;
     }
     return true;
@@ -381,19 +387,20 @@ std::size_t invertedTriangles(const Working& w) {
 }
 
 // The diagram graph drawn with straight edges, without the scaffold: what relaxation
-// and bend removal work on. Vertex ids are those of Working (diagram vertices first).
+// and bend removal work on. Its vertices are Working's diagram vertices renumbered in
+// Z-order (extractDrawing); bends added by edge splitting come last.
 struct Drawing {
   int k = 0;
   int start = -1, end = -1;
   std::vector<Vec> pos;
   std::vector<Role> role;
-  std::vector<std::array<int, 2>> edges;    // string edges; a removed edge is {-1, -1}
-  std::vector<int> edgeArc;                 // the arc each edge belongs to
-  std::vector<std::vector<int>> edgesAt;    // live edges at each vertex
-  std::vector<std::vector<int>> arcs;       // arcs[a]: vertices of arc a in string order
-  std::vector<int> crossingVertex;          // vertex of crossing c (label c + 1)
-  std::vector<int> crossingOf;              // crossing index of a vertex, -1 if none
-  std::vector<std::array<int, 4>> around;   // neighbours of each crossing, counter-clockwise
+  std::vector<std::array<int, 2>> edges;   // string edges; a removed edge is {-1, -1}
+  std::vector<int> edgeArc;                // the arc each edge belongs to
+  std::vector<std::vector<int>> edgesAt;   // live edges at each vertex
+  std::vector<std::vector<int>> arcs;      // arcs[a]: vertices of arc a in string order
+  std::vector<int> crossingVertex;         // vertex of crossing c (label c + 1)
+  std::vector<int> crossingOf;             // crossing index of a vertex, -1 if none
+  std::vector<std::array<int, 4>> around;  // neighbours of each crossing, counter-clockwise
 
   int other(int edge, int v) const {
     const auto& e = edges[static_cast<std::size_t>(edge)];
@@ -421,7 +428,8 @@ struct Drawing {
       for (int q = 0; q < 4; ++q) {
         const int h = e.rotation[static_cast<std::size_t>(c)][static_cast<std::size_t>(q)];
         const auto& arc = arcs[static_cast<std::size_t>(h / 2)];
-        around[static_cast<std::size_t>(c)][static_cast<std::size_t>(q)] = h % 2 == 0 ? arc[1] : arc[arc.size() - 2];
+        around[static_cast<std::size_t>(c)][static_cast<std::size_t>(q)] =
+            h % 2 == 0 ? arc[1] : arc[arc.size() - 2];
       }
   }
 };
@@ -453,7 +461,8 @@ Drawing extractDrawing(const Working& w, const DiagramEmbedding& e) {
   }
   std::sort(keys.begin(), keys.end());
   std::vector<int> renumber(n);
-  for (std::size_t i = 0; i < n; ++i) renumber[static_cast<std::size_t>(keys[i].second)] = static_cast<int>(i);
+  for (std::size_t i = 0; i < n; ++i)
+    renumber[static_cast<std::size_t>(keys[i].second)] = static_cast<int>(i);
 
   Drawing d;
   d.k = w.k;
@@ -500,7 +509,8 @@ class SegmentGrid {
     }
     // At most a few cells per edge, so memory stays linear.
     const double area = std::max((hi - lo).prod(), 1e-300);
-    const double cell = std::max(minCell_, std::sqrt(area / (4.0 * static_cast<double>(d_.edges.size()) + 1.0)));
+    const double cell =
+        std::max(minCell_, std::sqrt(area / (4.0 * static_cast<double>(d_.edges.size()) + 1.0)));
     lo_ = lo;
     cell_ = cell;
     nx_ = static_cast<int>((hi.x() - lo.x()) / cell) + 1;
@@ -566,12 +576,18 @@ class SegmentGrid {
   }
 
  private:
-  std::size_t cellAt(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x); }
+  std::size_t cellAt(int x, int y) const {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x);
+  }
   // Cell ranges are clamped to the grid, which keeps overlap tests conservative for
   // points that wandered outside it.
   std::array<int, 4> range(const Vec& lo, const Vec& hi) const {
-    auto cx = [&](double x) { return std::clamp(static_cast<int>(std::floor((x - lo_.x()) / cell_)), 0, nx_ - 1); };
-    auto cy = [&](double y) { return std::clamp(static_cast<int>(std::floor((y - lo_.y()) / cell_)), 0, ny_ - 1); };
+    auto cx = [&](double x) {
+      return std::clamp(static_cast<int>(std::floor((x - lo_.x()) / cell_)), 0, nx_ - 1);
+    };
+    auto cy = [&](double y) {
+      return std::clamp(static_cast<int>(std::floor((y - lo_.y()) / cell_)), 0, ny_ - 1);
+    };
     return {cx(lo.x()), cx(hi.x()), cy(lo.y()), cy(hi.y())};
   }
 
@@ -703,7 +719,8 @@ class Guard {
 // cross at each crossing (both strands straight through it), and straight bends.
 class Relaxer {
  public:
-  Relaxer(Drawing& d, SegmentGrid& grid, Guard& guard, double len) : d_(d), grid_(grid), guard_(guard), len_(len) {}
+  Relaxer(Drawing& d, SegmentGrid& grid, Guard& guard, double len)
+      : d_(d), grid_(grid), guard_(guard), len_(len) {}
 
   void run(int iterations, double tailLength) {
     tail_ = tailLength;
@@ -828,7 +845,8 @@ class Relaxer {
   Guard& guard_;
   double len_;
   double tail_ = 1.0;
-  std::vector<double> nearest_;  // distance of each vertex (or its edges) to the nearest other edge, capped at R
+  std::vector<double>
+      nearest_;  // distance of each vertex (or its edges) to the nearest other edge, capped at R
 };
 
 // Smallest angle between consecutive edges at crossing c if its neighbours were `nb`
@@ -923,8 +941,8 @@ std::size_t removeBends(Drawing& d, SegmentGrid& grid, Guard& guard, double len,
 // Splits each edge longer than `limit` at its midpoint (a new bend), so that the edge can
 // bend around what it passes; up to `budget` of them. A split is kept only if the old
 // segment and the new two-edge path enclose nothing, decided exactly.
-std::size_t splitLongEdges(Drawing& d, SegmentGrid& grid, Guard& guard, const DiagramEmbedding& e, double limit,
-                           std::size_t budget) {
+std::size_t splitLongEdges(Drawing& d, SegmentGrid& grid, Guard& guard, const DiagramEmbedding& e,
+                           double limit, std::size_t budget) {
   std::size_t split = 0;
   const std::size_t count = d.edges.size();
   for (std::size_t id = 0; id < count && split < budget; ++id) {
@@ -933,7 +951,7 @@ std::size_t splitLongEdges(Drawing& d, SegmentGrid& grid, Guard& guard, const Di
     const int a = ends[0], b = ends[1];
     const Vec pa = d.pos[static_cast<std::size_t>(a)], pb = d.pos[static_cast<std::size_t>(b)];
     if ((pb - pa).norm() <= limit) continue;
-    const Vec m = 0.5 * (pa + pb);  // rounded, so possibly just off the segment
+    const Vec m = 0.5 * (pa + pb);     // rounded, so possibly just off the segment
     grid.erase(static_cast<int>(id));  // the old edge must not block its own replacement
     // Collinear means on the segment: a rounded midpoint stays within the coordinates' range.
     if (!(orient(pa, m, pb) == 0 || guard.triangleClear(pa, m, pb, a, b, -1))) {
@@ -1004,7 +1022,8 @@ Result<Diagram> layoutBalanced(const GaussCode& input, const BalancedOptions& op
   Relaxer relax(d, grid, guard, len);
   // Large drawings get fewer sweeps (at least 20) so that the work stays near-linear.
   const double scale = std::min(1.0, 1000.0 / static_cast<double>(d.pos.size()));
-  const int sweeps = std::max(std::min(options.relaxIterations, 20), static_cast<int>(options.relaxIterations * scale));
+  const int sweeps =
+      std::max(std::min(options.relaxIterations, 20), static_cast<int>(options.relaxIterations * scale));
   // Long edges get a midpoint bend between rounds, so that arcs which must go far (round
   // nested loops, say) can bend instead of crowding.
   for (int round = 0; round < 3; ++round) {
@@ -1023,7 +1042,8 @@ Result<Diagram> layoutBalanced(const GaussCode& input, const BalancedOptions& op
 
   std::vector<Eigen::Vector2d> vertices;
   for (const auto& arc : d.arcs)
-    for (std::size_t i = 0; i + 1 < arc.size(); ++i) vertices.push_back(d.pos[static_cast<std::size_t>(arc[i])]);
+    for (std::size_t i = 0; i + 1 < arc.size(); ++i)
+      vertices.push_back(d.pos[static_cast<std::size_t>(arc[i])]);
   vertices.push_back(d.pos[static_cast<std::size_t>(d.end)]);
   // The certificate decides; failing it is a bug (Error::internal).
   return certifyDiagram(e.code, std::move(vertices), "balanced");

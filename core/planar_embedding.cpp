@@ -106,9 +106,10 @@ Result<DiagramEmbedding> embedDiagram(const GaussCode& input) {
   }
   auto crossingOf = [&](int pass) { return g[static_cast<std::size_t>(pass)].label - 1; };
   for (int arc = 0; arc <= n; ++arc) {
-    const int from = arc == 0 ? join
-                              : gadget(crossingOf(arc - 1), slot[static_cast<std::size_t>(arc - 1)] == 0 ? kC : kD);
-    const int to = arc == n ? join : gadget(crossingOf(arc), slot[static_cast<std::size_t>(arc)] == 0 ? kA : kB);
+    const int from =
+        arc == 0 ? join : gadget(crossingOf(arc - 1), slot[static_cast<std::size_t>(arc - 1)] == 0 ? kC : kD);
+    const int to =
+        arc == n ? join : gadget(crossingOf(arc), slot[static_cast<std::size_t>(arc)] == 0 ? kA : kB);
     if (arc > 0 && arc < n && crossingOf(arc - 1) == crossingOf(arc)) {
       // A Reidemeister I kink: subdivide so that the graph stays simple.
       const int mid = static_cast<int>(boost::num_vertices(graph));
@@ -132,9 +133,9 @@ Result<DiagramEmbedding> embedDiagram(const GaussCode& input) {
   if (!boost::boyer_myrvold_planarity_test(boost::boyer_myrvold_params::graph = graph,
                                            boost::boyer_myrvold_params::embedding = embedding)) {
     std::vector<Edge> kuratowski;
-    boost::boyer_myrvold_planarity_test(boost::boyer_myrvold_params::graph = graph,
-                                        boost::boyer_myrvold_params::kuratowski_subgraph =
-                                            std::back_inserter(kuratowski));
+    boost::boyer_myrvold_planarity_test(
+        boost::boyer_myrvold_params::graph = graph,
+        boost::boyer_myrvold_params::kuratowski_subgraph = std::back_inserter(kuratowski));
     std::set<int> labels;
     for (const Edge& ed : kuratowski)
       for (auto v : {boost::source(ed, graph), boost::target(ed, graph)})
@@ -148,9 +149,10 @@ Result<DiagramEmbedding> embedDiagram(const GaussCode& input) {
       }
       list += (shown++ ? ", " : "") + std::to_string(l);
     }
-    return Error::input("no planar diagram: the crossings cannot be arranged in the plane in this order "
-                        "(Boyer–Myrvold planarity test; obstruction through crossings " +
-                        list + ")");
+    return Error::input(
+        "no planar diagram: the crossings cannot be arranged in the plane in this order "
+        "(Boyer–Myrvold planarity test; obstruction through crossings " +
+        list + ")");
   }
 
   // Rotation at each crossing from the hub's rotation: the wheel's rim a, b, c, d is in
@@ -171,8 +173,9 @@ Result<DiagramEmbedding> embedDiagram(const GaussCode& input) {
     const bool forward = rim[(posA + 1) % 4] == kB;
     const int i = passAt[static_cast<std::size_t>(c)][0];
     const int j = passAt[static_cast<std::size_t>(c)][1];
-    e.rotation[static_cast<std::size_t>(c)] = forward ? std::array<int, 4>{2 * i + 1, 2 * j + 1, 2 * i + 2, 2 * j + 2}
-                                                      : std::array<int, 4>{2 * i + 1, 2 * j + 2, 2 * i + 2, 2 * j + 1};
+    e.rotation[static_cast<std::size_t>(c)] =
+        forward ? std::array<int, 4>{2 * i + 1, 2 * j + 1, 2 * i + 2, 2 * j + 2}
+                : std::array<int, 4>{2 * i + 1, 2 * j + 2, 2 * i + 2, 2 * j + 1};
     // Positive (right-handed) iff the leaving under strand follows the leaving over
     // strand counter-clockwise.
     const bool firstOver = g[static_cast<std::size_t>(i)].over;
@@ -199,8 +202,8 @@ Result<DiagramEmbedding> embedDiagram(const GaussCode& input) {
   // the rotation system is not planar, which would be a bug.
   assert(static_cast<int>(e.faces.size()) == k + 1);
   if (static_cast<int>(e.faces.size()) != k + 1)
-    return Error::internal("embedDiagram(): " + std::to_string(e.faces.size()) + " cells instead of k + 1 = " +
-                           std::to_string(k + 1) + " (Lemma 2)");
+    return Error::internal("embedDiagram(): " + std::to_string(e.faces.size()) +
+                           " cells instead of k + 1 = " + std::to_string(k + 1) + " (Lemma 2)");
   e.outerFace = e.faceOf[0];
   if (e.faceOf[static_cast<std::size_t>(halfEdges - 1)] != e.outerFace)
     return Error::internal("embedDiagram(): the two ends of the string are in different cells");

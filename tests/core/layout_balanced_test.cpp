@@ -43,7 +43,8 @@ std::vector<int> drawnSigns(const Diagram& d) {
     auto through = [&](std::size_t pass) {
       const PassSite& s = d.passes[pass];  // at a vertex: s.segment is the crossing vertex
       const Eigen::Vector2d p = d.vertices[s.segment];
-      return Eigen::Vector2d((d.vertices[s.segment + 1] - p).normalized() - (d.vertices[s.segment - 1] - p).normalized());
+      return Eigen::Vector2d((d.vertices[s.segment + 1] - p).normalized() -
+                             (d.vertices[s.segment - 1] - p).normalized());
     };
     const Eigen::Vector2d o = through(g.overPosition(c)), u = through(g.underPosition(c));
     sign[static_cast<std::size_t>(c - 1)] = o.x() * u.y() - o.y() * u.x() > 0 ? 1 : -1;
@@ -110,9 +111,9 @@ TEST(LayoutBalanced, DoubleCoin) {
 
 TEST(LayoutBalanced, Composites) {
   // Granny: two overhand units joined by a bridge; three units; trefoil, kink, figure-eight.
-  for (const char* s : {"1+ 2- 3+ 1- 2+ 3- 4+ 5- 6+ 4- 5+ 6-",
-                        "1+ 2- 3+ 1- 2+ 3- 4+ 5- 6+ 4- 5+ 6- 7+ 8- 9+ 7- 8+ 9-",
-                        "1+ 2- 3+ 1- 2+ 3- 4+ 4- 5+ 6- 7+ 5- 8+ 7- 6+ 8-"}) {
+  for (const char* s :
+       {"1+ 2- 3+ 1- 2+ 3- 4+ 5- 6+ 4- 5+ 6-", "1+ 2- 3+ 1- 2+ 3- 4+ 5- 6+ 4- 5+ 6- 7+ 8- 9+ 7- 8+ 9-",
+        "1+ 2- 3+ 1- 2+ 3- 4+ 4- 5+ 6- 7+ 5- 8+ 7- 6+ 8-"}) {
     SCOPED_TRACE(s);
     Diagram d = layout(s);
     EXPECT_GT(d.quality.minCrossingAngleDeg, 20.0);

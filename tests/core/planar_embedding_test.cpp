@@ -33,7 +33,8 @@ void expectConsistent(const DiagramEmbedding& e) {
   ASSERT_EQ(e.sign.size(), static_cast<std::size_t>(k));
   for (int c = 0; c < k; ++c) {
     auto pos = e.code.positionsOf(c + 1);
-    std::multiset<int> want{2 * int(pos[0]) + 1, 2 * int(pos[0]) + 2, 2 * int(pos[1]) + 1, 2 * int(pos[1]) + 2};
+    std::multiset<int> want{2 * int(pos[0]) + 1, 2 * int(pos[0]) + 2, 2 * int(pos[1]) + 1,
+                            2 * int(pos[1]) + 2};
     const auto& r = e.rotation[c];
     EXPECT_EQ(std::multiset<int>(r.begin(), r.end()), want) << "crossing " << c + 1;
     // Opposite half-edges belong to the same pass: {2i+1, 2i+2}.
