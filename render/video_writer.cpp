@@ -294,7 +294,7 @@ class YuvVideoWriter : public VideoWriter {
       av_dict_set(&opts, "preset", o_.h264Preset.c_str(), 0);
       av_dict_set(&opts, "crf", std::to_string(o_.h264Crf).c_str(), 0);
       av_dict_set(&opts, "profile", "high", 0);
-      av_dict_set(&opts, "x264-params", "sync-lookahead=0:sliced-threads=0:lookahead-threads=1", 0);
+      av_dict_set(&opts, "x264-params", "sync-lookahead=0:sliced-threads=0:lookahead-threads=1:mbtree=0", 0);
       av_dict_set(&mux, "movflags", "+faststart", 0);
       out_.encoder()->gop_size = static_cast<int>(std::lround(std::max(1.0, o_.fps * 2)));
     } else {

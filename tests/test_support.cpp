@@ -69,11 +69,11 @@ std::string tempDir(const std::string& tag) {
   return d ? std::string(d) : std::string();
 }
 
-RunResult runKnotbench(const std::string& args, const std::string& stdinText) {
+RunResult runKnotbench(const std::string& args, const std::string& stdinText, const std::string& env) {
   static const std::string dir = tempDir("run");
   static int counter = 0;
   const std::string base = dir + "/" + std::to_string(counter++);
-  std::string cmd = std::string("'") + KNOT_BINARY + "' " + args + " >" + base + ".out 2>" + base + ".err";
+  std::string cmd = (env.empty() ? std::string() : "env " + env + " ") + "'" + KNOT_BINARY + "' " + args + " >" + base + ".out 2>" + base + ".err";
   if (!stdinText.empty()) {
     std::ofstream(base + ".in") << stdinText;
     cmd += " <" + base + ".in";

@@ -21,7 +21,8 @@ struct RunResult {
 };
 
 // Runs the built knotbench with the given shell-quoted argument string.
-RunResult runKnotbench(const std::string& args, const std::string& stdinText = {});
+// `env` holds NAME=value words set for the run only (empty: the test's own environment).
+RunResult runKnotbench(const std::string& args, const std::string& stdinText = {}, const std::string& env = {});
 
 // The bytes of a file ("" if it cannot be read).
 std::string readFile(const std::string& path);

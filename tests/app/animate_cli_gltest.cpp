@@ -205,14 +205,33 @@ TEST_F(AnimateCli, TwoRendersGiveIdenticalFrames) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   for (int n = 0; n < kFrames; ++n)
     EXPECT_EQ(readFile(again + "/frames/" + frameName(n)), readFile(whole_ + "/frames/" + frameName(n))) << n;
-  // The GIF bytes are identical too; the MP4s decode to identical frames (x264 may set a
-  // few different but equivalent bits in another process: docs/animation.md).
+  // The GIF and MP4 bytes are identical too (x264 runs without MB-tree, whose output
+  // depended on uninitialised heap memory: docs/animation.md).
   EXPECT_TRUE(readFile(again + "/orbit.gif") == readFile(whole_ + "/orbit.gif")) << "two GIF encodes differ";
-  auto a = render::decodeVideoFrames(again + "/orbit.mp4");
-  auto b = render::decodeVideoFrames(whole_ + "/orbit.mp4");
-  ASSERT_TRUE(a.ok() && b.ok());
-  ASSERT_EQ(a->size(), std::size_t(kFrames));
-  EXPECT_TRUE(*a == *b) << "two MP4 encodes decode to different frames";
+  EXPECT_TRUE(readFile(again + "/orbit.mp4") == readFile(whole_ + "/orbit.mp4")) << "two MP4 encodes differ";
+}
+
+// The encoders' output must not depend on what the heap held before: glibc fills fresh
+// allocations with the MALLOC_PERTURB_ byte, so any read of uninitialised memory shows.
+TEST_F(AnimateCli, EncodesDoNotDependOnHeapContents) {
+  ASSERT_EQ(result_.exitCode, 0) << result_.err;
+  const std::string dir = knot::test::tempDir("animate-perturb");
+  const std::string frames = q(whole_ + "/frames/%04d.png");
+  for (const char* ext : {"mp4", "webm", "gif"}) {
+    std::string first;
+    for (int byte : {0, 17, 170}) {
+      const std::string out = dir + "/p" + std::to_string(byte) + "." + ext;
+      auto r = runKnotbench("encode " + frames + " -o " + q(out) + " --fps 30", {},
+                            "MALLOC_PERTURB_=" + std::to_string(byte));
+      ASSERT_EQ(r.exitCode, 0) << r.err;
+      const std::string bytes = readFile(out);
+      ASSERT_FALSE(bytes.empty()) << out;
+      if (first.empty()) first = bytes;
+      EXPECT_TRUE(bytes == first) << ext << " encode with MALLOC_PERTURB_=" << byte << " differs";
+    }
+  }
+  // And the MP4 of the PNG frames is the MP4 that animate wrote.
+  EXPECT_TRUE(readFile(dir + "/p0.mp4") == readFile(whole_ + "/orbit.mp4"));
 }
 
 TEST_F(AnimateCli, TwoHalvesEqualTheWhole) {
@@ -231,14 +250,7 @@ TEST_F(AnimateCli, TwoHalvesEqualTheWhole) {
   auto enc = runKnotbench("encode " + q(parts + "/frames/%04d.png") + " -o " + q(parts + "/encoded.mp4") + " --fps 30");
   ASSERT_EQ(enc.exitCode, 0) << enc.err;
   EXPECT_EQ(enc.out, "wrote " + parts + "/encoded.mp4 (12 frames, 30 fps)\n");
-  // x264 may choose a few different but equivalent bits in another process (see
-  // docs/animation.md, "Determinism"), so the encoded parts are compared by their frames.
-  auto encoded = render::decodeVideoFrames(parts + "/encoded.mp4");
-  auto wholeFrames = render::decodeVideoFrames(whole_ + "/orbit.mp4");
-  ASSERT_TRUE(encoded.ok() && wholeFrames.ok());
-  ASSERT_EQ(encoded->size(), std::size_t(kFrames));
-  for (int n = 0; n < kFrames; ++n)
-    EXPECT_TRUE((*encoded)[std::size_t(n)] == (*wholeFrames)[std::size_t(n)]) << "encoded frame " << n;
+  EXPECT_TRUE(readFile(parts + "/encoded.mp4") == readFile(whole_ + "/orbit.mp4")) << "encoded MP4 differs";
   // MP4 parts joined without re-encoding: every frame, in order.
   auto join = runKnotbench("join " + q(parts + "/part-0000.mp4") + " " + q(parts + "/part-0006.mp4") + " -o " +
                            q(parts + "/joined.mp4"));
