@@ -67,6 +67,9 @@ int runCli(int argc, char** argv);
 int cmdInfo(ArgList& args);
 int cmdList(ArgList& args);
 int cmdMotion(ArgList& args);
+// `knotbench render` and `knotbench export` (app/cmd_render.cpp).
+int cmdRender(ArgList& args);
+int cmdExport(ArgList& args);
 int cmdWeave(ArgList& args);
 int cmdJoin(ArgList& args);
 int cmdAnimate(ArgList& args);

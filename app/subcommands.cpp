@@ -86,6 +86,36 @@ const std::vector<Subcommand>& subcommands() {
        "Ctrl-C stops between frames and leaves no partial video. Exit 0 ok, 2 usage, 3 runtime.\n"
        "See docs/animation.md.\n",
        cmdAnimate},
+      {"render", "render a knot's diagram and lift to a PNG (off-screen, OSMesa)",
+       "usage: knotbench render KNOT -o OUT.png [--view diagram|lift|both|top] [--size WxH]\n"
+       "                        [--layout balanced|paper] [options]\n"
+       "\n"
+       "Lays the knot out (certified), lifts it (Theorem 11) and draws it off screen with\n"
+       "4x MSAA (docs/rendering.md). The PNG is written atomically.\n"
+       "  --view V         diagram, lift, both (default: side by side) or top (lift from above,\n"
+       "                   diagram beneath)\n"
+       "  --size WxH       image size (default 1280x720)\n"
+       "  --layout M       balanced (default) or paper\n"
+       "  --cut N          for closed codes: cut before pass N (default 0)\n"
+       "  --background C   colour RRGGBB (default ffffff)\n"
+       "  --smooth         smoothed rope (smooth lift) instead of sharp bends\n"
+       "  --spheres        plain spheres instead of fingertips; --no-fingers for none\n"
+       "  --cells          letter the interior cells (paper §2.2); --exterior highlights the\n"
+       "                   exterior crossings and knot paths; --gradient colours the diagram\n"
+       "                   along the string; --no-labels drops the crossing numbers\n"
+       "  --azimuth D, --elevation D, --ortho   the lift camera (default -60, 35, perspective)\n"
+       "  --no-grid, --axes, --samples N (MSAA samples, default 4)\n"
+       "Exit 3 if no GL context can be created (the message says why).\n",
+       cmdRender},
+      {"export", "export a knot as SVG (diagram) or OBJ/GLB/STL/PLY (rope and fingers)",
+       "usage: knotbench export KNOT -o FILE.{svg,obj,glb,stl,ply} [--layout balanced|paper] [options]\n"
+       "\n"
+       "SVG: the diagram with gaps at under-crossings and crossing numbers, for teaching\n"
+       "documents (--size WxH, default 800x800; --cells, --exterior, --gradient,\n"
+       "--no-labels, --background as for render). Meshes (through assimp): the rope tube\n"
+       "and a fingertip at each grasp vertex, in world units, for Blender and 3D printing\n"
+       "(--smooth, --spheres, --no-fingers). STL and PLY hold one merged mesh.\n",
+       cmdExport},
       {"join", "join the MP4/WebM parts of a split animation render without re-encoding",
        "usage: knotbench join PART... -o OUT.mp4\n"
        "\n"

@@ -74,34 +74,53 @@ Matrix4d Camera::projectionMatrix(double aspect, double depthRadius) const {
 }
 
 Camera fitToScene(const Camera& camera, const Scene& scene, double aspect, double margin) {
-  const Eigen::AlignedBox3d box = sceneBounds(scene);
-  if (box.isEmpty()) return camera;
+  const std::vector<BoundingBall> balls = sceneBalls(scene);
+  if (balls.empty()) return camera;
   Camera c = camera;
   Vector3d r, u, b;
   basis(c, r, u, b);
-  // Extents of the box's corners along the camera's right and up axes.
+  // Extents of the geometry along the camera's right and up axes.
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-  for (int i = 0; i < 8; ++i) {
-    const Vector3d p = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i));
-    x0 = std::min(x0, p.dot(r)), x1 = std::max(x1, p.dot(r));
-    y0 = std::min(y0, p.dot(u)), y1 = std::max(y1, p.dot(u));
+  Eigen::AlignedBox3d box;
+  for (const BoundingBall& s : balls) {
+    x0 = std::min(x0, s.center.dot(r) - s.radius), x1 = std::max(x1, s.center.dot(r) + s.radius);
+    y0 = std::min(y0, s.center.dot(u) - s.radius), y1 = std::max(y1, s.center.dot(u) + s.radius);
+    box.extend(s.center);
   }
   const Vector3d center = box.center();
-  // Centre the projected box on the screen.
+  // Centre the projected extent on the screen.
   c.target = center + r * ((x0 + x1) / 2 - center.dot(r)) + u * ((y0 + y1) / 2 - center.dot(u));
   if (c.projection == Projection::Orthographic) {
     c.orthoHeight = std::max({(y1 - y0), (x1 - x0) / aspect, 1e-9}) * margin;
     c.distance = std::max(box.diagonal().norm() * 2, 1e-6);
     return c;
   }
+  // Perspective: the nearest distance at which every ball is inside the frustum, then
+  // one recentring pass on the projected extent.
   const double ty = std::tan(c.fovYDeg * kDeg / 2), tx = ty * aspect;
-  double d = 1e-6;
-  for (int i = 0; i < 8; ++i) {
-    const Vector3d q = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)) - c.target;
-    const double z = q.dot(b);
-    d = std::max({d, z + std::abs(q.dot(r)) * margin / tx, z + std::abs(q.dot(u)) * margin / ty});
+  for (int pass = 0; pass < 2; ++pass) {
+    double d = 1e-6;
+    for (const BoundingBall& s : balls) {
+      const Vector3d q = s.center - c.target;
+      const double z = q.dot(b);
+      d = std::max({d, z + (std::abs(q.dot(r)) + s.radius) * margin / tx + s.radius,
+                    z + (std::abs(q.dot(u)) + s.radius) * margin / ty + s.radius});
+    }
+    c.distance = d;
+    if (pass == 1) break;
+    // Shift the target so the projected extent is centred (perspective makes near parts
+    // look larger than far ones).
+    const Vector3d eye = c.eye();
+    double sx0 = 1e300, sx1 = -1e300, sy0 = 1e300, sy1 = -1e300;
+    for (const BoundingBall& s : balls) {
+      const Vector3d q = s.center - eye;
+      const double depth = std::max(-q.dot(b), 1e-9);
+      sx0 = std::min(sx0, q.dot(r) / depth), sx1 = std::max(sx1, q.dot(r) / depth);
+      sy0 = std::min(sy0, q.dot(u) / depth), sy1 = std::max(sy1, q.dot(u) / depth);
+    }
+    const double dt = (c.target - eye).norm();
+    c.target += r * ((sx0 + sx1) / 2 * dt) + u * ((sy0 + sy1) / 2 * dt);
   }
-  c.distance = d;
   return c;
 }
 

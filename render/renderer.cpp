@@ -351,7 +351,8 @@ Result<Image> Renderer::render(const Scene& scene, const Camera& camera, const R
       for (const CrossingMark& c : dd.crossings) {
         const Vector3d p = xf * Vector3d(c.point.x(), c.point.y(), 0);
         if (st.highlightExterior && c.exterior)
-          addMarker(p, std::max(5.0f, strokePx * 1.6f), std::max(2.0f, strokePx * 0.45f), st.exteriorColor);
+          addMarker(p, std::clamp(strokePx * 1.6f, 6.0f, 0.8f * st.labelPixelSize),
+                    std::clamp(strokePx * 0.4f, 2.0f, 0.2f * st.labelPixelSize), st.exteriorColor);
         if (!st.crossingLabels) continue;
         PendingLabel pl;
         pl.label.text = std::to_string(c.label);

@@ -216,8 +216,18 @@ void forEachVisible(const Node& node, const Eigen::Affine3d& parent, F&& f) {
   for (const Node& c : node.children) forEachVisible(c, world, f);
 }
 
-// The axis-aligned bounding box of every visible node's geometry, in world coordinates
-// (rope radius and finger size included; grids, axes and labels excluded).
+// A ball that some visible geometry fills: fitting and bounds use these.
+struct BoundingBall {
+  Eigen::Vector3d center;
+  double radius;
+};
+
+// Balls covering every visible node's geometry in world coordinates: rope vertices with
+// the tube radius, finger tips and tops, fixture ends, diagram vertices, marker points
+// (grids, axes and labels excluded).
+std::vector<BoundingBall> sceneBalls(const Scene& scene);
+
+// The axis-aligned bounding box of sceneBalls.
 Eigen::AlignedBox3d sceneBounds(const Scene& scene);
 
 }  // namespace knot::render

@@ -102,11 +102,11 @@ std::string diagramSvg(const core::Diagram& diagram, const DiagramStyle& style, 
   }
   if (style.highlightExterior) {
     s << "  <g id=\"exterior-crossings\" fill=\"none\" stroke=\"" << hexColor(style.exteriorColor) << "\" stroke-width=\""
-      << num(std::max(1.5, sw * 0.45)) << "\">\n";
+      << num(std::clamp(sw * 0.4, 2.0, 0.2 * style.labelPixelSize)) << "\">\n";
     for (const CrossingMark& m : dd.crossings)
       if (m.exterior)
         s << "    <circle cx=\"" << num(X(m.point)) << "\" cy=\"" << num(Y(m.point)) << "\" r=\""
-          << num(std::max(5.0, sw * 1.6)) << "\"/>\n";
+          << num(std::clamp(sw * 1.6, 6.0, 0.8 * style.labelPixelSize)) << "\"/>\n";
     s << "  </g>\n";
   }
   const double fs = style.labelPixelSize;

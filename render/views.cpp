@@ -71,7 +71,7 @@ void addLift(Node& root, const core::Lift& lift, const ViewOptions& o, bool fing
   const double span = std::max(box.diagonal().head<2>().norm(), 1e-9);
   FingersNode f;
   f.shape = o.fingerShape;
-  f.size = radius * 1.6;
+  f.size = radius * 1.4;
   for (const Vector3d& p : graspPoints(lift)) {
     Vector3d out = p - c;
     out.z() = 0;
@@ -141,7 +141,7 @@ Camera liftCamera(const Scene& scene, const ViewOptions& o, double aspect) {
   c.projection = o.projection;
   c.azimuthDeg = o.azimuthDeg;
   c.elevationDeg = o.elevationDeg;
-  return fitToScene(c, scene, aspect, 1.08);
+  return fitToScene(c, scene, aspect, 1.15);
 }
 
 Scene topScene(const core::Diagram& diagram, const core::Lift& lift, const ViewOptions& o) {

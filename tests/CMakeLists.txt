@@ -42,7 +42,7 @@ target_sources(knot_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core/random_k
 find_package(assimp REQUIRED)
 find_package(LibXml2 REQUIRED)
 knot_add_test_dir(render "knot_render;assimp::assimp;LibXml2::LibXml2")
-knot_add_test_dir(app knot_app)
+knot_add_test_dir(app "knot_app;LibXml2::LibXml2")
 target_sources(knot_app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core/random_knots.cpp)
 
 # Every script in tests/scripts/ is checked, then run against the goldens in tests/golden/

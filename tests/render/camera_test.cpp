@@ -18,9 +18,8 @@ Scene boxScene() {
 
 void expectInside(const Camera& c, const Scene& s, double aspect) {
   const Eigen::Matrix4d vp = c.projectionMatrix(aspect, 10) * c.viewMatrix();
-  const auto box = sceneBounds(s);
-  for (int i = 0; i < 8; ++i) {
-    const auto p = projectToPixels(vp, box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)), 400, 300);
+  for (const BoundingBall& b : sceneBalls(s)) {
+    const auto p = projectToPixels(vp, b.center, 400, 300);
     EXPECT_GE(p.x(), -1e-6);
     EXPECT_LE(p.x(), 400 + 1e-6);
     EXPECT_GE(p.y(), -1e-6);
@@ -28,7 +27,7 @@ void expectInside(const Camera& c, const Scene& s, double aspect) {
   }
 }
 
-TEST(CameraTest, FitToSceneKeepsEveryCornerInView) {
+TEST(CameraTest, FitToSceneKeepsAllGeometryInView) {
   const Scene s = boxScene();
   for (double az : {-60.0, 30.0, 145.0})
     for (double el : {10.0, 35.0, 80.0}) {
@@ -39,6 +38,20 @@ TEST(CameraTest, FitToSceneKeepsEveryCornerInView) {
       c.projection = Projection::Orthographic;
       expectInside(fitToScene(c, s, 4.0 / 3.0), s, 4.0 / 3.0);
     }
+}
+
+TEST(CameraTest, FitToSceneFillsTheFrame) {
+  // Tight: some geometry comes within 15 % of the image border (margin 1.1).
+  const Scene s = boxScene();
+  Camera c;
+  c = fitToScene(c, s, 4.0 / 3.0);
+  const Eigen::Matrix4d vp = c.projectionMatrix(4.0 / 3.0, 10) * c.viewMatrix();
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  for (const BoundingBall& b : sceneBalls(s)) {
+    const auto p = projectToPixels(vp, b.center, 400, 300);
+    x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+  }
+  EXPECT_TRUE(x1 - x0 > 0.7 * 400 || y1 - y0 > 0.7 * 300) << x0 << " " << x1 << " " << y0 << " " << y1;
 }
 
 TEST(CameraTest, TopViewShowsXRightAndYUp) {

@@ -5,20 +5,11 @@
 
 #include "render/diagram_geometry.hpp"
 #include "render/views.hpp"
+#include "gl_support.hpp"
 #include "test_scenes.hpp"
 
 namespace knot::render {
 namespace {
-
-Renderer& sharedRenderer() {
-  static std::unique_ptr<Renderer> r = [] {
-    auto made = Renderer::create(GlBackend::OSMesa);
-    if (!made) ADD_FAILURE() << made.error().message;
-    return made ? std::move(made).value() : nullptr;
-  }();
-  if (!r) throw std::runtime_error("no renderer");
-  return *r;
-}
 
 bool near(const std::uint8_t* p, const Color& c, int tol) {
   auto ch = [](float v) { return int(std::lround(v * 255)); };
@@ -26,7 +17,7 @@ bool near(const std::uint8_t* p, const Color& c, int tol) {
 }
 
 TEST(RendererGLTest, EveryShaderProgramCompilesAndLinks) {
-  Renderer& r = sharedRenderer();
+  Renderer& r = test::sharedRenderer();
   EXPECT_NE(r.info().glVersion.find("Core Profile"), std::string::npos) << r.info().glVersion;
   EXPECT_GE(r.info().maxSamples, 4);
   auto ctx = createGlContext(GlBackend::OSMesa);
@@ -51,7 +42,7 @@ TEST(RendererGLTest, LiftViewHasBackgroundCornersRopeColoursAndTheRequestedSize)
   o.fingers = false;
   const core::Diagram d = test::overhandDiagram();
   const core::Lift l = test::simpleLift(d, 0.5);
-  auto img = renderView(sharedRenderer(), View::Lift, d, &l, o);
+  auto img = renderView(test::sharedRenderer(), View::Lift, d, &l, o);
   ASSERT_TRUE(img.ok()) << img.error().message;
   ASSERT_EQ(img->width, 320);
   ASSERT_EQ(img->height, 200);
@@ -87,7 +78,7 @@ TEST(RendererGLTest, DiagramShowsGapsAtUnderCrossings) {
   RenderSettings rs;
   rs.width = 640;
   rs.height = 480;
-  auto img = sharedRenderer().render(s, cam, rs);
+  auto img = test::sharedRenderer().render(s, cam, rs);
   ASSERT_TRUE(img.ok()) << img.error().message;
   const Eigen::Matrix4d vp = cam.projectionMatrix(640.0 / 480.0, 10) * cam.viewMatrix();
   const double w = diagramStrokeWidth(d, o.diagramStyle);
@@ -115,8 +106,8 @@ TEST(RendererGLTest, SameSceneGivesIdenticalBytes) {
   o.height = 160;
   const core::Diagram d = test::overhandDiagram();
   const core::Lift l = test::simpleLift(d, 0.5);
-  auto a = renderView(sharedRenderer(), View::Both, d, &l, o);
-  auto b = renderView(sharedRenderer(), View::Both, d, &l, o);
+  auto a = renderView(test::sharedRenderer(), View::Both, d, &l, o);
+  auto b = renderView(test::sharedRenderer(), View::Both, d, &l, o);
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_EQ(a->rgba, b->rgba);
 }
@@ -129,7 +120,7 @@ TEST(RendererGLTest, EglBackendMatchesOSMesa) {
   o.height = 120;
   const core::Diagram d = test::overhandDiagram();
   const core::Lift l = test::simpleLift(d, 0.5);
-  auto a = renderView(sharedRenderer(), View::Lift, d, &l, o);
+  auto a = renderView(test::sharedRenderer(), View::Lift, d, &l, o);
   auto b = renderView(*egl.value(), View::Lift, d, &l, o);
   ASSERT_TRUE(a.ok() && b.ok()) << (a.ok() ? b.error().message : a.error().message);
   EXPECT_EQ(a->rgba, b->rgba);  // same llvmpipe, same rows (top first)
@@ -138,7 +129,7 @@ TEST(RendererGLTest, EglBackendMatchesOSMesa) {
 TEST(RendererGLTest, BadSizeIsAnInputError) {
   RenderSettings rs;
   rs.width = 0;
-  auto r = sharedRenderer().render(Scene{}, Camera{}, rs);
+  auto r = test::sharedRenderer().render(Scene{}, Camera{}, rs);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().kind, core::ErrorKind::Input);
 }
