@@ -88,6 +88,9 @@ std::string readShared(ArgList& args, KnotArgs& k) {
   if (auto e = args.value("--elevation"))
     if (!parseNumber(*e, k.view.elevationDeg) || k.view.elevationDeg < -90 || k.view.elevationDeg > 90)
       return "--elevation takes degrees between -90 and 90";
+  if (auto h = args.value("--height-scale"))
+    if (!parseNumber(*h, k.view.heightScale) || k.view.heightScale <= 0)
+      return "--height-scale takes a positive factor (1 = true heights)";
   if (auto s = args.value("--samples")) {
     double v = 0;
     if (!parseNumber(*s, v) || v < 1 || v > 16 || v != static_cast<int>(v)) return "--samples takes 1 … 16";
@@ -147,6 +150,7 @@ int cmdRender(ArgList& args) {
 int cmdExport(ArgList& args) {
   KnotArgs k;
   k.view.width = k.view.height = 800;
+  k.view.heightScale = 1;  // meshes keep the lift's true heights unless asked
   if (const std::string err = readShared(args, k); !err.empty()) return reportUsage("export: " + err);
   const auto dot = k.output.find_last_of('.');
   const std::string ext = dot == std::string::npos ? "" : k.output.substr(dot + 1);

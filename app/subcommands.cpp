@@ -104,6 +104,8 @@ const std::vector<Subcommand>& subcommands() {
        "                   exterior crossings and knot paths; --gradient colours the diagram\n"
        "                   along the string; --no-labels drops the crossing numbers\n"
        "  --azimuth D, --elevation D, --ortho   the lift camera (default -60, 35, perspective)\n"
+       "  --height-scale S scale the lift's heights for display (default: shrink so the lift\n"
+       "                   is at most 35 % as tall as it is wide; 1 = true heights)\n"
        "  --no-grid, --axes, --samples N (MSAA samples, default 4)\n"
        "Exit 3 if no GL context can be created (the message says why).\n",
        cmdRender},

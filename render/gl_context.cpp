@@ -70,6 +70,9 @@ class OsMesaContext final : public GlContext {
 
   Result<bool> prepare(int width, int height) override {
     if (width <= 0 || height <= 0) return Error::input("GL context: image size must be positive");
+    // Re-binding the client buffer costs a reallocation in the driver: only on a new size
+    // or when another context was made current in between.
+    if (width == width_ && height == height_ && OSMesaGetCurrentContext() == ctx_) return true;
     width_ = width;
     height_ = height;
     buffer_.assign(static_cast<std::size_t>(width) * height * 4, 0);

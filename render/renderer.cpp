@@ -241,22 +241,27 @@ double pixelsPerUnit(const Camera& cam, int height) {
   return height / (2 * std::max(cam.distance, 1e-12) * std::tan(cam.fovYDeg * 3.14159265358979323846 / 360));
 }
 
-}  // namespace
+// What a frame draws, collected from the scene (no GL).
+struct LineBatch {
+  std::size_t firstIndex, count;
+  float width;
+};
+struct FrameGeometry {
+  std::vector<PendingMesh> lit, flat;
+  std::vector<LineVertex> lines;
+  std::vector<std::uint32_t> lineIdx;
+  std::vector<LineBatch> lineBatches;
+  std::vector<MarkerVertex> markers;
+  std::vector<std::uint32_t> markerIdx;
+  std::vector<PendingLabel> labels;
+};
+struct FrameCamera {
+  Matrix4d view, proj, viewProj;
+  double depthRadius = 1, ppu = 1;
+};
 
-Result<Image> Renderer::render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
-  Impl& im = *impl_;
-  const int W = settings.width, H = settings.height;
-  if (W <= 0 || H <= 0 || W > 16384 || H > 16384)
-    return Error::input("Renderer::render(): image size " + std::to_string(W) + "x" + std::to_string(H) +
-                        " is out of range (1 … 16384)");
-  auto prepared = im.ctx->prepare(W, H);
-  if (!prepared) return prepared.error();
-  const int samples = std::clamp(settings.samples, 1, std::max(1, im.info.maxSamples));
-  auto fb = im.ensureFramebuffer(W, H, samples);
-  if (!fb) return fb.error();
-  const GlFunctions& gl = im.gl();
-
-  // ---- Camera -------------------------------------------------------------------------
+// Matrices, depth range and pixel scale of a frame.
+FrameCamera frameCamera(const Scene& scene, const Camera& camera, int W, int H) {
   const double aspect = double(W) / H;
   Eigen::AlignedBox3d depthBox = sceneBounds(scene);
   forEachVisible(scene.root, Eigen::Affine3d::Identity(), [&](const Node& n, const Eigen::Affine3d& xf) {
@@ -276,24 +281,28 @@ Result<Image> Renderer::render(const Scene& scene, const Camera& camera, const R
                              (depthBox.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)) - camera.target).norm());
     depthRadius *= 1.05;
   }
-  const Matrix4d view = camera.viewMatrix();
-  const Matrix4d proj = camera.projectionMatrix(aspect, depthRadius);
-  const Matrix4d viewProj = proj * view;
-  const Eigen::Matrix4f viewF = view.cast<float>(), projF = proj.cast<float>(), vpF = viewProj.cast<float>();
-  const double ppu = pixelsPerUnit(camera, H);
+  FrameCamera fc;
+  fc.depthRadius = depthRadius;
+  fc.view = camera.viewMatrix();
+  fc.proj = camera.projectionMatrix(aspect, depthRadius);
+  fc.viewProj = fc.proj * fc.view;
+  fc.ppu = pixelsPerUnit(camera, H);
+  return fc;
 
-  // ---- Collect geometry ---------------------------------------------------------------
-  std::vector<PendingMesh> lit, flat;
-  std::vector<LineVertex> lines;
-  std::vector<std::uint32_t> lineIdx;
-  struct LineBatch {
-    std::size_t firstIndex, count;
-    float width;
-  };
-  std::vector<LineBatch> lineBatches;
-  std::vector<MarkerVertex> markers;
-  std::vector<std::uint32_t> markerIdx;
-  std::vector<PendingLabel> labels;
+}
+
+// Builds every mesh, line, marker and label of a frame.
+Result<FrameGeometry> collectFrame(const Scene& scene, const FrameCamera& fc) {
+  FrameGeometry fg;
+  auto& lit = fg.lit;
+  auto& flat = fg.flat;
+  auto& lines = fg.lines;
+  auto& lineIdx = fg.lineIdx;
+  auto& lineBatches = fg.lineBatches;
+  auto& markers = fg.markers;
+  auto& markerIdx = fg.markerIdx;
+  auto& labels = fg.labels;
+  const double ppu = fc.ppu;
   Result<bool> status = true;
 
   auto addLine = [&](const Vector3d& a, const Vector3d& b, const Color& c) {
@@ -441,6 +450,57 @@ Result<Image> Renderer::render(const Scene& scene, const Camera& camera, const R
     }
   });
   if (!status) return status.error();
+  return fg;
+}
+
+}  // namespace
+
+Result<std::vector<NamedMesh>> frameMeshes(const Scene& scene, const Camera& camera, int width, int height) {
+  if (width <= 0 || height <= 0) return Error::input("frameMeshes(): the image size must be positive");
+  auto fg = collectFrame(scene, frameCamera(scene, camera, width, height));
+  if (!fg) return fg.error();
+  std::vector<NamedMesh> out;
+  for (const auto* list : {&fg->flat, &fg->lit}) {
+    for (const PendingMesh& pm : *list) {
+      NamedMesh nm;
+      nm.material = pm.material;
+      nm.mesh.append(pm.mesh, pm.model);
+      if (nm.mesh.colors.empty()) nm.mesh.paint(pm.material.color);
+      out.push_back(std::move(nm));
+    }
+  }
+  return out;
+}
+
+Result<Image> Renderer::render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+  Impl& im = *impl_;
+  const int W = settings.width, H = settings.height;
+  if (W <= 0 || H <= 0 || W > 16384 || H > 16384)
+    return Error::input("Renderer::render(): image size " + std::to_string(W) + "x" + std::to_string(H) +
+                        " is out of range (1 … 16384)");
+  auto prepared = im.ctx->prepare(W, H);
+  if (!prepared) return prepared.error();
+  const int samples = std::clamp(settings.samples, 1, std::max(1, im.info.maxSamples));
+  auto fb = im.ensureFramebuffer(W, H, samples);
+  if (!fb) return fb.error();
+  const GlFunctions& gl = im.gl();
+
+  const FrameCamera fc = frameCamera(scene, camera, W, H);
+  const Matrix4d& view = fc.view;
+  const Matrix4d& viewProj = fc.viewProj;
+  const double depthRadius = fc.depthRadius;
+  const Eigen::Matrix4f viewF = fc.view.cast<float>(), projF = fc.proj.cast<float>(), vpF = fc.viewProj.cast<float>();
+  auto collected = collectFrame(scene, fc);
+  if (!collected) return collected.error();
+  FrameGeometry& fg = collected.value();
+  auto& lit = fg.lit;
+  auto& flat = fg.flat;
+  auto& lines = fg.lines;
+  auto& lineIdx = fg.lineIdx;
+  auto& lineBatches = fg.lineBatches;
+  auto& markers = fg.markers;
+  auto& markerIdx = fg.markerIdx;
+  auto& labels = fg.labels;
 
   // ---- Draw ---------------------------------------------------------------------------
   gl.BindFramebuffer(GL_FRAMEBUFFER, im.fbo);
@@ -514,8 +574,20 @@ Result<Image> Renderer::render(const Scene& scene, const Camera& camera, const R
       }
       im.drawTriangles(data, 10, {{{0, 3, 0}}, {{1, 3, 3}}, {{2, 4, 6}}}, m.indices);
     };
-    for (const PendingMesh& pm : flat) drawMesh(pm);
-    for (const PendingMesh& pm : lit) drawMesh(pm);
+    // Opaque meshes skip blending (with 4x MSAA its read-modify-write is a large share of
+    // the frame); a material with alpha < 1 blends.
+    auto drawAll = [&](const std::vector<PendingMesh>& list) {
+      for (const PendingMesh& pm : list) {
+        const bool blend = pm.material.color.a < 1 ||
+                           std::any_of(pm.mesh.colors.begin(), pm.mesh.colors.end(), [](const Color& c) { return c.a < 1; });
+        if (blend) gl.Enable(GL_BLEND);
+        else gl.Disable(GL_BLEND);
+        drawMesh(pm);
+      }
+      gl.Enable(GL_BLEND);
+    };
+    drawAll(flat);
+    drawAll(lit);
   }
 
   // Overlays: markers and labels, on top of everything.

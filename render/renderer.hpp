@@ -10,6 +10,7 @@
 #include "render/gl_context.hpp"
 #include "render/image.hpp"
 #include "render/scene.hpp"
+#include "render/tessellate.hpp"
 
 namespace knot::render {
 
@@ -52,6 +53,11 @@ class Renderer {
   explicit Renderer(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
+
+// The triangle meshes (diagram strokes, then lit meshes) a w×h frame of the scene draws, in
+// world coordinates, tessellated exactly as Renderer::render does (no GL needed). For the
+// benchmark's floor program and for tests.
+core::Result<std::vector<NamedMesh>> frameMeshes(const Scene& scene, const Camera& camera, int width, int height);
 
 // Compiles and links one program from embedded shaders/<name>.vert and <name>.frag in the
 // current context; returns the GL program id. Error::runtime("shader <file>: <log>").

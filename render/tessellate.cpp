@@ -76,12 +76,17 @@ CenterLine tubeCenterLine(const std::vector<Vector3d>& chainIn, const TubeOption
         push(p[i], din, cum[i]);
         continue;
       }
-      // A fillet arc of 1.5 tube radii (at exactly one radius the inner wall would collapse
-      // to a point), kept short on short segments.
-      double t = 1.5 * o.radius * std::tan(phi / 2);
+      // A fillet arc of 1.5 tube radii, but never leaving the vertex by more than one tube
+      // radius (so the rope still reaches its grasp vertex at hairpins), kept short on short
+      // segments. Radii near one tube radius are avoided: there the inner wall would
+      // collapse to a point.
+      const double c2 = std::cos(phi / 2);
+      double rho = std::min(1.5 * o.radius, o.radius * c2 / std::max(1 - c2, 1e-12));
+      if (rho > 0.8 * o.radius && rho < 1.2 * o.radius) rho = 0.8 * o.radius;
+      double t = rho * std::tan(phi / 2);
       const double lin = cum[i] - cum[i - 1], lout = cum[i + 1] - cum[i];
       t = std::min(t, 0.45 * std::min(lin, lout));
-      const double rho = t / std::tan(phi / 2);
+      rho = t / std::tan(phi / 2);
       Vector3d bis = dout - din;
       bis = bis.norm() > 1e-12 ? bis.normalized() : perpendicular(din);
       const Vector3d center = p[i] + bis * (t / std::sin(phi / 2));

@@ -52,8 +52,17 @@ Material fingerMaterial(FingerShape shape) {
   return m;
 }
 
+// The lift with its heights scaled for display.
+core::Lift scaledLift(const core::Lift& lift, const ViewOptions& o) {
+  core::Lift out = lift;
+  const double s = liftHeightScale(lift, o);
+  for (auto& v : out.vertices) v.z() *= s;
+  return out;
+}
+
 // The rope (and fingers) of a lift.
-void addLift(Node& root, const core::Lift& lift, const ViewOptions& o, bool fingers) {
+void addLift(Node& root, const core::Lift& liftIn, const ViewOptions& o, bool fingers) {
+  const core::Lift lift = scaledLift(liftIn, o);
   RopeNode rope;
   rope.points = lift.vertices;
   rope.smooth = o.smoothRope;
@@ -72,20 +81,32 @@ void addLift(Node& root, const core::Lift& lift, const ViewOptions& o, bool fing
   FingersNode f;
   f.shape = o.fingerShape;
   f.size = radius * 1.4;
+  // The tube bends through short fillets, so the rope passes near (not through) a sharp
+  // vertex: each finger presses on the tube where it passes closest to its vertex.
+  TubeOptions tube;
+  tube.radius = radius;
+  tube.smooth = rope.smooth;
+  tube.angleTolerance = rope.angleTolerance;
+  const CenterLine line = tubeCenterLine(rope.points, tube);
   for (const Vector3d& p : graspPoints(lift)) {
     Vector3d out = p - c;
     out.z() = 0;
     const double r = out.norm() / (span / 2);
     Vector3d dir = Vector3d::UnitZ() + (out.norm() > 1e-12 ? Vector3d(out.normalized() * 0.45 * std::min(1.0, r)) : Vector3d::Zero());
     dir.normalize();
-    f.tips.push_back(p + dir * radius);
+    Vector3d onRope = p;
+    double best = 1e300;
+    for (const Vector3d& q : line.points)
+      if ((q - p).norm() < best) best = (q - p).norm(), onRope = q;
+    f.tips.push_back(onRope + dir * radius);
     f.directions.push_back(dir);
   }
   root.add(makeNode("fingers", f, fingerMaterial(o.fingerShape)));
 }
 
 // A ground grid just below a lift.
-void addGround(Node& root, const core::Lift& lift, const ViewOptions& o) {
+void addGround(Node& root, const core::Lift& liftIn, const ViewOptions& o) {
+  const core::Lift lift = scaledLift(liftIn, o);
   Eigen::AlignedBox3d box;
   for (const auto& p : lift.vertices) box.extend(p);
   if (box.isEmpty()) return;
@@ -111,6 +132,15 @@ void addGround(Node& root, const core::Lift& lift, const ViewOptions& o) {
 }
 
 }  // namespace
+
+double liftHeightScale(const core::Lift& lift, const ViewOptions& o) {
+  if (o.heightScale > 0) return o.heightScale;
+  Eigen::AlignedBox3d box;
+  for (const auto& p : lift.vertices) box.extend(p);
+  if (box.isEmpty()) return 1;
+  const double wide = box.diagonal().head<2>().norm(), tall = box.sizes().z();
+  return tall > 0.35 * wide && tall > 0 ? 0.35 * wide / tall : 1.0;
+}
 
 Scene diagramScene(const core::Diagram& diagram, const ViewOptions& o) {
   Scene s;
@@ -149,7 +179,7 @@ Scene topScene(const core::Diagram& diagram, const core::Lift& lift, const ViewO
   s.root.name = "top-view";
   addLift(s.root, lift, o, false);
   double zmin = 0;
-  for (const auto& p : lift.vertices) zmin = std::min(zmin, p.z());
+  for (const auto& p : lift.vertices) zmin = std::min(zmin, p.z() * liftHeightScale(lift, o));
   RopeNode probe;
   probe.points = lift.vertices;
   DiagramNode d{diagram, o.diagramStyle};

@@ -36,6 +36,11 @@ struct ViewOptions {
   int samples = 4;
   DiagramStyle diagramStyle;                 // strokes, gaps, labels of the diagram
   bool smoothRope = false;                   // smoothed tube instead of sharp bends
+  // Display scale of the lift's heights (z). 0 = automatic: heights are shrunk so the
+  // lift is at most 35 % as tall as its diagram is wide (1 = true heights). A positive
+  // z-scale keeps the projection and every over/under order, so the picture is still a
+  // lift of the same diagram.
+  double heightScale = 0;
   bool ropeGradient = true;                  // colour along the string
   bool fingers = true;                       // a marker at each grasp vertex
   FingerShape fingerShape = FingerShape::Fingertip;
@@ -53,6 +58,9 @@ std::vector<Eigen::Vector3d> graspPoints(const core::Lift& lift);
 // A scene holding the diagram alone, and the camera that frames it from above.
 Scene diagramScene(const core::Diagram& diagram, const ViewOptions& options);
 Camera diagramCamera(const Scene& scene, const ViewOptions& options, double aspect);
+
+// The height scale a view uses for a lift (heightScale, or the automatic one).
+double liftHeightScale(const core::Lift& lift, const ViewOptions& options);
 
 // A scene holding the lift as a rope, its fingers and the ground grid.
 Scene liftScene(const core::Lift& lift, const ViewOptions& options);

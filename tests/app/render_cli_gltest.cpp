@@ -53,7 +53,7 @@ TEST(RenderCliGLTest, RenderWritesAPngOfTheRequestedSize) {
   const std::string dir = test::tempDir("cli-render");
   for (const char* view : {"diagram", "lift", "both", "top"}) {
     const std::string out = dir + "/" + view + ".png";
-    const auto r = test::runKnotbench(std::string("render overhand --view ") + view + " --size 320x200 -o '" + out + "'");
+    const auto r = test::runKnotbench(std::string("render overhand --layout paper --view ") + view + " --size 320x200 -o '" + out + "'");
     SKIP_WITHOUT_LAYOUT(r);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("wrote " + out), std::string::npos);
@@ -68,7 +68,7 @@ TEST(RenderCliGLTest, RenderWritesAPngOfTheRequestedSize) {
 
 TEST(RenderCliGLTest, PngIsIdenticalAcrossRunsAndThreadCounts) {
   const std::string dir = test::tempDir("determinism");
-  const std::string args = "render double-coin --view both --size 640x360 -o '" + dir;
+  const std::string args = "render double-coin --layout paper --view both --size 640x360 -o '" + dir;
   const auto a = runWithEnv("LP_NUM_THREADS", "1", args + "/a.png'");
   SKIP_WITHOUT_LAYOUT(a);
   ASSERT_EQ(a.exitCode, 0) << a.err;
@@ -83,7 +83,7 @@ TEST(RenderCliGLTest, ExportWritesEveryFormat) {
   const std::string dir = test::tempDir("cli-export");
   for (const char* ext : {"svg", "obj", "glb", "stl", "ply"}) {
     const std::string out = dir + "/k." + ext;
-    const auto r = test::runKnotbench("export overhand -o '" + out + "'");
+    const auto r = test::runKnotbench("export overhand --layout paper -o '" + out + "'");
     SKIP_WITHOUT_LAYOUT(r);
     ASSERT_EQ(r.exitCode, 0) << ext << ": " << r.err;
     EXPECT_GT(std::filesystem::file_size(out), 500u) << ext;

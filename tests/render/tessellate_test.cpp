@@ -63,6 +63,22 @@ TEST(TessellateTest, PolygonalTubeKeepsSharpCornersNearTheVertex) {
   for (std::size_t i = 1; i < cl.along.size(); ++i) EXPECT_GE(cl.along[i], cl.along[i - 1]);
 }
 
+TEST(TessellateTest, HairpinsStillReachTheirVertex) {
+  // A 170 degree turn: the centre line passes within one tube radius of the vertex, so a
+  // finger pressing on the vertex touches the rope.
+  TubeOptions o;
+  o.radius = 0.05;
+  const double a = 175 * 3.14159265358979323846 / 180;
+  const Eigen::Vector3d v(1, 0, 0);
+  const auto cl = tubeCenterLine({{0, 0, 0}, v, v + Eigen::Vector3d(std::cos(a), std::sin(a), 0)}, o);
+  double nearest = 1e9;
+  for (const auto& p : cl.points) nearest = std::min(nearest, (p - v).norm());
+  EXPECT_LE(nearest, o.radius * 1.0001);
+  TubeOptions w = o;
+  w.sides = 8;
+  EXPECT_EQ(tubeMesh({{0, 0, 0}, v, v + Eigen::Vector3d(std::cos(a), std::sin(a), 0)}, w).triangleCount() % 8, 0u);
+}
+
 TEST(TessellateTest, SmoothTubePassesThroughTheVertices) {
   TubeOptions o;
   o.smooth = true;

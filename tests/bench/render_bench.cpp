@@ -1,0 +1,212 @@
+// Frame time of the off-screen renderer at 1280×720 with 4× MSAA: the double-coin lift
+// (8_18, the paper's §3.2 example) as a shaded rope with a fingertip at every grasp vertex,
+// against a floor: a minimal OSMesa program that draws the very same triangles with the
+// same shaders and MSAA, from buffers uploaded once, and reads the pixels back.
+// Run: build/tests/bench/render_bench  (figures in docs/performance.md)
+
+#include <GL/osmesa.h>
+#include <benchmark/benchmark.h>
+
+#include <iostream>
+
+#include "app/analyze_report.hpp"
+#include "core/catalog.hpp"
+#include "core/certificate.hpp"
+#include "core/lift.hpp"
+#include "render/embedded_shaders.hpp"
+#include "render/gl_functions.hpp"
+#include "render/renderer.hpp"
+#include "render/views.hpp"
+
+namespace {
+
+using namespace knot;
+
+constexpr int kWidth = 1280, kHeight = 720;
+
+// The scene of the benchmark: the double-coin lift view (no grid, so both programs draw
+// only triangles of the mesh shader).
+struct Setup {
+  render::Scene scene;
+  render::Camera camera;
+  std::string layout;
+};
+
+const Setup& setup() {
+  static const Setup s = [] {
+    Setup out;
+    const auto knot = core::resolveKnot("double-coin").value();
+    auto d = app::layoutByMethod(knot.code.open, "balanced");
+    out.layout = "balanced";
+    if (!d) {
+      d = app::layoutByMethod(knot.code.open, "paper");
+      out.layout = "paper";
+    }
+    if (!d) throw std::runtime_error(d.error().message);
+    const auto diagram = core::certifyDiagram(knot.code.open, d->vertices, d->method).value();
+    const auto lift = core::liftPolygonal(diagram).value();
+    render::ViewOptions o;
+    o.width = kWidth;
+    o.height = kHeight;
+    o.grid = false;
+    out.scene = render::liftScene(lift, o);
+    out.camera = render::liftCamera(out.scene, o, double(kWidth) / kHeight);
+    return out;
+  }();
+  return s;
+}
+
+void BM_RendererDoubleCoinLift(benchmark::State& state) {
+  auto r = render::Renderer::create();
+  if (!r) {
+    state.SkipWithError(r.error().message.c_str());
+    return;
+  }
+  render::RenderSettings rs;
+  rs.width = kWidth;
+  rs.height = kHeight;
+  rs.samples = 4;
+  const Setup& s = setup();
+  std::size_t triangles = 0;
+  const auto meshes = render::frameMeshes(s.scene, s.camera, kWidth, kHeight);
+  for (const auto& m : meshes.value()) triangles += m.mesh.triangleCount();
+  (void)(*r)->render(s.scene, s.camera, rs);  // first frame: shader and driver warm-up
+  for (auto _ : state) {
+    auto img = (*r)->render(s.scene, s.camera, rs);
+    benchmark::DoNotOptimize(img);
+  }
+  state.counters["triangles"] = double(triangles);
+  state.SetLabel(s.layout + " layout, " + (*r)->info().glRenderer);
+}
+
+// The floor: one OSMesa context, a 4× MSAA FBO, the mesh program, static buffers holding
+// the frame's triangles, one draw per mesh, a blit, glFinish, the pixels.
+void BM_FloorMinimalOsmesa(benchmark::State& state) {
+  const int attrs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                       OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  OSMesaContext ctx = OSMesaCreateContextAttribs(attrs, nullptr);
+  std::vector<std::uint8_t> buffer(std::size_t(kWidth) * kHeight * 4);
+  if (!ctx || !OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, kWidth, kHeight)) {
+    state.SkipWithError("no OSMesa context");
+    return;
+  }
+  OSMesaPixelStore(OSMESA_Y_UP, 0);
+  render::GlFunctions gl;
+  gl.load([](const char* n) { return reinterpret_cast<void*>(OSMesaGetProcAddress(n)); });
+  const Setup& s = setup();
+  const auto meshes = render::frameMeshes(s.scene, s.camera, kWidth, kHeight).value();
+
+  // Program.
+  auto shader = [&](GLenum type, const std::string& file) {
+    const std::string src = render::embeddedShader(file);
+    const char* p = src.c_str();
+    GLuint sh = gl.CreateShader(type);
+    gl.ShaderSource(sh, 1, &p, nullptr);
+    gl.CompileShader(sh);
+    return sh;
+  };
+  const GLuint prog = gl.CreateProgram();
+  gl.AttachShader(prog, shader(GL_VERTEX_SHADER, "mesh.vert"));
+  gl.AttachShader(prog, shader(GL_FRAGMENT_SHADER, "mesh.frag"));
+  gl.LinkProgram(prog);
+  gl.UseProgram(prog);
+  const Eigen::Matrix4d view = s.camera.viewMatrix();
+  // Same depth range as the renderer: it does not change the work.
+  const Eigen::Matrix4f v = view.cast<float>();
+  const Eigen::Matrix4f p = s.camera.projectionMatrix(double(kWidth) / kHeight, 10.0).cast<float>();
+  const Eigen::Matrix4f model = Eigen::Matrix4f::Identity();
+  const Eigen::Matrix3f nm = view.topLeftCorner<3, 3>().cast<float>();
+  auto loc = [&](const char* n) { return gl.GetUniformLocation(prog, n); };
+  gl.UniformMatrix4fv(loc("u_model"), 1, GL_FALSE, model.data());
+  gl.UniformMatrix4fv(loc("u_view"), 1, GL_FALSE, v.data());
+  gl.UniformMatrix4fv(loc("u_projection"), 1, GL_FALSE, p.data());
+  gl.UniformMatrix3fv(loc("u_normalMatrix"), 1, GL_FALSE, nm.data());
+  gl.Uniform1i(loc("u_lit"), 1);
+  gl.Uniform1i(loc("u_orthographic"), 0);
+  const Eigen::Vector3d key = s.scene.lights.key.direction.normalized(), rim = s.scene.lights.rim.direction.normalized();
+  gl.Uniform3f(loc("u_keyDirection"), float(key.x()), float(key.y()), float(key.z()));
+  gl.Uniform3f(loc("u_keyColor"), 1, 1, 1);
+  gl.Uniform3f(loc("u_rimDirection"), float(rim.x()), float(rim.y()), float(rim.z()));
+  gl.Uniform3f(loc("u_rimColor"), 0.87f, 0.91f, 1.0f);
+  gl.Uniform1f(loc("u_ambient"), 0.28f);
+  gl.Uniform1f(loc("u_diffuse"), 0.72f);
+  gl.Uniform1f(loc("u_specular"), 0.3f);
+  gl.Uniform1f(loc("u_shininess"), 40);
+  gl.Uniform1f(loc("u_rim"), 0.45f);
+
+  // Static buffers, uploaded once.
+  struct Draw {
+    GLuint vao;
+    GLsizei count;
+  };
+  std::vector<Draw> draws;
+  std::size_t triangles = 0;
+  for (const auto& m : meshes) {
+    std::vector<float> data;
+    for (std::size_t i = 0; i < m.mesh.positions.size(); ++i) {
+      const auto& q = m.mesh.positions[i];
+      const auto& n = m.mesh.normals[i];
+      const auto& c = m.mesh.colors[i];
+      data.insert(data.end(), {q.x(), q.y(), q.z(), n.x(), n.y(), n.z(), c.r, c.g, c.b, c.a});
+    }
+    GLuint vao = 0, vbo = 0, ebo = 0;
+    gl.GenVertexArrays(1, &vao);
+    gl.BindVertexArray(vao);
+    gl.GenBuffers(1, &vbo);
+    gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
+    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+    for (int a = 0; a < 3; ++a) {
+      gl.EnableVertexAttribArray(GLuint(a));
+      gl.VertexAttribPointer(GLuint(a), a == 2 ? 4 : 3, GL_FLOAT, GL_FALSE, 10 * sizeof(float),
+                             reinterpret_cast<const void*>(std::uintptr_t(a * 3) * sizeof(float)));
+    }
+    gl.GenBuffers(1, &ebo);
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo);
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.mesh.indices.size() * 4), m.mesh.indices.data(), GL_STATIC_DRAW);
+    draws.push_back({vao, GLsizei(m.mesh.indices.size())});
+    triangles += m.mesh.triangleCount();
+  }
+
+  // 4× MSAA target.
+  GLuint fbo = 0, rb[2] = {0, 0};
+  gl.GenRenderbuffers(2, rb);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, rb[0]);
+  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, kWidth, kHeight);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, rb[1]);
+  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, kWidth, kHeight);
+  gl.GenFramebuffers(1, &fbo);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+  gl.Enable(GL_DEPTH_TEST);
+  std::vector<std::uint8_t> pixels(buffer.size());
+  auto frame = [&] {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl.Viewport(0, 0, kWidth, kHeight);
+    gl.ClearColor(1, 1, 1, 1);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (const Draw& d : draws) {
+      gl.BindVertexArray(d.vao);
+      gl.DrawElements(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr);
+    }
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    gl.BlitFramebuffer(0, 0, kWidth, kHeight, 0, 0, kWidth, kHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl.Finish();
+    pixels = buffer;
+  };
+  frame();  // warm-up
+  for (auto _ : state) {
+    frame();
+    benchmark::DoNotOptimize(pixels.data());
+  }
+  state.counters["triangles"] = double(triangles);
+  OSMesaDestroyContext(ctx);
+}
+
+BENCHMARK(BM_RendererDoubleCoinLift)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_FloorMinimalOsmesa)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+}  // namespace
+
+BENCHMARK_MAIN();
