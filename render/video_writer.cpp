@@ -337,7 +337,18 @@ class YuvVideoWriter : public VideoWriter {
     if (!open_) return Error::internal("VideoWriter::write(): '" + path_ + "' is not open");
     auto ok = checkFrame(f, o_, path_);
     if (!ok) return ok;
-    if (av_frame_make_writable(frame_) < 0) return Error::runtime(std::string(what) + ": out of memory");
+    if (!av_frame_is_writable(frame_)) {
+      // The encoder still holds the last picture: take a fresh one, zeroed, because
+      // av_frame_make_writable copies only the visible pixels and leaves the padding
+      // between row width and line size uninitialised, which the encoder reads.
+      av_frame_unref(frame_);
+      frame_->format = AV_PIX_FMT_YUV420P;
+      frame_->width = o_.width;
+      frame_->height = o_.height;
+      if (av_frame_get_buffer(frame_, 0) < 0) return Error::runtime(std::string(what) + ": out of memory");
+      for (int i = 0; i < AV_NUM_DATA_POINTERS && frame_->buf[i]; ++i)
+        std::memset(frame_->buf[i]->data, 0, frame_->buf[i]->size);
+    }
     // swscale may read a little past the end of each input row, so the frame is copied
     // into a padded buffer whose padding stays zero: the output never depends on whatever
     // memory follows the caller's pixels.
