@@ -41,6 +41,10 @@ std::vector<BoundingBall> sceneBalls(const Scene& scene) {
       }
     } else if (const auto* m = std::get_if<MarkersNode>(&node.kind)) {
       for (const auto& p : m->points) addBall(out, xf, p, 0);
+    } else if (const auto* a = std::get_if<AxesNode>(&node.kind)) {
+      // The origin and the tips, with room for the x/y/z labels.
+      addBall(out, xf, Vector3d::Zero(), 0);
+      for (int k = 0; k < 3; ++k) addBall(out, xf, Vector3d::Unit(k) * a->length, a->labels ? 0.12 * a->length : 0.0);
     }
   });
   return out;

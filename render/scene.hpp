@@ -223,8 +223,8 @@ struct BoundingBall {
 };
 
 // Balls covering every visible node's geometry in world coordinates: rope vertices with
-// the tube radius, finger tips and tops, fixture ends, diagram vertices, marker points
-// (grids, axes and labels excluded).
+// the tube radius, finger tips and tops, fixture ends, diagram vertices, marker points,
+// axes with their labels (grids and free labels excluded).
 std::vector<BoundingBall> sceneBalls(const Scene& scene);
 
 // The axis-aligned bounding box of sceneBalls.
