@@ -334,7 +334,7 @@ Result<LaurentPolynomial> kauffmanBracket(const PlanarDiagram& pd) {
     q[m + 2] = v;
   }
   for (int m = 0; m < size; ++m)
-    if (-qAt(m + 2) - qAt(m - 2) != p.c[m])
+    if (-static_cast<__int128>(qAt(m + 2)) - qAt(m - 2) != p.c[m])
       return Error::internal("kauffmanBracket(): the state sum is not divisible by the loop value");
   LaurentPolynomial out;
   for (int i = 0; i < size + 4; ++i)
@@ -347,13 +347,14 @@ Result<LaurentPolynomial> jonesPolynomial(const PlanarDiagram& pd) {
   if (!bracket) return bracket.error();
   // V(t) = (−A³)^(−w) ⟨D⟩, then A = t^(−1/4): A^m becomes t^(−m/4).
   const int w = pd.writhe();
-  const long long sign = (w % 2 == 0) ? 1 : -1;
+  const bool negate = w % 2 != 0;
   LaurentPolynomial v;
   for (const auto& [m, c] : bracket->terms()) {
     const int e = m - 3 * w;
     if (e % 4 != 0)
       return Error::internal("jonesPolynomial(): exponent of A not a multiple of 4; the diagram is not a knot");
-    v += LaurentPolynomial::monomial(sign * c, -e / 4);
+    if (negate && c == LLONG_MIN) return Error::runtime("jonesPolynomial(): a coefficient overflows 64 bits");
+    v += LaurentPolynomial::monomial(negate ? -c : c, -e / 4);
   }
   return v;
 }

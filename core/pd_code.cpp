@@ -1,6 +1,7 @@
 #include "core/pd_code.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cctype>
 #include <cstdlib>
 #include <map>
@@ -231,7 +232,11 @@ PlanarDiagram planarDiagramFromPasses(const std::vector<Pass>& passes, const std
   auto inEdge = [](int i) { return i + 1; };
   auto outEdge = [m](int i) { return (i + 1) % m + 1; };
   std::vector<int> overAt(k + 1, -1), underAt(k + 1, -1);
-  for (int i = 0; i < m; ++i) (passes[i].over ? overAt : underAt)[passes[i].label] = i;
+  for (int i = 0; i < m; ++i) {
+    assert(passes[i].label >= 1 && passes[i].label <= k && "planarDiagramFromPasses(): labels must be 1..k");
+    (passes[i].over ? overAt : underAt)[passes[i].label] = i;
+  }
+  assert(static_cast<int>(signs.size()) >= k && "planarDiagramFromPasses(): one sign per crossing");
   PlanarDiagram pd;
   for (int label = 1; label <= k; ++label) {
     const int u = underAt[label], o = overAt[label];

@@ -50,9 +50,9 @@ Result<PlanarDiagram> parsePDCode(std::string_view text);
 // those of a planar realisation (e.g. from embedDiagram), else the result is no planar diagram.
 PlanarDiagram planarDiagramFromPasses(const std::vector<Pass>& passes, const std::vector<int>& signs);
 
-// The closure of a braid on `strands` strands (paper-independent test and benchmark
-// diagrams): word entry +i (or -i) crosses strands i and i+1 (1 ≤ i < strands), the strand
-// moving from position i to i+1 passing over (under), a positive (negative) crossing.
+// The closure of a braid on `strands` strands (diagrams for tests and benchmarks): word
+// entry +i (or -i) crosses strands i and i+1 (1 ≤ i < strands), the strand moving from
+// position i to i+1 passing over (under), a positive (negative) crossing.
 // Error::input if the closure is not a knot (one component) or the word is empty.
 Result<PlanarDiagram> braidClosureDiagram(int strands, const std::vector<int>& word);
 
