@@ -1,6 +1,7 @@
 #include "app/check_target.hpp"
 
 #include "app/animate_command.hpp"
+#include "core/planar_embedding.hpp"
 
 namespace knot::app {
 
@@ -11,7 +12,10 @@ void CheckTarget::needKnot(const ParamDict& p) const {
 
 void CheckTarget::knot(ParamDict& p) {
   ++commands_;
-  resolveKnotArgs(decodeKnot(p));
+  KnotArgs k = decodeKnot(p);
+  core::ResolvedKnot knot = resolveKnotArgs(k);
+  // Realizability (Lemma 6) is checked as a run checks it; layouts are not computed.
+  if (auto embedding = core::embedDiagram(knot.code.open); !embedding) throwCoreError(embedding.error(), k.spec);
   haveKnot_ = true;
 }
 

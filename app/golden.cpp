@@ -1,5 +1,6 @@
 #include "app/golden.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -100,6 +101,21 @@ std::string sidecarPath(const std::string& pngPath) {
   return p.replace_extension(".json").string();
 }
 
+std::vector<std::string> goldenVariants(const std::string& pngPath) {
+  std::vector<std::string> out;
+  const fs::path p(pngPath);
+  const std::string prefix = p.stem().string() + "@";
+  std::error_code ec;
+  fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string f = it->path().filename().string();
+    if (f.size() > prefix.size() + 4 && f.compare(0, prefix.size(), prefix) == 0 && it->path().extension() == ".png")
+      out.push_back(it->path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 render::GoldenTolerance renderTolerance(const Tolerance& t) {
   render::GoldenTolerance r;
   r.channelDelta = t.channelDelta;
@@ -155,6 +171,18 @@ core::Result<GoldenResult> checkGolden(const render::Image& actual, const Golden
   if (c.withinTolerance) {
     r.status = GoldenResult::Status::WithinTolerance;
     r.message = "golden '" + name + "': within tolerance, " + metric;
+    return r;
+  }
+  // Another approved golden of the same frame, for a platform that renders differently:
+  // NAME@TAG.png beside NAME.png.
+  for (const std::string& alt : goldenVariants(rq.goldenPath)) {
+    auto other = render::readPng(alt);
+    if (!other) continue;
+    const render::GoldenComparison ca = render::compareImages(actual, other.value(), renderTolerance(rq.tolerance));
+    if (!ca.withinTolerance) continue;
+    r.status = ca.exact ? GoldenResult::Status::Exact : GoldenResult::Status::WithinTolerance;
+    r.message = "golden '" + fs::path(alt).filename().string() + "' (a variant of '" + name +
+                "'): " + describeComparison(ca, rq.tolerance);
     return r;
   }
   r.status = GoldenResult::Status::Mismatch;

@@ -35,6 +35,11 @@ std::optional<GoldenSidecar> readSidecar(const std::string& path);
 // NAME.json for NAME.png.
 std::string sidecarPath(const std::string& pngPath);
 
+// Other approved goldens of the same frame: NAME@TAG.png beside NAME.png, sorted. A
+// frame matches if it matches NAME.png or any variant (a platform that legitimately
+// renders differently gets its own golden, not a looser tolerance).
+std::vector<std::string> goldenVariants(const std::string& pngPath);
+
 // The render library's thresholds for a tolerance.
 render::GoldenTolerance renderTolerance(const Tolerance& t);
 

@@ -185,6 +185,20 @@ TEST_F(GoldenFiles, AMismatchWritesActualExpectedAndDiff) {
   EXPECT_EQ(checkGolden(changed, request("c"))->status, GoldenResult::Status::Exact);
 }
 
+TEST_F(GoldenFiles, AVariantGoldenAlsoApproves) {
+  ASSERT_TRUE(checkGolden(card(), request("v", UpdateGoldens::Missing)).ok());
+  render::Image other = card();
+  for (int y = 0; y < 48; ++y) other.at(9, y)[1] ^= 0xff;
+  EXPECT_EQ(checkGolden(other, request("v"))->status, GoldenResult::Status::Mismatch);
+  ASSERT_TRUE(render::writePng(other, dir_ + "/golden/v@other-cpu.png").ok());
+  EXPECT_EQ(goldenVariants(dir_ + "/golden/v.png"), (std::vector<std::string>{dir_ + "/golden/v@other-cpu.png"}));
+  auto r = checkGolden(other, request("v"));
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->status, GoldenResult::Status::Exact);
+  EXPECT_EQ(r->message, "golden 'v@other-cpu.png' (a variant of 'v.png'): identical pixels");
+  EXPECT_EQ(checkGolden(card(), request("v"))->status, GoldenResult::Status::Exact);
+}
+
 class CompareCli : public GoldenFiles {};
 
 TEST_F(CompareCli, ExitCodesAndDiff) {

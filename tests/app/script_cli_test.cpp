@@ -115,6 +115,16 @@ TEST(CheckCli, ReportsEveryErrorWithoutRunning) {
   EXPECT_NE(r.err.find("knotbench: 4 errors in <stdin>"), std::string::npos) << r.err;
 }
 
+TEST(CheckCli, AnUnrealizableCodeFailsTheCheckAsTheRunWould) {
+  const std::string text = "knot gauss \"1+ 2- 1- 2+\"\n";
+  auto check = runKnotbench("check -", text);
+  auto run = runKnotbench("run -", text);
+  EXPECT_EQ(check.exitCode, 2);
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_NE(check.err.find("<stdin>:1:12: error: no planar diagram"), std::string::npos) << check.err;
+  EXPECT_EQ(run.err.substr(0, run.err.find('\n')), check.err.substr(0, check.err.find('\n')));
+}
+
 TEST(ReplCli, AnErrorNeverEndsTheSession) {
   auto r = runKnotbench("repl --no-preview",
                         "layout paper\n"
