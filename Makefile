@@ -9,7 +9,8 @@ KNOTBENCH = $(BUILD)/knotbench
 # Every Debian package the build, the demo and the tests use.
 PACKAGES := cmake g++ make pkg-config \
   libeigen3-dev libcgal-dev libboost-dev libboost-graph-dev libgmp-dev libmpfr-dev \
-  libosmesa6-dev libegl-dev libassimp-dev libpng-dev libfreetype-dev fonts-dejavu-core \
+  libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri \
+  libassimp-dev libpng-dev libfreetype-dev fonts-dejavu-core \
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libreadline-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libxml2-dev
 
@@ -56,9 +57,10 @@ demo: build
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# The whole suite under AddressSanitizer + UBSan, in its own build folder.
+# The whole suite under AddressSanitizer + UBSan, in its own build folder (no benchmarks:
+# ctest does not run them).
 asan:
-	@$(MAKE) test BUILD=build-asan CMAKE_FLAGS="-DKNOT_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo"
+	@$(MAKE) test BUILD=build-asan CMAKE_FLAGS="-DKNOT_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKNOT_BUILD_BENCH=OFF"
 
 bench: build
 	@for b in $(BUILD)/tests/bench/*_bench; do [ -x "$$b" ] && $$b; done; true

@@ -26,6 +26,7 @@ function(knot_add_test_dir dir libs)
         KNOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         KNOT_BINARY="$<TARGET_FILE:knotbench>")
       add_dependencies(${target} knotbench)
+      set_property(GLOBAL APPEND PROPERTY KNOT_GTEST_TARGETS ${target})
       if(kind STREQUAL "gl")
         gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
       else()
@@ -60,6 +61,31 @@ endforeach()
 # core/ must know nothing of GL, assimp, render/ or app/.
 add_test(NAME core_include_boundary
          COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/core -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_includes.cmake)
+
+# Under KNOT_SANITIZE (make asan) every test runs with these options: ASan and UBSan stop
+# at the first finding (UBSan also by -fno-sanitize-recover), and LSan skips only the leaks
+# inside system libraries listed, each with its reason, in lsan_suppressions.txt.
+if(KNOT_SANITIZE)
+  set(KNOT_SANITIZER_ENV
+      "ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1"
+      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt:print_suppressions=0"
+      "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  set_tests_properties(${tests} PROPERTIES ENVIRONMENT "${KNOT_SANITIZER_ENV}")
+  # Discovered gtest cases exist only when ctest reads the files gtest_discover_tests wrote
+  # (and gtest_discover_tests splits a list-valued property), so a file included after
+  # theirs sets the environment on each of them.
+  get_property(targets GLOBAL PROPERTY KNOT_GTEST_TARGETS)
+  set(lists "")
+  foreach(target ${targets})
+    string(APPEND lists " ${target}_TESTS")
+  endforeach()
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sanitizer_env.cmake
+       "foreach(t IN LISTS${lists})\n"
+       "  set_tests_properties(\"\${t}\" PROPERTIES ENVIRONMENT [==[${KNOT_SANITIZER_ENV}]==])\n"
+       "endforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/sanitizer_env.cmake)
+endif()
 
 if(KNOT_BUILD_BENCH)
   add_subdirectory(bench)
