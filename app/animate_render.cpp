@@ -14,12 +14,16 @@ namespace knot::app {
 using core::Error;
 using core::Result;
 
-Result<render::Scene> liftSceneFor(const core::GaussCode& code, const std::string& layout, bool smooth,
-                                   const render::ViewOptions& view) {
+Result<core::Diagram> certifiedDiagramFor(const core::GaussCode& code, const std::string& layout) {
   auto laid = layoutByMethod(code, layout);
   if (!laid) return laid.error();
   // Nothing uncertified is drawn: the layout is certified again here.
-  auto diagram = core::certifyDiagram(code, laid->vertices, laid->method);
+  return core::certifyDiagram(code, laid->vertices, laid->method);
+}
+
+Result<render::Scene> liftSceneFor(const core::GaussCode& code, const std::string& layout, bool smooth,
+                                   const render::ViewOptions& view) {
+  auto diagram = certifiedDiagramFor(code, layout);
   if (!diagram) return diagram.error();
   auto lift = smooth ? core::liftSmooth(*diagram) : core::liftPolygonal(*diagram);
   if (!lift) return lift.error();
@@ -90,7 +94,7 @@ FrameSource renderedFrames(render::Renderer& renderer, const render::Scene& scen
                            const AnimationLook& look) {
   return [&renderer, &scene, plan, look](const core::FrameTime& ft) -> Result<std::vector<std::uint8_t>> {
     if (plan.motion)
-      return Error::input("this motion moves the string; its frames need the motion's own scene builder");
+      return Error::internal("renderedFrames(): a tying motion is drawn by tyingFrames (app/tying.hpp)");
     const render::Camera camera = frameCamera(plan, ft, look);
     auto image = renderer.render(frameScene(scene, plan, ft, camera, look), camera, look.settings);
     if (!image) return image.error();

@@ -20,6 +20,10 @@ struct AnimationLook {
   float captionPixels = 0;                                 // glyph size; 0 = height / 20
 };
 
+// The certified diagram of `code` by `layout` (balanced|paper): laid out, then certified
+// in exact arithmetic (paper §3).
+core::Result<core::Diagram> certifiedDiagramFor(const core::GaussCode& code, const std::string& layout);
+
 // The scene of a knot's certified lift (paper §3): layout by `layout` (balanced|paper),
 // re-certified, lifted (Theorem 11, or smoothed), drawn as render::liftScene draws it.
 core::Result<render::Scene> liftSceneFor(const core::GaussCode& code, const std::string& layout, bool smooth,
@@ -42,7 +46,7 @@ render::Scene frameScene(const render::Scene& scene, const AnimationPlan& plan, 
                          const render::Camera& camera, const AnimationLook& look);
 
 // A frame source that renders frameScene through frameCamera. Plans with a tying motion
-// (plan.motion) need its scene builder, which the motion supplies; Error::input otherwise.
+// (plan.motion) draw through app/tying.hpp's tyingFrames instead; Error::internal here.
 FrameSource renderedFrames(render::Renderer& renderer, const render::Scene& scene, const AnimationPlan& plan,
                            const AnimationLook& look);
 

@@ -1,6 +1,7 @@
 #include "app/check_target.hpp"
 
 #include "app/animate_command.hpp"
+#include "app/tying.hpp"
 #include "core/planar_embedding.hpp"
 
 namespace knot::app {
@@ -101,7 +102,7 @@ void CheckTarget::animate(ParamDict& p) {
   cameraKeys_.clear();
   keyframes_.clear();
   // The same planning as a run, from a default camera: motion parameters, frame range.
-  auto plan = planAnimation(a.options, core::CameraPose{});
+  auto plan = planAnimation(optionsForEarlyCheck(a.options), core::CameraPose{});
   if (!plan) throw ScriptError(a.loc, plan.error().message);
 }
 

@@ -1,10 +1,11 @@
-// knotbench animate: a camera motion around a knot's certified lift, rendered off screen
-// and encoded in process (docs/animation.md).
+// knotbench animate: a camera motion around a knot's certified lift, or a certified tying
+// motion of the knot, rendered off screen and encoded in process (docs/animation.md).
 #include <iostream>
 
 #include "app/animate_render.hpp"
 #include "app/cli.hpp"
 #include "app/interrupt.hpp"
+#include "app/tying.hpp"
 #include "core/catalog.hpp"
 #include "render/views.hpp"
 
@@ -76,7 +77,7 @@ std::string readArgs(ArgList& args, CliAnimation& a) {
   // Motion parameters: flag name -> parameter name.
   for (const auto& [flag, param] : std::vector<std::pair<std::string, std::string>>{
            {"--angle", "angle"}, {"--elevation-to", "elevation_to"}, {"--zoom", "zoom"},
-           {"--from", "from"}, {"--to", "to"}, {"--factor", "factor"}}) {
+           {"--from", "from"}, {"--to", "to"}, {"--factor", "factor"}, {"--hold", "hold"}}) {
     if (auto p = args.value(flag)) {
       if (!toNumber(*p, v)) return flag + " takes a number";
       a.options.params[param] = v;
@@ -167,19 +168,33 @@ int cmdAnimate(ArgList& args) {
   for (const std::string& o : a.outputs)
     if (auto kind = render::videoKindForPath(o); !kind) return reportError(kind.error());
   // Motion, parameters and frame range are checked before any layout or rendering.
-  if (auto early = planAnimation(a.options, core::CameraPose{}); !early) return reportError(early.error());
+  if (auto early = planAnimation(optionsForEarlyCheck(a.options), core::CameraPose{}); !early)
+    return reportError(early.error());
   auto knot = core::resolveKnot(a.knot, a.cut);
   if (!knot) return reportError(knot.error(), a.knot);
-  // The certified diagram and its lift (paper §3): nothing uncertified is drawn.
-  auto built = liftSceneFor(knot->code.open, a.layout, a.view.smoothRope, a.view);
-  if (!built) return reportError(built.error(), a.knot);
-  const render::Scene scene = std::move(built).value();
-
+  const bool tying = isTyingMotion(a.options.motion);
   const double aspect = double(a.view.width) / a.view.height;
   core::CameraPose start;
   start.azimuth = a.view.azimuthDeg;
   start.elevation = a.view.elevationDeg;
-  auto plan = planForScene(a.options, scene, start, aspect);
+
+  // The certified diagram and its lift (paper §3), or the certified tying motion
+  // (paper §4–§6): nothing uncertified is drawn.
+  render::Scene scene;
+  std::optional<TyingSetup> setup;
+  if (tying) {
+    auto diagram = certifiedDiagramFor(knot->code.open, a.layout);
+    if (!diagram) return reportError(diagram.error(), a.knot);
+    auto prepared = prepareTying(a.options.motion, *diagram, a.options.fps, a.view);
+    if (!prepared) return reportError(prepared.error(), a.knot);
+    setup = std::move(prepared).value();
+    a.options.tying = setup->motion;
+  } else {
+    auto built = liftSceneFor(knot->code.open, a.layout, a.view.smoothRope, a.view);
+    if (!built) return reportError(built.error(), a.knot);
+    scene = std::move(built).value();
+  }
+  auto plan = planForScene(a.options, setup ? setup->bounds : scene, start, aspect);
   if (!plan) return reportError(plan.error());
 
   auto backend = render::backendFromEnvironment();
@@ -202,8 +217,11 @@ int cmdAnimate(ArgList& args) {
   job.video.h264Crf = a.crf;
   job.progress = a.progress;
   InterruptGuard guard;
-  auto report = runAnimation(job, renderedFrames(**renderer, scene, *plan, look), std::cerr);
+  const FrameSource frames = setup ? tyingFrames(**renderer, *plan, setup->stage, a.view, look)
+                                   : renderedFrames(**renderer, scene, *plan, look);
+  auto report = runAnimation(job, frames, std::cerr);
   if (!report) return reportError(report.error());
+  if (setup) std::cout << setup->summary << '\n';
   for (const std::string& line : report->summary) std::cout << line << '\n';
   return kExitOk;
 }

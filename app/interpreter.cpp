@@ -9,6 +9,7 @@
 #include "app/animate_render.hpp"
 #include "app/construction_scene.hpp"
 #include "app/interrupt.hpp"
+#include "app/tying.hpp"
 #include "core/bounds.hpp"
 #include "core/layout_balanced.hpp"
 #include "core/lift.hpp"
@@ -553,7 +554,15 @@ void Interpreter::animate(ParamDict& p) {
   camkeys_.clear();
   keyframes_.clear();
   const double aspect = double(view.width) / view.height;
-  auto plan = planForScene(a.options, scene, start, aspect);
+  // A tying motion is planned and certified for the current diagram before any frame.
+  std::optional<TyingSetup> setup;
+  if (isTyingMotion(a.options.motion)) {
+    auto prepared = prepareTying(a.options.motion, state(a.loc).diagram, a.options.fps, view);
+    if (!prepared) fail(prepared.error());
+    setup = std::move(prepared).value();
+    a.options.tying = setup->motion;
+  }
+  auto plan = planForScene(a.options, setup ? setup->bounds : scene, start, aspect);
   if (!plan) fail(plan.error());
   AnimationLook look;
   look.settings.width = view.width;
@@ -573,8 +582,11 @@ void Interpreter::animate(ParamDict& p) {
   job.video.height = view.height;
   job.progress = a.progress;
   InterruptGuard guard;
-  auto report = runAnimation(job, renderedFrames(renderer(a.loc), scene, *plan, look), std::cerr);
+  const FrameSource frames = setup ? tyingFrames(renderer(a.loc), *plan, setup->stage, view, look)
+                                   : renderedFrames(renderer(a.loc), scene, *plan, look);
+  auto report = runAnimation(job, frames, std::cerr);
   if (!report) fail(report.error());
+  if (setup) out() << setup->summary << '\n';
   written_.insert(written_.end(), report->files.begin(), report->files.end());
   for (const std::string& line : report->summary) out() << line << '\n';
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "app/source.hpp"
+#include "app/tying.hpp"
 
 namespace knot::app {
 
@@ -81,6 +82,15 @@ std::vector<MotionInfo>& registry() {
       {"still", "keep the camera still (for captions, or motions that move the knot)",
        {},
        [](const AnimateOptions&, MotionPlan&) -> Result<bool> { return true; }},
+      // Tying motions (paper §4–§6), planned and certified for the current knot.
+      {"fold-sliding", "tie the knot by follow-the-leader folding through sliding fingers (Theorem 15)",
+       tyingMotionParams(), planTyingMotion},
+      {"fold-fixed", "tie the knot with fingers that each hold one point of the string (Theorem 12)",
+       tyingMotionParams(), planTyingMotion},
+      {"weave", "lay out the warp around posts, then drag the tip through the weft crossings (paper §5)",
+       tyingMotionParams(), planTyingMotion},
+      {"untangle", "align the weft crossings on a rod, pull the end along it, withdraw the rod (paper §6)",
+       tyingMotionParams(), planTyingMotion},
   };
   return list;
 }
@@ -148,12 +158,18 @@ Result<AnimationPlan> planAnimation(const AnimateOptions& o, const core::CameraP
   }
   out.timeline.loop = o.loop ? *o.loop : plan.loop;
   out.timeline.keyframes = plan.keyframes;
+  out.motion = std::move(plan.motion);
+  out.motionShare = plan.motionShare;
+  out.easing = o.easing;
+  for (core::Keyframe k : plan.motionKeyframes) {
+    k.time = timelineTimeOf(out, k.time);
+    out.timeline.keyframes.push_back(k);
+  }
   out.timeline.keyframes.insert(out.timeline.keyframes.end(), o.keyframes.begin(), o.keyframes.end());
   auto range = out.timeline.resolve(o.range);
   if (!range) return range.error();
   out.range = o.range;
   out.camera = plan.camera;
-  out.motion = std::move(plan.motion);
   return out;
 }
 

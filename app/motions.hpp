@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ struct AnimateOptions {
   std::map<std::string, double> params;        // motion parameters: angle, from, to, factor, ...
   std::vector<core::CameraKey> cameraKeys;     // for the `keys` motion
   std::vector<core::Keyframe> keyframes;       // named keyframes, shown as captions
+  // The certified tying motion of the current knot, for the tying motions (fold-sliding,
+  // fold-fixed, weave, untangle: app/tying.hpp plans it); null for camera motions.
+  std::shared_ptr<const core::Motion> tying;
 };
 
 // What a motion contributes to an animation.
@@ -36,6 +40,8 @@ struct MotionPlan {
   std::optional<double> duration;       // its natural duration in seconds, if it has one
   std::vector<core::Keyframe> keyframes;
   std::optional<core::Motion> motion;   // a tying motion (string, fingers, fixtures over time)
+  double motionShare = 1;               // share of the animation the motion takes; then it holds
+  std::vector<core::Keyframe> motionKeyframes;  // captions at times of the motion's own clock
 };
 
 // One registered motion.
@@ -62,6 +68,10 @@ struct AnimationPlan {
   core::CameraAnimation camera;
   std::optional<core::FrameRange> range;
   std::optional<core::Motion> motion;
+  // The share of the timeline (up to its last frame) over which the motion runs, eased
+  // by `easing`; its final state is held after that.
+  double motionShare = 1;
+  core::Easing easing = core::Easing::Linear;
 };
 
 // Plans an animation from options and the current camera pose. Frame count: `frames`,

@@ -57,17 +57,22 @@ const std::vector<Subcommand>& subcommands() {
        "  --layout M   the layout ALIGN starts from: balanced (default) or paper\n"
        "  --json       machine-readable output (docs/json.md)\n",
        cmdWeave},
-      {"animate", "render an animation of a knot (orbit, elevation, zoom, keys) to MP4, GIF, WebM or PNG frames",
+      {"animate", "render an animation of a knot (camera orbits, or a certified tying motion) to MP4, GIF, WebM or PNG frames",
        "usage: knotbench animate KNOT --motion orbit -o out.mp4 [-o more.gif ...] [--frames N|A-B]\n"
        "                         [--fps F] [--duration S] [--size WxH] [--progress=auto|bar|json|none]\n"
        "\n"
-       "Renders the knot's certified lift (paper §3) while the camera moves, sampling\n"
-       "t = n / fps, and encodes in process. Outputs: .mp4 (H.264, even sizes), .gif,\n"
-       ".webm (VP9) or a PNG template such as 'frames/%04d.png'; written atomically.\n"
-       "  --motion M        orbit (default), elevation, zoom, keys, still\n"
+       "Renders the knot's certified lift (paper §3) while the camera moves, or ties the\n"
+       "knot from a straight string with a motion certified before any frame is drawn\n"
+       "(paper §4-§6), sampling t = n / fps, and encodes in process. Outputs: .mp4 (H.264,\n"
+       "even sizes), .gif, .webm (VP9) or a PNG template such as 'frames/%04d.png';\n"
+       "written atomically.\n"
+       "  --motion M        camera: orbit (default), elevation, zoom, keys, still;\n"
+       "                    tying: fold-sliding, fold-fixed, weave, untangle (docs/motions.md)\n"
        "  --frames N|A-B    N frames, or only frames A..B of the whole animation (split renders)\n"
        "  --fps F           frames per second (default 30)\n"
        "  --duration S      seconds (default 4, or the motion's own length)\n"
+       "  --hold S          tying: seconds the final state stays (default 1);\n"
+       "                    --angle DEG turns the camera while it ties (default 0)\n"
        "  --easing E        linear (default), ease-in, ease-out, ease-in-out\n"
        "  --loop, --no-loop whether the last frame leads back to the first (full orbits loop)\n"
        "  --angle DEG       orbit: degrees to turn (default 360)\n"

@@ -46,7 +46,7 @@ struct Checker {
   const MotionCheckOptions& opt;
   double length0 = -1;
   std::vector<double> links0;
-  MotionCheckReport report;
+  MotionCheckReport report;  // minClearance: infinite until a non-adjacent pair is measured
 
   std::optional<Error> fail(double t, long frame, const std::string& what) const {
     std::ostringstream os;
@@ -106,9 +106,7 @@ struct Checker {
                                     " of the string come within " + fmt(d) + " (rope diameter " + fmt(diameter) + ")");
       }
     }
-    if (std::isfinite(minClear))
-      report.minClearance = report.statesChecked == 1 ? minClear / diameter
-                                                      : std::min(report.minClearance, minClear / diameter);
+    if (std::isfinite(minClear)) report.minClearance = std::min(report.minClearance, minClear / diameter);
     // Fingers: a holding finger grips the string; nothing else comes near a finger.
     const double rf = motion.fingerRadius;
     for (const FingerState& f : st.fingers) {
@@ -193,7 +191,7 @@ bool projectionIsSimple(const std::vector<Eigen::Vector3d>& c, std::string& why)
 Result<MotionCheckReport> certifyMotion(const Motion& m, double fps, const MotionCheckOptions& opt) {
   if (m.phases.empty()) return Error::internal("motion certificate: the motion has no phases");
   if (!(fps > 0)) return Error::input("motion certificate: fps must be positive");
-  Checker ck{m, opt, -1, {}, {}};
+  Checker ck{m, opt, -1, {}, MotionCheckReport{0, std::numeric_limits<double>::infinity()}};
   const double T = m.duration();
   const long frames = static_cast<long>(std::floor(T * fps + 1e-9)) + 1;
   const double maxStep = opt.maxStepFraction * m.ropeRadius;
@@ -229,6 +227,8 @@ Result<MotionCheckReport> certifyMotion(const Motion& m, double fps, const Motio
       tcur = tn;
     }
   }
+  // No pair of non-adjacent parts was ever measured (a string too short to meet itself).
+  if (!std::isfinite(ck.report.minClearance)) ck.report.minClearance = 0;
   // The right knot, decided exactly.
   const MotionState last = m.at(T);
   if (m.finalIsUnknot) {

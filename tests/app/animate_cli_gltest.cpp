@@ -17,6 +17,7 @@
 #include "render/video_join.hpp"
 #include "render/video_probe.hpp"
 #include "render/views.hpp"
+#include "golden_check.hpp"
 #include "test_support.hpp"
 
 namespace knot::app {
@@ -149,43 +150,7 @@ TEST_F(AnimateCli, FrameZeroEqualsTheStillRenderOfTheSameCamera) {
 // golden fails and writes a candidate; KNOT_UPDATE_GOLDENS=missing|all writes into
 // tests/golden/animate/ (never in CI), with a sidecar JSON naming the renderer.
 void checkGolden(const std::string& name, const render::Image& actual) {
-  const std::string golden = std::string(KNOT_SOURCE_DIR) + "/tests/golden/animate/" + name + ".png";
-  const char* env = std::getenv("KNOT_UPDATE_GOLDENS");
-  const std::string mode = env ? env : "none";
-  const fs::path out = fs::current_path() / "golden-out";
-  fs::create_directories(out);
-  auto writeGolden = [&] {
-    fs::create_directories(fs::path(golden).parent_path());
-    ASSERT_TRUE(render::writePng(actual, golden).ok());
-    auto renderer = render::Renderer::create(render::GlBackend::OSMesa);
-    ASSERT_TRUE(renderer.ok());
-    core::Json j = core::Json::object();
-    j.set("gl_renderer", (*renderer)->info().glRenderer);
-    j.set("gl_version", (*renderer)->info().glVersion);
-    j.set("width", actual.width);
-    j.set("height", actual.height);
-    j.set("msaa", 4);
-    j.set("command", std::string("knotbench ") + kAnim);
-    std::ofstream(fs::path(golden).replace_extension(".json")) << j.dump() << '\n';
-  };
-  if (!fs::exists(golden)) {
-    if (mode == "missing" || mode == "all") return writeGolden();
-    const std::string cand = (out / (name + ".candidate.png")).string();
-    ASSERT_TRUE(render::writePng(actual, cand).ok());
-    FAIL() << "no golden " << golden << "; candidate written to " << cand
-           << " (look at it, then KNOT_UPDATE_GOLDENS=missing to accept)";
-  }
-  auto expected = render::readPng(golden);
-  ASSERT_TRUE(expected.ok()) << expected.error().message;
-  const render::GoldenComparison c = render::compareImages(actual, *expected);
-  if (c.exact) return;
-  if (mode == "all") return writeGolden();
-  if (!c.withinTolerance) {
-    render::writePng(actual, (out / (name + ".actual.png")).string()).ok();
-    render::writePng(*expected, (out / (name + ".expected.png")).string()).ok();
-    render::writePng(render::diffImage(actual, *expected), (out / (name + ".diff.png")).string()).ok();
-    FAIL() << name << ": " << c.summary << "; actual, expected and diff images in " << out.string();
-  }
+  knot::test::checkAnimationGolden(name, actual, std::string("knotbench ") + kAnim);
 }
 
 TEST_F(AnimateCli, GoldenKeyframes) {

@@ -68,6 +68,14 @@ TEST(AnimateCommand, ErrorsPointAtTheMistake) {
   e = check("knot overhand\nanimate orbit \"a.mp4\" frames=0\n");
   ASSERT_EQ(e.size(), 1u);
   EXPECT_NE(e[0].find("t.kb:2:30: error: frames must be"), std::string::npos) << e[0];
+  // Tying motions take angle and hold; their frame count is known only once planned.
+  EXPECT_TRUE(check("knot overhand\nanimate weave \"a.mp4\" hold=2 angle=45 frames=400-410\n").empty());
+  e = check("knot overhand\nanimate fold-sliding \"a.mp4\" zoom=2\n");
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_NE(e[0].find("t.kb:2:30: error:"), std::string::npos) << e[0];
+  e = check("knot overhand\nanimate fold-sliding \"a.mp4\" hold=-1\n");
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_NE(e[0].find("hold must be between 0 and 3600 seconds"), std::string::npos) << e[0];
   e = check("knot overhand\nanimate keys \"a.mp4\"\n");
   ASSERT_EQ(e.size(), 1u);
   EXPECT_NE(e[0].find("needs camera keys"), std::string::npos) << e[0];

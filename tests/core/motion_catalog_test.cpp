@@ -26,6 +26,8 @@ TEST(MotionCatalog, SlidingFoldWeaveAndUntangleAreCertified) {
       if (!p && p.error().message.find("no weaving sequence") != std::string::npos) continue;
       ASSERT_TRUE(p.ok()) << name << " " << motionKindName(kind) << ": " << p.error().message;
       EXPECT_GT(p->statesChecked, 0u);
+      // The certificate passed, so the least clearance seen is at least a rope diameter.
+      EXPECT_GE(p->minClearance, 1.0 - 1e-9) << name << " " << motionKindName(kind);
       ++planned;
     }
   }

@@ -38,6 +38,9 @@ TEST(MotionCheck, AcceptsARigidTranslation) {
   auto r = certifyMotion(straightLine(a, b), 24);
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_GT(r->statesChecked, 24u);  // sub-steps beyond the frames
+  // On a straight string, parts four diameters apart along it (the least that counts as
+  // non-adjacent) are exactly four diameters apart in space.
+  EXPECT_NEAR(r->minClearance, 4.0, 1e-9);
 }
 
 TEST(MotionCheck, CatchesASegmentPassingThroughAnother) {

@@ -1,0 +1,61 @@
+#pragma once
+// Tying motions in animations (paper §4–§6): fold-sliding, fold-fixed, weave and untangle
+// run as `animate` motions. The motion is planned and certified for the current knot
+// before any frame is drawn (core/motion_plan.hpp); each frame then draws the string,
+// fingers and fixtures of the motion at that frame's time.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/animate_render.hpp"
+#include "app/motions.hpp"
+#include "core/diagram.hpp"
+#include "core/motion_plan.hpp"
+#include "render/motion_view.hpp"
+
+namespace knot::app {
+
+// The tying motions' names, in the order `animate --help` lists them.
+const std::vector<std::string>& tyingMotionNames();
+// Whether `name` is a tying motion (rather than a camera motion).
+bool isTyingMotion(const std::string& name);
+
+// The parameters a tying motion takes: `angle` (degrees the camera turns while it
+// plays, default 0) and `hold` (seconds the final state stays, default 1).
+std::vector<std::string> tyingMotionParams();
+
+// MotionInfo::plan for the tying motions: the motion (options.tying), its natural
+// duration plus the hold, its phases as captions, an optional camera turn.
+core::Result<bool> planTyingMotion(const AnimateOptions& options, MotionPlan& plan);
+
+// Options to check before the motion is planned (`knotbench check`, and the CLI before
+// it lays out the knot): a tying motion gets a placeholder motion, and a frame range is
+// kept only when the frame count does not depend on the motion's length.
+AnimateOptions optionsForEarlyCheck(const AnimateOptions& options);
+
+// The motion's own time (seconds) at timeline time `t`: it runs over the first
+// plan.motionShare of the timeline up to its last frame, eased by plan.easing, then holds.
+double motionTimeAt(const AnimationPlan& plan, double t);
+// The timeline time at which the motion reaches its time `motionTime` (the inverse).
+double timelineTimeOf(const AnimationPlan& plan, double motionTime);
+
+// A tying motion ready to animate.
+struct TyingSetup {
+  core::PlannedMotion planned;                  // with its certificate's figures
+  std::shared_ptr<const core::Motion> motion;   // the same motion, shared with the plan
+  render::MotionStage stage;                    // fixed over the frames
+  render::Scene bounds;                         // the whole motion, for fitting the camera
+  std::string summary;                          // "fold-sliding: certified (… states checked, …)"
+};
+
+// Plans and certifies motion `name` for the certified `diagram` at `fps` (the weaving
+// motions use the aligned configuration of Algorithm 5). Errors: the certificate's.
+core::Result<TyingSetup> prepareTying(const std::string& name, const core::Diagram& diagram, double fps,
+                                      const render::ViewOptions& view);
+
+// A frame source drawing the motion of `plan` (plan.motion) at each frame.
+FrameSource tyingFrames(render::Renderer& renderer, const AnimationPlan& plan, const render::MotionStage& stage,
+                        const render::ViewOptions& view, const AnimationLook& look);
+
+}  // namespace knot::app

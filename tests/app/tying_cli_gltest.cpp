@@ -1,0 +1,135 @@
+// Tying motions through `knotbench animate` (ctest label "gl"): the overhand folded with
+// sliding fingers (Theorem 15) to PNG frames and MP4, certified before any frame; golden
+// keyframes; the held final state; two halves against the whole; errors leave no file.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "golden_check.hpp"
+#include "render/image.hpp"
+#include "render/video_probe.hpp"
+#include "test_support.hpp"
+
+namespace knot::app {
+namespace {
+
+namespace fs = std::filesystem;
+using knot::test::listDir;
+using knot::test::readFile;
+using knot::test::runKnotbench;
+
+constexpr int kFrames = 24;  // 0.8 s at 30 fps
+const char* kTie =
+    "animate overhand --layout paper --motion fold-sliding --duration 0.8 --size 160x120 --progress=none";
+
+std::string q(const std::string& s) { return "'" + s + "'"; }
+
+std::string frameName(int n) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%04d.png", n);
+  return buf;
+}
+
+knot::test::RunResult tie(const std::string& dir, const std::string& extra) {
+  fs::create_directories(dir + "/frames");
+  return runKnotbench(std::string(kTie) + " " + extra + " -o " + q(dir + "/frames/%04d.png"));
+}
+
+class TyingCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    whole_ = knot::test::tempDir("tying-whole");
+    result_ = tie(whole_, "-o " + q(whole_ + "/tie.mp4"));
+  }
+  static std::string whole_;
+  static knot::test::RunResult result_;
+};
+std::string TyingCli::whole_;
+knot::test::RunResult TyingCli::result_;
+
+TEST_F(TyingCli, CertifiesThenWritesEveryFrame) {
+  ASSERT_EQ(result_.exitCode, 0) << result_.err;
+  // The certificate's line comes with the figures of the motion (paper layout: the
+  // overhand's 5 links and 6 sliding fingers, Theorem 15).
+  EXPECT_NE(result_.out.find("fold-sliding: certified ("), std::string::npos) << result_.out;
+  EXPECT_NE(result_.out.find("5 links, 6 fingers, 0 re-grasps)"), std::string::npos) << result_.out;
+  EXPECT_NE(result_.out.find("wrote " + whole_ + "/tie.mp4 (24 frames, 160x120, 30 fps)"), std::string::npos)
+      << result_.out;
+  EXPECT_EQ(listDir(whole_ + "/frames").size(), std::size_t(kFrames));
+  auto probe = render::probeVideo(whole_ + "/tie.mp4");
+  ASSERT_TRUE(probe.ok()) << probe.error().message;
+  EXPECT_EQ(probe->frames, kFrames);
+  EXPECT_EQ(probe->width, 160);
+  EXPECT_EQ(probe->height, 120);
+}
+
+TEST_F(TyingCli, TheStringMovesThenHoldsItsFinalState) {
+  ASSERT_EQ(result_.exitCode, 0) << result_.err;
+  // The motion takes 14.5 s and holds for 1 s, so of 24 frames the last two show the
+  // final state; every frame before differs from the next (the string keeps moving).
+  const std::string f = whole_ + "/frames/";
+  EXPECT_EQ(readFile(f + frameName(22)), readFile(f + frameName(23)));
+  for (int n = 0; n + 1 < 22; ++n) EXPECT_NE(readFile(f + frameName(n)), readFile(f + frameName(n + 1))) << n;
+}
+
+TEST_F(TyingCli, GoldenKeyframes) {
+  ASSERT_EQ(result_.exitCode, 0) << result_.err;
+  // The straight string fed towards the first finger, half way, and the tied overhand.
+  for (int n : {0, 12, 23}) {
+    auto img = render::readPng(whole_ + "/frames/" + frameName(n));
+    ASSERT_TRUE(img.ok());
+    knot::test::checkAnimationGolden("overhand-fold-sliding-" + frameName(n).substr(0, 4), *img,
+                                     std::string("knotbench ") + kTie);
+  }
+}
+
+TEST_F(TyingCli, TwoHalvesEqualTheWhole) {
+  ASSERT_EQ(result_.exitCode, 0) << result_.err;
+  const std::string parts = knot::test::tempDir("tying-parts");
+  fs::create_directories(parts + "/frames");
+  for (const char* range : {"0-11", "12-23"}) {
+    auto r = runKnotbench(std::string(kTie) + " --frames " + range + " -o " +
+                          q(parts + "/frames/%04d.png"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+  }
+  for (int n = 0; n < kFrames; ++n)
+    EXPECT_EQ(readFile(parts + "/frames/" + frameName(n)), readFile(whole_ + "/frames/" + frameName(n))) << n;
+}
+
+TEST_F(TyingCli, ScriptAnimateMatchesTheCli) {
+  ASSERT_EQ(result_.exitCode, 0) << result_.err;
+  const std::string dir = knot::test::tempDir("tying-script");
+  fs::create_directories(dir + "/f");
+  std::ofstream(dir + "/tie.kb") << "knot overhand\n"
+                                    "layout paper\n"
+                                    "size 160x120\n"
+                                    "animate fold-sliding \"f/%04d.png\" duration=0.8 frames=20-23\n";
+  auto r = runKnotbench("run " + q(dir + "/tie.kb") + " --out " + q(dir));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("fold-sliding: certified ("), std::string::npos) << r.out;
+  EXPECT_EQ(listDir(dir + "/f"), (std::vector<std::string>{"0020.png", "0021.png", "0022.png", "0023.png"}));
+  for (int n = 20; n <= 23; ++n)
+    EXPECT_EQ(readFile(dir + "/f/" + frameName(n)), readFile(whole_ + "/frames/" + frameName(n))) << n;
+}
+
+TEST(TyingCliErrors, ErrorsComeBeforeAnyFile) {
+  const std::string dir = knot::test::tempDir("tying-errors");
+  // A kink has no weaving sequence: an input error, and no file.
+  auto weave = runKnotbench("animate '1+ 1-' --motion weave --frames 4 --size 64x48 -o " + q(dir + "/w.mp4"));
+  EXPECT_EQ(weave.exitCode, 2) << weave.err;
+  EXPECT_NE(weave.err.find("no weaving sequence"), std::string::npos) << weave.err;
+  // A bad motion parameter is caught before the knot is laid out.
+  auto hold = runKnotbench("animate overhand --motion fold-sliding --hold -1 --size 64x48 -o " + q(dir + "/h.mp4"));
+  EXPECT_EQ(hold.exitCode, 2) << hold.err;
+  EXPECT_NE(hold.err.find("hold must be between 0 and 3600 seconds"), std::string::npos) << hold.err;
+  auto orbitParam = runKnotbench("animate overhand --motion fold-sliding --factor 2 -o " + q(dir + "/f.mp4"));
+  EXPECT_EQ(orbitParam.exitCode, 2) << orbitParam.err;
+  EXPECT_NE(orbitParam.err.find("motion 'fold-sliding' has no parameter 'factor' (it takes angle, hold)"),
+            std::string::npos)
+      << orbitParam.err;
+  EXPECT_TRUE(listDir(dir).empty());
+}
+
+}  // namespace
+}  // namespace knot::app

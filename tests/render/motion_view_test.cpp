@@ -1,0 +1,91 @@
+// The scene of a tying motion's frame (no GL): rope at the motion's radius, holding and
+// released fingers, fixtures, a grid fixed for the whole motion, and a stage that keeps
+// the knot in view while the long straight string runs out of it.
+#include <gtest/gtest.h>
+
+#include "render/motion_view.hpp"
+
+namespace knot::render {
+namespace {
+
+using Eigen::Vector3d;
+
+// A string fed from far along +x (its end at x = 20) into a small loop near the origin, with
+// a post and one finger that grips at the end of the motion.
+core::Motion feed() {
+  core::Motion m;
+  m.ropeRadius = 0.02;
+  core::MotionPhase p;
+  p.duration = 2;
+  p.state = [](double s) {
+    core::MotionState st;
+    const double tail = 20 - 19 * s;  // the string's far end, pulled in to x = 1
+    st.chain = {Vector3d(tail, 0, 0), Vector3d(0, 0, 0), Vector3d(0, s, 0), Vector3d(-s, s, 0),
+                Vector3d(-s, 0, 0.1)};
+    st.fingers = {{0, Vector3d(0, 0, 0), s > 0.5}};
+    st.fixtures = {{core::Fixture::Kind::Post, Vector3d(0.5, 0.5, -0.2), Vector3d(0.5, 0.5, 0.3), 0.03}};
+    return st;
+  };
+  m.phases.push_back(p);
+  return m;
+}
+
+const Node* child(const Scene& s, const std::string& name) {
+  for (const Node& n : s.root.children)
+    if (n.name == name) return &n;
+  return nullptr;
+}
+
+TEST(MotionView, StageKeepsTheKnotAndDropsTheFarString) {
+  const core::Motion m = feed();
+  const MotionStage stage = motionStage(m);
+  EXPECT_DOUBLE_EQ(stage.ropeRadius, 0.02);
+  // The final loop, the post and the finger are in; the far string of the start is not.
+  EXPECT_TRUE(stage.bounds.contains(Vector3d(-1, 1, 0)));
+  EXPECT_TRUE(stage.bounds.contains(Vector3d(0.5, 0.5, 0.3)));
+  EXPECT_LT(stage.bounds.max().x(), 3.0);
+}
+
+TEST(MotionView, FingersHoldOrWaitAndFixturesShow) {
+  const core::Motion m = feed();
+  const MotionStage stage = motionStage(m);
+  ViewOptions view;
+  const Scene early = motionScene(m.at(0.2), stage, view);
+  const Scene late = motionScene(m.at(2), stage, view);
+  // Before the grip the finger waits above the string in grey; then it presses on it.
+  ASSERT_NE(child(early, "fingers-released"), nullptr);
+  EXPECT_EQ(child(early, "fingers"), nullptr);
+  ASSERT_NE(child(late, "fingers"), nullptr);
+  const auto& held = std::get<FingersNode>(child(late, "fingers")->kind);
+  ASSERT_EQ(held.tips.size(), 1u);
+  EXPECT_NEAR((held.tips[0] - Vector3d(0, 0, 0)).norm(), 0.02, 1e-12);  // on the rope's surface
+  const auto& waiting = std::get<FingersNode>(child(early, "fingers-released")->kind);
+  EXPECT_NEAR((waiting.tips[0] - Vector3d(0, 0, 0)).norm(), 4 * 0.02, 1e-12);
+  // The rope is drawn at the radius the certificate used.
+  const auto& rope = std::get<RopeNode>(child(late, "rope")->kind);
+  EXPECT_DOUBLE_EQ(rope.radius, 0.02);
+  EXPECT_EQ(rope.points.size(), 5u);
+  // A vertical post is a post.
+  const auto& fx = std::get<FixturesNode>(child(late, "fixtures")->kind);
+  ASSERT_EQ(fx.posts.size(), 1u);
+  EXPECT_NEAR(fx.posts[0].height, 0.5, 1e-12);
+  EXPECT_TRUE(fx.rods.empty());
+  // The grid does not move between frames.
+  ASSERT_NE(child(early, "grid"), nullptr);
+  EXPECT_TRUE(child(early, "grid")->transform.isApprox(child(late, "grid")->transform));
+  // Without fingers, none are drawn.
+  view.fingers = false;
+  EXPECT_EQ(child(motionScene(m.at(2), stage, view), "fingers"), nullptr);
+}
+
+TEST(MotionView, BoundsSceneSpansTheStage) {
+  const core::Motion m = feed();
+  const MotionStage stage = motionStage(m);
+  const Eigen::AlignedBox3d b = sceneBounds(motionBoundsScene(m, stage, ViewOptions{}));
+  EXPECT_TRUE(b.contains(stage.bounds.min()));
+  EXPECT_TRUE(b.contains(stage.bounds.max()));
+  EXPECT_LT(b.max().x(), stage.bounds.max().x() + 0.1);
+}
+
+}  // namespace
+}  // namespace knot::render
