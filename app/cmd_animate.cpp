@@ -7,6 +7,7 @@
 #include "app/interrupt.hpp"
 #include "app/tying.hpp"
 #include "core/catalog.hpp"
+#include "render/image.hpp"
 #include "render/views.hpp"
 
 namespace knot::app {
@@ -38,6 +39,7 @@ struct CliAnimation {
   std::size_t cut = 0;
   AnimateOptions options;
   std::vector<std::string> outputs;
+  std::optional<std::string> motionJson;  // --motion-json: the certified tying motion
   render::ViewOptions view;
   ProgressMode progress = ProgressMode::Auto;
   bool captions = true;
@@ -51,6 +53,7 @@ std::string readArgs(ArgList& args, CliAnimation& a) {
   a.outputs = args.values("-o");
   for (const std::string& o : args.values("--output")) a.outputs.push_back(o);
   if (auto m = args.value("--motion")) a.options.motion = *m;
+  a.motionJson = args.value("--motion-json");
   if (auto f = args.value("--frames")) {
     auto fo = core::parseFramesOption(*f);
     if (!fo) return fo.error().message;
@@ -170,6 +173,8 @@ int cmdAnimate(ArgList& args) {
   // Motion, parameters and frame range are checked before any layout or rendering.
   if (auto early = planAnimation(optionsForEarlyCheck(a.options), core::CameraPose{}); !early)
     return reportError(early.error());
+  if (a.motionJson && !isTyingMotion(a.options.motion))
+    return reportUsage("animate: --motion-json needs a tying motion (fold-sliding, fold-fixed, weave, untangle)");
   auto knot = core::resolveKnot(a.knot, a.cut);
   if (!knot) return reportError(knot.error(), a.knot);
   const bool tying = isTyingMotion(a.options.motion);
@@ -222,6 +227,12 @@ int cmdAnimate(ArgList& args) {
   auto report = runAnimation(job, frames, std::cerr);
   if (!report) return reportError(report.error());
   if (setup) std::cout << setup->summary << '\n';
+  if (setup && a.motionJson) {
+    // The motion every frame was drawn from, as certified (docs/json.md).
+    auto w = render::writeFileAtomic(*a.motionJson, core::motionJson(setup->planned).dump() + "\n");
+    if (!w) return reportError(w.error());
+    std::cout << "wrote " << *a.motionJson << " (the certified motion)\n";
+  }
   for (const std::string& line : report->summary) std::cout << line << '\n';
   return kExitOk;
 }

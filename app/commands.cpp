@@ -265,6 +265,25 @@ const std::vector<std::string>& exportFormats() {
 
 ExportArgs decodeExport(ParamDict& p) {
   ExportArgs e;
+  if (p.takeWord("motion")) {
+    static const std::vector<std::string> kinds = {"fold-sliding", "fold-fixed", "weave", "untangle"};
+    e.motion = p.takeOneOf(kinds);
+    if (e.motion.empty())
+      throw ScriptError(p.loc(), "'export motion' needs a motion: export motion fold-sliding \"m.json\" (" +
+                                     joined(kinds) + ")");
+    OutputArgs o = filePositional(p, "a file name: export motion fold-sliding \"m.json\"");
+    e.path = o.path;
+    e.loc = o.loc;
+    e.format = "json";
+    if (lowerExtension(e.path) != "json")
+      throw ScriptError(o.loc, "the file name '" + e.path + "' does not end in .json");
+    if (auto fps = p.findNumber("fps")) {
+      if (!(*fps > 0) || *fps > 1000) throw ScriptError(p.find("fps")->loc, "fps must be between 0 and 1000");
+      e.fps = *fps;
+    }
+    p.finish();
+    return e;
+  }
   e.format = p.takeOneOf(exportFormats());
   OutputArgs o = filePositional(p, "a file name: export svg \"diagram.svg\"");
   e.path = o.path;

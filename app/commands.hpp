@@ -107,6 +107,9 @@ struct ExportArgs {
   std::string format;
   std::string path;
   SourceLoc loc;
+  // export motion KIND "m.json" [fps=30]: the certified tying motion as JSON.
+  std::string motion;  // fold-sliding, fold-fixed, weave or untangle; empty otherwise
+  double fps = 30;
 };
 const std::vector<std::string>& exportFormats();
 ExportArgs decodeExport(ParamDict& p);

@@ -13,6 +13,7 @@
 #include "core/bounds.hpp"
 #include "core/layout_balanced.hpp"
 #include "core/lift.hpp"
+#include "core/motion_plan.hpp"
 #include "core/planar_embedding.hpp"
 #include "render/mesh_export.hpp"
 #include "render/renderer.hpp"
@@ -394,7 +395,14 @@ void Interpreter::exportScene(ParamDict& p) {
   const std::string path = outputPath(e.path);
   const KnotState& st = state(p.loc());
   makeParents(path, e.loc);
-  if (e.format == "svg") {
+  if (!e.motion.empty()) {
+    // The tying motion, planned and certified for the current diagram (docs/json.md).
+    auto kind = core::parseMotionKind(e.motion);
+    if (!kind) throwCoreError(kind.error(), e.loc);
+    auto planned = core::planMotion(*kind, st.diagram, e.fps);
+    if (!planned) throwCoreError(planned.error(), e.loc);
+    check(render::writeFileAtomic(path, core::motionJson(*planned).dump() + "\n"), e.loc);
+  } else if (e.format == "svg") {
     const render::ViewOptions o = viewOptions();
     render::SvgOptions so;
     so.width = o.width;

@@ -113,6 +113,36 @@ TEST_F(TyingCli, ScriptAnimateMatchesTheCli) {
     EXPECT_EQ(readFile(dir + "/f/" + frameName(n)), readFile(whole_ + "/frames/" + frameName(n))) << n;
 }
 
+TEST(TyingCliJson, TheCertifiedMotionAsJson) {
+  const std::string dir = knot::test::tempDir("tying-json");
+  fs::create_directories(dir + "/f");
+  auto r = runKnotbench("animate overhand --layout paper --motion fold-sliding --frames 2 --size 64x48 -o " +
+                        q(dir + "/f/%04d.png") + " --motion-json " + q(dir + "/m.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote " + dir + "/m.json (the certified motion)"), std::string::npos) << r.out;
+  const std::string cli = readFile(dir + "/m.json");
+  for (const char* key : {"\"fps\"", "\"target_code\": \"1+ 2- 3+ 1- 2+ 3-\"", "\"links\": 5", "\"fingers_used\": 6",
+                          "\"regrasps\": 0", "\"frames\"", "\"chain\"", "\"holding\""})
+    EXPECT_NE(cli.find(key), std::string::npos) << key;
+  // The script's `export motion` and `knotbench motion` write the same motion.
+  std::ofstream(dir + "/m.kb") << "knot overhand\nlayout paper\nexport motion fold-sliding \"s.json\"\n";
+  auto s = runKnotbench("run " + q(dir + "/m.kb") + " --out " + q(dir));
+  ASSERT_EQ(s.exitCode, 0) << s.err;
+  EXPECT_EQ(readFile(dir + "/s.json"), cli);
+  auto m = runKnotbench("motion overhand --layout paper --motion fold-sliding -o " + q(dir + "/c.json"));
+  ASSERT_EQ(m.exitCode, 0) << m.err;
+  EXPECT_EQ(readFile(dir + "/c.json"), cli);
+  // Camera motions have no motion to write.
+  auto orbit = runKnotbench("animate overhand --motion orbit -o " + q(dir + "/o.mp4") + " --motion-json " +
+                            q(dir + "/o.json"));
+  EXPECT_EQ(orbit.exitCode, 2);
+  EXPECT_NE(orbit.err.find("--motion-json needs a tying motion"), std::string::npos) << orbit.err;
+  std::ofstream(dir + "/bad.kb") << "knot overhand\nexport motion fold-slidng \"s.json\"\n";
+  auto bad = runKnotbench("check " + q(dir + "/bad.kb"));
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("bad.kb:2:"), std::string::npos) << bad.err;
+}
+
 TEST(TyingCliErrors, ErrorsComeBeforeAnyFile) {
   const std::string dir = knot::test::tempDir("tying-errors");
   // A kink has no weaving sequence: an input error, and no file.

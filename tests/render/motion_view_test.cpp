@@ -5,6 +5,10 @@
 
 #include "render/motion_view.hpp"
 
+#include <algorithm>
+
+#include "render/tessellate.hpp"
+
 namespace knot::render {
 namespace {
 
@@ -58,7 +62,20 @@ TEST(MotionView, FingersHoldOrWaitAndFixturesShow) {
   ASSERT_NE(child(late, "fingers"), nullptr);
   const auto& held = std::get<FingersNode>(child(late, "fingers")->kind);
   ASSERT_EQ(held.tips.size(), 1u);
-  EXPECT_NEAR((held.tips[0] - Vector3d(0, 0, 0)).norm(), 0.02, 1e-12);  // on the rope's surface
+  // On the rope's surface: one radius along the finger from a point of the tube's centre
+  // line, which rounds the corner at the grip (0, 0, 0) with a short fillet.
+  TubeOptions tube;
+  tube.radius = 0.02;
+  const CenterLine line = tubeCenterLine(m.at(2).chain, tube);
+  const Vector3d grip = held.tips[0] - 0.02 * held.directions[0].normalized();
+  double fromLine = 1e300;
+  for (std::size_t i = 0; i + 1 < line.points.size(); ++i) {
+    const Vector3d a = line.points[i], d = line.points[i + 1] - a;
+    const double u = std::clamp((grip - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    fromLine = std::min(fromLine, (grip - (a + u * d)).norm());
+  }
+  EXPECT_NEAR(fromLine, 0.0, 1e-9);
+  EXPECT_LT((held.tips[0] - Vector3d(0, 0, 0)).norm(), 2 * 0.02);
   const auto& waiting = std::get<FingersNode>(child(early, "fingers-released")->kind);
   EXPECT_NEAR((waiting.tips[0] - Vector3d(0, 0, 0)).norm(), 4 * 0.02, 1e-12);
   // The rope is drawn at the radius the certificate used.
