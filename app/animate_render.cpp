@@ -76,6 +76,33 @@ render::Camera frameCamera(const AnimationPlan& plan, const core::FrameTime& ft,
   return render::cameraFromPose(plan.camera.poseAt(plan.timeline, ft), look.projection, look.orthoHeight);
 }
 
+namespace {
+
+// Words of `text` greedily joined into lines of at most `width` characters (a longer
+// word keeps a line of its own).
+std::vector<std::string> wrapWords(const std::string& text, std::size_t width) {
+  std::vector<std::string> lines;
+  std::string line, word;
+  auto flush = [&] {
+    if (word.empty()) return;
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      lines.push_back(line);
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+    word.clear();
+  };
+  for (char c : text) {
+    if (c == ' ') flush();
+    else word += c;
+  }
+  flush();
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+}  // namespace
+
 render::Scene frameScene(const render::Scene& scene, const AnimationPlan& plan, const core::FrameTime& ft,
                          const render::Camera& camera, const AnimationLook& look) {
   render::Scene s = scene;
@@ -83,9 +110,24 @@ render::Scene frameScene(const render::Scene& scene, const AnimationPlan& plan, 
   const std::string caption = plan.timeline.captionAt(ft.t);
   if (caption.empty()) return s;
   const int w = look.settings.width, h = look.settings.height;
-  const float px = look.captionPixels > 0 ? look.captionPixels : std::max(12.0f, h / 20.0f);
+  float px = look.captionPixels > 0 ? look.captionPixels : std::max(12.0f, h / 20.0f);
+  // A long caption (a long code after "tied: ") is wrapped at spaces onto up to three
+  // lines, then shrunk until it fits the width; glyphs of the caption font average
+  // about 0.52 of their height across.
+  std::vector<std::string> lines;
+  for (;;) {
+    const std::size_t perLine = std::max<std::size_t>(1, static_cast<std::size_t>(0.94f * w / (0.52f * px)));
+    lines = wrapWords(caption, perLine);
+    bool fits = lines.size() <= 3;
+    for (const std::string& l : lines) fits = fits && l.size() <= perLine;
+    if (fits || px <= 6.0f) break;
+    px = std::max(6.0f, px * 0.9f);
+  }
   render::LabelsNode labels;
-  labels.labels.push_back(render::screenLabel(camera, w, h, w / 2.0, h - 1.6 * px, caption, px));
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const double y = h - 1.6 * px - 1.25 * px * double(lines.size() - 1 - i);
+    labels.labels.push_back(render::screenLabel(camera, w, h, w / 2.0, y, lines[i], px));
+  }
   s.root.add(render::makeNode("caption", labels));
   return s;
 }

@@ -17,7 +17,9 @@ struct AnimationLook {
   render::Projection projection = render::Projection::Perspective;
   double orthoHeight = 2;                                  // orthographic view height
   bool captions = true;                                    // the active keyframe's caption
-  float captionPixels = 0;                                 // glyph size; 0 = height / 20
+  // Glyph size; 0 = height / 20 (at least 12). Long captions wrap onto up to three lines
+  // and shrink to fit the width.
+  float captionPixels = 0;
 };
 
 // The certified diagram of `code` by `layout` (balanced|paper): laid out, then certified

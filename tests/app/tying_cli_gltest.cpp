@@ -113,6 +113,44 @@ TEST_F(TyingCli, ScriptAnimateMatchesTheCli) {
     EXPECT_EQ(readFile(dir + "/f/" + frameName(n)), readFile(whole_ + "/frames/" + frameName(n))) << n;
 }
 
+// Golden keyframes of the other motions: start, middle and end of a 12-frame animation.
+struct MotionCase {
+  const char* knot;
+  const char* motion;
+};
+
+void PrintTo(const MotionCase& c, std::ostream* os) { *os << c.knot << " " << c.motion; }
+
+class TyingMotionGoldens : public ::testing::TestWithParam<MotionCase> {};
+
+TEST_P(TyingMotionGoldens, Keyframes) {
+  const MotionCase c = GetParam();
+  const std::string dir = knot::test::tempDir(std::string("tying-") + c.knot + "-" + c.motion);
+  fs::create_directories(dir + "/f");
+  const std::string cmd = std::string("animate ") + c.knot + " --layout paper --motion " + c.motion +
+                          " --duration 0.4 --size 160x120 --progress=none";
+  auto r = runKnotbench(cmd + " -o " + q(dir + "/f/%04d.png"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find(std::string(c.motion) + ": certified ("), std::string::npos) << r.out;
+  EXPECT_EQ(listDir(dir + "/f").size(), 12u);
+  for (int n : {0, 6, 11}) {
+    auto img = render::readPng(dir + "/f/" + frameName(n));
+    ASSERT_TRUE(img.ok());
+    knot::test::checkAnimationGolden(std::string(c.knot) + "-" + c.motion + "-" + frameName(n).substr(0, 4), *img,
+                                     "knotbench " + cmd);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Motions, TyingMotionGoldens,
+                         ::testing::Values(MotionCase{"overhand", "fold-fixed"}, MotionCase{"double-coin", "weave"},
+                                           MotionCase{"7_1", "untangle"}),
+                         [](const ::testing::TestParamInfo<MotionCase>& info) {
+                           std::string n = std::string(info.param.knot) + "_" + info.param.motion;
+                           for (char& ch : n)
+                             if (ch == '-') ch = '_';
+                           return n;
+                         });
+
 TEST(TyingCliJson, TheCertifiedMotionAsJson) {
   const std::string dir = knot::test::tempDir("tying-json");
   fs::create_directories(dir + "/f");
