@@ -74,12 +74,19 @@ struct MotionCheckOptions {
   // Sub-steps are refined until no chain vertex moves more than this fraction of the
   // rope radius between consecutive checked states.
   double maxStepFraction = 0.5;
+  // Cull the distance tests by sweep and prune over boxes inflated by the clearance;
+  // false tests every pair of segments and every segment against every finger and
+  // fixture (the brute force the culled check equals: same decision, same report).
+  bool cull = true;
 };
 
 // What the certificate checked, for reports.
 struct MotionCheckReport {
   std::size_t statesChecked = 0;
   double minClearance = 0;  // smallest distance between non-adjacent parts, over rope diameter
+  // Distances computed (segment pairs, segment–finger, segment–fixture): the work the
+  // culling saves; the only field that differs between culled and brute force.
+  std::size_t distanceTests = 0;
 };
 
 // Certifies a motion (issue: every motion is certified before a frame is written):

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <map>
+
 #include "core/certificate.hpp"
 #include "core/gauss_parser.hpp"
 #include "core/motion.hpp"
@@ -112,4 +115,148 @@ TEST(MotionCheck, UntangledFinalFrameHasNoCrossings) {
   auto r = certifyMotion(straightLine(a, a), 24);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("not untangled"), std::string::npos) << r.error().message;
+}
+
+// ---- The culled check against the brute force --------------------------------------
+
+#include <random>
+
+#include "core/align.hpp"
+#include "core/catalog.hpp"
+#include "core/layout_paper.hpp"
+#include "core/lift.hpp"
+#include "core/motion_weave.hpp"
+#include "core/weaving.hpp"
+
+namespace {
+
+// Certifies `m` culled and by brute force and expects the same outcome: the same error
+// message, or the same report (states checked, minimum clearance; only the number of
+// distance tests may differ). Returns the outcome, "ok" or the message; `saved` gets the
+// culled distance tests over the brute force's.
+std::string culledEqualsBruteForce(const Motion& m, double fps, MotionCheckOptions opt = {},
+                                   double* saved = nullptr) {
+  opt.cull = true;
+  auto culled = certifyMotion(m, fps, opt);
+  opt.cull = false;
+  auto brute = certifyMotion(m, fps, opt);
+  EXPECT_EQ(culled.ok(), brute.ok());
+  if (!culled.ok() || !brute.ok()) {
+    const std::string a = culled.ok() ? "ok" : culled.error().message;
+    const std::string b = brute.ok() ? "ok" : brute.error().message;
+    EXPECT_EQ(a, b);
+    return a;
+  }
+  EXPECT_EQ(culled->statesChecked, brute->statesChecked);
+  EXPECT_EQ(culled->minClearance, brute->minClearance);  // bit for bit
+  EXPECT_GT(brute->minClearance, 0);
+  EXPECT_LE(culled->distanceTests, brute->distanceTests);
+  if (saved) *saved = double(culled->distanceTests) / double(brute->distanceTests);
+  return "ok";
+}
+
+// A seeded random motion: a random-walk string that bends and moves rigidly, with fingers
+// holding some of its vertices (one of them drifting off), a free finger and a post
+// crossing its space. Only the collision and grip tests are under test (length is free).
+Motion randomMotion(std::uint64_t seed, double ropeRadius) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  // Walks that turn gently; crowded ones (seed % 3 == 0) meet themselves, the others drift
+  // along x and stay clear of themselves but not always of the fingers and the post.
+  const double drift = seed % 3 == 0 ? 0.0 : 0.4;
+  auto walk = [&](int n) {
+    std::vector<Eigen::Vector3d> c{Eigen::Vector3d(u(rng) - 8 * drift, u(rng), u(rng))};
+    Eigen::Vector3d dir(1, 0, 0);
+    for (int i = 1; i < n; ++i) {
+      dir = (dir + 0.9 * Eigen::Vector3d(u(rng), u(rng), 0.3 * u(rng))).normalized();
+      c.push_back(c.back() + Eigen::Vector3d(drift, 0, 0) + 0.5 * dir);
+    }
+    return c;
+  };
+  const int n = 20 + static_cast<int>(rng() % 40);
+  auto a = walk(n), b = a;
+  for (auto& p : b) p += 0.25 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+  const Eigen::Vector3d shift(0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng));
+  const Eigen::Vector3d f0(3 * u(rng), u(rng), 0), f1(3 * u(rng), u(rng), 0);
+  const double angle = 0.3 * u(rng);
+  const int held = static_cast<int>(rng() % n), drifting = static_cast<int>(rng() % n);
+  const bool drifts = seed % 5 == 0;
+  const Eigen::Vector3d post(3 * u(rng), u(rng), 0);
+  Motion m;
+  m.kind = MotionKind::Weave;
+  m.ropeRadius = ropeRadius;
+  m.fingerRadius = 0.5 * ropeRadius;
+  m.finalIsUnknot = true;
+  MotionPhase ph;
+  ph.duration = 1;
+  ph.state = [=](double s) {
+    MotionState st;
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(angle * s, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    for (int i = 0; i < n; ++i) st.chain.push_back(R * ((1 - s) * a[i] + s * b[i]) + s * shift);
+    st.fingers.push_back({0, st.chain[held], true});
+    if (drifts) st.fingers.push_back({1, st.chain[drifting] + Eigen::Vector3d(0, 0, 0.5 * s), true});
+    st.fingers.push_back({2, (1 - s) * f0 + s * f1, false});
+    Fixture fx;
+    fx.a = post + Eigen::Vector3d(0, 0, -2);
+    fx.b = post + Eigen::Vector3d(0, 0, 2);
+    fx.radius = ropeRadius;
+    st.fixtures.push_back(fx);
+    return st;
+  };
+  m.phases.push_back(ph);
+  return m;
+}
+
+}  // namespace
+
+TEST(MotionCheckCulled, EqualsBruteForceOnRandomMotions) {
+  MotionCheckOptions opt;
+  opt.lengthTolerance = 1e9;
+  std::map<std::string, int> kinds;
+  for (std::uint64_t seed = 1; seed <= 90; ++seed) {
+    // Thin to thick ropes: some motions pass every test, others fail at some state.
+    const double radius = 0.01 * std::pow(1.1, static_cast<double>(seed % 30));
+    const std::string outcome = culledEqualsBruteForce(randomMotion(seed, radius), 12, opt);
+    for (const char* k : {"come within", "passes through finger", "holds nothing", "passes through post",
+                          "not untangled", "ok"})
+      if (outcome == k || outcome.find(k) != std::string::npos) ++kinds[k];
+  }
+  // Every kind of outcome occurs, so every culled test has been compared.
+  for (const char* k :
+       {"come within", "passes through finger", "holds nothing", "passes through post", "not untangled"})
+    EXPECT_GT(kinds[k], 0) << k;
+}
+
+TEST(MotionCheckCulled, EqualsBruteForceOnRealMotions) {
+  int compared = 0, failed = 0;
+  for (const char* name : {"overhand", "figure-eight", "8_18"}) {
+    auto knot = resolveKnot(name);
+    ASSERT_TRUE(knot.ok());
+    auto d = layoutPaper(knot->code.open);
+    ASSERT_TRUE(d.ok()) << name << ": " << d.error().message;
+    auto lift = liftPolygonal(d.value());
+    ASSERT_TRUE(lift.ok()) << lift.error().message;
+    auto fold = foldSliding(lift.value());
+    ASSERT_TRUE(fold.ok());
+    double saved = 1;
+    EXPECT_EQ(culledEqualsBruteForce(fold.value(), 24, {}, &saved), "ok") << name;
+    // The culling does cull: on the 15 links of 8_18 most pairs are never measured.
+    if (std::string(name) == "8_18") {
+      EXPECT_LT(saved, 0.5);
+    }
+    // The same fold with a rope too thick for the target fails at some state.
+    FoldOptions thick;
+    thick.ropeRadius = 4 * fold->ropeRadius;
+    const std::string outcome = culledEqualsBruteForce(foldSliding(lift.value(), thick).value(), 24);
+    EXPECT_NE(outcome, "ok") << name;
+    failed += outcome != "ok";
+    const WeaveResult w = weaveBest(knot->code.open);
+    auto aligned = alignDiagram(d.value(), w);
+    ASSERT_TRUE(aligned.ok()) << aligned.error().message;
+    EXPECT_EQ(culledEqualsBruteForce(weaveMotion(aligned.value(), w).value(), 24), "ok") << name;
+    EXPECT_EQ(culledEqualsBruteForce(untangleMotion(aligned.value(), w).value(), 24), "ok") << name;
+    compared += 4;
+  }
+  EXPECT_EQ(compared, 12);
+  EXPECT_EQ(failed, 3);
 }
