@@ -88,6 +88,7 @@ core::Json analyzeJson(const AnalyzeReport& r) {
   layout.set("certified", d.certified);
   layout.set("min_crossing_angle_deg", d.quality.minCrossingAngleDeg);
   layout.set("min_clearance", d.quality.minClearance);
+  layout.set("max_strand_turn_deg", d.quality.maxStrandTurnDeg);
   out.set("layout", layout);
 
   core::Json lift = core::Json::object();

@@ -28,7 +28,8 @@ void printReport(std::ostream& os, const AnalyzeReport& r) {
   os << "layout:       " << d.method << ", " << d.segmentCount() << " segments, "
      << (d.certified ? "certified" : "NOT certified") << '\n';
   os << "  min crossing angle " << fixed(d.quality.minCrossingAngleDeg, 1) << " deg, min clearance "
-     << std::setprecision(3) << d.quality.minClearance << " of the diameter\n";
+     << std::setprecision(3) << d.quality.minClearance << " of the diameter, max strand turn at a crossing "
+     << fixed(d.quality.maxStrandTurnDeg, 1) << " deg\n";
   os << "lift:         " << r.lift.method << " (Theorem 11), " << r.lift.vertices.size() << " vertices, "
      << (r.lift.certified ? "certified" : "NOT certified") << '\n';
   os << "segments:     " << r.used.segments << " used; bounds " << b.segmentsLower << " .. " << b.segmentsUpper

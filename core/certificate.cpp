@@ -303,6 +303,12 @@ DiagramQuality measureQuality(const std::vector<Eigen::Vector2d>& v, const Polyl
     }
   }
   q.minCrossingAngleDeg = c.visits.empty() ? 90.0 : minAngle;
+  // A strand that turns at its crossing reads as two strands meeting at a corner.
+  for (const Visit& x : c.visits) {
+    if (!x.atVertex()) continue;
+    const Eigen::Vector2d in = v[x.seg] - v[x.seg - 1], out = v[x.seg + 1] - v[x.seg];
+    q.maxStrandTurnDeg = std::max(q.maxStrandTurnDeg, angleDeg(in, out));
+  }
 
   // Diameter: the largest distance between convex-hull vertices.
   std::vector<Kernel::Point_2> pts = toPoints(v), hull;

@@ -24,6 +24,7 @@ struct PassSite {
 struct DiagramQuality {
   double minCrossingAngleDeg = 0;  // smallest angle between the two strands at a crossing
   double minClearance = 0;         // smallest vertex–edge distance over the diameter
+  double maxStrandTurnDeg = 0;     // largest turn of a strand at a crossing placed at a vertex
   std::size_t segments = 0;        // number of straight segments
 };
 

@@ -795,6 +795,18 @@ class Relaxer {
         unitForce(c, nb[static_cast<std::size_t>(q)], g, kCross, force);
       }
     }
+    // Strands through crossings: 1 + cos(angle between the strand's two edges), zero when
+    // the strand runs straight through.
+    for (int ci = 0; ci < d_.k && kStraight > 0; ++ci) {
+      const int c = d_.crossingVertex[static_cast<std::size_t>(ci)];
+      const auto& nb = d_.around[static_cast<std::size_t>(ci)];
+      for (int q = 0; q < 2; ++q) {
+        const int a = nb[static_cast<std::size_t>(q)], b = nb[static_cast<std::size_t>(q + 2)];
+        const Vec ua = unit(c, a), ub = unit(c, b);
+        unitForce(c, a, ub, kStraight, force);
+        unitForce(c, b, ua, kStraight, force);
+      }
+    }
     // Bends: 1 + cos(angle at the bend), zero when straight.
     for (std::size_t m = 0; m < pos.size(); ++m) {
       if (d_.role[m] != Role::Bend || d_.edgesAt[m].size() != 2) continue;
@@ -833,11 +845,12 @@ class Relaxer {
   }
 
  public:
-  double kSpring = 0.5;  // weight of edge lengths
-  double kCross = 2.0;   // weight of right-angled crossings
-  double kBend = 0.1;    // weight of straight bends
-  double kRepel = 0.2;   // weight of vertex–edge clearance
-  double kRadius = 1.2;  // clearance radius, in units of L
+  double kSpring = 0.5;    // weight of edge lengths
+  double kCross = 2.0;     // weight of right-angled crossings
+  double kBend = 0.1;      // weight of straight bends
+  double kStraight = 3.0;  // weight of strands running straight through crossings
+  double kRepel = 0.2;     // weight of vertex–edge clearance
+  double kRadius = 1.2;    // clearance radius, in units of L
 
  private:
   Drawing& d_;
@@ -862,6 +875,19 @@ double crossingAngleDeg(const Drawing& d, int c, const std::array<int, 4>& nb) {
   return best;
 }
 
+// Turn of the strand through crossing vertex c whose neighbour `from` (in rotation `nb`)
+// would be `to`: the angle between the edge arriving from the strand's other neighbour
+// and the edge leaving to `to`; 0 when the strand runs straight through.
+double strandTurnDeg(const Drawing& d, int c, const std::array<int, 4>& nb, int from, int to) {
+  int q = 0;
+  while (q < 4 && nb[static_cast<std::size_t>(q)] != from) ++q;
+  if (q == 4) return 0;
+  const Vec& o = d.pos[static_cast<std::size_t>(c)];
+  const Vec in = o - d.pos[static_cast<std::size_t>(nb[static_cast<std::size_t>((q + 2) % 4)])];
+  const Vec out = d.pos[static_cast<std::size_t>(to)] - o;
+  return std::atan2(std::abs(in.x() * out.y() - in.y() * out.x()), in.dot(out)) * 180.0 / kPi;
+}
+
 double pointSegmentDistance(const Vec& p, const Vec& a, const Vec& b) {
   const Vec ab = b - a;
   const double len2 = ab.squaredNorm();
@@ -874,6 +900,7 @@ double pointSegmentDistance(const Vec& p, const Vec& a, const Vec& b) {
 // segment.
 struct BendFloors {
   double angleDeg = 50;    // crossing angle at the segment's ends
+  double turnDeg = 20;     // turn of the strand through a crossing at the segment's ends
   double clearance = 0.5;  // distance from other vertices to the new segment, in units of L
 };
 
@@ -902,7 +929,9 @@ std::size_t removeBends(Drawing& d, SegmentGrid& grid, Guard& guard, double len,
         if (keep || d.role[static_cast<std::size_t>(c)] != Role::Crossing) continue;
         const double before = crossingAngleDeg(d, c, aroundOf(c));
         const double after = crossingAngleDeg(d, c, replaced(c, from, to));
-        keep = after < std::min(before, floors.angleDeg);
+        keep = after < std::min(before, floors.angleDeg) ||
+               strandTurnDeg(d, c, aroundOf(c), from, to) >
+                   std::max(strandTurnDeg(d, c, aroundOf(c), from, from), floors.turnDeg);
       }
       // Readability: clearance of the new segment from the vertices around it.
       if (!keep) {
@@ -979,6 +1008,145 @@ std::size_t splitLongEdges(Drawing& d, SegmentGrid& grid, Guard& guard, const Di
   return split;
 }
 
+// Clearance around vertex v within `radius`: the smallest distance from v to an edge not
+// at it and from another vertex to an edge at v (radius if nothing is nearer).
+double localClearance(const Drawing& d, SegmentGrid& grid, int v, double radius) {
+  const Vec& p = d.pos[static_cast<std::size_t>(v)];
+  double best = radius;
+  const Vec r(2 * radius, 2 * radius);
+  grid.visit(p - r, p + r, [&](int id) {
+    const auto& e = d.edges[static_cast<std::size_t>(id)];
+    const Vec& a = d.pos[static_cast<std::size_t>(e[0])];
+    const Vec& b = d.pos[static_cast<std::size_t>(e[1])];
+    if (e[0] != v && e[1] != v) {
+      best = std::min(best, pointSegmentDistance(p, a, b));
+      for (int f : d.edgesAt[static_cast<std::size_t>(v)]) {
+        const int u = d.other(f, v);
+        const Vec& q = d.pos[static_cast<std::size_t>(u)];
+        for (int x : e)
+          if (x != u) best = std::min(best, pointSegmentDistance(d.pos[static_cast<std::size_t>(x)], p, q));
+      }
+    }
+    return true;
+  });
+  return best;
+}
+
+// Distance from crossing vertex c to the nearest other crossing within `radius` (radius
+// if none is nearer).
+double crossingSpacingAt(const Drawing& d, SegmentGrid& grid, int c, double radius) {
+  const Vec& p = d.pos[static_cast<std::size_t>(c)];
+  double best = radius;
+  const Vec r(radius, radius);
+  grid.visit(p - r, p + r, [&](int id) {
+    for (int x : d.edges[static_cast<std::size_t>(id)])
+      if (x != c && d.crossingOf[static_cast<std::size_t>(x)] >= 0)
+        best = std::min(best, (d.pos[static_cast<std::size_t>(x)] - p).norm());
+    return true;
+  });
+  return best;
+}
+
+// Where the ray from o through c, beyond c, meets the ray from p through y, beyond y
+// (false if they do not meet ahead of both).
+bool raysMeet(const Vec& o, const Vec& c, const Vec& p, const Vec& y, Vec& at) {
+  const Vec u = c - o, w = y - p, cy = y - c;
+  const double den = u.x() * w.y() - u.y() * w.x();
+  if (std::abs(den) < 1e-9 * u.norm() * w.norm()) return false;
+  const double s = (cy.x() * w.y() - cy.y() * w.x()) / den;
+  const double t = (cy.x() * u.y() - cy.y() * u.x()) / den;
+  if (!(s > 0 && t > 0)) return false;
+  at = c + s * u;
+  return true;
+}
+
+// Moves the bends beside each crossing so that the strand runs straight through it: a
+// bend x between crossing c and vertex y goes onto the strand's line beyond c, at its old
+// distance if y is not a crossing, else where that line meets the line of y's strand (so
+// both crossings are straightened). Kept only where the move is clear and the crossing
+// angles and the clearance around x stay readable.
+void alignBends(Drawing& d, SegmentGrid& grid, Guard& guard, double len) {
+  for (int ci = 0; ci < d.k; ++ci) {
+    const int c = d.crossingVertex[static_cast<std::size_t>(ci)];
+    for (int q = 0; q < 4; ++q) {
+      const auto& nb = d.around[static_cast<std::size_t>(ci)];
+      const int x = nb[static_cast<std::size_t>(q)], o = nb[static_cast<std::size_t>((q + 2) % 4)];
+      if (d.role[static_cast<std::size_t>(x)] != Role::Bend ||
+          d.edgesAt[static_cast<std::size_t>(x)].size() != 2)
+        continue;
+      if (strandTurnDeg(d, c, nb, x, x) < 1.0) continue;
+      const int e0 = d.edgesAt[static_cast<std::size_t>(x)][0],
+                e1 = d.edgesAt[static_cast<std::size_t>(x)][1];
+      const int y = d.other(e0, x) == c ? d.other(e1, x) : d.other(e0, x);
+      const Vec pc = d.pos[static_cast<std::size_t>(c)], po = d.pos[static_cast<std::size_t>(o)];
+      const Vec old = d.pos[static_cast<std::size_t>(x)];
+      Vec target = pc + (old - pc).norm() * (pc - po).normalized();
+      const int cy = d.crossingOf[static_cast<std::size_t>(y)];
+      if (cy >= 0) {
+        const auto& nby = d.around[static_cast<std::size_t>(cy)];
+        int r = 0;
+        while (r < 4 && nby[static_cast<std::size_t>(r)] != x) ++r;
+        if (r == 4) continue;
+        const Vec py = d.pos[static_cast<std::size_t>(y)];
+        const Vec oy = d.pos[static_cast<std::size_t>(nby[static_cast<std::size_t>((r + 2) % 4)])];
+        if (!raysMeet(po, pc, oy, py, target)) continue;
+        if ((target - pc).norm() > 3 * len || (target - py).norm() > 3 * len) continue;
+      }
+      std::vector<std::pair<int, double>> angles;  // crossings whose angle x affects
+      for (int v : {c, y})
+        if (d.crossingOf[static_cast<std::size_t>(v)] >= 0)
+          angles.push_back(
+              {v, crossingAngleDeg(
+                      d, v, d.around[static_cast<std::size_t>(d.crossingOf[static_cast<std::size_t>(v)])])});
+      const double clearBefore = localClearance(d, grid, x, len);
+      if (!guard.tryMove(x, target)) continue;
+      bool ok = localClearance(d, grid, x, len) >= std::min(clearBefore, 0.4 * len);
+      for (const auto& [v, before] : angles)
+        ok = ok && crossingAngleDeg(
+                       d, v, d.around[static_cast<std::size_t>(d.crossingOf[static_cast<std::size_t>(v)])]) >=
+                       std::min(before, 45.0);
+      if (!ok) {
+        d.pos[static_cast<std::size_t>(x)] = old;
+        grid.refresh(x);
+      }
+    }
+  }
+}
+
+// Moves each crossing towards the point where its two strands would run straight through
+// it (where the chords between its opposite neighbours cross), as far as the move is
+// clear and keeps the crossing angle and the clearance around it readable.
+void straightenCrossings(Drawing& d, SegmentGrid& grid, Guard& guard, double len, int rounds) {
+  for (int round = 0; round < rounds; ++round)
+    for (int ci = 0; ci < d.k; ++ci) {
+      const int c = d.crossingVertex[static_cast<std::size_t>(ci)];
+      const auto& nb = d.around[static_cast<std::size_t>(ci)];
+      const Vec &a = d.pos[static_cast<std::size_t>(nb[0])], &b = d.pos[static_cast<std::size_t>(nb[1])],
+                &p = d.pos[static_cast<std::size_t>(nb[2])], &q = d.pos[static_cast<std::size_t>(nb[3])];
+      // a + s (p - a) = b + t (q - b)
+      const Vec ap = p - a, bq = q - b, ab = b - a;
+      const double den = ap.x() * bq.y() - ap.y() * bq.x();
+      if (std::abs(den) < 1e-12 * ap.norm() * bq.norm()) continue;
+      const double sa = (ab.x() * bq.y() - ab.y() * bq.x()) / den;
+      const double tb = (ab.x() * ap.y() - ab.y() * ap.x()) / den;
+      if (sa < 0.1 || sa > 0.9 || tb < 0.1 || tb > 0.9) continue;
+      const Vec target = a + sa * ap;
+      const Vec old = d.pos[static_cast<std::size_t>(c)];
+      const double angleBefore = crossingAngleDeg(d, c, nb);
+      const double clearBefore = localClearance(d, grid, c, len);
+      const double spacingBefore = crossingSpacingAt(d, grid, c, 2 * len);
+      for (double f : {1.0, 0.5, 0.25}) {
+        if (!guard.tryMove(c, old + f * (target - old))) continue;
+        if (crossingAngleDeg(d, c, nb) >= std::min(angleBefore, 45.0) &&
+            localClearance(d, grid, c, len) >= std::min(clearBefore, 0.4 * len) &&
+            crossingSpacingAt(d, grid, c, 2 * len) >= std::min(spacingBefore, len))
+          break;
+        d.pos[static_cast<std::size_t>(c)] = old;
+        grid.refresh(c);
+      }
+    }
+}
+
 // Shortens the string's free ends to `length` along their last segment (a sub-segment of
 // a segment of the drawing, so nothing new is met).
 void shortenTails(Drawing& d, SegmentGrid& grid, double length) {
@@ -1037,6 +1205,12 @@ Result<Diagram> layoutBalanced(const GaussCode& input, const BalancedOptions& op
     relax.run(sweeps / 3, options.tailLength);
     removeBends(d, grid, guard, len, {});
     relax.run(sweeps / 4, options.tailLength);
+  }
+  if (options.relaxIterations > 0) {
+    // Strands straight through their crossings: bends first, then the crossings that
+    // have no bend to move.
+    for (int round = 0; round < 3; ++round) alignBends(d, grid, guard, len);
+    straightenCrossings(d, grid, guard, len, 3);
   }
   shortenTails(d, grid, options.tailLength * len);
 

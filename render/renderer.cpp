@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "render/crossing_labels.hpp"
 #include "render/diagram_geometry.hpp"
 #include "render/embedded_shaders.hpp"
 #include "render/gl_functions.hpp"
@@ -357,7 +358,21 @@ Result<FrameGeometry> collectFrame(const Scene& scene, const FrameCamera& fc) {
       }
       flat.push_back(std::move(pm));
       const float strokePx = float(dd.strokeWidth * scale * ppu);
-      for (const CrossingMark& c : dd.crossings) {
+      // Label boxes in diagram units (DejaVu Sans digits: 0.64 em wide, 0.73 em tall).
+      const double unitsPerPx = 1.0 / std::max(scale * ppu, 1e-300);
+      const double cellPx = st.labelPixelSize * 1.1;
+      std::vector<std::pair<Vector2d, Vector2d>> cellBoxes;
+      if (st.cellLabels)
+        for (const CellMark& c : dd.cells)
+          cellBoxes.push_back({c.labelPoint, Vector2d(0.36 * cellPx * double(c.name.size()), 0.37 * cellPx) * unitsPerPx});
+      const std::vector<Vector2d> labelAt =
+          st.crossingLabels ? placeCrossingLabels(dd, dn->diagram.vertices,
+                                                  {0.32 * st.labelPixelSize * unitsPerPx, 0.37 * st.labelPixelSize * unitsPerPx,
+                                                   std::max(2.0, 0.15 * st.labelPixelSize) * unitsPerPx},
+                                                  cellBoxes)
+                            : std::vector<Vector2d>{};
+      for (std::size_t ci = 0; ci < dd.crossings.size(); ++ci) {
+        const CrossingMark& c = dd.crossings[ci];
         const Vector3d p = xf * Vector3d(c.point.x(), c.point.y(), 0);
         if (st.highlightExterior && c.exterior)
           addMarker(p, std::clamp(strokePx * 1.6f, 6.0f, 0.8f * st.labelPixelSize),
@@ -367,9 +382,8 @@ Result<FrameGeometry> collectFrame(const Scene& scene, const FrameCamera& fc) {
         pl.label.text = std::to_string(c.label);
         pl.label.pixelSize = st.labelPixelSize;
         pl.label.color = st.labelColor;
-        pl.anchor = p;
-        pl.offsetDirection = xf.linear() * Vector3d(c.labelDirection.x(), c.labelDirection.y(), 0);
-        pl.label.offsetPixels = strokePx * 0.5f + st.labelPixelSize * 0.75f + 3;
+        pl.anchor = xf * Vector3d(labelAt[ci].x(), labelAt[ci].y(), 0);
+        pl.offsetDirection = Vector3d::Zero();
         labels.push_back(pl);
       }
       if (st.cellLabels) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "render/crossing_labels.hpp"
 #include "render/diagram_geometry.hpp"
 #include "render/image.hpp"
 #include "render/text.hpp"
@@ -114,9 +115,17 @@ std::string diagramSvg(const core::Diagram& diagram, const DiagramStyle& style, 
     << "dominant-baseline=\"central\" paint-order=\"stroke\" stroke=\"" << hexColor(o.background)
     << "\" stroke-width=\"" << num(fs * 0.25) << "\" stroke-linejoin=\"round\">\n";
   if (style.crossingLabels) {
-    for (const CrossingMark& m : dd.crossings) {
-      const double off = sw * 0.5 + fs * 0.75 + 3;
-      const double x = X(m.point) + m.labelDirection.x() * off, y = Y(m.point) - m.labelDirection.y() * off;
+    // Label boxes in diagram units, as the renderer sizes them.
+    std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> cellBoxes;
+    if (style.cellLabels)
+      for (const CellMark& cm : dd.cells)
+        cellBoxes.push_back({cm.labelPoint, Eigen::Vector2d(0.36 * fs * 1.1 * double(cm.name.size()), 0.37 * fs * 1.1) / scale});
+    const std::vector<Eigen::Vector2d> at =
+        placeCrossingLabels(dd, diagram.vertices, {0.32 * fs / scale, 0.37 * fs / scale, std::max(2.0, 0.15 * fs) / scale},
+                            cellBoxes);
+    for (std::size_t i = 0; i < dd.crossings.size(); ++i) {
+      const CrossingMark& m = dd.crossings[i];
+      const double x = X(at[i]), y = Y(at[i]);
       s << "    <text class=\"crossing\" x=\"" << num(x) << "\" y=\"" << num(y) << "\" font-size=\"" << num(fs)
         << "\" fill=\"" << hexColor(style.labelColor) << "\">" << m.label << "</text>\n";
     }

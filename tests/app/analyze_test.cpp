@@ -36,7 +36,7 @@ TEST(AnalyzeJson, HasEveryDocumentedKey) {
   for (const char* key :
        {"\"input\":{\"code\":\"1+ 1-\",\"crossings\":1}", "\"layout\":{\"method\":\"hand\",\"segments\":4,",
         "\"vertices\":[[0, 0], [4, 0], [4, 2], [2, 0], [1, -2]]", "\"passes\":[{\"segment\":0,\"t\":0.5}, {\"segment\":3,\"t\":0}]",
-        "\"certified\":true,\"min_crossing_angle_deg\":", "\"min_clearance\":",
+        "\"certified\":true,\"min_crossing_angle_deg\":", "\"min_clearance\":", "\"max_strand_turn_deg\":",
         "\"lift\":{\"method\":\"polygonal\",\"vertices\":[[0, 0, 0], [4, 0, 0], [4, 2, 0], [2, 0, -1], [1, -2, 0]],\"certified\":true}",
         "\"bounds\":{\"segments_lower\":3,\"segments_upper\":1,\"fingers_lower\":4,\"fingers_upper\":2,"
         "\"fold_links\":3,\"fold_fingers\":4,\"sliding_fingers\":2}",

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <string>
 
+#include "core/catalog.hpp"
 #include "core/certificate.hpp"
 #include "core/gauss_parser.hpp"
 #include "core/planar_embedding.hpp"
@@ -20,6 +22,13 @@ namespace {
 // clearance of at least this fraction of the diameter.
 constexpr double kTableMinAngleDeg = 25.0;
 constexpr double kTableMinClearance = 0.03;
+// Teaching floors (docs/diagrams.md, "Reviewed by eye"): the largest turn of a strand at a
+// crossing, and the smallest distance between two crossings over the diameter.
+constexpr double kCatalogMaxTurnDeg = 10.0;
+constexpr double kCatalogMinSpacing = 0.1;
+constexpr double kTableMaxTurnDeg = 45.0;
+constexpr double kTableMeanTurnDeg = 5.0;
+constexpr double kTableMinSpacing = 0.05;
 
 GaussCode code(const std::string& s) {
   auto r = parseGaussCode(s);
@@ -202,4 +211,85 @@ TEST(LayoutBalanced, RandomProjectedPolygons) {
       expectGoodLayout(g, d.value());
     }
   }
+}
+
+namespace {
+
+// The smallest distance between two crossings over the diameter of the vertices.
+double crossingSpacing(const Diagram& d) {
+  double diameter = 0, best = 1e300;
+  for (const auto& a : d.vertices)
+    for (const auto& b : d.vertices) diameter = std::max(diameter, (a - b).norm());
+  for (std::size_t i = 0; i < d.passes.size(); ++i)
+    for (std::size_t j = i + 1; j < d.passes.size(); ++j)
+      if (d.code[i].label != d.code[j].label) best = std::min(best, (d.passPoint(i) - d.passPoint(j)).norm());
+  return diameter > 0 && best < 1e300 ? best / diameter : 1.0;
+}
+
+// Teaching figures of a set of balanced layouts: the largest strand turn at a crossing
+// (a strand that bends at its crossing reads as two strands meeting at a corner).
+struct TurnFigures {
+  double worst = 0, sum = 0, segments = 0, minAngle = 90, minClearance = 1, gapSum = 0, minGap = 1,
+         angleSum = 0, clearanceSum = 0;
+  int count = 0;
+  std::string worstName;
+  void add(const Diagram& d, const std::string& name) {
+    sum += d.quality.maxStrandTurnDeg;
+    segments += static_cast<double>(d.quality.segments);
+    minAngle = std::min(minAngle, d.quality.minCrossingAngleDeg);
+    angleSum += d.quality.minCrossingAngleDeg;
+    clearanceSum += d.quality.minClearance;
+    minClearance = std::min(minClearance, d.quality.minClearance);
+    const double gap = crossingSpacing(d);
+    gapSum += gap;
+    minGap = std::min(minGap, gap);
+    ++count;
+    if (d.quality.maxStrandTurnDeg > worst) worst = d.quality.maxStrandTurnDeg, worstName = name;
+  }
+  double mean() const { return count ? sum / count : 0; }
+};
+
+}  // namespace
+
+TEST(LayoutBalanced, StrandsRunNearlyStraightThroughCrossingsOnTheCatalog) {
+  TurnFigures f;
+  for (const CatalogEntry& entry : builtinCatalog()) {
+    SCOPED_TRACE(entry.name);
+    auto k = resolveKnot(entry.name);
+    ASSERT_TRUE(k.ok()) << k.error().message;
+    auto d = layoutBalanced(k->code.open);
+    ASSERT_TRUE(d.ok()) << d.error().message;
+    f.add(d.value(), entry.name);
+    // Reviewed by eye (docs/diagrams.md): strands read straight through their crossings,
+    // and no two crossings crowd each other.
+    EXPECT_LE(d->quality.maxStrandTurnDeg, kCatalogMaxTurnDeg);
+    EXPECT_GE(crossingSpacing(d.value()), kCatalogMinSpacing);
+  }
+  std::cout << "catalog: max strand turn at a crossing " << f.mean() << " deg on average, at most " << f.worst
+            << " (" << f.worstName << "); segments " << f.segments / f.count << " on average, angles "
+            << f.angleSum / f.count << " on average, >= " << f.minAngle << " deg, clearance "
+            << f.clearanceSum / f.count << " on average, >= " << f.minClearance << ", crossing spacing "
+            << f.gapSum / f.count << " on average, >= " << f.minGap << "\n";
+}
+
+TEST(LayoutBalanced, StrandsRunNearlyStraightThroughCrossingsOnTheTable) {
+  auto rows = knot::test::sharedKnotTable();
+  if (rows.empty()) GTEST_SKIP() << "shared knot table absent";
+  TurnFigures f;
+  for (const auto& row : rows) {
+    const ClosedGaussCode closed = code(row.at("open_string_gauss")).closure();
+    for (std::size_t cut : {std::size_t{0}, closed.size() / 3, 2 * closed.size() / 3}) {
+      auto d = layoutBalanced(closed.cut(cut));
+      ASSERT_TRUE(d.ok()) << d.error().message;
+      f.add(d.value(), row.at("name") + " cut " + std::to_string(cut));
+      EXPECT_LE(d->quality.maxStrandTurnDeg, kTableMaxTurnDeg) << row.at("name") << " cut " << cut;
+      EXPECT_GE(crossingSpacing(d.value()), kTableMinSpacing) << row.at("name") << " cut " << cut;
+    }
+  }
+  EXPECT_LE(f.mean(), kTableMeanTurnDeg);
+  std::cout << "table: max strand turn at a crossing " << f.mean() << " deg on average, at most " << f.worst
+            << " (" << f.worstName << "); segments " << f.segments / f.count << " on average, angles "
+            << f.angleSum / f.count << " on average, >= " << f.minAngle << " deg, clearance "
+            << f.clearanceSum / f.count << " on average, >= " << f.minClearance << ", crossing spacing "
+            << f.gapSum / f.count << " on average, >= " << f.minGap << "\n";
 }

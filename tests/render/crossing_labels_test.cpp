@@ -1,0 +1,96 @@
+#include "render/crossing_labels.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "core/catalog.hpp"
+#include "core/layout_balanced.hpp"
+#include "test_scenes.hpp"
+
+namespace knot::render {
+namespace {
+
+using Eigen::Vector2d;
+
+// Distance from p to the box (centre c, half size h).
+double boxDistance(const Vector2d& p, const Vector2d& c, const Vector2d& h) {
+  return ((p - c).cwiseAbs() - h).cwiseMax(0.0).norm();
+}
+
+// The smallest distance from a label box to the string, sampling each segment densely
+// (an upper bound on the true distance, by at most half a sample step).
+double stringDistance(const std::vector<Vector2d>& v, const Vector2d& c, const Vector2d& h, double step) {
+  double best = 1e300;
+  for (std::size_t i = 0; i + 1 < v.size(); ++i) {
+    const int n = std::max(2, static_cast<int>((v[i + 1] - v[i]).norm() / step) + 1);
+    for (int j = 0; j <= n; ++j)
+      best = std::min(best, boxDistance(v[i] + (v[i + 1] - v[i]) * (double(j) / n), c, h));
+  }
+  return best;
+}
+
+// Label sizes as a 600-pixel render of the diagram gives them (18-pixel labels).
+LabelBoxSize sizeFor(const core::Diagram& d) {
+  double diameter = 0;
+  for (const auto& a : d.vertices)
+    for (const auto& b : d.vertices) diameter = std::max(diameter, (a - b).norm());
+  const double unitsPerPx = diameter / 540.0;
+  return {0.32 * 18 * unitsPerPx, 0.37 * 18 * unitsPerPx, 2.7 * unitsPerPx};
+}
+
+TEST(CrossingLabelsTest, NoLabelTouchesTheStringOnAnyCatalogKnot) {
+  // Reviewed by eye (docs/diagrams.md): numbers placed at a fixed offset along the widest
+  // free angle sat on the strokes of narrow wedges (7_3's twists, the double coin's 2 and 8).
+  for (const core::CatalogEntry& entry : core::builtinCatalog()) {
+    SCOPED_TRACE(entry.name);
+    auto k = core::resolveKnot(entry.name);
+    ASSERT_TRUE(k.ok()) << k.error().message;
+    auto d = core::layoutBalanced(k->code.open);
+    ASSERT_TRUE(d.ok()) << d.error().message;
+    const DiagramDrawing dd = drawDiagram(d.value(), DiagramStyle{});
+    const LabelBoxSize size = sizeFor(d.value());
+    const std::vector<Vector2d> at = placeCrossingLabels(dd, d->vertices, size);
+    ASSERT_EQ(at.size(), dd.crossings.size());
+    std::vector<Vector2d> halves;
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      const CrossingMark& m = dd.crossings[i];
+      const Vector2d half(size.digitHalfWidth * double(std::to_string(m.label).size()), size.halfHeight);
+      halves.push_back(half);
+      EXPECT_GE(stringDistance(d->vertices, at[i], half, size.halfHeight / 20) - dd.strokeWidth / 2,
+                size.margin * 0.99)
+          << "label " << m.label;
+      // Beside its own crossing: nearer to it than to any other, and within a few sizes.
+      for (const CrossingMark& o : dd.crossings) {
+        if (o.label == m.label) continue;
+        EXPECT_LT((at[i] - m.point).norm(), (at[i] - o.point).norm()) << "label " << m.label;
+      }
+      EXPECT_LT((at[i] - m.point).norm(), 8 * size.halfHeight + dd.strokeWidth) << "label " << m.label;
+    }
+    // No two labels overlap.
+    for (std::size_t i = 0; i < at.size(); ++i)
+      for (std::size_t j = i + 1; j < at.size(); ++j)
+        EXPECT_GT(((at[i] - at[j]).cwiseAbs() - halves[i] - halves[j]).maxCoeff(), 0.0)
+            << dd.crossings[i].label << " and " << dd.crossings[j].label;
+  }
+}
+
+TEST(CrossingLabelsTest, LabelsKeepClearOfBoxesToAvoid) {
+  const core::Diagram d = test::overhandDiagram();
+  DiagramStyle st;
+  st.cellLabels = true;
+  const DiagramDrawing dd = drawDiagram(d, st);
+  const LabelBoxSize size = sizeFor(d);
+  std::vector<std::pair<Vector2d, Vector2d>> avoid;
+  for (const CellMark& c : dd.cells)
+    avoid.push_back({c.labelPoint, Vector2d(size.halfHeight, size.halfHeight)});
+  const std::vector<Vector2d> at = placeCrossingLabels(dd, d.vertices, size, avoid);
+  ASSERT_EQ(at.size(), 3u);
+  const Vector2d half(size.digitHalfWidth, size.halfHeight);
+  for (const Vector2d& p : at)
+    for (const auto& [c, h] : avoid) EXPECT_GT(((p - c).cwiseAbs() - half - h).maxCoeff(), 0.0);
+}
+
+}  // namespace
+}  // namespace knot::render
