@@ -56,6 +56,9 @@ Result<bool> planTyingMotion(const AnimateOptions& o, MotionPlan& plan) {
 
 AnimateOptions optionsForEarlyCheck(const AnimateOptions& o) {
   AnimateOptions out = o;
+  // Camera keys without a distance get the fitted one later; any will do here.
+  for (core::CameraKey& k : out.cameraKeys)
+    if (k.pose.distance <= 0) k.pose.distance = 1;
   if (!isTyingMotion(o.motion) || o.tying) return out;
   core::Motion placeholder;
   core::MotionPhase phase;

@@ -30,8 +30,9 @@ std::vector<std::string> tyingMotionParams();
 core::Result<bool> planTyingMotion(const AnimateOptions& options, MotionPlan& plan);
 
 // Options to check before the motion is planned (`knotbench check`, and the CLI before
-// it lays out the knot): a tying motion gets a placeholder motion, and a frame range is
-// kept only when the frame count does not depend on the motion's length.
+// it lays out the knot): a tying motion gets a placeholder motion, a frame range is kept
+// only when the frame count does not depend on the motion's length, and camera keys
+// without a distance (fitted later) get a placeholder one.
 AnimateOptions optionsForEarlyCheck(const AnimateOptions& options);
 
 // The motion's own time (seconds) at timeline time `t`: it runs over the first

@@ -1,7 +1,9 @@
 // Theorem 11 (paper §3.3): lifting a certified polygonal diagram to a simple 3D chain.
 #include "core/lift.hpp"
 
+#include <CGAL/Box_intersection_d/Box_with_info_d.h>
 #include <CGAL/Gmpzf.h>
+#include <CGAL/box_intersection_d.h>
 #include <CGAL/QP_functions.h>
 #include <CGAL/QP_models.h>
 
@@ -97,6 +99,84 @@ std::vector<Eigen::Vector3d> withHeights(const std::vector<Eigen::Vector2d>& xy,
   return out;
 }
 
+// Segments a rounded subdivision point could break: those within rounding distance of a
+// vertex they do not cross at (near-overlaps), and those of a crossing whose two strands'
+// directions nearly coincide. Such diagrams are certified, but by margins of rounding
+// size, so a point rounded onto their segments may change what the certificate sees.
+std::vector<bool> fragileSegments(const Diagram& d) {
+  const auto& v = d.vertices;
+  const std::size_t n = v.size();
+  std::vector<bool> fragile(n > 0 ? n - 1 : 0, false);
+  if (n < 3) return fragile;
+  Eigen::Vector2d lo = v[0], hi = v[0];
+  for (const auto& p : v) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double delta = 1e-9 * (hi - lo).norm();
+  // The vertex a pass is at (also when rounding left it just inside a segment), or n.
+  auto vertexOf = [&](const PassSite& p) {
+    if (p.atVertex() || p.t < 1e-9) return p.segment;
+    return p.t > 1 - 1e-9 ? p.segment + 1 : n;
+  };
+  auto strand = [&](const PassSite& p, std::vector<std::size_t>& segs, std::vector<Eigen::Vector2d>& rays) {
+    const std::size_t m = vertexOf(p);
+    if (m != n && m > 0 && m + 1 < n) {
+      segs = {m - 1, m};
+      rays = {v[m - 1] - v[m], v[m + 1] - v[m]};
+    } else {
+      segs = {p.segment};
+      const Eigen::Vector2d dir = v[p.segment + 1] - v[p.segment];
+      rays = {dir, -dir};
+    }
+  };
+  std::vector<std::vector<std::size_t>> allowed(n);  // other strands' segments at a vertex crossing
+  std::map<int, std::size_t> first;
+  for (std::size_t i = 0; i < d.code.size(); ++i) {
+    auto [it, inserted] = first.emplace(d.code[i].label, i);
+    if (inserted) continue;
+    const PassSite &a = d.passes[it->second], &b = d.passes[i];
+    std::vector<std::size_t> sa, sb;
+    std::vector<Eigen::Vector2d> ra, rb;
+    strand(a, sa, ra);
+    strand(b, sb, rb);
+    if (vertexOf(a) < n) allowed[vertexOf(a)].insert(allowed[vertexOf(a)].end(), sb.begin(), sb.end());
+    if (vertexOf(b) < n) allowed[vertexOf(b)].insert(allowed[vertexOf(b)].end(), sa.begin(), sa.end());
+    double sine = 1;
+    for (const auto& x : ra) {
+      for (const auto& y : rb) {
+        if (x.dot(y) > 0) sine = std::min(sine, std::abs(x.x() * y.y() - x.y() * y.x()) / (x.norm() * y.norm()));
+      }
+    }
+    if (sine < 1e-7) {
+      for (std::size_t s : sa) fragile[s] = true;
+      for (std::size_t s : sb) fragile[s] = true;
+    }
+  }
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
+  std::vector<Box> points, segs;
+  for (std::size_t i = 0; i < n; ++i) {
+    points.emplace_back(CGAL::Bbox_2(v[i].x() - delta, v[i].y() - delta, v[i].x() + delta, v[i].y() + delta), i);
+  }
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    segs.emplace_back(CGAL::Bbox_2(std::min(v[i].x(), v[i + 1].x()), std::min(v[i].y(), v[i + 1].y()),
+                                   std::max(v[i].x(), v[i + 1].x()), std::max(v[i].y(), v[i + 1].y())),
+                      i);
+  }
+  CGAL::box_intersection_d(points.begin(), points.end(), segs.begin(), segs.end(), [&](const Box& pb, const Box& sb) {
+    const std::size_t m = pb.info(), s = sb.info();
+    if (s == m || s + 1 == m) return;
+    if (std::find(allowed[m].begin(), allowed[m].end(), s) != allowed[m].end()) return;
+    const Eigen::Vector2d dir = v[s + 1] - v[s];
+    const double t = std::clamp((v[m] - v[s]).dot(dir) / dir.squaredNorm(), 0.0, 1.0);
+    if ((v[m] - (v[s] + t * dir)).norm() >= delta) return;
+    fragile[s] = true;
+    if (m > 0) fragile[m - 1] = true;
+    if (m + 1 < n) fragile[m] = true;
+  });
+  return fragile;
+}
+
 }  // namespace
 
 // Theorem 11 (paper §3.3): z = ±1 at over/under passes, 0 at degree-2 vertices.
@@ -138,25 +218,41 @@ Result<Lift> liftPolygonal(const Diagram& diagram) {
   return certifyLift(diagram, withHeights(diagram.vertices, z), "polygonal");
 }
 
-Result<Lift> liftSmooth(const Diagram& diagram, int samplesPerSegment) {
-  if (!diagram.certified) return Error::internal("lift: the diagram is not certified");
-  if (samplesPerSegment < 1) return Error::input("lift: samples per segment must be at least 1");
+namespace {
+
+// How liftSmooth treats the fragile segments (see fragileSegments).
+enum class FragileMode {
+  Subdivide,    // like every other segment
+  PassesOnly,   // no samples, but a vertex at each pass inside them
+  Whole,        // kept whole: heights interpolate linearly between their ends
+};
+
+// One attempt at the smooth lift (certified), treating fragile segments as `mode` says.
+Result<Lift> smoothLift(const Diagram& diagram, int samplesPerSegment, const std::vector<bool>& fragile,
+                        FragileMode mode) {
   const auto& v = diagram.vertices;
   const std::size_t segments = diagram.segmentCount();
   const double step = 1.0 / samplesPerSegment;
+  auto sampled = [&](std::size_t s) { return !fragile[s] || mode == FragileMode::Subdivide; };
+  // A pass rounded off a vertex (t within 1e-9 of 0 or 1, as Lemma 9's extension points
+  // leave them) is represented by that vertex: a vertex a rounding error away from it
+  // would not move forward along the segment.
+  auto inserted = [&](const PassSite& p) {
+    return !p.atVertex() && p.t >= 1e-9 && p.t <= 1 - 1e-9 && (!fragile[p.segment] || mode != FragileMode::Whole);
+  };
   // Points of the subdivision as (segment, t); passes inside segments become vertices.
   std::vector<std::vector<double>> ts(segments);
   for (std::size_t s = 0; s < segments; ++s) {
-    for (int j = 0; j < samplesPerSegment; ++j) ts[s].push_back(j * step);
+    for (int j = 0; j < (sampled(s) ? samplesPerSegment : 1); ++j) ts[s].push_back(j * step);
   }
   for (const PassSite& p : diagram.passes) {
-    if (p.atVertex()) continue;
+    if (!inserted(p)) continue;
     auto& t = ts[p.segment];
     t.erase(std::remove_if(t.begin(), t.end(), [&](double x) { return x != 0.0 && std::abs(x - p.t) < 0.25 * step; }),
             t.end());
   }
   for (const PassSite& p : diagram.passes) {
-    if (!p.atVertex()) ts[p.segment].push_back(p.t);
+    if (inserted(p)) ts[p.segment].push_back(p.t);
   }
   std::vector<double> segStart(segments + 1, 0.0);  // arc length at each diagram vertex
   for (std::size_t s = 0; s < segments; ++s) segStart[s + 1] = segStart[s] + (v[s + 1] - v[s]).norm();
@@ -171,7 +267,6 @@ Result<Lift> liftSmooth(const Diagram& diagram, int samplesPerSegment) {
   }
   xy.push_back(v.back());
   arc.push_back(segStart.back());
-
   // Heights along arc length: ±1 at passes, cosine blends to 0 midway and at the ends.
   std::vector<std::pair<double, double>> knots;  // (arc length, height) at passes
   for (std::size_t i = 0; i < diagram.passes.size(); ++i) {
@@ -202,6 +297,23 @@ Result<Lift> liftSmooth(const Diagram& diagram, int samplesPerSegment) {
   for (double s : arc) z.push_back(height(s));
   // Pass vertices carry exactly ±1 (the blend is evaluated at their arc length anyway).
   return certifyLift(diagram, withHeights(xy, z), "smooth");
+}
+
+}  // namespace
+
+Result<Lift> liftSmooth(const Diagram& diagram, int samplesPerSegment) {
+  if (!diagram.certified) return Error::internal("lift: the diagram is not certified");
+  if (samplesPerSegment < 1) return Error::input("lift: samples per segment must be at least 1");
+  // Subdivide everything; where that fails on a diagram certified only by rounding-size
+  // margins, subdivide its fragile segments less (deterministic order of attempts).
+  const std::vector<bool> fragile = fragileSegments(diagram);
+  auto lift = smoothLift(diagram, samplesPerSegment, fragile, FragileMode::Subdivide);
+  if (lift || std::find(fragile.begin(), fragile.end(), true) == fragile.end()) return lift;
+  for (FragileMode mode : {FragileMode::PassesOnly, FragileMode::Whole}) {
+    auto again = smoothLift(diagram, samplesPerSegment, fragile, mode);
+    if (again) return again;
+  }
+  return lift;
 }
 
 }  // namespace knot::core

@@ -19,7 +19,12 @@ Result<Lift> liftPolygonal(const Diagram& diagram);
 // A smooth rope lift for rendering: each segment subdivided into `samplesPerSegment`
 // pieces (plus a vertex at every pass inside a segment), heights blended along arc length
 // with cosines from ±1 at passes to 0 midway between them (and 0 at the string's ends).
-// Its projection is the diagram's polyline; certified with certifyLift.
+// On a diagram certified only by rounding-size margins (a vertex within 1e-9 of the
+// diameter of a segment it does not cross at, or a crossing whose strands' directions
+// nearly coincide), a rounded point on those "fragile" segments can change the
+// crossings; if the full subdivision fails its certificate, they get only vertices at
+// their passes, then none. Its projection is the diagram's polyline; certified with
+// certifyLift.
 Result<Lift> liftSmooth(const Diagram& diagram, int samplesPerSegment = 8);
 
 }  // namespace knot::core

@@ -30,7 +30,21 @@ std::string viewName(View v) {
   return "";
 }
 
-std::vector<Vector3d> graspPoints(const core::Lift& lift) { return lift.vertices; }
+std::vector<Vector3d> graspPoints(const core::Lift& lift) {
+  if (lift.method != "smooth" || lift.vertices.size() < 3) return lift.vertices;
+  // The smooth lift subdivides each diagram segment; its points in the middle of a
+  // segment project onto the segment's line, so only the corners (and the ends) are the
+  // diagram's vertices, where fingers grasp.
+  const auto& v = lift.vertices;
+  std::vector<Vector3d> out{v.front()};
+  for (std::size_t i = 1; i + 1 < v.size(); ++i) {
+    const Eigen::Vector2d a = (v[i] - v[i - 1]).head<2>(), b = (v[i + 1] - v[i]).head<2>();
+    const double cross = std::abs(a.x() * b.y() - a.y() * b.x());
+    if (cross > 1e-9 * a.norm() * b.norm()) out.push_back(v[i]);
+  }
+  out.push_back(v.back());
+  return out;
+}
 
 namespace {
 

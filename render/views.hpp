@@ -52,7 +52,8 @@ struct ViewOptions {
 };
 
 // The grasp vertices of a lift: every interior vertex of the chain (paper §3 grasps the
-// polygon at its vertices), plus the two ends.
+// polygon at its vertices), plus the two ends; of a smooth lift, the points at the
+// diagram's corners (not the subdivision points along its segments).
 std::vector<Eigen::Vector3d> graspPoints(const core::Lift& lift);
 
 // A scene holding the diagram alone, and the camera that frames it from above.

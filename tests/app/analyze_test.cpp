@@ -110,7 +110,7 @@ TEST(AnalyzeCli, HelpNamesTheOptions) {
 }
 
 // Every row of the shared table, cut at its first pass and two other cut points: the
-// paper layout either succeeds, with a certified layout and lift, or says that the
+// paper layout either succeeds, with a certified layout and lifts (Theorem 11 and smooth), or says that the
 // construction fails for the code (a runtime error); a certificate or lift failure (an
 // internal error) is a bug.
 TEST(AnalyzeTable, PaperLayoutOnEveryRow) {
@@ -132,6 +132,8 @@ TEST(AnalyzeTable, PaperLayoutOnEveryRow) {
       }
       ++laidOut;
       EXPECT_TRUE(r->diagram.certified && r->lift.certified);
+      auto smooth = core::liftSmooth(r->diagram, 8);
+      EXPECT_TRUE(smooth.ok()) << row.at("name") << " cut " << cut << ": " << smooth.error().message;
       EXPECT_GE(r->used.segments, r->bounds.segmentsLower) << row.at("name");
     }
   }
@@ -156,6 +158,8 @@ TEST(AnalyzeTable, BalancedLayoutOnEveryRow) {
       ++total;
       EXPECT_TRUE(r->diagram.certified && r->lift.certified);
       EXPECT_EQ(r->lift.vertices.size(), r->diagram.vertices.size());
+      auto smooth = core::liftSmooth(r->diagram, 8);
+      EXPECT_TRUE(smooth.ok()) << row.at("name") << " cut " << cut << ": " << smooth.error().message;
       EXPECT_GE(r->used.segments, r->bounds.segmentsLower) << row.at("name");
       EXPECT_GT(r->diagram.quality.minCrossingAngleDeg, 0.0);
       EXPECT_GT(r->diagram.quality.minClearance, 0.0);

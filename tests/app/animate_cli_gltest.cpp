@@ -235,6 +235,17 @@ TEST_F(AnimateCli, TwoHalvesEqualTheWhole) {
   }
 }
 
+TEST(AnimateCliKeys, KeysWithoutADistanceAreFitted) {
+  // --key T:AZ:EL leaves the distance to the fit (animate --help, docs/animation.md).
+  const std::string dir = knot::test::tempDir("animate-keys");
+  fs::create_directories(dir + "/f");
+  auto r = runKnotbench("animate overhand --layout paper --motion keys --key 0:-60:30 --key 0.2:30:60 --size 64x48 "
+                        "--progress=none -o " + q(dir + "/f/%04d.png"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.out, "wrote " + dir + "/f/0000.png .. " + dir + "/f/0005.png (6 frames, 64x48, 30 fps)\n");
+  EXPECT_NE(readFile(dir + "/f/0000.png"), readFile(dir + "/f/0005.png"));
+}
+
 TEST(AnimateCliErrors, UsageAndInputErrorsExitTwo) {
   const std::string dir = knot::test::tempDir("animate-errors");
   auto odd = runKnotbench("animate double-coin --layout paper --size 161x120 --frames 2 -o " + q(dir + "/x.mp4"));

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "test_support.hpp"
 
@@ -155,10 +157,20 @@ TEST(ReplCli, PrintsThePreviewPathAtStart) {
 }
 
 TEST(ScriptCli, EverySubcommandHasHelp) {
-  for (const char* cmd : {"run", "check", "repl"}) {
+  // Every command `knotbench --help` lists (the lines of its "commands:" section).
+  auto top = runKnotbench("--help");
+  ASSERT_EQ(top.exitCode, 0);
+  std::vector<std::string> cmds;
+  std::istringstream lines(top.out.substr(top.out.find("commands:\n") + 10));
+  for (std::string line; std::getline(lines, line) && line.rfind("  ", 0) == 0;)
+    cmds.push_back(line.substr(2, line.find(' ', 2) - 2));
+  EXPECT_GE(cmds.size(), 14u);
+  for (const char* must : {"run", "check", "repl", "compare", "animate", "render", "motion"})
+    EXPECT_NE(std::find(cmds.begin(), cmds.end(), must), cmds.end()) << must;
+  for (const std::string& cmd : cmds) {
     auto r = runKnotbench(std::string(cmd) + " --help");
     EXPECT_EQ(r.exitCode, 0) << cmd;
-    EXPECT_EQ(r.out.rfind(std::string("usage: knotbench ") + cmd, 0), 0u) << r.out;
+    EXPECT_EQ(r.out.rfind("usage: knotbench " + cmd, 0), 0u) << r.out;
   }
 }
 
