@@ -10,48 +10,15 @@
 #include "render/renderer.hpp"
 #include "render/views.hpp"
 #include "gl_support.hpp"
+#include "golden_check.hpp"
 #include "test_scenes.hpp"
 
 namespace knot::render {
 namespace {
 
-std::string updateMode() {
-  const char* m = std::getenv("KNOT_UPDATE_GOLDENS");
-  return m ? m : "none";
-}
-
 void checkGolden(const std::string& name, const Image& actual) {
-  namespace fs = std::filesystem;
-  const std::string golden = std::string(KNOT_SOURCE_DIR) + "/tests/golden/render/" + name + ".png";
-  const fs::path out = fs::current_path() / "golden-out";
-  fs::create_directories(out);
-  const std::string mode = updateMode();
-  if (!fs::exists(golden)) {
-    if (mode == "missing" || mode == "all") {
-      ASSERT_TRUE(writePng(actual, golden).ok());
-      std::cout << "wrote new golden " << golden << '\n';
-      return;
-    }
-    ASSERT_TRUE(writePng(actual, (out / (name + ".candidate.png")).string()).ok());
-    FAIL() << "no golden " << golden << "; candidate written to " << (out / (name + ".candidate.png")).string()
-           << " (look at it, then KNOT_UPDATE_GOLDENS=missing to accept)";
-  }
-  auto expected = readPng(golden);
-  ASSERT_TRUE(expected.ok()) << expected.error().message;
-  const GoldenComparison c = compareImages(actual, expected.value());
-  if (c.exact) return;
-  if (mode == "all") {
-    ASSERT_TRUE(writePng(actual, golden).ok());
-    std::cout << "updated golden " << golden << " (" << c.summary << ")\n";
-    return;
-  }
-  if (!c.withinTolerance) {
-    writePng(actual, (out / (name + ".actual.png")).string()).ok();
-    writePng(expected.value(), (out / (name + ".expected.png")).string()).ok();
-    writePng(diffImage(actual, expected.value()), (out / (name + ".diff.png")).string()).ok();
-    FAIL() << name << ": " << c.summary << "; actual, expected and diff images in " << out.string();
-  }
-  std::cout << name << ": " << c.summary << '\n';
+  knot::test::checkGoldenImage("render", name, actual,
+                               std::string("GoldenGLTest.") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
 }
 
 ViewOptions small(int w, int h) {

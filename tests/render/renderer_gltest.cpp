@@ -67,6 +67,43 @@ TEST(RendererGLTest, LiftViewHasBackgroundCornersRopeColoursAndTheRequestedSize)
   EXPECT_GT(darkBlue, 5);
 }
 
+TEST(RendererGLTest, FixturesAreDrawn) {
+  // A post and a rod (the weaving and untangling fixtures) in a colour nothing else has.
+  Scene s;
+  FixturesNode fx;
+  fx.posts.push_back(Post{Eigen::Vector3d(-0.5, 0, 0), 1.0, 0.08});
+  fx.rods.push_back(Rod{Eigen::Vector3d(0, 0, 0.5), Eigen::Vector3d(1, 0, 0.5), 0.05});
+  Material m;
+  m.color = Color::hex(0x20c020);
+  s.root.add(makeNode("fixtures", fx, m));
+  Camera c;
+  c.azimuthDeg = -90;
+  c.elevationDeg = 10;
+  c = fitToScene(c, s, 160.0 / 120);
+  RenderSettings rs;
+  rs.width = 160;
+  rs.height = 120;
+  auto img = test::sharedRenderer().render(s, c, rs);
+  ASSERT_TRUE(img.ok()) << img.error().message;
+  // Green in the left half (the post stands at x = -0.5) and in the right half (the rod).
+  int left = 0, right = 0;
+  for (int y = 0; y < 120; ++y)
+    for (int x = 0; x < 160; ++x) {
+      const std::uint8_t* p = img->at(x, y);
+      if (p[1] > p[0] + 50 && p[1] > p[2] + 50) ++(x < 60 ? left : right);
+    }
+  EXPECT_GT(left, 40);
+  EXPECT_GT(right, 40);
+  // Hidden, they are not drawn.
+  s.root.children[0].visible = false;
+  auto none = test::sharedRenderer().render(s, c, rs);
+  ASSERT_TRUE(none.ok());
+  int green = 0;
+  for (int y = 0; y < 120; ++y)
+    for (int x = 0; x < 160; ++x) green += none->at(x, y)[1] > none->at(x, y)[0] + 50;
+  EXPECT_EQ(green, 0);
+}
+
 TEST(RendererGLTest, DiagramShowsGapsAtUnderCrossings) {
   ViewOptions o;
   o.width = 640;
