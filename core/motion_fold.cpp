@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <sstream>
 
 #include "core/certificate.hpp"
 #include "core/polyline_geometry.hpp"
@@ -63,15 +64,37 @@ double suggestedRopeRadius(const std::vector<Eigen::Vector3d>& c) {
   return std::min(cap, 0.3 * minD);
 }
 
+Result<double> ropeRadiusFor(const std::vector<Eigen::Vector3d>& c, const FoldOptions& opt,
+                             const std::string& motion) {
+  if (opt.ropeRadius > 0) return opt.ropeRadius;
+  const double r = suggestedRopeRadius(c), size = diameterOf(c);
+  if (r >= kMinRopeRadiusRelative * size) return r;
+  double minD = std::numeric_limits<double>::infinity();
+  std::size_t a = 0, b = 0;
+  for (std::size_t i = 0; i + 1 < c.size(); ++i)
+    for (std::size_t j = i + 2; j + 1 < c.size(); ++j) {
+      const double d = segmentSegmentDistance(c[i], c[i + 1], c[j], c[j + 1]);
+      if (d < minD) minD = d, a = i, b = j;
+    }
+  std::ostringstream os;
+  os.precision(3);
+  os << motion << ": segments " << a << " and " << b << " of the configuration are " << minD / size
+     << " of its size apart: too close for a rope of real thickness (the rope radius would be " << r / size
+     << " of the size, below " << kMinRopeRadiusRelative << ")";
+  return Error::internal(os.str());
+}
+
 Result<Motion> foldSliding(const Lift& target, const FoldOptions& opt) {
   const std::vector<Eigen::Vector3d>& P = target.vertices;
   if (P.size() < 2) return Error::input("fold-sliding: the target chain is empty");
+  auto radius = ropeRadiusFor(P, opt, "fold-sliding");
+  if (!radius) return radius.error();
   auto cum = std::make_shared<std::vector<double>>(cumulativeLengths(P));
   const double L = cum->back();
   Motion m;
   m.kind = MotionKind::FoldSliding;
   m.target = target.code;
-  m.ropeRadius = opt.ropeRadius > 0 ? opt.ropeRadius : suggestedRopeRadius(P);
+  m.ropeRadius = radius.value();
   m.fingerRadius = 0.5 * m.ropeRadius;  // fingertips are thinner than the rope
   m.links = static_cast<int>(P.size()) - 1;
   m.fingersUsed = static_cast<int>(P.size());
@@ -212,7 +235,9 @@ Result<Motion> foldFixed(const Lift& original, int split, const FoldOptions& opt
   Motion m;
   m.kind = MotionKind::FoldFixed;
   m.target = target.code;
-  m.ropeRadius = opt.ropeRadius > 0 ? opt.ropeRadius : suggestedRopeRadius(P);
+  auto radius = ropeRadiusFor(P, opt, "fold-fixed");
+  if (!radius) return radius.error();
+  m.ropeRadius = radius.value();
   m.fingerRadius = 0.5 * m.ropeRadius;  // fingertips are thinner than the rope
   m.linkLengthsFixed = true;
   m.links = static_cast<int>(J.size()) - 1;
@@ -252,13 +277,17 @@ Result<Motion> foldFixed(const Lift& original, int split, const FoldOptions& opt
   return m;
 }
 
-Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt) {
+Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt,
+                                  MotionCheckReport* report) {
   Error last = Error::internal("fold-fixed: no attempt");
   for (int split : {1, 2, 3, 4, 6, 8}) {
     auto m = foldFixed(target, split, opt);
     if (!m) return m.error();
     auto cert = certifyMotion(m.value(), fps);
-    if (cert) return m;
+    if (cert) {
+      if (report) *report = cert.value();
+      return m;
+    }
     last = cert.error();
   }
   return last;

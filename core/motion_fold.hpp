@@ -2,6 +2,8 @@
 // Follow-the-leader folding motions (paper §4): sliding fingers (Theorem 15) and fixed
 // fingers (Theorem 12).
 
+#include <string>
+
 #include "core/diagram.hpp"
 #include "core/motion.hpp"
 #include "core/result.hpp"
@@ -17,6 +19,17 @@ struct FoldOptions {
 // A rope radius the target can carry: a fraction of the smallest distance between
 // non-adjacent links of the chain, capped relative to its size.
 double suggestedRopeRadius(const std::vector<Eigen::Vector3d>& chain);
+
+// The thinnest rope the planners accept, relative to the configuration's diameter: a
+// thinner one is no rope of real thickness, and its certificate (sub-steps of half a rope
+// radius) would need millions of states.
+constexpr double kMinRopeRadiusRelative = 1e-4;
+
+// The rope radius of a motion on `chain`: opt.ropeRadius if set, else
+// suggestedRopeRadius; Error::internal naming the closest non-adjacent segments when that
+// is below kMinRopeRadiusRelative of the chain's diameter. `motion` prefixes the message.
+Result<double> ropeRadiusFor(const std::vector<Eigen::Vector3d>& chain, const FoldOptions& opt,
+                             const std::string& motion);
 
 // Theorem 15: fingers sit fixed in space at the target's vertices; the string is fed
 // follow-the-leader through them from a straight configuration, its end leading. Ends at
@@ -38,7 +51,8 @@ Result<Motion> foldFixed(const Lift& target, int split = 1, const FoldOptions& o
 Result<Lift> cutAcuteCorners(const Lift& lift, double minAngleDeg);
 
 // foldFixed with the smallest split (1, 2, 3, 4, 6, 8) whose motion passes certifyMotion at
-// `fps`; the last certificate error if none does.
-Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt = {});
+// `fps` (its certificate in `report`); the last certificate error if none does.
+Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt = {},
+                                  MotionCheckReport* report = nullptr);
 
 }  // namespace knot::core

@@ -11,40 +11,113 @@
 namespace knot::core {
 
 Result<MotionKind> parseMotionKind(const std::string& name) {
-  for (MotionKind k : {MotionKind::FoldSliding, MotionKind::FoldFixed, MotionKind::Weave, MotionKind::Untangle})
+  for (MotionKind k :
+       {MotionKind::FoldSliding, MotionKind::FoldFixed, MotionKind::Weave, MotionKind::Untangle})
     if (name == motionKindName(k)) return k;
   return Error::input("unknown motion '" + name + "' (fold-sliding, fold-fixed, weave or untangle)");
 }
 
+namespace {
+
+// A target worth spreading before planning: the rope would be thinner than a thousandth
+// of the configuration's size (0.3 × its clearance).
+bool tooTight(const std::vector<Eigen::Vector3d>& chain) {
+  return 0.3 * spreadFigures(chain).clearanceBefore < 1e-3;
+}
+
+}  // namespace
+
 Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double fps) {
   PlannedMotion out;
   out.fps = fps;
-  Result<Motion> motion = Error::internal("no motion");
-  if (kind == MotionKind::FoldSliding || kind == MotionKind::FoldFixed) {
+  const bool fold = kind == MotionKind::FoldSliding || kind == MotionKind::FoldFixed;
+  WeaveResult w;
+  AlignedDiagram aligned;
+  if (fold) {
     auto lift = liftPolygonal(diagram);
     if (!lift) return lift.error();
     out.target = lift.value();
-    if (kind == MotionKind::FoldSliding) {
-      motion = foldSliding(out.target);
-    } else {
-      motion = foldFixedCertified(out.target, fps);
-    }
   } else {
-    const WeaveResult w = weaveBest(diagram.code);
+    w = weaveBest(diagram.code);
     out.weaveRegrasps = w.regrasps();
     if (w.sequences.empty())
-      return Error::input(std::string(motionKindName(kind)) + ": the code has no weaving sequence to drag along a line");
-    auto aligned = alignDiagram(diagram, w);
-    if (!aligned) return aligned.error();
-    out.target = aligned->lift;
-    motion = kind == MotionKind::Weave ? weaveMotion(aligned.value(), w) : untangleMotion(aligned.value(), w);
+      return Error::input(std::string(motionKindName(kind)) +
+                          ": the code has no weaving sequence to drag along a line");
+    auto a = alignDiagram(diagram, w);
+    if (!a) return a.error();
+    aligned = a.value();
+    out.target = aligned.lift;
   }
-  if (!motion) return motion.error();
-  auto cert = certifyMotion(motion.value(), fps);
-  if (!cert) return cert.error();
-  out.motion = motion.value();
-  out.statesChecked = cert->statesChecked;
-  out.minClearance = cert->minClearance;
+  // Spreads the target in place; false if spreading is impossible (it then stays).
+  auto spreadTarget = [&]() {
+    if (fold) {
+      auto s = spreadLift(out.target, {}, &out.spreading);
+      if (!s) return false;
+      out.target = s.value();
+    } else {
+      auto s = spreadAligned(aligned, {}, &out.spreading);
+      if (!s) return false;
+      aligned = s.value();
+      out.target = aligned.lift;
+    }
+    out.spread = true;
+    return true;
+  };
+  // Plans on the current target and certifies.
+  auto planAndCertify = [&]() -> Result<std::pair<Motion, MotionCheckReport>> {
+    Result<Motion> motion = Error::internal("no motion");
+    MotionCheckReport report;
+    switch (kind) {
+      case MotionKind::FoldSliding:
+        motion = foldSliding(out.target);
+        break;
+      case MotionKind::FoldFixed:
+        motion = foldFixedCertified(out.target, fps, {}, &report);
+        break;
+      case MotionKind::Weave:
+        motion = weaveMotion(aligned, w);
+        break;
+      case MotionKind::Untangle:
+        motion = untangleMotion(aligned, w);
+        break;
+    }
+    if (!motion) return motion.error();
+    if (kind != MotionKind::FoldFixed) {  // foldFixedCertified has certified it
+      auto cert = certifyMotion(motion.value(), fps);
+      if (!cert) return cert.error();
+      report = cert.value();
+    }
+    return std::make_pair(motion.value(), report);
+  };
+  // The target as laid out first, unless it is too tight for a rope; then the other.
+  const Lift original = out.target;
+  const AlignedDiagram originalAligned = aligned;
+  const bool spreadFirst = tooTight(original.vertices);
+  if (spreadFirst) spreadTarget();
+  auto planned = planAndCertify();
+  if (!planned) {
+    const std::string first = planned.error().message;
+    bool retry = false;
+    if (spreadFirst) {
+      out.target = original;
+      aligned = originalAligned;
+      out.spread = false;
+      out.spreading = {};
+      retry = true;
+    } else {
+      retry = spreadTarget();
+    }
+    if (retry) {
+      planned = planAndCertify();
+      if (!planned)
+        return Error::internal(first + (spreadFirst ? " (spread); as laid out: " : "; spread: ") +
+                               planned.error().message);
+    }
+  }
+  if (!planned) return planned.error();
+  out.motion = planned->first;
+  out.statesChecked = planned->second.statesChecked;
+  out.minClearance = planned->second.minClearance;
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include "core/diagram.hpp"
 #include "core/json.hpp"
 #include "core/motion.hpp"
+#include "core/motion_spread.hpp"
 #include "core/result.hpp"
 
 namespace knot::core {
@@ -22,10 +23,15 @@ struct PlannedMotion {
   std::size_t statesChecked = 0;
   double minClearance = 0;  // smallest non-adjacent distance over the rope diameter
   int weaveRegrasps = 0;    // m of Algorithm 4 for the code (weave and untangle)
+  bool spread = false;      // the target was spread to make room for the rope (spreadLift)
+  SpreadReport spreading;   // its clearance and sharpest corner before and after
 };
 
 // Plans a motion of `kind` for the certified diagram and certifies it with certifyMotion
-// at `fps`. A failed certificate is Error::internal naming the frame and segments.
+// at `fps`. If that fails, the target (the Theorem 11 lift, or the aligned
+// configuration) is spread (spreadLift) and the motion planned again; a target too tight
+// for a rope of a thousandth of its size is spread first and tried as laid out second. A
+// failed certificate is Error::internal naming the frame and segments (of both tries).
 Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double fps);
 
 // The stable JSON of a certified motion (docs/json.md): fps, target_code, links,

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 
+#include "core/motion_spread.hpp"
 #include "core/polyline_geometry.hpp"
 
 namespace knot::core {
@@ -21,14 +22,7 @@ struct Oriented {
 Oriented orient(const AlignedDiagram& a, const WeaveResult& w) {
   Oriented o;
   o.chain = a.lift.vertices;
-  // The lift may subdivide the diagram: walk both in string order to map vertices (a
-  // crossing at a shared vertex puts two lift vertices over one point).
-  std::vector<std::size_t> toLift(a.diagram.vertices.size(), 0);
-  for (std::size_t i = 0, j = 0; i < a.diagram.vertices.size(); ++i) {
-    while (j + 1 < o.chain.size() && (o.chain[j].head<2>() - a.diagram.vertices[i]).norm() > 1e-9) ++j;
-    toLift[i] = j;
-    if (j + 1 < o.chain.size()) ++j;
-  }
+  const std::vector<std::size_t> toLift = alignedLiftIndices(a);
   std::size_t b = toLift[a.stretchBegin], e = toLift[a.stretchEnd];
   if (w.end == WeaveEnd::Left) {
     std::reverse(o.chain.begin(), o.chain.end());
@@ -91,7 +85,9 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
   Motion m;
   m.kind = MotionKind::Weave;
   m.target = aligned.lift.code;
-  m.ropeRadius = opt.ropeRadius > 0 ? opt.ropeRadius : suggestedRopeRadius(A);
+  auto radius = ropeRadiusFor(A, opt, "weave");
+  if (!radius) return radius.error();
+  m.ropeRadius = radius.value();
   m.fingerRadius = 0.5 * m.ropeRadius;  // fingertips are thinner than the rope
   const double r = m.ropeRadius;
 
@@ -262,7 +258,9 @@ Result<Motion> untangleMotion(const AlignedDiagram& aligned, const WeaveResult& 
   m.kind = MotionKind::Untangle;
   m.target = aligned.lift.code;
   m.finalIsUnknot = true;
-  m.ropeRadius = opt.ropeRadius > 0 ? opt.ropeRadius : suggestedRopeRadius(A);
+  auto radius = ropeRadiusFor(A, opt, "untangle");
+  if (!radius) return radius.error();
+  m.ropeRadius = radius.value();
   m.fingerRadius = 0.5 * m.ropeRadius;  // fingertips are thinner than the rope
   const double r = m.ropeRadius, rf = m.fingerRadius, L = polylineLength(A);
   const Eigen::Vector3d dir = (A[n] - A[sb]).normalized();

@@ -1,36 +1,111 @@
-// The demo knots are folded with sliding fingers, woven and untangled, and each motion
-// passes the motion certificate. (The whole catalog takes minutes with the O(n²)-per-state
-// collision check; see docs/motions.md.)
+// Every catalog knot is folded with sliding fingers, woven and untangled, and each motion
+// passes the motion certificate, or fails as the documented list below (and
+// docs/motions.md) says, for the reason it gives. The layout is the paper's, or the
+// balanced one where the paper's fails (or does not exist), as the table in
+// docs/motions.md is made (tests/scripts/motion_table.py).
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <set>
+#include <sstream>
 
 #include "core/catalog.hpp"
+#include "core/layout_balanced.hpp"
 #include "core/layout_paper.hpp"
 #include "core/motion_plan.hpp"
 
 using namespace knot::core;
 
-TEST(MotionCatalog, SlidingFoldWeaveAndUntangleAreCertified) {
-  int planned = 0, noLayout = 0;
-  for (const char* name : {"overhand", "figure-eight", "8_18", "7_1", "6_2"}) {
-    auto knot = resolveKnot(name);
-    ASSERT_TRUE(knot.ok()) << name;
-    auto d = layoutPaper(knot->code.open);
-    if (!d) {
-      ++noLayout;
-      continue;
-    }
+namespace {
+
+// A knot and motion known not to certify, why, and a phrase the failure must contain.
+struct ExpectedFailure {
+  const char* knot;
+  const char* motion;
+  const char* phrase;
+  const char* reason;
+};
+
+// ALIGN's straightened configuration of these codes squeezes part of the diagram against
+// the drag line (non-adjacent segments 1e-8 … 1e-5 of its size apart); spreading frees
+// only some of it, and what a rope of real thickness then meets is named by the phrase.
+constexpr const char* kSqueezed = "aligned configuration squeezed against the drag line";
+const ExpectedFailure kExpectedFailures[] = {
+    {"5_2", "weave", "too close for a rope", kSqueezed},
+    {"5_2", "untangle", "too close for a rope", kSqueezed},
+    {"7_2", "weave", "too close for a rope", kSqueezed},
+    {"7_2", "untangle", "too close for a rope", kSqueezed},
+    {"7_3", "weave", "too close for a rope", kSqueezed},
+    {"7_3", "untangle", "too close for a rope", kSqueezed},
+    {"7_4", "weave", "too close for a rope", kSqueezed},
+    {"7_4", "untangle", "too close for a rope", kSqueezed},
+    {"7_5", "weave", "too close for a rope", kSqueezed},
+    {"7_5", "untangle", "too close for a rope", kSqueezed},
+    {"7_6", "weave", "too close for a rope", kSqueezed},
+    {"7_6", "untangle", "too close for a rope", kSqueezed},
+    {"8_17", "weave", "too close for a rope", kSqueezed},
+    {"8_17", "untangle", "too close for a rope", kSqueezed},
+    {"8_2", "untangle", "too close for a rope", kSqueezed},
+    {"shoelace", "weave", "passes through finger 0",
+     "the arm holding the leading end (finger 0) meets the string laid before it early in the warp feed; "
+     "spread, a loop finger meets it at the end of the drag"},
+};
+
+const ExpectedFailure* expectedFailure(const std::string& knot, const std::string& motion) {
+  for (const ExpectedFailure& e : kExpectedFailures)
+    if (knot == e.knot && motion == e.motion) return &e;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST(MotionCatalog, EveryKnotFoldedWovenAndUntangledIsCertifiedOrAnExpectedFailure) {
+  std::set<std::string> failedAsExpected;
+  int certified = 0;
+  for (const CatalogEntry& entry : builtinCatalog()) {
+    auto knot = resolveKnot(entry.name);
+    ASSERT_TRUE(knot.ok()) << entry.name;
+    auto paper = layoutPaper(knot->code.open);
+    auto balanced = layoutBalanced(knot->code.open);
+    ASSERT_TRUE(paper.ok() || balanced.ok()) << entry.name << ": no layout";
     for (MotionKind kind : {MotionKind::FoldSliding, MotionKind::Weave, MotionKind::Untangle}) {
-      auto p = planMotion(kind, d.value(), 24);
-      if (!p && p.error().message.find("no weaving sequence") != std::string::npos) continue;
-      ASSERT_TRUE(p.ok()) << name << " " << motionKindName(kind) << ": " << p.error().message;
-      EXPECT_GT(p->statesChecked, 0u);
-      // The certificate passed, so the least clearance seen is at least a rope diameter.
-      EXPECT_GE(p->minClearance, 1.0 - 1e-9) << name << " " << motionKindName(kind);
-      ++planned;
+      const std::string motion = motionKindName(kind);
+      std::string errors;
+      bool ok = false;
+      for (const Result<Diagram>* d : {&paper, &balanced}) {
+        if (!d->ok()) continue;
+        auto p = planMotion(kind, d->value(), 30);
+        if (!p) {
+          errors += (errors.empty() ? "" : " | ") + d->value().method + ": " + p.error().message;
+          continue;
+        }
+        EXPECT_GT(p->statesChecked, 0u);
+        // The certificate passed, so the least clearance seen is at least a rope diameter.
+        EXPECT_GE(p->minClearance, 1.0 - 1e-9) << entry.name << " " << motion;
+        EXPECT_EQ(p->motion.kind, kind);
+        ok = true;
+        break;
+      }
+      const ExpectedFailure* expected = expectedFailure(entry.name, motion);
+      if (ok) {
+        ++certified;
+        EXPECT_EQ(expected, nullptr)
+            << entry.name << " " << motion
+            << " now certifies: take it off the expected failures (and docs/motions.md)";
+        continue;
+      }
+      ASSERT_NE(expected, nullptr) << entry.name << " " << motion << " fails unexpectedly: " << errors;
+      EXPECT_NE(errors.find(expected->phrase), std::string::npos)
+          << entry.name << " " << motion << " fails otherwise than listed (" << expected->reason
+          << "): " << errors;
+      failedAsExpected.insert(entry.name + std::string(" ") + motion);
     }
   }
-  EXPECT_GE(planned, 15);
-  std::cout << "certified " << planned << " motions; " << noLayout << " demo knots without a paper layout\n";
+  // Every listed failure was met (a knot leaving the catalog must leave the list too).
+  for (const ExpectedFailure& e : kExpectedFailures)
+    EXPECT_TRUE(failedAsExpected.count(e.knot + std::string(" ") + e.motion)) << e.knot << " " << e.motion;
+  const int total = 3 * static_cast<int>(builtinCatalog().size());
+  EXPECT_EQ(certified + static_cast<int>(failedAsExpected.size()), total);
+  std::cout << "certified " << certified << " of " << total << " motions; " << failedAsExpected.size()
+            << " expected failures\n";
 }

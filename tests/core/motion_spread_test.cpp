@@ -1,0 +1,87 @@
+#include "core/motion_spread.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/catalog.hpp"
+#include "core/certificate.hpp"
+#include "core/layout_paper.hpp"
+#include "core/lift.hpp"
+#include "core/weaving.hpp"
+
+using namespace knot::core;
+
+namespace {
+
+Diagram paperDiagram(const char* name) {
+  auto knot = resolveKnot(name);
+  EXPECT_TRUE(knot.ok());
+  auto d = layoutPaper(knot->code.open);
+  EXPECT_TRUE(d.ok()) << (d.ok() ? "" : d.error().message);
+  return d.value();
+}
+
+// The chain's projection certifies as a diagram of the code and the chain as its lift.
+void expectCertified(const Lift& l) {
+  std::vector<Eigen::Vector2d> xy;
+  for (const auto& p : l.vertices) xy.emplace_back(p.x(), p.y());
+  auto d = certifyDiagram(l.code, xy, "check");
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  EXPECT_TRUE(certifyLift(d.value(), l.vertices, "check").ok());
+}
+
+}  // namespace
+
+TEST(MotionSpread, OpensTheSharpCornerOfALift) {
+  // 7_4's Theorem 11 lift on the paper layout has a corner the sliding fold cannot pass.
+  auto lift = liftPolygonal(paperDiagram("7_4"));
+  ASSERT_TRUE(lift.ok());
+  const SpreadReport before = spreadFigures(lift->vertices);
+  EXPECT_LT(before.cornerBefore, 29.0);
+  SpreadReport r;
+  auto s = spreadLift(lift.value(), {}, &r);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  EXPECT_EQ(r.cornerBefore, before.cornerBefore);
+  EXPECT_GT(r.cornerAfter, r.cornerBefore);
+  EXPECT_GT(r.moves, 0);
+  EXPECT_EQ(s->vertices.size(), lift->vertices.size());
+  EXPECT_EQ(s->code.toString(), lift->code.toString());
+  expectCertified(s.value());
+}
+
+TEST(MotionSpread, WidensASqueezedAlignedConfigurationAndKeepsItsStretch) {
+  // 8_2's aligned configuration (paper layout) has non-adjacent segments 1.5e-4 of its
+  // size apart.
+  const Diagram d = paperDiagram("8_2");
+  const WeaveResult w = weaveBest(d.code);
+  auto a = alignDiagram(d, w);
+  ASSERT_TRUE(a.ok()) << a.error().message;
+  SpreadReport r;
+  auto s = spreadAligned(a.value(), {}, &r);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  EXPECT_LT(r.clearanceBefore, 2e-4);
+  EXPECT_GT(r.clearanceAfter, 5 * r.clearanceBefore);
+  expectCertified(s->lift);
+  // The straight stretch is where it was: its weft crossings stay on the drag line.
+  const auto toLift = alignedLiftIndices(a.value());
+  ASSERT_EQ(s->stretchBegin, toLift[a->stretchBegin]);
+  ASSERT_EQ(s->stretchEnd, toLift[a->stretchEnd]);
+  for (std::size_t v = s->stretchBegin; v <= s->stretchEnd; ++v)
+    EXPECT_EQ(s->lift.vertices[v], a->lift.vertices[v]);
+  // The diagram is the spread lift's projection.
+  ASSERT_EQ(s->diagram.vertices.size(), s->lift.vertices.size());
+  for (std::size_t i = 0; i < s->lift.vertices.size(); ++i)
+    EXPECT_EQ(s->diagram.vertices[i], s->lift.vertices[i].head<2>());
+}
+
+TEST(MotionSpread, LeavesARoomyConfigurationAlone) {
+  auto lift = liftPolygonal(paperDiagram("overhand"));
+  ASSERT_TRUE(lift.ok());
+  SpreadOptions o;
+  o.targetClearance = 0.01;  // the overhand's lift has 0.037
+  o.minCornerDeg = 10;
+  SpreadReport r;
+  auto s = spreadLift(lift.value(), o, &r);
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(r.moves, 0);
+  EXPECT_EQ(s->vertices, lift->vertices);
+}
