@@ -27,7 +27,7 @@ struct ExpectedFailure {
 };
 
 // ALIGN's straightened configuration of these codes squeezes part of the diagram against
-// the drag line (non-adjacent segments 1e-8 … 1e-5 of its size apart); spreading frees
+// the drag line (non-adjacent segments 2e-9 … 7e-5 of its size apart); spreading frees
 // only some of it, and what a rope of real thickness then meets is named by the phrase.
 constexpr const char* kSqueezed = "aligned configuration squeezed against the drag line";
 const ExpectedFailure kExpectedFailures[] = {
@@ -45,10 +45,6 @@ const ExpectedFailure kExpectedFailures[] = {
     {"7_6", "untangle", "too close for a rope", kSqueezed},
     {"8_17", "weave", "too close for a rope", kSqueezed},
     {"8_17", "untangle", "too close for a rope", kSqueezed},
-    {"8_2", "untangle", "too close for a rope", kSqueezed},
-    {"shoelace", "weave", "passes through finger 0",
-     "the arm holding the leading end (finger 0) meets the string laid before it early in the warp feed; "
-     "spread, a loop finger meets it at the end of the drag"},
 };
 
 const ExpectedFailure* expectedFailure(const std::string& knot, const std::string& motion) {
