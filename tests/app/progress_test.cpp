@@ -26,14 +26,15 @@ TEST(Progress, ParsesModes) {
 
 TEST(Progress, AutoIsQuietWhenNotATerminal) {
   std::ostringstream out;
-  Progress p(ProgressMode::Auto, out, 3, "a.mp4", FakeClock().fn(), 0);
+  FakeClock clock;  // outlives the Progress objects, whose clock points into it
+  Progress p(ProgressMode::Auto, out, 3, "a.mp4", clock.fn(), 0);
   EXPECT_EQ(p.mode(), ProgressMode::None);
   p.frameDone(0);
   p.frameDone(1);
   p.finished({"a.mp4"});
   EXPECT_EQ(out.str(), "");
   std::ostringstream tty;
-  Progress q(ProgressMode::Auto, tty, 3, "a.mp4", FakeClock().fn(), 1);
+  Progress q(ProgressMode::Auto, tty, 3, "a.mp4", clock.fn(), 1);
   EXPECT_EQ(q.mode(), ProgressMode::Bar);
 }
 
@@ -77,7 +78,8 @@ TEST(Progress, JsonLines) {
 
 TEST(Progress, StoppedSaysWhy) {
   std::ostringstream out;
-  Progress p(ProgressMode::Json, out, 5, "x.gif", FakeClock().fn());
+  FakeClock clock;  // a temporary's clock would dangle: frameDone reads it
+  Progress p(ProgressMode::Json, out, 5, "x.gif", clock.fn());
   p.frameDone(0);
   p.stopped("interrupted");
   EXPECT_NE(out.str().find("{\"event\":\"stopped\",\"output\":\"x.gif\",\"done\":1,\"total\":5,\"reason\":\"interrupted\"}"),
