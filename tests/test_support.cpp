@@ -47,6 +47,14 @@ std::vector<std::map<std::string, std::string>> sharedKnotTable() {
   return rows;
 }
 
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+std::string frameName(int n) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%04d.png", n);
+  return buf;
+}
+
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream ss;

@@ -24,6 +24,12 @@ struct RunResult {
 // `env` holds NAME=value words set for the run only (empty: the test's own environment).
 RunResult runKnotbench(const std::string& args, const std::string& stdinText = {}, const std::string& env = {});
 
+// `s` in single quotes, for an argument string of runKnotbench (paths here have no quotes).
+std::string quoted(const std::string& s);
+
+// The name of frame n of a "%04d.png" sequence: 0007.png.
+std::string frameName(int n);
+
 // The bytes of a file ("" if it cannot be read).
 std::string readFile(const std::string& path);
 

@@ -24,7 +24,9 @@ namespace knot::app {
 namespace {
 
 namespace fs = std::filesystem;
+using knot::test::frameName;
 using knot::test::listDir;
+using knot::test::quoted;
 using knot::test::readFile;
 using knot::test::runKnotbench;
 
@@ -35,12 +37,10 @@ const char* kAnim =
     "animate double-coin --layout paper --motion orbit --duration 0.4 --fps 30 --size 160x120 "
     "--caption '0.1:The double coin' --progress=none";
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
-
 // Runs the animation into `dir` with extra arguments; returns the run's result.
 knot::test::RunResult animate(const std::string& dir, const std::string& extra) {
   fs::create_directories(dir + "/frames");
-  return runKnotbench(std::string(kAnim) + " " + extra + " -o " + q(dir + "/frames/%04d.png"));
+  return runKnotbench(std::string(kAnim) + " " + extra + " -o " + quoted(dir + "/frames/%04d.png"));
 }
 
 // The whole animation to PNG frames, MP4 and GIF, rendered once for the suite.
@@ -48,19 +48,13 @@ class AnimateCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     whole_ = knot::test::tempDir("animate-whole");
-    result_ = animate(whole_, "-o " + q(whole_ + "/orbit.mp4") + " -o " + q(whole_ + "/orbit.gif"));
+    result_ = animate(whole_, "-o " + quoted(whole_ + "/orbit.mp4") + " -o " + quoted(whole_ + "/orbit.gif"));
   }
   static std::string whole_;
   static knot::test::RunResult result_;
 };
 std::string AnimateCli::whole_;
 knot::test::RunResult AnimateCli::result_;
-
-std::string frameName(int n) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%04d.png", n);
-  return buf;
-}
 
 TEST_F(AnimateCli, OrbitToPngMp4AndGif) {
   ASSERT_EQ(result_.exitCode, 0) << result_.err;
@@ -166,7 +160,7 @@ TEST_F(AnimateCli, GoldenKeyframes) {
 TEST_F(AnimateCli, TwoRendersGiveIdenticalFrames) {
   ASSERT_EQ(result_.exitCode, 0) << result_.err;
   const std::string again = knot::test::tempDir("animate-again");
-  auto r = animate(again, "-o " + q(again + "/orbit.mp4") + " -o " + q(again + "/orbit.gif"));
+  auto r = animate(again, "-o " + quoted(again + "/orbit.mp4") + " -o " + quoted(again + "/orbit.gif"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   for (int n = 0; n < kFrames; ++n)
     EXPECT_EQ(readFile(again + "/frames/" + frameName(n)), readFile(whole_ + "/frames/" + frameName(n))) << n;
@@ -181,12 +175,12 @@ TEST_F(AnimateCli, TwoRendersGiveIdenticalFrames) {
 TEST_F(AnimateCli, EncodesDoNotDependOnHeapContents) {
   ASSERT_EQ(result_.exitCode, 0) << result_.err;
   const std::string dir = knot::test::tempDir("animate-perturb");
-  const std::string frames = q(whole_ + "/frames/%04d.png");
+  const std::string frames = quoted(whole_ + "/frames/%04d.png");
   for (const char* ext : {"mp4", "webm", "gif"}) {
     std::string first;
     for (int byte : {0, 17, 170}) {
       const std::string out = dir + "/p" + std::to_string(byte) + "." + ext;
-      auto r = runKnotbench("encode " + frames + " -o " + q(out) + " --fps 30", {},
+      auto r = runKnotbench("encode " + frames + " -o " + quoted(out) + " --fps 30", {},
                             "MALLOC_PERTURB_=" + std::to_string(byte));
       ASSERT_EQ(r.exitCode, 0) << r.err;
       const std::string bytes = readFile(out);
@@ -202,8 +196,8 @@ TEST_F(AnimateCli, EncodesDoNotDependOnHeapContents) {
 TEST_F(AnimateCli, TwoHalvesEqualTheWhole) {
   ASSERT_EQ(result_.exitCode, 0) << result_.err;
   const std::string parts = knot::test::tempDir("animate-parts");
-  auto a = animate(parts, "--frames 0-5 -o " + q(parts + "/part-0000.mp4"));
-  auto b = animate(parts, "--frames 6-11 -o " + q(parts + "/part-0006.mp4"));
+  auto a = animate(parts, "--frames 0-5 -o " + quoted(parts + "/part-0000.mp4"));
+  auto b = animate(parts, "--frames 6-11 -o " + quoted(parts + "/part-0006.mp4"));
   ASSERT_EQ(a.exitCode, 0) << a.err;
   ASSERT_EQ(b.exitCode, 0) << b.err;
   EXPECT_EQ(a.out, "wrote " + parts + "/part-0000.mp4 (6 frames, 160x120, 30 fps)\nwrote " + parts +
@@ -212,13 +206,13 @@ TEST_F(AnimateCli, TwoHalvesEqualTheWhole) {
   for (int n = 0; n < kFrames; ++n)
     EXPECT_EQ(readFile(parts + "/frames/" + frameName(n)), readFile(whole_ + "/frames/" + frameName(n))) << n;
   // PNG parts encoded once give exactly the whole MP4.
-  auto enc = runKnotbench("encode " + q(parts + "/frames/%04d.png") + " -o " + q(parts + "/encoded.mp4") + " --fps 30");
+  auto enc = runKnotbench("encode " + quoted(parts + "/frames/%04d.png") + " -o " + quoted(parts + "/encoded.mp4") + " --fps 30");
   ASSERT_EQ(enc.exitCode, 0) << enc.err;
   EXPECT_EQ(enc.out, "wrote " + parts + "/encoded.mp4 (12 frames, 30 fps)\n");
   EXPECT_TRUE(readFile(parts + "/encoded.mp4") == readFile(whole_ + "/orbit.mp4")) << "encoded MP4 differs";
   // MP4 parts joined without re-encoding: every frame, in order.
-  auto join = runKnotbench("join " + q(parts + "/part-0000.mp4") + " " + q(parts + "/part-0006.mp4") + " -o " +
-                           q(parts + "/joined.mp4"));
+  auto join = runKnotbench("join " + quoted(parts + "/part-0000.mp4") + " " + quoted(parts + "/part-0006.mp4") + " -o " +
+                           quoted(parts + "/joined.mp4"));
   ASSERT_EQ(join.exitCode, 0) << join.err;
   EXPECT_EQ(join.out, "wrote " + parts + "/joined.mp4 (12 frames from 2 parts)\n");
   auto probe = render::probeVideo(parts + "/joined.mp4");
@@ -240,7 +234,7 @@ TEST(AnimateCliKeys, KeysWithoutADistanceAreFitted) {
   const std::string dir = knot::test::tempDir("animate-keys");
   fs::create_directories(dir + "/f");
   auto r = runKnotbench("animate overhand --layout paper --motion keys --key 0:-60:30 --key 0.2:30:60 --size 64x48 "
-                        "--progress=none -o " + q(dir + "/f/%04d.png"));
+                        "--progress=none -o " + quoted(dir + "/f/%04d.png"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(r.out, "wrote " + dir + "/f/0000.png .. " + dir + "/f/0005.png (6 frames, 64x48, 30 fps)\n");
   EXPECT_NE(readFile(dir + "/f/0000.png"), readFile(dir + "/f/0005.png"));
@@ -248,18 +242,18 @@ TEST(AnimateCliKeys, KeysWithoutADistanceAreFitted) {
 
 TEST(AnimateCliErrors, UsageAndInputErrorsExitTwo) {
   const std::string dir = knot::test::tempDir("animate-errors");
-  auto odd = runKnotbench("animate double-coin --layout paper --size 161x120 --frames 2 -o " + q(dir + "/x.mp4"));
+  auto odd = runKnotbench("animate double-coin --layout paper --size 161x120 --frames 2 -o " + quoted(dir + "/x.mp4"));
   EXPECT_EQ(odd.exitCode, 2);
   EXPECT_EQ(odd.err,
             "knotbench: error: MP4 (H.264 yuv420p) needs an even width and height, and 161x120 is not; use e.g. "
             "--size 160x120\n");
-  auto range = runKnotbench("animate double-coin --layout paper --frames 100-199 -o " + q(dir + "/x.mp4"));
+  auto range = runKnotbench("animate double-coin --layout paper --frames 100-199 -o " + quoted(dir + "/x.mp4"));
   EXPECT_EQ(range.exitCode, 2);
   EXPECT_NE(range.err.find("outside the animation's frames 0-119"), std::string::npos) << range.err;
-  auto motion = runKnotbench("animate double-coin --layout paper --motion orbitt -o " + q(dir + "/x.mp4"));
+  auto motion = runKnotbench("animate double-coin --layout paper --motion orbitt -o " + quoted(dir + "/x.mp4"));
   EXPECT_EQ(motion.exitCode, 2);
   EXPECT_NE(motion.err.find("unknown motion 'orbitt' (did you mean 'orbit'?)"), std::string::npos) << motion.err;
-  auto format = runKnotbench("animate double-coin --layout paper -o " + q(dir + "/x.avi"));
+  auto format = runKnotbench("animate double-coin --layout paper -o " + quoted(dir + "/x.avi"));
   EXPECT_EQ(format.exitCode, 2);
   auto none = runKnotbench("animate double-coin");
   EXPECT_EQ(none.exitCode, 2);
@@ -269,7 +263,7 @@ TEST(AnimateCliErrors, UsageAndInputErrorsExitTwo) {
 TEST(AnimateCliErrors, JsonProgressLines) {
   const std::string dir = knot::test::tempDir("animate-json");
   auto r = runKnotbench("animate double-coin --layout paper --size 64x48 --frames 3 --progress=json -o " +
-                        q(dir + "/x.gif"));
+                        quoted(dir + "/x.gif"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   std::vector<std::string> lines;
   std::size_t start = 0;
@@ -293,7 +287,7 @@ TEST(AnimateCliErrors, CtrlCStopsCleanlyAndLeavesNoVideo) {
   // A long render in the background, interrupted after it has started writing.
   const std::string cmd = "'" + std::string(KNOT_BINARY) +
                           "' animate double-coin --layout paper --size 160x120 --frames 3000 --progress=json -o " +
-                          q(dir + "/long.mp4") + " >" + base + "/sigint.out 2>" + dir +
+                          quoted(dir + "/long.mp4") + " >" + base + "/sigint.out 2>" + dir +
                           "/../sigint.err & pid=$!; "
                           "for i in $(seq 100); do grep -q '\"frame\"' " + dir +
                           "/../sigint.err 2>/dev/null && break; sleep 0.1; done; "
@@ -322,7 +316,7 @@ TEST_F(AnimateCli, ScriptAnimateMatchesTheCli) {
                                       "size 160x120\n"
                                       "keyframe 0.1 \"The double coin\"\n"
                                       "animate orbit \"f/%04d.png\" \"part.gif\" duration=0.4 frames=3-5\n";
-  auto r = runKnotbench("run " + q(dir + "/orbit.kb") + " --out " + q(dir));
+  auto r = runKnotbench("run " + quoted(dir + "/orbit.kb") + " --out " + quoted(dir));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(listDir(dir + "/f"), (std::vector<std::string>{"0003.png", "0004.png", "0005.png"}));
   for (int n = 3; n <= 5; ++n)
@@ -332,7 +326,7 @@ TEST_F(AnimateCli, ScriptAnimateMatchesTheCli) {
   EXPECT_EQ(gif->frames, 3);
   // An error in the script leaves no output.
   std::ofstream(dir + "/bad.kb") << "knot double-coin\nlayout paper\nanimate orbit \"bad.mp4\" frames=100-199\n";
-  auto bad = runKnotbench("run " + q(dir + "/bad.kb") + " --out " + q(dir));
+  auto bad = runKnotbench("run " + quoted(dir + "/bad.kb") + " --out " + quoted(dir));
   EXPECT_EQ(bad.exitCode, 2);
   EXPECT_NE(bad.err.find("bad.kb:3:1: error: frame range 100-199 is outside the animation's frames 0-119"),
             std::string::npos)

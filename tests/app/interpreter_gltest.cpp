@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "app/golden.hpp"
@@ -185,6 +187,55 @@ TEST(ScriptRenderGL, ReplRerendersThePreviewAfterSceneChanges) {
   auto img = knot::render::readPng(dir + "/p.png");
   ASSERT_TRUE(img.ok());
   EXPECT_EQ(img->width, 64);
+}
+
+// Pixels of `a` and `b` (same size) whose colours differ.
+std::size_t differingPixels(const knot::render::Image& a, const knot::render::Image& b) {
+  std::size_t n = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      n += std::memcmp(a.at(x, y), b.at(x, y), 3) != 0;
+  return n;
+}
+
+// Pixels that are not the white background.
+std::size_t inkPixels(const knot::render::Image& a) {
+  std::size_t n = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) n += a.at(x, y)[0] < 250 || a.at(x, y)[1] < 250 || a.at(x, y)[2] < 250;
+  return n;
+}
+
+TEST(ScriptRenderGL, ShowAndHideChangeWhatIsDrawn) {
+  std::string dir = knot::test::tempDir("showhide");
+  std::string s = script(dir, "s.kb",
+                         "layout paper\nknot overhand\nsize 240x180\nstyle background=white\n"
+                         "view diagram\nrender \"d.png\"\nhide labels\nrender \"d-nolabels.png\"\n"
+                         "show labels cells\nrender \"d-cells.png\"\nhide diagram\nrender \"d-none.png\"\n"
+                         "view lift\nrender \"l.png\"\nhide grid\nrender \"l-nogrid.png\"\n"
+                         "show axes\nrender \"l-axes.png\"\nhide axes rope fingers\nrender \"l-none.png\"\n"
+                         "show rope fingers diagram\nview top\nrender \"t.png\"\nhide diagram\nrender \"t-nodiagram.png\"\n");
+  auto r = runKnotbench("run '" + s + "' --out '" + dir + "/out'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::map<std::string, knot::render::Image> img;
+  for (const char* n : {"d", "d-nolabels", "d-cells", "d-none", "l", "l-nogrid", "l-axes", "l-none", "t", "t-nodiagram"}) {
+    auto i = knot::render::readPng(dir + "/out/" + n + ".png");
+    ASSERT_TRUE(i.ok()) << n;
+    img[n] = std::move(i).value();
+  }
+  // Crossing numbers and cell letters are drawn or not; the strokes stay.
+  EXPECT_GT(differingPixels(img["d"], img["d-nolabels"]), 50u);
+  EXPECT_GT(differingPixels(img["d"], img["d-cells"]), 50u);
+  EXPECT_GT(inkPixels(img["d-nolabels"]), 1000u);
+  // Hiding the diagram leaves the background only.
+  EXPECT_EQ(inkPixels(img["d-none"]), 0u);
+  // The ground grid and the axes.
+  EXPECT_GT(differingPixels(img["l"], img["l-nogrid"]), 100u);
+  EXPECT_GT(differingPixels(img["l-nogrid"], img["l-axes"]), 50u);
+  // Without rope, fingers, grid, axes (and the diagram, hidden above) there is nothing to see.
+  EXPECT_EQ(inkPixels(img["l-none"]), 0u);
+  // The top view draws the diagram beneath the lift.
+  EXPECT_GT(differingPixels(img["t"], img["t-nodiagram"]), 100u);
 }
 
 }  // namespace

@@ -28,6 +28,13 @@ struct Session {
     return o;
   }
   std::vector<std::string> operator()(const std::string& text) { return knot::test::runText(ev, text); }
+  // What the script printed, line by line.
+  std::vector<std::string> lines() const {
+    std::istringstream in(out.str());
+    std::vector<std::string> l;
+    for (std::string line; std::getline(in, line);) l.push_back(line);
+    return l;
+  }
 };
 
 TEST(Interpreter, PrintsTheAnalysisOfThePapersDoubleCoin) {
@@ -35,12 +42,9 @@ TEST(Interpreter, PrintsTheAnalysisOfThePapersDoubleCoin) {
   auto errs = run("layout paper\nknot double-coin-paper\nprint name code crossings units\nprint layout segments "
                   "exterior\nprint bounds\nprint certified\n");
   ASSERT_TRUE(errs.empty()) << errs[0];
-  std::istringstream lines(run.out.str());
-  std::string l1, l2, l3, l4;
-  std::getline(lines, l1);
-  std::getline(lines, l2);
-  std::getline(lines, l3);
-  std::getline(lines, l4);
+  const std::vector<std::string> l = run.lines();
+  ASSERT_EQ(l.size(), 4u);
+  const std::string &l1 = l[0], &l2 = l[1], &l3 = l[2], &l4 = l[3];
   EXPECT_EQ(l1, "double-coin-paper 1+ 2- 3+ 4- 5+ 6- 2+ 7- 4+ 8- 6+ 1- 7+ 3- 8+ 5- 8 1");
   // Algorithm 1 finds the exterior crossings {1, 4, 5, 6, 7} (paper §3.2).
   EXPECT_EQ(l2.substr(0, 6), "paper ");
@@ -114,6 +118,85 @@ TEST(Interpreter, ExportFormatErrors) {
   Session r2;
   EXPECT_EQ(r2("export svg \"x.glb\"\n"),
             (std::vector<std::string>{"t.kb:1:12: error: the file name 'x.glb' does not end in .svg"}));
+}
+
+TEST(Interpreter, KnotsFromDtCodesAndCutPoints) {
+  Session run;
+  // The trefoil's DT code, with and without brackets; the closure is the signed code.
+  auto errs = run("knot dt \"4 6 2\"\nprint name code closed crossings\nknot dt \"[4, 6, 2]\" cut=1\nprint code\n"
+                  "knot 4_1\nprint code\nknot 4_1 cut=3\nprint code closed\n");
+  ASSERT_TRUE(errs.empty()) << errs[0];
+  const std::vector<std::string> l = run.lines();
+  ASSERT_EQ(l.size(), 4u);
+  EXPECT_EQ(l[0], "(code) 1+ 2- 3+ 1- 2+ 3- 1 -2 3 -1 2 -3 3");
+  // Cut after the first pass: the string starts at the closed code's second pass, an under.
+  EXPECT_EQ(l[1], "1- 2+ 3- 1+ 2- 3+");
+  // 4_1 is 1+ 2- 3+ 1- 4+ 3- 2+ 4- closed; cut 3 starts at its fourth pass (1-), relabelled
+  // in order of first appearance.
+  EXPECT_EQ(l[2], "1+ 2- 3+ 1- 4+ 3- 2+ 4-");
+  EXPECT_EQ(l[3], "1- 2+ 3- 4+ 2- 1+ 4- 3+ -1 2 -3 4 -2 1 -4 3");
+}
+
+TEST(Interpreter, BadDtCodesAndCutPointsArePlacedErrors) {
+  Session a;
+  EXPECT_EQ(a("knot 4_1 cut=99\n"), (std::vector<std::string>{"t.kb:1:14: error: cut point 99 is out of range 0..7"}));
+  EXPECT_EQ(a.ev.exitCode(), 2);
+  Session b;
+  // The column is that of the bad entry inside the quoted code.
+  EXPECT_EQ(b("knot dt \"4 6 3\"\n"),
+            (std::vector<std::string>{"t.kb:1:14: error: DT entry 3 is odd: DT codes list even numbers"}));
+  Session c;
+  EXPECT_EQ(c("knot dt \"4 6\"\n"),
+            (std::vector<std::string>{
+                "t.kb:1:12: error: DT entry 6 exceeds 2n = 4: not a permutation of the even numbers 2..4"}));
+}
+
+// Counts of an OBJ file's "v " and "f " lines.
+std::pair<int, int> objCounts(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  int v = 0, f = 0;
+  while (std::getline(in, line)) {
+    v += line.rfind("v ", 0) == 0;
+    f += line.rfind("f ", 0) == 0;
+  }
+  return {v, f};
+}
+
+// The "element vertex N" and "element face N" counts of a PLY header.
+std::pair<long, long> plyCounts(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  long v = -1, f = -1;
+  while (std::getline(in, line) && line != "end_header") {
+    std::istringstream w(line);
+    std::string element, kind;
+    long n = 0;
+    if (w >> element >> kind >> n && element == "element") (kind == "vertex" ? v : f) = n;
+  }
+  return {v, f};
+}
+
+TEST(Interpreter, ShowAndHideChooseWhatMeshExportsHold) {
+  Session run;
+  auto errs = run("layout paper\nknot overhand\nexport obj \"all.obj\"\nexport ply \"all.ply\"\nhide fingers\n"
+                  "export obj \"rope.obj\"\nexport ply \"rope.ply\"\nshow fingers\nhide rope\nexport obj \"fingers.obj\"\n");
+  ASSERT_TRUE(errs.empty()) << errs[0];
+  const auto all = objCounts(run.dir + "/all.obj"), rope = objCounts(run.dir + "/rope.obj"),
+             fingers = objCounts(run.dir + "/fingers.obj");
+  EXPECT_GT(rope.first, 100);
+  EXPECT_GT(fingers.first, 100);
+  // The rope and the six finger markers (Corollary 1: 2k = 6 grasp points), nothing else.
+  EXPECT_EQ(all.first, rope.first + fingers.first);
+  EXPECT_EQ(all.second, rope.second + fingers.second);
+  // PLY holds the same triangles as OBJ (its vertices are not shared across seams).
+  EXPECT_EQ(plyCounts(run.dir + "/all.ply").second, all.second);
+  EXPECT_EQ(plyCounts(run.dir + "/rope.ply").second, rope.second);
+  EXPECT_GE(plyCounts(run.dir + "/rope.ply").first, rope.first);
+  // A scene with nothing to export is an error, not an empty file.
+  errs = run("hide fingers\nexport obj \"none.obj\"\n");
+  ASSERT_EQ(errs.size(), 1u);
+  EXPECT_FALSE(std::filesystem::exists(run.dir + "/none.obj"));
 }
 
 }  // namespace

@@ -15,7 +15,9 @@ namespace knot::app {
 namespace {
 
 namespace fs = std::filesystem;
+using knot::test::frameName;
 using knot::test::listDir;
+using knot::test::quoted;
 using knot::test::readFile;
 using knot::test::runKnotbench;
 
@@ -23,24 +25,16 @@ constexpr int kFrames = 24;  // 0.8 s at 30 fps
 const char* kTie =
     "animate overhand --layout paper --motion fold-sliding --duration 0.8 --size 160x120 --progress=none";
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
-
-std::string frameName(int n) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%04d.png", n);
-  return buf;
-}
-
 knot::test::RunResult tie(const std::string& dir, const std::string& extra) {
   fs::create_directories(dir + "/frames");
-  return runKnotbench(std::string(kTie) + " " + extra + " -o " + q(dir + "/frames/%04d.png"));
+  return runKnotbench(std::string(kTie) + " " + extra + " -o " + quoted(dir + "/frames/%04d.png"));
 }
 
 class TyingCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     whole_ = knot::test::tempDir("tying-whole");
-    result_ = tie(whole_, "-o " + q(whole_ + "/tie.mp4"));
+    result_ = tie(whole_, "-o " + quoted(whole_ + "/tie.mp4"));
   }
   static std::string whole_;
   static knot::test::RunResult result_;
@@ -90,7 +84,7 @@ TEST_F(TyingCli, TwoHalvesEqualTheWhole) {
   fs::create_directories(parts + "/frames");
   for (const char* range : {"0-11", "12-23"}) {
     auto r = runKnotbench(std::string(kTie) + " --frames " + range + " -o " +
-                          q(parts + "/frames/%04d.png"));
+                          quoted(parts + "/frames/%04d.png"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
   }
   for (int n = 0; n < kFrames; ++n)
@@ -105,7 +99,7 @@ TEST_F(TyingCli, ScriptAnimateMatchesTheCli) {
                                     "layout paper\n"
                                     "size 160x120\n"
                                     "animate fold-sliding \"f/%04d.png\" duration=0.8 frames=20-23\n";
-  auto r = runKnotbench("run " + q(dir + "/tie.kb") + " --out " + q(dir));
+  auto r = runKnotbench("run " + quoted(dir + "/tie.kb") + " --out " + quoted(dir));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("fold-sliding: certified ("), std::string::npos) << r.out;
   EXPECT_EQ(listDir(dir + "/f"), (std::vector<std::string>{"0020.png", "0021.png", "0022.png", "0023.png"}));
@@ -129,7 +123,7 @@ TEST_P(TyingMotionGoldens, Keyframes) {
   fs::create_directories(dir + "/f");
   const std::string cmd = std::string("animate ") + c.knot + " --layout paper --motion " + c.motion +
                           " --duration 0.4 --size 160x120 --progress=none";
-  auto r = runKnotbench(cmd + " -o " + q(dir + "/f/%04d.png"));
+  auto r = runKnotbench(cmd + " -o " + quoted(dir + "/f/%04d.png"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find(std::string(c.motion) + ": certified ("), std::string::npos) << r.out;
   EXPECT_EQ(listDir(dir + "/f").size(), 12u);
@@ -155,7 +149,7 @@ TEST(TyingCliJson, TheCertifiedMotionAsJson) {
   const std::string dir = knot::test::tempDir("tying-json");
   fs::create_directories(dir + "/f");
   auto r = runKnotbench("animate overhand --layout paper --motion fold-sliding --frames 2 --size 64x48 -o " +
-                        q(dir + "/f/%04d.png") + " --motion-json " + q(dir + "/m.json"));
+                        quoted(dir + "/f/%04d.png") + " --motion-json " + quoted(dir + "/m.json"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("wrote " + dir + "/m.json (the certified motion)"), std::string::npos) << r.out;
   const std::string cli = readFile(dir + "/m.json");
@@ -164,19 +158,19 @@ TEST(TyingCliJson, TheCertifiedMotionAsJson) {
     EXPECT_NE(cli.find(key), std::string::npos) << key;
   // The script's `export motion` and `knotbench motion` write the same motion.
   std::ofstream(dir + "/m.kb") << "knot overhand\nlayout paper\nexport motion fold-sliding \"s.json\"\n";
-  auto s = runKnotbench("run " + q(dir + "/m.kb") + " --out " + q(dir));
+  auto s = runKnotbench("run " + quoted(dir + "/m.kb") + " --out " + quoted(dir));
   ASSERT_EQ(s.exitCode, 0) << s.err;
   EXPECT_EQ(readFile(dir + "/s.json"), cli);
-  auto m = runKnotbench("motion overhand --layout paper --motion fold-sliding -o " + q(dir + "/c.json"));
+  auto m = runKnotbench("motion overhand --layout paper --motion fold-sliding -o " + quoted(dir + "/c.json"));
   ASSERT_EQ(m.exitCode, 0) << m.err;
   EXPECT_EQ(readFile(dir + "/c.json"), cli);
   // Camera motions have no motion to write.
-  auto orbit = runKnotbench("animate overhand --motion orbit -o " + q(dir + "/o.mp4") + " --motion-json " +
-                            q(dir + "/o.json"));
+  auto orbit = runKnotbench("animate overhand --motion orbit -o " + quoted(dir + "/o.mp4") + " --motion-json " +
+                            quoted(dir + "/o.json"));
   EXPECT_EQ(orbit.exitCode, 2);
   EXPECT_NE(orbit.err.find("--motion-json needs a tying motion"), std::string::npos) << orbit.err;
   std::ofstream(dir + "/bad.kb") << "knot overhand\nexport motion fold-slidng \"s.json\"\n";
-  auto bad = runKnotbench("check " + q(dir + "/bad.kb"));
+  auto bad = runKnotbench("check " + quoted(dir + "/bad.kb"));
   EXPECT_EQ(bad.exitCode, 2);
   EXPECT_NE(bad.err.find("bad.kb:2:"), std::string::npos) << bad.err;
 }
@@ -184,14 +178,14 @@ TEST(TyingCliJson, TheCertifiedMotionAsJson) {
 TEST(TyingCliErrors, ErrorsComeBeforeAnyFile) {
   const std::string dir = knot::test::tempDir("tying-errors");
   // A kink has no weaving sequence: an input error, and no file.
-  auto weave = runKnotbench("animate '1+ 1-' --motion weave --frames 4 --size 64x48 -o " + q(dir + "/w.mp4"));
+  auto weave = runKnotbench("animate '1+ 1-' --motion weave --frames 4 --size 64x48 -o " + quoted(dir + "/w.mp4"));
   EXPECT_EQ(weave.exitCode, 2) << weave.err;
   EXPECT_NE(weave.err.find("no weaving sequence"), std::string::npos) << weave.err;
   // A bad motion parameter is caught before the knot is laid out.
-  auto hold = runKnotbench("animate overhand --motion fold-sliding --hold -1 --size 64x48 -o " + q(dir + "/h.mp4"));
+  auto hold = runKnotbench("animate overhand --motion fold-sliding --hold -1 --size 64x48 -o " + quoted(dir + "/h.mp4"));
   EXPECT_EQ(hold.exitCode, 2) << hold.err;
   EXPECT_NE(hold.err.find("hold must be between 0 and 3600 seconds"), std::string::npos) << hold.err;
-  auto orbitParam = runKnotbench("animate overhand --motion fold-sliding --factor 2 -o " + q(dir + "/f.mp4"));
+  auto orbitParam = runKnotbench("animate overhand --motion fold-sliding --factor 2 -o " + quoted(dir + "/f.mp4"));
   EXPECT_EQ(orbitParam.exitCode, 2) << orbitParam.err;
   EXPECT_NE(orbitParam.err.find("motion 'fold-sliding' has no parameter 'factor' (it takes angle, hold)"),
             std::string::npos)
