@@ -101,9 +101,14 @@ const std::vector<std::string>& paperSteps() {
 LayoutArgs decodeLayout(ParamDict& p) {
   LayoutArgs a;
   a.loc = p.loc();
-  const Value& m = p.requirePositional("a method: layout balanced or layout paper");
-  a.method = ParamDict::asEnum(m, "the layout method", layoutMethods());
-  if (a.method == "paper") {
+  const Value& m = p.requirePositional("a method: layout balanced, layout paper or layout aligned");
+  static const std::vector<std::string> methods = {"balanced", "paper", "aligned"};
+  a.method = ParamDict::asEnum(m, "the layout method", methods);
+  if (a.method == "aligned") {
+    // ALIGN (Algorithm 5, paper §5.4) of a weaving sequence of the better end (Algorithm 4).
+    a.from = p.getEnum("from", layoutMethods(), "balanced");
+    a.sequence = p.findInt("sequence", 1, 1000000).value_or(1);
+  } else if (a.method == "paper") {
     a.looseRerouting = p.getEnum("rerouting", {"tight", "loose"}, "tight") == "loose";
     a.step = p.findEnum("step", paperSteps());
   } else {
@@ -139,7 +144,8 @@ std::string decodeView(ParamDict& p) {
 
 const std::vector<std::string>& sceneParts() {
   static const std::vector<std::string> parts = {"diagram", "rope",     "fingers", "labels",  "cells",
-                                                 "grid",    "axes",     "exterior", "ends",   "vertices"};
+                                                 "grid",    "axes",     "exterior", "ends",   "vertices",
+                                                 "dragline"};
   return parts;
 }
 
@@ -304,7 +310,8 @@ ExportArgs decodeExport(ParamDict& p) {
 const std::vector<std::string>& printQueries() {
   static const std::vector<std::string> q = {
       "name",     "code",  "closed",   "crossings", "units",     "layout",   "segments", "vertices", "fingers",
-      "bounds",   "used",  "quality",  "certified", "exterior",  "lift",     "view",     "size",     "camera"};
+      "bounds",   "used",  "quality",  "certified", "exterior",  "lift",     "view",     "size",     "camera",
+      "aligned"};
   return q;
 }
 

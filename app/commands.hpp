@@ -38,6 +38,8 @@ struct LayoutArgs {
   std::optional<double> tail;       // balanced: length of each free end, in edge lengths
   bool looseRerouting = false;      // paper: Lemma 9's midpoint rerouting (3k − 2) instead of j′/j″
   std::optional<std::string> step;  // paper: draw the construction up to this step (Figs. 3, 5, 6)
+  std::string from = "balanced";    // aligned: the layout ALIGN rearranges (balanced or paper)
+  long sequence = 1;                // aligned: which weaving sequence of the better end (1 = first)
   SourceLoc loc;
 };
 const std::vector<std::string>& layoutMethods();

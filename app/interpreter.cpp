@@ -10,14 +10,18 @@
 #include "app/construction_scene.hpp"
 #include "app/interrupt.hpp"
 #include "app/tying.hpp"
+#include "core/align.hpp"
 #include "core/bounds.hpp"
 #include "core/layout_balanced.hpp"
 #include "core/lift.hpp"
 #include "core/motion_plan.hpp"
 #include "core/planar_embedding.hpp"
+#include "core/weaving.hpp"
+#include "render/diagram_geometry.hpp"
 #include "render/mesh_export.hpp"
 #include "render/renderer.hpp"
 #include "render/svg_export.hpp"
+#include "render/tessellate.hpp"
 
 namespace knot::app {
 
@@ -81,6 +85,40 @@ render::Node* childNamed(render::Scene& s, const std::string& name) {
   return nullptr;
 }
 
+// Colour of the tip-drag line and its crossings.
+const render::Color kDragLineColor = render::Color::hex(0x0f8b8d);
+
+// The line of the tip drag (ALIGN, Algorithm 5): a thin tube along the aligned stretch,
+// reaching past both of its ends, and a ring at each aligned crossing. Heights are scaled
+// by zScale (the lift's display scale) and lifted by zLift (to lie on a flat diagram).
+render::Node dragLineNode(const core::AlignedDiagram& a, double zScale, double zLift, double radius) {
+  const core::Diagram& d = a.diagram;
+  Eigen::AlignedBox2d box;
+  for (const Eigen::Vector2d& v : d.vertices) box.extend(v);
+  auto place = [&](const Eigen::Vector3d& p) { return Eigen::Vector3d(p.x(), p.y(), p.z() * zScale + zLift); };
+  const Eigen::Vector3d p0 = place(a.line[0]), p1 = place(a.line[1]);
+  const Eigen::Vector3d u = (p1 - p0).normalized();
+  const double reach = 0.12 * box.diagonal().norm();
+  render::Node group = render::makeNode("dragline", render::GroupNode{});
+  render::RopeNode line;
+  line.points = {p0 - reach * u, p1 + reach * u};
+  line.radius = radius;
+  line.gradient = false;
+  render::Material m;
+  m.color = kDragLineColor;
+  group.add(render::makeNode("dragline-line", line, m));
+  render::MarkersNode rings;
+  for (int label : a.aligned) {
+    const Eigen::Vector2d c = d.passPoint(d.code.overPosition(label));
+    rings.points.push_back(place(Eigen::Vector3d(c.x(), c.y(), 0)));
+  }
+  rings.pixelRadius = 9;
+  rings.ring = true;
+  rings.color = kDragLineColor;
+  group.add(render::makeNode("dragline-crossings", rings));
+  return group;
+}
+
 }  // namespace
 
 KnotState Interpreter::compute(const core::ResolvedKnot& knot, const SourceLoc& loc) const {
@@ -88,7 +126,8 @@ KnotState Interpreter::compute(const core::ResolvedKnot& knot, const SourceLoc& 
   st.knot = knot;
   const core::GaussCode& code = knot.code.open;
   core::Result<core::Diagram> diagram = core::Error::internal("no layout");
-  if (layout_.method == "paper") {
+  const std::string base = layout_.method == "aligned" ? layout_.from : layout_.method;
+  if (base == "paper") {
     core::PaperLayoutOptions po;
     po.rerouting = layout_.looseRerouting ? core::PaperRerouting::Loose : core::PaperRerouting::Tight;
     core::PaperLayoutTrace trace;
@@ -103,7 +142,27 @@ KnotState Interpreter::compute(const core::ResolvedKnot& knot, const SourceLoc& 
   }
   if (!diagram) throwCoreError(diagram.error(), loc);
   st.diagram = std::move(diagram).value();
-  if (!st.diagram.certified) throw ScriptError(loc, "the " + layout_.method + " layout returned an uncertified diagram", DiagnosticKind::Runtime);
+  if (!st.diagram.certified) throw ScriptError(loc, "the " + base + " layout returned an uncertified diagram", DiagnosticKind::Runtime);
+  if (layout_.method == "aligned") {
+    // Algorithm 4 from the better end, then ALIGN (Algorithm 5) of the chosen sequence; the
+    // aligned diagram comes with its own certified lift (step 5: the weft crossings on a line).
+    const core::WeaveResult weave = core::weaveBest(code);
+    if (weave.regrasps() == 0) throw ScriptError(layout_.loc, "no weaving sequence to align (m = 0)");
+    if (layout_.sequence > weave.regrasps())
+      throw ScriptError(layout_.loc, "sequence=" + std::to_string(layout_.sequence) + " but the better end has " +
+                                         std::to_string(weave.regrasps()) + " weaving sequence(s)");
+    if (lift_.method == "smooth")
+      throw ScriptError(lift_.loc, "the aligned layout has its own lift (Algorithm 5, step 5); use 'lift polygonal'");
+    core::AlignOptions ao;
+    ao.sequence = static_cast<int>(layout_.sequence - 1);
+    ao.readable = true;
+    auto aligned = core::alignDiagram(st.diagram, weave, ao);
+    if (!aligned) throwCoreError(aligned.error(), loc);
+    st.diagram = aligned->diagram;
+    st.grasp = st.lift = aligned->lift;
+    st.aligned = std::move(aligned).value();
+    return st;
+  }
   auto grasp = core::liftPolygonal(st.diagram);
   if (!grasp) throwCoreError(grasp.error(), loc);
   st.grasp = std::move(grasp).value();
@@ -252,6 +311,10 @@ render::Scene Interpreter::sceneFor(render::View view, const render::ViewOptions
       if (auto it = style.colours.find("fingers"); it != style.colours.end()) m.color = colourOf(it->second);
       s.root.add(render::makeNode("vertices", m));
     }
+    if (st.aligned && settings_.shown("dragline", false)) {
+      const double w = render::diagramStrokeWidth(st.diagram, o.diagramStyle);
+      s.root.add(dragLineNode(*st.aligned, 0.0, 2 * w, 0.3 * w));
+    }
     return s;
   }
   render::ViewOptions noFingers = o;
@@ -298,6 +361,11 @@ render::Scene Interpreter::sceneFor(render::View view, const render::ViewOptions
     auto& fn = std::get<render::FingersNode>(f->kind);
     if (auto it = style.colours.find("fingers"); it != style.colours.end()) f->material.color = colourOf(it->second);
     if (auto it = style.numbers.find("finger_size"); it != style.numbers.end()) fn.size = it->second;
+  }
+  if (st.aligned && settings_.shown("dragline", false)) {
+    double radius = 0;
+    if (const render::Node* rope = childNamed(s, "rope")) radius = render::ropeRadius(std::get<render::RopeNode>(rope->kind));
+    s.root.add(dragLineNode(*st.aligned, render::liftHeightScale(st.lift, o), 0.0, 0.4 * radius));
   }
   return s;
 }
@@ -485,6 +553,15 @@ std::string Interpreter::query(const std::string& name, const SourceLoc& loc) {
     return out;
   }
   if (name == "lift") return st.lift.method + " " + std::to_string(st.lift.vertices.size()) + " vertices";
+  if (name == "aligned") {
+    if (!st.aligned) throw ScriptError(loc, "'print aligned' needs 'layout aligned' (ALIGN, Algorithm 5)");
+    std::string out;
+    for (int c : st.aligned->aligned) out += (out.empty() ? "" : " ") + std::to_string(c);
+    out += " (" + st.aligned->method + ", " + std::to_string(st.aligned->segments) + " segments, Lemma 18: " +
+           std::to_string(st.aligned->segmentBound) + ")";
+    if (!st.aligned->unaligned.empty()) out += " left off: " + std::to_string(st.aligned->unaligned.size());
+    return out;
+  }
   throw ScriptError(loc, "'print " + name + "' is not available in this build", DiagnosticKind::Runtime);
 }
 

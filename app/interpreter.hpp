@@ -12,6 +12,7 @@
 #include "app/commands.hpp"
 #include "app/golden.hpp"
 #include "app/script_target.hpp"
+#include "core/align.hpp"
 #include "core/catalog.hpp"
 #include "core/diagram.hpp"
 #include "core/layout_paper.hpp"
@@ -39,6 +40,7 @@ struct KnotState {
   core::Lift lift;        // certified, by the lift method
   core::Lift grasp;       // certified Theorem 11 lift: where the fingers are
   std::optional<core::PaperLayoutTrace> trace;  // the paper layout's steps (Figs. 3, 5, 6)
+  std::optional<core::AlignedDiagram> aligned;  // layout aligned: ALIGN's result (Algorithm 5)
 };
 
 // Runs commands for real. The knot's code and realizability are checked when it is

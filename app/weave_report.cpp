@@ -140,7 +140,9 @@ core::Json weavingJson(const WeaveReport& report) {
 
 core::Result<core::AlignedDiagram> alignFirstSequence(const core::Diagram& diagram, const core::WeaveResult& weave) {
   if (weave.regrasps() == 0) return core::Error::input("no weaving sequence to align (m = 0)");
-  return core::alignDiagram(diagram, weave);
+  core::AlignOptions options;
+  options.readable = true;  // spread out for reading, as docs/weaving.md shows it
+  return core::alignDiagram(diagram, weave, options);
 }
 
 core::Json alignedJson(const core::Result<core::AlignedDiagram>& aligned) {

@@ -16,6 +16,7 @@
 #include <unordered_map>
 
 #include "core/certificate.hpp"
+#include "core/layout_balanced.hpp"
 
 namespace knot::core {
 
@@ -23,8 +24,27 @@ namespace {
 
 using K = CGAL::Exact_predicates_exact_constructions_kernel;
 using KPoint = K::Point_2;
-using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
-using Fb = CGAL::Constrained_triangulation_face_base_2<K>;
+// A base (vertex or face) with a time stamp: CGAL then orders handles by creation rather
+// than by address. The constraint hierarchy keeps sets of handle pairs, and address order
+// made ALIGN's result depend on the state of the heap (what the process did before).
+template <class Base>
+class TimeStamped : public Base {
+ public:
+  using Has_timestamp = CGAL::Tag_true;
+  template <class Tds2>
+  struct Rebind_TDS {
+    using Other = TimeStamped<typename Base::template Rebind_TDS<Tds2>::Other>;
+  };
+  using Base::Base;
+  std::size_t time_stamp() const { return stamp_; }
+  void set_time_stamp(const std::size_t& s) { stamp_ = s; }
+
+ private:
+  std::size_t stamp_ = std::size_t(-1);
+};
+
+using Vb = TimeStamped<CGAL::Triangulation_vertex_base_with_info_2<int, K>>;
+using Fb = TimeStamped<CGAL::Constrained_triangulation_face_base_2<K>>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_intersections_tag>;
 using Ct = CGAL::Constrained_triangulation_plus_2<Cdt>;
@@ -128,10 +148,33 @@ Result<Diagram> certifyCandidate(const GaussCode& code, const Candidate& c, cons
   return d;
 }
 
+// The point of each crossing (index label − 1), at its over pass.
+std::vector<Eigen::Vector2d> crossingPoints(const Diagram& d) {
+  std::vector<Eigen::Vector2d> p(static_cast<std::size_t>(d.code.crossingCount()));
+  for (std::size_t i = 0; i < d.passes.size(); ++i) p[static_cast<std::size_t>(d.code[i].label - 1)] = d.passPoint(i);
+  return p;
+}
+
 // Deletes bend vertices while the certificate accepts the result and the stretch keeps its
 // crossings (towards Lemma 18's 2k − 1 segments). Its two ends stay, so it stays straight.
-Diagram simplify(const GaussCode& code, Candidate& c, const Stretch& s, Diagram d) {
-  const Quality least{std::min(1e-3, 0.5 * d.quality.minClearance), std::min(5.0, 0.5 * d.quality.minCrossingAngleDeg)};
+// The quality may fall to half of what it was, but not below 10⁻³ of clearance and 5°;
+// readable, not below 0.02 and 20°, and no crossing may move by more than 0.02 of the
+// diameter (a deleted bend at a crossing slides it along the other strand: crossings on
+// the drag line then bunch up).
+Diagram simplify(const GaussCode& code, Candidate& c, const Stretch& s, Diagram d, bool readable) {
+  const Quality least =
+      readable ? Quality{std::min(0.02, 0.5 * d.quality.minClearance), std::min(20.0, 0.5 * d.quality.minCrossingAngleDeg)}
+               : Quality{std::min(1e-3, 0.5 * d.quality.minClearance), std::min(5.0, 0.5 * d.quality.minCrossingAngleDeg)};
+  const std::vector<Eigen::Vector2d> where = crossingPoints(d);
+  Eigen::AlignedBox2d box;
+  for (const auto& v : d.vertices) box.extend(v);
+  const double slack = 0.02 * box.diagonal().norm();
+  auto keepsCrossings = [&](const Diagram& t) {
+    const std::vector<Eigen::Vector2d> now = crossingPoints(t);
+    for (std::size_t i = 0; i < now.size(); ++i)
+      if ((now[i] - where[i]).norm() > slack) return false;
+    return true;
+  };
   bool changed = true;
   while (changed) {
     changed = false;
@@ -142,7 +185,7 @@ Diagram simplify(const GaussCode& code, Candidate& c, const Stretch& s, Diagram 
       if (i < t.begin) --t.begin;
       if (i < t.end) --t.end;
       auto r = certifyCandidate(code, t, s, least);
-      if (r) {
+      if (r && (!readable || keepsCrossings(r.value()))) {
         c = std::move(t);
         d = std::move(r.value());
         changed = true;
@@ -635,7 +678,26 @@ Result<AlignedDiagram> alignDiagram(const Diagram& diagram, const WeaveResult& w
     result = std::move(r.value());
     out.method = "straightened";
   }
-  if (options.simplify) result = simplify(weave.code, cand, s, std::move(*result));
+  if (options.readable) {
+    // Spread the rearranged diagram out for reading: the balanced layout's relaxation with
+    // the straight stretch pinned (relaxDiagram needs every crossing at a vertex; if it
+    // refuses, or the result fails the checks below, the unrelaxed diagram is kept). Where
+    // the stretch's vertices share one y exactly (a horizontal line), they may slide along
+    // it, so it stays exactly straight; otherwise they stay put.
+    bool level = true;
+    for (std::size_t i = cand.begin; i <= cand.end; ++i) level = level && cand.vertices[i].y() == cand.vertices[cand.begin].y();
+    std::vector<char> pinned(cand.vertices.size(), 0);
+    for (std::size_t i = cand.begin; i <= cand.end; ++i) pinned[i] = level ? 2 : 1;
+    if (auto relaxed = relaxDiagram(*result, pinned, options.relaxIterations)) {
+      Candidate t = cand;
+      t.vertices = relaxed->vertices;
+      if (auto r = certifyCandidate(weave.code, t, s, Quality{1e-3, 5.0})) {
+        cand = std::move(t);
+        result = std::move(r.value());
+      }
+    }
+  }
+  if (options.simplify) result = simplify(weave.code, cand, s, std::move(*result), options.readable);
 
   // The stretch is straight: every vertex of it on the line through its two ends (for a
   // single crossing at a vertex, the line runs along the string's next segment).

@@ -18,6 +18,12 @@ namespace knot::core {
 struct AlignOptions {
   int sequence = 0;             // which weaving sequence of the WEAVE result to align
   bool tryAlgorithm5 = true;    // try the projection of Algorithm 5 before straightening
+  // For reading (docs/weaving.md): spread the result out with the balanced relaxation, the
+  // stretch sliding along its line, and delete bends only while clearance, crossing angles
+  // and crossing spacing stay readable. Off, bends go while the certificate accepts (the
+  // geometry the tying motions are planned on).
+  bool readable = false;
+  int relaxIterations = 400;    // sweeps of that relaxation (a squeezed straightening needs many)
   bool simplify = true;         // delete bends the certificate lets go (towards Lemma 18)
   double height = 0.1;          // z of the over/under strands, in units of the diagram size
 };

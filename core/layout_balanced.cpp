@@ -2,6 +2,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <Eigen/Geometry>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
@@ -68,10 +69,26 @@ bool segmentMeetsTriangle(const Vec& p, const Vec& q, const std::array<Vec, 3>& 
   return !((s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0));
 }
 
+// Whether the closed segments ab and cd meet, exactly.
+bool segmentsMeet(const Vec& a, const Vec& b, const Vec& c, const Vec& d) {
+  const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  auto within = [](const Vec& p, const Vec& q, const Vec& x) {  // x collinear with pq: on it?
+    return std::min(p.x(), q.x()) <= x.x() && x.x() <= std::max(p.x(), q.x()) && std::min(p.y(), q.y()) <= x.y() &&
+           x.y() <= std::max(p.y(), q.y());
+  };
+  return (o1 == 0 && within(a, b, c)) || (o2 == 0 && within(a, b, d)) || (o3 == 0 && within(c, d, a)) ||
+         (o4 == 0 && within(c, d, b));
+}
+
 // Whether p lies in the closed counter-clockwise triangle t.
 bool inTriangle(const Vec& p, const std::array<Vec, 3>& t) {
   return orient(t[0], t[1], p) >= 0 && orient(t[1], t[2], p) >= 0 && orient(t[2], t[0], p) >= 0;
 }
+
+// Pin values of relaxDiagram: a fixed vertex, or one that moves along x only.
+constexpr char kFixed = 1;
+constexpr char kSlide = 2;
 
 // What a vertex of the working graph stands for.
 enum class Role : unsigned char {
@@ -401,6 +418,9 @@ struct Drawing {
   std::vector<int> crossingVertex;         // vertex of crossing c (label c + 1)
   std::vector<int> crossingOf;             // crossing index of a vertex, -1 if none
   std::vector<std::array<int, 4>> around;  // neighbours of each crossing, counter-clockwise
+  std::vector<char> pinned;                // 0 free, kFixed or kSlide (empty: all free)
+
+  bool isPinned(int v) const { return !pinned.empty() && pinned[static_cast<std::size_t>(v)]; }
 
   int other(int edge, int v) const {
     const auto& e = edges[static_cast<std::size_t>(edge)];
@@ -625,13 +645,38 @@ class Guard {
     const auto& at = d_.edgesAt[static_cast<std::size_t>(v)];
     std::array<Region, 4> swept;
     if (at.size() > swept.size()) return false;
+    std::size_t m = 0;
     for (std::size_t i = 0; i < at.size(); ++i) {
       const int u = d_.other(at[i], v);
       const Vec& q = d_.pos[static_cast<std::size_t>(u)];
-      if (orient(q, old, p) == 0) return false;  // degenerate sweep: refuse, conservatively
-      swept[i] = region(q, old, p, u, -1);
+      if (orient(q, old, p) == 0) {
+        // A move along the edge's own line: it only shortens or lengthens it. Allowed if v
+        // stays on its side of u and the added piece [old, p] meets nothing else.
+        if ((old - q).dot(p - q) <= 0) return false;
+        if ((p - q).squaredNorm() > (old - q).squaredNorm() && !segmentClear(old, p, v)) return false;
+        continue;
+      }
+      swept[m++] = region(q, old, p, u, -1);
     }
-    return regionsClear(swept.data(), at.size(), v);
+    return m == 0 || regionsClear(swept.data(), m, v);
+  }
+
+  // Whether the closed segment ab meets no edge except those at vertex `skip`, and holds
+  // no free end of the string.
+  bool segmentClear(const Vec& a, const Vec& b, int skip) {
+    for (int endVertex : {d_.start, d_.end})
+      if (endVertex != skip && segmentsMeet(a, b, d_.pos[static_cast<std::size_t>(endVertex)],
+                                            d_.pos[static_cast<std::size_t>(endVertex)]))
+        return false;
+    bool clear = true;
+    grid_.visit(a.cwiseMin(b), a.cwiseMax(b), [&](int id) {
+      const auto& e = d_.edges[static_cast<std::size_t>(id)];
+      if (e[0] == skip || e[1] == skip) return true;
+      if (segmentsMeet(a, b, d_.pos[static_cast<std::size_t>(e[0])], d_.pos[static_cast<std::size_t>(e[1])]))
+        clear = false;
+      return clear;
+    });
+    return clear;
   }
 
  private:
@@ -734,7 +779,9 @@ class Relaxer {
       nearest_.assign(n, kRadius * len_);
       accumulate(force);
       for (std::size_t v = 0; v < n; ++v) {
+        if (d_.isPinned(static_cast<int>(v)) && d_.pinned[v] != kSlide) continue;
         Vec step = 0.1 * len_ * len_ * force[v];
+        if (d_.isPinned(static_cast<int>(v))) step.y() = 0;  // slides along its horizontal line
         const double norm = step.norm();
         if (!(norm > 0)) continue;
         // In a tight spot, a step of half the clearance is likelier to be allowed.
@@ -1072,7 +1119,7 @@ void alignBends(Drawing& d, SegmentGrid& grid, Guard& guard, double len) {
       const auto& nb = d.around[static_cast<std::size_t>(ci)];
       const int x = nb[static_cast<std::size_t>(q)], o = nb[static_cast<std::size_t>((q + 2) % 4)];
       if (d.role[static_cast<std::size_t>(x)] != Role::Bend ||
-          d.edgesAt[static_cast<std::size_t>(x)].size() != 2)
+          d.edgesAt[static_cast<std::size_t>(x)].size() != 2 || d.isPinned(x))
         continue;
       if (strandTurnDeg(d, c, nb, x, x) < 1.0) continue;
       const int e0 = d.edgesAt[static_cast<std::size_t>(x)][0],
@@ -1120,6 +1167,7 @@ void straightenCrossings(Drawing& d, SegmentGrid& grid, Guard& guard, double len
   for (int round = 0; round < rounds; ++round)
     for (int ci = 0; ci < d.k; ++ci) {
       const int c = d.crossingVertex[static_cast<std::size_t>(ci)];
+      if (d.isPinned(c)) continue;
       const auto& nb = d.around[static_cast<std::size_t>(ci)];
       const Vec &a = d.pos[static_cast<std::size_t>(nb[0])], &b = d.pos[static_cast<std::size_t>(nb[1])],
                 &p = d.pos[static_cast<std::size_t>(nb[2])], &q = d.pos[static_cast<std::size_t>(nb[3])];
@@ -1161,7 +1209,106 @@ void shortenTails(Drawing& d, SegmentGrid& grid, double length) {
   }
 }
 
+// The drawing of a polyline whose every pass is at a vertex (passes[i].t == 0): each
+// crossing one vertex, visited twice; neighbours around it ordered by angle.
+Drawing drawingOfPolyline(const Diagram& diagram, std::vector<int>& vertexOf) {
+  const std::size_t n = diagram.vertices.size(), P = diagram.passes.size();
+  Drawing d;
+  d.k = diagram.code.crossingCount();
+  vertexOf.assign(n, -1);
+  d.crossingVertex.assign(static_cast<std::size_t>(d.k), -1);
+  // The second visit of each crossing is the same vertex as the first.
+  std::vector<int> firstVisit(n, -1);  // polyline index of the first visit, at a second visit
+  {
+    std::vector<int> seen(static_cast<std::size_t>(d.k), -1);
+    for (std::size_t i = 0; i < P; ++i) {
+      int& f = seen[static_cast<std::size_t>(diagram.code[i].label - 1)];
+      if (f < 0)
+        f = static_cast<int>(diagram.passes[i].segment);
+      else
+        firstVisit[diagram.passes[i].segment] = f;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (firstVisit[i] >= 0) continue;
+    vertexOf[i] = static_cast<int>(d.pos.size());
+    d.pos.push_back(diagram.vertices[i]);
+    d.role.push_back(i == 0 || i + 1 == n ? Role::End : Role::Bend);
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (firstVisit[i] >= 0) vertexOf[i] = vertexOf[static_cast<std::size_t>(firstVisit[i])];
+  for (std::size_t i = 0; i < P; ++i) {
+    const int v = vertexOf[diagram.passes[i].segment];
+    d.crossingVertex[static_cast<std::size_t>(diagram.code[i].label - 1)] = v;
+    d.role[static_cast<std::size_t>(v)] = Role::Crossing;
+  }
+  d.start = vertexOf.front();
+  d.end = vertexOf.back();
+  d.crossingOf.assign(d.pos.size(), -1);
+  for (int c = 0; c < d.k; ++c)
+    d.crossingOf[static_cast<std::size_t>(d.crossingVertex[static_cast<std::size_t>(c)])] = c;
+  d.edgesAt.assign(d.pos.size(), {});
+  d.arcs.assign(P + 1, {});
+  std::size_t arc = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    d.arcs[arc].push_back(vertexOf[i]);
+    if (arc < P && diagram.passes[arc].segment == i) d.arcs[++arc].push_back(vertexOf[i]);
+    if (i + 1 < n) d.addEdge(vertexOf[i], vertexOf[i + 1], static_cast<int>(arc));
+  }
+  d.around.resize(static_cast<std::size_t>(d.k));
+  for (int c = 0; c < d.k; ++c) {
+    const int v = d.crossingVertex[static_cast<std::size_t>(c)];
+    std::array<int, 4> nb{};
+    std::size_t q = 0;
+    for (int id : d.edgesAt[static_cast<std::size_t>(v)])
+      if (q < 4) nb[q++] = d.other(id, v);
+    const Vec o = d.pos[static_cast<std::size_t>(v)];
+    auto angleOf = [&](int x) {
+      const Vec a = d.pos[static_cast<std::size_t>(x)] - o;
+      return std::atan2(a.y(), a.x());
+    };
+    for (std::size_t i = 1; i < q; ++i)  // insertion sort by angle: counter-clockwise
+      for (std::size_t j = i; j > 0 && angleOf(nb[j]) < angleOf(nb[j - 1]); --j) std::swap(nb[j], nb[j - 1]);
+    d.around[static_cast<std::size_t>(c)] = nb;
+  }
+  return d;
+}
+
 }  // namespace
+
+Result<Diagram> relaxDiagram(const Diagram& diagram, const std::vector<char>& pinned, int iterations) {
+  if (!diagram.certified) return Error::input("relaxDiagram(): the diagram is not certified");
+  if (pinned.size() != diagram.vertices.size())
+    return Error::input("relaxDiagram(): one pin flag per vertex is needed");
+  for (const PassSite& p : diagram.passes)
+    if (!p.atVertex()) return Error::input("relaxDiagram(): every crossing must lie at a vertex");
+  std::vector<int> vertexOf;
+  Drawing d = drawingOfPolyline(diagram, vertexOf);
+  for (int c = 0; c < d.k; ++c)
+    if (d.edgesAt[static_cast<std::size_t>(d.crossingVertex[static_cast<std::size_t>(c)])].size() != 4)
+      return Error::input("relaxDiagram(): a crossing at an end of the string");
+  d.pinned.assign(d.pos.size(), 0);
+  for (std::size_t i = 0; i < pinned.size(); ++i)
+    if (pinned[i]) d.pinned[static_cast<std::size_t>(vertexOf[i])] = pinned[i] == kSlide ? kSlide : kFixed;
+  Eigen::AlignedBox2d box;
+  for (const Vec& p : d.pos) box.extend(p);
+  // The balanced layout's edge length for a drawing of this size (half of the disk around it).
+  const double radius = 0.5 * box.diagonal().norm();
+  const double len = std::sqrt(0.5 * kPi * radius * radius / static_cast<double>(d.pos.size()));
+  if (!(len > 0)) return Error::input("relaxDiagram(): a degenerate diagram");
+  SegmentGrid grid(d, len);
+  Guard guard(d, grid);
+  Relaxer relax(d, grid, guard, len);
+  // As in layoutBalanced: large drawings get proportionally fewer sweeps (at least 20).
+  const double scale = std::min(1.0, 1000.0 / static_cast<double>(d.pos.size()));
+  relax.run(std::max(std::min(iterations, 20), static_cast<int>(iterations * scale)), 1.0);
+  for (int round = 0; round < 3; ++round) alignBends(d, grid, guard, len);
+  straightenCrossings(d, grid, guard, len, 3);
+  std::vector<Eigen::Vector2d> vertices;
+  vertices.reserve(vertexOf.size());
+  for (int v : vertexOf) vertices.push_back(d.pos[static_cast<std::size_t>(v)]);
+  return certifyDiagram(diagram.code, std::move(vertices), diagram.method);
+}
 
 Result<Diagram> layoutBalanced(const GaussCode& input, const BalancedOptions& options) {
   auto embedded = embedDiagram(input);

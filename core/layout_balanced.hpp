@@ -3,6 +3,8 @@
 // realizable code, built from its planar embedding (Tutte placement, relaxation that
 // keeps the embedding, bend removal). See docs/diagrams.md.
 
+#include <vector>
+
 #include "core/diagram.hpp"
 #include "core/gauss_code.hpp"
 #include "core/result.hpp"
@@ -27,5 +29,15 @@ struct BalancedOptions {
 // with method "balanced". Error::input for a code with no planar diagram;
 // Error::internal if the certificate fails (a bug).
 Result<Diagram> layoutBalanced(const GaussCode& code, const BalancedOptions& options = {});
+
+// Relaxes a certified diagram whose crossings all lie at vertices, with the balanced
+// layout's forces and exact move checks (so the embedding and the code are kept), for
+// `iterations` sweeps (proportionally fewer, at least 20, beyond 1000 vertices), then straightens strands through their crossings. pinned[i] is 0
+// for a free vertex, 1 for one that stays, 2 for one that moves along x only (its y stays
+// exactly, so vertices on one horizontal line stay on it); the vertex count and order
+// stay. The result is
+// certified again. Error::input for an uncertified diagram, a crossing inside a segment or
+// a pin list of the wrong size.
+Result<Diagram> relaxDiagram(const Diagram& diagram, const std::vector<char>& pinned, int iterations = 120);
 
 }  // namespace knot::core

@@ -55,6 +55,38 @@ TEST(Interpreter, PrintsTheAnalysisOfThePapersDoubleCoin) {
   EXPECT_EQ(l4, "diagram=yes lift=yes");
 }
 
+TEST(Interpreter, AlignedLayoutPutsThePapersWeavingSequenceOnTheDragLine) {
+  // The double coin from the right end: one weaving sequence 5, 8, 3, 7, 1 (paper §5.3),
+  // aligned by Algorithm 5 (§5.4) with its lift.
+  Session run;
+  auto errs = run("knot double-coin-paper\nlayout aligned\nshow dragline\nprint layout aligned\nprint certified\n");
+  ASSERT_TRUE(errs.empty()) << errs[0];
+  std::istringstream lines(run.out.str());
+  std::string l1, l2;
+  std::getline(lines, l1);
+  std::getline(lines, l2);
+  EXPECT_EQ(l1.rfind("aligned 5 8 3 7 1 (", 0), 0u) << l1;
+  EXPECT_NE(l1.find("Lemma 18: 15)"), std::string::npos) << l1;
+  EXPECT_EQ(l2, "diagram=yes lift=yes");
+}
+
+TEST(Interpreter, AlignedLayoutErrors) {
+  auto errorOf = [](const std::string& script) {
+    Session run;
+    auto errs = run(script);
+    return errs.empty() ? std::string("(no error)") : errs[0];
+  };
+  // A monotone code has no weaving sequence (m = 0).
+  EXPECT_NE(errorOf("knot gauss \"1+ 2+ 2- 1-\"\nlayout aligned\nprint segments\n").find("no weaving sequence to align (m = 0)"),
+            std::string::npos);
+  EXPECT_NE(errorOf("knot overhand\nlayout aligned sequence=2\nprint segments\n")
+                .find("sequence=2 but the better end has 1 weaving sequence(s)"),
+            std::string::npos);
+  EXPECT_NE(errorOf("knot overhand\nlayout aligned\nlift smooth\nprint segments\n").find("has its own lift"),
+            std::string::npos);
+  EXPECT_NE(errorOf("knot overhand\nprint aligned\n").find("needs 'layout aligned'"), std::string::npos);
+}
+
 TEST(Interpreter, SettingsQueriesNeedNoKnot) {
   Session run;
   auto errs = run("size 320x200\nview both\ncamera orbit=10 elevation=20 distance=5 ortho\nprint size view camera\n");

@@ -6,6 +6,9 @@
 
 #include "core/certificate.hpp"
 #include "core/gauss_parser.hpp"
+#include "core/catalog.hpp"
+#include "core/layout_balanced.hpp"
+#include "core/layout_paper.hpp"
 #include "core/random_knots.hpp"
 
 using namespace knot::core;
@@ -84,4 +87,105 @@ TEST(AlignProperty, RandomDiagramsBothMethods) {
   }
   EXPECT_GT(cases, 150);
   EXPECT_GT(straightened, 0);
+}
+
+TEST(Align, RelaxationSpreadsTheDoubleCoinAndKeepsItsLine) {
+  // The paper's double coin (Figs. 13, 16) from the balanced layout: the straightening
+  // squeezes the diagram against the drag line; the relaxation with the line pinned gives
+  // the strands room again, and the sequence 5, 8, 3, 7, 1 stays on the line.
+  const GaussCode code = parseGaussCode("1+ 2- 3+ 4- 5+ 6- 2+ 7- 4+ 8- 6+ 1- 7+ 3- 8+ 5-").value();
+  auto layout = layoutBalanced(code);
+  ASSERT_TRUE(layout.ok()) << layout.error().message;
+  const WeaveResult w = weaveBest(code);
+  AlignOptions readable;
+  readable.readable = true;
+  auto squeezed = alignDiagram(layout.value(), w);
+  auto spread = alignDiagram(layout.value(), w, readable);
+  ASSERT_TRUE(squeezed.ok()) << squeezed.error().message;
+  ASSERT_TRUE(spread.ok()) << spread.error().message;
+  expectAligned(squeezed.value(), w, "without relaxation");
+  expectAligned(spread.value(), w, "relaxed");
+  EXPECT_EQ(spread->aligned, (std::vector<int>{5, 8, 3, 7, 1}));
+  EXPECT_GT(spread->diagram.quality.minClearance, 1.5 * squeezed->diagram.quality.minClearance);
+}
+
+TEST(RelaxDiagram, PinnedVerticesStayAndTheResultIsCertified) {
+  const GaussCode code = parseGaussCode("1+ 2- 3+ 1- 2+ 3-").value();
+  BalancedOptions raw;
+  raw.relaxIterations = 0;
+  raw.removeBends = false;
+  auto d = layoutBalanced(code, raw);  // the Tutte placement: crossings at vertices
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  std::vector<char> pinned(d->vertices.size(), 0);
+  pinned[1] = pinned[2] = 1;
+  auto r = relaxDiagram(d.value(), pinned);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_TRUE(r->certified);
+  EXPECT_EQ(r->code, d->code);
+  ASSERT_EQ(r->vertices.size(), d->vertices.size());
+  EXPECT_EQ(r->vertices[1], d->vertices[1]);
+  EXPECT_EQ(r->vertices[2], d->vertices[2]);
+  EXPECT_NE(r->vertices[4], d->vertices[4]);
+  // The strands now run (nearly) straight through their crossings.
+  EXPECT_LT(r->quality.maxStrandTurnDeg, d->quality.maxStrandTurnDeg);
+  // Bad input is refused.
+  EXPECT_FALSE(relaxDiagram(d.value(), std::vector<char>(2, 0)).ok());
+  Diagram uncertified = d.value();
+  uncertified.certified = false;
+  EXPECT_FALSE(relaxDiagram(uncertified, pinned).ok());
+}
+
+TEST(Align, DoesNotDependOnWhatTheProcessDidBefore) {
+  // CGAL's constraint hierarchy orders vertex handles; by address, ALIGN's straightening
+  // came out differently once the heap had been used (seen on 8_18 after a layout of
+  // deeply nested loops). Time-stamped handles order by creation.
+  auto knot = resolveKnot("8_18");
+  ASSERT_TRUE(knot.ok());
+  auto layout = layoutPaper(knot->code.open);
+  ASSERT_TRUE(layout.ok()) << layout.error().message;
+  const WeaveResult w = weaveBest(knot->code.open);
+  const AlignOptions o;
+  std::vector<std::vector<Eigen::Vector2d>> results;
+  for (int round = 0; round < 3; ++round) {
+    auto a = alignDiagram(layout.value(), w, o);
+    ASSERT_TRUE(a.ok()) << a.error().message;
+    results.push_back(a->diagram.vertices);
+    // Churn the heap between rounds: a layout of deeply nested loops.
+    std::string s;
+    for (int i = 1; i <= 24; ++i) s += std::to_string(i) + "+ ";
+    for (int i = 24; i >= 1; --i) s += std::to_string(i) + "- ";
+    ASSERT_TRUE(layoutBalanced(parseGaussCode(s).value()).ok());
+  }
+  EXPECT_EQ(results[0], results[1]);
+  EXPECT_EQ(results[0], results[2]);
+}
+
+TEST(Align, ReadableBendDeletionKeepsTheCrossingsWhereTheRelaxationPutThem) {
+  // Deleting the bend at a crossing slides the crossing along the other strand; unchecked,
+  // 7_1's crossing 7 slid halfway towards 6 on the drag line, and 2 towards 3.
+  for (const char* name : {"7_1", "8_10", "double-coin-paper"}) {
+    auto knot = resolveKnot(name);
+    ASSERT_TRUE(knot.ok()) << name;
+    auto layout = layoutBalanced(knot->code.open);
+    ASSERT_TRUE(layout.ok()) << layout.error().message;
+    const WeaveResult w = weaveBest(knot->code.open);
+    AlignOptions relaxedOnly;
+    relaxedOnly.readable = true;
+    relaxedOnly.simplify = false;
+    AlignOptions readable = relaxedOnly;
+    readable.simplify = true;
+    auto before = alignDiagram(layout.value(), w, relaxedOnly);
+    auto after = alignDiagram(layout.value(), w, readable);
+    ASSERT_TRUE(before.ok() && after.ok()) << name;
+    expectAligned(after.value(), w, name);
+    EXPECT_LT(after->segments, before->segments) << name << ": no bend was deleted";
+    Eigen::AlignedBox2d box;
+    for (const auto& v : before->diagram.vertices) box.extend(v);
+    const double diameter = box.diagonal().norm();
+    for (int label = 1; label <= w.code.crossingCount(); ++label) {
+      const Eigen::Vector2d p = before->diagram.passPoint(before->diagram.code.overPosition(label));
+      const Eigen::Vector2d q = after->diagram.passPoint(after->diagram.code.overPosition(label));
+      EXPECT_LE((p - q).norm(), 0.02 * diameter * (1 + 1e-9)) << name << " crossing " << label;
+    }
+  }
 }
