@@ -90,12 +90,13 @@ Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double
     return std::make_pair(motion.value(), report);
   };
   // The target as laid out first, unless it is too tight for a rope; then the other.
-  const Lift original = out.target;
-  const AlignedDiagram originalAligned = aligned;
-  const bool spreadFirst = tooTight(original.vertices);
-  if (spreadFirst) spreadTarget();
-  auto planned = planAndCertify();
-  if (!planned) {
+  auto planSpreadOrNot = [&]() -> Result<std::pair<Motion, MotionCheckReport>> {
+    const Lift original = out.target;
+    const AlignedDiagram originalAligned = aligned;
+    const bool spreadFirst = tooTight(original.vertices);
+    if (spreadFirst) spreadTarget();
+    auto planned = planAndCertify();
+    if (planned) return planned;
     const std::string first = planned.error().message;
     bool retry = false;
     if (spreadFirst) {
@@ -107,11 +108,29 @@ Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double
     } else {
       retry = spreadTarget();
     }
-    if (retry) {
-      planned = planAndCertify();
-      if (!planned)
-        return Error::internal(first + (spreadFirst ? " (spread); as laid out: " : "; spread: ") +
-                               planned.error().message);
+    if (!retry) return planned;
+    planned = planAndCertify();
+    if (planned) return planned;
+    return Error::internal(first + (spreadFirst ? " (spread); as laid out: " : "; spread: ") + planned.error().message);
+  };
+  auto planned = planSpreadOrNot();
+  if (!planned && !fold) {
+    // ALIGN's straightening may squeeze part of the diagram against the drag line; its
+    // readable form (relaxed with the line pinned, AlignOptions::readable) gives the rope
+    // room. Tried second, so a motion that certifies on the plain ALIGN result keeps it.
+    AlignOptions readable;
+    readable.readable = true;
+    auto a = alignDiagram(diagram, w, readable);
+    if (a) {
+      aligned = a.value();
+      out.target = aligned.lift;
+      out.spread = false;
+      out.spreading = {};
+      out.relaxedAlign = true;
+      auto again = planSpreadOrNot();
+      if (!again)
+        return Error::internal(planned.error().message + "; readable ALIGN: " + again.error().message);
+      planned = std::move(again);
     }
   }
   if (!planned) return planned.error();

@@ -25,13 +25,16 @@ struct PlannedMotion {
   int weaveRegrasps = 0;    // m of Algorithm 4 for the code (weave and untangle)
   bool spread = false;      // the target was spread to make room for the rope (spreadLift)
   SpreadReport spreading;   // its clearance and sharpest corner before and after
+  bool relaxedAlign = false;  // weave/untangle: planned on the readable ALIGN result
 };
 
 // Plans a motion of `kind` for the certified diagram and certifies it with certifyMotion
 // at `fps`. If that fails, the target (the Theorem 11 lift, or the aligned
 // configuration) is spread (spreadLift) and the motion planned again; a target too tight
-// for a rope of a thousandth of its size is spread first and tried as laid out second. A
-// failed certificate is Error::internal naming the frame and segments (of both tries).
+// for a rope of a thousandth of its size is spread first and tried as laid out second.
+// Weave and untangle that still fail are tried again, the same way, on ALIGN's readable
+// result (AlignOptions::readable: relaxed, with room for the rope). A failed certificate
+// is Error::internal naming the frame and segments (of every try).
 Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double fps);
 
 // The stable JSON of a certified motion (docs/json.md): fps, target_code, links,

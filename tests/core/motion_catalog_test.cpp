@@ -8,6 +8,7 @@
 #include <iostream>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "core/catalog.hpp"
 #include "core/layout_balanced.hpp"
@@ -26,26 +27,10 @@ struct ExpectedFailure {
   const char* reason;
 };
 
-// ALIGN's straightened configuration of these codes squeezes part of the diagram against
-// the drag line (non-adjacent segments 2e-9 … 7e-5 of its size apart); spreading frees
-// only some of it, and what a rope of real thickness then meets is named by the phrase.
-constexpr const char* kSqueezed = "aligned configuration squeezed against the drag line";
-const ExpectedFailure kExpectedFailures[] = {
-    {"5_2", "weave", "too close for a rope", kSqueezed},
-    {"5_2", "untangle", "too close for a rope", kSqueezed},
-    {"7_2", "weave", "too close for a rope", kSqueezed},
-    {"7_2", "untangle", "too close for a rope", kSqueezed},
-    {"7_3", "weave", "too close for a rope", kSqueezed},
-    {"7_3", "untangle", "too close for a rope", kSqueezed},
-    {"7_4", "weave", "too close for a rope", kSqueezed},
-    {"7_4", "untangle", "too close for a rope", kSqueezed},
-    {"7_5", "weave", "too close for a rope", kSqueezed},
-    {"7_5", "untangle", "too close for a rope", kSqueezed},
-    {"7_6", "weave", "too close for a rope", kSqueezed},
-    {"7_6", "untangle", "too close for a rope", kSqueezed},
-    {"8_17", "weave", "too close for a rope", kSqueezed},
-    {"8_17", "untangle", "too close for a rope", kSqueezed},
-};
+// None at present: the seven codes whose straightened ALIGN configuration squeezed part of
+// the diagram against the drag line (5_2, 7_2, 7_3, 7_4, 7_5, 7_6, 8_17: weave, untangle)
+// certify on ALIGN's readable result, which planMotion tries second.
+const std::vector<ExpectedFailure> kExpectedFailures = {};
 
 const ExpectedFailure* expectedFailure(const std::string& knot, const std::string& motion) {
   for (const ExpectedFailure& e : kExpectedFailures)
@@ -104,4 +89,22 @@ TEST(MotionCatalog, EveryKnotFoldedWovenAndUntangledIsCertifiedOrAnExpectedFailu
   EXPECT_EQ(certified + static_cast<int>(failedAsExpected.size()), total);
   std::cout << "certified " << certified << " of " << total << " motions; " << failedAsExpected.size()
             << " expected failures\n";
+}
+
+TEST(MotionCatalog, SqueezedAlignmentsAreWovenOnTheReadableOne) {
+  // 5_2's straightened ALIGN configuration is too tight for a rope in both layouts; the
+  // readable one (relaxed with the drag line pinned) certifies. The double coin certifies
+  // on the plain one, which is tried first, and keeps it.
+  for (const char* name : {"5_2", "double-coin-paper"}) {
+    auto knot = resolveKnot(name);
+    ASSERT_TRUE(knot.ok()) << name;
+    auto paper = layoutPaper(knot->code.open);
+    ASSERT_TRUE(paper.ok()) << name << ": " << paper.error().message;
+    for (MotionKind kind : {MotionKind::Weave, MotionKind::Untangle}) {
+      auto p = planMotion(kind, paper.value(), 30);
+      ASSERT_TRUE(p.ok()) << name << " " << motionKindName(kind) << ": " << p.error().message;
+      EXPECT_EQ(p->relaxedAlign, std::string(name) == "5_2") << name << " " << motionKindName(kind);
+      EXPECT_GE(p->minClearance, 1.0 - 1e-9);
+    }
+  }
 }
