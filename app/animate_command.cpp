@@ -85,6 +85,10 @@ AnimateArgs decodeAnimate(ParamDict& p) {
       if (auto i = p.findEnum("interpolation", {"smooth", "linear"})) a.options.params[name] = *i == "smooth" ? 1 : 0;
       continue;
     }
+    if (name == "framing") {
+      if (auto f = p.findEnum("framing", {"follow", "stage"})) a.options.params[name] = *f == "follow" ? 1 : 0;
+      continue;
+    }
     if (auto v = p.findNumber(name)) a.options.params[name] = *v;
   }
   p.finish();

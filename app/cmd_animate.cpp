@@ -41,6 +41,7 @@ struct CliAnimation {
   std::vector<std::string> outputs;
   std::optional<std::string> motionJson;  // --motion-json: the certified tying motion
   render::ViewOptions view;
+  bool azimuthGiven = false;  // --azimuth: else a tying motion chooses one (tyingAzimuth)
   ProgressMode progress = ProgressMode::Auto;
   bool captions = true;
   int crf = 18;
@@ -85,6 +86,10 @@ std::string readArgs(ArgList& args, CliAnimation& a) {
       if (!toNumber(*p, v)) return flag + " takes a number";
       a.options.params[param] = v;
     }
+  }
+  if (auto f = args.value("--framing")) {
+    if (*f != "follow" && *f != "stage") return "--framing takes follow or stage";
+    a.options.params["framing"] = *f == "follow" ? 1 : 0;
   }
   if (auto i = args.value("--interpolation")) {
     if (*i != "smooth" && *i != "linear") return "--interpolation takes smooth or linear";
@@ -135,8 +140,10 @@ std::string readArgs(ArgList& args, CliAnimation& a) {
     a.view.width = static_cast<int>(w);
     a.view.height = static_cast<int>(h);
   }
-  if (auto az = args.value("--azimuth"))
+  if (auto az = args.value("--azimuth")) {
     if (!toNumber(*az, a.view.azimuthDeg)) return "--azimuth takes degrees";
+    a.azimuthGiven = true;
+  }
   if (auto el = args.value("--elevation"))
     if (!toNumber(*el, a.view.elevationDeg) || std::abs(a.view.elevationDeg) > 90)
       return "--elevation takes degrees between -90 and 90";
@@ -194,6 +201,7 @@ int cmdAnimate(ArgList& args) {
     if (!prepared) return reportError(prepared.error(), a.knot);
     setup = std::move(prepared).value();
     a.options.tying = setup->motion;
+    if (!a.azimuthGiven) start.azimuth = tyingAzimuth(*setup->motion, start.azimuth);
   } else {
     auto built = liftSceneFor(knot->code.open, a.layout, a.view.smoothRope, a.view);
     if (!built) return reportError(built.error(), a.knot);

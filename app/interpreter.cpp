@@ -646,6 +646,7 @@ void Interpreter::animate(ParamDict& p) {
     if (!prepared) fail(prepared.error());
     setup = std::move(prepared).value();
     a.options.tying = setup->motion;
+    if (!settings_.camera.orbit) start.azimuth = tyingAzimuth(*setup->motion, start.azimuth);
   }
   auto plan = planForScene(a.options, setup ? setup->bounds : scene, start, aspect);
   if (!plan) fail(plan.error());

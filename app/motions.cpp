@@ -160,6 +160,7 @@ Result<AnimationPlan> planAnimation(const AnimateOptions& o, const core::CameraP
   out.timeline.keyframes = plan.keyframes;
   out.motion = std::move(plan.motion);
   out.motionShare = plan.motionShare;
+  out.followCamera = plan.followCamera;
   out.easing = o.easing;
   for (core::Keyframe k : plan.motionKeyframes) {
     k.time = timelineTimeOf(out, k.time);

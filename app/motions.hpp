@@ -42,6 +42,7 @@ struct MotionPlan {
   std::optional<core::Motion> motion;   // a tying motion (string, fingers, fixtures over time)
   double motionShare = 1;               // share of the animation the motion takes; then it holds
   std::vector<core::Keyframe> motionKeyframes;  // captions at times of the motion's own clock
+  bool followCamera = false;            // a tying motion's camera follows what it shows
 };
 
 // One registered motion.
@@ -72,6 +73,9 @@ struct AnimationPlan {
   // by `easing`; its final state is held after that.
   double motionShare = 1;
   core::Easing easing = core::Easing::Linear;
+  // A tying motion framed as it goes (framing=follow): each frame's camera keeps the
+  // plan's direction and is fitted to render::MotionStage::follow at that instant.
+  bool followCamera = false;
 };
 
 // Plans an animation from options and the current camera pose. Frame count: `frames`,

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "render/camera.hpp"
+
 namespace knot::app {
 
 using core::Error;
@@ -19,7 +21,7 @@ bool isTyingMotion(const std::string& name) {
   return std::find(n.begin(), n.end(), name) != n.end();
 }
 
-std::vector<std::string> tyingMotionParams() { return {"angle", "hold"}; }
+std::vector<std::string> tyingMotionParams() { return {"angle", "hold", "framing"}; }
 
 Result<bool> planTyingMotion(const AnimateOptions& o, MotionPlan& plan) {
   if (!o.tying)
@@ -45,6 +47,9 @@ Result<bool> planTyingMotion(const AnimateOptions& o, MotionPlan& plan) {
   if (hold > 0)
     plan.motionKeyframes.push_back(
         {m.finalIsUnknot ? "untangled" : "tied: " + m.target.toString(), d, "", 0});
+  // framing=follow (the default, 1) unless camera keys place the camera themselves.
+  auto framing = o.params.find("framing");
+  plan.followCamera = (framing == o.params.end() || framing->second != 0) && o.cameraKeys.empty();
   auto angle = o.params.find("angle");
   if (angle != o.params.end() && angle->second != 0) {
     core::PathWindow w;
@@ -123,13 +128,33 @@ Result<TyingSetup> prepareTying(const std::string& name, const core::Diagram& di
   return s;
 }
 
+double tyingAzimuth(const core::Motion& m, double preferred) {
+  if (!(m.duration() > 0)) return preferred;
+  const core::MotionState s = m.at(m.finalIsUnknot ? m.duration() : 0.0);
+  if (s.chain.size() < 2) return preferred;
+  const Eigen::Vector3d d = s.chain.back() - s.chain.front();
+  if (!(d.head<2>().norm() >= 0.5 * d.norm()) || !(d.norm() > 0)) return preferred;
+  const double along = std::atan2(d.y(), d.x()) * 180 / M_PI;
+  // Signed difference to `preferred`, in (−180, 180].
+  auto gap = [&](double a) { return std::abs(std::remainder(a - preferred, 360.0)); };
+  const double a = along + 90, b = along - 90;
+  const double best = gap(a) <= gap(b) ? a : b;
+  return preferred + std::remainder(best - preferred, 360.0);
+}
+
 FrameSource tyingFrames(render::Renderer& renderer, const AnimationPlan& plan, const render::MotionStage& stage,
                         const render::ViewOptions& view, const AnimationLook& look) {
   return [&renderer, plan, stage, view, look](const core::FrameTime& ft) -> Result<std::vector<std::uint8_t>> {
     if (!plan.motion) return Error::internal("tyingFrames(): the plan has no motion");
-    const core::MotionState state = plan.motion->at(motionTimeAt(plan, ft.t));
+    const double motionTime = motionTimeAt(plan, ft.t);
+    const core::MotionState state = plan.motion->at(motionTime);
     const render::Scene scene = render::motionScene(state, stage, view);
-    const render::Camera camera = frameCamera(plan, ft, look);
+    render::Camera camera = frameCamera(plan, ft, look);
+    if (plan.followCamera && !stage.follow.empty()) {
+      // The plan's direction of view, fitted to what the motion shows around this instant.
+      const double aspect = double(look.settings.width) / std::max(1, look.settings.height);
+      camera = render::fitToScene(camera, stage.follow.scene(motionTime, stage, view), aspect);
+    }
     auto image = renderer.render(frameScene(scene, plan, ft, camera, look), camera, look.settings);
     if (!image) return image.error();
     return std::move(image).value().rgba;

@@ -22,7 +22,11 @@ const std::vector<std::string>& tyingMotionNames();
 bool isTyingMotion(const std::string& name);
 
 // The parameters a tying motion takes: `angle` (degrees the camera turns while it
-// plays, default 0) and `hold` (seconds the final state stays, default 1).
+// plays, default 0), `hold` (seconds the final state stays, default 1) and `framing`
+// (1 = follow, the default: each frame is framed on what the motion shows around that
+// instant, so the whole string stays in view, from the long straight string to the knot;
+// 0 = stage: one camera for every frame, fitted to the knot and its fixtures, the
+// straight string running out of the picture).
 std::vector<std::string> tyingMotionParams();
 
 // MotionInfo::plan for the tying motions: the motion (options.tying), its natural
@@ -54,6 +58,12 @@ struct TyingSetup {
 // motions use the aligned configuration of Algorithm 5). Errors: the certificate's.
 core::Result<TyingSetup> prepareTying(const std::string& name, const core::Diagram& diagram, double fps,
                                       const render::ViewOptions& view);
+
+// The camera azimuth (degrees) for a tying motion when the user gave none: across its
+// straight string (the start's; untangling: the end's), so that the string runs over the
+// picture rather than towards the eye; of the two such directions, the one nearer to
+// `preferred`. `preferred` itself when the string is mostly vertical.
+double tyingAzimuth(const core::Motion& motion, double preferred);
 
 // A frame source drawing the motion of `plan` (plan.motion) at each frame.
 FrameSource tyingFrames(render::Renderer& renderer, const AnimationPlan& plan, const render::MotionStage& stage,

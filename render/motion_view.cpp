@@ -90,6 +90,70 @@ void addGrid(Node& root, const MotionStage& stage, const ViewOptions& o) {
 
 }  // namespace
 
+Eigen::AlignedBox3d stateBounds(const core::MotionState& s, double r) {
+  Eigen::AlignedBox3d box;
+  for (const Vector3d& p : s.chain) box.extend(p);
+  for (const core::FingerState& f : s.fingers) {
+    box.extend(f.pos);
+    box.extend(f.pos + Vector3d(0, 0, 6 * r));
+  }
+  for (const core::Fixture& x : s.fixtures) {
+    box.extend(x.a);
+    box.extend(x.b);
+  }
+  if (!box.isEmpty()) {
+    box.min() -= Vector3d::Constant(r);
+    box.max() += Vector3d::Constant(r);
+  }
+  return box;
+}
+
+FollowFraming::FollowFraming(const core::Motion& motion, double window, double perSecond) {
+  if (!(motion.duration() > 0)) return;
+  motion_ = std::make_shared<const core::Motion>(motion);
+  window_ = std::max(window, 0.0);
+  step_ = 1 / std::max(perSecond, 1e-6);
+}
+
+std::vector<double> FollowFraming::times(double t) const {
+  if (!motion_) return {};
+  const double d = motion_->duration();
+  t = std::clamp(t, 0.0, d);
+  const double w = std::min(window_, d - t);
+  const double a = std::max(0.0, t - w), b = std::min(d, t + w);
+  std::vector<double> out = {a, t, b};
+  for (double k = std::floor(a / step_) + 1; k * step_ < b; k += 1)
+    if (k * step_ > a) out.push_back(k * step_);
+  return out;
+}
+
+Eigen::AlignedBox3d FollowFraming::box(double t) const {
+  Eigen::AlignedBox3d out;
+  for (double u : times(t)) out.extend(stateBounds(motion_->at(u), motion_->ropeRadius));
+  return out;
+}
+
+Scene FollowFraming::scene(double t, const MotionStage& stage, const ViewOptions& view) const {
+  ViewOptions o = view;
+  o.grid = o.axes = false;
+  Scene s;
+  s.root.name = "follow";
+  for (double u : times(t))
+    for (Node& n : motionScene(motion_->at(u), stage, o).root.children) s.root.add(std::move(n));
+  return s;
+}
+
+Scene boxScene(const Eigen::AlignedBox3d& b, double r) {
+  Scene s;
+  s.root.name = "box";
+  if (b.isEmpty()) return s;
+  RopeNode box;
+  for (int corner : {0, 1, 3, 2, 6, 7, 5, 4}) box.points.push_back(b.corner(Eigen::AlignedBox3d::CornerType(corner)));
+  box.radius = r;
+  s.root.add(makeNode("box", box));
+  return s;
+}
+
 MotionStage motionStage(const core::Motion& motion, int samples) {
   MotionStage stage;
   stage.ropeRadius = motion.ropeRadius;
@@ -111,6 +175,7 @@ MotionStage motionStage(const core::Motion& motion, int samples) {
       focus.extend(x.b);
     }
   if (focus.isEmpty()) return stage;
+  stage.follow = FollowFraming(motion);
   Eigen::AlignedBox3d near = focus;
   const Vector3d grow = 0.25 * focus.sizes() + Vector3d::Constant(4 * r);
   near.min() -= grow;
@@ -195,11 +260,8 @@ Scene motionBoundsScene(const core::Motion&, const MotionStage& stage, const Vie
   s.root.name = "motion-bounds";
   // The stage as a rope along its box's edges: sceneBounds then gives the stage.
   if (!stage.bounds.isEmpty()) {
-    RopeNode box;
-    const Eigen::AlignedBox3d& b = stage.bounds;
-    for (int corner : {0, 1, 3, 2, 6, 7, 5, 4}) box.points.push_back(b.corner(Eigen::AlignedBox3d::CornerType(corner)));
-    box.radius = stage.ropeRadius;
-    s.root.add(makeNode("stage", box));
+    Scene box = boxScene(stage.bounds, stage.ropeRadius);
+    for (Node& n : box.root.children) s.root.add(std::move(n));
   }
   addGrid(s.root, stage, o);
   return s;

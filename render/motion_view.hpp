@@ -5,12 +5,47 @@
 // nothing but the motion moves between frames.
 
 #include <Eigen/Geometry>
+#include <memory>
+#include <vector>
 
 #include "core/motion.hpp"
 #include "render/scene.hpp"
 #include "render/views.hpp"
 
 namespace knot::render {
+
+// Bounds of what a state shows: the string, its fingers with room for their markers
+// above them, and its fixtures, grown by the rope radius `r`.
+Eigen::AlignedBox3d stateBounds(const core::MotionState& state, double r);
+
+// A framing that follows a motion: what to keep in view at each instant of the motion's
+// own clock is what the motion shows from w seconds before to w seconds after it, with
+// w = min(window, time left): the states at t − w, t and t + w (clipped to the motion)
+// and at the sample instants (`perSecond` a second) strictly between them. A camera
+// fitted to that glides without jumps: a sample leaves or enters the window exactly when
+// the state at its edge is that sample's. At the end w = 0, so a held final state is
+// framed on its own. Deterministic: it depends on the motion only.
+class FollowFraming {
+ public:
+  FollowFraming() = default;
+  FollowFraming(const core::Motion& motion, double window = 1.0, double perSecond = 8);
+  bool empty() const { return !motion_; }
+  // The instants whose states are kept in view at motion time `t` (clamped to the motion).
+  std::vector<double> times(double t) const;
+  // The union of their stateBounds.
+  Eigen::AlignedBox3d box(double t) const;
+  // The scene of their states (motionScene with `view`, without grid or axes), for
+  // fitting a camera.
+  Scene scene(double t, const struct MotionStage& stage, const ViewOptions& view) const;
+
+ private:
+  std::shared_ptr<const core::Motion> motion_;
+  double window_ = 1, step_ = 1;
+};
+
+// A scene whose bounds are `box` (a rope of radius `r` along its edges), for fitting a
+// camera to the box.
+Scene boxScene(const Eigen::AlignedBox3d& box, double r);
 
 // What stays fixed over a whole motion: the region shown and its rope radius.
 struct MotionStage {
@@ -19,6 +54,7 @@ struct MotionStage {
   // start (untangling: of the end) runs out of the picture.
   Eigen::AlignedBox3d bounds;
   double ropeRadius = 0.05;    // the motion's own (certified) rope radius
+  FollowFraming follow;        // the framing for framing=follow
 };
 
 // The stage of `motion`, from `samples` evenly spaced instants plus every phase boundary.

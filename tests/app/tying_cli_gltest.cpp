@@ -187,10 +187,58 @@ TEST(TyingCliErrors, ErrorsComeBeforeAnyFile) {
   EXPECT_NE(hold.err.find("hold must be between 0 and 3600 seconds"), std::string::npos) << hold.err;
   auto orbitParam = runKnotbench("animate overhand --motion fold-sliding --factor 2 -o " + quoted(dir + "/f.mp4"));
   EXPECT_EQ(orbitParam.exitCode, 2) << orbitParam.err;
-  EXPECT_NE(orbitParam.err.find("motion 'fold-sliding' has no parameter 'factor' (it takes angle, hold)"),
+  EXPECT_NE(orbitParam.err.find("motion 'fold-sliding' has no parameter 'factor' (it takes angle, hold, framing)"),
             std::string::npos)
       << orbitParam.err;
+  auto framing = runKnotbench("animate overhand --motion fold-sliding --framing wide -o " + quoted(dir + "/w.mp4"));
+  EXPECT_EQ(framing.exitCode, 2) << framing.err;
+  EXPECT_NE(framing.err.find("--framing takes follow or stage"), std::string::npos) << framing.err;
   EXPECT_TRUE(listDir(dir).empty());
+}
+
+// Pixels on the image's top, left and right borders (the captions are at the bottom) that
+// are rope-coloured: saturated, where the grid is grey and the background white.
+int ropeOnBorder(const render::Image& img) {
+  int n = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      if (x > 1 && y > 1 && x + 2 < img.width) continue;
+      const std::uint8_t* p = img.at(x, y);
+      n += std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]}) > 25;
+    }
+  return n;
+}
+
+TEST(TyingCliFraming, FollowKeepsTheWholeStringInViewStageKeepsTheKnot) {
+  const std::string dir = knot::test::tempDir("tying-framing");
+  for (const char* framing : {"follow", "stage"}) {
+    fs::create_directories(dir + "/" + framing);
+    auto r = runKnotbench(std::string(kTie) + " --framing " + framing + " -o " + quoted(dir + "/" + framing + "/%04d.png"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+  }
+  for (int n : {0, 8}) {
+    auto follow = render::readPng(dir + "/follow/" + frameName(n));
+    auto stage = render::readPng(dir + "/stage/" + frameName(n));
+    ASSERT_TRUE(follow.ok() && stage.ok());
+    // The straight string of the start runs out of the stage's picture, not out of the
+    // followed one.
+    EXPECT_EQ(ropeOnBorder(*follow), 0) << n;
+    EXPECT_GT(ropeOnBorder(*stage), 0) << n;
+  }
+  // Once tied and held, the followed camera has closed in on the knot: both show it whole.
+  auto last = render::readPng(dir + "/follow/" + frameName(kFrames - 1));
+  ASSERT_TRUE(last.ok());
+  EXPECT_EQ(ropeOnBorder(*last), 0);
+  // The script's framing=stage is the CLI's --framing stage.
+  std::ofstream(dir + "/f.kb") << "knot overhand\nlayout paper\nsize 160x120\n"
+                                  "animate fold-sliding duration=0.8 framing=stage progress=none \"s/%04d.png\"\n";
+  auto s = runKnotbench("run " + quoted(dir + "/f.kb") + " --out " + quoted(dir));
+  ASSERT_EQ(s.exitCode, 0) << s.err;
+  EXPECT_EQ(readFile(dir + "/s/" + frameName(5)), readFile(dir + "/stage/" + frameName(5)));
+  std::ofstream(dir + "/bad.kb") << "knot overhand\nanimate fold-sliding framing=wide \"b.mp4\"\n";
+  auto bad = runKnotbench("check " + quoted(dir + "/bad.kb"));
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("bad.kb:2:"), std::string::npos) << bad.err;
 }
 
 }  // namespace

@@ -106,7 +106,7 @@ TEST(Tying, EarlyCheckNeedsNoMotion) {
   o.params["zoom"] = 2;
   auto wrong = planAnimation(optionsForEarlyCheck(o), core::CameraPose{});
   ASSERT_FALSE(wrong.ok());
-  EXPECT_EQ(wrong.error().message, "motion 'weave' has no parameter 'zoom' (it takes angle, hold)");
+  EXPECT_EQ(wrong.error().message, "motion 'weave' has no parameter 'zoom' (it takes angle, hold, framing)");
   // Planning a tying motion without its motion is a bug, not a user error.
   AnimateOptions none;
   none.motion = "untangle";
@@ -115,6 +115,49 @@ TEST(Tying, EarlyCheckNeedsNoMotion) {
   EXPECT_EQ(missing.error().kind, core::ErrorKind::Internal);
   EXPECT_TRUE(isTyingMotion("fold-fixed"));
   EXPECT_FALSE(isTyingMotion("orbit"));
+}
+
+TEST(Tying, TheCameraFollowsUnlessToldOrKeyed) {
+  auto plan = planAnimation(tyingOptions(), core::CameraPose{});
+  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  EXPECT_TRUE(plan->followCamera);
+  AnimateOptions stage = tyingOptions();
+  stage.params["framing"] = 0;
+  EXPECT_FALSE(planAnimation(stage, core::CameraPose{})->followCamera);
+  AnimateOptions keyed = tyingOptions();
+  core::CameraKey key;
+  key.pose.distance = 5;
+  keyed.cameraKeys = {key};
+  EXPECT_FALSE(planAnimation(keyed, core::CameraPose{})->followCamera);
+}
+
+// A motion whose only state is a straight string from the origin to `end`.
+core::Motion straightString(const Eigen::Vector3d& end, bool untangles = false) {
+  core::Motion m;
+  core::MotionPhase p;
+  p.duration = 1;
+  p.state = [end](double) {
+    core::MotionState st;
+    st.chain = {Eigen::Vector3d::Zero(), end};
+    return st;
+  };
+  m.phases.push_back(p);
+  m.finalIsUnknot = untangles;
+  return m;
+}
+
+TEST(Tying, TheCameraLooksAcrossTheStraightString) {
+  // A string along +x: the camera looks from +y or −y (azimuth 90 or −90); −90 is nearer
+  // to the default −60.
+  EXPECT_NEAR(tyingAzimuth(straightString({5, 0, 0}), -60), -90, 1e-9);
+  // Along +y: from +x or −x (0 or 180); 0 is nearer to −60, 180 nearer to 150.
+  EXPECT_NEAR(tyingAzimuth(straightString({0, 5, 0}), -60), 0, 1e-9);
+  EXPECT_NEAR(tyingAzimuth(straightString({0, -5, 0}), 150), 180, 1e-9);
+  // The result stays within 90° of the preferred direction, with its winding.
+  EXPECT_NEAR(tyingAzimuth(straightString({1, 1, 0}), 300), 315, 1e-9);
+  // A mostly vertical string leaves the preferred direction alone.
+  EXPECT_DOUBLE_EQ(tyingAzimuth(straightString({0.2, 0, 5}), -60), -60);
+  EXPECT_DOUBLE_EQ(tyingAzimuth(core::Motion{}, -60), -60);
 }
 
 }  // namespace

@@ -104,5 +104,59 @@ TEST(MotionView, BoundsSceneSpansTheStage) {
   EXPECT_LT(b.max().x(), stage.bounds.max().x() + 0.1);
 }
 
+TEST(MotionView, FollowFramingKeepsAWindowOfTheMotionInView) {
+  const core::Motion m = feed();
+  const FollowFraming f(m, 1.0, 8);
+  ASSERT_FALSE(f.empty());
+  // The instants: t − 1, t, t + 1 and the samples (every 1/8 s) strictly between.
+  std::vector<double> at05 = f.times(0.5);
+  std::sort(at05.begin(), at05.end());
+  ASSERT_EQ(at05.size(), 3u + 11u);  // 0, 0.125 … 1.375 (11 samples), 0.5, 1.5
+  EXPECT_DOUBLE_EQ(at05.front(), 0.0);
+  EXPECT_DOUBLE_EQ(at05.back(), 1.5);
+  // Towards the end the window closes: at the end only the final state counts.
+  EXPECT_EQ(f.times(2.0), (std::vector<double>{2.0, 2.0, 2.0}));
+  EXPECT_EQ(f.times(7.0), f.times(2.0));
+  // w = 0.25: 1.5, 1.75, 2 and the samples 1.625, 1.75, 1.875 (t is a sample too).
+  EXPECT_EQ(f.times(1.75).size(), 6u);
+  // Every instant's own state is in view; the far end of the start (x = 20) at the start;
+  // before the end the view still reaches back to where the far end was; at the end it
+  // has closed in on the final state (its far end at x = 1, grown by the rope radius).
+  for (int i = 0; i <= 40; ++i) {
+    const double t = 2.0 * i / 40;
+    EXPECT_TRUE(f.box(t).contains(stateBounds(m.at(t), m.ropeRadius))) << t;
+  }
+  EXPECT_GE(f.box(0).max().x(), 20.0);
+  EXPECT_GT(f.box(1.5).max().x(), 5.0);
+  EXPECT_NEAR(f.box(2).max().x(), 1.02, 1e-12);
+  // It glides: the box changes little between nearby instants (the far end moves 9.5
+  // a second, so 0.0475 per 1/200 s), also when samples enter or leave the window.
+  for (int i = 0; i < 400; ++i) {
+    const double t = 2.0 * i / 400, u = 2.0 * (i + 1) / 400;
+    EXPECT_LT((f.box(u).max() - f.box(t).max()).norm(), 0.2) << t;
+    EXPECT_LT((f.box(u).min() - f.box(t).min()).norm(), 0.2) << t;
+  }
+  // The fitting scene holds every window state's rope, and no grid.
+  const Scene s = f.scene(0.5, motionStage(m), ViewOptions{});
+  int ropes = 0;
+  for (const Node& n : s.root.children) {
+    ropes += n.name == "rope";
+    EXPECT_NE(n.name, "grid");
+  }
+  EXPECT_EQ(ropes, 14);
+  EXPECT_FALSE(motionStage(m).follow.empty());
+  EXPECT_TRUE(FollowFraming(core::Motion{}).empty());
+}
+
+TEST(MotionView, StateBoundsCoverStringFingersAndFixtures) {
+  const core::Motion m = feed();
+  const Eigen::AlignedBox3d b = stateBounds(m.at(2), 0.02);
+  EXPECT_TRUE(b.contains(Vector3d(1, 0, 0)));           // the string's far end
+  EXPECT_TRUE(b.contains(Vector3d(0, 0, 6 * 0.02)));    // room for the finger's marker
+  EXPECT_TRUE(b.contains(Vector3d(0.5, 0.5, 0.3)));     // the post's top
+  EXPECT_NEAR(b.min().z(), -0.2 - 0.02, 1e-12);         // the post's foot, grown by r
+  EXPECT_TRUE(boxScene(Eigen::AlignedBox3d(), 0.1).root.children.empty());
+}
+
 }  // namespace
 }  // namespace knot::render
