@@ -14,7 +14,7 @@ PACKAGES := cmake g++ make pkg-config \
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libreadline-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libxml2-dev
 
-.PHONY: all deps configure build demo test asan bench clean format
+.PHONY: all deps configure build demo docs-images test asan bench clean format
 
 all: build
 
@@ -53,6 +53,34 @@ demo: build
 	@for s in assets/scripts/*.kb; do $(KNOTBENCH) run $$s --out $(OUT) || exit 1; done
 	@cat $(OUT)/overhand.txt
 	@echo "knotbench: demo written to $(OUT)/"
+
+# The README's gallery and the figures of docs/weaving.md, rendered by assets/scripts/ into
+# $(OUT)/ and copied into docs/images/ (OUT/path:docs/images name); everything that
+# assets/scripts/fig13_16_weaving.kb and weaving_catalog.kb write to $(OUT)/weaving/ goes to
+# docs/images/weaving/. Rendering is deterministic: an unchanged figure is copied byte for byte.
+DOCS_IMAGES := fig1/fig1b_double_coin.png:fig1b_double_coin.png fig1/fig1c_overhand.png:fig1c_overhand.png \
+  fig2/fig2a_shoelace.png:fig2a_shoelace.png fig2/overhand_cells.png:overhand_cells.png \
+  fig1/double_coin_diagram_and_lift.png:double_coin_diagram_and_lift.png \
+  fig1/figure_eight_lift_from_above.png:figure_eight_lift_from_above.png \
+  construction/fig3_exterior_crossings.png:fig3_exterior_crossings.png \
+  construction/fig5_interior_crossings.png:fig5_interior_crossings.png \
+  construction/fig6_final_diagram.png:fig6_final_diagram.png \
+  construction/fig6_lift_from_above.png:fig6_lift_from_above.png \
+  tying/overhand-fold-sliding-0000.png:tying_overhand_fold_sliding_start.png \
+  tying/overhand-fold-sliding-0240.png:tying_overhand_fold_sliding_middle.png \
+  tying/overhand-fold-sliding-0479.png:tying_overhand_fold_sliding_end.png \
+  tying/double-coin-weave-0360.png:tying_double_coin_weave_middle.png \
+  tying/7_1-untangle-0270.png:tying_7_1_untangle_middle.png
+
+# Regenerates docs/images/ (the README gallery and docs/weaving.md) from assets/scripts/.
+docs-images: build
+	@rm -rf $(OUT)/weaving
+	@mkdir -p $(OUT) docs/images/weaving
+	@for s in assets/scripts/fig*.kb assets/scripts/weaving_catalog.kb assets/scripts/tying_motions.kb; do \
+	  $(KNOTBENCH) run $$s --out $(OUT) >/dev/null || exit 1; done
+	@for p in $(DOCS_IMAGES); do cp $(OUT)/$${p%%:*} docs/images/$${p##*:} || exit 1; done
+	@cp $(OUT)/weaving/*.png docs/images/weaving/
+	@echo "knotbench: docs/images/ rendered afresh from assets/scripts/"
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -88,34 +88,74 @@ render::Node* childNamed(render::Scene& s, const std::string& name) {
 // Colour of the tip-drag line and its crossings.
 const render::Color kDragLineColor = render::Color::hex(0x0f8b8d);
 
-// The line of the tip drag (ALIGN, Algorithm 5): a thin tube along the aligned stretch,
-// reaching past both of its ends, and a ring at each aligned crossing. Heights are scaled
-// by zScale (the lift's display scale) and lifted by zLift (to lie on a flat diagram).
-render::Node dragLineNode(const core::AlignedDiagram& a, double zScale, double zLift, double radius) {
-  const core::Diagram& d = a.diagram;
+// The radius of the rings round the aligned crossings at `centres`: `ring`, or half the
+// distance to the nearest other ring less the tube (of radius `tube`), at least 2 tubes.
+double dragRingRadius(const std::vector<Eigen::Vector3d>& centres, double tube, double ring) {
+  double r = ring;
+  for (std::size_t i = 0; i < centres.size(); ++i)
+    for (std::size_t j = i + 1; j < centres.size(); ++j) r = std::min(r, 0.5 * (centres[i] - centres[j]).norm() - 1.5 * tube);
+  return std::max(r, 2 * tube);
+}
+
+// The aligned crossings' points in the diagram plane.
+std::vector<Eigen::Vector3d> alignedCrossingPoints(const core::AlignedDiagram& a) {
+  std::vector<Eigen::Vector3d> out;
+  for (int label : a.aligned) {
+    const Eigen::Vector2d c = a.diagram.passPoint(a.diagram.code.overPosition(label));
+    out.emplace_back(c.x(), c.y(), 0);
+  }
+  return out;
+}
+
+// The two ends of the drawn drag line, in the diagram plane: the stretch's line, reaching
+// past both of its ends by 0.12 of the diagram's diameter.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> dragLineEnds(const core::AlignedDiagram& a) {
   Eigen::AlignedBox2d box;
-  for (const Eigen::Vector2d& v : d.vertices) box.extend(v);
-  auto place = [&](const Eigen::Vector3d& p) { return Eigen::Vector3d(p.x(), p.y(), p.z() * zScale + zLift); };
-  const Eigen::Vector3d p0 = place(a.line[0]), p1 = place(a.line[1]);
+  for (const Eigen::Vector2d& v : a.diagram.vertices) box.extend(v);
+  const Eigen::Vector3d p0(a.line[0].x(), a.line[0].y(), 0), p1(a.line[1].x(), a.line[1].y(), 0);
   const Eigen::Vector3d u = (p1 - p0).normalized();
   const double reach = 0.12 * box.diagonal().norm();
+  return {p0 - reach * u, p1 + reach * u};
+}
+
+// The line of the tip drag (ALIGN, Algorithm 5): a thin tube of radius `radius` along the
+// aligned stretch, reaching past both of its ends, and a ring (a tube too, so it scales
+// with the image) round each aligned crossing: flat in the diagram view (flat = true), a
+// collar round the rope in 3D. A ring's radius is `ring`, or less where crossings on the
+// line are closer, so that neighbouring rings do not touch. Heights are scaled by zScale
+// (the lift's display scale) and lifted by zLift (to lie on a flat diagram).
+render::Node dragLineNode(const core::AlignedDiagram& a, double zScale, double zLift, double radius, double ring,
+                          bool flat) {
+  auto place = [&](const Eigen::Vector3d& p) { return Eigen::Vector3d(p.x(), p.y(), p.z() * zScale + zLift); };
+  const auto [p0, p1] = dragLineEnds(a);
+  const Eigen::Vector3d u = (p1 - p0).normalized();
   render::Node group = render::makeNode("dragline", render::GroupNode{});
   render::RopeNode line;
-  line.points = {p0 - reach * u, p1 + reach * u};
+  line.points = {place(p0), place(p1)};
   line.radius = radius;
   line.gradient = false;
   render::Material m;
   m.color = kDragLineColor;
   group.add(render::makeNode("dragline-line", line, m));
-  render::MarkersNode rings;
-  for (int label : a.aligned) {
-    const Eigen::Vector2d c = d.passPoint(d.code.overPosition(label));
-    rings.points.push_back(place(Eigen::Vector3d(c.x(), c.y(), 0)));
+  std::vector<Eigen::Vector3d> centres = alignedCrossingPoints(a);
+  for (Eigen::Vector3d& c : centres) c = place(c);
+  const double r = dragRingRadius(centres, radius, ring);
+  // The ring's plane: the diagram's (flat) or across the line (a collar).
+  const Eigen::Vector3d e1 = flat ? Eigen::Vector3d(u.x(), u.y(), 0).normalized() : u.unitOrthogonal();
+  const Eigen::Vector3d e2 = flat ? Eigen::Vector3d(-e1.y(), e1.x(), 0) : u.cross(e1);
+  render::Node rings = render::makeNode("dragline-crossings", render::GroupNode{});
+  for (const Eigen::Vector3d& c : centres) {
+    render::RopeNode circle;
+    for (int k = 0; k <= 32; ++k) {
+      const double t = 2 * M_PI * k / 32;
+      circle.points.push_back(c + r * (std::cos(t) * e1 + std::sin(t) * e2));
+    }
+    circle.radius = radius;
+    circle.gradient = false;
+    circle.smooth = true;
+    rings.add(render::makeNode("dragline-ring", circle, m));
   }
-  rings.pixelRadius = 9;
-  rings.ring = true;
-  rings.color = kDragLineColor;
-  group.add(render::makeNode("dragline-crossings", rings));
+  group.add(std::move(rings));
   return group;
 }
 
@@ -300,7 +340,23 @@ render::Scene Interpreter::sceneFor(render::View view, const render::ViewOptions
     return constructionScene(*st.trace, st.knot.code.open, step, o.diagramStyle);
   }
   if (view == render::View::Diagram) {
-    render::Scene s = render::diagramScene(st.diagram, o);
+    const bool dragline = st.aligned && settings_.shown("dragline", false);
+    const double stroke = render::diagramStrokeWidth(st.diagram, o.diagramStyle);
+    render::ViewOptions withRings = o;
+    if (dragline) {
+      // Crossing numbers keep clear of the rings as of the strokes.
+      const std::vector<Eigen::Vector3d> centres = alignedCrossingPoints(*st.aligned);
+      const double r = dragRingRadius(centres, 0.3 * stroke, 2.5 * stroke) + 0.3 * stroke;
+      for (const Eigen::Vector3d& c : centres) withRings.diagramStyle.labelAvoid.push_back({c.head<2>(), Eigen::Vector2d(r, r)});
+      // ... and of the line where it reaches past the string: boxes a stroke apart along it.
+      const auto [p0, p1] = dragLineEnds(*st.aligned);
+      const int n = static_cast<int>(std::ceil((p1 - p0).norm() / stroke));
+      for (int i = 0; i <= n; ++i) {
+        const Eigen::Vector3d q = p0 + (p1 - p0) * (static_cast<double>(i) / std::max(n, 1));
+        withRings.diagramStyle.labelAvoid.push_back({q.head<2>(), Eigen::Vector2d::Constant(0.6 * stroke)});
+      }
+    }
+    render::Scene s = render::diagramScene(st.diagram, withRings);
     if (render::Node* d = childNamed(s, "diagram")) d->visible = settings_.shown("diagram", true);
     if (settings_.shown("vertices", false)) {
       // The polygon's vertices: where fingers grasp it (paper §3).
@@ -311,10 +367,7 @@ render::Scene Interpreter::sceneFor(render::View view, const render::ViewOptions
       if (auto it = style.colours.find("fingers"); it != style.colours.end()) m.color = colourOf(it->second);
       s.root.add(render::makeNode("vertices", m));
     }
-    if (st.aligned && settings_.shown("dragline", false)) {
-      const double w = render::diagramStrokeWidth(st.diagram, o.diagramStyle);
-      s.root.add(dragLineNode(*st.aligned, 0.0, 2 * w, 0.3 * w));
-    }
+    if (dragline) s.root.add(dragLineNode(*st.aligned, 0.0, 2 * stroke, 0.3 * stroke, 2.5 * stroke, true));
     return s;
   }
   render::ViewOptions noFingers = o;
@@ -365,7 +418,7 @@ render::Scene Interpreter::sceneFor(render::View view, const render::ViewOptions
   if (st.aligned && settings_.shown("dragline", false)) {
     double radius = 0;
     if (const render::Node* rope = childNamed(s, "rope")) radius = render::ropeRadius(std::get<render::RopeNode>(rope->kind));
-    s.root.add(dragLineNode(*st.aligned, render::liftHeightScale(st.lift, o), 0.0, 0.4 * radius));
+    s.root.add(dragLineNode(*st.aligned, render::liftHeightScale(st.lift, o), 0.0, 0.4 * radius, 2.2 * radius, false));
   }
   return s;
 }

@@ -115,7 +115,8 @@ class SegmentBuckets {
 
 std::vector<Vector2d> placeCrossingLabels(const DiagramDrawing& drawing,
                                           const std::vector<Vector2d>& polyline, const LabelBoxSize& size,
-                                          const std::vector<std::pair<Vector2d, Vector2d>>& avoid) {
+                                          const std::vector<std::pair<Vector2d, Vector2d>>& avoid,
+                                          const LabelFrameTest& inFrame) {
   std::vector<Vector2d> out;
   out.reserve(drawing.crossings.size());
   const double strokeHalf = drawing.strokeWidth / 2;
@@ -167,7 +168,7 @@ std::vector<Vector2d> placeCrossingLabels(const DiagramDrawing& drawing,
         // Push the box out along u until its near edge, not its centre, is r away.
         const double extent = std::abs(u.x()) * half.x() + std::abs(u.y()) * half.y();
         const Box b{m.point + u * (r - std::min(half.x(), half.y()) + extent), half};
-        if (!ownCrossing(b.centre)) continue;
+        if (!ownCrossing(b.centre) || (inFrame && !inFrame(b.centre, b.half))) continue;
         const double free = room(b);
         const bool clear = free >= margin;
         if ((clear && (!found || free > bestRoom)) || (!found && !clear && free > bestRoom)) {

@@ -3,6 +3,7 @@
 // every stroke, end marker and other label, so that no number sits on the string.
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "render/diagram_geometry.hpp"
@@ -22,10 +23,12 @@ struct LabelBoxSize {
 // `margin` from every stroke of `polyline` (the whole string, gaps included, drawn
 // drawing.strokeWidth wide), the end markers, the labels placed before it and `avoid`
 // boxes (e.g. cell letters, given by centre and half size) wins, ties going to the widest
-// free angle; a candidate must also be nearer its own crossing than any other. If no
-// candidate is clear, the one with the most room is used.
+// free angle; a candidate must also be nearer its own crossing than any other and, given
+// `inFrame` (box centre and half size), lie in the image. If no candidate is clear, the
+// one with the most room is used.
+using LabelFrameTest = std::function<bool(const Eigen::Vector2d& centre, const Eigen::Vector2d& half)>;
 std::vector<Eigen::Vector2d> placeCrossingLabels(
     const DiagramDrawing& drawing, const std::vector<Eigen::Vector2d>& polyline, const LabelBoxSize& size,
-    const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& avoid = {});
+    const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& avoid = {}, const LabelFrameTest& inFrame = {});
 
 }  // namespace knot::render

@@ -259,6 +259,7 @@ struct FrameGeometry {
 struct FrameCamera {
   Matrix4d view, proj, viewProj;
   double depthRadius = 1, ppu = 1;
+  int width = 1, height = 1;  // of the image, in pixels
 };
 
 // Matrices, depth range and pixel scale of a frame.
@@ -288,6 +289,8 @@ FrameCamera frameCamera(const Scene& scene, const Camera& camera, int W, int H) 
   fc.proj = camera.projectionMatrix(aspect, depthRadius);
   fc.viewProj = fc.proj * fc.view;
   fc.ppu = pixelsPerUnit(camera, H);
+  fc.width = W;
+  fc.height = H;
   return fc;
 
 }
@@ -365,11 +368,22 @@ Result<FrameGeometry> collectFrame(const Scene& scene, const FrameCamera& fc) {
       if (st.cellLabels)
         for (const CellMark& c : dd.cells)
           cellBoxes.push_back({c.labelPoint, Vector2d(0.36 * cellPx * double(c.name.size()), 0.37 * cellPx) * unitsPerPx});
+      cellBoxes.insert(cellBoxes.end(), st.labelAvoid.begin(), st.labelAvoid.end());
+      // A label must lie in the image, a pixel clear of its edge (else it is cut off).
+      const LabelFrameTest inFrame = [&](const Vector2d& c, const Vector2d& half) {
+        for (double sx : {-1.0, 1.0})
+          for (double sy : {-1.0, 1.0}) {
+            const Vector3d q = projectToPixels(fc.viewProj, xf * Vector3d(c.x() + sx * half.x(), c.y() + sy * half.y(), 0),
+                                               fc.width, fc.height);
+            if (q.x() < 1 || q.y() < 1 || q.x() > fc.width - 1 || q.y() > fc.height - 1) return false;
+          }
+        return true;
+      };
       const std::vector<Vector2d> labelAt =
           st.crossingLabels ? placeCrossingLabels(dd, dn->diagram.vertices,
                                                   {0.32 * st.labelPixelSize * unitsPerPx, 0.37 * st.labelPixelSize * unitsPerPx,
                                                    std::max(2.0, 0.15 * st.labelPixelSize) * unitsPerPx},
-                                                  cellBoxes)
+                                                  cellBoxes, inFrame)
                             : std::vector<Vector2d>{};
       for (std::size_t ci = 0; ci < dd.crossings.size(); ++ci) {
         const CrossingMark& c = dd.crossings[ci];

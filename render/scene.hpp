@@ -68,6 +68,9 @@ struct DiagramStyle {
   Color exteriorColor = Color::hex(0xe08a00);
   Color labelColor = Color::hex(0x1b1b1b);
   float labelPixelSize = 18;       // crossing and cell label size in pixels (SVG: user units)
+  // Boxes (centre, half size, in diagram units) that crossing labels keep clear of, as of
+  // marks drawn over the diagram (the drag line's rings).
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> labelAvoid;
 };
 
 // The 2D knot diagram, drawn in its plane (z = 0 of the node) as a printed knot diagram:

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include "app/golden.hpp"
 #include "test_support.hpp"
@@ -206,23 +207,31 @@ std::size_t inkPixels(const knot::render::Image& a) {
   return n;
 }
 
-TEST(ScriptRenderGL, ShowAndHideChangeWhatIsDrawn) {
-  std::string dir = knot::test::tempDir("showhide");
-  std::string s = script(dir, "s.kb",
-                         "layout paper\nknot overhand\nsize 240x180\nstyle background=white\n"
-                         "view diagram\nrender \"d.png\"\nhide labels\nrender \"d-nolabels.png\"\n"
-                         "show labels cells\nrender \"d-cells.png\"\nhide diagram\nrender \"d-none.png\"\n"
-                         "view lift\nrender \"l.png\"\nhide grid\nrender \"l-nogrid.png\"\n"
-                         "show axes\nrender \"l-axes.png\"\nhide axes rope fingers\nrender \"l-none.png\"\n"
-                         "show rope fingers diagram\nview top\nrender \"t.png\"\nhide diagram\nrender \"t-nodiagram.png\"\n");
+// Runs script `text` in `dir` and reads the PNGs it renders as out/NAME.png.
+std::map<std::string, knot::render::Image> renderScript(const std::string& dir, const std::string& text,
+                                                        const std::vector<std::string>& names) {
+  const std::string s = script(dir, "s.kb", text);
   auto r = runKnotbench("run '" + s + "' --out '" + dir + "/out'");
-  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.exitCode, 0) << r.err;
   std::map<std::string, knot::render::Image> img;
-  for (const char* n : {"d", "d-nolabels", "d-cells", "d-none", "l", "l-nogrid", "l-axes", "l-none", "t", "t-nodiagram"}) {
+  for (const std::string& n : names) {
     auto i = knot::render::readPng(dir + "/out/" + n + ".png");
-    ASSERT_TRUE(i.ok()) << n;
-    img[n] = std::move(i).value();
+    EXPECT_TRUE(i.ok()) << n;
+    if (i.ok()) img[n] = std::move(i).value();
   }
+  return img;
+}
+
+TEST(ScriptRenderGL, ShowAndHideChangeWhatIsDrawn) {
+  auto img = renderScript(knot::test::tempDir("showhide"),
+                          "layout paper\nknot overhand\nsize 240x180\nstyle background=white\n"
+                          "view diagram\nrender \"d.png\"\nhide labels\nrender \"d-nolabels.png\"\n"
+                          "show labels cells\nrender \"d-cells.png\"\nhide diagram\nrender \"d-none.png\"\n"
+                          "view lift\nrender \"l.png\"\nhide grid\nrender \"l-nogrid.png\"\n"
+                          "show axes\nrender \"l-axes.png\"\nhide axes rope fingers\nrender \"l-none.png\"\n"
+                          "show rope fingers diagram\nview top\nrender \"t.png\"\nhide diagram\nrender \"t-nodiagram.png\"\n",
+                          {"d", "d-nolabels", "d-cells", "d-none", "l", "l-nogrid", "l-axes", "l-none", "t", "t-nodiagram"});
+  ASSERT_EQ(img.size(), 10u);
   // Crossing numbers and cell letters are drawn or not; the strokes stay.
   EXPECT_GT(differingPixels(img["d"], img["d-nolabels"]), 50u);
   EXPECT_GT(differingPixels(img["d"], img["d-cells"]), 50u);
@@ -236,6 +245,33 @@ TEST(ScriptRenderGL, ShowAndHideChangeWhatIsDrawn) {
   EXPECT_EQ(inkPixels(img["l-none"]), 0u);
   // The top view draws the diagram beneath the lift.
   EXPECT_GT(differingPixels(img["t"], img["t-nodiagram"]), 100u);
+}
+
+// Pixels near the drag line's teal (0x0f8b8d).
+std::size_t tealPixels(const knot::render::Image& im) {
+  std::size_t n = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      const std::uint8_t* p = im.at(x, y);
+      if (std::abs(p[0] - 0x0f) < 40 && std::abs(p[1] - 0x8b) < 40 && std::abs(p[2] - 0x8d) < 40) ++n;
+    }
+  return n;
+}
+
+TEST(ScriptRenderGL, DragLineAndItsRingsAreDrawnInTheDiagramAndTheLift) {
+  // layout aligned: the teal line of the tip drag and a ring round each of the double
+  // coin's five aligned crossings, only with 'show dragline'; in the lift, collars.
+  auto img = renderScript(knot::test::tempDir("dragline"),
+                          "knot double-coin-paper\nlayout aligned\nsize 240x160\nstyle background=white\n"
+                          "view diagram\nrender \"d.png\"\nshow dragline\nrender \"d-line.png\"\n"
+                          "view lift\nrender \"l-line.png\"\nhide dragline\nrender \"l.png\"\n",
+                          {"d", "d-line", "l", "l-line"});
+  ASSERT_EQ(img.size(), 4u);
+  EXPECT_EQ(tealPixels(img["d"]), 0u);
+  // The line spans most of the width; five rings add their outlines (flat colour).
+  EXPECT_GT(tealPixels(img["d-line"]), 150u);
+  // Shaded in the lift: what it changes.
+  EXPECT_GT(differingPixels(img["l"], img["l-line"]), 100u);
 }
 
 }  // namespace

@@ -92,5 +92,22 @@ TEST(CrossingLabelsTest, LabelsKeepClearOfBoxesToAvoid) {
     for (const auto& [c, h] : avoid) EXPECT_GT(((p - c).cwiseAbs() - half - h).maxCoeff(), 0.0);
 }
 
+TEST(CrossingLabelsTest, LabelsStayInTheFrame) {
+  // Reviewed by eye (docs/weaving.md): in a 240x160 thumbnail of 4_1 aligned, the number of
+  // the topmost crossing went above the image. A frame that cuts off the highest label
+  // (half a label height below its top) moves it, and no label is left outside.
+  const core::Diagram d = test::overhandDiagram();
+  const DiagramDrawing dd = drawDiagram(d, DiagramStyle{});
+  const LabelBoxSize size = sizeFor(d);
+  const std::vector<Vector2d> free = placeCrossingLabels(dd, d.vertices, size);
+  double highest = -1e300;
+  for (const Vector2d& p : free) highest = std::max(highest, p.y() + size.halfHeight);
+  const double limit = highest - size.halfHeight;
+  const LabelFrameTest inFrame = [&](const Vector2d& c, const Vector2d& half) { return c.y() + half.y() <= limit; };
+  const std::vector<Vector2d> at = placeCrossingLabels(dd, d.vertices, size, {}, inFrame);
+  ASSERT_EQ(at.size(), dd.crossings.size());
+  for (std::size_t i = 0; i < at.size(); ++i)
+    EXPECT_LE(at[i].y() + size.halfHeight, limit + 1e-12) << "label " << dd.crossings[i].label;
+}
 }  // namespace
 }  // namespace knot::render
