@@ -89,6 +89,31 @@ TEST(AlignProperty, RandomDiagramsBothMethods) {
   EXPECT_GT(straightened, 0);
 }
 
+TEST(AlignProperty, ReadableResultsAreCertifiedOnRandomDiagrams) {
+  // The relaxation of the readable form moves every vertex off the line; whatever it
+  // does, the result must be a certified diagram of the same code with the sequence on
+  // its straight stretch (or the unrelaxed result, if the relaxed one fails that).
+  int cases = 0, relaxed = 0;  // relaxed: readable and plain results differ
+  for (std::uint32_t seed = 1; seed <= 60; ++seed) {
+    const auto rp = knot::test::randomKnot(2 + static_cast<int>(seed % 12), seed);
+    auto d = certifyDiagram(rp.code, rp.projection(), "random");
+    ASSERT_TRUE(d.ok()) << d.error().message;
+    const WeaveResult w = weaveBest(rp.code);
+    if (w.regrasps() == 0) continue;
+    AlignOptions plain, readable;
+    readable.readable = true;
+    const std::string what = rp.code.toString();
+    auto p = alignDiagram(d.value(), w, plain);
+    auto a = alignDiagram(d.value(), w, readable);
+    ASSERT_TRUE(p.ok() && a.ok()) << what;
+    expectAligned(a.value(), w, what + " (readable)");
+    ++cases;
+    relaxed += a->diagram.vertices != p->diagram.vertices;
+  }
+  EXPECT_GT(cases, 40);
+  EXPECT_GT(relaxed, cases / 2) << "the readable form hardly ever differs from the plain one";
+}
+
 TEST(Align, RelaxationSpreadsTheDoubleCoinAndKeepsItsLine) {
   // The paper's double coin (Figs. 13, 16) from the balanced layout: the straightening
   // squeezes the diagram against the drag line; the relaxation with the line pinned gives
