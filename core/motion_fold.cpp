@@ -134,48 +134,6 @@ Result<Motion> foldSliding(const Lift& target, const FoldOptions& opt) {
   return m;
 }
 
-namespace {
-
-// A path for chord following: the feed line (far end to P[0]) then P, by arc length.
-struct GuidePath {
-  std::vector<Eigen::Vector3d> pts;
-  std::vector<double> cum;
-  Eigen::Vector3d at(double s) const { return pointAtLength(pts, cum, s); }
-};
-
-// The parameter s' < s of the point behind Π(s) at chord distance len: walks back
-// segment by segment and takes the first crossing of the distance (continuous in s for
-// paths whose corners the links can turn).
-double chordBehind(const GuidePath& g, double s, double len) {
-  const Eigen::Vector3d x = g.at(s);
-  auto it = std::upper_bound(g.cum.begin(), g.cum.end(), s);
-  std::size_t j = static_cast<std::size_t>(it - g.cum.begin());  // Π(s) lies on segment j-1..j
-  if (j >= g.pts.size()) j = g.pts.size() - 1;
-  double hiS = s;
-  for (std::size_t seg = j; seg-- > 0;) {
-    const double loS = g.cum[seg];
-    const Eigen::Vector3d a = g.pts[seg], b = g.pts[seg + 1];
-    const double segLen = g.cum[seg + 1] - g.cum[seg];
-    if ((g.at(loS) - x).norm() >= len) {
-      // Solve |a + u (b - a) - x| = len for the largest u in [lo, hi] on this segment.
-      const Eigen::Vector3d d = segLen > 0 ? Eigen::Vector3d((b - a) / segLen) : Eigen::Vector3d::Zero();
-      const Eigen::Vector3d w = a - x;
-      // |w + t d|^2 = len^2, t = arc length from a.
-      const double B = 2 * w.dot(d), C = w.squaredNorm() - len * len;
-      const double disc = std::max(0.0, B * B - 4 * C);
-      const double t1 = (-B + std::sqrt(disc)) / 2, t0 = (-B - std::sqrt(disc)) / 2;
-      const double tHi = hiS - loS;
-      double t = t1 <= tHi + 1e-12 ? t1 : t0;
-      t = std::clamp(t, 0.0, tHi);
-      return loS + t;
-    }
-    hiS = loS;
-  }
-  return 0;
-}
-
-}  // namespace
-
 Result<Lift> cutAcuteCorners(const Lift& lift, double minAngleDeg) {
   const double cosMax = std::cos(minAngleDeg * M_PI / 180);
   for (double frac = 0.3; frac > 1e-4; frac *= 0.5) {
@@ -212,85 +170,7 @@ Result<Lift> cutAcuteCorners(const Lift& lift, double minAngleDeg) {
     auto l = certifyLift(d.value(), out, "rounded");
     if (l) return l;
   }
-  return Error::internal("fold-fixed: could not round the sharp corners of the target without changing its diagram");
-}
-
-Result<Motion> foldFixed(const Lift& original, int split, const FoldOptions& opt) {
-  // Chord following turns only obtuse corners continuously: cut the acute ones first.
-  auto cut = cutAcuteCorners(original, 150.0);
-  if (!cut) return cut.error();
-  const Lift& target = cut.value();
-  const std::vector<Eigen::Vector3d>& P = target.vertices;
-  if (P.size() < 2) return Error::input("fold-fixed: the target chain is empty");
-  if (split < 1) return Error::input("fold-fixed: links split into at least one piece");
-  // The joints of the finished string: target vertices plus split points.
-  std::vector<Eigen::Vector3d> J{P[0]};
-  for (std::size_t i = 1; i < P.size(); ++i)
-    for (int q = 1; q <= split; ++q) J.push_back(P[i - 1] + (P[i] - P[i - 1]) * (double(q) / split));
-  const auto jcum = cumulativeLengths(J);
-  const double L = jcum.back();
-  auto lens = std::make_shared<std::vector<double>>();
-  for (std::size_t i = 1; i < J.size(); ++i) lens->push_back(jcum[i] - jcum[i - 1]);
-
-  Motion m;
-  m.kind = MotionKind::FoldFixed;
-  m.target = target.code;
-  auto radius = ropeRadiusFor(P, opt, "fold-fixed");
-  if (!radius) return radius.error();
-  m.ropeRadius = radius.value();
-  m.fingerRadius = 0.5 * m.ropeRadius;  // fingertips are thinner than the rope
-  m.linkLengthsFixed = true;
-  m.links = static_cast<int>(J.size()) - 1;
-  m.fingersUsed = static_cast<int>(J.size());
-
-  const Eigen::Vector3d feed = feedDirection(P, L);
-  auto guide = std::make_shared<GuidePath>();
-  guide->pts.push_back(P[0] + L * feed);
-  for (const auto& p : P) guide->pts.push_back(p);
-  guide->cum = cumulativeLengths(guide->pts);
-  const double Lf = L;  // the feed line is as long as the string
-
-  // The leading end (the string's end) is at path parameter sigma; every joint behind it
-  // sits on the path one chord length back.
-  auto stateAt = [guide, lens](double sigma) {
-    MotionState st;
-    const std::size_t nj = lens->size() + 1;
-    std::vector<double> s(nj);
-    s[nj - 1] = sigma;
-    for (std::size_t k = nj - 1; k-- > 0;) s[k] = chordBehind(*guide, s[k + 1], (*lens)[k]);
-    for (std::size_t k = 0; k < nj; ++k) {
-      st.chain.push_back(guide->at(s[k]));
-      st.fingers.push_back({static_cast<int>(k), st.chain.back(), true});
-    }
-    return st;
-  };
-  // One phase per target link reached by the leading end.
-  const auto pcum = cumulativeLengths(P);
-  for (std::size_t j = 0; j + 1 < P.size(); ++j) {
-    const double a = Lf + pcum[j], b = Lf + pcum[j + 1];
-    MotionPhase ph;
-    ph.caption = "fold link " + std::to_string(j + 1) + " of " + std::to_string(P.size() - 1);
-    ph.duration = (b - a) / opt.speed;
-    ph.state = [stateAt, a, b](double u) { return stateAt(a + u * (b - a)); };
-    m.phases.push_back(ph);
-  }
-  return m;
-}
-
-Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt,
-                                  MotionCheckReport* report) {
-  Error last = Error::internal("fold-fixed: no attempt");
-  for (int split : {1, 2, 3, 4, 6, 8}) {
-    auto m = foldFixed(target, split, opt);
-    if (!m) return m.error();
-    auto cert = certifyMotion(m.value(), fps);
-    if (cert) {
-      if (report) *report = cert.value();
-      return m;
-    }
-    last = cert.error();
-  }
-  return last;
+  return Error::internal("could not round the sharp corners of the lift without changing its diagram");
 }
 
 }  // namespace knot::core

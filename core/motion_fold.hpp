@@ -36,22 +36,69 @@ Result<double> ropeRadiusFor(const std::vector<Eigen::Vector3d>& chain, const Fo
 // the target chain exactly. The motion is not certified here: call certifyMotion.
 Result<Motion> foldSliding(const Lift& target, const FoldOptions& opt = {});
 
-// Theorem 12, with each finger holding one point of the string for the whole motion:
-// the string is a linkage whose joints are the target's vertices, each target link
-// split into `split` equal links. It is fed follow-the-leader from a straight
-// configuration: every joint travels along the target path behind the leading end and
-// each link is a chord of the path, so link lengths stay exactly constant. Sharp corners
-// of the target are first rounded (cutAcuteCorners), since a chord cannot follow a turn
-// sharper than 90° continuously. Ends at the (rounded) certified target. Not certified
-// here: call certifyMotion.
-Result<Motion> foldFixed(const Lift& target, int split = 1, const FoldOptions& opt = {});
-
 // The lift with every corner whose interior angle (in 3D) is below minAngleDeg replaced by
 // a short chord, certified again; crossings at such corners move onto the chords.
 Result<Lift> cutAcuteCorners(const Lift& lift, double minAngleDeg);
 
-// foldFixed with the smallest split (1, 2, 3, 4, 6, 8) whose motion passes certifyMotion at
-// `fps` (its certificate in `report`); the last certificate error if none does.
+// Theorem 12 with fixed fingers: a finger at every joint holds its point of the string for
+// the whole motion, and once a joint is placed it never moves again. The string is a
+// linkage whose final joints are the target's diagram with every crossing made a joint
+// (z = ±h at over and under passes, 0 elsewhere: Theorem 11's heights, flattened so
+// that no link is steeper than 25°), placed link by link from a straight vertical string
+// (follow-the-leader). The unplaced tail is always straight and vertical, above or below
+// the last placed joint (the slab |z| ≤ h holds every placed link); placing the next link
+// rotates it about the last placed joint in the vertical plane over its projection, the
+// tail kept vertical, so everything that moves projects onto that link and can meet
+// placed strands only at its ends. A link arriving under a placed strand needs the tail
+// below, one arriving over a placed strand needs it above; between two such links whose
+// sides differ, the tail changes side once (a flip):
+struct FixedFoldFlip {
+  enum class Kind {
+    // The proof's rotation about p_i: the straight tail turns about the pivot in the
+    // vertical plane of `direction`, a horizontal ray clear of every placed link.
+    Rotate,
+    // The proof's threading along z, where that rotation would collide: the tail runs
+    // over a U-turn of width `width` and down the vertical line at pivot + width ×
+    // `direction`, over the link's own projection (clear of placed strands), until the
+    // U-turn reaches the pivot; the U-turn's chord becomes the link from the pivot. Every
+    // later link is shorter than the U-turn (linkCap), so it can round it.
+    Thread,
+  };
+  Kind kind = Kind::Rotate;
+  std::size_t joint = 0;                          // the pivot, a joint of the plan's chain
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();  // horizontal unit vector
+  double width = 0;                               // Thread: the U-turn's width
+  double chord = 0;                               // Thread: the link it places (≤ width)
+  double clearance = 0;                           // least planar distance to placed links
+};
+
+// A fixed-finger fold, planned (planFixedFold) and then turned into a motion (foldFixed).
+struct FixedFoldPlan {
+  GaussCode code;                       // the code the final chain shows
+  std::vector<Eigen::Vector3d> chain;   // the final joints in folding order
+  bool fromEnd = false;                 // folded from the string's end: chain is reversed
+  int firstSide = 1;                    // +1: the tail starts above the first joint, −1 below
+  std::vector<int> sides;               // per joint: +1 the tail must be above it, −1 below, 0 free
+  std::vector<FixedFoldFlip> flips;     // in folding order
+  double ropeRadius = 0;
+  double linkCap = 0;                   // longest link after the first threading (0: none)
+  double height = 0;                    // h: crossing heights are ±h
+  std::size_t links() const { return chain.empty() ? 0 : chain.size() - 1; }
+};
+
+// Plans the fold of `target`'s diagram (its projection and passes; the heights are
+// chosen anew as above) from its start, or from its end if fromEnd. Error::internal if a
+// flip has neither a clear ray nor a slot, or if the rope would be thinner than
+// kMinRopeRadiusRelative.
+Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, const FoldOptions& opt = {});
+
+// The motion of a plan: a straight vertical string, then per link a rotation into place
+// (and the plan's flips before the links they precede). Not certified here.
+Result<Motion> foldFixed(const FixedFoldPlan& plan, const FoldOptions& opt = {});
+
+// Plans from both ends, tries the plan with fewer links first, and returns the first
+// motion that passes certifyMotion at `fps` (its certificate in `report`); the last error
+// if none does.
 Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt = {},
                                   MotionCheckReport* report = nullptr);
 

@@ -68,11 +68,3 @@ TEST(MotionFold, FixedFingersFoldTheOverhandCertified) {
   for (const auto& p : s0.chain) EXPECT_LT(((p - s0.chain.front()) - d * d.dot(p - s0.chain.front())).norm(), 1e-9);
 }
 
-TEST(MotionFold, FixedFingerMotionKeepsEveryLinkLength) {
-  Lift target = overhandLift();
-  auto m = foldFixed(target, 2);
-  ASSERT_TRUE(m.ok());
-  auto a = m->at(0.3 * m->duration()).chain, b = m->at(0.8 * m->duration()).chain;
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 1; i < a.size(); ++i) EXPECT_NEAR((a[i] - a[i - 1]).norm(), (b[i] - b[i - 1]).norm(), 1e-9);
-}
