@@ -264,8 +264,10 @@ Result<Measured> measure(std::vector<Joint> J) {
     for (std::size_t j = i + 2; j + 1 < n; ++j)
       m.spatial = std::min(m.spatial, segmentSegmentDistance(J[i].p, J[i + 1].p, J[j].p, J[j + 1].p));
   if (!std::isfinite(m.spatial)) m.spatial = m.size;
+  // Corners in projection: placing a link sweeps it past the one before at about its
+  // planar angle.
   for (std::size_t v = 1; v + 1 < n; ++v) {
-    const V3 a = J[v - 1].p - J[v].p, b = J[v + 1].p - J[v].p;
+    const V3 a = flat(J[v - 1].p - J[v].p), b = flat(J[v + 1].p - J[v].p);
     m.sharpestCorner =
         std::min(m.sharpestCorner, std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0)) * 180 / kPi);
   }
@@ -281,16 +283,27 @@ Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, const Fold
     return Error::input("fold-fixed: the target's passes do not match its code");
   auto measured = measure(jointsOf(target));
   if (!measured) return measured.error();
-  if (measured->sharpestCorner < kMinCornerDeg) {
-    // A corner the rope cannot take flat: cut it (the diagram is certified again).
+  // A corner the rope cannot take flat is cut (the diagram certified again), on a lift so
+  // flat that its corners are those of the projection; a few rounds, as a cut corner may
+  // leave corners that are still sharp.
+  for (int round = 0; round < 3 && measured->sharpestCorner < kMinCornerDeg; ++round) {
     Lift flatLift;
     flatLift.code = target.code;
-    for (const Joint& j : measured->J) flatLift.vertices.push_back(j.p);
+    for (const Joint& j : measured->J)
+      flatLift.vertices.push_back(flat(j.p) +
+                                  (j.label == 0 ? 0.0 : (j.over ? 1e-6 : -1e-6)) * measured->size * V3::UnitZ());
     auto cut = cutAcuteCorners(flatLift, kMinCornerDeg);
-    if (cut) {
-      auto again = measure(jointsOf(cut.value()));
-      if (again) measured = again;
-    }
+    if (!cut) break;
+    auto again = measure(jointsOf(cut.value()));
+    if (!again) break;
+    measured = again;
+  }
+  if (measured->sharpestCorner < kMinCornerDeg - 5) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "fold-fixed: a corner of the diagram is " << measured->sharpestCorner
+       << "° in projection: too sharp for a rope of real thickness laid flat";
+    return Error::internal(os.str());
   }
   Planner pl;
   pl.J = measured->J;

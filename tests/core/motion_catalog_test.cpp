@@ -1,5 +1,5 @@
-// Every catalog knot is folded with sliding fingers, woven and untangled, and each motion
-// passes the motion certificate, or fails as the documented list below (and
+// Every catalog knot is folded with sliding fingers and with fixed fingers, woven and
+// untangled, and each motion passes the motion certificate, or fails as the documented list below (and
 // docs/motions.md) says, for the reason it gives. The layout is the paper's, or the
 // balanced one where the paper's fails (or does not exist), as the table in
 // docs/motions.md is made (tests/scripts/motion_table.py).
@@ -40,7 +40,7 @@ const ExpectedFailure* expectedFailure(const std::string& knot, const std::strin
 
 }  // namespace
 
-TEST(MotionCatalog, EveryKnotFoldedWovenAndUntangledIsCertifiedOrAnExpectedFailure) {
+TEST(MotionCatalog, EveryKnotFoldedBothWaysWovenAndUntangledIsCertifiedOrAnExpectedFailure) {
   std::set<std::string> failedAsExpected;
   int certified = 0;
   for (const CatalogEntry& entry : builtinCatalog()) {
@@ -49,7 +49,7 @@ TEST(MotionCatalog, EveryKnotFoldedWovenAndUntangledIsCertifiedOrAnExpectedFailu
     auto paper = layoutPaper(knot->code.open);
     auto balanced = layoutBalanced(knot->code.open);
     ASSERT_TRUE(paper.ok() || balanced.ok()) << entry.name << ": no layout";
-    for (MotionKind kind : {MotionKind::FoldSliding, MotionKind::Weave, MotionKind::Untangle}) {
+    for (MotionKind kind : {MotionKind::FoldSliding, MotionKind::FoldFixed, MotionKind::Weave, MotionKind::Untangle}) {
       const std::string motion = motionKindName(kind);
       std::string errors;
       bool ok = false;
@@ -85,7 +85,7 @@ TEST(MotionCatalog, EveryKnotFoldedWovenAndUntangledIsCertifiedOrAnExpectedFailu
   // Every listed failure was met (a knot leaving the catalog must leave the list too).
   for (const ExpectedFailure& e : kExpectedFailures)
     EXPECT_TRUE(failedAsExpected.count(e.knot + std::string(" ") + e.motion)) << e.knot << " " << e.motion;
-  const int total = 3 * static_cast<int>(builtinCatalog().size());
+  const int total = 4 * static_cast<int>(builtinCatalog().size());
   EXPECT_EQ(certified + static_cast<int>(failedAsExpected.size()), total);
   std::cout << "certified " << certified << " of " << total << " motions; " << failedAsExpected.size()
             << " expected failures\n";
