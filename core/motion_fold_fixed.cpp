@@ -9,8 +9,6 @@
 #include <memory>
 #include <set>
 #include <sstream>
-#include <cstdio>
-#include <cstdlib>
 
 #include "core/motion_fold.hpp"
 #include "core/polyline_geometry.hpp"
@@ -180,11 +178,6 @@ struct Planner {
     if (side[link] == 0 && clearanceOf(a, a, link, 0) >= need) along = 0;
     for (double d = r; along < 0 && d < 0.5 * lenXY; d += 0.5 * r)
       if (clearanceOf(pointOn(link, d), pointOn(link, d), link, d) >= need) along = d;
-    if (std::getenv("KB_DEBUG")) {
-      std::fprintf(stderr, "slot link %zu along %g need %g\n", link, along, need);
-      const V3 x = pointOn(link, 0.15);
-      for (std::size_t i = 0; i < link; ++i) std::fprintf(stderr, "   link %zu: %g\n", i, planarDistance(x, x, J[i].p, J[i + 1].p));
-    }
     if (along < 0) return;
     const V3 x = pointOn(link, along);
     const double dz = std::abs(b.z() - a.z());
@@ -200,7 +193,6 @@ struct Planner {
       }
       hi = lo;
     }
-    if (std::getenv("KB_DEBUG")) std::fprintf(stderr, "  slot hi %g lenXY %g rest %g\n", hi, lenXY, rest);
     if (hi < 4 * r || hi <= best.width) return;
     best.kind = FixedFoldFlip::Kind::Thread;
     best.link = link;
@@ -330,11 +322,6 @@ Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, const Fold
     if (J[i].label == 0) continue;
     if (seen.count(J[i].label)) pl.side[i] = J[i].over ? 1 : -1;
     seen.insert(J[i].label);
-  }
-  if (std::getenv("KB_DEBUG")) {
-    for (std::size_t i = 0; i < n; ++i)
-      std::fprintf(stderr, "J%zu (%.4f %.4f %.4f) label %d over %d side %d\n", i, J[i].p.x(), J[i].p.y(), J[i].p.z(), J[i].label, J[i].over, pl.side[i]);
-    std::fprintf(stderr, "r %g h %g planar %g spatial %g size %g\n", pl.r, h, planar, spatial, size);
   }
   std::vector<std::size_t> forced;
   for (std::size_t i = 0; i < n; ++i)
@@ -625,21 +612,6 @@ Result<Motion> foldFixed(const FixedFoldPlan& plan, const FoldOptions& opt) {
     }
     ph.state = [geo, st](double s) { return geo->show(geo->at(st, s)); };
     m.phases.push_back(ph);
-  }
-  if (std::getenv("KB_DEBUG")) {
-    double t = 0;
-    for (const auto& ph : m.phases) {
-      std::fprintf(stderr, "phase %7.2f %s\n", t, ph.caption.c_str());
-      t += ph.duration;
-    }
-    for (const auto& fl : plan.flips)
-      std::fprintf(stderr, "flip %s joint %zu width %g chord %g clear %g\n", fl.kind == FixedFoldFlip::Kind::Rotate ? "rotate" : "thread", fl.joint, fl.width, fl.chord, fl.clearance);
-    std::fprintf(stderr, "cap %g r %g links %zu fromEnd %d\n", plan.linkCap, plan.ropeRadius, plan.links(), plan.fromEnd);
-    for (std::size_t v = 1; v + 1 < F.size(); ++v) {
-      const V3 a = F[v - 1] - F[v], b = F[v + 1] - F[v];
-      const double ang = std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0)) * 180 / kPi;
-      if (ang < 60) std::fprintf(stderr, "corner %zu %.1f deg\n", v, ang);
-    }
   }
   return m;
 }

@@ -2,7 +2,8 @@
 """Prints the catalog table of docs/motions.md: every catalog knot folded with sliding
 fingers, woven and untangled, planned and certified by `knotbench motion`.
 
-usage: python3 tests/scripts/motion_table.py build/knotbench
+usage: python3 tests/scripts/motion_table.py build/knotbench [MOTION,...]
+MOTION,... defaults to fold-sliding,weave,untangle (fold-fixed gives the Theorem 12 table).
 
 Each motion is planned on the paper layout, or on the balanced one where the paper's
 fails (or does not exist), as tests/core/motion_catalog_test.cpp does. The time is the CPU
@@ -44,18 +45,21 @@ def paper_figure(kind, result):
     b = result["bounds"]
     if kind == "fold-sliding":
         return f"2k = {b['sliding_fingers']} fingers"
+    if kind == "fold-fixed":
+        return f"6k − 3 = {b['fold_fixed_links']} links, 6k − 2 = {b['fold_fixed_fingers']} fingers"
     return f"m = {b['weave_regrasps']}"
 
 
 def main():
     binary = sys.argv[1]
+    motions = sys.argv[2].split(",") if len(sys.argv) > 2 else MOTIONS
     names = [e["name"] for e in json.loads(subprocess.run([binary, "list", "--json"], check=True,
                                                            capture_output=True, text=True).stdout)]
     print("| knot | motion | layout | links | fingers | re-grasps | paper's figure | states checked | "
           "min clearance | CPU s |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for name in names:
-        for kind in MOTIONS:
+        for kind in motions:
             start = cpu()
             result, layout, errors = None, "", []
             for layout in ["paper", "balanced"]:
