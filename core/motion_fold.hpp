@@ -67,8 +67,9 @@ struct FixedFoldFlip {
   Kind kind = Kind::Rotate;
   std::size_t joint = 0;                          // the pivot, a joint of the plan's chain
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();  // horizontal unit vector
-  double width = 0;                               // Thread: the U-turn's width
-  double chord = 0;                               // Thread: the link it places (≤ width)
+  double width = 0;                               // Thread: the U-turn's width (planar)
+  double reach = 0;                               // Thread: planar length of the slot it needs
+  double chord = 0;                               // Thread: the link it places (no wider than width)
   double clearance = 0;                           // least planar distance to placed links
 };
 
@@ -77,28 +78,40 @@ struct FixedFoldPlan {
   GaussCode code;                       // the code the final chain shows
   std::vector<Eigen::Vector3d> chain;   // the final joints in folding order
   bool fromEnd = false;                 // folded from the string's end: chain is reversed
+  bool spread = false;                  // the diagram was spread in the plane first
   int firstSide = 1;                    // +1: the tail starts above the first joint, −1 below
   std::vector<int> sides;               // per joint: +1 the tail must be above it, −1 below, 0 free
   std::vector<FixedFoldFlip> flips;     // in folding order
   double ropeRadius = 0;
   double linkCap = 0;                   // longest link after the first threading (0: none)
   double height = 0;                    // h: crossing heights are ±h
+  // About how far the fastest joint travels in all (rotations of the links and of the tail,
+  // threadings): over half the rope radius, roughly the states its certificate checks.
+  double travel = 0;
   std::size_t links() const { return chain.empty() ? 0 : chain.size() - 1; }
 };
 
 // Plans the fold of `target`'s diagram (its projection and passes; the heights are
-// chosen anew as above) from its start, or from its end if fromEnd. Error::internal if a
-// flip has neither a clear ray nor a slot, or if the rope would be thinner than
+// chosen anew as above) from its start, or from its end if fromEnd. If spreadFirst and
+// its links nearly touch in projection, the diagram is first spread in the plane
+// (spreadLift, every move certified). Error::internal if a flip has neither a clear ray
+// nor a slot, if a corner stays too sharp, or if the rope would be thinner than
 // kMinRopeRadiusRelative.
-Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, const FoldOptions& opt = {});
+Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, bool spreadFirst = false,
+                                    const FoldOptions& opt = {});
 
 // The motion of a plan: a straight vertical string, then per link a rotation into place
 // (and the plan's flips before the links they precede). Not certified here.
 Result<Motion> foldFixed(const FixedFoldPlan& plan, const FoldOptions& opt = {});
 
-// Plans from both ends, tries the plan with fewer links first, and returns the first
-// motion that passes certifyMotion at `fps` (its certificate in `report`); the last error
-// if none does.
+// The most states a fixed-finger fold's certificate may need, estimated from its travel
+// and rope radius: a plan over it has a rope too thin for its motion, and is refused (the
+// certificate would take many seconds).
+constexpr double kFixedFoldStates = 1e5;
+
+// Plans from both ends, as laid out and spread, tries the plans within kFixedFoldStates in
+// order of links and returns the first motion that passes certifyMotion at `fps` (its
+// certificate in `report`); the last error if none does.
 Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt = {},
                                   MotionCheckReport* report = nullptr);
 

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/motion_fold.hpp"
+#include "core/motion_spread.hpp"
 #include "core/polyline_geometry.hpp"
 
 namespace knot::core {
@@ -22,13 +23,13 @@ using Chain = std::vector<V3>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kPassAtVertex = 1e-9;   // a pass this close to a segment's start is at its vertex
-constexpr double kMaxSlopeDeg = 25;      // steepest link of the final chain
-constexpr double kThreadSlopeDeg = 35;   // steepest link beside a threading's U-turn chord
+constexpr double kMaxSlopeDeg = 45;      // steepest link of the final chain
 constexpr double kClearRadii = 2.5;      // planar clearance of a ray or a slot, in rope radii
 constexpr double kCapFraction = 0.8;     // links after a threading, relative to its U-turn
 constexpr double kMinRayAngleDeg = 50;   // least angle between a ray and the link into its pivot
 constexpr int kRayDirections = 360;
 constexpr double kMinCornerDeg = 40;     // sharper corners of the diagram are cut first
+constexpr double kSpreadBelow = 0.02;    // planar clearance (of the size) below which spreading is tried
 
 V3 flat(const V3& p) { return {p.x(), p.y(), 0.0}; }
 
@@ -116,6 +117,7 @@ struct PlannedFlip {
   double along = 0;      // ... at this planar distance from J[link] (0: the joint itself)
   V3 direction = V3::Zero();
   double width = 0;  // Thread: the U-turn's width
+  double reach = 0;  // Thread: the slot's length
   double chord = 0;  // Thread: the link it places
   double clearance = 0;
 };
@@ -167,11 +169,15 @@ struct Planner {
   }
 
   // The proof's threading: the widest U-turn over link `link` from the nearest pivot on it
-  // whose vertical line is clear; the link it places is no longer than `cap`.
-  void slotOn(std::size_t link, double cap, PlannedFlip& best) const {
+  // whose vertical line is clear, the tail on side `tailSide`; the link it places is no
+  // longer than `cap`. The U-turn's far end is on the link's own line; when the link falls
+  // on the tail's side, its half circle bulges past the far leg, and the slot reaches that far.
+  void slotOn(std::size_t link, int tailSide, double cap, PlannedFlip& best) const {
     const V3 a = J[link].p, b = J[link + 1].p;
     const double lenXY = (flat(b) - flat(a)).norm();
     const V3 dir = (flat(b) - flat(a)) / lenXY;
+    const double slope = (b.z() - a.z()) / lenXY;
+    const double reachFactor = tailSide * slope < 0 ? 0.5 * (1 + std::sqrt(1 + slope * slope)) : 1.0;
     const double need = kClearRadii * r;
     // The pivot: the joint itself if it is free, else the nearest clear point after it.
     double along = -1;
@@ -180,11 +186,9 @@ struct Planner {
       if (clearanceOf(pointOn(link, d), pointOn(link, d), link, d) >= need) along = d;
     if (along < 0) return;
     const V3 x = pointOn(link, along);
-    const double dz = std::abs(b.z() - a.z());
-    const double rest = std::max(2 * r, dz / std::tan(kThreadSlopeDeg * kPi / 180) - along);
-    double hi = lenXY - along - rest;
+    double hi = lenXY - along - 2 * r;  // the far leg stays over the link
     if (hi <= 0) return;
-    auto clear = [&](double w) { return clearanceOf(x, x + w * dir, link, along) >= need; };
+    auto clear = [&](double w) { return clearanceOf(x, x + reachFactor * w * dir, link, along) >= need; };
     if (!clear(hi)) {
       double lo = 0;
       for (int i = 0; i < 50; ++i) {
@@ -199,7 +203,8 @@ struct Planner {
     best.along = along;
     best.direction = dir;
     best.width = hi;
-    best.chord = std::min(hi, cap);
+    best.reach = reachFactor * hi;
+    best.chord = std::min(hi, cap);  // no longer than the U-turn is wide: it always reaches it
     best.clearance = need;
   }
 };
@@ -269,22 +274,43 @@ Result<Measured> measure(std::vector<Joint> J) {
 
 }  // namespace
 
-Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, const FoldOptions& opt) {
+Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, bool spreadFirst, const FoldOptions& opt) {
   if (target.vertices.size() < 2) return Error::input("fold-fixed: the target chain is empty");
   if (target.passes.size() != target.code.size())
     return Error::input("fold-fixed: the target's passes do not match its code");
   auto measured = measure(jointsOf(target));
+  bool spread = false;
   if (!measured) return measured.error();
-  // A corner the rope cannot take flat is cut (the diagram certified again), on a lift so
-  // flat that its corners are those of the projection; a few rounds, as a cut corner may
-  // leave corners that are still sharp.
-  for (int round = 0; round < 3 && measured->sharpestCorner < kMinCornerDeg; ++round) {
+  // A lift so flat that its figures are those of the projection (crossings ±1e-6 of its
+  // size apart), for the moves below, each certified again.
+  auto flatLiftOf = [&](const Measured& m) {
     Lift flatLift;
     flatLift.code = target.code;
-    for (const Joint& j : measured->J)
-      flatLift.vertices.push_back(flat(j.p) +
-                                  (j.label == 0 ? 0.0 : (j.over ? 1e-6 : -1e-6)) * measured->size * V3::UnitZ());
-    auto cut = cutAcuteCorners(flatLift, kMinCornerDeg);
+    for (const Joint& j : m.J)
+      flatLift.vertices.push_back(flat(j.p) + (j.label == 0 ? 0.0 : (j.over ? 1e-6 : -1e-6)) * m.size * V3::UnitZ());
+    return flatLift;
+  };
+  // A diagram whose links nearly touch in projection, or with corners too sharp for a rope
+  // laid flat, may be spread in the plane first (corners are opened too): the vertical tail
+  // sweeps over every link, so the rope's radius follows the planar clearance.
+  if (spreadFirst &&
+      (measured->planar < kSpreadBelow * measured->size || measured->sharpestCorner < kMinCornerDeg)) {
+    SpreadOptions so;
+    so.planar = true;
+    so.minCornerDeg = kMinCornerDeg;
+    auto spreadOut = spreadLift(flatLiftOf(measured.value()), so);
+    if (spreadOut) {
+      auto again = measure(jointsOf(spreadOut.value()));
+      if (again && (again->planar > measured->planar || again->sharpestCorner > measured->sharpestCorner)) {
+        measured = again;
+        spread = true;
+      }
+    }
+  }
+  // A corner the rope cannot take flat is cut (the diagram certified again); a few rounds,
+  // as a cut corner may leave corners that are still sharp.
+  for (int round = 0; round < 3 && measured->sharpestCorner < kMinCornerDeg; ++round) {
+    auto cut = cutAcuteCorners(flatLiftOf(measured.value()), kMinCornerDeg);
     if (!cut) break;
     auto again = measure(jointsOf(cut.value()));
     if (!again) break;
@@ -329,48 +355,64 @@ Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, const Fold
   FixedFoldPlan plan;
   plan.code = target.code;
   plan.fromEnd = fromEnd;
+  plan.spread = spread;
   plan.firstSide = forced.empty() ? 1 : pl.side[forced.front()];
-  plan.ropeRadius = pl.r;
   plan.height = h;
-  // One flip between consecutive forced joints of opposite sides.
+  // One flip between consecutive forced joints of opposite sides; where one has no room
+  // for the rope, a rope half as thick (a few times), unless the caller fixed it.
   std::vector<PlannedFlip> flips;
-  double cap = kInf;  // links after a threading are shorter than its U-turn
-  for (std::size_t f = 0; f + 1 < forced.size(); ++f) {
-    const std::size_t a = forced[f], b = forced[f + 1];
-    if (pl.side[a] == pl.side[b]) continue;
-    PlannedFlip ray;
-    const double need = kClearRadii * pl.r;
-    // Rotation: a free joint strictly between them (no extra link) or a point on a link.
-    for (std::size_t p = a + 1; p < b && ray.clearance < need; ++p)
-      if (pl.side[p] == 0) pl.rayFrom(p, 0, ray);
-    if (ray.clearance < need)
-      for (std::size_t q = a; q < b; ++q) {
-        const double lenXY = (flat(J[q + 1].p) - flat(J[q].p)).norm();
-        for (double t : {0.5, 0.35, 0.65, 0.2, 0.8}) pl.rayFrom(q, t * lenXY, ray);
+  std::string firstError;
+  for (int attempt = 0; attempt < (opt.ropeRadius > 0 ? 1 : 4); ++attempt, pl.r *= 0.5) {
+    flips.clear();
+    double cap = kInf;  // links after a threading are shorter than its U-turn
+    std::string error;
+    for (std::size_t f = 0; f + 1 < forced.size() && error.empty(); ++f) {
+      const std::size_t a = forced[f], b = forced[f + 1];
+      if (pl.side[a] == pl.side[b]) continue;
+      PlannedFlip ray;
+      const double need = kClearRadii * pl.r;
+      // Rotation: a free joint strictly between them (no extra link) or a point on a link.
+      for (std::size_t p = a + 1; p < b && ray.clearance < need; ++p)
+        if (pl.side[p] == 0) pl.rayFrom(p, 0, ray);
+      if (ray.clearance < need)
+        for (std::size_t q = a; q < b; ++q) {
+          const double lenXY = (flat(J[q + 1].p) - flat(J[q].p)).norm();
+          for (double t : {0.5, 0.35, 0.65, 0.2, 0.8}) pl.rayFrom(q, t * lenXY, ray);
+        }
+      if (ray.clearance >= need) {
+        flips.push_back(ray);
+        continue;
       }
-    if (ray.clearance >= need) {
-      flips.push_back(ray);
-      continue;
+      PlannedFlip slot;
+      for (std::size_t q = a; q < b; ++q) pl.slotOn(q, pl.side[a], cap, slot);
+      if (slot.width <= 0) {
+        std::ostringstream os;
+        os.precision(3);
+        os << "fold-fixed: the tail cannot change side between joints " << a << " and " << b
+           << ": no ray from there is clear of the placed links (best " << ray.clearance / pl.r
+           << " rope radii) and no link there has room to thread it";
+        error = os.str();
+        break;
+      }
+      cap = std::min(cap, kCapFraction * slot.width);
+      flips.push_back(slot);
     }
-    PlannedFlip slot;
-    for (std::size_t q = a; q < b; ++q) pl.slotOn(q, cap, slot);
-    if (slot.width <= 0) {
-      std::ostringstream os;
-      os.precision(3);
-      os << "fold-fixed: the tail cannot change side between joints " << a << " and " << b
-         << ": no ray from there is clear of the placed links (best " << ray.clearance / pl.r
-         << " rope radii) and no link there has room to thread it";
-      return Error::internal(os.str());
+    if (error.empty()) {
+      firstError.clear();
+      break;
     }
-    cap = std::min(cap, kCapFraction * slot.width);
-    flips.push_back(slot);
+    if (firstError.empty()) firstError = error;
   }
+  if (!firstError.empty()) return Error::internal(firstError);
+  if (pl.r < kMinRopeRadiusRelative * size)
+    return Error::internal("fold-fixed: the flips need a rope thinner than " + std::to_string(kMinRopeRadiusRelative) +
+                           " of the diagram's size");
   // The final chain: the joints, each flip's new joints, and links after a threading split
   // to be shorter than its U-turn.
   Chain F;
   std::vector<int> sides;
   std::size_t next = 0;
-  cap = kInf;
+  double cap = kInf;
   auto push = [&](const V3& p, int s) {
     if (!F.empty() && std::isfinite(cap)) {
       const V3 from = F.back();
@@ -393,27 +435,28 @@ Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, const Fold
       flip.direction = pf.direction;
       flip.width = pf.width;
       flip.chord = pf.chord;
+      flip.reach = pf.reach;
       flip.clearance = pf.clearance;
-      V3 x = pl.pointOn(q, pf.along);
-      if (pf.kind == FixedFoldFlip::Kind::Thread) {
-        // The U-turn's chord is horizontal: the pivot and its far end share a height,
-        // between the link's end heights in proportion.
-        const double lenXY = (flat(J[q + 1].p) - flat(J[q].p)).norm();
-        const double before = pf.along, after = lenXY - pf.along - pf.chord;
-        x.z() = J[q].p.z() + (J[q + 1].p.z() - J[q].p.z()) * before / (before + after);
-      }
+      const V3 x = pl.pointOn(q, pf.along);
       if (pf.along > 0) push(x, 0);
       flip.joint = F.size() - 1;
       plan.flips.push_back(flip);
       if (pf.kind == FixedFoldFlip::Kind::Thread) {
-        F.push_back(x + pf.chord * pf.direction);  // the chord: one link, never split
+        F.push_back(x + pf.chord * (J[q + 1].p - J[q].p).normalized());  // one link, never split
         sides.push_back(0);
         cap = std::min(cap, kCapFraction * pf.width);
       }
     }
   }
+  plan.ropeRadius = pl.r;
   plan.chain = F;
   plan.sides = sides;
+  // Travel: each link turns a quarter circle or so, a tail turning through a ray half a
+  // circle of its length, a threaded tail twice its length.
+  const auto cumF = cumulativeLengths(F);
+  for (std::size_t k = 0; k + 1 < F.size(); ++k) plan.travel += 0.5 * kPi * (F[k + 1] - F[k]).norm();
+  for (const FixedFoldFlip& f : plan.flips)
+    plan.travel += (f.kind == FixedFoldFlip::Kind::Rotate ? kPi : 2.0) * (cumF.back() - cumF[f.joint]);
   plan.linkCap = std::isfinite(cap) ? cap : 0.0;
   return plan;
 }
@@ -426,15 +469,20 @@ namespace {
 struct UTurn {
   V3 x, h, v;
   double H = 0, w = 0;
-  double arcEnd() const { return H + kPi * w / 2; }
+  double slope = 0;  // of the link along h, in the (h, v) plane: the far leg starts w × slope higher
+  double radius() const { return 0.5 * w * std::sqrt(1 + slope * slope); }
+  double arcEnd() const { return H + kPi * radius(); }
+  // The half circle runs from x + H v to x + w h + (H + w slope) v, bulging towards +v.
   V3 at(double p) const {
     if (p <= H) return x + p * v;
-    const double q = p - H;
-    if (q <= kPi * w / 2) {
-      const double a = q / (w / 2);
-      return x + (w / 2 - (w / 2) * std::cos(a)) * h + (H + (w / 2) * std::sin(a)) * v;
+    const double q = p - H, R = radius();
+    if (q <= kPi * R) {
+      const double s = std::sqrt(1 + slope * slope), c = -std::cos(q / R), n = std::sin(q / R);
+      const double a = w / 2 + R * (c - n * slope) / s;
+      const double b = H + w * slope / 2 + R * (c * slope + n) / s;
+      return x + a * h + b * v;
     }
-    return x + w * h + (H - (q - kPi * w / 2)) * v;
+    return x + w * h + (H + w * slope - (q - kPi * R)) * v;
   }
   // The first parameter after p0 whose point is len from at(p0): follow-the-leader with
   // rigid links, every joint on the path (continuous while len ≤ w).
@@ -514,14 +562,17 @@ struct FoldGeometry {
       case Step::Kind::Close: {
         // Threading: the U-turn comes down the tail to the pivot, the tail running down
         // the far vertical line; closing: the U-turn narrows to the chord's length.
+        // The U-turn's far end lies on the link's own line, so the chord lands on it.
         const bool closing = st.kind == Step::Kind::Close;
-        if (s >= 1 && (closing || st.flip.chord == st.flip.width)) {
+        const V3 d = F[m + 1] - F[m];
+        const double chordXY = flat(d).norm();
+        if (s >= 1 && (closing || chordXY >= st.flip.width)) {
           hang(J, m + 1, -side);
           break;
         }
         const double H = closing ? 0.0 : (1 - s) * (cum.back() - cum[m]);
-        const double w = closing ? st.flip.width + (st.flip.chord - st.flip.width) * s : st.flip.width;
-        UTurn u{F[m], st.flip.direction, side * V3::UnitZ(), H, w};
+        const double w = closing ? st.flip.width + (chordXY - st.flip.width) * s : st.flip.width;
+        UTurn u{F[m], st.flip.direction, side * V3::UnitZ(), H, w, side * d.z() / chordXY};
         double p = 0;
         for (std::size_t k = m + 1; k < J.size(); ++k) {
           p = u.next(p, cum[k] - cum[k - 1]);
@@ -557,7 +608,7 @@ Result<Motion> foldFixed(const FixedFoldPlan& plan, const FoldOptions& opt) {
       st.side = side;
       st.flip = flip;
       steps.push_back(st);
-      if (flip.kind == FixedFoldFlip::Kind::Thread && flip.chord < flip.width) {
+      if (flip.kind == FixedFoldFlip::Kind::Thread && flat(F[m + 1] - F[m]).norm() < flip.width) {
         st.kind = Step::Kind::Close;
         steps.push_back(st);
       }
@@ -607,7 +658,7 @@ Result<Motion> foldFixed(const FixedFoldPlan& plan, const FoldOptions& opt) {
         break;
       case Step::Kind::Close:
         ph.caption = "close the thread at joint " + std::to_string(j);
-        ph.duration = 0.25 + (st.flip.width - st.flip.chord) / speed;
+        ph.duration = 0.25 + (st.flip.width - flat(F[st.joint + 1] - F[st.joint]).norm()) / speed;
         break;
     }
     ph.state = [geo, st](double s) { return geo->show(geo->at(st, s)); };
@@ -619,13 +670,26 @@ Result<Motion> foldFixed(const FixedFoldPlan& plan, const FoldOptions& opt) {
 Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt, MotionCheckReport* report) {
   std::vector<FixedFoldPlan> plans;
   Error last = Error::internal("fold-fixed: no plan");
-  for (bool fromEnd : {false, true}) {
-    auto p = planFixedFold(target, fromEnd, opt);
-    if (p)
-      plans.push_back(p.value());
-    else
-      last = p.error();
+  for (bool spread : {false, true})
+    for (bool fromEnd : {false, true}) {
+      auto p = planFixedFold(target, fromEnd, spread, opt);
+      if (!p)
+        last = p.error();
+      else if (!spread || p->spread)
+        plans.push_back(p.value());
+    }
+  auto states = [](const FixedFoldPlan& p) { return p.travel / (0.5 * p.ropeRadius); };
+  const auto slow = std::stable_partition(plans.begin(), plans.end(),
+                                          [&](const FixedFoldPlan& p) { return states(p) <= kFixedFoldStates; });
+  if (slow != plans.end() && slow == plans.begin()) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "fold-fixed: the thickest rope the diagram allows (" << plans.front().ropeRadius
+       << ") would need about " << states(plans.front()) << " certified states (more than " << kFixedFoldStates
+       << "): too thin for its motion";
+    last = Error::internal(os.str());
   }
+  plans.erase(slow, plans.end());
   std::stable_sort(plans.begin(), plans.end(),
                    [](const FixedFoldPlan& a, const FixedFoldPlan& b) { return a.links() < b.links(); });
   for (const FixedFoldPlan& p : plans) {

@@ -47,13 +47,18 @@ struct Figures {
   double deficit = 0;  // how far all pairs and corners are below target, summed
 };
 
-Figures figuresOf(const Chain& c, const SpreadOptions& o) {
+Figures figuresOf(const Chain& chain, const SpreadOptions& o) {
   Figures f;
+  Chain flat;
+  if (o.planar)
+    for (const auto& p : chain) flat.emplace_back(p.x(), p.y(), 0.0);
+  const Chain& c = o.planar ? flat : chain;
   const double size = diameterOf(c), want = o.targetClearance * size;
   const std::size_t n = c.size() - 1;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 2; j < n; ++j) {
       const double d = segmentSegmentDistance(c[i], c[i + 1], c[j], c[j + 1]);
+      if (o.planar && d <= 1e-12 * size) continue;  // they cross in projection
       if (d / size < f.clearance) f.clearance = d / size, f.a = i, f.b = j;
       if (d < want) f.deficit += (want - d) / want;
     }
@@ -89,6 +94,7 @@ std::vector<std::pair<std::size_t, Eigen::Vector3d>> movesFor(const Chain& c, co
   std::vector<std::pair<std::size_t, Eigen::Vector3d>> out;
   auto add = [&](std::size_t v, Eigen::Vector3d d) {
     if (std::find(o.pinned.begin(), o.pinned.end(), v) != o.pinned.end()) return;
+    if (o.planar) d.z() = 0;
     if (d.norm() < 1e-300) return;
     out.emplace_back(v, d.normalized());
   };
@@ -127,7 +133,7 @@ std::vector<std::pair<std::size_t, Eigen::Vector3d>> axisMoves(const Figures& f,
   std::vector<std::pair<std::size_t, Eigen::Vector3d>> out;
   for (std::size_t v : vs) {
     if (v > n || std::find(o.pinned.begin(), o.pinned.end(), v) != o.pinned.end()) continue;
-    for (int k = 0; k < 3; ++k)
+    for (int k = 0; k < (o.planar ? 2 : 3); ++k)
       for (double sign : {1.0, -1.0}) out.emplace_back(v, sign * Eigen::Vector3d::Unit(k));
   }
   return out;

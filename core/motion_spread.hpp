@@ -23,6 +23,9 @@ struct SpreadOptions {
   double minCornerDeg = 35;
   int maxMoves = 400;               // accepted moves at most
   std::vector<std::size_t> pinned;  // vertices that must not move
+  // Spread the projection: distances and corners measured in the plane, pairs of segments
+  // that cross in projection left out (their heights keep them apart), moves in the plane.
+  bool planar = false;
 };
 
 // How a configuration carries a rope: its figures before and after spreading.

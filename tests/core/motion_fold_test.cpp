@@ -136,7 +136,9 @@ TEST(MotionFold, FixedFingersHoldTheirJointsAndNeverMoveOncePlaced) {
       EXPECT_EQ(st.fingers[k].id, static_cast<int>(k));
       EXPECT_TRUE(st.fingers[k].holding);
       EXPECT_EQ(st.fingers[k].pos, st.chain[k]);  // on its own point of the string
-      if (k > 0) EXPECT_NEAR((st.chain[k] - st.chain[k - 1]).norm(), (F[k] - F[k - 1]).norm(), 1e-9);
+      if (k > 0) {
+        EXPECT_NEAR((st.chain[k] - st.chain[k - 1]).norm(), (F[k] - F[k - 1]).norm(), 1e-9);
+      }
       const bool home = (st.chain[k] - F[k]).norm() < 1e-12;
       if (placedAt[k] >= 0)
         EXPECT_TRUE(home) << "joint " << k << " moved at t = " << t << " after it was placed at " << placedAt[k];
@@ -172,14 +174,18 @@ TEST(MotionFold, FixedFoldPlanTurnsTheTailBetweenForcedSides) {
         EXPECT_EQ(f.direction.z(), 0);
         if (f.kind == FixedFoldFlip::Kind::Thread) {
           ++threads;
-          EXPECT_LE(f.chord, f.width);
+          EXPECT_GE(f.reach, f.width);
+          const Eigen::Vector3d c = plan->chain[k + 1] - plan->chain[k];
+          EXPECT_LE(std::hypot(c.x(), c.y()), f.width * (1 + 1e-12));  // the chord ends on the U-turn's far leg at most
           EXPECT_NEAR((plan->chain[k + 1] - plan->chain[k]).norm(), f.chord, 1e-12);
         }
         side = -side;
       }
       if (sides[k] != 0) {
         EXPECT_EQ(sides[k], side) << "joint " << k;
-        if (lastForced != 0 && lastForced != sides[k]) EXPECT_GT(flip, 0u);
+        if (lastForced != 0 && lastForced != sides[k]) {
+          EXPECT_GT(flip, 0u);
+        }
         lastForced = sides[k];
       }
     }
@@ -196,7 +202,9 @@ TEST(MotionFold, FixedFoldPlanTurnsTheTailBetweenForcedSides) {
           cap = std::min(cap, f.width);
           chord = true;
         }
-      if (!chord) EXPECT_LT((plan->chain[k + 1] - plan->chain[k]).norm(), cap) << k;
+      if (!chord) {
+        EXPECT_LT((plan->chain[k + 1] - plan->chain[k]).norm(), cap) << k;
+      }
     }
     EXPECT_LT(plan->linkCap, cap);
   }
@@ -232,7 +240,7 @@ TEST(MotionFold, FixedFoldMovesOnlyOverTheLinkTheRayOrTheSlot) {
       const FixedFoldFlip& f = plan->flips[closing ? flip - 1 : flip++];
       pivot = f.joint;
       a = F[pivot];
-      b = a + (f.kind == FixedFoldFlip::Kind::Rotate ? 100.0 : f.width) * f.direction;
+      b = a + (f.kind == FixedFoldFlip::Kind::Rotate ? 100.0 : f.reach) * f.direction;
       kinds.insert(c.substr(0, c.find(" at ")));
     }
     for (int i = 0; i <= 20; ++i) {
