@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "core/catalog.hpp"
 #include "core/certificate.hpp"
 #include "core/layout_paper.hpp"
 #include "core/lift.hpp"
+#include "core/polyline_geometry.hpp"
 #include "core/weaving.hpp"
 
 using namespace knot::core;
@@ -84,4 +87,41 @@ TEST(MotionSpread, LeavesARoomyConfigurationAlone) {
   ASSERT_TRUE(s.ok());
   EXPECT_EQ(r.moves, 0);
   EXPECT_EQ(s->vertices, lift->vertices);
+}
+
+namespace {
+// Least distance in projection between non-adjacent segments that do not cross there.
+double planarClearance(const std::vector<Eigen::Vector3d>& c) {
+  std::vector<Eigen::Vector3d> f;
+  for (const auto& p : c) f.emplace_back(p.x(), p.y(), 0.0);
+  double lo = std::numeric_limits<double>::infinity(), size = 0;
+  for (const auto& p : f) size = std::max(size, p.norm());
+  for (std::size_t i = 0; i + 1 < f.size(); ++i)
+    for (std::size_t j = i + 2; j + 1 < f.size(); ++j) {
+      const double d = segmentSegmentDistance(f[i], f[i + 1], f[j], f[j + 1]);
+      if (d > 1e-12 * size) lo = std::min(lo, d);
+    }
+  return lo;
+}
+}  // namespace
+
+TEST(MotionSpread, PlanarSpreadingWidensTheProjectionAndKeepsTheHeights) {
+  // 8_5's paper layout nearly touches itself in projection (5.5e-3 apart); its lift, made
+  // nearly flat (heights a millionth of what they were), is spread in the plane.
+  auto lift = liftPolygonal(paperDiagram("8_5"));
+  ASSERT_TRUE(lift.ok());
+  Lift flat = lift.value();
+  for (auto& p : flat.vertices) p.z() *= 1e-6;
+  expectCertified(flat);
+  SpreadOptions o;
+  o.planar = true;
+  SpreadReport r;
+  auto s = spreadLift(flat, o, &r);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  EXPECT_GT(r.moves, 0);
+  EXPECT_LT(planarClearance(flat.vertices), 6e-3);
+  EXPECT_GT(planarClearance(s->vertices), 10 * planarClearance(flat.vertices));
+  ASSERT_EQ(s->vertices.size(), flat.vertices.size());
+  for (std::size_t i = 0; i < flat.vertices.size(); ++i) EXPECT_EQ(s->vertices[i].z(), flat.vertices[i].z()) << i;
+  expectCertified(s.value());
 }
