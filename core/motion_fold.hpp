@@ -43,15 +43,16 @@ Result<Lift> cutAcuteCorners(const Lift& lift, double minAngleDeg);
 // Theorem 12 with fixed fingers: a finger at every joint holds its point of the string for
 // the whole motion, and once a joint is placed it never moves again. The string is a
 // linkage whose final joints are the target's diagram with every crossing made a joint
-// (z = ±h at over and under passes, 0 elsewhere: Theorem 11's heights, flattened so
-// that no link is steeper than 25°), placed link by link from a straight vertical string
-// (follow-the-leader). The unplaced tail is always straight and vertical, above or below
-// the last placed joint (the slab |z| ≤ h holds every placed link); placing the next link
-// rotates it about the last placed joint in the vertical plane over its projection, the
-// tail kept vertical, so everything that moves projects onto that link and can meet
-// placed strands only at its ends. A link arriving under a placed strand needs the tail
-// below, one arriving over a placed strand needs it above; between two such links whose
-// sides differ, the tail changes side once (a flip):
+// (z = ±h at over and under passes, 0 elsewhere: Theorem 11's heights, flattened to at
+// most half the planar clearance, no link steeper than 45°), placed link by link from a
+// straight vertical string (follow-the-leader). The unplaced tail is always straight and
+// vertical, above or below the last placed joint (the slab |z| ≤ h holds every placed
+// link); placing the next link rotates it about the last placed joint in the vertical
+// plane over its projection, the tail kept vertical, so everything that moves projects
+// onto that link's line (within its length) and can meet placed strands only at its
+// ends. A link arriving under a placed strand needs the tail below, one arriving over a
+// placed strand needs it above; between two such links whose sides differ, the tail
+// changes side once (a flip). docs/motions.md has the whole construction.
 struct FixedFoldFlip {
   enum class Kind {
     // The proof's rotation about p_i: the straight tail turns about the pivot in the
@@ -60,8 +61,9 @@ struct FixedFoldFlip {
     // The proof's threading along z, where that rotation would collide: the tail runs
     // over a U-turn of width `width` and down the vertical line at pivot + width ×
     // `direction`, over the link's own projection (clear of placed strands), until the
-    // U-turn reaches the pivot; the U-turn's chord becomes the link from the pivot. Every
-    // later link is shorter than the U-turn (linkCap), so it can round it.
+    // U-turn reaches the pivot; it then narrows until its far end, on the link's line, is
+    // where the next joint belongs (the pivot and that joint: the proof's two extra
+    // links). Every later link is shorter than the U-turn, so it can round it.
     Thread,
   };
   Kind kind = Kind::Rotate;
@@ -83,7 +85,7 @@ struct FixedFoldPlan {
   std::vector<int> sides;               // per joint: +1 the tail must be above it, −1 below, 0 free
   std::vector<FixedFoldFlip> flips;     // in folding order
   double ropeRadius = 0;
-  double linkCap = 0;                   // longest link after the first threading (0: none)
+  double linkCap = 0;                   // longest link allowed after the last threading (0: none)
   double height = 0;                    // h: crossing heights are ±h
   // About how far the fastest joint travels in all (rotations of the links and of the tail,
   // threadings): over half the rope radius, roughly the states its certificate checks.
@@ -93,10 +95,11 @@ struct FixedFoldPlan {
 
 // Plans the fold of `target`'s diagram (its projection and passes; the heights are
 // chosen anew as above) from its start, or from its end if fromEnd. If spreadFirst and
-// its links nearly touch in projection, the diagram is first spread in the plane
-// (spreadLift, every move certified). Error::internal if a flip has neither a clear ray
-// nor a slot, if a corner stays too sharp, or if the rope would be thinner than
-// kMinRopeRadiusRelative.
+// its links nearly touch in projection or it has corners sharper than 40° there, the
+// diagram is first spread in the plane (spreadLift, every move certified); corners still
+// sharper are cut (cutAcuteCorners). The rope is halved (up to three times) where a flip
+// has no room for it. Error::internal if a flip has neither a clear ray nor a slot, if a
+// corner stays too sharp, or if the rope would be thinner than kMinRopeRadiusRelative.
 Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, bool spreadFirst = false,
                                     const FoldOptions& opt = {});
 

@@ -279,8 +279,8 @@ Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, bool sprea
   if (target.passes.size() != target.code.size())
     return Error::input("fold-fixed: the target's passes do not match its code");
   auto measured = measure(jointsOf(target));
-  bool spread = false;
   if (!measured) return measured.error();
+  bool spread = false;
   // A lift so flat that its figures are those of the projection (crossings ±1e-6 of its
   // size apart), for the moves below, each certified again.
   auto flatLiftOf = [&](const Measured& m) {

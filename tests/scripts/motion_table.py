@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Prints the catalog table of docs/motions.md: every catalog knot folded with sliding
-fingers, woven and untangled, planned and certified by `knotbench motion`.
+fingers and with fixed fingers, woven and untangled, planned and certified by
+`knotbench motion`.
 
 usage: python3 tests/scripts/motion_table.py build/knotbench [MOTION,...]
-MOTION,... defaults to fold-sliding,weave,untangle (fold-fixed gives the Theorem 12 table).
+MOTION,... defaults to fold-sliding,fold-fixed,weave,untangle.
 
 Each motion is planned on the paper layout, or on the balanced one where the paper's
 fails (or does not exist), as tests/core/motion_catalog_test.cpp does. The time is the CPU
@@ -14,7 +15,7 @@ import resource
 import subprocess
 import sys
 
-MOTIONS = ["fold-sliding", "weave", "untangle"]
+MOTIONS = ["fold-sliding", "fold-fixed", "weave", "untangle"]
 
 
 def cpu():
