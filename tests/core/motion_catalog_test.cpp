@@ -1,8 +1,8 @@
 // Every catalog knot is folded with sliding fingers and with fixed fingers, woven and
-// untangled, and each motion passes the motion certificate, or fails as the documented list below (and
-// docs/motions.md) says, for the reason it gives. The layout is the paper's, or the
-// balanced one where the paper's fails (or does not exist), as the table in
-// docs/motions.md is made (tests/scripts/motion_table.py).
+// untangled, and each motion passes the motion certificate, or fails as the documented
+// list below (and docs/motions.md) says, for the reason it gives. The layout is the
+// paper's, or the balanced one where the paper's fails (or does not exist), as the table
+// in docs/motions.md is made (tests/scripts/motion_table.py).
 #include <gtest/gtest.h>
 
 #include <iostream>
