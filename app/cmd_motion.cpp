@@ -58,6 +58,10 @@ int cmdMotion(ArgList& args) {
     j.set("duration", m.duration());
     j.set("states_checked", static_cast<long long>(planned->statesChecked));
     j.set("min_clearance", planned->minClearance);
+    if (!planned->alignMethod.empty()) {
+      j.set("align_method", planned->alignMethod);
+      j.set("align_readable", planned->relaxedAlign);
+    }
     core::Json b = core::Json::object();
     b.set("fold_fixed_links", 6 * k - 3);
     b.set("fold_fixed_fingers", 6 * k - 2);
@@ -75,6 +79,8 @@ int cmdMotion(ArgList& args) {
             << "fingers:         " << m.fingersUsed << "   (sliding, Theorem 15: " << 2 * k
             << "; fixed, Theorem 12: " << 6 * k - 2 << ")\n"
             << "re-grasps shown: " << m.regrasps << '\n';
+  if (!planned->alignMethod.empty())
+    std::cout << "aligned by:      " << planned->alignMethod << (planned->relaxedAlign ? ", readable" : "") << '\n';
   if (out) std::cout << "wrote " << *out << '\n';
   return kExitOk;
 }

@@ -7,10 +7,11 @@
 
 namespace knot::app {
 
-// `knotbench weave KNOT [--cut N] [--layout M] [--json]`: Algorithm 4 from both ends and
-// Algorithm 5 on the chosen layout (paper §5).
+// `knotbench weave KNOT [--cut N] [--layout M] [--plain] [--json]`: Algorithm 4 from both
+// ends and Algorithm 5 on the chosen layout (paper §5).
 int cmdWeave(ArgList& args) {
   const bool json = args.flag("--json");
+  const bool plain = args.flag("--plain");
   const std::string method = args.value("--layout").value_or("balanced");
   std::size_t cut = 0;
   if (!readCutOption(args, cut)) return reportUsage("--cut takes a pass index (0, 1, ...)");
@@ -25,7 +26,7 @@ int cmdWeave(ArgList& args) {
   core::Result<core::AlignedDiagram> aligned = core::Error::runtime("no layout");
   auto layout = layoutByMethod(report.code, method);
   if (layout) {
-    aligned = alignFirstSequence(*layout, report.best);
+    aligned = alignFirstSequence(*layout, report.best, plain);
     if (!aligned && aligned.error().kind == core::ErrorKind::Internal) return reportError(aligned.error());
   } else if (layout.error().kind == core::ErrorKind::Runtime) {
     aligned = layout.error();

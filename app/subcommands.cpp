@@ -45,7 +45,7 @@ const std::vector<Subcommand>& subcommands() {
        "  --json      machine-readable output (docs/json.md)\n",
        cmdAnalyze},
       {"weave", "weaving sequences, warp and weft, re-grasps m and the best cut (paper §5, Algorithm 4)",
-       "usage: knotbench weave KNOT [--cut N] [--layout balanced|paper] [--json]\n"
+       "usage: knotbench weave KNOT [--cut N] [--layout balanced|paper] [--plain] [--json]\n"
        "\n"
        "Runs Algorithm 4 (WEAVE) from the right and the left end of the open code and\n"
        "prints the weaving sequences (labels in removal order), the weft and warp crossings,\n"
@@ -55,6 +55,8 @@ const std::vector<Subcommand>& subcommands() {
        "straight line in a certified layout (Algorithm 5). docs/weaving.md explains all.\n"
        "  --cut N      for closed codes: cut before pass N (default 0)\n"
        "  --layout M   the layout ALIGN starts from: balanced (default) or paper\n"
+       "  --plain      ALIGN's plain result, as the tying motions use it (default: relaxed\n"
+       "               for reading)\n"
        "  --json       machine-readable output (docs/json.md)\n",
        cmdWeave},
       {"animate", "render an animation of a knot (camera orbits, or a certified tying motion) to MP4, GIF, WebM or PNG frames",

@@ -138,10 +138,11 @@ core::Json weavingJson(const WeaveReport& report) {
   return j;
 }
 
-core::Result<core::AlignedDiagram> alignFirstSequence(const core::Diagram& diagram, const core::WeaveResult& weave) {
+core::Result<core::AlignedDiagram> alignFirstSequence(const core::Diagram& diagram, const core::WeaveResult& weave,
+                                                      bool plain) {
   if (weave.regrasps() == 0) return core::Error::input("no weaving sequence to align (m = 0)");
   core::AlignOptions options;
-  options.readable = true;  // spread out for reading, as docs/weaving.md shows it
+  options.readable = !plain;  // spread out for reading, as docs/weaving.md shows it
   return core::alignDiagram(diagram, weave, options);
 }
 
@@ -166,14 +167,24 @@ core::Json alignedJson(const core::Result<core::AlignedDiagram>& aligned) {
   j.set("certified", a.diagram.certified && a.lift.certified);
   j.set("segments", a.segments);
   j.set("segment_bound", a.segmentBound);
+  if (a.method == "algorithm5") {
+    j.set("extreme_segments", a.extremeSegments);
+    j.set("joints", a.joints);
+    j.set("connections", a.connections);
+  } else if (!a.algorithm5Error.empty()) {
+    j.set("algorithm5_error", a.algorithm5Error);
+  }
   return j;
 }
 
 std::string alignedSummary(const core::Result<core::AlignedDiagram>& aligned) {
   if (!aligned) return "not aligned: " + aligned.error().message;
   const core::AlignedDiagram& a = aligned.value();
-  std::string s = a.method + ", sequence " + std::to_string(a.sequence + 1) + " (" + labelsText(a.aligned) +
-                  ") on one line";
+  std::string s = a.method;
+  if (a.method == "algorithm5")
+    s += " (" + std::to_string(a.extremeSegments) + " extreme segment" + (a.extremeSegments == 1 ? "" : "s") + ", " +
+         std::to_string(a.joints) + " joint" + (a.joints == 1 ? "" : "s") + " turned)";
+  s += ", sequence " + std::to_string(a.sequence + 1) + " (" + labelsText(a.aligned) + ") on one line";
   if (!a.unaligned.empty()) s += ", " + labelsText(a.unaligned) + " left off (self-crossing stretch)";
   s += ", " + std::to_string(a.segments) + " segments (Lemma 18: 2k-1 = " + std::to_string(a.segmentBound) + "), " +
        (a.diagram.certified && a.lift.certified ? "certified" : "NOT certified");

@@ -30,9 +30,11 @@ core::Json weaveResultJson(const core::WeaveResult& r);
 // `best_cut` for closed inputs. The `aligned` object is added by the caller.
 core::Json weavingJson(const WeaveReport& report);
 
-// ALIGN (Algorithm 5) of the first weaving sequence of `weave` in `diagram`; an input
-// error when there is no weaving sequence (m = 0).
-core::Result<core::AlignedDiagram> alignFirstSequence(const core::Diagram& diagram, const core::WeaveResult& weave);
+// ALIGN (Algorithm 5) of the first weaving sequence of `weave` in `diagram`, readable
+// (AlignOptions::readable) unless `plain` (the geometry the tying motions plan on); an
+// input error when there is no weaving sequence (m = 0).
+core::Result<core::AlignedDiagram> alignFirstSequence(const core::Diagram& diagram, const core::WeaveResult& weave,
+                                                      bool plain = false);
 
 // The `aligned` object: method, the labels on the line, the certified lift's `vertices`,
 // the `line` (two points), `certified`, and the segment count against Lemma 18; for a

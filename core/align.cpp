@@ -15,6 +15,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "core/align_algorithm5.hpp"
 #include "core/certificate.hpp"
 #include "core/layout_balanced.hpp"
 
@@ -193,68 +194,6 @@ Diagram simplify(const GaussCode& code, Candidate& c, const Stretch& s, Diagram 
     }
   }
   return d;
-}
-
-// Algorithm 5 step 1 (paper §5.4), with the whole sequence as one extreme segment: turn the
-// diagram so the chord between the first and last crossings of the stretch is horizontal,
-// move every crossing of the stretch to its projection on the chord (both strands follow)
-// and run the string straight along the chord between them.
-Candidate projectOntoChord(const Diagram& d, const Stretch& s) {
-  const Eigen::Vector2d a = d.passPoint(s.lo), b = d.passPoint(s.hi);
-  const double angle = s.lo == s.hi ? 0.0 : std::atan2(b.y() - a.y(), b.x() - a.x());
-  const Eigen::Rotation2Dd rot(-angle);
-  std::vector<Eigen::Vector2d> v;
-  for (const auto& p : d.vertices) v.push_back(a + rot * (p - a));
-  auto passAt = [&](std::size_t i) { return Eigen::Vector2d(a + rot * (d.passPoint(i) - a)); };
-  const double y0 = a.y();
-
-  // Projected crossing points, keyed by pass index (both passes of each crossing).
-  std::map<std::size_t, Eigen::Vector2d> target;
-  for (std::size_t i = s.lo; i <= s.hi; ++i) {
-    Eigen::Vector2d q = passAt(i);
-    q.y() = y0;
-    target[i] = q;
-    const auto pos = d.code.positionsOf(d.code[i].label);
-    target[pos[0] == i ? pos[1] : pos[0]] = q;
-  }
-  // Rebuild the polyline: each vertex, then the passes of its segment that move (inserted
-  // as vertices); the stretch's own vertices between its first and last pass are dropped.
-  const double uLo = along(d.passes[s.lo]), uHi = along(d.passes[s.hi]);
-  std::map<std::size_t, std::vector<std::size_t>> bySegment;  // segment -> moving passes
-  std::set<std::size_t> atVertex;
-  for (const auto& [i, q] : target) {
-    (void)q;
-    if (d.passes[i].atVertex()) atVertex.insert(d.passes[i].segment);
-    bySegment[d.passes[i].segment].push_back(i);
-  }
-  std::map<std::size_t, std::size_t> vertexPass;  // vertex -> pass placed at it
-  for (const auto& [seg, list] : bySegment)
-    for (std::size_t i : list)
-      if (d.passes[i].atVertex()) vertexPass[seg] = i;
-  Candidate c;
-  for (std::size_t vi = 0; vi < v.size(); ++vi) {
-    const double u = static_cast<double>(vi);
-    const bool inside = u > uLo && u < uHi;
-    auto vp = vertexPass.find(vi);
-    if (vp != vertexPass.end()) {
-      if (vp->second == s.lo) c.begin = c.vertices.size();
-      if (vp->second == s.hi) c.end = c.vertices.size();
-      c.vertices.push_back(target[vp->second]);
-    } else if (!inside) {
-      c.vertices.push_back(v[vi]);
-    }
-    auto it = bySegment.find(vi);
-    if (it == bySegment.end()) continue;
-    std::vector<std::size_t> list = it->second;
-    std::sort(list.begin(), list.end(), [&](std::size_t x, std::size_t y) { return d.passes[x].t < d.passes[y].t; });
-    for (std::size_t i : list) {
-      if (d.passes[i].atVertex()) continue;
-      if (i == s.lo) c.begin = c.vertices.size();
-      if (i == s.hi) c.end = c.vertices.size();
-      c.vertices.push_back(target[i]);
-    }
-  }
-  return c;
 }
 
 // The embedding-preserving straightening: a constrained triangulation of the diagram, a
@@ -656,11 +595,31 @@ Result<AlignedDiagram> alignDiagram(const Diagram& diagram, const WeaveResult& w
   Candidate cand;
   std::optional<Diagram> result;
   if (options.tryAlgorithm5) {
-    cand = projectOntoChord(diagram, s);
-    auto r = certifyCandidate(weave.code, cand, s, Quality{1e-3, 5.0});
-    if (r) {
+    // Algorithm 5 steps 1–4 (core/align_algorithm5.hpp): joints at the exterior crossings
+    // with the first extreme segment staying, or the last; else one chord (step 1 alone).
+    // Accepted with a clearance of 10⁻³ of the diameter and crossing angles of 5°.
+    for (const Algorithm5Options& o :
+         {Algorithm5Options{true, false, false}, Algorithm5Options{true, false, true}, Algorithm5Options{true, true, false},
+          Algorithm5Options{true, true, true}, Algorithm5Options{false, false, false}}) {
+      auto a5 = algorithm5Layout(diagram, s.lo, s.hi, o);
+      if (!a5) {
+        if (out.algorithm5Error.empty()) out.algorithm5Error = a5.error().message;
+        continue;
+      }
+      Candidate c{a5->diagram.vertices, a5->begin, a5->end};
+      auto r = certifyCandidate(weave.code, c, s, Quality{1e-3, 5.0});
+      if (!r) {
+        if (out.algorithm5Error.empty()) out.algorithm5Error = "algorithm 5: " + r.error().message;
+        continue;
+      }
+      cand = std::move(c);
       result = std::move(r.value());
       out.method = "algorithm5";
+      out.extremeSegments = a5->extremeSegments;
+      out.joints = a5->joints;
+      out.connections = a5->connections;
+      out.algorithm5Error.clear();
+      break;
     }
   }
   if (!result) {

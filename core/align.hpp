@@ -41,6 +41,12 @@ struct AlignedDiagram {
   std::size_t stretchEnd = 0;   // stretchBegin..stretchEnd of `diagram`, all on `line`
   std::size_t segments = 0;     // segments of the aligned diagram
   int segmentBound = 0;         // Lemma 18: 2k − 1
+  // Algorithm 5's steps as run (method "algorithm5"): extreme segments of step 1, joints
+  // rotated straight (steps 2–3), connections rerouted along mid-lines (step 4).
+  int extremeSegments = 0;
+  int joints = 0;
+  int connections = 0;
+  std::string algorithm5Error;  // why Algorithm 5 was not used (method "straightened")
 };
 
 // Algorithm 5 (paper §5.4): aligns weaving sequence `options.sequence` of `weave` on one

@@ -47,6 +47,7 @@ Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double
     if (!a) return a.error();
     aligned = a.value();
     out.target = aligned.lift;
+    out.alignMethod = aligned.method;
   }
   // Spreads the target in place; false if spreading is impossible (it then stays).
   auto spreadTarget = [&]() {
@@ -127,6 +128,7 @@ Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double
       out.spread = false;
       out.spreading = {};
       out.relaxedAlign = true;
+      out.alignMethod = aligned.method;
       auto again = planSpreadOrNot();
       if (!again)
         return Error::internal(planned.error().message + "; readable ALIGN: " + again.error().message);

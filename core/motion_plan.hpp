@@ -26,6 +26,7 @@ struct PlannedMotion {
   bool spread = false;      // the target was spread to make room for the rope (spreadLift)
   SpreadReport spreading;   // its clearance and sharpest corner before and after
   bool relaxedAlign = false;  // weave/untangle: planned on the readable ALIGN result
+  std::string alignMethod;    // weave/untangle: ALIGN's method ("algorithm5" or "straightened")
 };
 
 // Plans a motion of `kind` for the certified diagram and certifies it with certifyMotion

@@ -4,9 +4,10 @@
 
 #include <Eigen/Geometry>
 
+#include "core/align_algorithm5.hpp"
+#include "core/catalog.hpp"
 #include "core/certificate.hpp"
 #include "core/gauss_parser.hpp"
-#include "core/catalog.hpp"
 #include "core/layout_balanced.hpp"
 #include "core/layout_paper.hpp"
 #include "core/random_knots.hpp"
@@ -42,7 +43,138 @@ void expectAligned(const AlignedDiagram& a, const WeaveResult& w, const std::str
   EXPECT_EQ(a.aligned.size() + a.unaligned.size(), w.sequences[static_cast<std::size_t>(a.sequence)].size());
 }
 
+// The paper layout of a code and WEAVE of it from the right end.
+struct PaperCase {
+  Diagram diagram;
+  WeaveResult weave;
+};
+
+PaperCase paperCase(const std::string& code) {
+  auto parsed = parseGaussCode(code);
+  EXPECT_TRUE(parsed.ok()) << code;
+  auto d = layoutPaper(parsed.value());
+  EXPECT_TRUE(d.ok()) << code << ": " << (d ? "" : d.error().message);
+  return {d.value(), weave(d->code, WeaveEnd::Right)};
+}
+
+// The aligned crossings' pass points lie on the line in the order of the string.
+void expectInStringOrder(const AlignedDiagram& a, const WeaveResult& w) {
+  std::vector<std::pair<std::size_t, double>> along;  // pass index, position along the line
+  const Eigen::Vector3d d = (a.line[1] - a.line[0]).normalized();
+  for (int label : a.aligned) {
+    const auto pos = w.code.positionsOf(label);
+    const std::size_t pass = w.end == WeaveEnd::Right ? pos[1] : pos[0];
+    const Eigen::Vector2d p = a.diagram.passPoint(pass);
+    along.push_back({pass, (Eigen::Vector3d(p.x(), p.y(), 0) - a.line[0]).dot(d)});
+  }
+  std::sort(along.begin(), along.end());
+  for (std::size_t i = 1; i < along.size(); ++i) EXPECT_LT(along[i - 1].second, along[i].second);
+}
+
+// The stretch of passes of the first weaving sequence (as sequenceStretch finds it when
+// the whole sequence is simple).
+std::pair<std::size_t, std::size_t> stretchOf(const WeaveResult& w) {
+  std::size_t lo = w.code.size(), hi = 0;
+  for (int l : w.sequences[0]) {
+    const auto pos = w.code.positionsOf(l);
+    const std::size_t p = w.end == WeaveEnd::Right ? pos[1] : pos[0];
+    lo = std::min(lo, p);
+    hi = std::max(hi, p);
+  }
+  return {lo, hi};
+}
+
 }  // namespace
+
+// The paper's Fig. 16: the double coin from the right end, sequence 5 8 3 7 1. Its stretch
+// 1 7 3 8 5 has exterior crossings 1, 7 and 5 on the paper layout: two extreme segments
+// (3 and 8 projected onto the chord 7–5), one joint at 7 turned straight, its connections
+// rerouted along the mid-line.
+TEST(AlignAlgorithm5, DoubleCoinFig16FromTheRight) {
+  const PaperCase c = paperCase("1+ 2- 3+ 4- 5+ 6- 2+ 7- 4+ 8- 6+ 1- 7+ 3- 8+ 5-");
+  ASSERT_EQ(c.weave.sequences, (std::vector<std::vector<int>>{{5, 8, 3, 7, 1}}));
+  auto a = alignDiagram(c.diagram, c.weave);
+  ASSERT_TRUE(a.ok()) << a.error().message;
+  expectAligned(a.value(), c.weave, "double coin");
+  EXPECT_EQ(a->method, "algorithm5") << a->algorithm5Error;
+  EXPECT_TRUE(a->algorithm5Error.empty());
+  EXPECT_EQ(a->aligned, (std::vector<int>{5, 8, 3, 7, 1}));
+  EXPECT_EQ(a->extremeSegments, 2);
+  EXPECT_EQ(a->joints, 1);
+  EXPECT_GT(a->connections, 0);
+  EXPECT_LE(a->segments, static_cast<std::size_t>(a->segmentBound));  // Lemma 18: 2k − 1 = 15
+  expectInStringOrder(a.value(), c.weave);
+
+  // Step 4 before bend deletion: the connections cross the mid-line x = x_7 (the normal to
+  // the line at the joint crossing 7) at vertices of their own, off the line.
+  const auto [lo, hi] = stretchOf(c.weave);
+  auto l = algorithm5Layout(c.diagram, lo, hi);
+  ASSERT_TRUE(l.ok()) << l.error().message;
+  EXPECT_EQ(l->joints, 1);
+  const auto seven = c.weave.code.positionsOf(7);
+  const Eigen::Vector2d x7 = l->diagram.passPoint(seven[1]);
+  const double y0 = l->diagram.vertices[l->begin].y();
+  EXPECT_EQ(x7.y(), y0);
+  int onMidLine = 0;
+  for (const auto& v : l->diagram.vertices) onMidLine += v.x() == x7.x() && v.y() != y0 ? 1 : 0;
+  EXPECT_EQ(onMidLine, l->connections);
+  for (std::size_t i = l->begin; i <= l->end; ++i) EXPECT_EQ(l->diagram.vertices[i].y(), y0) << i;
+}
+
+// The overhand from the right end: its sequence 3 2 already lies on one segment of the
+// paper layout, one extreme segment and no joint.
+TEST(AlignAlgorithm5, OverhandIsOneExtremeSegment) {
+  const PaperCase c = paperCase("1+ 2- 3+ 1- 2+ 3-");
+  ASSERT_EQ(c.weave.sequences, (std::vector<std::vector<int>>{{3, 2}}));
+  auto a = alignDiagram(c.diagram, c.weave);
+  ASSERT_TRUE(a.ok()) << a.error().message;
+  expectAligned(a.value(), c.weave, "overhand");
+  EXPECT_EQ(a->method, "algorithm5") << a->algorithm5Error;
+  EXPECT_EQ(a->extremeSegments, 1);
+  EXPECT_EQ(a->joints, 0);
+  expectInStringOrder(a.value(), c.weave);
+  // 2k − 1 = 5, and one more: the paper layout puts crossing 1 within rounding of a vertex
+  // of one strand, inside a segment of the other; ALIGN makes it a vertex of both.
+  EXPECT_LE(a->segments, static_cast<std::size_t>(a->segmentBound) + 1);
+}
+
+// The figure-eight in the paper's code, from the right end: sequence 3 4 1 (its last
+// three crossings) with a joint at crossing 4 on the paper layout.
+TEST(AlignAlgorithm5, FigureEightFromTheRight) {
+  const PaperCase c = paperCase("1+ 2- 3+ 4- 2+ 1- 4+ 3-");
+  ASSERT_EQ(c.weave.sequences, (std::vector<std::vector<int>>{{3, 4, 1}}));
+  auto a = alignDiagram(c.diagram, c.weave);
+  ASSERT_TRUE(a.ok()) << a.error().message;
+  expectAligned(a.value(), c.weave, "figure-eight");
+  EXPECT_EQ(a->method, "algorithm5") << a->algorithm5Error;
+  EXPECT_EQ(a->extremeSegments, 2);
+  EXPECT_EQ(a->joints, 1);
+  EXPECT_GE(a->connections, 1);
+  expectInStringOrder(a.value(), c.weave);
+}
+
+// Without the projection ALIGN straightens, and says why Algorithm 5 was not used only
+// when it was tried.
+TEST(AlignAlgorithm5, FallbackIsReported) {
+  const PaperCase c = paperCase("1+ 2- 3+ 4- 5+ 6- 2+ 7- 4+ 8- 6+ 1- 7+ 3- 8+ 5-");
+  AlignOptions o;
+  o.tryAlgorithm5 = false;
+  auto a = alignDiagram(c.diagram, c.weave, o);
+  ASSERT_TRUE(a.ok()) << a.error().message;
+  EXPECT_EQ(a->method, "straightened");
+  EXPECT_EQ(a->joints, 0);
+  EXPECT_TRUE(a->algorithm5Error.empty());
+  // 7_2 on the paper layout: no reading of Algorithm 5 turns its joints without a new
+  // crossing, so it is straightened and says why.
+  auto k = resolveKnot("7_2");
+  ASSERT_TRUE(k.ok());
+  auto d = layoutPaper(k->code.open);
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  auto s = alignDiagram(d.value(), weaveBest(d->code));
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  EXPECT_EQ(s->method, "straightened");
+  EXPECT_NE(s->algorithm5Error.find("algorithm 5"), std::string::npos) << s->algorithm5Error;
+}
 
 TEST(Align, RejectsBadInput) {
   const auto rp = knot::test::randomKnot(5, 7);
@@ -77,6 +209,12 @@ TEST(AlignProperty, RandomDiagramsBothMethods) {
         auto a = alignDiagram(d.value(), w, o);
         ASSERT_TRUE(a.ok()) << what << ": " << a.error().message;
         expectAligned(a.value(), w, what);
+        if (a->method == "algorithm5") {
+          EXPECT_EQ(a->joints, a->extremeSegments - 1) << what;
+          EXPECT_TRUE(a->algorithm5Error.empty()) << what;
+        } else if (tryProjection) {
+          EXPECT_FALSE(a->algorithm5Error.empty()) << what;
+        }
         ++cases;
         (a->method == "straightened" ? straightened : projected)++;
         if (!tryProjection) {

@@ -70,6 +70,8 @@ def main():
                 errors.append(error)
             took = cpu() - start
             if result:
+                if "align_method" in result:  # weave, untangle: how ALIGN made the target
+                    layout += f" ({result['align_method']}{', readable' if result['align_readable'] else ''})"
                 print(f"| {name} | {kind} | {layout} | {result['links']} | {result['fingers_used']} | "
                       f"{result['regrasps']} | {paper_figure(kind, result)} | {result['states_checked']} | "
                       f"{result['min_clearance']:.2f} | {took:.2f} |")
