@@ -53,11 +53,12 @@ struct Joint {
   V3 p = V3::Zero();
   int label = 0;  // crossing label, 0 for none
   bool over = false;
+  bool inner = false;  // a pass the diagram has inside a segment (Lemma 9's rerouting)
 };
 
-// The target's diagram with every pass made a joint. Both passes of a crossing get one
-// planar point (computed once), so each crossing is a point shared by two joints and
-// Theorem 11's heights (±h at passes, 0 elsewhere) put every over pass above its under pass.
+// The target's diagram with every pass made a joint, at the target's heights (a pass
+// inside a segment at the height there). Both passes of a crossing get one planar point
+// (computed once), so each crossing is a point shared by two joints.
 std::vector<Joint> jointsOf(const Lift& lift) {
   const auto& V = lift.vertices;
   const GaussCode& code = lift.code;
@@ -94,19 +95,24 @@ std::vector<Joint> jointsOf(const Lift& lift) {
   for (std::size_t s = 0; s + 1 < V.size(); ++s) {
     auto& here = on[s];
     std::sort(here.begin(), here.end());
-    Joint start{flat(V[s]), 0, false};
+    auto withHeight = [](V3 p, double z) {
+      p.z() = z;
+      return p;
+    };
+    Joint start{V[s], 0, false, false};
     std::size_t k = 0;
     if (k < here.size() && here[k].first < kPassAtVertex) {
       const std::size_t i = here[k++].second;
-      start = {point.at(code[i].label), code[i].label, code[i].over};
+      start = {withHeight(point.at(code[i].label), V[s].z()), code[i].label, code[i].over, false};
     }
     out.push_back(start);
     for (; k < here.size(); ++k) {
       const std::size_t i = here[k].second;
-      out.push_back({point.at(code[i].label), code[i].label, code[i].over});
+      const double t = here[k].first, z = (1 - t) * V[s].z() + t * V[s + 1].z();
+      out.push_back({withHeight(point.at(code[i].label), z), code[i].label, code[i].over, true});
     }
   }
-  out.push_back({flat(V.back()), 0, false});
+  out.push_back({V.back(), 0, false, false});
   return out;
 }
 
@@ -209,18 +215,31 @@ struct Planner {
   }
 };
 
-// Joints' final heights: Theorem 11's (+h over, −h under, 0 elsewhere), with h no more
-// than half the planar clearance and small enough that no link is steeper than 25°.
-double chooseHeight(const std::vector<Joint>& J, double planarClearance) {
-  double h = 0.5 * planarClearance;
-  auto level = [](const Joint& j) { return j.label == 0 ? 0 : (j.over ? 1 : -1); };
+// Joints' final heights: the target's (a lift: every over pass above its under pass),
+// scaled so that no link is steeper than 45° and no crossing's two passes are farther apart
+// in height than the planar clearance. Returns the least height between the two passes of
+// a crossing, the heights in J.
+double scaleHeights(std::vector<Joint>& J, double planarClearance) {
+  double s = kInf, widest = 0, narrowest = kInf;
   for (std::size_t i = 0; i + 1 < J.size(); ++i) {
-    const int dl = std::abs(level(J[i]) - level(J[i + 1]));
-    if (dl == 0) continue;
-    const double lenXY = (flat(J[i + 1].p) - flat(J[i].p)).norm();
-    h = std::min(h, std::tan(kMaxSlopeDeg * kPi / 180) * lenXY / dl);
+    const double dz = std::abs(J[i + 1].p.z() - J[i].p.z());
+    if (dz > 0) s = std::min(s, std::tan(kMaxSlopeDeg * kPi / 180) * (flat(J[i + 1].p) - flat(J[i].p)).norm() / dz);
   }
-  return h;
+  std::map<int, double> over, under;
+  for (const Joint& j : J)
+    if (j.label != 0) (j.over ? over : under)[j.label] = j.p.z();
+  for (const auto& [label, z] : over) {
+    const double gap = z - under.at(label);
+    widest = std::max(widest, gap);
+    narrowest = std::min(narrowest, gap);
+  }
+  if (widest > 0) s = std::min(s, planarClearance / widest);
+  if (!std::isfinite(s) || !(narrowest > 0)) {
+    for (Joint& j : J) j.p.z() = 0;  // not a lift: the rope gets no room and the plan is refused
+    return 0;
+  }
+  for (Joint& j : J) j.p.z() *= s;
+  return s * narrowest;
 }
 
 // The joints with their heights and the figures the plan needs.
@@ -229,7 +248,7 @@ struct Measured {
   double planar = 0;   // least planar distance between links that do not meet at a crossing
   double spatial = 0;  // least distance between non-adjacent links
   double size = 0;     // planar diameter
-  double h = 0;        // crossing height
+  double h = 0;        // least height between a crossing's two passes
   double sharpestCorner = 180;  // degrees
 };
 
@@ -254,8 +273,7 @@ Result<Measured> measure(std::vector<Joint> J) {
     for (std::size_t j = i + 2; j + 1 < n; ++j)
       if (!meet(i, j)) m.planar = std::min(m.planar, planarDistance(J[i].p, J[i + 1].p, J[j].p, J[j + 1].p));
   if (!std::isfinite(m.planar)) m.planar = m.size;
-  m.h = chooseHeight(J, m.planar);
-  for (Joint& j : J) j.p.z() = j.label == 0 ? 0.0 : (j.over ? m.h : -m.h);
+  m.h = scaleHeights(J, m.planar);
   m.spatial = kInf;
   for (std::size_t i = 0; i + 1 < n; ++i)
     for (std::size_t j = i + 2; j + 1 < n; ++j)
@@ -281,13 +299,15 @@ Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, bool sprea
   auto measured = measure(jointsOf(target));
   if (!measured) return measured.error();
   bool spread = false;
-  // A lift so flat that its figures are those of the projection (crossings ±1e-6 of its
-  // size apart), for the moves below, each certified again.
+  // A lift so flat that its figures are those of the projection (heights a millionth of
+  // its size), for the moves below, each certified again.
   auto flatLiftOf = [&](const Measured& m) {
     Lift flatLift;
     flatLift.code = target.code;
-    for (const Joint& j : m.J)
-      flatLift.vertices.push_back(flat(j.p) + (j.label == 0 ? 0.0 : (j.over ? 1e-6 : -1e-6)) * m.size * V3::UnitZ());
+    double top = 0;
+    for (const Joint& j : m.J) top = std::max(top, std::abs(j.p.z()));
+    const double factor = top > 0 ? 1e-6 * m.size / top : 0.0;
+    for (const Joint& j : m.J) flatLift.vertices.push_back(flat(j.p) + factor * j.p.z() * V3::UnitZ());
     return flatLift;
   };
   // A diagram whose links nearly touch in projection, or with corners too sharp for a rope
@@ -411,22 +431,28 @@ Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, bool sprea
   // to be shorter than its U-turn.
   Chain F;
   std::vector<int> sides;
+  std::vector<Joint> meta;     // what each joint of F passes (its point unused)
+  std::vector<double> capOf;   // per link of F: the longest it may be
+  std::vector<bool> pivot;     // joints a flip turns about or places
   std::size_t next = 0;
   double cap = kInf;
-  auto push = [&](const V3& p, int s) {
+  auto pushOne = [&](const V3& p, int s, const Joint& m, bool isPivot) {
+    if (!F.empty()) capOf.push_back(cap);
+    F.push_back(p);
+    sides.push_back(s);
+    meta.push_back(m);
+    pivot.push_back(isPivot);
+  };
+  auto push = [&](const V3& p, int s, const Joint& m) {
     if (!F.empty() && std::isfinite(cap)) {
       const V3 from = F.back();
       const int pieces = static_cast<int>(std::ceil((p - from).norm() / cap));
-      for (int k = 1; k < pieces; ++k) {
-        F.push_back(from + (p - from) * (double(k) / pieces));
-        sides.push_back(0);
-      }
+      for (int k = 1; k < pieces; ++k) pushOne(from + (p - from) * (double(k) / pieces), 0, Joint{}, false);
     }
-    F.push_back(p);
-    sides.push_back(s);
+    pushOne(p, s, m, false);
   };
   for (std::size_t q = 0; q < n; ++q) {
-    push(J[q].p, pl.side[q]);
+    push(J[q].p, pl.side[q], J[q]);
     if (q + 1 == n) break;
     if (next < flips.size() && flips[next].link == q) {
       const PlannedFlip& pf = flips[next++];
@@ -438,15 +464,42 @@ Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, bool sprea
       flip.reach = pf.reach;
       flip.clearance = pf.clearance;
       const V3 x = pl.pointOn(q, pf.along);
-      if (pf.along > 0) push(x, 0);
+      if (pf.along > 0) push(x, 0, Joint{});
       flip.joint = F.size() - 1;
+      pivot.back() = true;
       plan.flips.push_back(flip);
       if (pf.kind == FixedFoldFlip::Kind::Thread) {
-        F.push_back(x + pf.chord * (J[q + 1].p - J[q].p).normalized());  // one link, never split
-        sides.push_back(0);
+        pushOne(x + pf.chord * (J[q + 1].p - J[q].p).normalized(), 0, Joint{}, true);  // one link, never split
         cap = std::min(cap, kCapFraction * pf.width);
       }
     }
+  }
+  // A crossing the diagram has inside a segment needs no joint of its own where the
+  // straight link past it keeps it over (or under) its other strand and clear of every
+  // link by the rope's margin: such joints are taken out again.
+  for (std::size_t k = 1; k + 1 < F.size();) {
+    bool merge = meta[k].inner && !pivot[k] && (F[k + 1] - F[k - 1]).norm() <= std::min(capOf[k - 1], capOf[k]);
+    if (merge) {
+      const double t = (flat(F[k]) - flat(F[k - 1])).norm() / (flat(F[k + 1]) - flat(F[k - 1])).norm();
+      const double z = F[k - 1].z() + t * (F[k + 1].z() - F[k - 1].z());
+      for (std::size_t j = 0; j < F.size(); ++j)
+        if (j != k && meta[j].label == meta[k].label) merge = merge && (meta[k].over ? z > F[j].z() : z < F[j].z());
+      for (std::size_t i = 0; merge && i + 1 < F.size(); ++i)
+        if (i + 2 < k || i > k + 1)
+          merge = segmentSegmentDistance(F[k - 1], F[k + 1], F[i], F[i + 1]) * 0.3 >= pl.r;
+    }
+    if (!merge) {
+      ++k;
+      continue;
+    }
+    F.erase(F.begin() + k);
+    sides.erase(sides.begin() + k);
+    meta.erase(meta.begin() + k);
+    pivot.erase(pivot.begin() + k);
+    capOf[k - 1] = std::min(capOf[k - 1], capOf[k]);
+    capOf.erase(capOf.begin() + k);
+    for (FixedFoldFlip& f : plan.flips)
+      if (f.joint > k) --f.joint;
   }
   plan.ropeRadius = pl.r;
   plan.chain = F;
@@ -673,20 +726,30 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
   for (bool spread : {false, true})
     for (bool fromEnd : {false, true}) {
       auto p = planFixedFold(target, fromEnd, spread, opt);
-      if (!p)
+      if (!p) {
         last = p.error();
-      else if (!spread || p->spread)
-        plans.push_back(p.value());
+        continue;
+      }
+      if (spread && !p->spread) continue;  // the same as laid out
+      plans.push_back(p.value());
+      // A rope half as thick leaves wider slots, so narrower caps and fewer links may follow.
+      if (opt.ropeRadius > 0) continue;
+      FoldOptions thinner = opt;
+      thinner.ropeRadius = 0.5 * p->ropeRadius;
+      auto q = planFixedFold(target, fromEnd, spread, thinner);
+      if (q && q->links() < p->links()) plans.push_back(q.value());
     }
   auto states = [](const FixedFoldPlan& p) { return p.travel / (0.5 * p.ropeRadius); };
   const auto slow = std::stable_partition(plans.begin(), plans.end(),
                                           [&](const FixedFoldPlan& p) { return states(p) <= kFixedFoldStates; });
   if (slow != plans.end() && slow == plans.begin()) {
+    const auto quickest = std::min_element(plans.begin(), plans.end(), [&](const FixedFoldPlan& a, const FixedFoldPlan& b) {
+      return states(a) < states(b);
+    });
     std::ostringstream os;
     os.precision(3);
-    os << "fold-fixed: the thickest rope the diagram allows (" << plans.front().ropeRadius
-       << ") would need about " << states(plans.front()) << " certified states (more than " << kFixedFoldStates
-       << "): too thin for its motion";
+    os << "fold-fixed: the rope the diagram allows (radius " << quickest->ropeRadius << ") would need about "
+       << states(*quickest) << " certified states (more than " << kFixedFoldStates << "): too thin for its motion";
     last = Error::internal(os.str());
   }
   plans.erase(slow, plans.end());

@@ -100,6 +100,11 @@ TEST(MotionFold, FixedFingersFoldTheOverhandCertifiedWithinTheorem12sBound) {
   EXPECT_TRUE(m->linkLengthsFixed);
   EXPECT_EQ(m->fingersUsed, m->links + 1);
   EXPECT_LE(m->links, 6 * 3 - 3);  // Theorem 12: 6k − 3 links
+  // Its 4 crossings inside segments (Lemma 9's rerouting) cost no joint: at most the
+  // diagram's 5 segments and two links per flip, as in the proof.
+  auto plan = planFixedFold(target, false);
+  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  EXPECT_LE(plan->links(), 5 + 2 * plan->flips.size());
   EXPECT_GT(report.statesChecked, 100u);
   EXPECT_GE(report.minClearance, 1.0);
   // The right knot, decided exactly on the final frame.
@@ -162,8 +167,11 @@ TEST(MotionFold, FixedFoldPlanTurnsTheTailBetweenForcedSides) {
     ASSERT_TRUE(plan.ok()) << plan.error().message;
     const auto& sides = plan->sides;
     ASSERT_EQ(sides.size(), plan->chain.size());
-    EXPECT_EQ(static_cast<std::size_t>(std::count_if(sides.begin(), sides.end(), [](int s) { return s != 0; })),
-              target.code.size() / 2);  // one forced joint per crossing: its second pass
+    // At most one forced joint per crossing, its second pass (a crossing the diagram has
+    // inside a segment may keep no joint).
+    const auto forcedJoints = std::count_if(sides.begin(), sides.end(), [](int s) { return s != 0; });
+    EXPECT_GT(forcedJoints, 0);
+    EXPECT_LE(static_cast<std::size_t>(forcedJoints), target.code.size() / 2);
     std::size_t flip = 0, threads = 0;
     int side = plan->firstSide, lastForced = 0;
     for (std::size_t k = 0; k < sides.size(); ++k) {
