@@ -43,12 +43,13 @@ Result<Lift> cutAcuteCorners(const Lift& lift, double minAngleDeg);
 // Theorem 12 with fixed fingers: a finger at every joint holds its point of the string for
 // the whole motion, and once a joint is placed it never moves again. The string is a
 // linkage whose final joints are the target's diagram with every crossing made a joint
-// (z = ±h at over and under passes, 0 elsewhere: Theorem 11's heights, flattened to at
-// most half the planar clearance, no link steeper than 45°), placed link by link from a
-// straight vertical string (follow-the-leader). The unplaced tail is always straight and
-// vertical, above or below the last placed joint (the slab |z| ≤ h holds every placed
-// link); placing the next link rotates it about the last placed joint in the vertical
-// plane over its projection, the tail kept vertical, so everything that moves projects
+// for the planning (a crossing the diagram has inside a segment loses its joint again
+// where the straight link keeps it ordered and clear), at the target's heights scaled so
+// that no link is steeper than 45° and no crossing's gap exceeds the planar clearance,
+// placed link by link from a straight vertical string (follow-the-leader). The unplaced
+// tail is always straight and vertical, above or below the last placed joint; placing the
+// next link rotates it about the last placed joint in the vertical plane over its
+// projection, the tail kept vertical, so everything that moves projects
 // onto that link's line (within its length) and can meet placed strands only at its
 // ends. A link arriving under a placed strand needs the tail below, one arriving over a
 // placed strand needs it above; between two such links whose sides differ, the tail
@@ -86,7 +87,7 @@ struct FixedFoldPlan {
   std::vector<FixedFoldFlip> flips;     // in folding order
   double ropeRadius = 0;
   double linkCap = 0;                   // longest link allowed after the last threading (0: none)
-  double height = 0;                    // h: crossing heights are ±h
+  double height = 0;                    // least height between a crossing's two passes
   // About how far the fastest joint travels in all (rotations of the links and of the tail,
   // threadings): over half the rope radius, roughly the states its certificate checks.
   double travel = 0;
