@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "core/motion_spread.hpp"
@@ -75,6 +76,148 @@ Eigen::Vector3d upPerpendicular(const Eigen::Vector3d& d) {
   return u.normalized();
 }
 
+// Arc length along the oriented chain of each pass of the lift's code (passes[i] is
+// code[i]); `reversed` measures from the string's end.
+std::vector<double> passArcLengths(const Lift& lift, bool reversed) {
+  const std::vector<double> cum = cumulativeLengths(lift.vertices);
+  std::vector<double> arcs;
+  for (const PassSite& p : lift.passes) {
+    const double s = cum[p.segment] + (p.atVertex() ? 0.0 : p.t * (cum[p.segment + 1] - cum[p.segment]));
+    arcs.push_back(reversed ? cum.back() - s : s);
+  }
+  return arcs;
+}
+
+// The largest pass arc length below x (0 if none), the smallest above x (`none` if none).
+double previousArc(const std::vector<double>& arcs, double x) {
+  double best = 0;
+  for (double a : arcs)
+    if (a < x - 1e-12) best = std::max(best, a);
+  return best;
+}
+double nextArc(const std::vector<double>& arcs, double x, double none) {
+  double best = none;
+  for (double a : arcs)
+    if (a > x + 1e-12) best = std::min(best, a);
+  return best;
+}
+
+// A weaving sequence of Algorithm 4 on the finished string: the stretch from the first to
+// the last of the passes its removals took away (the passes the dragged end forms).
+struct SequenceSpan {
+  int sequence = 0;         // index into WeaveResult::sequences
+  std::vector<int> labels;  // its labels in removal order
+  double first = 0, last = 0;  // arc lengths of its passes on the oriented chain
+};
+
+// The sequences' spans, in the order the tip forms them (nearest the string's start first).
+std::vector<SequenceSpan> sequenceSpans(const AlignedDiagram& a, const WeaveResult& w, bool reversed) {
+  const std::vector<double> arcs = passArcLengths(a.lift, reversed);
+  const GaussCode& code = a.lift.code;
+  std::vector<SequenceSpan> spans;
+  for (std::size_t q = 0; q < w.sequences.size(); ++q) {
+    SequenceSpan sp;
+    sp.sequence = static_cast<int>(q);
+    sp.labels = w.sequences[q];
+    sp.first = std::numeric_limits<double>::infinity();
+    sp.last = -sp.first;
+    for (const WeaveStep& step : w.steps) {
+      if (step.sequence != static_cast<int>(q)) continue;
+      for (std::size_t i = 0; i < code.size() && i < arcs.size(); ++i)
+        if (code[i].label == step.label && code[i].over == step.over) {
+          sp.first = std::min(sp.first, arcs[i]);
+          sp.last = std::max(sp.last, arcs[i]);
+        }
+    }
+    if (sp.first <= sp.last) spans.push_back(sp);
+  }
+  std::sort(spans.begin(), spans.end(), [](const SequenceSpan& x, const SequenceSpan& y) { return x.first < y.first; });
+  return spans;
+}
+
+// Where the slack loop stands: on link k of the chain, its foot a0 (a vertex or a point
+// inside the link) and the start h of the drag further along the same link.
+struct Anchor {
+  std::size_t k = 0;
+  Eigen::Vector3d a0 = Eigen::Vector3d::Zero(), h = Eigen::Vector3d::Zero();
+};
+
+// The direction the loop rises in from a0 on link `dir`, with `prev` the point of the
+// string before a0: up, tilted away from the link before it.
+Eigen::Vector3d loopUp(const Eigen::Vector3d& prev, const Eigen::Vector3d& a0, const Eigen::Vector3d& dir) {
+  const Eigen::Vector3d back = (a0 - prev).norm() > 1e-12 ? Eigen::Vector3d((a0 - prev).normalized()) : Eigen::Vector3d::Zero();
+  Eigen::Vector3d upv = Eigen::Vector3d::UnitZ() + back;
+  upv -= dir * dir.dot(upv);
+  return upv.norm() > 1e-6 ? Eigen::Vector3d(upv.normalized()) : upPerpendicular(dir);
+}
+
+// The clearest foot for the loop between arc lengths lo and hi (no pass between them):
+// of a few points and the vertices there, the one whose loop legs, at the loop's first
+// height, keep farthest from the rest of the finished string.
+Result<Anchor> loopAnchor(const std::vector<Eigen::Vector3d>& A, const std::vector<double>& cum, double lo, double hi,
+                          double r) {
+  std::vector<double> xs;
+  for (double f : {0.2, 0.35, 0.5, 0.65}) xs.push_back(lo + f * (hi - lo));
+  for (std::size_t v = 1; v + 1 < A.size(); ++v)
+    if (cum[v] > lo && cum[v] < hi) xs.push_back(cum[v]);
+  const double total = cum.back();
+  double bestScore = -1;
+  Anchor best;
+  for (double x : xs) {
+    std::size_t k = 0;
+    while (k + 2 < cum.size() && cum[k + 1] <= x) ++k;
+    const double room = std::min(cum[k + 1], hi) - x;
+    const double base = std::min(6 * r, 0.5 * room);
+    if (base < 2.5 * r) continue;
+    const Eigen::Vector3d dir = (A[k + 1] - A[k]).normalized();
+    const Eigen::Vector3d a0 = A[k] + dir * (x - cum[k]), h = a0 + dir * base;
+    const Eigen::Vector3d prev = x - cum[k] > 1e-12 ? A[k] : (k > 0 ? A[k - 1] : a0);
+    const Eigen::Vector3d up = loopUp(prev, a0, dir);
+    const double H = 0.5 * (total - x - base);
+    double score = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j + 1 < A.size(); ++j) {
+      if (cum[j + 1] > x - 3 * r && cum[j] < x + base + 3 * r) continue;  // the loop's own stretch
+      score = std::min({score, segmentSegmentDistance(a0, a0 + up * H, A[j], A[j + 1]),
+                        segmentSegmentDistance(h, h + up * H, A[j], A[j + 1])});
+    }
+    if (score > bestScore) {
+      bestScore = score;
+      best.k = k;
+      best.a0 = a0;
+      best.h = h;
+    }
+  }
+  if (bestScore < 0) return Error::internal("weave: no room for the slack loop before the first weaving sequence");
+  return best;
+}
+
+// The way the arm backs off the end for a re-grasp in state `st` (tip = fingers[0]):
+// forward along the end's last link, up, down or to a side, whichever keeps farthest
+// from the string and the fixtures.
+Eigen::Vector3d regraspDirection(const MotionState& st, bool reversed, double r, double reach) {
+  const auto& c = st.chain;
+  const Eigen::Vector3d tip = reversed ? c.front() : c.back();
+  const Eigen::Vector3d before = reversed ? c[1] : c[c.size() - 2];
+  const Eigen::Vector3d t = (tip - before).normalized();
+  Eigen::Vector3d side = t.cross(Eigen::Vector3d::UnitZ());
+  if (side.norm() < 1e-9) side = Eigen::Vector3d::UnitX();
+  side.normalize();
+  const Eigen::Vector3d z = upPerpendicular(t);
+  Eigen::Vector3d best = t;
+  double bestScore = -1;
+  for (const Eigen::Vector3d& d : {t, z, Eigen::Vector3d(-z), side, Eigen::Vector3d(-side), Eigen::Vector3d((t + z).normalized())}) {
+    const Eigen::Vector3d p = tip + d * (1.01 * reach), q = tip + d * (4 * reach);
+    double score = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j + 1 < c.size(); ++j) score = std::min(score, segmentSegmentDistance(p, q, c[j], c[j + 1]));
+    for (const Fixture& f : st.fixtures) score = std::min(score, segmentSegmentDistance(p, q, f.a, f.b) - f.radius + r);
+    if (score > bestScore + 1e-12) {
+      bestScore = score;
+      best = d;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, const FoldOptions& opt) {
@@ -90,32 +233,60 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
   m.ropeRadius = radius.value();
   m.fingerRadius = 0.5 * m.ropeRadius;  // fingertips are thinner than the rope
   const double r = m.ropeRadius;
+  const std::vector<double> cumA = cumulativeLengths(A);
+  const double reach = r + m.fingerRadius;  // rope radius + finger radius
 
-  // The drag line starts at h, just after the stretch's first vertex.
-  const Eigen::Vector3d a0 = A[sb];
-  const Eigen::Vector3d dir = (A[sb + 1] - A[sb]).normalized();
+  // The weaving sequences in the order the tip forms them (the reverse of Algorithm 4's
+  // removals: the sequence nearest the string's start first), with the stretch of string
+  // that carries the passes each one forms.
+  const std::vector<SequenceSpan> spans = sequenceSpans(aligned, w, o.reversed);
+  if (spans.empty()) return Error::internal("weave: the weave result has no weaving sequence");
+  const std::vector<double> passArcs = passArcLengths(aligned.lift, o.reversed);
+  // The start of the aligned stretch, where the drag line begins.
   const double firstLen = (A[sb + 1] - A[sb]).norm();
-  const Eigen::Vector3d h = a0 + dir * std::min(0.5 * firstLen, 6 * r);
+  const double alignedStart = cumA[sb] + std::min(0.5 * firstLen, 6 * r);
+
+  // The slack loop stands at the start of the first sequence formed: at the aligned
+  // stretch when that comes first (a single sequence), else at the clearest point before
+  // the first sequence's passes.
+  Anchor an;
+  if (spans.front().sequence == aligned.sequence) {
+    an.k = sb;
+    an.a0 = A[sb];
+    const Eigen::Vector3d d = (A[sb + 1] - A[sb]).normalized();
+    an.h = an.a0 + d * std::min(0.5 * firstLen, 6 * r);
+  } else {
+    auto chosen = loopAnchor(A, cumA, previousArc(passArcs, spans.front().first), spans.front().first, r);
+    if (!chosen) return chosen.error();
+    an = chosen.value();
+  }
+  const std::size_t k = an.k;
+  const Eigen::Vector3d a0 = an.a0, h = an.h;
+  const Eigen::Vector3d dir = (A[k + 1] - A[k]).normalized();
   const double base = (h - a0).norm();
+  const double arcH = cumA[k] + (h - A[k]).norm();  // arc length of h on the finished string
   // The weft path the tip follows from h to the end of the string.
   auto weftPath = std::make_shared<std::vector<Eigen::Vector3d>>();
   weftPath->push_back(h);
-  for (std::size_t j = sb + 1; j <= n; ++j) weftPath->push_back(A[j]);
+  for (std::size_t j = k + 1; j <= n; ++j) weftPath->push_back(A[j]);
   auto weftCum = std::make_shared<std::vector<double>>(cumulativeLengths(*weftPath));
   const double D = weftCum->back();   // tip travel of the weft stage
   const double weftLen = base + D;    // string from a0 to the end
+  // The warp laid before the loop: the string up to a0.
+  auto warp = std::make_shared<std::vector<Eigen::Vector3d>>(A.begin(), A.begin() + k + 1);
+  if ((a0 - A[k]).norm() > 1e-12) warp->push_back(a0);
   // The loop rises on the side away from the last warp link, so it never folds back on it.
-  const Eigen::Vector3d back = sb > 0 ? Eigen::Vector3d((A[sb] - A[sb - 1]).normalized()) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d back = warp->size() > 1 ? Eigen::Vector3d((a0 - (*warp)[warp->size() - 2]).normalized())
+                                                 : Eigen::Vector3d::Zero();
   Eigen::Vector3d upv = Eigen::Vector3d::UnitZ() + back;
   upv -= dir * dir.dot(upv);
   const Eigen::Vector3d up = upv.norm() > 1e-6 ? Eigen::Vector3d(upv.normalized()) : upPerpendicular(dir);
-    // The slack loop a0 → g1 → g2 → h holds the weft material not yet dragged: a U of
+  // The slack loop a0 → g1 → g2 → h holds the weft material not yet dragged: a U of
   // height H above the start of the drag line, held at its top corners by sliding fingers.
   auto loopHeight = [=](double travelled) { return std::max(0.0, 0.5 * (weftLen - travelled - base)); };
-  auto warp = std::make_shared<std::vector<Eigen::Vector3d>>(A.begin(), A.begin() + sb + 1);
   const double H0 = loopHeight(0);
   const Eigen::Vector3d g1 = a0 + up * H0, g2 = h + up * H0;
-  const std::vector<Fixture> posts = warpPosts(A, sb, r);
+  const std::vector<Fixture> posts = warpPosts(A, k, r);
   const bool rev = o.reversed;
 
   // Warp stage: follow-the-leader feed along warp + loop, the string's end leading.
@@ -157,17 +328,6 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
     ph.state = [feedState, a, b](double s) { return feedState(a + s * (b - a)); };
     m.phases.push_back(ph);
   }
-  // Re-grasp: the arm lets go of the end and a second finger takes the loop; the arm
-  // takes the end again for the drag (one re-grasp for the weaving sequence).
-  const std::vector<Eigen::Vector3d> loop = [&] {
-    std::vector<Eigen::Vector3d> c(*warp);
-    c.push_back(g1);
-    c.push_back(g2);
-    c.push_back(h);
-    return c;
-  }();
-  const double reach = r + m.fingerRadius;  // rope radius + finger radius
-  const Eigen::Vector3d awayDir = dir;  // forward along the drag line, away from the loop
   // Offset of a finger that lets go in [0, 0.3] (holding), backs off in [0.3, 0.5], and
   // comes back in [0.5, 1] to close again (one re-grasp).
   auto regraspOffset = [reach](double s) {
@@ -177,9 +337,27 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
     if (s < 0.7) return far - (far - near) * ((s - 0.5) / 0.2);
     return near * (1 - (s - 0.7) / 0.3);
   };
+  const int mSeq = static_cast<int>(spans.size());
+  auto sequenceName = [&](int q) {
+    std::string s;
+    for (int label : spans[q].labels) s += (s.empty() ? "" : " ") + std::to_string(label);
+    return s;
+  };
+  // Re-grasp 1: the arm lets go of the end and two more fingers take the loop; the arm
+  // takes the end again for the drag.
   {
+    const std::vector<Eigen::Vector3d> loop = [&] {
+      std::vector<Eigen::Vector3d> c(*warp);
+      c.push_back(g1);
+      c.push_back(g2);
+      c.push_back(h);
+      return c;
+    }();
+    const Eigen::Vector3d awayDir = dir;  // forward along the drag line, away from the loop
     MotionPhase ph;
-    ph.caption = "re-grasp 1: release the end, take the loop, grasp the end again";
+    ph.caption = mSeq == 1 ? std::string("re-grasp 1: release the end, take the loop, grasp the end again")
+                           : "re-grasp 1 of " + std::to_string(mSeq) + ": release the end, take the loop, grasp the end for " +
+                                 sequenceName(0);
     ph.duration = 1.5;
     ph.state = [=](double s) {
       MotionState st;
@@ -216,14 +394,57 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
     st.fixtures = posts;
     return flipped(st, rev);
   };
+  // Tip travel [a, b] along the weft path, one phase per link it runs along.
   const auto& wc = *weftCum;
-  for (std::size_t j = 0; j + 1 < weftPath->size(); ++j) {
-    const double a = wc[j], b = wc[j + 1];
-    MotionPhase ph;
-    ph.caption = "weft: drag the end along link " + std::to_string(j + 1);
-    ph.duration = (b - a) / opt.speed;
-    ph.state = [weftState, a, b](double s) { return weftState(a + s * (b - a)); };
-    m.phases.push_back(ph);
+  auto travel = [&](double a, double b, const std::string& prefix) {
+    for (std::size_t j = 0; j + 1 < weftPath->size(); ++j) {
+      const double lo = std::max(a, wc[j]), hi = std::min(b, wc[j + 1]);
+      if (hi - lo <= 1e-12) continue;
+      MotionPhase ph;
+      ph.caption = prefix + " along link " + std::to_string(j + 1);
+      ph.duration = (hi - lo) / opt.speed;
+      ph.state = [weftState, lo, hi](double s) { return weftState(lo + s * (hi - lo)); };
+      m.phases.push_back(ph);
+    }
+  };
+  if (mSeq == 1) {
+    travel(0, D, "weft: drag the end");
+  } else {
+    // Sequence q is dragged from starts[q] to ends[q] (tip travel); the warp between two
+    // sequences is laid by the arm leading the end; before each later sequence the arm
+    // lets go of the end and grasps it again (one re-grasp per weaving sequence).
+    std::vector<double> starts(mSeq, 0.0), ends(mSeq, D);
+    for (int q = 1; q < mSeq; ++q) {
+      const double prev = previousArc(passArcs, spans[q].first);
+      double at = 0.5 * (prev + spans[q].first);
+      if (spans[q].sequence == aligned.sequence && alignedStart > prev && alignedStart < spans[q].first) at = alignedStart;
+      starts[q] = std::clamp(at - arcH, 0.0, D);
+    }
+    for (int q = 0; q + 1 < mSeq; ++q) {
+      const double next = nextArc(passArcs, spans[q].last, cumA.back());
+      ends[q] = std::clamp(0.5 * (spans[q].last + next) - arcH, starts[q], starts[q + 1]);
+    }
+    for (int q = 0; q < mSeq; ++q) {
+      const std::string seq = "weft " + std::to_string(q + 1) + " of " + std::to_string(mSeq) + " (" + sequenceName(q) + ")";
+      if (q > 0) {
+        travel(ends[q - 1], starts[q], "warp: lay the end");
+        const MotionState held = weftState(starts[q]);
+        const Eigen::Vector3d tip = held.fingers[0].pos;
+        const Eigen::Vector3d away = regraspDirection(held, rev, r, reach);
+        MotionPhase ph;
+        ph.caption = "re-grasp " + std::to_string(q + 1) + " of " + std::to_string(mSeq) +
+                     ": release the end, grasp it again for " + sequenceName(q);
+        ph.duration = 1.0;
+        ph.state = [=](double s) {
+          MotionState st = held;
+          st.fingers[0].pos = tip + away * regraspOffset(s);
+          st.fingers[0].holding = s < 0.3 || s >= 0.7;
+          return st;
+        };
+        m.phases.push_back(ph);
+      }
+      travel(starts[q], ends[q], seq + ": drag the end");
+    }
   }
   // The loop is gone: the two loop fingers let go and rise; the string is the aligned lift.
   {
@@ -245,7 +466,7 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
   }
   m.links = static_cast<int>(A.size()) - 1 + 2;  // the aligned links plus the loop's two
   m.fingersUsed = 3;
-  m.regrasps = 1;
+  m.regrasps = mSeq;
   return m;
 }
 

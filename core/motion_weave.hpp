@@ -10,10 +10,14 @@
 namespace knot::core {
 
 // §5: the warp stage feeds the string follow-the-leader along the warp, laid at two
-// heights around posts, with the weft part held as a slack loop above the start of the
-// drag line; one re-grasp moves the arm to the tip; the weft stage drags the tip along
-// the straight line through the aligned weft crossings while a second finger pays out
-// the loop. Ends at the aligned lift exactly. Not certified here: call certifyMotion.
+// heights around posts, with the rest held as a slack loop above the start of the first
+// weaving sequence the end forms. Then, for each of the m sequences of `weave` in the
+// order the end forms them (Algorithm 4's last first): one re-grasp (the arm lets go of
+// the end and grasps it again; at the first, two fingers take the loop), and the end
+// dragged through that sequence's crossings while the loop pays out; between two
+// sequences the arm leads the end along the warp. The last sequence is the aligned one,
+// dragged along the straight line through its weft crossings. Ends at the aligned lift
+// exactly; Motion::regrasps is m. Not certified here: call certifyMotion.
 Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& weave, const FoldOptions& opt = {});
 
 // §6: a rod is laid along the line of the aligned weft crossings, the end of the string

@@ -2,8 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
+
+#include "core/catalog.hpp"
 #include "core/certificate.hpp"
 #include "core/gauss_parser.hpp"
+#include "core/layout_balanced.hpp"
+#include "core/layout_paper.hpp"
+#include "core/polyline_geometry.hpp"
 
 using namespace knot::core;
 
@@ -30,6 +37,22 @@ Prepared prepare() {
   EXPECT_TRUE(a.ok()) << (a.ok() ? "" : a.error().message);
   p.aligned = a.value();
   return p;
+}
+
+// Arc length along `chain` of the point of the chain nearest to `x`.
+double arcOfNearest(const std::vector<Eigen::Vector3d>& chain, const Eigen::Vector3d& x) {
+  const auto cum = cumulativeLengths(chain);
+  double best = std::numeric_limits<double>::infinity(), arc = 0;
+  for (std::size_t j = 0; j + 1 < chain.size(); ++j) {
+    const Eigen::Vector3d d = chain[j + 1] - chain[j];
+    const double u = std::clamp((x - chain[j]).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    const double dist = (chain[j] + u * d - x).norm();
+    if (dist < best) {
+      best = dist;
+      arc = cum[j] + u * d.norm();
+    }
+  }
+  return arc;
 }
 
 }  // namespace
@@ -59,4 +82,83 @@ TEST(MotionWeave, UntanglesTheOverhand) {
   // The rod is gone at the end and present during the pull.
   EXPECT_TRUE(m->at(m->duration()).fixtures.empty());
   EXPECT_EQ(m->at(0.5 * m->duration()).fixtures.size(), 1u);
+}
+
+// Paper §5.5: m weaving sequences need m re-grasps. For codes with m > 1 the weave lets go
+// of the end and grasps it again once before each sequence: at the k-th re-grasp the end
+// has formed the passes of the k − 1 sequences nearer the string's start and none of the
+// others.
+TEST(MotionWeave, ReGraspsOnceBeforeEachWeavingSequence) {
+  struct Case {
+    const char* knot;
+    bool paper;
+    int m;
+  };
+  for (const Case& c : {Case{"6_3", true, 2}, Case{"granny", false, 2}, Case{"shoelace", false, 3}}) {
+    SCOPED_TRACE(c.knot);
+    auto knot = resolveKnot(c.knot);
+    ASSERT_TRUE(knot.ok());
+    auto d = c.paper ? layoutPaper(knot->code.open) : layoutBalanced(knot->code.open);
+    ASSERT_TRUE(d.ok()) << d.error().message;
+    const WeaveResult w = weaveBest(d->code);
+    ASSERT_EQ(w.regrasps(), c.m);
+    auto a = alignDiagram(d.value(), w);
+    ASSERT_TRUE(a.ok()) << a.error().message;
+    auto m = weaveMotion(a.value(), w);
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    EXPECT_EQ(m->regrasps, c.m);
+    auto cert = certifyMotion(m.value(), 24);
+    ASSERT_TRUE(cert.ok()) << cert.error().message;
+
+    // Arc lengths of each sequence's passes (the passes its removals took away), measured
+    // from the end the tip starts at, so that the tip forms them in increasing order.
+    const Lift& lift = a->lift;
+    const auto cum = cumulativeLengths(lift.vertices);
+    const bool fromEnd = w.end == WeaveEnd::Left;  // the weaving end is the string's start
+    auto passArc = [&](std::size_t i) {
+      const PassSite& p = lift.passes[i];
+      const double s = cum[p.segment] + (p.atVertex() ? 0.0 : p.t * (cum[p.segment + 1] - cum[p.segment]));
+      return fromEnd ? cum.back() - s : s;
+    };
+    std::vector<std::pair<double, double>> spans;  // (first, last) per sequence
+    for (std::size_t q = 0; q < w.sequences.size(); ++q) {
+      double lo = 1e300, hi = -1e300;
+      for (const WeaveStep& st : w.steps)
+        if (st.sequence == static_cast<int>(q))
+          for (std::size_t i = 0; i < lift.code.size(); ++i)
+            if (lift.code[i].label == st.label && lift.code[i].over == st.over) {
+              lo = std::min(lo, passArc(i));
+              hi = std::max(hi, passArc(i));
+            }
+      spans.push_back({lo, hi});
+    }
+    std::sort(spans.begin(), spans.end());  // the order the tip forms them
+
+    int seen = 0;
+    for (const MotionPhase& ph : m->phases) {
+      if (ph.caption.rfind("re-grasp", 0) != 0) continue;
+      const std::string expected = "re-grasp " + std::to_string(seen + 1) + " of " + std::to_string(c.m);
+      EXPECT_EQ(ph.caption.substr(0, expected.size()), expected) << ph.caption;
+      // The arm holds the end, lets go of it and holds it again.
+      const MotionState start = ph.state(0), away = ph.state(0.4), back = ph.state(1);
+      ASSERT_FALSE(start.fingers.empty());
+      EXPECT_TRUE(start.fingers[0].holding);
+      EXPECT_FALSE(away.fingers[0].holding);
+      EXPECT_TRUE(back.fingers[0].holding);
+      EXPECT_GT((away.fingers[0].pos - start.fingers[0].pos).norm(), m->ropeRadius);
+      EXPECT_LT((back.fingers[0].pos - start.fingers[0].pos).norm(), 1e-9);
+      // Where the end is on the finished string when it is let go of.
+      double tip = arcOfNearest(lift.vertices, start.fingers[0].pos);
+      if (fromEnd) tip = cum.back() - tip;
+      for (int q = 0; q < c.m; ++q) {
+        if (q < seen) {
+          EXPECT_LT(spans[q].second, tip) << "sequence " << q << " not yet formed at re-grasp " << seen + 1;
+        } else {
+          EXPECT_GT(spans[q].first, tip) << "sequence " << q << " already formed at re-grasp " << seen + 1;
+        }
+      }
+      ++seen;
+    }
+    EXPECT_EQ(seen, c.m);
+  }
 }
