@@ -1,6 +1,8 @@
 #include "core/motion_plan.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "core/align.hpp"
 #include "core/lift.hpp"
@@ -24,6 +26,16 @@ namespace {
 bool tooTight(const std::vector<Eigen::Vector3d>& chain) {
   return 0.3 * spreadFigures(chain).clearanceBefore < 1e-3;
 }
+
+// The rope a configuration carries relative to its size (suggestedRopeRadius: 0.3 × its
+// clearance, at most 2 % of its diameter).
+double ropeShare(const std::vector<Eigen::Vector3d>& chain) {
+  return std::min(0.02, 0.3 * spreadFigures(chain).clearanceBefore);
+}
+
+// ALIGN's readable result is woven first when its rope is at least this much thicker
+// (relative to its size) than the plain result's.
+constexpr double kReadableRopeGain = 1.5;
 
 }  // namespace
 
@@ -114,26 +126,40 @@ Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double
     if (planned) return planned;
     return Error::internal(first + (spreadFirst ? " (spread); as laid out: " : "; spread: ") + planned.error().message);
   };
-  auto planned = planSpreadOrNot();
-  if (!planned && !fold) {
-    // ALIGN's straightening may squeeze part of the diagram against the drag line; its
-    // readable form (relaxed with the line pinned, AlignOptions::readable) gives the rope
-    // room. Tried second, so a motion that certifies on the plain ALIGN result keeps it.
+  // Weave and untangle: ALIGN's plain result and its readable one (AlignOptions::readable:
+  // relaxed with the drag line pinned, which gives the rope room where the straightening
+  // squeezed the diagram against the line). The readable one is tried first when it
+  // carries a rope kReadableRopeGain times as thick relative to its size (a thin rope is
+  // hard to see and needs many certified states); else the plain one, which keeps the
+  // layout's geometry. The other is tried if the first fails.
+  std::optional<AlignedDiagram> readableAligned;
+  if (!fold) {
     AlignOptions readable;
     readable.readable = true;
     auto a = alignDiagram(diagram, w, readable);
-    if (a) {
-      aligned = a.value();
-      out.target = aligned.lift;
-      out.spread = false;
-      out.spreading = {};
-      out.relaxedAlign = true;
-      out.alignMethod = aligned.method;
-      auto again = planSpreadOrNot();
-      if (!again)
-        return Error::internal(planned.error().message + "; readable ALIGN: " + again.error().message);
-      planned = std::move(again);
-    }
+    if (a) readableAligned = a.value();
+  }
+  const AlignedDiagram plainAligned = aligned;
+  auto useAligned = [&](const AlignedDiagram& a, bool relaxed) {
+    aligned = a;
+    out.target = aligned.lift;
+    out.spread = false;
+    out.spreading = {};
+    out.relaxedAlign = relaxed;
+    out.alignMethod = aligned.method;
+  };
+  const bool readableFirst =
+      readableAligned && ropeShare(readableAligned->lift.vertices) >= kReadableRopeGain * ropeShare(plainAligned.lift.vertices);
+  if (readableFirst) useAligned(*readableAligned, true);
+  auto planned = planSpreadOrNot();
+  if (!planned && !fold && (readableFirst || readableAligned)) {
+    if (readableFirst) useAligned(plainAligned, false);
+    else useAligned(*readableAligned, true);
+    auto again = planSpreadOrNot();
+    if (!again)
+      return Error::internal(planned.error().message + (readableFirst ? "; plain ALIGN: " : "; readable ALIGN: ") +
+                             again.error().message);
+    planned = std::move(again);
   }
   if (!planned) return planned.error();
   out.motion = planned->first;

@@ -33,8 +33,10 @@ struct PlannedMotion {
 // at `fps`. If that fails, the target (the Theorem 11 lift, or the aligned
 // configuration) is spread (spreadLift) and the motion planned again; a target too tight
 // for a rope of a thousandth of its size is spread first and tried as laid out second.
-// Weave and untangle that still fail are tried again, the same way, on ALIGN's readable
-// result (AlignOptions::readable: relaxed, with room for the rope). A failed certificate
+// Weave and untangle have two targets, ALIGN's plain result and its readable one
+// (AlignOptions::readable: relaxed, with room for the rope): the readable one is tried
+// first when it carries a rope 1.5 times as thick relative to its size, the other if
+// the first fails (each as laid out and spread, as above). A failed certificate
 // is Error::internal naming the frame and segments (of every try).
 Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double fps);
 

@@ -140,6 +140,7 @@ std::vector<SequenceSpan> sequenceSpans(const AlignedDiagram& a, const WeaveResu
 struct Anchor {
   std::size_t k = 0;
   Eigen::Vector3d a0 = Eigen::Vector3d::Zero(), h = Eigen::Vector3d::Zero();
+  double clearance = 0;  // loopClearance of the loop standing there
 };
 
 // The direction the loop rises in from a0 on link `dir`, with `prev` the point of the
@@ -151,9 +152,64 @@ Eigen::Vector3d loopUp(const Eigen::Vector3d& prev, const Eigen::Vector3d& a0, c
   return upv.norm() > 1e-6 ? Eigen::Vector3d(upv.normalized()) : upPerpendicular(dir);
 }
 
+// How far the loop standing on a0..h (arc lengths x .. x + base of the finished chain
+// A), rising along `up` to height H, keeps from the rest of the finished string: its legs
+// and its top at a few heights (the top sinks as the loop pays out). The end is dragged
+// along A, so this is also how far the loop keeps from the moving end.
+double loopClearance(const std::vector<Eigen::Vector3d>& A, const std::vector<double>& cum, double x, double base,
+                     const Eigen::Vector3d& a0, const Eigen::Vector3d& h, const Eigen::Vector3d& up, double H,
+                     double r) {
+  double clear = std::numeric_limits<double>::infinity();
+  auto against = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+    clear = std::min({clear, segmentSegmentDistance(a0, a0 + up * H, p, q), segmentSegmentDistance(h, h + up * H, p, q)});
+    for (double f : {0.25, 0.5, 0.75, 1.0})
+      clear = std::min(clear, segmentSegmentDistance(a0 + up * (f * H), h + up * (f * H), p, q));
+  };
+  // The string outside the loop's own stretch (3 rope radii either side of a0..h).
+  const double lo = x - 3 * r, hi = x + base + 3 * r;
+  for (std::size_t j = 0; j + 1 < A.size(); ++j) {
+    const double len = cum[j + 1] - cum[j];
+    if (len <= 0) continue;
+    auto at = [&](double s) { return Eigen::Vector3d(A[j] + (A[j + 1] - A[j]) * ((s - cum[j]) / len)); };
+    if (cum[j] < lo) against(A[j], at(std::min(cum[j + 1], lo)));
+    if (cum[j + 1] > hi) against(at(std::max(cum[j], hi)), A[j + 1]);
+  }
+  return clear;
+}
+
+// The direction the loop rises in: `preferred` (up, tilted away from the link before the
+// loop) while the loop keeps 1.2 rope diameters from the rest of the string; else the
+// clearest of straight up and up tilted to either side or back. `clearance` receives the
+// chosen direction's loopClearance.
+Eigen::Vector3d chooseLoopUp(const Eigen::Vector3d& preferred, const Eigen::Vector3d& dir,
+                             const std::vector<Eigen::Vector3d>& A, const std::vector<double>& cum, double x,
+                             double base, const Eigen::Vector3d& a0, const Eigen::Vector3d& h, double H, double r,
+                             double* clearance) {
+  double best = loopClearance(A, cum, x, base, a0, h, preferred, H, r);
+  Eigen::Vector3d chosen = preferred;
+  if (best < 2.4 * r) {
+    Eigen::Vector3d side = dir.cross(Eigen::Vector3d::UnitZ());
+    side = side.norm() > 1e-9 ? Eigen::Vector3d(side.normalized()) : Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d lean = preferred - Eigen::Vector3d::UnitZ();
+    for (const Eigen::Vector3d& raw : {Eigen::Vector3d(Eigen::Vector3d::UnitZ()), Eigen::Vector3d(Eigen::Vector3d::UnitZ() + 0.6 * side),
+                                       Eigen::Vector3d(Eigen::Vector3d::UnitZ() - 0.6 * side), Eigen::Vector3d(Eigen::Vector3d::UnitZ() - lean)}) {
+      Eigen::Vector3d u = raw - dir * dir.dot(raw);
+      if (u.norm() < 1e-6) continue;
+      u.normalize();
+      const double c = loopClearance(A, cum, x, base, a0, h, u, H, r);
+      if (c > best + 1e-12) {
+        best = c;
+        chosen = u;
+      }
+    }
+  }
+  if (clearance) *clearance = best;
+  return chosen;
+}
+
 // The clearest foot for the loop between arc lengths lo and hi (no pass between them):
-// of a few points and the vertices there, the one whose loop legs, at the loop's first
-// height, keep farthest from the rest of the finished string.
+// of a few points and the vertices there, the one whose loop, at its first height, keeps
+// farthest from the rest of the finished string (loopClearance).
 Result<Anchor> loopAnchor(const std::vector<Eigen::Vector3d>& A, const std::vector<double>& cum, double lo, double hi,
                           double r) {
   std::vector<double> xs;
@@ -172,19 +228,14 @@ Result<Anchor> loopAnchor(const std::vector<Eigen::Vector3d>& A, const std::vect
     const Eigen::Vector3d dir = (A[k + 1] - A[k]).normalized();
     const Eigen::Vector3d a0 = A[k] + dir * (x - cum[k]), h = a0 + dir * base;
     const Eigen::Vector3d prev = x - cum[k] > 1e-12 ? A[k] : (k > 0 ? A[k - 1] : a0);
-    const Eigen::Vector3d up = loopUp(prev, a0, dir);
-    const double H = 0.5 * (total - x - base);
-    double score = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j + 1 < A.size(); ++j) {
-      if (cum[j + 1] > x - 3 * r && cum[j] < x + base + 3 * r) continue;  // the loop's own stretch
-      score = std::min({score, segmentSegmentDistance(a0, a0 + up * H, A[j], A[j + 1]),
-                        segmentSegmentDistance(h, h + up * H, A[j], A[j + 1])});
-    }
+    double score = 0;
+    chooseLoopUp(loopUp(prev, a0, dir), dir, A, cum, x, base, a0, h, 0.5 * (total - x - base), r, &score);
     if (score > bestScore) {
       bestScore = score;
       best.k = k;
       best.a0 = a0;
       best.h = h;
+      best.clearance = score;
     }
   }
   if (bestScore < 0) return Error::internal("weave: no room for the slack loop before the first weaving sequence");
@@ -249,12 +300,25 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
   // The slack loop stands at the start of the first sequence formed: at the aligned
   // stretch when that comes first (a single sequence), else at the clearest point before
   // the first sequence's passes.
+  // A loop at the aligned stretch needs its legs 2.5 rope radii apart and its sweep 1.2
+  // rope diameters from the rest of the string; else the clearest foot before the
+  // sequence is taken, if it is clearer.
   Anchor an;
   if (spans.front().sequence == aligned.sequence) {
     an.k = sb;
     an.a0 = A[sb];
     const Eigen::Vector3d d = (A[sb + 1] - A[sb]).normalized();
-    an.h = an.a0 + d * std::min(0.5 * firstLen, 6 * r);
+    const double base = std::min(0.5 * firstLen, 6 * r);
+    an.h = an.a0 + d * base;
+    double clear = 0;
+    chooseLoopUp(loopUp(sb > 0 ? A[sb - 1] : A[sb], A[sb], d), d, A, cumA, cumA[sb], base, an.a0, an.h,
+                 0.5 * (cumA.back() - cumA[sb] - base), r, &clear);
+    if (base < 2.5 * r || clear < 2.4 * r) {
+      auto other = loopAnchor(A, cumA, previousArc(passArcs, spans.front().first), spans.front().first, r);
+      if (other && other->clearance > std::min(clear, base)) {
+        an = other.value();
+      }
+    }
   } else {
     auto chosen = loopAnchor(A, cumA, previousArc(passArcs, spans.front().first), spans.front().first, r);
     if (!chosen) return chosen.error();
@@ -275,16 +339,15 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
   // The warp laid before the loop: the string up to a0.
   auto warp = std::make_shared<std::vector<Eigen::Vector3d>>(A.begin(), A.begin() + k + 1);
   if ((a0 - A[k]).norm() > 1e-12) warp->push_back(a0);
-  // The loop rises on the side away from the last warp link, so it never folds back on it.
-  const Eigen::Vector3d back = warp->size() > 1 ? Eigen::Vector3d((a0 - (*warp)[warp->size() - 2]).normalized())
-                                                 : Eigen::Vector3d::Zero();
-  Eigen::Vector3d upv = Eigen::Vector3d::UnitZ() + back;
-  upv -= dir * dir.dot(upv);
-  const Eigen::Vector3d up = upv.norm() > 1e-6 ? Eigen::Vector3d(upv.normalized()) : upPerpendicular(dir);
   // The slack loop a0 → g1 → g2 → h holds the weft material not yet dragged: a U of
   // height H above the start of the drag line, held at its top corners by sliding fingers.
   auto loopHeight = [=](double travelled) { return std::max(0.0, 0.5 * (weftLen - travelled - base)); };
   const double H0 = loopHeight(0);
+  // It rises on the side away from the last warp link, so it never folds back on it,
+  // unless it would come near the rest of the string there.
+  const Eigen::Vector3d up =
+      chooseLoopUp(loopUp(warp->size() > 1 ? (*warp)[warp->size() - 2] : a0, a0, dir), dir, A, cumA,
+                   cumA[k] + (a0 - A[k]).norm(), base, a0, h, H0, r, nullptr);
   const Eigen::Vector3d g1 = a0 + up * H0, g2 = h + up * H0;
   const std::vector<Fixture> posts = warpPosts(A, k, r);
   const bool rev = o.reversed;

@@ -107,7 +107,8 @@ TEST_F(TyingCli, ScriptAnimateMatchesTheCli) {
     EXPECT_EQ(readFile(dir + "/f/" + frameName(n)), readFile(whole_ + "/frames/" + frameName(n))) << n;
 }
 
-// Golden keyframes of the other motions: start, middle and end of a 12-frame animation.
+// Golden keyframes of the other motions: start, middle and end of a 12-frame animation
+// (6_3: a weave with two weaving sequences, so two re-grasps).
 struct MotionCase {
   const char* knot;
   const char* motion;
@@ -137,7 +138,7 @@ TEST_P(TyingMotionGoldens, Keyframes) {
 
 INSTANTIATE_TEST_SUITE_P(Motions, TyingMotionGoldens,
                          ::testing::Values(MotionCase{"overhand", "fold-fixed"}, MotionCase{"double-coin", "weave"},
-                                           MotionCase{"7_1", "untangle"}),
+                                           MotionCase{"6_3", "weave"}, MotionCase{"7_1", "untangle"}),
                          [](const ::testing::TestParamInfo<MotionCase>& info) {
                            std::string n = std::string(info.param.knot) + "_" + info.param.motion;
                            for (char& ch : n)

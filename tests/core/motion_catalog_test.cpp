@@ -10,9 +10,13 @@
 #include <sstream>
 #include <vector>
 
+#include <Eigen/Geometry>
+
+#include "core/align.hpp"
 #include "core/catalog.hpp"
 #include "core/layout_balanced.hpp"
 #include "core/layout_paper.hpp"
+#include "core/motion_fold.hpp"
 #include "core/motion_plan.hpp"
 
 using namespace knot::core;
@@ -95,20 +99,52 @@ TEST(MotionCatalog, EveryKnotFoldedBothWaysWovenAndUntangledIsCertifiedOrAnExpec
             << " expected failures\n";
 }
 
-TEST(MotionCatalog, SqueezedAlignmentsAreWovenOnTheReadableOne) {
-  // 5_2's straightened ALIGN configuration is too tight for a rope in both layouts; the
-  // readable one (relaxed with the drag line pinned) certifies. The double coin certifies
-  // on the plain one, which is tried first, and keeps it.
-  for (const char* name : {"5_2", "double-coin-paper"}) {
-    auto knot = resolveKnot(name);
-    ASSERT_TRUE(knot.ok()) << name;
-    auto paper = layoutPaper(knot->code.open);
-    ASSERT_TRUE(paper.ok()) << name << ": " << paper.error().message;
+namespace {
+
+// A chain's rope radius relative to its size (the diagonal of its bounding box).
+double ropeShare(double radius, const std::vector<Eigen::Vector3d>& chain) {
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& p : chain) box.extend(p);
+  return radius / box.diagonal().norm();
+}
+
+}  // namespace
+
+TEST(MotionCatalog, WeavesOnTheAlignResultWithTheThickerRope) {
+  // planMotion weaves and untangles on ALIGN's readable result first when it carries a
+  // rope 1.5 times as thick (relative to its size) as the plain result, else on the plain
+  // one; the other if that fails.
+  // - 5_2: the straightening squeezes the diagram against the drag line; the readable
+  //   result gives the rope room.
+  // - the catalog double coin on the balanced layout: the plain result carries a rope of
+  //   0.18 % of its size, the readable one 1.25 %.
+  // - the overhand: the plain result's rope is as thick as the readable one's, so the
+  //   plain geometry is kept.
+  struct Case {
+    const char* knot;
+    bool paper;
+    bool readable;
+  };
+  for (const Case& c : {Case{"5_2", true, true}, Case{"double-coin", false, true}, Case{"3_1", true, false}}) {
+    auto knot = resolveKnot(c.knot);
+    ASSERT_TRUE(knot.ok()) << c.knot;
+    auto d = c.paper ? layoutPaper(knot->code.open) : layoutBalanced(knot->code.open);
+    ASSERT_TRUE(d.ok()) << c.knot << ": " << d.error().message;
+    const WeaveResult w = weaveBest(d->code);
+    auto plain = alignDiagram(d.value(), w);
+    ASSERT_TRUE(plain.ok()) << c.knot;
+    const double plainShare = ropeShare(suggestedRopeRadius(plain->lift.vertices), plain->lift.vertices);
     for (MotionKind kind : {MotionKind::Weave, MotionKind::Untangle}) {
-      auto p = planMotion(kind, paper.value(), 30);
-      ASSERT_TRUE(p.ok()) << name << " " << motionKindName(kind) << ": " << p.error().message;
-      EXPECT_EQ(p->relaxedAlign, std::string(name) == "5_2") << name << " " << motionKindName(kind);
+      auto p = planMotion(kind, d.value(), 30);
+      ASSERT_TRUE(p.ok()) << c.knot << " " << motionKindName(kind) << ": " << p.error().message;
+      EXPECT_EQ(p->relaxedAlign, c.readable) << c.knot << " " << motionKindName(kind);
       EXPECT_GE(p->minClearance, 1.0 - 1e-9);
+      const double share = ropeShare(p->motion.ropeRadius, p->target.vertices);
+      if (std::string(c.knot) == "double-coin") {
+        EXPECT_GT(share, 5 * plainShare) << motionKindName(kind);
+      } else if (!c.readable) {
+        EXPECT_NEAR(share, plainShare, 1e-12) << c.knot << " " << motionKindName(kind);
+      }
     }
   }
 }
