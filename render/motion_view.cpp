@@ -67,7 +67,7 @@ void addGrid(Node& root, const MotionStage& stage, const ViewOptions& o) {
   const Eigen::AlignedBox3d& box = stage.bounds;
   if (box.isEmpty()) return;
   const double r = stage.ropeRadius;
-  const double floor = box.min().z() - 3 * r;
+  const double floor = std::min(box.min().z(), stage.floorZ) - 3 * r;
   if (o.grid) {
     GridNode g;
     const double extent = 0.6 * std::max(box.sizes().x(), box.sizes().y()) + 4 * r;
@@ -181,6 +181,17 @@ MotionStage motionStage(const core::Motion& motion, int samples) {
   near.min() -= grow;
   near.max() += grow;
   stage.bounds = focus;
+  // The floor: the lowest point over the sampled instants and 32 instants a second (the
+  // grid lies 3 rope radii lower, which covers what moves between two of them).
+  stage.floorZ = focus.min().z();
+  std::vector<double> floorTimes = times;
+  for (int n = 0; n / 32.0 < motion.duration(); ++n) floorTimes.push_back(n / 32.0);
+  for (double t : floorTimes) {
+    const core::MotionState s = motion.at(t);
+    for (const Vector3d& p : s.chain) stage.floorZ = std::min(stage.floorZ, p.z());
+    for (const core::FingerState& f : s.fingers) stage.floorZ = std::min(stage.floorZ, f.pos.z());
+    for (const core::Fixture& x : s.fixtures) stage.floorZ = std::min({stage.floorZ, x.a.z(), x.b.z()});
+  }
   for (double t : times) {
     const core::MotionState s = motion.at(t);
     for (const Vector3d& p : s.chain)

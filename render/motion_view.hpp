@@ -53,6 +53,10 @@ struct MotionStage {
   // and the parts of the string that come near them; the long straight string of the
   // start (untangling: of the end) runs out of the picture.
   Eigen::AlignedBox3d bounds;
+  // The lowest point the motion reaches (the string, finger centres, fixture axes), all
+  // of it, also what runs out of the picture: the ground grid lies 3 rope radii under it,
+  // as under the bounds, so nothing passes through the ground.
+  double floorZ = 0;
   double ropeRadius = 0.05;    // the motion's own (certified) rope radius
   FollowFraming follow;        // the framing for framing=follow
 };
@@ -63,7 +67,7 @@ MotionStage motionStage(const core::Motion& motion, int samples = 96);
 
 // The scene of `state`: the rope at the motion's true radius (the radius its certificate
 // used), fingers as `view.fingerShape` (holding: tip on the rope; released: lifted three
-// radii, grey), fixtures, and the grid under the stage. `view.ropeGradient`, `fingers`,
+// radii, grey), fixtures, and the grid under the stage (below MotionStage::floorZ). `view.ropeGradient`, `fingers`,
 // `grid` and `axes` apply; no height scale is applied (the motion's geometry is shown as
 // it was certified).
 Scene motionScene(const core::MotionState& state, const MotionStage& stage, const ViewOptions& view);

@@ -6,6 +6,7 @@
 #include "render/motion_view.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "render/tessellate.hpp"
 
@@ -93,6 +94,41 @@ TEST(MotionView, FingersHoldOrWaitAndFixturesShow) {
   // Without fingers, none are drawn.
   view.fingers = false;
   EXPECT_EQ(child(motionScene(m.at(2), stage, view), "fingers"), nullptr);
+}
+
+// Fixed fingers hang the unplaced tail straight down from the knot, far out of the stage:
+// the grid still lies under it, so no frame shows the string through the ground; a
+// motion that stays above its knot keeps the grid under the stage.
+TEST(MotionView, GridLiesUnderTheLowestPointOfTheMotion) {
+  core::Motion m;
+  m.ropeRadius = 0.02;
+  core::MotionPhase p;
+  p.duration = 3;
+  p.state = [](double s) {
+    core::MotionState st;
+    // A small zigzag at z = 0 whose tail swings down 10 and back within one second
+    // (s in [0.2, 0.53]), its lowest at t = 1.1 s, between the stage's samples.
+    const double u = std::clamp((s - 0.2) / (1.0 / 3.0), 0.0, 1.0);
+    const double drop = 10 * std::pow(std::sin(3.14159265358979 * u), 2);
+    st.chain = {Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(1, 1, 0), Vector3d(1, 1, -drop)};
+    return st;
+  };
+  m.phases.push_back(p);
+  const MotionStage stage = motionStage(m);
+  EXPECT_GT(stage.bounds.min().z(), -1.0);  // the tail is not part of the stage
+  EXPECT_LE(stage.floorZ, -9.5);            // but the floor is under it
+  const Node* grid = child(motionScene(m.at(0), stage, ViewOptions{}), "grid");
+  ASSERT_NE(grid, nullptr);
+  double lowest = 0;
+  for (int n = 0; n <= 3000; ++n) lowest = std::min(lowest, m.at(n / 1000.0).chain.back().z());
+  EXPECT_LT(lowest, -9.99);
+  EXPECT_LT(grid->transform.translation().z(), lowest - 0.02);  // a rope radius below, at least
+  // The feed above stays on a grid 3 rope radii under its stage.
+  const core::Motion f = feed();
+  const MotionStage fs = motionStage(f);
+  const Node* fgrid = child(motionScene(f.at(0), fs, ViewOptions{}), "grid");
+  ASSERT_NE(fgrid, nullptr);
+  EXPECT_NEAR(fgrid->transform.translation().z(), fs.bounds.min().z() - 3 * 0.02, 1e-12);
 }
 
 TEST(MotionView, BoundsSceneSpansTheStage) {
