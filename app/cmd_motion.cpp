@@ -1,5 +1,6 @@
 #include <cmath>
 #include <iostream>
+#include <optional>
 
 #include "app/analyze_report.hpp"
 #include "app/cli.hpp"
@@ -11,7 +12,8 @@ namespace knot::app {
 
 int cmdMotion(ArgList& args) {
   const std::string kindName = args.value("--motion").value_or("fold-sliding");
-  const std::string layout = args.value("--layout").value_or("paper");
+  const std::optional<std::string> layoutGiven = args.value("--layout");
+  std::string layout = layoutGiven.value_or("paper");
   const auto out = args.value("-o");
   const bool json = args.flag("--json");
   double fps = 30;
@@ -39,6 +41,14 @@ int cmdMotion(ArgList& args) {
   auto knot = core::resolveKnot(pos[0], cut);
   if (!knot) return reportError(knot.error(), pos[0]);
   auto diagram = layoutByMethod(knot->code.open, layout);
+  // Without --layout: the paper's layout, or the balanced one where Algorithms 1-3 fail
+  // for the code (as docs/motions.md tabulates the catalog).
+  std::string paperFailure;
+  if (!diagram && !layoutGiven && diagram.error().kind != core::ErrorKind::Input) {
+    paperFailure = diagram.error().message;
+    layout = "balanced";
+    diagram = layoutByMethod(knot->code.open, layout);
+  }
   if (!diagram) return reportError(diagram.error());
   auto planned = core::planMotion(kind.value(), diagram.value(), fps);
   if (!planned) return reportError(planned.error());
@@ -51,6 +61,7 @@ int cmdMotion(ArgList& args) {
   if (json) {
     core::Json j = core::Json::object();
     j.set("motion", core::motionKindName(m.kind));
+    j.set("layout", layout);
     j.set("target_code", m.target.toString());
     j.set("links", m.links);
     j.set("fingers_used", m.fingersUsed);
@@ -73,6 +84,8 @@ int cmdMotion(ArgList& args) {
   }
   std::cout << "motion:          " << core::motionKindName(m.kind) << " (certified: " << planned->statesChecked
             << " states checked)\n"
+            << "layout:          " << layout << (paperFailure.empty() ? "" : " (the paper's layout fails for this code)")
+            << '\n'
             << "target:          " << m.target.toString() << '\n'
             << "duration:        " << m.duration() << " s at " << fps << " fps\n"
             << "links:           " << m.links << "   (fixed fingers, Theorem 12: at most " << 6 * k - 3 << ")\n"

@@ -26,7 +26,9 @@ const std::vector<Subcommand>& subcommands() {
        "(untangling, §6), certifies it (continuous collision check, constant length, the\n"
        "final knot in exact arithmetic) and reports links, fingers and re-grasps beside the\n"
        "paper's bounds. -o writes every frame (docs/json.md). A failed certificate is a bug:\n"
-       "exit 3, naming the frame and the segments.\n",
+       "exit 3, naming the frame and the segments.\n"
+       "  --layout M   the target's layout: paper (default; Algorithms 1-3, the paper's figures)\n"
+       "               or balanced (where the paper's layout fails); animate's default is balanced\n",
        cmdMotion},
       {"list", "list the built-in knot catalog",
        "usage: knotbench list [--table FILE [--column NAME]] [--json]\n\n"

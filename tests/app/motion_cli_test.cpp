@@ -33,3 +33,25 @@ TEST(MotionCli, WeaveShowsOneRegrasp) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("\"regrasps\": 1"), std::string::npos) << r.out;
 }
+
+// The granny has two weaving sequences, and no paper layout: without --layout the motion
+// is planned on the balanced layout and says so; with --layout paper it is an error.
+TEST(MotionCli, WeaveShowsARegraspPerSequenceOnTheBalancedLayoutWhereThePapersFails) {
+  auto r = runKnotbench("motion granny --motion weave --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("\"layout\": \"balanced\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"regrasps\": 2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"weave_regrasps\": 2"), std::string::npos) << r.out;
+  auto text = runKnotbench("motion granny --motion weave");
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  EXPECT_NE(text.out.find("layout:          balanced (the paper's layout fails for this code)"), std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("re-grasps shown: 2"), std::string::npos) << text.out;
+  auto paper = runKnotbench("motion granny --motion weave --layout paper");
+  EXPECT_NE(paper.exitCode, 0);
+  EXPECT_NE(paper.err.find("paper layout: construction fails"), std::string::npos) << paper.err;
+  // A code the paper lays out keeps its layout.
+  auto overhand = runKnotbench("motion overhand --motion weave --json");
+  ASSERT_EQ(overhand.exitCode, 0) << overhand.err;
+  EXPECT_NE(overhand.out.find("\"layout\": \"paper\""), std::string::npos) << overhand.out;
+}
