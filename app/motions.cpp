@@ -89,7 +89,7 @@ std::vector<MotionInfo>& registry() {
        tyingMotionParams(), planTyingMotion},
       {"weave", "lay out the warp around posts, then drag the tip through the weft crossings (paper §5)",
        tyingMotionParams(), planTyingMotion},
-      {"untangle", "align the weft crossings on a rod, pull the end along it, withdraw the rod (paper §6)",
+      {"untangle", "beside a rod, pull the end back through the aligned weft crossings, one pull per weaving sequence (paper §6)",
        tyingMotionParams(), planTyingMotion},
   };
   return list;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -533,31 +534,99 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
   return m;
 }
 
+namespace {
+
+// The caption of a weave phase played backwards, as a step of untangling with m pulls:
+// the weave's sequence q of m is pulled out (m + 1 − q)-th, and its re-grasp q comes
+// (m + 1 − q)-th, after that pull.
+std::string untangleCaption(const std::string& weave, int m) {
+  auto starts = [&](const std::string& p) { return weave.rfind(p, 0) == 0; };
+  auto after = [&](const std::string& p) { return weave.substr(p.size()); };
+  const std::string of = " of " + std::to_string(m);
+  // The number q in "<prefix>q of m…", or 0.
+  auto number = [&](const std::string& prefix) {
+    std::size_t i = prefix.size(), q = 0;
+    while (i < weave.size() && std::isdigit(static_cast<unsigned char>(weave[i]))) q = 10 * q + (weave[i++] - '0');
+    return weave.compare(i, of.size(), of) == 0 ? static_cast<int>(q) : 0;
+  };
+  if (starts("weft: release the loop fingers")) return "take the loop: two fingers close on the string at the drag line";
+  if (starts("weft: drag the end")) return "pull the end back" + after("weft: drag the end");
+  if (starts("weft ")) {
+    const int q = number("weft ");
+    const std::size_t open = weave.find(" ("), drag = weave.find("): drag the end");
+    if (q > 0 && open != std::string::npos && drag != std::string::npos)
+      return "pull " + std::to_string(m + 1 - q) + of + weave.substr(open, drag + 1 - open) + ": the end back" +
+             weave.substr(drag + std::string("): drag the end").size());
+  }
+  if (starts("re-grasp 1: ")) return "re-grasp 1: release the end, let go of the loop, grasp the end again";
+  if (starts("re-grasp ")) {
+    const int q = number("re-grasp ");
+    if (q > 0)
+      return "re-grasp " + std::to_string(m + 1 - q) + of + ": release the end" +
+             (q == 1 ? ", let go of the loop," : "") + " and grasp it again";
+  }
+  if (starts("warp: lay the end")) return "warp: draw the end back" + after("warp: lay the end");
+  if (starts("warp: hold the weft as a loop")) return "warp: pay the loop out";
+  if (starts("warp: lay link")) return "warp: take up link" + after("warp: lay link");
+  return weave;
+}
+
+// Least distance from a rod (capsule a..b) to a state's string and fingers, less what
+// they need: the string the two radii, a finger the rod's and its own.
+double rodClearance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const MotionState& st, double r, double rf,
+                    double rodR) {
+  double clear = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j + 1 < st.chain.size(); ++j)
+    clear = std::min(clear, segmentSegmentDistance(a, b, st.chain[j], st.chain[j + 1]) - (r + rodR));
+  for (const FingerState& f : st.fingers) clear = std::min(clear, pointSegmentDistance(f.pos, a, b) - (rf + rodR));
+  return clear;
+}
+
+}  // namespace
+
 Result<Motion> untangleMotion(const AlignedDiagram& aligned, const WeaveResult& w, const FoldOptions& opt) {
+  // §6 is the weave played backwards: "with each pull of the string, we remove all
+  // consecutive weft crossings that extend to the current end of the string". The end is
+  // pulled back along the straight line of the aligned weft crossings, with a rod laid
+  // beside them, while the string it frees gathers in a loop at the start of the line;
+  // then, for each further weaving sequence, one re-grasp and one pull; the warp is taken
+  // up last. Crossings go in Algorithm 4's order; the string ends straight.
+  auto woven = weaveMotion(aligned, w, opt);
+  if (!woven) return Error::internal("untangle: " + woven.error().message);
   Oriented o = orient(aligned, w);
   const auto& A = o.chain;
   const std::size_t sb = o.stretchBegin, n = A.size() - 1;
-  if (sb >= n) return Error::internal("untangle: the aligned stretch is not inside the string");
   Motion m;
   m.kind = MotionKind::Untangle;
   m.target = aligned.lift.code;
   m.finalIsUnknot = true;
-  auto radius = ropeRadiusFor(A, opt, "untangle");
-  if (!radius) return radius.error();
-  m.ropeRadius = radius.value();
-  m.fingerRadius = 0.5 * m.ropeRadius;  // fingertips are thinner than the rope
-  const double r = m.ropeRadius, rf = m.fingerRadius, L = polylineLength(A);
-  const Eigen::Vector3d dir = (A[n] - A[sb]).normalized();
-  // Pull: the string slides along its own path and out along the drag line.
-  auto path = std::make_shared<std::vector<Eigen::Vector3d>>(A);
-  path->push_back(A[n] + dir * (L + 1));
-  auto cum = std::make_shared<std::vector<double>>(cumulativeLengths(*path));
-  // The rod lies beside the drag line and slides in along its own axis: choose the offset
-  // (side or height, growing) whose whole swept line stays clear of the path the string
-  // occupies during the motion.
+  m.ropeRadius = woven->ropeRadius;
+  m.fingerRadius = woven->fingerRadius;
+  const double r = m.ropeRadius, rf = m.fingerRadius;
+  std::vector<MotionPhase> back;
+  for (auto it = woven->phases.rbegin(); it != woven->phases.rend(); ++it) {
+    MotionPhase ph;
+    ph.caption = untangleCaption(it->caption, woven->regrasps);
+    ph.duration = it->duration;
+    ph.state = [f = it->state](double s) { return f(1 - s); };
+    back.push_back(ph);
+  }
+  // The first pull (the aligned sequence) runs until the first re-grasp.
+  std::size_t firstPullEnd = 0;
+  while (firstPullEnd < back.size() && back[firstPullEnd].caption.rfind("re-grasp", 0) != 0) ++firstPullEnd;
+
+  // The rod lies beside the drag line and slides in along its own axis from beyond the end
+  // of the line: the offset (side or height, growing) that keeps clear of the string and
+  // the fingers while it slides in, through the first pull, and while it slides out.
   const double rodR = r;
-  const Eigen::Vector3d sideDir = dir.cross(upPerpendicular(dir)).normalized(), upDir = upPerpendicular(dir);
+  const Eigen::Vector3d dir = (A[n] - A[sb]).normalized();
+  const Eigen::Vector3d upDir = upPerpendicular(dir), sideDir = dir.cross(upDir).normalized();
   const double rodLen = (A[n] - A[sb]).norm() + 8 * r;
+  const MotionState first = back.front().state(0);
+  const MotionState last = back[firstPullEnd == back.size() ? back.size() - 1 : firstPullEnd].state(0);
+  std::vector<MotionState> during;
+  for (std::size_t i = 0; i < firstPullEnd; ++i)
+    for (int q = 0; q <= 24; ++q) during.push_back(back[i].state(q / 24.0));
   Eigen::Vector3d rodA, rodB;
   bool placed = false;
   for (double scale : {1.6, 2.5, 4.0, 6.0, 9.0}) {
@@ -565,10 +634,11 @@ Result<Motion> untangleMotion(const AlignedDiagram& aligned, const WeaveResult& 
       const Eigen::Vector3d a = A[sb] + offDir * ((r + rodR) * scale) - dir * (4 * r);
       const Eigen::Vector3d b = a + dir * rodLen;
       const Eigen::Vector3d sweptEnd = b + dir * rodLen;
-      double clear = std::numeric_limits<double>::infinity();
-      for (std::size_t j = 0; j + 1 < path->size(); ++j)
-        clear = std::min(clear, segmentSegmentDistance(a, sweptEnd, (*path)[j], (*path)[j + 1]));
-      if (clear >= (r + rodR) * 1.05) {
+      const double margin = 0.05 * (r + rodR);
+      bool clear = rodClearance(a, sweptEnd, first, r, rf, rodR) >= margin &&
+                   rodClearance(a, sweptEnd, last, r, rf, rodR) >= margin;
+      for (std::size_t i = 0; clear && i < during.size(); ++i) clear = rodClearance(a, b, during[i], r, rf, rodR) >= margin;
+      if (clear) {
         rodA = a;
         rodB = b;
         placed = true;
@@ -588,52 +658,42 @@ Result<Motion> untangleMotion(const AlignedDiagram& aligned, const WeaveResult& 
     f.b = rodB + shift;
     return f;
   };
-  const bool rev = o.reversed;
   {
     MotionPhase ph;
     ph.caption = "lay the rod along the weft crossings";
     ph.duration = 1.5;
-    ph.state = [=](double s) {
-      MotionState st;
-      st.chain = A;
+    ph.state = [first, rodAt](double s) {
+      MotionState st = first;
       st.fixtures.push_back(rodAt(s));
-      // The arm comes in along the line and closes on the end of the string.
-      const double reach = r + rf;
-      const double off = s < 0.6 ? reach * (1.01 + 3 * (1 - s / 0.6)) : reach * 1.01 * (1 - (s - 0.6) / 0.4);
-      st.fingers.push_back({0, A[n] + dir * off, s >= 0.6});
-      return flipped(st, rev);
+      return st;
     };
     m.phases.push_back(ph);
   }
-  {
-    MotionPhase ph;
-    ph.caption = "pull the end along the rod";
-    ph.duration = L / opt.speed;
-    ph.state = [=](double s) {
-      MotionState st;
-      st.chain = pathWindow(*path, *cum, s * L, L);
-      st.fixtures.push_back(rodAt(1));
-      st.fingers.push_back({0, st.chain.back(), true});
-      return flipped(st, rev);
-    };
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    if (i == firstPullEnd) {
+      MotionPhase ph;
+      ph.caption = "withdraw the rod";
+      ph.duration = 1.5;
+      ph.state = [last, rodAt](double s) {
+        MotionState st = last;
+        if (s < 1) st.fixtures.push_back(rodAt(1 - s));
+        return st;
+      };
+      m.phases.push_back(ph);
+    }
+    MotionPhase ph = back[i];
+    if (i < firstPullEnd)
+      ph.state = [f = back[i].state, rodAt](double s) {
+        MotionState st = f(s);
+        st.fixtures.push_back(rodAt(1));
+        return st;
+      };
     m.phases.push_back(ph);
   }
-  {
-    MotionPhase ph;
-    ph.caption = "withdraw the rod";
-    ph.duration = 1.5;
-    ph.state = [=](double s) {
-      MotionState st;
-      st.chain = pathWindow(*path, *cum, L, L);
-      if (s < 1) st.fixtures.push_back(rodAt(1 - s));
-      st.fingers.push_back({0, st.chain.back(), true});
-      return flipped(st, rev);
-    };
-    m.phases.push_back(ph);
-  }
-  m.links = static_cast<int>(A.size()) - 1;
-  m.fingersUsed = 1;
-  m.regrasps = 1;
+  if (firstPullEnd == back.size()) return Error::internal("untangle: the weave it reverses has no re-grasp");
+  m.links = woven->links;
+  m.fingersUsed = woven->fingersUsed;
+  m.regrasps = woven->regrasps;
   return m;
 }
 

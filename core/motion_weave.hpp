@@ -20,9 +20,11 @@ namespace knot::core {
 // exactly; Motion::regrasps is m. Not certified here: call certifyMotion.
 Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& weave, const FoldOptions& opt = {});
 
-// §6: a rod is laid along the line of the aligned weft crossings, the end of the string
-// is pulled along that line until every crossing has slid out, then the rod is
-// withdrawn. Ends with an unknotted (straight) string. Not certified here.
+// §6, the weave played backwards: a rod is laid beside the line of the aligned weft
+// crossings; the end is pulled back along that line through them (Algorithm 4's first
+// weaving sequence) while the string it frees gathers in a loop; the rod is withdrawn;
+// then one re-grasp and one pull per further sequence, in Algorithm 4's order, and the
+// warp is taken up. Ends with a straight string; Motion::regrasps is m. Not certified here.
 Result<Motion> untangleMotion(const AlignedDiagram& aligned, const WeaveResult& weave, const FoldOptions& opt = {});
 
 }  // namespace knot::core

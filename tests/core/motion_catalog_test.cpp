@@ -68,8 +68,9 @@ TEST(MotionCatalog, EveryKnotFoldedBothWaysWovenAndUntangledIsCertifiedOrAnExpec
         // The certificate passed, so the least clearance seen is at least a rope diameter.
         EXPECT_GE(p->minClearance, 1.0 - 1e-9) << entry.name << " " << motion;
         EXPECT_EQ(p->motion.kind, kind);
-        // Paper §5.5: a weave shows one re-grasp per weaving sequence (m of Algorithm 4).
-        if (kind == MotionKind::Weave) {
+        // Paper §5.5: a weave shows one re-grasp per weaving sequence (m of Algorithm 4);
+        // §6: an untangle pulls each sequence out and re-grasps after each pull.
+        if (kind == MotionKind::Weave || kind == MotionKind::Untangle) {
           EXPECT_EQ(p->motion.regrasps, p->weaveRegrasps) << entry.name;
         }
         ok = true;

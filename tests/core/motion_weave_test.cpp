@@ -79,9 +79,75 @@ TEST(MotionWeave, UntanglesTheOverhand) {
   EXPECT_TRUE(m->finalIsUnknot);
   auto cert = certifyMotion(m.value(), 24);
   ASSERT_TRUE(cert.ok()) << cert.error().message;
-  // The rod is gone at the end and present during the pull.
-  EXPECT_TRUE(m->at(m->duration()).fixtures.empty());
-  EXPECT_EQ(m->at(0.5 * m->duration()).fixtures.size(), 1u);
+  // The rod is there while the end is pulled back through the weft crossings, and gone
+  // once the rod is withdrawn (the warp's posts stay).
+  auto rods = [](const MotionState& st) {
+    return std::count_if(st.fixtures.begin(), st.fixtures.end(),
+                         [](const Fixture& f) { return f.kind == Fixture::Kind::Rod; });
+  };
+  bool pulled = false, withdrawn = false;
+  for (const MotionPhase& ph : m->phases) {
+    if (ph.caption.rfind("pull the end back", 0) == 0) {
+      pulled = true;
+      EXPECT_EQ(rods(ph.state(0.5)), 1) << ph.caption;
+    }
+    if (ph.caption == "withdraw the rod") withdrawn = true;
+    if (withdrawn && ph.caption != "withdraw the rod") {
+      EXPECT_EQ(rods(ph.state(0.5)), 0) << ph.caption;
+    }
+  }
+  EXPECT_TRUE(pulled);
+  EXPECT_TRUE(withdrawn);
+  EXPECT_EQ(rods(m->at(m->duration())), 0);
+  EXPECT_EQ(m->regrasps, 1);
+  // It is the weave played backwards: it ends where the weave starts, a straight string.
+  auto woven = weaveMotion(p.aligned, p.weave);
+  ASSERT_TRUE(woven.ok());
+  const MotionState end = m->at(m->duration()), start = woven->at(0);
+  ASSERT_EQ(end.chain.size(), start.chain.size());
+  for (std::size_t i = 0; i < end.chain.size(); ++i) EXPECT_LT((end.chain[i] - start.chain[i]).norm(), 1e-12);
+}
+
+// Paper §6: "with each pull of the string, we remove all consecutive weft crossings that
+// extend to the current end of the string": the untangle pulls the weaving sequences out
+// in Algorithm 4's order, one pull each, with a re-grasp after each pull, the rod beside
+// the first (aligned) one only.
+TEST(MotionWeave, UntanglesOnePullPerWeavingSequenceInAlgorithm4sOrder) {
+  for (const char* name : {"6_3", "shoelace"}) {
+    SCOPED_TRACE(name);
+    auto knot = resolveKnot(name);
+    ASSERT_TRUE(knot.ok());
+    auto d = std::string(name) == "6_3" ? layoutPaper(knot->code.open) : layoutBalanced(knot->code.open);
+    ASSERT_TRUE(d.ok()) << d.error().message;
+    const WeaveResult w = weaveBest(d->code);
+    auto a = alignDiagram(d.value(), w);
+    ASSERT_TRUE(a.ok()) << a.error().message;
+    auto m = untangleMotion(a.value(), w);
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    const int k = w.regrasps();
+    ASSERT_GT(k, 1);
+    EXPECT_EQ(m->regrasps, k);
+    auto cert = certifyMotion(m.value(), 24);
+    ASSERT_TRUE(cert.ok()) << cert.error().message;
+    // The captions in order: the rod, pull 1, the rod out, re-grasp 1, pull 2, re-grasp 2, …
+    std::vector<std::string> events;
+    for (const MotionPhase& ph : m->phases) {
+      std::string e;
+      if (ph.caption.rfind("lay the rod", 0) == 0 || ph.caption == "withdraw the rod") e = ph.caption;
+      else if (ph.caption.rfind("pull ", 0) == 0) e = ph.caption.substr(0, ph.caption.find(':'));
+      else if (ph.caption.rfind("re-grasp ", 0) == 0) e = ph.caption.substr(0, ph.caption.find(':'));
+      if (!e.empty() && (events.empty() || events.back() != e)) events.push_back(e);
+    }
+    std::vector<std::string> expected = {"lay the rod along the weft crossings"};
+    for (int q = 0; q < k; ++q) {
+      std::string labels;
+      for (int label : w.sequences[q]) labels += (labels.empty() ? "" : " ") + std::to_string(label);
+      expected.push_back("pull " + std::to_string(q + 1) + " of " + std::to_string(k) + " (" + labels + ")");
+      if (q == 0) expected.push_back("withdraw the rod");
+      expected.push_back("re-grasp " + std::to_string(q + 1) + " of " + std::to_string(k));
+    }
+    EXPECT_EQ(events, expected);
+  }
 }
 
 // Paper §5.5: m weaving sequences need m re-grasps. For codes with m > 1 the weave lets go
