@@ -54,6 +54,7 @@ int cmdMotion(ArgList& args) {
   if (!planned) return reportError(planned.error());
   const core::Motion& m = planned->motion;
   const int k = knot->code.open.crossingCount();
+  const int targetLinks = static_cast<int>(planned->target.vertices.size()) - 1;
   if (out) {
     auto w = render::writeFileAtomic(*out, core::motionJson(planned.value()).dump() + "\n");
     if (!w) return reportError(w.error());
@@ -75,6 +76,10 @@ int cmdMotion(ArgList& args) {
     }
     core::Json b = core::Json::object();
     b.set("fold_fixed_links", 6 * k - 3);
+    // The proof of Theorem 12 adds at most two links per link of the arc it folds: for a
+    // target of S links (2k − 1 on the paper's layout), 3S.
+    b.set("target_links", targetLinks);
+    b.set("fold_fixed_links_for_target", 3 * targetLinks);
     b.set("fold_fixed_fingers", 6 * k - 2);
     b.set("sliding_fingers", 2 * k);
     b.set("weave_regrasps", planned->weaveRegrasps);
@@ -88,7 +93,8 @@ int cmdMotion(ArgList& args) {
             << '\n'
             << "target:          " << m.target.toString() << '\n'
             << "duration:        " << m.duration() << " s at " << fps << " fps\n"
-            << "links:           " << m.links << "   (fixed fingers, Theorem 12: at most " << 6 * k - 3 << ")\n"
+            << "links:           " << m.links << "   (fixed fingers, Theorem 12: at most " << 6 * k - 3
+            << "; its proof on this " << targetLinks << "-link target: " << 3 * targetLinks << ")\n"
             << "fingers:         " << m.fingersUsed << "   (sliding, Theorem 15: " << 2 * k
             << "; fixed, Theorem 12: " << 6 * k - 2 << ")\n"
             << "re-grasps shown: " << m.regrasps << '\n';

@@ -55,3 +55,17 @@ TEST(MotionCli, WeaveShowsARegraspPerSequenceOnTheBalancedLayoutWhereThePapersFa
   ASSERT_EQ(overhand.exitCode, 0) << overhand.err;
   EXPECT_NE(overhand.out.find("\"layout\": \"paper\""), std::string::npos) << overhand.out;
 }
+
+// Theorem 12 beside its proof's count for the target actually folded: 3 links per link.
+TEST(MotionCli, FoldFixedReportsTheProofsCountForItsTarget) {
+  auto r = runKnotbench("motion overhand --motion fold-fixed --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("\"fold_fixed_links\": 15"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"target_links\": 5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"fold_fixed_links_for_target\": 15"), std::string::npos) << r.out;
+  auto text = runKnotbench("motion overhand --motion fold-fixed");
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  EXPECT_NE(text.out.find("(fixed fingers, Theorem 12: at most 15; its proof on this 5-link target: 15)"),
+            std::string::npos)
+      << text.out;
+}

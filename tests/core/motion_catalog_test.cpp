@@ -68,6 +68,11 @@ TEST(MotionCatalog, EveryKnotFoldedBothWaysWovenAndUntangledIsCertifiedOrAnExpec
         // The certificate passed, so the least clearance seen is at least a rope diameter.
         EXPECT_GE(p->minClearance, 1.0 - 1e-9) << entry.name << " " << motion;
         EXPECT_EQ(p->motion.kind, kind);
+        // Theorem 12's proof adds at most two links per link of the arc it folds, so a
+        // target of S links folds with at most 3S (6k − 3 when S = 2k − 1).
+        if (kind == MotionKind::FoldFixed) {
+          EXPECT_LE(p->motion.links, 3 * (static_cast<int>(p->target.vertices.size()) - 1)) << entry.name;
+        }
         // Paper §5.5: a weave shows one re-grasp per weaving sequence (m of Algorithm 4);
         // §6: an untangle pulls each sequence out and re-grasps after each pull.
         if (kind == MotionKind::Weave || kind == MotionKind::Untangle) {
