@@ -298,12 +298,11 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
   const double firstLen = (A[sb + 1] - A[sb]).norm();
   const double alignedStart = cumA[sb] + std::min(0.5 * firstLen, 6 * r);
 
-  // The slack loop stands at the start of the first sequence formed: at the aligned
-  // stretch when that comes first (a single sequence), else at the clearest point before
-  // the first sequence's passes.
-  // A loop at the aligned stretch needs its legs 2.5 rope radii apart and its sweep 1.2
-  // rope diameters from the rest of the string; else the clearest foot before the
-  // sequence is taken, if it is clearer.
+  // The slack loop stands at the start of the first sequence formed. When that is the
+  // aligned one (a single sequence), it stands at the aligned stretch's first vertex if
+  // its legs fit 2.5 rope radii apart there and its sweep keeps 1.2 rope diameters from
+  // the rest of the string, else at the clearest foot before the stretch if that is
+  // clearer. Before a sequence that is not aligned, it stands at the clearest foot.
   Anchor an;
   if (spans.front().sequence == aligned.sequence) {
     an.k = sb;
