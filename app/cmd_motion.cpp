@@ -73,6 +73,8 @@ int cmdMotion(ArgList& args) {
     if (!planned->alignMethod.empty()) {
       j.set("align_method", planned->alignMethod);
       j.set("align_readable", planned->relaxedAlign);
+      j.set("rope_thinned", planned->ropeThinned);
+      if (!planned->untangleMethod.empty()) j.set("untangle_method", planned->untangleMethod);
     }
     core::Json b = core::Json::object();
     b.set("fold_fixed_links", 6 * k - 3);
@@ -99,7 +101,9 @@ int cmdMotion(ArgList& args) {
             << "; fixed, Theorem 12: " << 6 * k - 2 << ")\n"
             << "re-grasps shown: " << m.regrasps << '\n';
   if (!planned->alignMethod.empty())
-    std::cout << "aligned by:      " << planned->alignMethod << (planned->relaxedAlign ? ", readable" : "") << '\n';
+    std::cout << "aligned by:      " << planned->alignMethod << (planned->relaxedAlign ? ", readable" : "")
+              << (planned->ropeThinned ? " (rope 0.6 as thick as it carries)" : "") << '\n';
+  if (!planned->untangleMethod.empty()) std::cout << "untangled by:    " << planned->untangleMethod << '\n';
   if (out) std::cout << "wrote " << *out << '\n';
   return kExitOk;
 }

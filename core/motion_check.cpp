@@ -177,6 +177,8 @@ struct Checker {
     os << "motion certificate (" << motionKindName(motion.kind) << "): at t = " << fmt(t) << " s";
     if (frame >= 0) os << " (frame " << frame << ")";
     os << ": " << what;
+    const std::string caption = motion.captionAt(t);
+    if (!caption.empty()) os << " (during \"" << caption << "\")";
     return Error::internal(os.str());
   }
 

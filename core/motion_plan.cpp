@@ -37,6 +37,10 @@ double ropeShare(const std::vector<Eigen::Vector3d>& chain) {
 // (relative to its size) than the plain result's.
 constexpr double kReadableRopeGain = 1.5;
 
+// The share of its rope a weave or untangle is planned with when neither ALIGN result
+// certifies with the whole rope.
+constexpr double kThinnerRope = 0.6;
+
 }  // namespace
 
 Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double fps) {
@@ -76,6 +80,16 @@ Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double
     out.spread = true;
     return true;
   };
+  // Weave and untangle: the rope the target carries (suggestedRopeRadius), or a share of
+  // it on the last tries (below), for a target not too tight for a rope (tooTight).
+  double ropeScale = 1;
+  bool pullThrough = false;  // untangle: the fallback untanglePullThrough
+  auto weaveOptions = [&]() {
+    FoldOptions o;
+    if (ropeScale < 1 && !tooTight(aligned.lift.vertices))
+      o.ropeRadius = ropeScale * suggestedRopeRadius(aligned.lift.vertices);
+    return o;
+  };
   // Plans on the current target and certifies.
   auto planAndCertify = [&]() -> Result<std::pair<Motion, MotionCheckReport>> {
     Result<Motion> motion = Error::internal("no motion");
@@ -88,10 +102,10 @@ Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double
         motion = foldFixedCertified(out.target, fps, {}, &report);
         break;
       case MotionKind::Weave:
-        motion = weaveMotion(aligned, w);
+        motion = weaveMotion(aligned, w, weaveOptions());
         break;
       case MotionKind::Untangle:
-        motion = untangleMotion(aligned, w);
+        motion = pullThrough ? untanglePullThrough(aligned, w, weaveOptions()) : untangleMotion(aligned, w, weaveOptions());
         break;
     }
     if (!motion) return motion.error();
@@ -150,18 +164,47 @@ Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double
   };
   const bool readableFirst =
       readableAligned && ropeShare(readableAligned->lift.vertices) >= kReadableRopeGain * ropeShare(plainAligned.lift.vertices);
-  if (readableFirst) useAligned(*readableAligned, true);
-  auto planned = planSpreadOrNot();
-  if (!planned && !fold && (readableFirst || readableAligned)) {
-    if (readableFirst) useAligned(plainAligned, false);
-    else useAligned(*readableAligned, true);
-    auto again = planSpreadOrNot();
-    if (!again)
-      return Error::internal(planned.error().message + (readableFirst ? "; plain ALIGN: " : "; readable ALIGN: ") +
-                             again.error().message);
-    planned = std::move(again);
+  // Both targets, the first one first; for weave and untangle, once more with a rope of
+  // kThinnerRope of the radius each carries when neither certifies (a near miss of the
+  // loop, a post or a finger by a fraction of a diameter).
+  auto planTargets = [&]() -> Result<std::pair<Motion, MotionCheckReport>> {
+    if (!fold) useAligned(readableFirst ? *readableAligned : plainAligned, readableFirst);
+    auto planned = planSpreadOrNot();
+    if (!planned && !fold && (readableFirst || readableAligned)) {
+      if (readableFirst) useAligned(plainAligned, false);
+      else useAligned(*readableAligned, true);
+      auto again = planSpreadOrNot();
+      if (!again)
+        return Error::internal(planned.error().message + (readableFirst ? "; plain ALIGN: " : "; readable ALIGN: ") +
+                               again.error().message);
+      planned = std::move(again);
+    }
+    return planned;
+  };
+  auto planned = planTargets();
+  if (!planned && !fold) {
+    ropeScale = kThinnerRope;
+    auto thinner = planTargets();
+    if (thinner) {
+      planned = std::move(thinner);
+      out.ropeThinned = true;
+    } else if (kind == MotionKind::Untangle) {
+      // §6's pulls (the weave played backwards) do not certify: pull the whole string out
+      // through its own path instead, which keeps clear of itself by construction.
+      ropeScale = 1;
+      pullThrough = true;
+      auto through = planTargets();
+      if (!through)
+        return Error::internal(planned.error().message + "; with a rope 0.6 as thick: " + thinner.error().message +
+                               "; pulled through: " + through.error().message);
+      planned = std::move(through);
+      out.untangleMethod = "pull-through";
+    } else {
+      return Error::internal(planned.error().message + "; with a rope 0.6 as thick: " + thinner.error().message);
+    }
   }
   if (!planned) return planned.error();
+  if (kind == MotionKind::Untangle && out.untangleMethod.empty()) out.untangleMethod = "reverse-weave";
   out.motion = planned->first;
   out.statesChecked = planned->second.statesChecked;
   out.minClearance = planned->second.minClearance;

@@ -27,6 +27,10 @@ struct PlannedMotion {
   SpreadReport spreading;   // its clearance and sharpest corner before and after
   bool relaxedAlign = false;  // weave/untangle: planned on the readable ALIGN result
   std::string alignMethod;    // weave/untangle: ALIGN's method ("algorithm5" or "straightened")
+  bool ropeThinned = false;   // weave/untangle: planned with a rope 0.6 as thick as the target carries
+  // untangle: "reverse-weave" (§6's pulls, untangleMotion) or, where that does not
+  // certify, "pull-through" (untanglePullThrough).
+  std::string untangleMethod;
 };
 
 // Plans a motion of `kind` for the certified diagram and certifies it with certifyMotion

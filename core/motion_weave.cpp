@@ -696,4 +696,108 @@ Result<Motion> untangleMotion(const AlignedDiagram& aligned, const WeaveResult& 
   return m;
 }
 
+Result<Motion> untanglePullThrough(const AlignedDiagram& aligned, const WeaveResult& w, const FoldOptions& opt) {
+  Oriented o = orient(aligned, w);
+  const auto& A = o.chain;
+  const std::size_t sb = o.stretchBegin, n = A.size() - 1;
+  if (sb >= n) return Error::internal("untangle (pull-through): the aligned stretch is not inside the string");
+  Motion m;
+  m.kind = MotionKind::Untangle;
+  m.target = aligned.lift.code;
+  m.finalIsUnknot = true;
+  auto radius = ropeRadiusFor(A, opt, "untangle (pull-through)");
+  if (!radius) return radius.error();
+  m.ropeRadius = radius.value();
+  m.fingerRadius = 0.5 * m.ropeRadius;  // fingertips are thinner than the rope
+  const double r = m.ropeRadius, rf = m.fingerRadius, L = polylineLength(A);
+  const Eigen::Vector3d dir = (A[n] - A[sb]).normalized();
+  // Pull: the string slides along its own path and out along the drag line.
+  auto path = std::make_shared<std::vector<Eigen::Vector3d>>(A);
+  path->push_back(A[n] + dir * (L + 1));
+  auto cum = std::make_shared<std::vector<double>>(cumulativeLengths(*path));
+  // The rod lies beside the drag line and slides in along its own axis: choose the offset
+  // (side or height, growing) whose whole swept line stays clear of the path the string
+  // occupies during the motion.
+  const double rodR = r;
+  const Eigen::Vector3d sideDir = dir.cross(upPerpendicular(dir)).normalized(), upDir = upPerpendicular(dir);
+  const double rodLen = (A[n] - A[sb]).norm() + 8 * r;
+  Eigen::Vector3d rodA, rodB;
+  bool placed = false;
+  for (double scale : {1.6, 2.5, 4.0, 6.0, 9.0}) {
+    for (const Eigen::Vector3d& offDir : {sideDir, Eigen::Vector3d(-sideDir), upDir, Eigen::Vector3d(-upDir)}) {
+      const Eigen::Vector3d a = A[sb] + offDir * ((r + rodR) * scale) - dir * (4 * r);
+      const Eigen::Vector3d b = a + dir * rodLen;
+      const Eigen::Vector3d sweptEnd = b + dir * rodLen;
+      double clear = std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j + 1 < path->size(); ++j)
+        clear = std::min(clear, segmentSegmentDistance(a, sweptEnd, (*path)[j], (*path)[j + 1]));
+      if (clear >= (r + rodR) * 1.05) {
+        rodA = a;
+        rodB = b;
+        placed = true;
+        break;
+      }
+    }
+    if (placed) break;
+  }
+  if (!placed) return Error::internal("untangle (pull-through): no clear place for the rod beside the drag line");
+  // extent in [0, 1]: how far the rod has slid in from beyond the end of the line.
+  auto rodAt = [=](double extent) {
+    Fixture f;
+    f.kind = Fixture::Kind::Rod;
+    f.radius = rodR;
+    const Eigen::Vector3d shift = dir * (rodLen * (1 - extent));
+    f.a = rodA + shift;
+    f.b = rodB + shift;
+    return f;
+  };
+  const bool rev = o.reversed;
+  {
+    MotionPhase ph;
+    ph.caption = "lay the rod along the weft crossings";
+    ph.duration = 1.5;
+    ph.state = [=](double s) {
+      MotionState st;
+      st.chain = A;
+      st.fixtures.push_back(rodAt(s));
+      // The arm comes in along the line and closes on the end of the string.
+      const double reach = r + rf;
+      const double off = s < 0.6 ? reach * (1.01 + 3 * (1 - s / 0.6)) : reach * 1.01 * (1 - (s - 0.6) / 0.4);
+      st.fingers.push_back({0, A[n] + dir * off, s >= 0.6});
+      return flipped(st, rev);
+    };
+    m.phases.push_back(ph);
+  }
+  {
+    MotionPhase ph;
+    ph.caption = "pull the end along the rod";
+    ph.duration = L / opt.speed;
+    ph.state = [=](double s) {
+      MotionState st;
+      st.chain = pathWindow(*path, *cum, s * L, L);
+      st.fixtures.push_back(rodAt(1));
+      st.fingers.push_back({0, st.chain.back(), true});
+      return flipped(st, rev);
+    };
+    m.phases.push_back(ph);
+  }
+  {
+    MotionPhase ph;
+    ph.caption = "withdraw the rod";
+    ph.duration = 1.5;
+    ph.state = [=](double s) {
+      MotionState st;
+      st.chain = pathWindow(*path, *cum, L, L);
+      if (s < 1) st.fixtures.push_back(rodAt(1 - s));
+      st.fingers.push_back({0, st.chain.back(), true});
+      return flipped(st, rev);
+    };
+    m.phases.push_back(ph);
+  }
+  m.links = static_cast<int>(A.size()) - 1;
+  m.fingersUsed = 1;
+  m.regrasps = 1;  // the one grasp of the end
+  return m;
+}
+
 }  // namespace knot::core

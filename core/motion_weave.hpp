@@ -27,4 +27,11 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& wea
 // warp is taken up. Ends with a straight string; Motion::regrasps is m. Not certified here.
 Result<Motion> untangleMotion(const AlignedDiagram& aligned, const WeaveResult& weave, const FoldOptions& opt = {});
 
+// The fallback where untangleMotion does not certify: the rod is laid beside the line of
+// the aligned weft crossings and the end is pulled out along it, the whole string sliding
+// along its own path until it has slid out of every crossing (so every crossing goes in
+// one pull, in the order the string's start meets them), then the rod is withdrawn. One
+// grasp; ends straight. Not certified here.
+Result<Motion> untanglePullThrough(const AlignedDiagram& aligned, const WeaveResult& weave, const FoldOptions& opt = {});
+
 }  // namespace knot::core

@@ -18,6 +18,7 @@
 #include "core/layout_paper.hpp"
 #include "core/motion_fold.hpp"
 #include "core/motion_plan.hpp"
+#include "test_support.hpp"
 
 using namespace knot::core;
 
@@ -153,4 +154,64 @@ TEST(MotionCatalog, WeavesOnTheAlignResultWithTheThickerRope) {
       }
     }
   }
+}
+
+// Where §6's pulls (the weave played backwards) do not certify, the untangle pulls the
+// whole string out through its own path instead, and says so. 10_121 of the shared table
+// (cut 0) is such a code: its weave fails the certificate (the arm meets the warp while
+// laying it), so its untangle is pulled through. The overhand untangles by §6's pulls.
+TEST(MotionCatalog, UntanglesByPullingThroughWhereThePullsDoNotCertify) {
+  const auto table = knot::test::sharedKnotTable();
+  if (table.empty()) GTEST_SKIP() << "no shared knot table";
+  std::string code;
+  for (const auto& row : table)
+    if (row.at("name") == "10_121") code = row.at("open_string_gauss");
+  ASSERT_FALSE(code.empty());
+  auto knot = resolveKnot(code);
+  ASSERT_TRUE(knot.ok()) << knot.error().message;
+  auto d = layoutPaper(knot->code.open);
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  auto weave = planMotion(MotionKind::Weave, d.value(), 30);
+  ASSERT_FALSE(weave.ok()) << "10_121 now weaves: the untangle below may take §6's pulls";
+  EXPECT_NE(weave.error().message.find("motion certificate (weave)"), std::string::npos) << weave.error().message;
+  auto untangle = planMotion(MotionKind::Untangle, d.value(), 30);
+  ASSERT_TRUE(untangle.ok()) << untangle.error().message;
+  EXPECT_EQ(untangle->untangleMethod, "pull-through");
+  EXPECT_EQ(untangle->motion.regrasps, 1);
+  EXPECT_TRUE(untangle->motion.finalIsUnknot);
+  EXPECT_GE(untangle->minClearance, 1.0 - 1e-9);
+
+  auto overhand = resolveKnot("overhand");
+  ASSERT_TRUE(overhand.ok());
+  auto od = layoutPaper(overhand->code.open);
+  ASSERT_TRUE(od.ok());
+  auto ou = planMotion(MotionKind::Untangle, od.value(), 30);
+  ASSERT_TRUE(ou.ok()) << ou.error().message;
+  EXPECT_EQ(ou->untangleMethod, "reverse-weave");
+}
+
+// A weave that misses by a fraction of a rope diameter with the rope its target carries is
+// planned once more with a rope 0.6 as thick: 9_47 of the shared table (cut 0) certifies so.
+TEST(MotionCatalog, WeavesWithAThinnerRopeWhereTheWholeRopeMissesByAFraction) {
+  const auto table = knot::test::sharedKnotTable();
+  if (table.empty()) GTEST_SKIP() << "no shared knot table";
+  std::string code;
+  for (const auto& row : table)
+    if (row.at("name") == "9_47") code = row.at("open_string_gauss");
+  ASSERT_FALSE(code.empty());
+  auto knot = resolveKnot(code);
+  ASSERT_TRUE(knot.ok()) << knot.error().message;
+  auto d = layoutPaper(knot->code.open);
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  auto p = planMotion(MotionKind::Weave, d.value(), 30);
+  ASSERT_TRUE(p.ok()) << p.error().message;
+  EXPECT_TRUE(p->ropeThinned);
+  EXPECT_NEAR(p->motion.ropeRadius, 0.6 * suggestedRopeRadius(p->target.vertices), 1e-12);
+  EXPECT_GE(p->minClearance, 1.0 - 1e-9);
+  // The catalog's weaves need no thinning.
+  auto overhand = resolveKnot("overhand");
+  ASSERT_TRUE(overhand.ok());
+  auto o = planMotion(MotionKind::Weave, layoutPaper(overhand->code.open).value(), 30);
+  ASSERT_TRUE(o.ok());
+  EXPECT_FALSE(o->ropeThinned);
 }

@@ -108,6 +108,20 @@ TEST(MotionWeave, UntanglesTheOverhand) {
   for (std::size_t i = 0; i < end.chain.size(); ++i) EXPECT_LT((end.chain[i] - start.chain[i]).norm(), 1e-12);
 }
 
+// The fallback untangle: the string slides out along its own path and the line, the rod
+// beside it during the pull and gone after; one grasp; it ends unknotted.
+TEST(MotionWeave, PullsTheOverhandThroughItsOwnPath) {
+  Prepared p = prepare();
+  auto m = untanglePullThrough(p.aligned, p.weave);
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  EXPECT_TRUE(m->finalIsUnknot);
+  EXPECT_EQ(m->regrasps, 1);
+  auto cert = certifyMotion(m.value(), 24);
+  ASSERT_TRUE(cert.ok()) << cert.error().message;
+  EXPECT_TRUE(m->at(m->duration()).fixtures.empty());
+  EXPECT_EQ(m->at(0.5 * m->duration()).fixtures.size(), 1u);
+}
+
 // Paper §6: "with each pull of the string, we remove all consecutive weft crossings that
 // extend to the current end of the string": the untangle pulls the weaving sequences out
 // in Algorithm 4's order, one pull each, with a re-grasp after each pull, the rod beside
