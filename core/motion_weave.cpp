@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 
@@ -581,6 +582,42 @@ double rodClearance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Mo
   return clear;
 }
 
+// The rod of the untangling: a capsule of radius `radius` beside the drag line (from
+// `start` along `dir`, `length` long) that slides in along its own axis from beyond the
+// end of the line. at(extent) is the rod when it has slid in by extent ∈ [0, 1].
+struct Rod {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero(), dir = Eigen::Vector3d::UnitX();
+  double length = 0, radius = 0;
+  Fixture at(double extent) const {
+    Fixture f;
+    f.kind = Fixture::Kind::Rod;
+    f.radius = radius;
+    const Eigen::Vector3d shift = dir * (length * (1 - extent));
+    f.a = a + shift;
+    f.b = b + shift;
+    return f;
+  }
+};
+
+// The first offset of the rod from the line (to a side, above or below, growing) for
+// which `clear(a, b, sweptEnd)` holds: a..b the rod in place, a..sweptEnd all it sweeps.
+Result<Rod> placeRod(const Eigen::Vector3d& start, const Eigen::Vector3d& dir, double length, double r,
+                     const std::function<bool(const Eigen::Vector3d&, const Eigen::Vector3d&, const Eigen::Vector3d&)>& clear,
+                     const std::string& motion) {
+  const Eigen::Vector3d upDir = upPerpendicular(dir), sideDir = dir.cross(upDir).normalized();
+  Rod rod;
+  rod.dir = dir;
+  rod.length = length;
+  rod.radius = r;
+  for (double scale : {1.6, 2.5, 4.0, 6.0, 9.0})
+    for (const Eigen::Vector3d& offDir : {sideDir, Eigen::Vector3d(-sideDir), upDir, Eigen::Vector3d(-upDir)}) {
+      rod.a = start + offDir * (2 * r * scale) - dir * (4 * r);
+      rod.b = rod.a + dir * length;
+      if (clear(rod.a, rod.b, rod.b + dir * length)) return rod;
+    }
+  return Error::internal(motion + ": no clear place for the rod beside the drag line");
+}
+
 }  // namespace
 
 Result<Motion> untangleMotion(const AlignedDiagram& aligned, const WeaveResult& w, const FoldOptions& opt) {
@@ -614,49 +651,29 @@ Result<Motion> untangleMotion(const AlignedDiagram& aligned, const WeaveResult& 
   std::size_t firstPullEnd = 0;
   while (firstPullEnd < back.size() && back[firstPullEnd].caption.rfind("re-grasp", 0) != 0) ++firstPullEnd;
 
-  // The rod lies beside the drag line and slides in along its own axis from beyond the end
-  // of the line: the offset (side or height, growing) that keeps clear of the string and
-  // the fingers while it slides in, through the first pull, and while it slides out.
+  // The rod, placed where it keeps clear of the string and the fingers while it slides
+  // in, through the first pull, and while it slides out.
   const double rodR = r;
   const Eigen::Vector3d dir = (A[n] - A[sb]).normalized();
-  const Eigen::Vector3d upDir = upPerpendicular(dir), sideDir = dir.cross(upDir).normalized();
-  const double rodLen = (A[n] - A[sb]).norm() + 8 * r;
   const MotionState first = back.front().state(0);
   const MotionState last = back[firstPullEnd == back.size() ? back.size() - 1 : firstPullEnd].state(0);
   std::vector<MotionState> during;
   for (std::size_t i = 0; i < firstPullEnd; ++i)
     for (int q = 0; q <= 24; ++q) during.push_back(back[i].state(q / 24.0));
-  Eigen::Vector3d rodA, rodB;
-  bool placed = false;
-  for (double scale : {1.6, 2.5, 4.0, 6.0, 9.0}) {
-    for (const Eigen::Vector3d& offDir : {sideDir, Eigen::Vector3d(-sideDir), upDir, Eigen::Vector3d(-upDir)}) {
-      const Eigen::Vector3d a = A[sb] + offDir * ((r + rodR) * scale) - dir * (4 * r);
-      const Eigen::Vector3d b = a + dir * rodLen;
-      const Eigen::Vector3d sweptEnd = b + dir * rodLen;
-      const double margin = 0.05 * (r + rodR);
-      bool clear = rodClearance(a, sweptEnd, first, r, rf, rodR) >= margin &&
-                   rodClearance(a, sweptEnd, last, r, rf, rodR) >= margin;
-      for (std::size_t i = 0; clear && i < during.size(); ++i) clear = rodClearance(a, b, during[i], r, rf, rodR) >= margin;
-      if (clear) {
-        rodA = a;
-        rodB = b;
-        placed = true;
-        break;
-      }
-    }
-    if (placed) break;
-  }
-  if (!placed) return Error::internal("untangle: no clear place for the rod beside the drag line");
-  // extent in [0, 1]: how far the rod has slid in from beyond the end of the line.
-  auto rodAt = [=](double extent) {
-    Fixture f;
-    f.kind = Fixture::Kind::Rod;
-    f.radius = rodR;
-    const Eigen::Vector3d shift = dir * (rodLen * (1 - extent));
-    f.a = rodA + shift;
-    f.b = rodB + shift;
-    return f;
-  };
+  const double margin = 0.05 * (r + rodR);
+  auto rodPlaced = placeRod(
+      A[sb], dir, (A[n] - A[sb]).norm() + 8 * r, rodR,
+      [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& swept) {
+        if (rodClearance(a, swept, first, r, rf, rodR) < margin || rodClearance(a, swept, last, r, rf, rodR) < margin)
+          return false;
+        for (const MotionState& st : during)
+          if (rodClearance(a, b, st, r, rf, rodR) < margin) return false;
+        return true;
+      },
+      "untangle");
+  if (!rodPlaced) return rodPlaced.error();
+  const Rod rod = rodPlaced.value();
+  auto rodAt = [rod](double extent) { return rod.at(extent); };
   {
     MotionPhase ph;
     ph.caption = "lay the rod along the weft crossings";
@@ -715,42 +732,21 @@ Result<Motion> untanglePullThrough(const AlignedDiagram& aligned, const WeaveRes
   auto path = std::make_shared<std::vector<Eigen::Vector3d>>(A);
   path->push_back(A[n] + dir * (L + 1));
   auto cum = std::make_shared<std::vector<double>>(cumulativeLengths(*path));
-  // The rod lies beside the drag line and slides in along its own axis: choose the offset
-  // (side or height, growing) whose whole swept line stays clear of the path the string
-  // occupies during the motion.
+  // The rod lies beside the drag line and slides in along its own axis, clear of the
+  // path the string occupies during the motion.
   const double rodR = r;
-  const Eigen::Vector3d sideDir = dir.cross(upPerpendicular(dir)).normalized(), upDir = upPerpendicular(dir);
-  const double rodLen = (A[n] - A[sb]).norm() + 8 * r;
-  Eigen::Vector3d rodA, rodB;
-  bool placed = false;
-  for (double scale : {1.6, 2.5, 4.0, 6.0, 9.0}) {
-    for (const Eigen::Vector3d& offDir : {sideDir, Eigen::Vector3d(-sideDir), upDir, Eigen::Vector3d(-upDir)}) {
-      const Eigen::Vector3d a = A[sb] + offDir * ((r + rodR) * scale) - dir * (4 * r);
-      const Eigen::Vector3d b = a + dir * rodLen;
-      const Eigen::Vector3d sweptEnd = b + dir * rodLen;
-      double clear = std::numeric_limits<double>::infinity();
-      for (std::size_t j = 0; j + 1 < path->size(); ++j)
-        clear = std::min(clear, segmentSegmentDistance(a, sweptEnd, (*path)[j], (*path)[j + 1]));
-      if (clear >= (r + rodR) * 1.05) {
-        rodA = a;
-        rodB = b;
-        placed = true;
-        break;
-      }
-    }
-    if (placed) break;
-  }
-  if (!placed) return Error::internal("untangle (pull-through): no clear place for the rod beside the drag line");
-  // extent in [0, 1]: how far the rod has slid in from beyond the end of the line.
-  auto rodAt = [=](double extent) {
-    Fixture f;
-    f.kind = Fixture::Kind::Rod;
-    f.radius = rodR;
-    const Eigen::Vector3d shift = dir * (rodLen * (1 - extent));
-    f.a = rodA + shift;
-    f.b = rodB + shift;
-    return f;
-  };
+  auto rodPlaced = placeRod(
+      A[sb], dir, (A[n] - A[sb]).norm() + 8 * r, rodR,
+      [&](const Eigen::Vector3d& a, const Eigen::Vector3d&, const Eigen::Vector3d& swept) {
+        double clear = std::numeric_limits<double>::infinity();
+        for (std::size_t j = 0; j + 1 < path->size(); ++j)
+          clear = std::min(clear, segmentSegmentDistance(a, swept, (*path)[j], (*path)[j + 1]));
+        return clear >= (r + rodR) * 1.05;
+      },
+      "untangle (pull-through)");
+  if (!rodPlaced) return rodPlaced.error();
+  const Rod rod = rodPlaced.value();
+  auto rodAt = [rod](double extent) { return rod.at(extent); };
   const bool rev = o.reversed;
   {
     MotionPhase ph;
