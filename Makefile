@@ -70,7 +70,8 @@ DOCS_IMAGES := fig1/fig1b_double_coin.png:fig1b_double_coin.png fig1/fig1c_overh
   tying/overhand-fold-sliding-0240.png:tying_overhand_fold_sliding_middle.png \
   tying/overhand-fold-sliding-0479.png:tying_overhand_fold_sliding_end.png \
   tying/double-coin-weave-0360.png:tying_double_coin_weave_middle.png \
-  tying/7_1-untangle-0070.png:tying_7_1_untangle_pull.png
+  tying/7_1-untangle-0070.png:tying_7_1_untangle_pull.png \
+  tying/6_3-weave-0602.png:tying_6_3_weave_regrasp.png
 
 # Regenerates docs/images/ (the README gallery and docs/weaving.md) from assets/scripts/.
 docs-images: build
