@@ -40,17 +40,29 @@ int cmdMotion(ArgList& args) {
   if (!kind) return reportError(kind.error());
   auto knot = core::resolveKnot(pos[0], cut);
   if (!knot) return reportError(knot.error(), pos[0]);
-  auto diagram = layoutByMethod(knot->code.open, layout);
   // Without --layout: the paper's layout, or the balanced one where Algorithms 1-3 fail
-  // for the code (as docs/motions.md tabulates the catalog).
-  std::string paperFailure;
+  // for the code or the motion on the paper's layout does not certify (as docs/motions.md
+  // tabulates the catalog).
+  auto diagram = layoutByMethod(knot->code.open, layout);
+  std::string paperNote;
   if (!diagram && !layoutGiven && diagram.error().kind != core::ErrorKind::Input) {
-    paperFailure = diagram.error().message;
+    paperNote = "the paper's layout fails for this code";
     layout = "balanced";
     diagram = layoutByMethod(knot->code.open, layout);
   }
   if (!diagram) return reportError(diagram.error());
   auto planned = core::planMotion(kind.value(), diagram.value(), fps);
+  if (!planned && !layoutGiven && layout == "paper" && planned.error().kind == core::ErrorKind::Internal) {
+    auto balanced = layoutByMethod(knot->code.open, "balanced");
+    if (balanced) {
+      auto again = core::planMotion(kind.value(), balanced.value(), fps);
+      if (!again)
+        return reportError(core::Error::internal(planned.error().message + "; balanced layout: " + again.error().message));
+      planned = std::move(again);
+      layout = "balanced";
+      paperNote = "the motion on the paper's layout does not certify";
+    }
+  }
   if (!planned) return reportError(planned.error());
   const core::Motion& m = planned->motion;
   const int k = knot->code.open.crossingCount();
@@ -91,7 +103,7 @@ int cmdMotion(ArgList& args) {
   }
   std::cout << "motion:          " << core::motionKindName(m.kind) << " (certified: " << planned->statesChecked
             << " states checked)\n"
-            << "layout:          " << layout << (paperFailure.empty() ? "" : " (the paper's layout fails for this code)")
+            << "layout:          " << layout << (paperNote.empty() ? "" : " (" + paperNote + ")")
             << '\n'
             << "target:          " << m.target.toString() << '\n'
             << "duration:        " << m.duration() << " s at " << fps << " fps\n"

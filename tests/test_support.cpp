@@ -47,6 +47,12 @@ std::vector<std::map<std::string, std::string>> sharedKnotTable() {
   return rows;
 }
 
+std::string sharedOpenCode(const std::string& name) {
+  for (const auto& row : sharedKnotTable())
+    if (row.count("name") && row.at("name") == name && row.count("open_string_gauss")) return row.at("open_string_gauss");
+  return "";
+}
+
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
 std::string frameName(int n) {

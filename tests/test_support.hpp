@@ -13,6 +13,10 @@ std::string sharedDataDir();
 // Rows of the shared knot table as column-name → value maps; empty if absent.
 std::vector<std::map<std::string, std::string>> sharedKnotTable();
 
+// The open-string Gauss code (cut 0) of the shared table's row `name`; "" if the table or
+// the row is absent.
+std::string sharedOpenCode(const std::string& name);
+
 // Result of running the knotbench binary.
 struct RunResult {
   int exitCode = -1;

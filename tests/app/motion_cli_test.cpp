@@ -69,3 +69,20 @@ TEST(MotionCli, FoldFixedReportsTheProofsCountForItsTarget) {
             std::string::npos)
       << text.out;
 }
+
+// Without --layout, a motion that does not certify on the paper's layout is planned on the
+// balanced one: 10_121 of the shared table (cut 0) weaves so. With --layout paper it fails,
+// exit 3, naming the frame and the phase.
+TEST(MotionCli, WeaveFallsBackToTheBalancedLayoutWhereThePapersDoesNotCertify) {
+  const std::string code = knot::test::sharedOpenCode("10_121");
+  if (code.empty()) GTEST_SKIP() << "no shared knot table";
+  auto r = runKnotbench("motion '" + code + "' --motion weave");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("layout:          balanced (the motion on the paper's layout does not certify)"),
+            std::string::npos)
+      << r.out;
+  auto paper = runKnotbench("motion '" + code + "' --motion weave --layout paper");
+  EXPECT_EQ(paper.exitCode, 3);
+  EXPECT_NE(paper.err.find("motion certificate (weave): at t = "), std::string::npos) << paper.err;
+  EXPECT_NE(paper.err.find("(during \""), std::string::npos) << paper.err;
+}

@@ -161,12 +161,8 @@ TEST(MotionCatalog, WeavesOnTheAlignResultWithTheThickerRope) {
 // (cut 0) is such a code: its weave fails the certificate (the arm meets the warp while
 // laying it), so its untangle is pulled through. The overhand untangles by §6's pulls.
 TEST(MotionCatalog, UntanglesByPullingThroughWhereThePullsDoNotCertify) {
-  const auto table = knot::test::sharedKnotTable();
-  if (table.empty()) GTEST_SKIP() << "no shared knot table";
-  std::string code;
-  for (const auto& row : table)
-    if (row.at("name") == "10_121") code = row.at("open_string_gauss");
-  ASSERT_FALSE(code.empty());
+  const std::string code = knot::test::sharedOpenCode("10_121");
+  if (code.empty()) GTEST_SKIP() << "no shared knot table";
   auto knot = resolveKnot(code);
   ASSERT_TRUE(knot.ok()) << knot.error().message;
   auto d = layoutPaper(knot->code.open);
@@ -193,12 +189,8 @@ TEST(MotionCatalog, UntanglesByPullingThroughWhereThePullsDoNotCertify) {
 // A weave that misses by a fraction of a rope diameter with the rope its target carries is
 // planned once more with a rope 0.6 as thick: 9_47 of the shared table (cut 0) certifies so.
 TEST(MotionCatalog, WeavesWithAThinnerRopeWhereTheWholeRopeMissesByAFraction) {
-  const auto table = knot::test::sharedKnotTable();
-  if (table.empty()) GTEST_SKIP() << "no shared knot table";
-  std::string code;
-  for (const auto& row : table)
-    if (row.at("name") == "9_47") code = row.at("open_string_gauss");
-  ASSERT_FALSE(code.empty());
+  const std::string code = knot::test::sharedOpenCode("9_47");
+  if (code.empty()) GTEST_SKIP() << "no shared knot table";
   auto knot = resolveKnot(code);
   ASSERT_TRUE(knot.ok()) << knot.error().message;
   auto d = layoutPaper(knot->code.open);
