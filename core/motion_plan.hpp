@@ -40,8 +40,11 @@ struct PlannedMotion {
 // Weave and untangle have two targets, ALIGN's plain result and its readable one
 // (AlignOptions::readable: relaxed, with room for the rope): the readable one is tried
 // first when it carries a rope 1.5 times as thick relative to its size, the other if
-// the first fails (each as laid out and spread, as above). A failed certificate
-// is Error::internal naming the frame and segments (of every try).
+// the first fails (each as laid out and spread, as above). When neither certifies, both
+// are tried once more with a rope 0.6 as thick (ropeThinned); an untangle that still
+// fails is pulled through its own path (untanglePullThrough, untangleMethod). A failed
+// certificate is Error::internal naming the frame, the segments and the phase (of every
+// try).
 Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double fps);
 
 // The stable JSON of a certified motion (docs/json.md): fps, target_code, links,
