@@ -117,7 +117,8 @@ TEST(MotionView, GridLiesUnderTheLowestPointOfTheMotion) {
   const MotionStage stage = motionStage(m);
   EXPECT_GT(stage.bounds.min().z(), -1.0);  // the tail is not part of the stage
   EXPECT_LE(stage.floorZ, -9.5);            // but the floor is under it
-  const Node* grid = child(motionScene(m.at(0), stage, ViewOptions{}), "grid");
+  const Scene scene = motionScene(m.at(0), stage, ViewOptions{});
+  const Node* grid = child(scene, "grid");
   ASSERT_NE(grid, nullptr);
   double lowest = 0;
   for (int n = 0; n <= 3000; ++n) lowest = std::min(lowest, m.at(n / 1000.0).chain.back().z());
@@ -126,7 +127,8 @@ TEST(MotionView, GridLiesUnderTheLowestPointOfTheMotion) {
   // The feed above stays on a grid 3 rope radii under its stage.
   const core::Motion f = feed();
   const MotionStage fs = motionStage(f);
-  const Node* fgrid = child(motionScene(f.at(0), fs, ViewOptions{}), "grid");
+  const Scene fscene = motionScene(f.at(0), fs, ViewOptions{});
+  const Node* fgrid = child(fscene, "grid");
   ASSERT_NE(fgrid, nullptr);
   EXPECT_NEAR(fgrid->transform.translation().z(), fs.bounds.min().z() - 3 * 0.02, 1e-12);
 }
