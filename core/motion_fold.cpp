@@ -31,8 +31,8 @@ double diameterOf(const std::vector<Eigen::Vector3d>& c) {
   return (hi - lo).norm();
 }
 
-// The straight string waits on a feed line behind the first vertex, pointing where it
-// stays clearest of the target chain and its vertices (deterministic search).
+}  // namespace
+
 Eigen::Vector3d feedDirection(const std::vector<Eigen::Vector3d>& P, double L) {
   const Eigen::Vector3d v0 = P[0], first = (P[1] - P[0]).normalized();
   Eigen::Vector3d best = -first;
@@ -51,8 +51,6 @@ Eigen::Vector3d feedDirection(const std::vector<Eigen::Vector3d>& P, double L) {
   }
   return best;
 }
-
-}  // namespace
 
 double suggestedRopeRadius(const std::vector<Eigen::Vector3d>& c) {
   double minD = std::numeric_limits<double>::infinity();

@@ -16,6 +16,11 @@ struct FoldOptions {
   double speed = 1.0;     // string fed per second, in diagram units
 };
 
+// The direction of the feed line behind P[0] on which a straight string of length L waits
+// before it is fed along P: the one that keeps clearest of P and its vertices, at an open
+// angle to the first link (deterministic search over 256 directions).
+Eigen::Vector3d feedDirection(const std::vector<Eigen::Vector3d>& P, double L);
+
 // A rope radius the target can carry: a fraction of the smallest distance between
 // non-adjacent links of the chain, capped relative to its size.
 double suggestedRopeRadius(const std::vector<Eigen::Vector3d>& chain);

@@ -360,9 +360,17 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
   warpPath.push_back(h);
   const double L = polylineLength(warpPath);
   auto feedPath = std::make_shared<std::vector<Eigen::Vector3d>>();
-  // Feed line behind the first vertex, pointing away from the first link and upwards.
+  // Feed line behind the first vertex, pointing away from the first link and upwards;
+  // where that line comes within 1.2 rope diameters of the warp and loop it feeds, the
+  // clearest direction instead (feedDirection).
   Eigen::Vector3d behind = (A[0] - A[1]).normalized();
   behind = (behind + Eigen::Vector3d(0, 0, 0.5)).normalized();
+  {
+    double clear = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 1; j + 1 < warpPath.size(); ++j)
+      clear = std::min(clear, segmentSegmentDistance(A[0] + 1e-9 * behind, A[0] + L * behind, warpPath[j], warpPath[j + 1]));
+    if (clear < 2.4 * r) behind = feedDirection(warpPath, L);
+  }
   feedPath->push_back(A[0] + L * behind);
   feedPath->insert(feedPath->end(), warpPath.begin(), warpPath.end());
   auto feedCum = std::make_shared<std::vector<double>>(cumulativeLengths(*feedPath));
