@@ -63,6 +63,18 @@ int cmdMotion(ArgList& args) {
       paperNote = "the motion on the paper's layout does not certify";
     }
   }
+  // An untangle the paper's layout can only pull through: §6's pulls on the balanced
+  // layout, where they certify.
+  if (planned && !layoutGiven && layout == "paper" && planned->untangleMethod == "pull-through") {
+    if (auto balanced = layoutByMethod(knot->code.open, "balanced")) {
+      auto again = core::planMotion(kind.value(), balanced.value(), fps);
+      if (again && again->untangleMethod == "reverse-weave") {
+        planned = std::move(again);
+        layout = "balanced";
+        paperNote = "on the paper's layout the untangle could only be pulled through";
+      }
+    }
+  }
   if (!planned) return reportError(planned.error());
   const core::Motion& m = planned->motion;
   const int k = knot->code.open.crossingCount();

@@ -85,4 +85,14 @@ TEST(MotionCli, WeaveFallsBackToTheBalancedLayoutWhereThePapersDoesNotCertify) {
   EXPECT_EQ(paper.exitCode, 3);
   EXPECT_NE(paper.err.find("motion certificate (weave): at t = "), std::string::npos) << paper.err;
   EXPECT_NE(paper.err.find("(during \""), std::string::npos) << paper.err;
+  // Its untangle: on the paper's layout only pulled through, so §6's pulls on the balanced.
+  auto untangle = runKnotbench("motion '" + code + "' --motion untangle");
+  ASSERT_EQ(untangle.exitCode, 0) << untangle.err;
+  EXPECT_NE(untangle.out.find("layout:          balanced (on the paper's layout the untangle could only be pulled through)"),
+            std::string::npos)
+      << untangle.out;
+  EXPECT_NE(untangle.out.find("untangled by:    reverse-weave"), std::string::npos) << untangle.out;
+  auto through = runKnotbench("motion '" + code + "' --motion untangle --layout paper --json");
+  ASSERT_EQ(through.exitCode, 0) << through.err;
+  EXPECT_NE(through.out.find("\"untangle_method\": \"pull-through\""), std::string::npos) << through.out;
 }

@@ -207,3 +207,28 @@ TEST(MotionCatalog, WeavesWithAThinnerRopeWhereTheWholeRopeMissesByAFraction) {
   ASSERT_TRUE(o.ok());
   EXPECT_FALSE(o->ropeThinned);
 }
+
+// The weave's default feed line (behind the first link, rising) passes within a rope
+// diameter of 10_26's loop; the feed then turns to the clearest direction and the weave
+// certifies on the balanced layout (the paper's fails for this code).
+TEST(MotionCatalog, WeaveFeedTurnsAwayFromTheLoopItFeeds) {
+  const std::string code = knot::test::sharedOpenCode("10_26");
+  if (code.empty()) GTEST_SKIP() << "no shared knot table";
+  auto knot = resolveKnot(code);
+  ASSERT_TRUE(knot.ok()) << knot.error().message;
+  EXPECT_FALSE(layoutPaper(knot->code.open).ok());
+  auto d = layoutBalanced(knot->code.open);
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  auto p = planMotion(MotionKind::Weave, d.value(), 30);
+  ASSERT_TRUE(p.ok()) << p.error().message;
+  EXPECT_EQ(p->motion.regrasps, p->weaveRegrasps);
+  EXPECT_GE(p->minClearance, 1.0 - 1e-9);
+  // The string waits straight on the feed line: its start is not on the default line.
+  const MotionState start = p->motion.at(0);
+  const std::vector<Eigen::Vector3d>& A = p->target.vertices;
+  const bool fromEnd = weaveBest(d->code).end == WeaveEnd::Left;
+  const Eigen::Vector3d a0 = fromEnd ? A.back() : A.front(), a1 = fromEnd ? A[A.size() - 2] : A[1];
+  const Eigen::Vector3d tail = fromEnd ? start.chain.back() : start.chain.front();
+  const Eigen::Vector3d fallback = ((a0 - a1).normalized() + Eigen::Vector3d(0, 0, 0.5)).normalized();
+  EXPECT_LT((tail - a0).normalized().dot(fallback), 1 - 1e-6);
+}
