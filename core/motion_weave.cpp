@@ -112,9 +112,9 @@ struct SequenceSpan {
   double first = 0, last = 0;  // arc lengths of its passes on the oriented chain
 };
 
-// The sequences' spans, in the order the tip forms them (nearest the string's start first).
-std::vector<SequenceSpan> sequenceSpans(const AlignedDiagram& a, const WeaveResult& w, bool reversed) {
-  const std::vector<double> arcs = passArcLengths(a.lift, reversed);
+// The sequences' spans, in the order the tip forms them (nearest the string's start first);
+// `arcs` are the pass arc lengths of a's lift (passArcLengths).
+std::vector<SequenceSpan> sequenceSpans(const AlignedDiagram& a, const WeaveResult& w, const std::vector<double>& arcs) {
   const GaussCode& code = a.lift.code;
   std::vector<SequenceSpan> spans;
   for (std::size_t q = 0; q < w.sequences.size(); ++q) {
@@ -142,7 +142,8 @@ std::vector<SequenceSpan> sequenceSpans(const AlignedDiagram& a, const WeaveResu
 struct Anchor {
   std::size_t k = 0;
   Eigen::Vector3d a0 = Eigen::Vector3d::Zero(), h = Eigen::Vector3d::Zero();
-  double clearance = 0;  // loopClearance of the loop standing there
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  // the direction the loop rises in (chooseLoopUp)
+  double clearance = 0;                           // loopClearance of the loop standing there
 };
 
 // The direction the loop rises in from a0 on link `dir`, with `prev` the point of the
@@ -231,12 +232,13 @@ Result<Anchor> loopAnchor(const std::vector<Eigen::Vector3d>& A, const std::vect
     const Eigen::Vector3d a0 = A[k] + dir * (x - cum[k]), h = a0 + dir * base;
     const Eigen::Vector3d prev = x - cum[k] > 1e-12 ? A[k] : (k > 0 ? A[k - 1] : a0);
     double score = 0;
-    chooseLoopUp(loopUp(prev, a0, dir), dir, A, cum, x, base, a0, h, 0.5 * (total - x - base), r, &score);
+    const Eigen::Vector3d up = chooseLoopUp(loopUp(prev, a0, dir), dir, A, cum, x, base, a0, h, 0.5 * (total - x - base), r, &score);
     if (score > bestScore) {
       bestScore = score;
       best.k = k;
       best.a0 = a0;
       best.h = h;
+      best.up = up;
       best.clearance = score;
     }
   }
@@ -292,9 +294,9 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
   // The weaving sequences in the order the tip forms them (the reverse of Algorithm 4's
   // removals: the sequence nearest the string's start first), with the stretch of string
   // that carries the passes each one forms.
-  const std::vector<SequenceSpan> spans = sequenceSpans(aligned, w, o.reversed);
-  if (spans.empty()) return Error::internal("weave: the weave result has no weaving sequence");
   const std::vector<double> passArcs = passArcLengths(aligned.lift, o.reversed);
+  const std::vector<SequenceSpan> spans = sequenceSpans(aligned, w, passArcs);
+  if (spans.empty()) return Error::internal("weave: the weave result has no weaving sequence");
   // The start of the aligned stretch, where the drag line begins.
   const double firstLen = (A[sb + 1] - A[sb]).norm();
   const double alignedStart = cumA[sb] + std::min(0.5 * firstLen, 6 * r);
@@ -312,8 +314,8 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
     const double base = std::min(0.5 * firstLen, 6 * r);
     an.h = an.a0 + d * base;
     double clear = 0;
-    chooseLoopUp(loopUp(sb > 0 ? A[sb - 1] : A[sb], A[sb], d), d, A, cumA, cumA[sb], base, an.a0, an.h,
-                 0.5 * (cumA.back() - cumA[sb] - base), r, &clear);
+    an.up = chooseLoopUp(loopUp(sb > 0 ? A[sb - 1] : A[sb], A[sb], d), d, A, cumA, cumA[sb], base, an.a0, an.h,
+                         0.5 * (cumA.back() - cumA[sb] - base), r, &clear);
     if (base < 2.5 * r || clear < 2.4 * r) {
       auto other = loopAnchor(A, cumA, previousArc(passArcs, spans.front().first), spans.front().first, r);
       if (other && other->clearance > std::min(clear, base)) {
@@ -345,10 +347,8 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
   auto loopHeight = [=](double travelled) { return std::max(0.0, 0.5 * (weftLen - travelled - base)); };
   const double H0 = loopHeight(0);
   // It rises on the side away from the last warp link, so it never folds back on it,
-  // unless it would come near the rest of the string there.
-  const Eigen::Vector3d up =
-      chooseLoopUp(loopUp(warp->size() > 1 ? (*warp)[warp->size() - 2] : a0, a0, dir), dir, A, cumA,
-                   cumA[k] + (a0 - A[k]).norm(), base, a0, h, H0, r, nullptr);
+  // unless it would come near the rest of the string there (chooseLoopUp, with the anchor).
+  const Eigen::Vector3d up = an.up;
   const Eigen::Vector3d g1 = a0 + up * H0, g2 = h + up * H0;
   const std::vector<Fixture> posts = warpPosts(A, k, r);
   const bool rev = o.reversed;

@@ -184,16 +184,15 @@ MotionStage motionStage(const core::Motion& motion, int samples) {
   // The floor: the lowest point over the sampled instants and 32 instants a second (the
   // grid lies 3 rope radii lower, which covers what moves between two of them).
   stage.floorZ = focus.min().z();
-  std::vector<double> floorTimes = times;
-  for (int n = 0; n / 32.0 < motion.duration(); ++n) floorTimes.push_back(n / 32.0);
-  for (double t : floorTimes) {
-    const core::MotionState s = motion.at(t);
+  auto lower = [&stage](const core::MotionState& s) {
     for (const Vector3d& p : s.chain) stage.floorZ = std::min(stage.floorZ, p.z());
     for (const core::FingerState& f : s.fingers) stage.floorZ = std::min(stage.floorZ, f.pos.z());
     for (const core::Fixture& x : s.fixtures) stage.floorZ = std::min({stage.floorZ, x.a.z(), x.b.z()});
-  }
+  };
+  for (int n = 0; n / 32.0 < motion.duration(); ++n) lower(motion.at(n / 32.0));
   for (double t : times) {
     const core::MotionState s = motion.at(t);
+    lower(s);
     for (const Vector3d& p : s.chain)
       if (near.contains(p)) stage.bounds.extend(p);
     for (const core::FingerState& f : s.fingers)
