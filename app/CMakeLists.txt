@@ -1,5 +1,5 @@
 # The command language, CLI and REPL. main.cpp stays thin.
-file(GLOB KNOT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB_RECURSE KNOT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM KNOT_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(knot_app STATIC ${KNOT_APP_SOURCES})
 target_include_directories(knot_app PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,9 +1,9 @@
 #pragma once
-// Bridges core::CameraPose (plain data, animated by core/timeline.hpp) and render::Camera,
+// Bridges core::CameraPose (plain data, animated by core/motion/timeline.hpp) and render::Camera,
 // plus the camera helpers animations need: fitting a pose to a scene with a fixed target,
 // and a caption label pinned to a screen position.
 
-#include "core/timeline.hpp"
+#include "core/motion/timeline.hpp"
 #include "render/camera.hpp"
 #include "render/scene.hpp"
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/diagram.hpp"
+#include "core/diagram/diagram.hpp"
 #include "render/scene.hpp"
 #include "render/tessellate.hpp"
 

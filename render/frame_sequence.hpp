@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/result.hpp"
-#include "core/timeline.hpp"
+#include "core/base/result.hpp"
+#include "core/motion/timeline.hpp"
 #include "render/video_writer.hpp"
 
 namespace knot::render {

@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/motion.hpp"
+#include "core/motion/motion.hpp"
 #include "render/scene.hpp"
 #include "render/views.hpp"
 

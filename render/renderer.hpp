@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/result.hpp"
+#include "core/base/result.hpp"
 #include "render/camera.hpp"
 #include "render/gl_context.hpp"
 #include "render/image.hpp"

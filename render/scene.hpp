@@ -8,7 +8,7 @@
 #include <variant>
 #include <vector>
 
-#include "core/diagram.hpp"
+#include "core/diagram/diagram.hpp"
 
 namespace knot::render {
 

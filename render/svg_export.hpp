@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "core/diagram.hpp"
-#include "core/result.hpp"
+#include "core/diagram/diagram.hpp"
+#include "core/base/result.hpp"
 #include "render/scene.hpp"
 
 namespace knot::render {

@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "core/diagram.hpp"
-#include "core/result.hpp"
+#include "core/diagram/diagram.hpp"
+#include "core/base/result.hpp"
 #include "render/camera.hpp"
 #include "render/image.hpp"
 #include "render/scene.hpp"

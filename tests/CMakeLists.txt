@@ -7,8 +7,8 @@ get_filename_component(KNOT_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data
 # One test executable per source folder; tests/<dir>/*_test.cpp mirror <dir>/*.cpp.
 # Files named *_gltest.cpp need a GL context and get the ctest label "gl".
 function(knot_add_test_dir dir libs)
-  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
-  file(GLOB glsrcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_gltest.cpp)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  file(GLOB_RECURSE glsrcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_gltest.cpp)
   foreach(kind plain gl)
     if(kind STREQUAL "plain")
       set(files ${srcs})
@@ -38,13 +38,13 @@ endfunction()
 
 knot_add_test_dir(core knot_core)
 # The random knot generator is shared by the core tests and the benchmarks.
-target_sources(knot_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core/random_knots.cpp)
+target_sources(knot_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/random_knots.cpp)
 # The render tests re-import exported meshes with assimp and parse SVG with libxml2.
 find_package(assimp REQUIRED)
 find_package(LibXml2 REQUIRED)
 knot_add_test_dir(render "knot_render;assimp::assimp;LibXml2::LibXml2")
 knot_add_test_dir(app "knot_app;LibXml2::LibXml2")
-target_sources(knot_app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core/random_knots.cpp)
+target_sources(knot_app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/random_knots.cpp)
 
 # Every script in tests/scripts/ is checked, then run against the goldens in tests/golden/
 # (docs/cli.md). Goldens are never updated here; failures leave actual, expected and diff

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <string>
 
-#include "core/json.hpp"
+#include "core/base/json.hpp"
 #include "render/golden.hpp"
 #include "render/image.hpp"
 #include "render/renderer.hpp"

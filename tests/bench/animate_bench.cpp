@@ -12,9 +12,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "app/animate_render.hpp"
-#include "app/animation.hpp"
-#include "core/catalog.hpp"
+#include "app/exec/animate_render.hpp"
+#include "app/exec/animation.hpp"
+#include "core/codes/catalog.hpp"
 #include "render/renderer.hpp"
 
 namespace {

@@ -3,8 +3,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "core/jones.hpp"
-#include "core/pd_code.hpp"
+#include "core/codes/jones.hpp"
+#include "core/codes/pd_code.hpp"
 
 namespace {
 

@@ -7,11 +7,11 @@
 
 #include <map>
 
-#include "app/analyze_report.hpp"
-#include "core/certificate.hpp"
-#include "core/layout_balanced.hpp"
-#include "core/lift.hpp"
-#include "core/random_knots.hpp"
+#include "app/exec/analyze_report.hpp"
+#include "core/diagram/certificate.hpp"
+#include "core/diagram/layout_balanced.hpp"
+#include "core/diagram/lift.hpp"
+#include "support/random_knots.hpp"
 
 namespace {
 

@@ -11,15 +11,15 @@
 #include <map>
 #include <string>
 
-#include "core/align.hpp"
-#include "core/catalog.hpp"
-#include "core/layout_balanced.hpp"
-#include "core/layout_paper.hpp"
-#include "core/lift.hpp"
-#include "core/motion_fold.hpp"
-#include "core/motion_weave.hpp"
-#include "core/random_knots.hpp"
-#include "core/weaving.hpp"
+#include "core/weave/align.hpp"
+#include "core/codes/catalog.hpp"
+#include "core/diagram/layout_balanced.hpp"
+#include "core/diagram/layout_paper.hpp"
+#include "core/diagram/lift.hpp"
+#include "core/motion/motion_fold.hpp"
+#include "core/motion/motion_weave.hpp"
+#include "support/random_knots.hpp"
+#include "core/weave/weaving.hpp"
 
 namespace {
 

@@ -9,10 +9,10 @@
 
 #include <iostream>
 
-#include "app/analyze_report.hpp"
-#include "core/catalog.hpp"
-#include "core/certificate.hpp"
-#include "core/lift.hpp"
+#include "app/exec/analyze_report.hpp"
+#include "core/codes/catalog.hpp"
+#include "core/diagram/certificate.hpp"
+#include "core/diagram/lift.hpp"
 #include "render/embedded_shaders.hpp"
 #include "render/gl_functions.hpp"
 #include "render/renderer.hpp"

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <string>
 
-#include "core/catalog.hpp"
-#include "core/layout_balanced.hpp"
+#include "core/codes/catalog.hpp"
+#include "core/diagram/layout_balanced.hpp"
 #include "test_scenes.hpp"
 
 namespace knot::render {

@@ -10,8 +10,8 @@
 #include <functional>
 #include <vector>
 
-#include "core/diagram.hpp"
-#include "core/gauss_code.hpp"
+#include "core/diagram/diagram.hpp"
+#include "core/codes/gauss_code.hpp"
 
 namespace knot::test {
 

@@ -1,9 +1,9 @@
 // Standard views without GL: where fingers grasp a polygonal and a smooth lift.
 #include <gtest/gtest.h>
 
-#include "core/catalog.hpp"
-#include "core/layout_paper.hpp"
-#include "core/lift.hpp"
+#include "core/codes/catalog.hpp"
+#include "core/diagram/layout_paper.hpp"
+#include "core/diagram/lift.hpp"
 #include "render/views.hpp"
 
 namespace knot::render {

@@ -7,7 +7,7 @@ usage: python3 tests/scripts/motion_table.py build/knotbench [MOTION,...]
 MOTION,... defaults to fold-sliding,fold-fixed,weave,untangle.
 
 Each motion is planned on the paper layout, or on the balanced one where the paper's
-fails (or does not exist), as tests/core/motion_catalog_test.cpp does. The time is the CPU
+fails (or does not exist), as tests/core/motion/motion_catalog_test.cpp does. The time is the CPU
 time of the knotbench runs (user + system), the failed paper attempt included.
 """
 import json

@@ -1,0 +1,139 @@
+#include "app/cli/cli.hpp"
+
+#include <algorithm>
+#include <iostream>
+
+namespace knot::app {
+
+int exitCodeFor(const core::Error& e) {
+  return e.kind == core::ErrorKind::Input ? kExitUsage : kExitRuntime;
+}
+
+int reportError(const core::Error& e, const std::string& input) {
+  std::cerr << "knotbench: error: " << core::describe(e, input) << '\n';
+  return exitCodeFor(e);
+}
+
+int reportUsage(const std::string& message) {
+  std::cerr << "knotbench: error: " << message << '\n';
+  return kExitUsage;
+}
+
+bool ArgList::flag(const std::string& name) {
+  auto it = std::find(args_.begin(), args_.end(), name);
+  if (it == args_.end()) return false;
+  args_.erase(it);
+  return true;
+}
+
+std::optional<std::string> ArgList::value(const std::string& name) {
+  for (std::size_t i = 0; i < args_.size(); ++i) {
+    if (args_[i] == name) {
+      if (i + 1 >= args_.size()) {
+        error_ = "option " + name + " needs a value";
+        args_.erase(args_.begin() + i);
+        return std::nullopt;
+      }
+      std::string v = args_[i + 1];
+      args_.erase(args_.begin() + i, args_.begin() + i + 2);
+      return v;
+    }
+    if (args_[i].rfind(name + "=", 0) == 0) {
+      std::string v = args_[i].substr(name.size() + 1);
+      args_.erase(args_.begin() + i);
+      return v;
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> ArgList::values(const std::string& name) {
+  std::vector<std::string> out;
+  while (auto v = value(name)) out.push_back(*v);
+  return out;
+}
+
+std::vector<std::string> ArgList::positionals() {
+  std::vector<std::string> out;
+  for (const std::string& a : args_) {
+    if (a.size() > 1 && a[0] == '-' && a != "-" && !(a.size() > 1 && std::isdigit(static_cast<unsigned char>(a[1])))) {
+      if (error_.empty()) error_ = "unknown option '" + a + "'";
+      continue;
+    }
+    out.push_back(a);
+  }
+  return out;
+}
+
+bool readCutOption(ArgList& args, std::size_t& cut) {
+  cut = 0;
+  if (auto c = args.value("--cut")) {
+    try {
+      std::size_t used = 0;
+      const long v = std::stol(*c, &used);
+      if (v < 0 || used != c->size()) return false;
+      cut = static_cast<std::size_t>(v);
+    } catch (...) {
+      return false;
+    }
+  }
+  return true;
+}
+
+namespace {
+
+const char* kTopHelp =
+    "knotbench: a workbench for tying knots, rendered off-screen.\n"
+    "\n"
+    "usage: knotbench <command> [options]\n"
+    "       knotbench --help | --version\n"
+    "\n"
+    "KNOT is a catalog name (overhand, 8_18, ...) or a quoted code in the paper's\n"
+    "notation ('1+ 2- 3+ 1- 2+ 3-'), O/U notation, KnotInfo signed integers or a DT code.\n"
+    "\n"
+    "commands:\n";
+
+void printTopHelp(std::ostream& os) {
+  os << kTopHelp;
+  for (const Subcommand& s : subcommands()) {
+    os << "  " << s.name << std::string(s.name.size() < 10 ? 10 - s.name.size() : 1, ' ') << s.summary << '\n';
+  }
+  os << "\nRun 'knotbench <command> --help' for a command's options.\n"
+        "Exit codes: 0 ok, 1 golden mismatch, 2 usage or input error, 3 runtime or internal error.\n";
+}
+
+}  // namespace
+
+int runCli(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) {
+    printTopHelp(std::cerr);
+    return kExitUsage;
+  }
+  const std::string cmd = args[0];
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    printTopHelp(std::cout);
+    return kExitOk;
+  }
+  if (cmd == "--version") {
+    std::cout << "knotbench " << KNOTBENCH_VERSION << '\n';
+    return kExitOk;
+  }
+  for (const Subcommand& s : subcommands()) {
+    if (s.name != cmd) continue;
+    ArgList rest(std::vector<std::string>(args.begin() + 1, args.end()));
+    if (rest.flag("--help") || rest.flag("-h")) {
+      std::cout << s.help;
+      return kExitOk;
+    }
+    try {
+      return s.run(rest);
+    } catch (const std::exception& e) {
+      std::cerr << "knotbench: error: internal: " << e.what() << '\n';
+      return kExitRuntime;
+    }
+  }
+  return reportUsage("unknown command '" + cmd + "' (see 'knotbench --help')");
+}
+
+}  // namespace knot::app

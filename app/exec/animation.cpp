@@ -1,0 +1,101 @@
+#include "app/exec/animation.hpp"
+
+#include <memory>
+#include <ostream>
+#include <sstream>
+
+#include "app/exec/interrupt.hpp"
+
+namespace knot::app {
+
+using core::Error;
+using core::Result;
+
+namespace {
+
+std::string fpsText(double fps) {
+  std::ostringstream s;
+  s << fps;
+  return s.str();
+}
+
+}  // namespace
+
+Result<AnimationReport> runAnimation(const AnimationJob& job, const FrameSource& frames, std::ostream& progressOut) {
+  auto range = job.timeline.resolve(job.range);
+  if (!range) return range.error();
+  if (job.outputs.empty()) return Error::input("animate: no output given (e.g. -o orbit.mp4)");
+  render::VideoOptions video = job.video;
+  video.fps = job.timeline.fps;
+
+  std::vector<std::unique_ptr<render::VideoWriter>> writers;
+  auto abortAll = [&] {
+    for (auto& w : writers) w->abort();
+  };
+  for (const std::string& out : job.outputs) {
+    auto w = render::VideoWriter::open(out, video);
+    if (!w) {
+      abortAll();
+      return w.error();
+    }
+    writers.push_back(std::move(w).value());
+  }
+  std::string what = job.outputs.front();
+  for (std::size_t i = 1; i < job.outputs.size(); ++i) what += ", " + job.outputs[i];
+  Progress progress(job.progress, progressOut, range->count(), what);
+
+  for (int n = range->first; n <= range->last; ++n) {
+    if (interruptRequested()) {
+      abortAll();
+      progress.stopped("interrupted");
+      return Error::runtime("animate: interrupted at frame " + std::to_string(n) +
+                            "; no partial video was left under its final name");
+    }
+    auto px = frames(job.timeline.at(n));
+    if (!px) {
+      abortAll();
+      progress.stopped("error");
+      return px.error();
+    }
+    if (px->size() != std::size_t(video.width) * video.height * 4) {
+      abortAll();
+      progress.stopped("error");
+      return Error::internal("runAnimation(): frame " + std::to_string(n) + " has the wrong size");
+    }
+    const render::FrameView view{px->data(), video.width, video.height};
+    for (auto& w : writers) {
+      auto ok = w->write(n, view);
+      if (!ok) {
+        abortAll();
+        progress.stopped("error");
+        return ok.error();
+      }
+    }
+    progress.frameDone(n);
+  }
+
+  AnimationReport report;
+  report.range = *range;
+  const std::string dims = std::to_string(video.width) + "x" + std::to_string(video.height);
+  const std::string frameWord = range->count() == 1 ? " frame, " : " frames, ";
+  for (std::size_t i = 0; i < writers.size(); ++i) {
+    auto files = writers[i]->finish();
+    if (!files) {
+      for (std::size_t j = i + 1; j < writers.size(); ++j) writers[j]->abort();
+      progress.stopped("error");
+      return files.error();
+    }
+    report.files.insert(report.files.end(), files->begin(), files->end());
+    std::string line = "wrote ";
+    if (writers[i]->kind() == render::VideoKind::PngSequence && files->size() > 1)
+      line += files->front() + " .. " + files->back();
+    else
+      line += files->front();
+    line += " (" + std::to_string(range->count()) + frameWord + dims + ", " + fpsText(video.fps) + " fps)";
+    report.summary.push_back(line);
+  }
+  progress.finished(report.files);
+  return report;
+}
+
+}  // namespace knot::app

@@ -1,0 +1,48 @@
+#pragma once
+// Running an animation job: frames sampled from a timeline (t = n / fps), rendered by a
+// frame source, written to every output (PNG template, MP4, GIF, WebM) with progress, and
+// stopped cleanly on Ctrl-C. Shared by `knotbench animate` and the `animate` command.
+
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/exec/progress.hpp"
+#include "core/base/result.hpp"
+#include "core/motion/timeline.hpp"
+#include "render/video_writer.hpp"
+
+namespace knot::app {
+
+// What to render and where.
+struct AnimationJob {
+  core::Timeline timeline;                // fps, frame count, loop, keyframes
+  std::optional<core::FrameRange> range;  // only these frames (a part of a split render)
+  std::vector<std::string> outputs;       // .mp4, .gif, .webm or frames/%04d.png, one or more
+  render::VideoOptions video;             // size and encoder settings (fps is the timeline's)
+  ProgressMode progress = ProgressMode::Auto;
+};
+
+// The pixels of one frame at a sample: tightly packed RGBA of the job's size.
+using FrameSource = std::function<core::Result<std::vector<std::uint8_t>>(const core::FrameTime&)>;
+
+// What a finished job wrote.
+struct AnimationReport {
+  core::FrameRange range;          // the frames rendered
+  std::vector<std::string> files;  // every file written, in output order
+  // One line per output for the user: "wrote orbit.mp4 (120 frames, 1280x720, 30 fps)".
+  std::vector<std::string> summary;
+};
+
+// Runs a job: opens every output first (so a bad path fails before any rendering), then
+// renders frames range.first..range.last in order. On any error, and when an interrupt
+// is requested (app/exec/interrupt.hpp) between frames, every output is aborted: nothing
+// appears under a video's final name, and PNG sequences keep only whole frames.
+// Progress goes to `progressOut` (stderr in the CLI).
+core::Result<AnimationReport> runAnimation(const AnimationJob& job, const FrameSource& frames,
+                                           std::ostream& progressOut);
+
+}  // namespace knot::app

@@ -1,0 +1,209 @@
+#include "app/exec/golden.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace knot::app {
+
+namespace fs = std::filesystem;
+
+core::Json sidecarJson(const GoldenSidecar& s) {
+  core::Json j = core::Json::object();
+  j.set("gl_renderer", s.glRenderer);
+  j.set("gl_version", s.glVersion);
+  j.set("backend", s.backend);
+  j.set("width", s.width);
+  j.set("height", s.height);
+  j.set("msaa", s.msaa);
+  j.set("knotbench", s.knotbench);
+  return j;
+}
+
+namespace {
+
+// The string or integer value of "key" in a flat JSON object (our own sidecars).
+std::optional<std::string> jsonField(const std::string& text, const std::string& key) {
+  std::size_t k = text.find("\"" + key + "\"");
+  if (k == std::string::npos) return std::nullopt;
+  std::size_t c = text.find(':', k);
+  if (c == std::string::npos) return std::nullopt;
+  std::size_t v = text.find_first_not_of(" \t\r\n", c + 1);
+  if (v == std::string::npos) return std::nullopt;
+  if (text[v] != '"') {
+    std::size_t e = text.find_first_of(",}\n", v);
+    return text.substr(v, e == std::string::npos ? std::string::npos : e - v);
+  }
+  std::string out;
+  for (std::size_t i = v + 1; i < text.size(); ++i) {
+    if (text[i] == '\\' && i + 1 < text.size()) {
+      out += text[++i];
+      continue;
+    }
+    if (text[i] == '"') return out;
+    out += text[i];
+  }
+  return std::nullopt;
+}
+
+int toInt(const std::optional<std::string>& s) { return s ? std::atoi(s->c_str()) : 0; }
+
+std::string percent(double ratio) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g %%", ratio * 100);
+  return buf;
+}
+
+core::Result<bool> ensureParent(const std::string& path) {
+  fs::path parent = fs::path(path).parent_path();
+  if (parent.empty()) return true;
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec) return core::Error::runtime("cannot create folder '" + parent.string() + "': " + ec.message());
+  return true;
+}
+
+core::Result<bool> writeImage(const render::Image& img, const std::string& path) {
+  if (auto d = ensureParent(path); !d) return d.error();
+  return render::writePng(img, path);
+}
+
+core::Result<bool> writeGoldenWithSidecar(const render::Image& img, const std::string& path,
+                                          const GoldenSidecar& sidecar) {
+  if (auto w = writeImage(img, path); !w) return w.error();
+  return render::writeFileAtomic(sidecarPath(path), sidecarJson(sidecar).dump() + "\n");
+}
+
+}  // namespace
+
+std::optional<GoldenSidecar> readSidecar(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  GoldenSidecar s;
+  s.glRenderer = jsonField(text, "gl_renderer").value_or("");
+  s.glVersion = jsonField(text, "gl_version").value_or("");
+  s.backend = jsonField(text, "backend").value_or("");
+  s.width = toInt(jsonField(text, "width"));
+  s.height = toInt(jsonField(text, "height"));
+  s.msaa = toInt(jsonField(text, "msaa"));
+  s.knotbench = jsonField(text, "knotbench").value_or("");
+  return s;
+}
+
+std::string sidecarPath(const std::string& pngPath) {
+  fs::path p(pngPath);
+  return p.replace_extension(".json").string();
+}
+
+std::vector<std::string> goldenVariants(const std::string& pngPath) {
+  std::vector<std::string> out;
+  const fs::path p(pngPath);
+  const std::string prefix = p.stem().string() + "@";
+  std::error_code ec;
+  fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string f = it->path().filename().string();
+    if (f.size() > prefix.size() + 4 && f.compare(0, prefix.size(), prefix) == 0 && it->path().extension() == ".png")
+      out.push_back(it->path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+render::GoldenTolerance renderTolerance(const Tolerance& t) {
+  render::GoldenTolerance r;
+  r.channelDelta = t.channelDelta;
+  r.maxPixels = t.maxPixels;
+  r.maxRatio = t.maxRatio;
+  return r;
+}
+
+std::string describeComparison(const render::GoldenComparison& c, const Tolerance& t) {
+  if (!c.sizeMatches) return c.summary;
+  if (c.exact) return "identical pixels";
+  std::ostringstream s;
+  s << c.differingPixels << (c.differingPixels == 1 ? " pixel differs (" : " pixels differ (") << percent(c.ratio)
+    << "), max channel delta " << c.maxChannelDelta << "; allowed: channel delta > " << t.channelDelta
+    << " on at most " << t.maxPixels << " pixel" << (t.maxPixels == 1 ? "" : "s") << " and " << percent(t.maxRatio)
+    << " (tolerance " << t.preset << ")";
+  return s.str();
+}
+
+core::Result<GoldenResult> checkGolden(const render::Image& actual, const GoldenRequest& rq) {
+  GoldenResult r;
+  const std::string name = fs::path(rq.goldenPath).filename().string();
+  std::error_code ec;
+  if (!fs::exists(rq.goldenPath, ec)) {
+    if (rq.update != UpdateGoldens::None) {
+      if (auto w = writeGoldenWithSidecar(actual, rq.goldenPath, rq.sidecar); !w) return w.error();
+      r.status = GoldenResult::Status::Written;
+      r.message = "wrote the missing golden '" + rq.goldenPath + "' and its sidecar";
+      return r;
+    }
+    const std::string candidate = rq.outStem + ".candidate.png";
+    if (auto w = writeGoldenWithSidecar(actual, candidate, rq.sidecar); !w) return w.error();
+    r.status = GoldenResult::Status::Missing;
+    r.message = "golden '" + rq.goldenPath + "' does not exist; a candidate was written to '" + candidate +
+                "' (accept it with --update-goldens=missing, or copy it and its .json beside the goldens)";
+    return r;
+  }
+  auto expected = render::readPng(rq.goldenPath);
+  if (!expected) return expected.error();
+  const render::GoldenComparison c = render::compareImages(actual, expected.value(), renderTolerance(rq.tolerance));
+  const std::string metric = describeComparison(c, rq.tolerance);
+  if (c.exact) {
+    r.status = GoldenResult::Status::Exact;
+    r.message = "golden '" + name + "': " + metric;
+    return r;
+  }
+  if (rq.update == UpdateGoldens::All) {
+    if (auto w = writeGoldenWithSidecar(actual, rq.goldenPath, rq.sidecar); !w) return w.error();
+    r.status = GoldenResult::Status::Written;
+    r.message = "rewrote golden '" + rq.goldenPath + "' (" + metric + ")";
+    return r;
+  }
+  if (c.withinTolerance) {
+    r.status = GoldenResult::Status::WithinTolerance;
+    r.message = "golden '" + name + "': within tolerance, " + metric;
+    return r;
+  }
+  // Another approved golden of the same frame, for a platform that renders differently:
+  // NAME@TAG.png beside NAME.png.
+  for (const std::string& alt : goldenVariants(rq.goldenPath)) {
+    auto other = render::readPng(alt);
+    if (!other) continue;
+    const render::GoldenComparison ca = render::compareImages(actual, other.value(), renderTolerance(rq.tolerance));
+    if (!ca.withinTolerance) continue;
+    r.status = ca.exact ? GoldenResult::Status::Exact : GoldenResult::Status::WithinTolerance;
+    r.message = "golden '" + fs::path(alt).filename().string() + "' (a variant of '" + name +
+                "'): " + describeComparison(ca, rq.tolerance);
+    return r;
+  }
+  r.status = GoldenResult::Status::Mismatch;
+  r.message = "golden '" + rq.goldenPath + "' does not match: " + metric;
+  const std::string actualPath = rq.outStem + ".actual.png";
+  const std::string expectedPath = rq.outStem + ".expected.png";
+  const std::string diffPath = rq.outStem + ".diff.png";
+  if (auto w = writeImage(actual, actualPath); !w) return w.error();
+  if (auto w = writeImage(expected.value(), expectedPath); !w) return w.error();
+  if (auto w = writeImage(render::diffImage(actual, expected.value(), rq.tolerance.channelDelta), diffPath); !w)
+    return w.error();
+  r.notes.push_back("wrote " + actualPath + ", " + expectedPath + " and " + diffPath + " (differences in red)");
+  if (auto side = readSidecar(sidecarPath(rq.goldenPath))) {
+    if (side->glRenderer != rq.sidecar.glRenderer || side->glVersion != rq.sidecar.glVersion)
+      r.notes.push_back("the golden was made with '" + side->glRenderer + "' (" + side->glVersion +
+                        "), this run uses '" + rq.sidecar.glRenderer + "' (" + rq.sidecar.glVersion + ")");
+    if (side->msaa != rq.sidecar.msaa)
+      r.notes.push_back("the golden was made with msaa " + std::to_string(side->msaa) + ", this run uses msaa " +
+                        std::to_string(rq.sidecar.msaa));
+  }
+  return r;
+}
+
+}  // namespace knot::app

@@ -1,0 +1,79 @@
+#pragma once
+// Golden frames for `expect golden` and `knotbench compare`: the layered tolerance of
+// render/golden.hpp with named presets, the files written on a mismatch (actual,
+// expected, diff), candidates for missing goldens, sidecars and the update policy.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/lang/commands.hpp"
+#include "core/base/json.hpp"
+#include "core/base/result.hpp"
+#include "render/golden.hpp"
+#include "render/image.hpp"
+
+namespace knot::app {
+
+// When `expect golden` may write golden files (docs/cli.md). CI uses None.
+enum class UpdateGoldens { None, Missing, All };
+
+// What made an image, recorded in the sidecar NAME.json beside each golden NAME.png.
+struct GoldenSidecar {
+  std::string glRenderer;  // GL_RENDERER
+  std::string glVersion;   // GL_VERSION
+  std::string backend;     // osmesa or egl
+  int width = 0;
+  int height = 0;
+  int msaa = 0;
+  std::string knotbench;   // version
+};
+
+// The sidecar as JSON, and read back (nullopt if the file is missing or unreadable).
+core::Json sidecarJson(const GoldenSidecar& s);
+std::optional<GoldenSidecar> readSidecar(const std::string& path);
+// NAME.json for NAME.png.
+std::string sidecarPath(const std::string& pngPath);
+
+// Other approved goldens of the same frame: NAME@TAG.png beside NAME.png, sorted. A
+// frame matches if it matches NAME.png or any variant (a platform that legitimately
+// renders differently gets its own golden, not a looser tolerance).
+std::vector<std::string> goldenVariants(const std::string& pngPath);
+
+// The render library's thresholds for a tolerance.
+render::GoldenTolerance renderTolerance(const Tolerance& t);
+
+// One line: "5120 pixels differ (6.67 %), max channel delta 255; allowed: channel delta
+// > 3 on at most 400 pixels and 0.1 %" (or "exact match", or the sizes).
+std::string describeComparison(const render::GoldenComparison& c, const Tolerance& t);
+
+// A golden check to run.
+struct GoldenRequest {
+  std::string goldenPath;  // the golden NAME.png, resolved
+  std::string outStem;     // OUT/NAME without .png: where actual/expected/diff/candidate go
+  Tolerance tolerance;
+  UpdateGoldens update = UpdateGoldens::None;
+  GoldenSidecar sidecar;   // of the image being checked
+};
+
+// What a golden check found and wrote.
+struct GoldenResult {
+  enum class Status {
+    Exact,            // identical pixels
+    WithinTolerance,  // differs, within every threshold
+    Mismatch,         // beyond a threshold (or another size); files written
+    Missing,          // no golden; a candidate written
+    Written,          // the golden was written (--update-goldens)
+  };
+  Status status = Status::Exact;
+  std::string message;             // one line for the user
+  std::vector<std::string> notes;  // the files written, a renderer difference
+  bool passed() const { return status == Status::Exact || status == Status::WithinTolerance || status == Status::Written; }
+};
+
+// Compares `actual` with the golden and acts on the outcome: writes actual/expected/diff
+// on a mismatch, a candidate when the golden is missing, or the golden itself when the
+// update policy allows. Error::runtime if a file cannot be read or written.
+core::Result<GoldenResult> checkGolden(const render::Image& actual, const GoldenRequest& request);
+
+}  // namespace knot::app

@@ -1,0 +1,72 @@
+#pragma once
+// Tying motions in animations (paper §4–§6): fold-sliding, fold-fixed, weave and untangle
+// run as `animate` motions. The motion is planned and certified for the current knot
+// before any frame is drawn (core/motion/motion_plan.hpp); each frame then draws the string,
+// fingers and fixtures of the motion at that frame's time.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/exec/animate_render.hpp"
+#include "app/exec/motions.hpp"
+#include "core/diagram/diagram.hpp"
+#include "core/motion/motion_plan.hpp"
+#include "render/motion_view.hpp"
+
+namespace knot::app {
+
+// The tying motions' names, in the order `animate --help` lists them.
+const std::vector<std::string>& tyingMotionNames();
+// Whether `name` is a tying motion (rather than a camera motion).
+bool isTyingMotion(const std::string& name);
+
+// The parameters a tying motion takes: `angle` (degrees the camera turns while it
+// plays, default 0), `hold` (seconds the final state stays, default 1) and `framing`
+// (1 = follow, the default: each frame is framed on what the motion shows around that
+// instant, so the whole string stays in view, from the long straight string to the knot;
+// 0 = stage: one camera for every frame, fitted to the knot and its fixtures, the
+// straight string running out of the picture).
+std::vector<std::string> tyingMotionParams();
+
+// MotionInfo::plan for the tying motions: the motion (options.tying), its natural
+// duration plus the hold, its phases as captions, an optional camera turn.
+core::Result<bool> planTyingMotion(const AnimateOptions& options, MotionPlan& plan);
+
+// Options to check before the motion is planned (`knotbench check`, and the CLI before
+// it lays out the knot): a tying motion gets a placeholder motion, a frame range is kept
+// only when the frame count does not depend on the motion's length, and camera keys
+// without a distance (fitted later) get a placeholder one.
+AnimateOptions optionsForEarlyCheck(const AnimateOptions& options);
+
+// The motion's own time (seconds) at timeline time `t`: it runs over the first
+// plan.motionShare of the timeline up to its last frame, eased by plan.easing, then holds.
+double motionTimeAt(const AnimationPlan& plan, double t);
+// The timeline time at which the motion reaches its time `motionTime` (the inverse).
+double timelineTimeOf(const AnimationPlan& plan, double motionTime);
+
+// A tying motion ready to animate.
+struct TyingSetup {
+  core::PlannedMotion planned;                  // with its certificate's figures
+  std::shared_ptr<const core::Motion> motion;   // the same motion, shared with the plan
+  render::MotionStage stage;                    // fixed over the frames
+  render::Scene bounds;                         // the whole motion, for fitting the camera
+  std::string summary;                          // "fold-sliding: certified (… states checked, …)"
+};
+
+// Plans and certifies motion `name` for the certified `diagram` at `fps` (the weaving
+// motions use the aligned configuration of Algorithm 5). Errors: the certificate's.
+core::Result<TyingSetup> prepareTying(const std::string& name, const core::Diagram& diagram, double fps,
+                                      const render::ViewOptions& view);
+
+// The camera azimuth (degrees) for a tying motion when the user gave none: across its
+// straight string (the start's; untangling: the end's), so that the string runs over the
+// picture rather than towards the eye; of the two such directions, the one nearer to
+// `preferred`. `preferred` itself when the string is mostly vertical.
+double tyingAzimuth(const core::Motion& motion, double preferred);
+
+// A frame source drawing the motion of `plan` (plan.motion) at each frame.
+FrameSource tyingFrames(render::Renderer& renderer, const AnimationPlan& plan, const render::MotionStage& stage,
+                        const render::ViewOptions& view, const AnimationLook& look);
+
+}  // namespace knot::app

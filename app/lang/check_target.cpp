@@ -1,0 +1,123 @@
+#include "app/lang/check_target.hpp"
+
+#include "app/lang/animate_command.hpp"
+#include "app/exec/tying.hpp"
+#include "core/diagram/planar_embedding.hpp"
+
+namespace knot::app {
+
+void CheckTarget::needKnot(const ParamDict& p) const {
+  if (!haveKnot_)
+    throw ScriptError(p.loc(), "'" + p.command() + "' needs a knot first (e.g. knot overhand)");
+}
+
+void CheckTarget::knot(ParamDict& p) {
+  ++commands_;
+  KnotArgs k = decodeKnot(p);
+  core::ResolvedKnot knot = resolveKnotArgs(k);
+  // Realizability (Lemma 6) is checked as a run checks it; layouts are not computed.
+  if (auto embedding = core::embedDiagram(knot.code.open); !embedding) throwCoreError(embedding.error(), k.spec);
+  haveKnot_ = true;
+}
+
+void CheckTarget::layout(ParamDict& p) {
+  ++commands_;
+  decodeLayout(p);
+}
+
+void CheckTarget::lift(ParamDict& p) {
+  ++commands_;
+  decodeLift(p);
+}
+
+void CheckTarget::view(ParamDict& p) {
+  ++commands_;
+  settings_.view = decodeView(p);
+}
+
+void CheckTarget::show(ParamDict& p) {
+  ++commands_;
+  for (const std::string& part : decodeParts(p)) settings_.parts[part] = true;
+}
+
+void CheckTarget::hide(ParamDict& p) {
+  ++commands_;
+  for (const std::string& part : decodeParts(p)) settings_.parts[part] = false;
+}
+
+void CheckTarget::camera(ParamDict& p) {
+  ++commands_;
+  settings_.apply(decodeCamera(p));
+}
+
+void CheckTarget::style(ParamDict& p) {
+  ++commands_;
+  settings_.apply(decodeStyle(p));
+}
+
+void CheckTarget::size(ParamDict& p) {
+  ++commands_;
+  SizeArgs s = decodeSize(p);
+  settings_.width = s.width;
+  settings_.height = s.height;
+}
+
+void CheckTarget::msaa(ParamDict& p) {
+  ++commands_;
+  settings_.msaa = decodeMsaa(p);
+}
+
+void CheckTarget::render(ParamDict& p) {
+  ++commands_;
+  decodeRender(p);
+  needKnot(p);
+}
+
+void CheckTarget::exportScene(ParamDict& p) {
+  ++commands_;
+  decodeExport(p);
+  needKnot(p);
+}
+
+void CheckTarget::print(ParamDict& p) {
+  ++commands_;
+  for (const PrintItem& it : decodePrint(p))
+    if (it.query && queryNeedsKnot(it.name)) needKnot(p);
+}
+
+void CheckTarget::expect(ParamDict& p) {
+  ++commands_;
+  ExpectArgs e = decodeExpect(p);
+  if (!e.golden.empty()) needKnot(p);
+  for (const auto& v : e.values)
+    if (queryNeedsKnot(v.query)) needKnot(p);
+}
+
+void CheckTarget::animate(ParamDict& p) {
+  ++commands_;
+  AnimateArgs a = decodeAnimate(p);
+  needKnot(p);
+  a.options.cameraKeys = cameraKeys_;
+  a.options.keyframes = keyframes_;
+  cameraKeys_.clear();
+  keyframes_.clear();
+  // The same planning as a run, from a default camera: motion parameters, frame range.
+  auto plan = planAnimation(optionsForEarlyCheck(a.options), core::CameraPose{});
+  if (!plan) throw ScriptError(a.loc, plan.error().message);
+}
+
+void CheckTarget::camkey(ParamDict& p) {
+  ++commands_;
+  CamkeyArgs c = decodeCamkey(p);
+  if (c.clear) cameraKeys_.clear();
+  else cameraKeys_.push_back(c.resolve(core::CameraPose{}));
+}
+
+void CheckTarget::keyframe(ParamDict& p) {
+  ++commands_;
+  KeyframeArgs k = decodeKeyframe(p);
+  if (k.clear) keyframes_.clear();
+  else keyframes_.push_back(k.keyframe);
+}
+
+}  // namespace knot::app

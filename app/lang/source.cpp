@@ -1,0 +1,141 @@
+#include "app/lang/source.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace knot::app {
+
+std::string_view SourceFile::line(int n) const {
+  if (n < 1) return {};
+  std::size_t begin = 0;
+  for (int i = 1; i < n; ++i) {
+    begin = text.find('\n', begin);
+    if (begin == std::string::npos) return {};
+    ++begin;
+  }
+  std::size_t end = text.find('\n', begin);
+  if (end == std::string::npos) end = text.size();
+  std::string_view v(text.data() + begin, end - begin);
+  if (!v.empty() && v.back() == '\r') v.remove_suffix(1);
+  return v;
+}
+
+SourcePtr loadSourceFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(path)) return nullptr;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return nullptr;
+  std::string dir = std::filesystem::path(path).parent_path().string();
+  return makeSource(path, ss.str(), dir.empty() ? "." : dir);
+}
+
+SourcePtr makeSource(std::string name, std::string text, std::string dir) {
+  auto f = std::make_shared<SourceFile>();
+  f->name = std::move(name);
+  f->text = std::move(text);
+  f->dir = std::move(dir);
+  return f;
+}
+
+std::string SourceLoc::str() const {
+  if (!file) return "<unknown>";
+  return file->name + ":" + std::to_string(line) + ":" + std::to_string(col);
+}
+
+int Diagnostic::exitCode() const {
+  switch (kind) {
+    case DiagnosticKind::Script: return 2;
+    case DiagnosticKind::Runtime: return 3;
+    case DiagnosticKind::Mismatch: return 1;
+  }
+  return 3;
+}
+
+namespace {
+
+bool isContinuationByte(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
+
+// Appends the source line of `loc` and a caret line under its text.
+void appendSnippet(std::string& out, const SourceLoc& loc) {
+  if (!loc.valid()) return;
+  std::string_view text = loc.file->line(loc.line);
+  out += "  ";
+  out += text;
+  out += "\n  ";
+  // Walk to the column, keeping tabs so that the caret lines up.
+  int col = 1;
+  std::size_t i = 0;
+  while (i < text.size() && col < loc.col) {
+    out += text[i] == '\t' ? '\t' : ' ';
+    ++i;
+    while (i < text.size() && isContinuationByte(text[i])) ++i;
+    ++col;
+  }
+  out += '^';
+  // Underline the rest of the construct, within this line.
+  std::size_t end = std::min(text.size(), i + std::max<std::size_t>(loc.length, 1));
+  if (i < text.size()) ++i;
+  while (i < text.size() && isContinuationByte(text[i])) ++i;
+  for (; i < end; ++i)
+    if (!isContinuationByte(text[i])) out += '~';
+  out += '\n';
+}
+
+}  // namespace
+
+std::string formatDiagnostic(const Diagnostic& d) {
+  std::string out;
+  if (d.loc.valid()) out += d.loc.str() + ": ";
+  out += "error: " + d.message + "\n";
+  appendSnippet(out, d.loc);
+  for (const auto& [loc, note] : d.notes) {
+    if (loc.valid()) out += loc.str() + ": ";
+    out += "note: " + note + "\n";
+  }
+  return out;
+}
+
+std::size_t editDistance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      std::size_t sub = prev[j - 1] + (std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                                               std::tolower(static_cast<unsigned char>(b[j - 1]))
+                                           ? 0
+                                           : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string closestMatch(std::string_view word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t bestDist = std::string::npos;
+  for (const std::string& c : candidates) {
+    std::size_t d = editDistance(word, c);
+    // A prefix of a longer name ("elev" for "elevation") is a plausible slip too.
+    if (word.size() >= 3 && c.size() > word.size() && c.compare(0, word.size(), word) == 0) d = 1;
+    if (d < bestDist) {
+      bestDist = d;
+      best = c;
+    }
+  }
+  // Allow about one edit per three letters, at least one and at most three.
+  std::size_t allowed = std::clamp<std::size_t>(word.size() / 3, 1, 3);
+  return bestDist <= allowed ? best : std::string();
+}
+
+std::string didYouMean(std::string_view word, const std::vector<std::string>& candidates) {
+  std::string m = closestMatch(word, candidates);
+  return m.empty() ? std::string() : " (did you mean '" + m + "'?)";
+}
+
+}  // namespace knot::app

@@ -1,0 +1,180 @@
+#include "core/codes/catalog.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+#include <vector>
+
+namespace knot::core {
+
+const std::vector<CatalogEntry>& builtinCatalog() {
+  // Knot-table codes are DT codes in their usual published form, except 9_30, 9_31 and
+  // 9_32, derived from their Conway notations (211,21,2; 2111112; the basic polyhedron
+  // 6* with tangles 21 and 20 at adjacent vertices) as the smallest DT code of that
+  // alternating diagram. The paper's worked codes are copied from the paper. The catalog
+  // test checks each against the shared table by Jones polynomial, up to mirror image.
+  static const char* kCompositeNote =
+      "over/under codes cannot tell the granny and square knots apart: their classical codes "
+      "coincide (a trefoil's code is its mirror image's, cut elsewhere); the PD code fixes the "
+      "handedness of each trefoil";
+  static const std::vector<CatalogEntry> entries = {
+      {"3_1", {"overhand", "trefoil"}, "4 6 2", "the overhand knot (trefoil)", "", ""},
+      {"4_1", {"figure-eight"}, "4 6 8 2", "the figure-eight knot", "", ""},
+      {"5_1", {}, "6 8 10 2 4", "the cinquefoil, torus knot T(2,5)", "", ""},
+      {"5_2", {}, "4 8 10 2 6", "the three-twist knot", "", ""},
+      {"6_1", {"stevedore"}, "4 8 12 10 2 6", "the stevedore knot", "", ""},
+      {"6_2", {"miller-institute"}, "4 8 10 12 2 6", "the Miller Institute knot", "", ""},
+      {"6_3", {}, "4 8 10 2 12 6", "knot 6_3", "", ""},
+      {"7_1", {}, "8 10 12 14 2 4 6", "the septafoil, torus knot T(2,7)", "", ""},
+      {"7_2", {}, "4 10 14 12 2 8 6", "knot 7_2", "", ""},
+      {"7_3", {}, "6 10 12 14 2 4 8", "knot 7_3", "", ""},
+      {"7_4", {"endless"}, "6 10 12 14 4 2 8", "the endless knot", "", ""},
+      {"7_5", {}, "4 10 12 14 2 8 6", "knot 7_5", "", ""},
+      {"7_6", {}, "4 8 12 2 14 6 10", "knot 7_6", "", ""},
+      {"7_7", {}, "4 8 10 12 2 14 6", "knot 7_7", "", ""},
+      {"8_2", {}, "4 10 12 14 16 2 6 8", "knot 8_2", "", ""},
+      {"8_3", {}, "6 12 10 16 14 4 2 8", "knot 8_3", "", ""},
+      {"8_4", {}, "6 10 12 16 14 4 2 8", "knot 8_4", "", ""},
+      {"8_5", {}, "6 8 12 2 14 16 4 10", "knot 8_5", "", ""},
+      {"8_10", {}, "4 8 12 2 14 16 6 10", "knot 8_10", "", ""},
+      {"8_17", {}, "6 8 12 14 4 16 2 10", "knot 8_17", "", ""},
+      {"8_18", {"double-coin", "carrick-mat"}, "6 8 10 12 14 16 2 4", "the double-coin (Carrick mat) knot", "", ""},
+      {"9_1", {}, "10 12 14 16 18 2 4 6 8", "torus knot T(2,9)", "", ""},
+      {"9_30", {}, "4 14 10 16 12 6 18 2 8", "knot 9_30", "", ""},
+      {"9_31", {}, "4 10 12 14 2 18 16 8 6", "knot 9_31", "", ""},
+      {"9_32", {}, "4 8 12 14 2 16 18 10 6", "knot 9_32", "", ""},
+      {"double-coin-paper", {}, "1+ 2- 3+ 4- 5+ 6- 2+ 7- 4+ 8- 6+ 1- 7+ 3- 8+ 5-",
+       "the paper's double-coin code (§3.2)", "", ""},
+      {"shoelace", {}, "1+ 2- 3- 4+ 5- 6- 7+ 3+ 2+ 1- 4- 5+ 6+ 7-",
+       "the paper's shoelace unknot (Fig. 2a)", "its closure is the unknot: the bow is loops pulled through loops, no true knot", ""},
+      // The PD codes: the classical code with signs + + + + + + (granny, two right-handed
+      // trefoils) and + + + − − − (square: the second trefoil reflected in the plane).
+      {"granny", {}, "1+ 2- 3+ 1- 2+ 3- 4+ 5- 6+ 4- 5+ 6-", "the granny knot, 3_1 # 3_1 (two trefoils alike)",
+       kCompositeNote, "[[4,2,5,1],[2,6,3,5],[6,4,7,3],[10,8,11,7],[8,12,9,11],[12,10,1,9]]"},
+      {"square", {"reef"}, "1+ 2- 3+ 1- 2+ 3- 4+ 5- 6+ 4- 5+ 6-",
+       "the square (reef) knot, 3_1 # mirror 3_1", kCompositeNote,
+       "[[4,2,5,1],[2,6,3,5],[6,4,7,3],[10,7,11,8],[8,11,9,12],[12,9,1,10]]"},
+  };
+  return entries;
+}
+
+namespace {
+std::string lower(std::string_view s) {
+  std::string out(s);
+  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
+  return out;
+}
+// Levenshtein distance, for suggesting a name.
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The catalog name or alias nearest to `name` (at most 2 edits away), or "".
+std::string nearestName(std::string_view name) {
+  const std::string n = lower(name);
+  std::string best;
+  std::size_t bestDistance = 3;
+  for (const CatalogEntry& e : builtinCatalog()) {
+    std::vector<std::string> names = e.aliases;
+    names.insert(names.begin(), e.name);
+    for (const std::string& x : names) {
+      const std::size_t d = editDistance(n, lower(x));
+      if (d < bestDistance) best = x, bestDistance = d;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+const CatalogEntry* findCatalogEntry(std::string_view name) {
+  const std::string n = lower(name);
+  for (const CatalogEntry& e : builtinCatalog()) {
+    if (lower(e.name) == n) return &e;
+    for (const std::string& a : e.aliases)
+      if (lower(a) == n) return &e;
+  }
+  return nullptr;
+}
+
+Result<ResolvedKnot> resolveKnot(std::string_view nameOrCode, std::size_t cut) {
+  ResolvedKnot out;
+  if (const CatalogEntry* e = findCatalogEntry(nameOrCode)) {
+    auto parsed = parseKnotCode(e->code, cut);
+    if (!parsed) return parsed.error();
+    out.name = e->name;
+    out.entry = e;
+    out.code = parsed.value();
+    if (!e->pd.empty()) {
+      auto pd = parsePDCode(e->pd);
+      if (!pd) return Error::internal("catalog entry " + e->name + ": bad PD code: " + pd.error().message);
+      out.diagram = pd.value();
+    }
+    return out;
+  }
+  if (looksLikePDCode(nameOrCode)) {
+    auto pd = parsePDCode(nameOrCode);
+    if (!pd) return pd.error();
+    auto parsed = parsedCodeOfPD(pd.value(), cut);
+    if (!parsed) return parsed.error();
+    out.code = parsed.value();
+    out.diagram = pd.value();
+    return out;
+  }
+  auto parsed = parseKnotCode(nameOrCode, cut);
+  if (!parsed) {
+    // A single word that is not a code is most likely a misspelt name.
+    bool word = nameOrCode.find_first_of(" \t,{}[]()") == std::string_view::npos &&
+                parsed.error().message.rfind("unknown token", 0) == 0;
+    if (word) {
+      const std::string near = nearestName(nameOrCode);
+      return Error::input("unknown knot '" + std::string(nameOrCode) +
+                          "': not a catalog name (see 'knotbench list') nor a code" +
+                          (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
+    }
+    return parsed.error();
+  }
+  out.code = parsed.value();
+  return out;
+}
+
+Result<ResolvedKnot> resolveKnot(std::string_view nameOrCode, std::size_t cut, const KnotTable& table) {
+  const KnotTableRow* row = table.find(nameOrCode);
+  if (!row) return resolveKnot(nameOrCode, cut);
+  auto open = cutClosedCode(*row->code.closed, cut);
+  if (!open) return open.error();
+  ResolvedKnot out;
+  out.name = row->name;
+  out.code = row->code;
+  out.code.open = open.value();
+  out.diagram = row->diagram;
+  return out;
+}
+
+Result<KnotJones> knotJones(const ResolvedKnot& knot) {
+  KnotJones out;
+  if (knot.diagram) {
+    auto v = jonesPolynomial(*knot.diagram);
+    if (!v) return v.error();
+    out.polynomial = v.value();
+    out.exact = true;
+    return out;
+  }
+  auto v = jonesPolynomial(knot.code.open);
+  if (!v) return v.error();
+  out.polynomial = v.value();
+  return out;
+}
+
+}  // namespace knot::core

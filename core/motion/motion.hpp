@@ -1,0 +1,100 @@
+#pragma once
+// Tying motions (paper §4–§6) as plain data: a timeline of string configurations with
+// finger states, fixtures and captions, sampled deterministically at t = n / fps.
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/codes/gauss_code.hpp"
+#include "core/base/result.hpp"
+
+namespace knot::core {
+
+// One finger at one instant.
+struct FingerState {
+  int id = 0;
+  Eigen::Vector3d pos = Eigen::Vector3d::Zero();
+  bool holding = false;  // true while it grips the string (fixed or sliding)
+};
+
+// A fixture: a post (vertical cylinder) or a rod, a capsule from a to b.
+struct Fixture {
+  enum class Kind { Post, Rod };
+  Kind kind = Kind::Post;
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  double radius = 0.05;
+};
+
+// The state of the scene at one instant.
+struct MotionState {
+  std::vector<Eigen::Vector3d> chain;  // the string, start to end
+  std::vector<FingerState> fingers;
+  std::vector<Fixture> fixtures;       // fixtures present at this instant
+};
+
+// A stretch of the motion: state(s) for s in [0, 1], continuous in s.
+struct MotionPhase {
+  std::string caption;  // named keyframe at the start of the phase ("thread link 4")
+  double duration = 1;  // seconds
+  std::function<MotionState(double s)> state;
+};
+
+// Which strategy a motion implements.
+enum class MotionKind { FoldSliding, FoldFixed, Weave, Untangle };
+
+// A continuous motion made of phases, with the figures it uses.
+struct Motion {
+  MotionKind kind = MotionKind::FoldSliding;
+  GaussCode target;            // the code its final frame must show
+  double ropeRadius = 0.05;    // clearance unit of the collision check
+  double fingerRadius = 0.05;  // fingers are spheres of this radius for the check
+  std::vector<MotionPhase> phases;
+  bool stringLengthFixed = true;   // total length constant (always, for string)
+  bool linkLengthsFixed = false;   // every link constant (fixed fingers)
+  bool finalIsUnknot = false;      // untangling ends with no crossings
+  int links = 0;                   // links of the string actually used
+  int fingersUsed = 0;             // fingers actually used
+  int regrasps = 0;                // re-grasps actually shown
+
+  double duration() const;
+  // The state at time t (seconds), clamped to [0, duration()].
+  MotionState at(double t) const;
+  // The caption of the phase active at time t.
+  std::string captionAt(double t) const;
+};
+
+const char* motionKindName(MotionKind k);
+
+// Options of the motion certificate.
+struct MotionCheckOptions {
+  double lengthTolerance = 1e-9;  // relative
+  // Sub-steps are refined until no chain vertex moves more than this fraction of the
+  // rope radius between consecutive checked states.
+  double maxStepFraction = 0.5;
+  // Cull the distance tests by sweep and prune over boxes inflated by the clearance;
+  // false tests every pair of segments and every segment against every finger and
+  // fixture (the brute force the culled check equals: same decision, same report).
+  bool cull = true;
+};
+
+// What the certificate checked, for reports.
+struct MotionCheckReport {
+  std::size_t statesChecked = 0;
+  double minClearance = 0;  // smallest distance between non-adjacent parts, over rope diameter
+  // Distances computed (segment pairs, segment–finger, segment–fixture): the work the
+  // culling saves; the only field that differs between culled and brute force.
+  std::size_t distanceTests = 0;
+};
+
+// Certifies a motion (issue: every motion is certified before a frame is written):
+// continuous collision check at sub-steps fine enough that no point moves more than half
+// the rope radius per sub-step — non-adjacent parts of the string stay at least one rope
+// diameter apart and clear of fingers and fixtures; constant length (and link lengths
+// with fixed fingers); the final state's projection reproduces the target code exactly.
+// Error::internal naming the time, frame and segments on failure.
+Result<MotionCheckReport> certifyMotion(const Motion& m, double fps, const MotionCheckOptions& opt = {});
+
+}  // namespace knot::core

@@ -1,0 +1,421 @@
+// The motion certificate: continuous collision check, length, and the final knot.
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "core/diagram/certificate.hpp"
+#include "core/motion/motion.hpp"
+#include "core/diagram/polyline_geometry.hpp"
+
+namespace knot::core {
+namespace {
+
+using K = CGAL::Exact_predicates_exact_constructions_kernel;
+
+std::string fmt(double x) {
+  std::ostringstream os;
+  os.precision(6);
+  os << x;
+  return os.str();
+}
+
+// Largest displacement of string material between two states, compared at equal arc
+// length (the vertex count may change, as in follow-the-leader feeding).
+double maxDisplacement(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+  const auto ca = cumulativeLengths(a), cb = cumulativeLengths(b);
+  std::vector<double> params(ca.begin(), ca.end());
+  params.insert(params.end(), cb.begin(), cb.end());
+  double m = 0;
+  for (double s : params) m = std::max(m, (pointAtLength(a, ca, s) - pointAtLength(b, cb, s)).norm());
+  return m;
+}
+
+// Largest displacement of a finger between two states (fingers matched by id).
+double fingerMaxDisplacement(const MotionState& a, const MotionState& b) {
+  double m = 0;
+  const auto &fa = a.fingers, &fb = b.fingers;
+  // The usual case, in linear time: the same fingers in the same order, ids increasing.
+  bool aligned = fa.size() == fb.size();
+  for (std::size_t i = 0; aligned && i < fa.size(); ++i)
+    aligned = fa[i].id == fb[i].id && (i == 0 || fa[i - 1].id < fa[i].id);
+  if (aligned) {
+    for (std::size_t i = 0; i < fa.size(); ++i) m = std::max(m, (fa[i].pos - fb[i].pos).norm());
+    return m;
+  }
+  std::multimap<int, Eigen::Vector3d> byId;
+  for (const FingerState& f : fb) byId.emplace(f.id, f.pos);
+  for (const FingerState& f : fa) {
+    auto [lo, hi] = byId.equal_range(f.id);
+    for (auto it = lo; it != hi; ++it) m = std::max(m, (f.pos - it->second).norm());
+  }
+  return m;
+}
+
+using Chain = std::vector<Eigen::Vector3d>;
+
+// Distance between segments i < j of the chain counted by the self-clearance test: only
+// the parts of the two segments at least minGap apart along the string ("non-adjacent
+// parts"); +inf if there are none.
+double nonAdjacentDistance(const Chain& c, const std::vector<double>& cum, std::size_t i, std::size_t j,
+                           double minGap) {
+  const double gap = cum[j] - cum[i + 1];
+  const Eigen::Vector3d &a0 = c[i], &a1 = c[i + 1], &b0 = c[j], &b1 = c[j + 1];
+  if (gap >= minGap) return segmentSegmentDistance(a0, a1, b0, b1);
+  const double need = minGap - gap;
+  const double la = cum[i + 1] - cum[i], lb = cum[j + 1] - cum[j];
+  double d = std::numeric_limits<double>::infinity();
+  if (la > need) d = std::min(d, segmentSegmentDistance(a0, a0 + (a1 - a0) * ((la - need) / la), b0, b1));
+  if (lb > need) d = std::min(d, segmentSegmentDistance(a0, a1, b0 + (b1 - b0) * (need / lb), b1));
+  return d;
+}
+
+// The pairs a state's distance tests need: pairs of segments whose boxes, inflated by
+// `segReach`, meet; for each finger and fixture, the segments whose inflated boxes meet its
+// box inflated to its reach. A superset of every pair closer than the reaches (the boxes
+// carry a margin for round-off), so the tests decide as if every pair were tested.
+struct Candidates {
+  std::vector<std::pair<std::size_t, std::size_t>> segmentPairs;  // i < j, sorted
+  // Segments near query q (fingers, then fixtures), sorted: near[start[q] .. start[q + 1]).
+  std::vector<std::size_t> near, start;
+};
+
+// An axis-aligned box with what it bounds: a segment (info >= 0) or a query (info < 0).
+struct Box {
+  Eigen::Vector3d lo, hi;
+  long info;
+};
+
+Box inflatedBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double reach, long info) {
+  const Eigen::Vector3d r = Eigen::Vector3d::Constant(reach);
+  return {a.cwiseMin(b) - r, a.cwiseMax(b) + r, info};
+}
+
+// Sweep and prune along x: calls report(a, b) once for every pair of boxes that meet
+// (closed boxes), except pairs of two queries.
+template <class Report>
+void sweepAndPrune(std::vector<Box>& boxes, Report&& report) {
+  std::sort(boxes.begin(), boxes.end(), [](const Box& a, const Box& b) {
+    return a.lo.x() < b.lo.x() || (a.lo.x() == b.lo.x() && a.info < b.info);
+  });
+  std::vector<const Box*> active;
+  for (const Box& b : boxes) {
+    std::size_t keep = 0;
+    for (const Box* a : active) {
+      if (a->hi.x() < b.lo.x()) continue;  // ends before b starts: leaves the sweep
+      active[keep++] = a;
+      if (a->info < 0 && b.info < 0) continue;
+      if (a->lo.y() <= b.hi.y() && b.lo.y() <= a->hi.y() && a->lo.z() <= b.hi.z() && b.lo.z() <= a->hi.z())
+        report(*a, b);
+    }
+    active.resize(keep);
+    active.push_back(&b);
+  }
+}
+
+Candidates candidates(const MotionState& st, double segReach, const std::vector<double>& fingerReach,
+                      const std::vector<double>& fixtureReach) {
+  const Chain& c = st.chain;
+  const std::size_t n = c.size() - 1;
+  double scale = 0;
+  for (const auto& p : c) scale = std::max(scale, p.cwiseAbs().maxCoeff());
+  const double slack = 1e-10 * scale;
+  auto margin = [&](double reach) { return reach * (1 + 1e-6) + slack; };
+  const std::size_t F = st.fingers.size();
+  std::vector<Box> boxes;
+  boxes.reserve(n + F + st.fixtures.size());
+  const double hs = margin(segReach);
+  for (std::size_t i = 0; i < n; ++i) boxes.push_back(inflatedBox(c[i], c[i + 1], hs, static_cast<long>(i)));
+  // Queries: fingers (info −1 − f) and fixtures (info −1 − F − x); segment boxes are
+  // already inflated by hs, so a query needs only the rest of its reach.
+  for (std::size_t f = 0; f < F; ++f)
+    boxes.push_back(inflatedBox(st.fingers[f].pos, st.fingers[f].pos,
+                                std::max(0.0, margin(fingerReach[f]) - hs) + slack,
+                                -1 - static_cast<long>(f)));
+  for (std::size_t x = 0; x < st.fixtures.size(); ++x)
+    boxes.push_back(inflatedBox(st.fixtures[x].a, st.fixtures[x].b,
+                                std::max(0.0, margin(fixtureReach[x]) - hs) + slack,
+                                -1 - static_cast<long>(F + x)));
+  Candidates out;
+  std::vector<std::pair<std::size_t, std::size_t>> hits;  // (query, segment)
+  sweepAndPrune(boxes, [&](const Box& a, const Box& b) {
+    if (a.info >= 0 && b.info >= 0) {
+      out.segmentPairs.emplace_back(std::min(a.info, b.info), std::max(a.info, b.info));
+      return;
+    }
+    const long s = a.info >= 0 ? a.info : b.info;
+    hits.emplace_back(-1 - (a.info >= 0 ? b.info : a.info), s);
+  });
+  std::sort(out.segmentPairs.begin(), out.segmentPairs.end());
+  std::sort(hits.begin(), hits.end());
+  const std::size_t queries = F + st.fixtures.size();
+  out.start.assign(queries + 1, 0);
+  for (const auto& h : hits) {
+    ++out.start[h.first + 1];
+    out.near.push_back(h.second);
+  }
+  for (std::size_t q = 0; q < queries; ++q) out.start[q + 1] += out.start[q];
+  return out;
+}
+
+struct Checker {
+  Checker(const Motion& m, const MotionCheckOptions& o) : motion(m), opt(o) {}
+  const Motion& motion;
+  const MotionCheckOptions& opt;
+  double length0 = -1;
+  std::vector<double> links0;
+  MotionCheckReport report;
+  // Smallest non-adjacent distance so far (absolute); +inf until one is seen.
+  double minSoFar = std::numeric_limits<double>::infinity();
+  std::vector<std::size_t> all;  // 0, 1, 2, …: every segment
+
+  std::optional<Error> fail(double t, long frame, const std::string& what) const {
+    std::ostringstream os;
+    os << "motion certificate (" << motionKindName(motion.kind) << "): at t = " << fmt(t) << " s";
+    if (frame >= 0) os << " (frame " << frame << ")";
+    os << ": " << what;
+    const std::string caption = motion.captionAt(t);
+    if (!caption.empty()) os << " (during \"" << caption << "\")";
+    return Error::internal(os.str());
+  }
+
+  // Checks one state; `frame` is -1 for sub-steps between frames. Culled and brute force
+  // run the same tests in the same order on the pairs that can fail or lower the minimum.
+  std::optional<Error> check(const MotionState& st, double t, long frame) {
+    ++report.statesChecked;
+    const auto& c = st.chain;
+    if (c.size() < 2) return fail(t, frame, "the string has fewer than two vertices");
+    const double r = motion.ropeRadius, diameter = 2 * r;
+    // Length.
+    const double len = polylineLength(c);
+    if (length0 < 0) length0 = len;
+    if (std::abs(len - length0) > opt.lengthTolerance * length0)
+      return fail(t, frame, "string length changed from " + fmt(length0) + " to " + fmt(len));
+    if (motion.linkLengthsFixed) {
+      std::vector<double> links;
+      for (std::size_t i = 1; i < c.size(); ++i) links.push_back((c[i] - c[i - 1]).norm());
+      if (links0.empty()) links0 = links;
+      if (links.size() != links0.size())
+        return fail(t, frame, "the number of links changed with fixed fingers");
+      for (std::size_t i = 0; i < links.size(); ++i)
+        if (std::abs(links[i] - links0[i]) > opt.lengthTolerance * length0)
+          return fail(t, frame,
+                      "link " + std::to_string(i) + " changed length from " + fmt(links0[i]) + " to " +
+                          fmt(links[i]));
+    }
+    const auto cum = cumulativeLengths(c);
+    const std::size_t n = c.size() - 1;
+    const double rf = motion.fingerRadius;
+    // Reaches: a pair farther apart than its reach can neither fail nor lower the minimum.
+    // Until a first minimum is known every pair counts (brute force for that state).
+    const bool cull = opt.cull && std::isfinite(minSoFar);
+    std::vector<double> fingerReach, fixtureReach;
+    for (const FingerState& f : st.fingers) fingerReach.push_back((r + rf) * (f.holding ? 1.02 : 1.0));
+    for (const Fixture& fx : st.fixtures) fixtureReach.push_back(r + fx.radius);
+    Candidates cand;
+    if (cull) cand = candidates(st, 0.5 * std::max(diameter, minSoFar), fingerReach, fixtureReach);
+
+    // Self-clearance: points of the string at least four rope diameters apart along it
+    // stay a rope diameter apart ("non-adjacent parts"; a polygonal corner sharper than
+    // about 29° would break this at any rope radius).
+    const double minGap = 4 * diameter;
+    double minClear = std::numeric_limits<double>::infinity();
+    auto testPair = [&](std::size_t i, std::size_t j) -> std::optional<Error> {
+      ++report.distanceTests;
+      const double d = nonAdjacentDistance(c, cum, i, j, minGap);
+      if (!std::isfinite(d)) return std::nullopt;
+      minClear = std::min(minClear, d);
+      if (d < diameter * (1 - 1e-9))
+        return fail(t, frame,
+                    "segments " + std::to_string(i) + " and " + std::to_string(j) +
+                        " of the string come within " + fmt(d) + " (rope diameter " + fmt(diameter) + ")");
+      return std::nullopt;
+    };
+    if (cull) {
+      for (auto [i, j] : cand.segmentPairs)
+        if (auto e = testPair(i, j)) return e;
+    } else {
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j)
+          if (auto e = testPair(i, j)) return e;
+    }
+    if (std::isfinite(minClear)) {
+      minSoFar = std::min(minSoFar, minClear);
+      report.minClearance = minSoFar / diameter;
+    }
+    // Fingers: a holding finger grips the string; nothing else comes near a finger.
+    if (all.size() < n) {
+      all.resize(n);
+      for (std::size_t i = 0; i < n; ++i) all[i] = i;
+    }
+    // The segments a query (finger q, or fixture q − #fingers) is tested against.
+    struct Span {
+      const std::size_t *b, *e;
+      const std::size_t* begin() const { return b; }
+      const std::size_t* end() const { return e; }
+    };
+    const Span every{all.data(), all.data() + n};
+    auto nearQuery = [&](std::size_t q) {
+      return cull ? Span{cand.near.data() + cand.start[q], cand.near.data() + cand.start[q + 1]} : every;
+    };
+    for (std::size_t fi = 0; fi < st.fingers.size(); ++fi) {
+      const FingerState& f = st.fingers[fi];
+      const Span near = nearQuery(fi);
+      // The nearest segment (first of equals): among the candidates whenever it is within
+      // the holding reach, the only case in which it is used.
+      auto nearestOf = [&](const Span& segs, double& gripAt) {
+        double nearest = std::numeric_limits<double>::infinity();
+        for (std::size_t i : segs) {
+          ++report.distanceTests;
+          const double d = pointSegmentDistance(f.pos, c[i], c[i + 1]);
+          if (d < nearest) {
+            nearest = d;
+            const Eigen::Vector3d ab = c[i + 1] - c[i];
+            const double u =
+                ab.squaredNorm() > 0 ? std::clamp((f.pos - c[i]).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+            gripAt = cum[i] + u * ab.norm();
+          }
+        }
+        return nearest;
+      };
+      double gripAt = 0;
+      double nearest = f.holding ? nearestOf(near, gripAt) : 0.0;
+      if (f.holding && nearest > (r + rf) * 1.02) {
+        if (cull) nearest = nearestOf(every, gripAt);  // the message names the true distance
+        return fail(
+            t, frame,
+            "finger " + std::to_string(f.id) + " holds nothing: the string is " + fmt(nearest) + " away");
+      }
+      const double window = minGap + rf;
+      for (std::size_t i : near) {
+        ++report.distanceTests;
+        // A holding finger is exempt from the string within `window` of its grip, along it.
+        Eigen::Vector3d p0 = c[i], p1 = c[i + 1];
+        if (f.holding) {
+          const double s0 = cum[i], s1 = cum[i + 1], len = s1 - s0;
+          const double lo = gripAt - window, hi = gripAt + window;
+          if (s0 >= lo && s1 <= hi) continue;
+          if (len > 0 && s0 < lo && s1 > hi) {
+            // The window cuts the segment in two: check both ends' parts.
+            const Eigen::Vector3d q0 = c[i] + (c[i + 1] - c[i]) * ((lo - s0) / len);
+            const Eigen::Vector3d q1 = c[i] + (c[i + 1] - c[i]) * ((hi - s0) / len);
+            const double d =
+                std::min(pointSegmentDistance(f.pos, p0, q0), pointSegmentDistance(f.pos, q1, p1));
+            if (d < (r + rf) * (1 - 1e-9))
+              return fail(t, frame,
+                          "segment " + std::to_string(i) + " passes through finger " + std::to_string(f.id) +
+                              " (distance " + fmt(d) + ")");
+            continue;
+          }
+          if (len > 0 && s1 > lo && s0 < lo) p1 = c[i] + (c[i + 1] - c[i]) * ((lo - s0) / len);
+          if (len > 0 && s0 < hi && s1 > hi) p0 = c[i] + (c[i + 1] - c[i]) * ((hi - s0) / len);
+        }
+        const double d = pointSegmentDistance(f.pos, p0, p1);
+        if (d < (r + rf) * (1 - 1e-9))
+          return fail(t, frame,
+                      "segment " + std::to_string(i) + " passes through finger " + std::to_string(f.id) +
+                          " (distance " + fmt(d) + ")");
+      }
+    }
+    // Fixtures: the string may rest against a post or rod but never pass through it.
+    for (std::size_t fi = 0; fi < st.fixtures.size(); ++fi) {
+      const Fixture& fx = st.fixtures[fi];
+      for (std::size_t i : nearQuery(st.fingers.size() + fi)) {
+        ++report.distanceTests;
+        const double d = segmentSegmentDistance(fx.a, fx.b, c[i], c[i + 1]);
+        if (d < (r + fx.radius) * (1 - 1e-6))
+          return fail(t, frame,
+                      "segment " + std::to_string(i) + " passes through " +
+                          (fx.kind == Fixture::Kind::Post ? "post " : "rod ") + std::to_string(fi) +
+                          " (distance " + fmt(d) + ")");
+      }
+    }
+    return std::nullopt;
+  }
+};
+
+// Exact: true if the projection of the chain to z = 0 has no self-intersection.
+bool projectionIsSimple(const std::vector<Eigen::Vector3d>& c, std::string& why) {
+  std::vector<K::Segment_2> s;
+  for (std::size_t i = 1; i < c.size(); ++i)
+    s.emplace_back(K::Point_2(c[i - 1].x(), c[i - 1].y()), K::Point_2(c[i].x(), c[i].y()));
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    for (std::size_t j = i + 1; j < s.size(); ++j) {
+      if (!CGAL::do_intersect(s[i], s[j])) continue;
+      if (j == i + 1) {
+        // Adjacent segments may only share their common vertex.
+        auto x = CGAL::intersection(s[i], s[j]);
+        if (x && boost::get<K::Point_2>(&*x)) continue;
+      }
+      why = "segments " + std::to_string(i) + " and " + std::to_string(j) + " still cross in projection";
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+Result<MotionCheckReport> certifyMotion(const Motion& m, double fps, const MotionCheckOptions& opt) {
+  if (m.phases.empty()) return Error::internal("motion certificate: the motion has no phases");
+  if (!(fps > 0)) return Error::input("motion certificate: fps must be positive");
+  Checker ck(m, opt);
+  const double T = m.duration();
+  const long frames = static_cast<long>(std::floor(T * fps + 1e-9)) + 1;
+  const double maxStep = opt.maxStepFraction * m.ropeRadius;
+
+  MotionState prev = m.at(0);
+  if (auto e = ck.check(prev, 0, 0)) return *e;
+  for (long f = 1; f <= frames; ++f) {
+    const double t1 = std::min(T, f / fps);
+    const double t0 = (f - 1) / fps;
+    if (t0 >= T) break;
+    // Refine [t0, t1] until consecutive states move at most maxStep.
+    std::vector<std::pair<double, MotionState>> stack{{t1, m.at(t1)}};
+    double tcur = t0;
+    int guard = 0;
+    while (!stack.empty()) {
+      auto [tn, sn] = stack.back();
+      const double d = std::max(maxDisplacement(prev.chain, sn.chain), fingerMaxDisplacement(prev, sn));
+      if (d > maxStep) {
+        if (tn - tcur <= 1e-9 || ++guard > 4000000) {
+          std::ostringstream os;
+          os << "motion certificate (" << motionKindName(m.kind) << "): at t = " << fmt(tcur)
+             << " s: the string jumps by " << fmt(d) << " in " << fmt(tn - tcur) << " s (not continuous)";
+          return Error::internal(os.str());
+        }
+        const double tm = 0.5 * (tcur + tn);
+        stack.push_back({tm, m.at(tm)});
+        continue;
+      }
+      stack.pop_back();
+      const bool isFrame = stack.empty() && tn == t1 && t1 == f / fps;
+      if (auto e = ck.check(sn, tn, isFrame ? f : -1)) return *e;
+      prev = std::move(sn);
+      tcur = tn;
+    }
+  }
+  // The right knot, decided exactly.
+  const MotionState last = m.at(T);
+  if (m.finalIsUnknot) {
+    std::string why;
+    if (!projectionIsSimple(last.chain, why))
+      return Error::internal("motion certificate: the final frame is not untangled: " + why);
+    return ck.report;
+  }
+  std::vector<Eigen::Vector2d> xy;
+  for (const auto& p : last.chain) xy.emplace_back(p.x(), p.y());
+  auto d = certifyDiagram(m.target, xy, "motion-final");
+  if (!d)
+    return Error::internal("motion certificate: the final frame does not show " + m.target.toString() + ": " +
+                           d.error().message);
+  auto l = certifyLift(d.value(), last.chain, "motion-final");
+  if (!l)
+    return Error::internal("motion certificate: the final frame's heights are wrong: " + l.error().message);
+  return ck.report;
+}
+
+}  // namespace knot::core

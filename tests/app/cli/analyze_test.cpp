@@ -1,0 +1,194 @@
+// knotbench analyze: the report's JSON, and the command run as a user would.
+#include "app/exec/analyze_report.hpp"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "core/diagram/certificate.hpp"
+#include "core/codes/gauss_parser.hpp"
+#include "core/diagram/lift.hpp"
+#include "support/random_knots.hpp"
+#include "test_support.hpp"
+
+namespace knot::app {
+namespace {
+
+using knot::test::runKnotbench;
+
+bool has(const std::string& s, const std::string& what) { return s.find(what) != std::string::npos; }
+
+// A report for a kink drawn by hand: 4 segments, one crossing at vertex 3.
+AnalyzeReport kinkReport() {
+  std::vector<Eigen::Vector2d> p = {{0, 0}, {4, 0}, {4, 2}, {2, 0}, {1, -2}};
+  const core::GaussCode code = core::parseGaussCode("1+ 1-").value();
+  AnalyzeReport r;
+  r.code = code;
+  r.diagram = core::certifyDiagram(code, p, "hand").value();
+  r.lift = core::liftPolygonal(r.diagram).value();
+  r.bounds = core::graspBounds(1);
+  r.used = core::graspUse(r.diagram);
+  return r;
+}
+
+TEST(AnalyzeJson, HasEveryDocumentedKey) {
+  const std::string s = analyzeJson(kinkReport()).dump(-1);
+  for (const char* key :
+       {"\"input\":{\"code\":\"1+ 1-\",\"crossings\":1}", "\"layout\":{\"method\":\"hand\",\"segments\":4,",
+        "\"vertices\":[[0, 0], [4, 0], [4, 2], [2, 0], [1, -2]]", "\"passes\":[{\"segment\":0,\"t\":0.5}, {\"segment\":3,\"t\":0}]",
+        "\"certified\":true,\"min_crossing_angle_deg\":", "\"min_clearance\":", "\"max_strand_turn_deg\":",
+        "\"lift\":{\"method\":\"polygonal\",\"vertices\":[[0, 0, 0], [4, 0, 0], [4, 2, 0], [2, 0, -1], [1, -2, 0]],\"certified\":true}",
+        "\"bounds\":{\"segments_lower\":3,\"segments_upper\":1,\"fingers_lower\":4,\"fingers_upper\":2,"
+        "\"fold_links\":3,\"fold_fingers\":4,\"sliding_fingers\":2}",
+        "\"used\":{\"segments\":4,\"fingers\":5,\"segments_within_bounds\":false,\"fingers_within_bounds\":false}"}) {
+    EXPECT_TRUE(has(s, key)) << key << "\n" << s;
+  }
+}
+
+TEST(AnalyzeCli, NonRealizableCodeIsAnInputError) {
+  auto r = runKnotbench("analyze '1+ 2- 1- 2+'");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_TRUE(has(r.err, "knotbench: error: no planar diagram: ")) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST(AnalyzeCli, UsageErrors) {
+  auto bad = runKnotbench("analyze overhand --layout tutte");
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_TRUE(has(bad.err, "unknown layout 'tutte' (balanced or paper)")) << bad.err;
+  EXPECT_EQ(runKnotbench("analyze").exitCode, 2);
+  EXPECT_EQ(runKnotbench("analyze overhand --cut x").exitCode, 2);
+  EXPECT_EQ(runKnotbench("analyze overhand --frobnicate").exitCode, 2);
+  EXPECT_EQ(runKnotbench("analyze 'not a knot'").exitCode, 2);
+}
+
+TEST(AnalyzeCli, BalancedIsTheDefaultLayout) {
+  auto r = runKnotbench("analyze overhand --json");
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "\"method\": \"balanced\"")) << r.out;
+  EXPECT_TRUE(has(r.out, "\"certified\": true")) << r.out;
+}
+
+TEST(AnalyzeCli, PaperLayoutOfTheDoubleCoinUsesFifteenSegments) {
+  // Fig. 6: the paper layout of the double-coin code uses 15 segments, 2k − 1 for k = 8.
+  auto t = runKnotbench("analyze double-coin-paper --layout paper");
+  ASSERT_EQ(t.exitCode, 0) << t.err;
+  EXPECT_TRUE(has(t.out, "code:         1+ 2- 3+ 4- 5+ 6- 2+ 7- 4+ 8- 6+ 1- 7+ 3- 8+ 5-\n")) << t.out;
+  EXPECT_TRUE(has(t.out, "layout:       paper, 15 segments, certified\n")) << t.out;
+  EXPECT_TRUE(has(t.out, "lift:         polygonal (Theorem 11), 16 vertices, certified\n")) << t.out;
+  EXPECT_TRUE(has(t.out, "segments:     15 used; bounds 6 .. 15 (Theorem 10), within\n")) << t.out;
+  EXPECT_TRUE(has(t.out, "fingers:      16 to immobilise; bounds 7 .. 16 (Corollary 1), within\n")) << t.out;
+  EXPECT_TRUE(has(t.out, "folding:      45 links and 46 fixed fingers (Theorem 12), 16 sliding fingers (Theorem 15)\n"))
+      << t.out;
+}
+
+TEST(AnalyzeCli, PaperLayoutJson) {
+  auto r = runKnotbench("analyze figure-eight --layout paper --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const char* key : {"\"name\": \"4_1\"", "\"code\": \"1+ 2- 3+ 1- 4+ 3- 2+ 4-\"", "\"crossings\": 4",
+                          "\"cut\": 0", "\"method\": \"paper\"", "\"segments\": 7,", "\"certified\": true",
+                          "\"min_crossing_angle_deg\": ", "\"min_clearance\": ", "\"method\": \"polygonal\"",
+                          "\"segments_lower\": 5,", "\"segments_upper\": 7,", "\"fingers_lower\": 6,",
+                          "\"fingers_upper\": 8,", "\"fold_links\": 21,", "\"fold_fingers\": 22,",
+                          "\"sliding_fingers\": 8", "\"fingers\": 8,", "\"segments_within_bounds\": true",
+                          "\"fingers_within_bounds\": true", "\"weaving\": {"}) {
+    EXPECT_TRUE(has(r.out, key)) << key << "\n" << r.out;
+  }
+  EXPECT_FALSE(has(r.out, "\"certified\": false")) << r.out;
+  // Keys in the documented order.
+  EXPECT_LT(r.out.find("\"input\""), r.out.find("\"layout\""));
+  EXPECT_LT(r.out.find("\"layout\""), r.out.find("\"lift\""));
+  EXPECT_LT(r.out.find("\"lift\""), r.out.find("\"bounds\""));
+  EXPECT_LT(r.out.find("\"bounds\""), r.out.find("\"used\""));
+  EXPECT_LT(r.out.find("\"used\""), r.out.find("\"weaving\""));
+}
+
+TEST(AnalyzeCli, HelpNamesTheOptions) {
+  auto r = runKnotbench("analyze --help");
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "--layout M")) << r.out;
+}
+
+// Every row of the shared table, cut at its first pass and two other cut points: the
+// paper layout either succeeds, with a certified layout and Theorem 11 lift, or says that
+// the construction fails for the code (a runtime error); a certificate or lift failure
+// (an internal error) is a bug. The smooth lift (for rendering) is refused by its
+// certificate on a few paper-layout diagrams whose margins are of rounding size
+// (docs/certificate.md); their number must not grow.
+TEST(AnalyzeTable, PaperLayoutOnEveryRow) {
+  const auto rows = knot::test::sharedKnotTable();
+  if (rows.empty()) GTEST_SKIP() << "shared knot table not found (../shared/data/knots_upto10.tsv)";
+  int total = 0, laidOut = 0, smoothRefused = 0;
+  for (const auto& row : rows) {
+    const std::string closed = row.at("gauss_over_plus");
+    const std::size_t passes = 2 * static_cast<std::size_t>(std::stoi(row.at("crossings")));
+    for (std::size_t cut : {std::size_t(0), passes / 3, 2 * passes / 3}) {
+      auto parsed = core::parseKnotCode(closed, cut);
+      ASSERT_TRUE(parsed.ok()) << row.at("name");
+      ++total;
+      auto r = analyzeCode(parsed->open, "paper");
+      if (!r.ok()) {
+        EXPECT_EQ(r.error().kind, core::ErrorKind::Runtime) << row.at("name") << " cut " << cut << ": " << r.error().message;
+        EXPECT_EQ(r.error().message.rfind("paper layout:", 0), 0u) << r.error().message;
+        continue;
+      }
+      ++laidOut;
+      EXPECT_TRUE(r->diagram.certified && r->lift.certified);
+      auto smooth = core::liftSmooth(r->diagram, 8);
+      if (!smooth) {
+        // Refused, never wrong: the certificate names what it saw.
+        EXPECT_EQ(smooth.error().kind, core::ErrorKind::Internal);
+        EXPECT_EQ(smooth.error().message.rfind("certificate:", 0), 0u) << smooth.error().message;
+        ++smoothRefused;
+      }
+      EXPECT_GE(r->used.segments, r->bounds.segmentsLower) << row.at("name");
+    }
+  }
+  EXPECT_EQ(total, 747);
+  // 14 when this was written (8_16, 9_4 twice, 9_7, 9_29, 10_2, 10_13, 10_41, 10_72,
+  // 10_75, 10_81, 10_96, 10_123, 10_128).
+  EXPECT_LE(smoothRefused, 14);
+  std::cout << "[ info ] smooth lift refused on " << smoothRefused << " paper-layout diagrams\n";
+  // 581 when this test was written (cuts 0, N/3, 2N/3); a drop is a regression.
+  EXPECT_GE(laidOut, 581) << laidOut << " of " << total;
+  std::cout << "[ info ] paper layout: " << laidOut << " of " << total << " cut codes\n";
+}
+
+// The balanced layout draws every row at every tested cut; each layout and lift certified.
+TEST(AnalyzeTable, BalancedLayoutOnEveryRow) {
+  const auto rows = knot::test::sharedKnotTable();
+  if (rows.empty()) GTEST_SKIP() << "shared knot table not found (../shared/data/knots_upto10.tsv)";
+  int total = 0;
+  for (const auto& row : rows) {
+    const std::size_t passes = 2 * static_cast<std::size_t>(std::stoi(row.at("crossings")));
+    for (std::size_t cut : {std::size_t(0), passes / 3, 2 * passes / 3}) {
+      auto parsed = core::parseKnotCode(row.at("gauss_over_plus"), cut);
+      ASSERT_TRUE(parsed.ok()) << row.at("name");
+      auto r = analyzeCode(parsed->open, "balanced");
+      ASSERT_TRUE(r.ok()) << row.at("name") << " cut " << cut << ": " << r.error().message;
+      ++total;
+      EXPECT_TRUE(r->diagram.certified && r->lift.certified);
+      EXPECT_EQ(r->lift.vertices.size(), r->diagram.vertices.size());
+      auto smooth = core::liftSmooth(r->diagram, 8);
+      EXPECT_TRUE(smooth.ok()) << row.at("name") << " cut " << cut << ": " << smooth.error().message;
+      EXPECT_GE(r->used.segments, r->bounds.segmentsLower) << row.at("name");
+      EXPECT_GT(r->diagram.quality.minCrossingAngleDeg, 0.0);
+      EXPECT_GT(r->diagram.quality.minClearance, 0.0);
+    }
+  }
+  EXPECT_EQ(total, 747);
+}
+
+// Random realizable codes from projected 3D polygons, through the whole analysis.
+TEST(AnalyzeRandom, BalancedLayoutOfRandomCodes) {
+  for (int k : {5, 30, 120, 220}) {
+    const auto knot = knot::test::randomKnot(k, 21);
+    auto r = analyzeCode(knot.code, "balanced");
+    ASSERT_TRUE(r.ok()) << "k=" << k << ": " << r.error().message;
+    EXPECT_EQ(r->code.crossingCount(), k);
+    EXPECT_TRUE(r->lift.certified);
+  }
+}
+
+}  // namespace
+}  // namespace knot::app

@@ -1,0 +1,231 @@
+// The layered golden tolerance and its presets, on synthetic images and through the CLI.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "app/exec/golden.hpp"
+#include "test_support.hpp"
+
+namespace knot::app {
+namespace {
+
+// A 64x48 test card: a gradient with a dark disc, so that edges exist.
+render::Image card() {
+  render::Image img(64, 48);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      std::uint8_t* p = img.at(x, y);
+      const bool disc = (x - 32) * (x - 32) + (y - 24) * (y - 24) < 15 * 15;
+      p[0] = disc ? 40 : static_cast<std::uint8_t>(4 * x);
+      p[1] = disc ? 30 : static_cast<std::uint8_t>(5 * y);
+      p[2] = disc ? 90 : 200;
+      p[3] = 255;
+    }
+  return img;
+}
+
+render::GoldenComparison compare(const render::Image& a, const render::Image& b, const std::string& preset) {
+  return render::compareImages(a, b, renderTolerance(*tolerancePreset(preset)));
+}
+
+TEST(GoldenTolerance, IdenticalImagesMatchExactly) {
+  auto c = compare(card(), card(), "exact");
+  EXPECT_TRUE(c.exact);
+  EXPECT_TRUE(c.withinTolerance);
+}
+
+TEST(GoldenTolerance, OnePixelChangeFailsUnderStrict) {
+  render::Image b = card();
+  b.at(10, 10)[0] ^= 0x40;
+  auto strict = compare(card(), b, "strict");
+  EXPECT_FALSE(strict.withinTolerance);
+  EXPECT_EQ(strict.differingPixels, 1u);
+  // Even a 2-level change of one pixel fails under strict, which allows rounding only.
+  render::Image c = card();
+  c.at(3, 4)[1] += 2;
+  EXPECT_FALSE(compare(card(), c, "strict").withinTolerance);
+  EXPECT_FALSE(compare(card(), c, "exact").withinTolerance);
+}
+
+TEST(GoldenTolerance, TwoLevelChangeEverywherePassesUnderDefault) {
+  render::Image b = card();
+  for (std::size_t i = 0; i < b.rgba.size(); i += 4)
+    for (int k = 0; k < 3; ++k) b.rgba[i + k] = static_cast<std::uint8_t>(b.rgba[i + k] >= 2 ? b.rgba[i + k] - 2 : b.rgba[i + k] + 2);
+  auto c = compare(card(), b, "default");
+  EXPECT_FALSE(c.exact);
+  EXPECT_TRUE(c.withinTolerance);
+  EXPECT_EQ(c.differingPixels, 0u);
+  EXPECT_EQ(c.maxChannelDelta, 2);
+  // Four levels is beyond the channel delta, on every pixel: a mismatch.
+  render::Image d = card();
+  for (std::size_t i = 0; i < d.rgba.size(); i += 4) d.rgba[i + 2] = static_cast<std::uint8_t>(d.rgba[i + 2] - 4);
+  EXPECT_FALSE(compare(card(), d, "default").withinTolerance);
+}
+
+TEST(GoldenTolerance, CountAndRatioBothApply) {
+  // 10 strongly changed pixels of 3072: 0.33 %, over the default ratio of 0.1 %.
+  render::Image b = card();
+  for (int i = 0; i < 10; ++i) b.at(i, 0)[0] ^= 0xff;
+  auto c = compare(card(), b, "default");
+  EXPECT_EQ(c.differingPixels, 10u);
+  EXPECT_FALSE(c.withinTolerance);
+  Tolerance loose = *tolerancePreset("default");
+  loose.maxRatio = 0.01;
+  EXPECT_TRUE(render::compareImages(card(), b, renderTolerance(loose)).withinTolerance);
+  loose.maxPixels = 9;
+  EXPECT_FALSE(render::compareImages(card(), b, renderTolerance(loose)).withinTolerance);
+}
+
+TEST(GoldenTolerance, DifferentSizesNeverMatch) {
+  render::Image small(32, 24, 0xffffffff);
+  auto c = compare(card(), small, "default");
+  EXPECT_FALSE(c.sizeMatches);
+  EXPECT_FALSE(c.withinTolerance);
+}
+
+TEST(GoldenTolerance, Presets) {
+  EXPECT_EQ(tolerancePreset("exact")->channelDelta, 0);
+  EXPECT_EQ(tolerancePreset("strict")->channelDelta, 1);
+  EXPECT_EQ(tolerancePreset("strict")->maxPixels, 0u);
+  Tolerance d = *tolerancePreset("default");
+  EXPECT_EQ(d.channelDelta, 3);
+  EXPECT_EQ(d.maxPixels, 400u);
+  EXPECT_DOUBLE_EQ(d.maxRatio, 0.001);
+  EXPECT_FALSE(tolerancePreset("lenient").has_value());
+}
+
+TEST(GoldenTolerance, DescriptionNamesMetricAndThresholds) {
+  render::Image b = card();
+  for (int i = 0; i < 5; ++i) b.at(i, 1)[2] = 0;
+  Tolerance t = *tolerancePreset("default");
+  auto c = render::compareImages(card(), b, renderTolerance(t));
+  EXPECT_EQ(describeComparison(c, t),
+            "5 pixels differ (0.163 %), max channel delta 200; allowed: channel delta > 3 on at most 400 pixels "
+            "and 0.1 % (tolerance default)");
+  EXPECT_EQ(describeComparison(compare(card(), card(), "exact"), t), "identical pixels");
+}
+
+class GoldenFiles : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = knot::test::tempDir("golden"); }
+  GoldenRequest request(const std::string& name, UpdateGoldens u = UpdateGoldens::None) {
+    GoldenRequest r;
+    r.goldenPath = dir_ + "/golden/" + name + ".png";
+    r.outStem = dir_ + "/out/" + name;
+    r.tolerance = *tolerancePreset("default");
+    r.update = u;
+    r.sidecar.glRenderer = "test renderer";
+    r.sidecar.glVersion = "1.0";
+    r.sidecar.width = 64;
+    r.sidecar.height = 48;
+    r.sidecar.msaa = 4;
+    return r;
+  }
+  bool exists(const std::string& rel) const { return std::filesystem::exists(dir_ + "/" + rel); }
+  std::string dir_;
+};
+
+TEST_F(GoldenFiles, AMissingGoldenFailsAndWritesACandidate) {
+  auto r = checkGolden(card(), request("a"));
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->status, GoldenResult::Status::Missing);
+  EXPECT_FALSE(r->passed());
+  EXPECT_TRUE(exists("out/a.candidate.png"));
+  EXPECT_TRUE(exists("out/a.candidate.json"));
+  EXPECT_FALSE(exists("golden/a.png"));
+}
+
+TEST_F(GoldenFiles, UpdateMissingWritesTheGoldenAndItsSidecar) {
+  auto r = checkGolden(card(), request("b", UpdateGoldens::Missing));
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->status, GoldenResult::Status::Written);
+  ASSERT_TRUE(exists("golden/b.png"));
+  auto side = readSidecar(dir_ + "/golden/b.json");
+  ASSERT_TRUE(side.has_value());
+  EXPECT_EQ(side->glRenderer, "test renderer");
+  EXPECT_EQ(side->glVersion, "1.0");
+  EXPECT_EQ(side->width, 64);
+  EXPECT_EQ(side->height, 48);
+  EXPECT_EQ(side->msaa, 4);
+  // Now it exists: the same image matches exactly, and nothing else is written.
+  auto again = checkGolden(card(), request("b"));
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->status, GoldenResult::Status::Exact);
+  EXPECT_FALSE(exists("out"));
+}
+
+TEST_F(GoldenFiles, AMismatchWritesActualExpectedAndDiff) {
+  ASSERT_TRUE(checkGolden(card(), request("c", UpdateGoldens::Missing)).ok());
+  render::Image changed = card();
+  for (int y = 0; y < 48; ++y) changed.at(5, y)[0] ^= 0xff;
+  GoldenRequest rq = request("c");
+  rq.sidecar.glRenderer = "another renderer";
+  auto r = checkGolden(changed, rq);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->status, GoldenResult::Status::Mismatch);
+  EXPECT_NE(r->message.find("48 pixels differ"), std::string::npos) << r->message;
+  EXPECT_TRUE(exists("out/c.actual.png"));
+  EXPECT_TRUE(exists("out/c.expected.png"));
+  ASSERT_TRUE(exists("out/c.diff.png"));
+  auto diff = render::readPng(dir_ + "/out/c.diff.png");
+  ASSERT_TRUE(diff.ok());
+  const std::uint8_t* red = diff->at(5, 10);
+  EXPECT_EQ(red[0], 255);
+  EXPECT_EQ(red[1], 0);
+  EXPECT_EQ(red[2], 0);
+  const std::uint8_t* same = diff->at(20, 10);
+  EXPECT_EQ(same[0], same[1]);  // unchanged pixels are grey
+  ASSERT_EQ(r->notes.size(), 2u);
+  EXPECT_NE(r->notes[1].find("made with 'test renderer'"), std::string::npos) << r->notes[1];
+  // --update-goldens=all rewrites it.
+  auto upd = checkGolden(changed, request("c", UpdateGoldens::All));
+  ASSERT_TRUE(upd.ok());
+  EXPECT_EQ(upd->status, GoldenResult::Status::Written);
+  EXPECT_EQ(checkGolden(changed, request("c"))->status, GoldenResult::Status::Exact);
+}
+
+TEST_F(GoldenFiles, AVariantGoldenAlsoApproves) {
+  ASSERT_TRUE(checkGolden(card(), request("v", UpdateGoldens::Missing)).ok());
+  render::Image other = card();
+  for (int y = 0; y < 48; ++y) other.at(9, y)[1] ^= 0xff;
+  EXPECT_EQ(checkGolden(other, request("v"))->status, GoldenResult::Status::Mismatch);
+  ASSERT_TRUE(render::writePng(other, dir_ + "/golden/v@other-cpu.png").ok());
+  EXPECT_EQ(goldenVariants(dir_ + "/golden/v.png"), (std::vector<std::string>{dir_ + "/golden/v@other-cpu.png"}));
+  auto r = checkGolden(other, request("v"));
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->status, GoldenResult::Status::Exact);
+  EXPECT_EQ(r->message, "golden 'v@other-cpu.png' (a variant of 'v.png'): identical pixels");
+  EXPECT_EQ(checkGolden(card(), request("v"))->status, GoldenResult::Status::Exact);
+}
+
+class CompareCli : public GoldenFiles {};
+
+TEST_F(CompareCli, ExitCodesAndDiff) {
+  std::filesystem::create_directories(dir_);
+  render::Image a = card(), b = card();
+  b.at(7, 7)[1] ^= 0x80;
+  ASSERT_TRUE(render::writePng(a, dir_ + "/a.png").ok());
+  ASSERT_TRUE(render::writePng(b, dir_ + "/b.png").ok());
+  auto same = knot::test::runKnotbench("compare '" + dir_ + "/a.png' '" + dir_ + "/a.png'");
+  EXPECT_EQ(same.exitCode, 0) << same.err;
+  EXPECT_EQ(same.out, "match: identical pixels\n");
+  auto dflt = knot::test::runKnotbench("compare '" + dir_ + "/b.png' '" + dir_ + "/a.png'");
+  // One pixel of 3072 is 0.033 %: within the default's 400 pixels and 0.1 %.
+  EXPECT_EQ(dflt.exitCode, 0) << dflt.out;
+  auto strict = knot::test::runKnotbench("compare '" + dir_ + "/b.png' '" + dir_ + "/a.png' --tolerance strict --diff '" +
+                                         dir_ + "/d.png'");
+  EXPECT_EQ(strict.exitCode, 1);
+  EXPECT_EQ(strict.out.rfind("mismatch: 1 pixel differs", 0), 0u) << strict.out;
+  EXPECT_TRUE(exists("d.png"));
+  auto missing = knot::test::runKnotbench("compare '" + dir_ + "/nope.png' '" + dir_ + "/a.png'");
+  EXPECT_EQ(missing.exitCode, 2);
+  auto bad = knot::test::runKnotbench("compare a.png b.png --tolerance lenient");
+  EXPECT_EQ(bad.exitCode, 2);
+  auto help = knot::test::runKnotbench("compare --help");
+  EXPECT_EQ(help.exitCode, 0);
+  EXPECT_EQ(help.out.rfind("usage: knotbench compare", 0), 0u);
+}
+
+}  // namespace
+}  // namespace knot::app

@@ -1,0 +1,116 @@
+#include "app/exec/animation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "app/exec/interrupt.hpp"
+#include "render/video_probe.hpp"
+#include "test_support.hpp"
+
+using namespace knot::app;
+using namespace knot;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A frame source that paints each frame a grey level equal to its frame number.
+FrameSource greyFrames(int w, int h, std::vector<int>* seen = nullptr) {
+  return [=](const core::FrameTime& ft) -> core::Result<std::vector<std::uint8_t>> {
+    if (seen) seen->push_back(ft.frame);
+    std::vector<std::uint8_t> px(std::size_t(w) * h * 4, 255);
+    for (std::size_t i = 0; i < px.size(); i += 4) px[i] = px[i + 1] = px[i + 2] = static_cast<std::uint8_t>(ft.frame * 5);
+    return px;
+  };
+}
+
+AnimationJob job(const std::vector<std::string>& outputs, int frames) {
+  AnimationJob j;
+  j.timeline.fps = 10;
+  j.timeline.frameCount = frames;
+  j.outputs = outputs;
+  j.video.width = 32;
+  j.video.height = 24;
+  j.progress = ProgressMode::None;
+  return j;
+}
+
+
+}  // namespace
+
+TEST(Animation, RendersTheRangeIntoEveryOutput) {
+  const std::string dir = knot::test::tempDir("anim");
+  fs::create_directory(dir + "/frames");
+  AnimationJob j = job({dir + "/a.mp4", dir + "/frames/%03d.png", dir + "/a.gif"}, 40);
+  j.range = core::FrameRange{10, 19};
+  std::vector<int> seen;
+  std::ostringstream progress;
+  auto r = runAnimation(j, greyFrames(32, 24, &seen), progress);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(seen, (std::vector<int>{10, 11, 12, 13, 14, 15, 16, 17, 18, 19}));
+  EXPECT_EQ(r->files.size(), 12u);
+  EXPECT_EQ(r->files[1], dir + "/frames/010.png");
+  ASSERT_EQ(r->summary.size(), 3u);
+  EXPECT_EQ(r->summary[0], "wrote " + dir + "/a.mp4 (10 frames, 32x24, 10 fps)");
+  EXPECT_EQ(r->summary[1], "wrote " + dir + "/frames/010.png .. " + dir + "/frames/019.png (10 frames, 32x24, 10 fps)");
+  auto mp4 = render::probeVideo(dir + "/a.mp4");
+  ASSERT_TRUE(mp4.ok());
+  EXPECT_EQ(mp4->frames, 10);
+  auto gif = render::probeVideo(dir + "/a.gif");
+  ASSERT_TRUE(gif.ok());
+  EXPECT_EQ(gif->frames, 10);
+  EXPECT_EQ(progress.str(), "");
+}
+
+TEST(Animation, RangeOutsideTheAnimationIsAnInputError) {
+  const std::string dir = knot::test::tempDir("animrange");
+  AnimationJob j = job({dir + "/a.mp4"}, 40);
+  j.range = core::FrameRange{30, 49};
+  std::ostringstream progress;
+  auto r = runAnimation(j, greyFrames(32, 24), progress);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().kind, core::ErrorKind::Input);
+  EXPECT_TRUE(knot::test::listDir(dir).empty());
+}
+
+TEST(Animation, AFailingFrameLeavesNoVideo) {
+  const std::string dir = knot::test::tempDir("animfail");
+  AnimationJob j = job({dir + "/a.mp4", dir + "/a.gif"}, 10);
+  auto source = [](const core::FrameTime& ft) -> core::Result<std::vector<std::uint8_t>> {
+    if (ft.frame == 6) return core::Error::runtime("render failed at frame 6");
+    return std::vector<std::uint8_t>(32 * 24 * 4, 128);
+  };
+  std::ostringstream progress;
+  auto r = runAnimation(j, source, progress);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message, "render failed at frame 6");
+  EXPECT_TRUE(knot::test::listDir(dir).empty());
+}
+
+TEST(Animation, InterruptBetweenFramesStopsCleanly) {
+  const std::string dir = knot::test::tempDir("animint");
+  InterruptGuard guard;
+  AnimationJob j = job({dir + "/a.mp4"}, 10);
+  j.progress = ProgressMode::Json;
+  auto source = [](const core::FrameTime& ft) -> core::Result<std::vector<std::uint8_t>> {
+    if (ft.frame == 3) requestInterrupt();  // as if Ctrl-C arrived while frame 3 renders
+    return std::vector<std::uint8_t>(32 * 24 * 4, 128);
+  };
+  std::ostringstream progress;
+  auto r = runAnimation(j, source, progress);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message, "animate: interrupted at frame 4; no partial video was left under its final name");
+  EXPECT_NE(progress.str().find("\"event\":\"stopped\""), std::string::npos);
+  EXPECT_TRUE(knot::test::listDir(dir).empty());
+}
+
+TEST(Animation, BadOutputFailsBeforeRendering) {
+  std::vector<int> seen;
+  std::ostringstream progress;
+  auto r = runAnimation(job({"/nonexistent-knotbench/x.mp4"}, 5), greyFrames(32, 24, &seen), progress);
+  ASSERT_FALSE(r.ok());
+  EXPECT_TRUE(seen.empty());
+  auto none = runAnimation(job({}, 5), greyFrames(32, 24, &seen), progress);
+  ASSERT_FALSE(none.ok());
+}

@@ -1,0 +1,262 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <map>
+
+#include "core/diagram/certificate.hpp"
+#include "core/codes/gauss_parser.hpp"
+#include "core/motion/motion.hpp"
+#include "core/motion/motion_fold.hpp"
+
+using namespace knot::core;
+
+namespace {
+
+// A hand-made overhand diagram: the string 1+ 2- 3+ 1- 2+ 3- with crossings inside
+// segments (a star-like trefoil polyline, opened at one edge).
+
+Motion straightLine(std::vector<Eigen::Vector3d> a, std::vector<Eigen::Vector3d> b) {
+  Motion m;
+  m.kind = MotionKind::FoldSliding;
+  m.ropeRadius = 0.05;
+  m.fingerRadius = 0.05;
+  m.finalIsUnknot = true;
+  MotionPhase ph;
+  ph.duration = 1;
+  ph.state = [a, b](double s) {
+    MotionState st;
+    for (std::size_t i = 0; i < a.size(); ++i) st.chain.push_back((1 - s) * a[i] + s * b[i]);
+    return st;
+  };
+  m.phases.push_back(ph);
+  return m;
+}
+
+}  // namespace
+
+TEST(MotionCheck, AcceptsARigidTranslation) {
+  std::vector<Eigen::Vector3d> a{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}};
+  std::vector<Eigen::Vector3d> b = a;
+  for (auto& p : b) p += Eigen::Vector3d(0, 2, 1);
+  auto r = certifyMotion(straightLine(a, b), 24);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_GT(r->statesChecked, 24u);  // sub-steps beyond the frames
+  // On a straight string, parts four diameters apart along it (the least that counts as
+  // non-adjacent) are exactly four diameters apart in space.
+  EXPECT_NEAR(r->minClearance, 4.0, 1e-9);
+}
+
+TEST(MotionCheck, CatchesASegmentPassingThroughAnother) {
+  // Segment 0-1 sweeps across segment 2-3 of the same string.
+  std::vector<Eigen::Vector3d> a{{0, -1, 0}, {0, 1, 0}, {3, 1, 0}, {3, 0, -1}, {3, 0, 1}};
+  // Move the first segment in x from 0 to 6, through the vertical segment at x = 3.
+  std::vector<Eigen::Vector3d> b = a;
+  b[0].x() = 6;
+  b[1].x() = 6;
+  Motion m = straightLine(a, b);
+  m.stringLengthFixed = false;
+  MotionCheckOptions opt;
+  opt.lengthTolerance = 1e9;  // only the collision check is under test
+  auto r = certifyMotion(m, 24, opt);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("segments 0 and 3"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("come within"), std::string::npos);
+}
+
+TEST(MotionCheck, CatchesAStretchedString) {
+  std::vector<Eigen::Vector3d> a{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  std::vector<Eigen::Vector3d> b{{0, 0, 0}, {1, 0, 0}, {2.001, 0, 0}};
+  auto r = certifyMotion(straightLine(a, b), 24);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("string length changed"), std::string::npos) << r.error().message;
+}
+
+TEST(MotionCheck, CatchesALinkStretchedWithFixedFingers) {
+  // Total length constant, but two links trade length.
+  std::vector<Eigen::Vector3d> a{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  std::vector<Eigen::Vector3d> b{{0, 0, 0}, {1.5, 0, 0}, {2, 0, 0}};
+  Motion m = straightLine(a, b);
+  m.linkLengthsFixed = true;
+  auto r = certifyMotion(m, 24);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("link 0 changed length"), std::string::npos) << r.error().message;
+}
+
+TEST(MotionCheck, CatchesAStringThroughAFinger) {
+  std::vector<Eigen::Vector3d> a{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  std::vector<Eigen::Vector3d> b = a;
+  for (auto& p : b) p.y() += 2;
+  Motion m = straightLine(a, b);
+  auto inner = m.phases[0].state;
+  m.phases[0].state = [inner](double s) {
+    MotionState st = inner(s);
+    st.fingers.push_back({7, Eigen::Vector3d(1, 1, 0), false});
+    return st;
+  };
+  auto r = certifyMotion(m, 24);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("finger 7"), std::string::npos) << r.error().message;
+}
+
+TEST(MotionCheck, FinalFrameMustShowTheTarget) {
+  // A straight string cannot show the overhand.
+  std::vector<Eigen::Vector3d> a{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  Motion m = straightLine(a, a);
+  m.finalIsUnknot = false;
+  m.target = parseGaussCode("1+ 2- 3+ 1- 2+ 3-").value();
+  auto r = certifyMotion(m, 24);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("does not show"), std::string::npos) << r.error().message;
+}
+
+TEST(MotionCheck, UntangledFinalFrameHasNoCrossings) {
+  // Projection with a crossing is not untangled.
+  std::vector<Eigen::Vector3d> a{{0, 0, 1}, {2, 2, 1}, {2, 0, 0}, {0, 2, -1}};
+  auto r = certifyMotion(straightLine(a, a), 24);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("not untangled"), std::string::npos) << r.error().message;
+}
+
+// ---- The culled check against the brute force --------------------------------------
+
+#include <random>
+
+#include "core/weave/align.hpp"
+#include "core/codes/catalog.hpp"
+#include "core/diagram/layout_paper.hpp"
+#include "core/diagram/lift.hpp"
+#include "core/motion/motion_weave.hpp"
+#include "core/weave/weaving.hpp"
+
+namespace {
+
+// Certifies `m` culled and by brute force and expects the same outcome: the same error
+// message, or the same report (states checked, minimum clearance; only the number of
+// distance tests may differ). Returns the outcome, "ok" or the message; `saved` gets the
+// culled distance tests over the brute force's.
+std::string culledEqualsBruteForce(const Motion& m, double fps, MotionCheckOptions opt = {},
+                                   double* saved = nullptr) {
+  opt.cull = true;
+  auto culled = certifyMotion(m, fps, opt);
+  opt.cull = false;
+  auto brute = certifyMotion(m, fps, opt);
+  EXPECT_EQ(culled.ok(), brute.ok());
+  if (!culled.ok() || !brute.ok()) {
+    const std::string a = culled.ok() ? "ok" : culled.error().message;
+    const std::string b = brute.ok() ? "ok" : brute.error().message;
+    EXPECT_EQ(a, b);
+    return a;
+  }
+  EXPECT_EQ(culled->statesChecked, brute->statesChecked);
+  EXPECT_EQ(culled->minClearance, brute->minClearance);  // bit for bit
+  EXPECT_GT(brute->minClearance, 0);
+  EXPECT_LE(culled->distanceTests, brute->distanceTests);
+  if (saved) *saved = double(culled->distanceTests) / double(brute->distanceTests);
+  return "ok";
+}
+
+// A seeded random motion: a random-walk string that bends and moves rigidly, with fingers
+// holding some of its vertices (one of them drifting off), a free finger and a post
+// crossing its space. Only the collision and grip tests are under test (length is free).
+Motion randomMotion(std::uint64_t seed, double ropeRadius) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  // Walks that turn gently; crowded ones (seed % 3 == 0) meet themselves, the others drift
+  // along x and stay clear of themselves but not always of the fingers and the post.
+  const double drift = seed % 3 == 0 ? 0.0 : 0.4;
+  auto walk = [&](int n) {
+    std::vector<Eigen::Vector3d> c{Eigen::Vector3d(u(rng) - 8 * drift, u(rng), u(rng))};
+    Eigen::Vector3d dir(1, 0, 0);
+    for (int i = 1; i < n; ++i) {
+      dir = (dir + 0.9 * Eigen::Vector3d(u(rng), u(rng), 0.3 * u(rng))).normalized();
+      c.push_back(c.back() + Eigen::Vector3d(drift, 0, 0) + 0.5 * dir);
+    }
+    return c;
+  };
+  const int n = 20 + static_cast<int>(rng() % 40);
+  auto a = walk(n), b = a;
+  for (auto& p : b) p += 0.25 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+  const Eigen::Vector3d shift(0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng));
+  const Eigen::Vector3d f0(3 * u(rng), u(rng), 0), f1(3 * u(rng), u(rng), 0);
+  const double angle = 0.3 * u(rng);
+  const int held = static_cast<int>(rng() % n), drifting = static_cast<int>(rng() % n);
+  const bool drifts = seed % 5 == 0;
+  const Eigen::Vector3d post(3 * u(rng), u(rng), 0);
+  Motion m;
+  m.kind = MotionKind::Weave;
+  m.ropeRadius = ropeRadius;
+  m.fingerRadius = 0.5 * ropeRadius;
+  m.finalIsUnknot = true;
+  MotionPhase ph;
+  ph.duration = 1;
+  ph.state = [=](double s) {
+    MotionState st;
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(angle * s, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    for (int i = 0; i < n; ++i) st.chain.push_back(R * ((1 - s) * a[i] + s * b[i]) + s * shift);
+    st.fingers.push_back({0, st.chain[held], true});
+    if (drifts) st.fingers.push_back({1, st.chain[drifting] + Eigen::Vector3d(0, 0, 0.5 * s), true});
+    st.fingers.push_back({2, (1 - s) * f0 + s * f1, false});
+    Fixture fx;
+    fx.a = post + Eigen::Vector3d(0, 0, -2);
+    fx.b = post + Eigen::Vector3d(0, 0, 2);
+    fx.radius = ropeRadius;
+    st.fixtures.push_back(fx);
+    return st;
+  };
+  m.phases.push_back(ph);
+  return m;
+}
+
+}  // namespace
+
+TEST(MotionCheckCulled, EqualsBruteForceOnRandomMotions) {
+  MotionCheckOptions opt;
+  opt.lengthTolerance = 1e9;
+  std::map<std::string, int> kinds;
+  for (std::uint64_t seed = 1; seed <= 90; ++seed) {
+    // Thin to thick ropes: some motions pass every test, others fail at some state.
+    const double radius = 0.01 * std::pow(1.1, static_cast<double>(seed % 30));
+    const std::string outcome = culledEqualsBruteForce(randomMotion(seed, radius), 12, opt);
+    for (const char* k : {"come within", "passes through finger", "holds nothing", "passes through post",
+                          "not untangled", "ok"})
+      if (outcome == k || outcome.find(k) != std::string::npos) ++kinds[k];
+  }
+  // Every kind of outcome occurs, so every culled test has been compared.
+  for (const char* k :
+       {"come within", "passes through finger", "holds nothing", "passes through post", "not untangled"})
+    EXPECT_GT(kinds[k], 0) << k;
+}
+
+TEST(MotionCheckCulled, EqualsBruteForceOnRealMotions) {
+  int compared = 0, failed = 0;
+  for (const char* name : {"overhand", "figure-eight", "8_18"}) {
+    auto knot = resolveKnot(name);
+    ASSERT_TRUE(knot.ok());
+    auto d = layoutPaper(knot->code.open);
+    ASSERT_TRUE(d.ok()) << name << ": " << d.error().message;
+    auto lift = liftPolygonal(d.value());
+    ASSERT_TRUE(lift.ok()) << lift.error().message;
+    auto fold = foldSliding(lift.value());
+    ASSERT_TRUE(fold.ok());
+    double saved = 1;
+    EXPECT_EQ(culledEqualsBruteForce(fold.value(), 24, {}, &saved), "ok") << name;
+    // The culling does cull: on the 15 links of 8_18 most pairs are never measured.
+    if (std::string(name) == "8_18") {
+      EXPECT_LT(saved, 0.5);
+    }
+    // The same fold with a rope too thick for the target fails at some state.
+    FoldOptions thick;
+    thick.ropeRadius = 4 * fold->ropeRadius;
+    const std::string outcome = culledEqualsBruteForce(foldSliding(lift.value(), thick).value(), 24);
+    EXPECT_NE(outcome, "ok") << name;
+    failed += outcome != "ok";
+    const WeaveResult w = weaveBest(knot->code.open);
+    auto aligned = alignDiagram(d.value(), w);
+    ASSERT_TRUE(aligned.ok()) << aligned.error().message;
+    EXPECT_EQ(culledEqualsBruteForce(weaveMotion(aligned.value(), w).value(), 24), "ok") << name;
+    EXPECT_EQ(culledEqualsBruteForce(untangleMotion(aligned.value(), w).value(), 24), "ok") << name;
+    compared += 4;
+  }
+  EXPECT_EQ(compared, 12);
+  EXPECT_EQ(failed, 3);
+}

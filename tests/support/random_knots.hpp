@@ -1,0 +1,40 @@
+#pragma once
+// Random realizable Gauss codes for tests and benchmarks: seeded random 3D polygons
+// projected to the plane, with the code read off the projection (over/under from z).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "core/diagram/diagram.hpp"
+#include "core/codes/gauss_code.hpp"
+
+namespace knot::test {
+
+// A random polygonal knot: a 3D polygon whose projection to z = 0 is a regular diagram
+// (transversal crossings of two strands, none at a vertex) with both ends of the string
+// on the convex hull, hence in the outer face, and the code that projection shows.
+struct RandomKnot {
+  core::GaussCode code;                  // normalised
+  std::vector<Eigen::Vector3d> polygon;  // the 3D chain, start of the string first
+  std::vector<core::PassSite> passes;    // where each pass of `code` lies on the polygon
+  // The projection to z = 0, the diagram the code is read from.
+  std::vector<Eigen::Vector2d> projection() const;
+  // The projection with every crossing point (rounded once) inserted as a vertex of both
+  // strands, as the paper's construction places crossings: 2k more vertices, and every
+  // crossing at a shared vertex. Shows the same code unless some other strand passes
+  // within rounding distance of a crossing.
+  std::vector<Eigen::Vector2d> crossingsAtVertices() const;
+};
+
+// Parameters of the random walk that draws the polygon.
+struct RandomKnotOptions {
+  double step = 0.5;  // largest step of the walk, inside the unit disk
+};
+
+// A random knot with exactly `crossings` crossings, determined by `seed` alone. The walk
+// starts at (-3, 0), wanders in the unit disk with heights in [-1, 1], and leaves to a
+// point at radius 3; crossings are decided with exact predicates.
+RandomKnot randomKnot(int crossings, std::uint64_t seed, const RandomKnotOptions& options = {});
+
+}  // namespace knot::test
