@@ -30,7 +30,7 @@ GlContext::~GlContext() = default;
 namespace {
 
 // Loads the table and the identification strings; an error names missing entry points.
-Result<bool> loadFunctions(GlFunctions& gl, void* (*getProc)(const char*), std::string& renderer,
+Result<void> loadFunctions(GlFunctions& gl, void* (*getProc)(const char*), std::string& renderer,
                            std::string& version) {
   auto missing = gl.load(getProc);
   if (!missing.empty()) {
@@ -40,7 +40,7 @@ Result<bool> loadFunctions(GlFunctions& gl, void* (*getProc)(const char*), std::
   }
   renderer = reinterpret_cast<const char*>(gl.GetString(GL_RENDERER));
   version = reinterpret_cast<const char*>(gl.GetString(GL_VERSION));
-  return true;
+  return core::success();
 }
 
 // ---- OSMesa ---------------------------------------------------------------------------
@@ -54,7 +54,7 @@ class OsMesaContext final : public GlContext {
   }
   GlBackend backend() const override { return GlBackend::OSMesa; }
 
-  Result<bool> init() {
+  Result<void> init() {
     const int attrs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
                          OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                          OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
@@ -68,11 +68,11 @@ class OsMesaContext final : public GlContext {
     return loadFunctions(*gl_, osmesaProc, renderer_, version_);
   }
 
-  Result<bool> prepare(int width, int height) override {
+  Result<void> prepare(int width, int height) override {
     if (width <= 0 || height <= 0) return Error::input("GL context: image size must be positive");
     // Re-binding the client buffer costs a reallocation in the driver: only on a new size
     // or when another context was made current in between.
-    if (width == width_ && height == height_ && OSMesaGetCurrentContext() == ctx_) return true;
+    if (width == width_ && height == height_ && OSMesaGetCurrentContext() == ctx_) return core::success();
     width_ = width;
     height_ = height;
     buffer_.assign(static_cast<std::size_t>(width) * height * 4, 0);
@@ -81,7 +81,7 @@ class OsMesaContext final : public GlContext {
                             std::to_string(height));
     // Top row first, ready for PNG.
     OSMesaPixelStore(OSMESA_Y_UP, 0);
-    return true;
+    return core::success();
   }
 
   unsigned resolveFramebuffer() const override { return 0; }
@@ -116,7 +116,7 @@ class EglContext final : public GlContext {
   }
   GlBackend backend() const override { return GlBackend::EglSurfaceless; }
 
-  Result<bool> init() {
+  Result<void> init() {
     auto getPlatformDisplay =
         reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (!getPlatformDisplay) return Error::runtime("GL context: EGL has no eglGetPlatformDisplayEXT");
@@ -136,11 +136,11 @@ class EglContext final : public GlContext {
     return loadFunctions(*gl_, eglProc, renderer_, version_);
   }
 
-  Result<bool> prepare(int width, int height) override {
+  Result<void> prepare(int width, int height) override {
     if (width <= 0 || height <= 0) return Error::input("GL context: image size must be positive");
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
       return Error::runtime("GL context: eglMakeCurrent failed");
-    if (width == width_ && height == height_ && fbo_) return true;
+    if (width == width_ && height == height_ && fbo_) return core::success();
     releaseTarget();
     width_ = width;
     height_ = height;
@@ -153,7 +153,7 @@ class EglContext final : public GlContext {
     gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       return Error::runtime("GL context: the EGL resolve framebuffer is incomplete");
-    return true;
+    return core::success();
   }
 
   unsigned resolveFramebuffer() const override { return fbo_; }

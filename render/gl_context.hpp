@@ -31,7 +31,7 @@ class GlContext {
   virtual ~GlContext();
   virtual GlBackend backend() const = 0;
   // Makes the context current with a w×h target to resolve into; call before drawing.
-  virtual core::Result<bool> prepare(int width, int height) = 0;
+  virtual core::Result<void> prepare(int width, int height) = 0;
   // The framebuffer object to resolve (blit) the finished frame into.
   virtual unsigned resolveFramebuffer() const = 0;
   // After the resolve: glFinish, then the w×h RGBA pixels, top row first.

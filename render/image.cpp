@@ -24,7 +24,7 @@ void blitImage(Image& dst, const Image& src, int x0, int y0) {
   }
 }
 
-Result<bool> writeFileAtomic(const std::string& path, const std::string& bytes) {
+Result<void> writeFileAtomic(const std::string& path, const std::string& bytes) {
   const std::string tmp = path + ".tmp" + std::to_string(static_cast<long>(getpid()));
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -41,7 +41,7 @@ Result<bool> writeFileAtomic(const std::string& path, const std::string& bytes) 
     std::remove(tmp.c_str());
     return Error::runtime("cannot write '" + path + "': " + why);
   }
-  return true;
+  return core::success();
 }
 
 namespace {
@@ -78,7 +78,7 @@ Result<std::string> encodePng(const Image& image) {
   return out;
 }
 
-Result<bool> writePng(const Image& image, const std::string& path) {
+Result<void> writePng(const Image& image, const std::string& path) {
   auto bytes = encodePng(image);
   if (!bytes) return bytes.error();
   return writeFileAtomic(path, bytes.value());

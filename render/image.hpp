@@ -34,12 +34,12 @@ struct Image {
 void blitImage(Image& dst, const Image& src, int x, int y);
 
 // Writes `bytes` to `path` atomically: a temporary file in the same folder, then rename.
-core::Result<bool> writeFileAtomic(const std::string& path, const std::string& bytes);
+core::Result<void> writeFileAtomic(const std::string& path, const std::string& bytes);
 
 // Encodes an image as PNG (8-bit RGBA, no timestamps, fixed compression: deterministic).
 core::Result<std::string> encodePng(const Image& image);
 // Writes a PNG file atomically.
-core::Result<bool> writePng(const Image& image, const std::string& path);
+core::Result<void> writePng(const Image& image, const std::string& path);
 // Reads a PNG file of any common pixel format into RGBA.
 core::Result<Image> readPng(const std::string& path);
 

@@ -15,7 +15,7 @@ class PngSequenceWriter : public VideoWriter {
  public:
   PngSequenceWriter(std::string pattern, VideoOptions o) : VideoWriter(VideoKind::PngSequence, std::move(pattern)), o_(o) {}
 
-  Result<bool> write(int frameNumber, const FrameView& f) override {
+  Result<void> write(int frameNumber, const FrameView& f) override {
     if (!f.rgba || f.width != o_.width || f.height != o_.height)
       return Error::internal("VideoWriter::write(): frame size differs from the output's");
     auto name = expandFrameTemplate(path_, frameNumber);
@@ -29,7 +29,7 @@ class PngSequenceWriter : public VideoWriter {
     if (!ok) return ok;
     files_.push_back(*name);
     ++frames_;
-    return true;
+    return core::success();
   }
 
   Result<std::vector<std::string>> finish() override {

@@ -134,8 +134,8 @@ struct Renderer::Impl {
     fbo = colorRb = depthRb = 0;
   }
 
-  Result<bool> ensureFramebuffer(int w, int h, int samples) {
-    if (fbo && w == fbW && h == fbH && samples == fbSamples) return true;
+  Result<void> ensureFramebuffer(int w, int h, int samples) {
+    if (fbo && w == fbW && h == fbH && samples == fbSamples) return core::success();
     releaseFramebuffer();
     const GlFunctions& g = gl();
     g.GenRenderbuffers(1, &colorRb);
@@ -154,7 +154,7 @@ struct Renderer::Impl {
                             "x multisampled framebuffer is incomplete");
     }
     fbW = w, fbH = h, fbSamples = samples;
-    return true;
+    return core::success();
   }
 
   Result<const std::pair<FontAtlas, GLuint>*> font(int pixelSize) {
@@ -307,7 +307,7 @@ Result<FrameGeometry> collectFrame(const Scene& scene, const FrameCamera& fc) {
   auto& markerIdx = fg.markerIdx;
   auto& labels = fg.labels;
   const double ppu = fc.ppu;
-  Result<bool> status = true;
+  Result<void> status = core::success();
 
   auto addLine = [&](const Vector3d& a, const Vector3d& b, const Color& c) {
     const auto base = static_cast<std::uint32_t>(lines.size());

@@ -139,7 +139,7 @@ std::string diagramSvg(const core::Diagram& diagram, const DiagramStyle& style, 
   return s.str();
 }
 
-core::Result<bool> writeDiagramSvg(const core::Diagram& diagram, const DiagramStyle& style, const std::string& path,
+core::Result<void> writeDiagramSvg(const core::Diagram& diagram, const DiagramStyle& style, const std::string& path,
                                    const SvgOptions& options) {
   return writeFileAtomic(path, diagramSvg(diagram, style, options));
 }

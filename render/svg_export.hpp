@@ -22,7 +22,7 @@ struct SvgOptions {
 std::string diagramSvg(const core::Diagram& diagram, const DiagramStyle& style, const SvgOptions& options = {});
 
 // Writes diagramSvg(...) to `path` atomically.
-core::Result<bool> writeDiagramSvg(const core::Diagram& diagram, const DiagramStyle& style,
+core::Result<void> writeDiagramSvg(const core::Diagram& diagram, const DiagramStyle& style,
                                    const std::string& path, const SvgOptions& options = {});
 
 }  // namespace knot::render

@@ -63,10 +63,10 @@ Result<VideoProbe> decodeAll(const std::string& path, const std::function<bool(c
   c.frame = av_frame_alloc();
   bool more = true;
   std::int64_t lastEnd = 0;
-  auto drain = [&]() -> Result<bool> {
+  auto drain = [&]() -> Result<void> {
     for (;;) {
       int r = avcodec_receive_frame(c.dec, c.frame);
-      if (r == AVERROR(EAGAIN) || r == AVERROR_EOF) return true;
+      if (r == AVERROR(EAGAIN) || r == AVERROR_EOF) return core::success();
       if (r < 0) return Error::runtime("decoding '" + path + "' failed: " + avError(r));
       ++p.frames;
       if (p.pixelFormat.empty()) {

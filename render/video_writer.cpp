@@ -146,7 +146,7 @@ class AvOutput {
   ~AvOutput() { release(); }
 
   // Opens muxer `muxer` on a temporary file beside `finalPath` with encoder `codecName`.
-  Result<bool> open(const std::string& finalPath, const char* muxer, const char* codecName,
+  Result<void> open(const std::string& finalPath, const char* muxer, const char* codecName,
                     AVPixelFormat pixFmt, const VideoOptions& o, const char* what) {
     finalPath_ = finalPath;
     const AVCodec* codec = avcodec_find_encoder_by_name(codecName);
@@ -176,13 +176,13 @@ class AvOutput {
       enc_->color_trc = AVCOL_TRC_BT709;
     }
     timeBase_ = enc_->time_base;
-    return true;
+    return core::success();
   }
 
   AVCodecContext* encoder() { return enc_; }
 
   // Opens the encoder with `opts` and writes the header.
-  Result<bool> start(AVDictionary** opts, AVDictionary** muxOpts, const char* what) {
+  Result<void> start(AVDictionary** opts, AVDictionary** muxOpts, const char* what) {
     int rc = avcodec_open2(enc_, enc_->codec, opts);
     if (rc < 0) return fail(what, "cannot open the encoder", rc);
     stream_ = avformat_new_stream(fmt_, nullptr);
@@ -197,11 +197,11 @@ class AvOutput {
     if (rc < 0) return fail(what, "cannot write the header", rc);
     pkt_ = av_packet_alloc();
     if (!pkt_) return fail(what, "cannot allocate a packet", AVERROR(ENOMEM));
-    return true;
+    return core::success();
   }
 
   // Sends a frame (nullptr flushes) and writes every packet the encoder returns.
-  Result<bool> send(AVFrame* frame, const char* what) {
+  Result<void> send(AVFrame* frame, const char* what) {
     if (frame) frame->pts = nextPts_++;
     int rc = avcodec_send_frame(enc_, frame);
     if (rc < 0) return fail(what, "encoding failed", rc);
@@ -215,11 +215,11 @@ class AvOutput {
       rc = av_interleaved_write_frame(fmt_, pkt_);
       if (rc < 0) return fail(what, "writing a packet failed", rc);
     }
-    return true;
+    return core::success();
   }
 
   // Flushes the encoder, writes the trailer, closes and renames the file into place.
-  Result<bool> finish(const char* what) {
+  Result<void> finish(const char* what) {
     auto flushed = send(nullptr, what);
     if (!flushed) return flushed;
     int rc = av_write_trailer(fmt_);
@@ -231,7 +231,7 @@ class AvOutput {
     if (ec) return fail(what, "cannot rename into place: " + ec.message(), 0);
     tmpPath_.clear();
     release();
-    return true;
+    return core::success();
   }
 
   // Frees everything and removes the temporary file.
@@ -267,12 +267,12 @@ class AvOutput {
   std::int64_t nextPts_ = 0;
 };
 
-Result<bool> checkFrame(const FrameView& f, const VideoOptions& o, const std::string& path) {
+Result<void> checkFrame(const FrameView& f, const VideoOptions& o, const std::string& path) {
   if (!f.rgba || f.width != o.width || f.height != o.height)
     return Error::internal("VideoWriter::write(): frame of " + std::to_string(f.width) + "x" +
                            std::to_string(f.height) + " for '" + path + "' which is " +
                            std::to_string(o.width) + "x" + std::to_string(o.height));
-  return true;
+  return core::success();
 }
 
 // MP4 (H.264) and WebM (VP9): RGBA -> yuv420p (BT.709, limited range) with swscale.
@@ -282,7 +282,7 @@ class YuvVideoWriter : public VideoWriter {
       : VideoWriter(kind, std::move(path)), o_(std::move(o)) {}
   ~YuvVideoWriter() override { abort(); }
 
-  Result<bool> init() {
+  Result<void> init() {
     const bool mp4 = kind_ == VideoKind::Mp4;
     const char* what = mp4 ? "MP4" : "WebM";
     auto opened = out_.open(path_, mp4 ? "mp4" : "webm", mp4 ? "libx264" : "libvpx-vp9",
@@ -329,10 +329,10 @@ class YuvVideoWriter : public VideoWriter {
     if (av_frame_get_buffer(frame_, 0) < 0) return Error::runtime(std::string(what) + ": out of memory");
     for (int i = 0; i < AV_NUM_DATA_POINTERS && frame_->buf[i]; ++i) std::memset(frame_->buf[i]->data, 0, frame_->buf[i]->size);
     open_ = true;
-    return true;
+    return core::success();
   }
 
-  Result<bool> write(int, const FrameView& f) override {
+  Result<void> write(int, const FrameView& f) override {
     const char* what = kind_ == VideoKind::Mp4 ? "MP4" : "WebM";
     if (!open_) return Error::internal("VideoWriter::write(): '" + path_ + "' is not open");
     auto ok = checkFrame(f, o_, path_);
@@ -362,7 +362,7 @@ class YuvVideoWriter : public VideoWriter {
       return sent;
     }
     ++frames_;
-    return true;
+    return core::success();
   }
 
   Result<std::vector<std::string>> finish() override {
@@ -409,7 +409,7 @@ class GifVideoWriter : public VideoWriter {
   GifVideoWriter(std::string path, VideoOptions o) : VideoWriter(VideoKind::Gif, std::move(path)), o_(std::move(o)) {}
   ~GifVideoWriter() override { abort(); }
 
-  Result<bool> init() {
+  Result<void> init() {
     if (o_.gifColors < 2 || o_.gifColors > 256)
       return Error::input("GIF '" + path_ + "': colours must be between 2 and 256");
     // Checks the folder and encoder now, so a bad path fails before any frame is rendered.
@@ -421,10 +421,10 @@ class GifVideoWriter : public VideoWriter {
       return Error::runtime("GIF '" + path_ + "': cannot create a temporary spool file: " + std::strerror(errno));
     }
     open_ = true;
-    return true;
+    return core::success();
   }
 
-  Result<bool> write(int, const FrameView& f) override {
+  Result<void> write(int, const FrameView& f) override {
     if (!open_) return Error::internal("VideoWriter::write(): '" + path_ + "' is not open");
     auto ok = checkFrame(f, o_, path_);
     if (!ok) return ok;
@@ -440,7 +440,7 @@ class GifVideoWriter : public VideoWriter {
       return Error::runtime("GIF '" + path_ + "': cannot spool frame (disk full?)");
     }
     ++frames_;
-    return true;
+    return core::success();
   }
 
   Result<std::vector<std::string>> finish() override {

@@ -71,7 +71,7 @@ class VideoWriter {
 
   // Adds a frame. `frameNumber` names PNG files (frame 100 of "%04d.png" is "0100.png");
   // the video kinds take frames in the order given and number them from 0.
-  virtual core::Result<bool> write(int frameNumber, const FrameView& frame) = 0;
+  virtual core::Result<void> write(int frameNumber, const FrameView& frame) = 0;
   // Flushes the encoder, writes the trailer and renames the temporary file into place.
   // Returns the files written (every frame file for PNG sequences).
   virtual core::Result<std::vector<std::string>> finish() = 0;

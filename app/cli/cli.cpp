@@ -6,7 +6,7 @@
 namespace knot::app {
 
 int exitCodeFor(const core::Error& e) {
-  return e.kind == core::ErrorKind::Input ? kExitUsage : kExitRuntime;
+  return e.userSide() ? kExitUsage : kExitRuntime;
 }
 
 int reportError(const core::Error& e, const std::string& input) {

@@ -28,7 +28,7 @@ int cmdWeave(ArgList& args) {
   if (layout) {
     aligned = alignFirstSequence(*layout, report.best, plain);
     if (!aligned && aligned.error().kind == core::ErrorKind::Internal) return reportError(aligned.error());
-  } else if (layout.error().kind == core::ErrorKind::Runtime) {
+  } else if (layout.error().kind == core::ErrorKind::Refused) {
     aligned = layout.error();
   } else {
     return reportError(layout.error());

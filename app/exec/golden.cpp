@@ -57,21 +57,21 @@ std::string percent(double ratio) {
   return buf;
 }
 
-core::Result<bool> ensureParent(const std::string& path) {
+core::Result<void> ensureParent(const std::string& path) {
   fs::path parent = fs::path(path).parent_path();
-  if (parent.empty()) return true;
+  if (parent.empty()) return core::success();
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec) return core::Error::runtime("cannot create folder '" + parent.string() + "': " + ec.message());
-  return true;
+  return core::success();
 }
 
-core::Result<bool> writeImage(const render::Image& img, const std::string& path) {
+core::Result<void> writeImage(const render::Image& img, const std::string& path) {
   if (auto d = ensureParent(path); !d) return d.error();
   return render::writePng(img, path);
 }
 
-core::Result<bool> writeGoldenWithSidecar(const render::Image& img, const std::string& path,
+core::Result<void> writeGoldenWithSidecar(const render::Image& img, const std::string& path,
                                           const GoldenSidecar& sidecar) {
   if (auto w = writeImage(img, path); !w) return w.error();
   return render::writeFileAtomic(sidecarPath(path), sidecarJson(sidecar).dump() + "\n");

@@ -34,7 +34,7 @@ std::vector<MotionInfo>& registry() {
   static std::vector<MotionInfo> list = {
       {"orbit", "turn the camera `angle` degrees about the knot (default 360, which loops)",
        {"angle", "elevation_to", "zoom"},
-       [](const AnimateOptions& o, MotionPlan& plan) -> Result<bool> {
+       [](const AnimateOptions& o, MotionPlan& plan) -> Result<void> {
          const double angle = param(o, "angle", 360);
          plan.camera.paths.push_back(core::OrbitPath{angle, window(o)});
          // Optional companions: rise or sink to an elevation, zoom by a factor.
@@ -45,26 +45,26 @@ std::vector<MotionInfo>& registry() {
          const double turns = std::abs(angle) / 360;
          plan.loop = angle != 0 && std::abs(turns - std::round(turns)) < 1e-9 && !o.params.count("elevation_to") &&
                      !o.params.count("zoom");
-         return true;
+         return core::success();
        }},
       {"elevation", "sweep the camera elevation from `from` to `to` degrees (default 10 to 80)",
        {"from", "to"},
-       [](const AnimateOptions& o, MotionPlan& plan) -> Result<bool> {
+       [](const AnimateOptions& o, MotionPlan& plan) -> Result<void> {
          const double from = param(o, "from", 10), to = param(o, "to", 80);
          if (std::abs(from) > 90 || std::abs(to) > 90)
            return Error::input("elevation from/to must lie between -90 and 90 degrees");
          plan.camera.paths.push_back(core::ElevationPath{from, to, window(o)});
-         return true;
+         return core::success();
        }},
       {"zoom", "move the camera in (factor < 1) or out (factor > 1) by `factor` (default 0.5)",
        {"factor"},
-       [](const AnimateOptions& o, MotionPlan& plan) -> Result<bool> {
+       [](const AnimateOptions& o, MotionPlan& plan) -> Result<void> {
          plan.camera.paths.push_back(core::ZoomPath{param(o, "factor", 0.5), window(o)});
-         return true;
+         return core::success();
        }},
       {"keys", "fly through key-framed camera poses (camkey commands), smoothly interpolated",
        {"interpolation"},
-       [](const AnimateOptions& o, MotionPlan& plan) -> Result<bool> {
+       [](const AnimateOptions& o, MotionPlan& plan) -> Result<void> {
          if (o.cameraKeys.empty())
            return Error::input("motion 'keys' needs camera keys (camkey T orbit=… elevation=… in scripts, "
                                "--key T:AZ:EL[:DIST] on the command line)");
@@ -77,11 +77,11 @@ std::vector<MotionInfo>& registry() {
          for (const auto& k : path.keys) last = std::max(last, k.time);
          if (last > 0) plan.duration = last;
          plan.camera.paths.push_back(std::move(path));
-         return true;
+         return core::success();
        }},
       {"still", "keep the camera still (for captions, or motions that move the knot)",
        {},
-       [](const AnimateOptions&, MotionPlan&) -> Result<bool> { return true; }},
+       [](const AnimateOptions&, MotionPlan&) -> Result<void> { return core::success(); }},
       // Tying motions (paper §4–§6), planned and certified for the current knot.
       {"fold-sliding", "tie the knot by follow-the-leader folding through sliding fingers (Theorem 15)",
        tyingMotionParams(), planTyingMotion},

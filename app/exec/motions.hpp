@@ -51,7 +51,7 @@ struct MotionInfo {
   std::string summary;                 // one line, for --help and docs
   std::vector<std::string> params;     // parameter names it reads from AnimateOptions::params
   // Adds paths, defaults and keyframes to `plan` (whose camera.base is already set).
-  std::function<core::Result<bool>(const AnimateOptions&, MotionPlan&)> plan;
+  std::function<core::Result<void>(const AnimateOptions&, MotionPlan&)> plan;
 };
 
 // Every motion, in registration order.

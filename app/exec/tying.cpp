@@ -23,7 +23,7 @@ bool isTyingMotion(const std::string& name) {
 
 std::vector<std::string> tyingMotionParams() { return {"angle", "hold", "framing"}; }
 
-Result<bool> planTyingMotion(const AnimateOptions& o, MotionPlan& plan) {
+Result<void> planTyingMotion(const AnimateOptions& o, MotionPlan& plan) {
   if (!o.tying)
     return Error::internal("motion '" + o.motion + "' ties the current knot, but no motion was planned for it");
   const core::Motion& m = *o.tying;
@@ -56,7 +56,7 @@ Result<bool> planTyingMotion(const AnimateOptions& o, MotionPlan& plan) {
     w.easing = core::Easing::EaseInOut;
     plan.camera.paths.push_back(core::OrbitPath{angle->second, w});
   }
-  return true;
+  return core::success();
 }
 
 AnimateOptions optionsForEarlyCheck(const AnimateOptions& o) {

@@ -31,7 +31,7 @@ std::vector<std::string> tyingMotionParams();
 
 // MotionInfo::plan for the tying motions: the motion (options.tying), its natural
 // duration plus the hold, its phases as captions, an optional camera turn.
-core::Result<bool> planTyingMotion(const AnimateOptions& options, MotionPlan& plan);
+core::Result<void> planTyingMotion(const AnimateOptions& options, MotionPlan& plan);
 
 // Options to check before the motion is planned (`knotbench check`, and the CLI before
 // it lays out the knot): a tying motion gets a placeholder motion, a frame range is kept

@@ -67,7 +67,7 @@ core::ResolvedKnot resolveKnotArgs(const KnotArgs& k) {
   };
   if (k.kind == KnotArgs::Kind::Auto) {
     auto r = core::resolveKnot(text, k.cut);
-    if (!r && r.error().message.rfind("cut point", 0) == 0) throwCoreError(r.error(), k.cutLoc);
+    if (!r && r.error().subject == core::ErrorSubject::Cut) throwCoreError(r.error(), k.cutLoc);
     if (!r) throwCoreError(r.error(), k.spec);
     return r.value();
   }
@@ -424,7 +424,7 @@ bool SceneSettings::shown(const std::string& part, bool def) const {
 }
 
 void throwCoreError(const core::Error& e, const SourceLoc& loc, const std::string& prefix) {
-  DiagnosticKind kind = e.kind == core::ErrorKind::Input ? DiagnosticKind::Script : DiagnosticKind::Runtime;
+  DiagnosticKind kind = e.userSide() ? DiagnosticKind::Script : DiagnosticKind::Runtime;
   throw ScriptError(loc, prefix + e.message, kind);
 }
 

@@ -136,7 +136,7 @@ Result<ResolvedKnot> resolveKnot(std::string_view nameOrCode, std::size_t cut) {
   if (!parsed) {
     // A single word that is not a code is most likely a misspelt name.
     bool word = nameOrCode.find_first_of(" \t,{}[]()") == std::string_view::npos &&
-                parsed.error().message.rfind("unknown token", 0) == 0;
+                parsed.error().subject == ErrorSubject::UnknownToken;
     if (word) {
       const std::string near = nearestName(nameOrCode);
       return Error::input("unknown knot '" + std::string(nameOrCode) +

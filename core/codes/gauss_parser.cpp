@@ -106,7 +106,8 @@ Result<Lexed> lex(std::string_view text) {
     TokKind k = classify(t.text);
     if (k == TokKind::Bad)
       return Error::at(t.offset, t.text.size(),
-                       "unknown token '" + std::string(t.text) + "': expected a pass such as 3+, 3^-, O3, U3 or -3");
+                       "unknown token '" + std::string(t.text) + "': expected a pass such as 3+, 3^-, O3, U3 or -3")
+          .about(ErrorSubject::UnknownToken);
     if (lx.kind == TokKind::Bad) lx.kind = k;
     else if (k != lx.kind)
       return Error::at(t.offset, t.text.size(),
@@ -225,7 +226,8 @@ Result<ClosedGaussCode> parseDTCode(std::string_view text) {
 Result<GaussCode> cutClosedCode(const ClosedGaussCode& closed, std::size_t cut) {
   if (cut >= closed.size())
     return Error::input("cut point " + std::to_string(cut) + " is out of range 0.." +
-                        std::to_string(closed.size() - 1));
+                        std::to_string(closed.size() - 1))
+        .about(ErrorSubject::Cut);
   return closed.cut(cut);
 }
 

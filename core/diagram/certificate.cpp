@@ -233,7 +233,7 @@ std::string describePass(const GaussCode& code, std::size_t i) {
 
 // Checks that the crossings, in string order, are the code's passes: as many, and each
 // crossing's two visits are the two passes of one label.
-Result<bool> matchCode(const GaussCode& code, const PolylineCrossings& c) {
+Result<void> matchCode(const GaussCode& code, const PolylineCrossings& c) {
   if (c.visits.size() != code.size()) {
     std::string where;
     if (c.visits.size() > code.size()) {
@@ -260,7 +260,7 @@ Result<bool> matchCode(const GaussCode& code, const PolylineCrossings& c) {
                   describePass(code, expected));
     }
   }
-  return true;
+  return success();
 }
 
 double toSiteParam(const Rational& t) {

@@ -757,7 +757,10 @@ class PaperBuilder {
     placed_.assign(loc_.size(), 0);
     draft_ = straightDraft(g_);
 
-    if (auto why = algorithm1()) return why;
+    if (auto why = algorithm1()) {
+      algorithm1Failed_ = true;
+      return why;
+    }
     if (auto why = algorithm2()) return why;
     if (auto why = algorithm3()) return why;
     if (trace_) trace_->straightVertices = draft_.pts;
@@ -1219,8 +1222,11 @@ class PaperBuilder {
  public:
   // Algorithm 1's exterior knot paths (empty if it failed).
   const std::vector<std::size_t>& exteriorPaths() const { return exteriorPaths_; }
+  // Whether the construction stopped in Algorithm 1.
+  bool algorithm1Failed() const { return algorithm1Failed_; }
 
  private:
+  bool algorithm1Failed_ = false;
   const GaussCode& g_;
   PaperLayoutOptions options_;
   PaperLayoutTrace* trace_;
@@ -1246,7 +1252,7 @@ std::vector<std::size_t> trueExteriorPaths(const GaussCode& g, const DiagramEmbe
 // The failure message, naming Algorithm 1 when its exterior differs from the diagram's:
 // the later steps then fail because of it.
 std::string diagnose(const GaussCode& g, const DiagramEmbedding& e, std::vector<std::size_t> found,
-                     const std::string& why) {
+                     const std::string& why, bool algorithm1Failed) {
   const std::vector<std::size_t> truth = trueExteriorPaths(g, e);
   auto text = [&](const std::vector<std::size_t>& ps) {
     std::string s;
@@ -1254,7 +1260,7 @@ std::string diagnose(const GaussCode& g, const DiagramEmbedding& e, std::vector<
     return s;
   };
   if (found.empty()) {
-    if (why.rfind("Algorithm 1", 0) != 0) return why;
+    if (!algorithm1Failed) return why;
     return why + "; the diagram's exterior knot paths are " + text(truth);
   }
   std::sort(found.begin(), found.end());
@@ -1335,9 +1341,9 @@ Result<Diagram> layoutPaper(const GaussCode& code, const PaperLayoutOptions& opt
       if (trace) trace->failure = emb.error().message;
       return emb.error();
     }
-    const std::string msg = diagnose(g, *emb, builder.exteriorPaths(), *why);
+    const std::string msg = diagnose(g, *emb, builder.exteriorPaths(), *why, builder.algorithm1Failed());
     if (trace) trace->failure = msg;
-    return Error::runtime(kFails + msg);
+    return Error::refused(kFails + msg);
   }
   auto d = certifyDiagram(g, vertices, "paper");
   if (!d.ok()) {

@@ -90,7 +90,7 @@ struct PaperLayoutOptions {
 };
 
 // The paper's construction for an open Gauss code, certified (method "paper"). When the
-// construction fails for a code: Error::runtime("paper layout: construction fails for
+// construction fails for a code: Error::refused("paper layout: construction fails for
 // this code: <step and reason>"); a failed certificate after passing the construction's
 // own exact checks is Error::internal (a bug).
 Result<Diagram> layoutPaper(const GaussCode& code, PaperLayoutTrace* trace = nullptr);

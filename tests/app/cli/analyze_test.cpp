@@ -128,7 +128,7 @@ TEST(AnalyzeTable, PaperLayoutOnEveryRow) {
       ++total;
       auto r = analyzeCode(parsed->open, "paper");
       if (!r.ok()) {
-        EXPECT_EQ(r.error().kind, core::ErrorKind::Runtime) << row.at("name") << " cut " << cut << ": " << r.error().message;
+        EXPECT_EQ(r.error().kind, core::ErrorKind::Refused) << row.at("name") << " cut " << cut << ": " << r.error().message;
         EXPECT_EQ(r.error().message.rfind("paper layout:", 0), 0u) << r.error().message;
         continue;
       }

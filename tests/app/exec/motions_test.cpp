@@ -129,7 +129,7 @@ TEST(Motions, RegistryStaysOpen) {
   registerMotion({"test-spin", "a test motion", {"turns"}, [](const AnimateOptions& o, MotionPlan& plan) {
                     plan.camera.paths.push_back(core::OrbitPath{360 * o.params.at("turns"), {}});
                     plan.duration = 1;
-                    return core::Result<bool>(true);
+                    return core::Result<void>(core::success());
                   }});
   EXPECT_EQ(motions().size(), before + 1);
   AnimateOptions o;

@@ -169,7 +169,7 @@ TEST(LayoutPaper, KinkIsAConstructionFailure) {
   PaperLayoutTrace t;
   const auto d = layoutPaper(code("1+ 2- 3+ 1- 2+ 4- 4+ 3-"), &t);
   ASSERT_FALSE(d.ok());
-  EXPECT_EQ(d.error().kind, ErrorKind::Runtime);
+  EXPECT_EQ(d.error().kind, ErrorKind::Refused);
   EXPECT_EQ(
       d.error().message,
       kFails +
@@ -183,7 +183,7 @@ TEST(LayoutPaper, Algorithm1CanFindNoCycle) {
   PaperLayoutTrace t;
   const auto d = layoutPaper(code("1- 2+ 3- 4+ 5- 6+ 7- 1+ 2- 3+ 4- 7+ 6- 5+"), &t);
   ASSERT_FALSE(d.ok());
-  EXPECT_EQ(d.error().kind, ErrorKind::Runtime);
+  EXPECT_EQ(d.error().kind, ErrorKind::Refused);
   EXPECT_EQ(d.error().message.rfind(kFails + "Algorithm 1 finds no cycle", 0), 0u) << d.error().message;
   EXPECT_TRUE(t.exteriorCrossings.empty());
   EXPECT_FALSE(t.algorithm1Steps.empty());
@@ -195,7 +195,7 @@ TEST(LayoutPaper, Algorithm1CanFindTheWrongExterior) {
   PaperLayoutTrace t;
   const auto d = layoutPaper(code("1- 2+ 3- 4+ 5- 6+ 4- 7+ 2- 1+ 7- 3+ 6- 5+"), &t);
   ASSERT_FALSE(d.ok());
-  EXPECT_EQ(d.error().kind, ErrorKind::Runtime);
+  EXPECT_EQ(d.error().kind, ErrorKind::Refused);
   EXPECT_EQ(d.error().message.rfind(kFails + "Algorithm 1 finds the wrong exterior", 0), 0u)
       << d.error().message;
   EXPECT_NE(d.error().message.find("Algorithm 2: crossing 1 is not on the exterior cycle"),
@@ -251,7 +251,7 @@ TableCounts runTable(const PaperLayoutOptions& options, bool print) {
         continue;
       }
       const std::string& m = d.error().message;
-      EXPECT_EQ(d.error().kind, ErrorKind::Runtime) << row.at("name") << " cut " << cut << ": " << m;
+      EXPECT_EQ(d.error().kind, ErrorKind::Refused) << row.at("name") << " cut " << cut << ": " << m;
       EXPECT_EQ(m.rfind(kFails, 0), 0u) << m;
       std::string step = m.substr(std::min(m.size(), kFails.size()));
       if (step.rfind("Algorithm 1 finds the wrong exterior", 0) == 0)
