@@ -1,6 +1,7 @@
 #include "core/motion/motion_plan.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <optional>
 
@@ -43,172 +44,160 @@ constexpr double kThinnerRope = 0.6;
 
 }  // namespace
 
-Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double fps) {
-  PlannedMotion out;
-  out.fps = fps;
+std::string describeAttempt(const MotionAttempt& a) {
+  std::string s;
+  auto add = [&](const std::string& part) { s += (s.empty() ? "" : ", ") + part; };
+  if (!a.align.empty()) add(a.align + " ALIGN");
+  if (!a.method.empty()) add(a.method);
+  add(a.spread ? "spread" : "as laid out");
+  if (a.ropeScale != 1) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "rope %g as thick", a.ropeScale);
+    add(buf);
+  }
+  return s;
+}
+
+Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double fps,
+                                 std::vector<MotionAttempt>* log) {
   const bool fold = kind == MotionKind::FoldSliding || kind == MotionKind::FoldFixed;
+  std::vector<MotionAttempt> tried;
+  auto record = [&](const MotionAttempt& a) {
+    tried.push_back(a);
+    if (log) log->push_back(a);
+  };
+
+  // The targets, in the order they are tried.
+  struct Target {
+    std::string align;       // "plain" or "readable"; "" for folds
+    AlignedDiagram aligned;  // weave and untangle
+    Lift lift;
+  };
+  std::vector<Target> targets;
   WeaveResult w;
-  AlignedDiagram aligned;
   if (fold) {
     auto lift = liftPolygonal(diagram);
     if (!lift) return lift.error();
-    out.target = lift.value();
+    targets.push_back({"", {}, lift.value()});
   } else {
     w = weaveBest(diagram.code);
-    out.weaveRegrasps = w.regrasps();
     if (w.sequences.empty())
       return Error::input(std::string(motionKindName(kind)) +
                           ": the code has no weaving sequence to drag along a line");
-    auto a = alignDiagram(diagram, w);
-    if (!a) return a.error();
-    aligned = a.value();
-    out.target = aligned.lift;
-    out.alignMethod = aligned.method;
-  }
-  // Spreads the target in place; false if spreading is impossible (it then stays).
-  auto spreadTarget = [&]() {
-    if (fold) {
-      auto s = spreadLift(out.target, {}, &out.spreading);
-      if (!s) return false;
-      out.target = s.value();
+    auto plain = alignDiagram(diagram, w);
+    if (!plain) return plain.error();
+    // ALIGN's readable result (relaxed with the drag line pinned) gives the rope room
+    // where the straightening squeezed the diagram against the line. It goes first when
+    // it carries a rope kReadableRopeGain times as thick relative to its size (a thin
+    // rope is hard to see and needs many certified states); else the plain one, which
+    // keeps the layout's geometry.
+    AlignOptions readableOptions;
+    readableOptions.readable = true;
+    auto readable = alignDiagram(diagram, w, readableOptions);
+    Target p{"plain", plain.value(), plain->lift};
+    if (readable) {
+      Target r{"readable", readable.value(), readable->lift};
+      const bool readableFirst = ropeShare(r.lift.vertices) >= kReadableRopeGain * ropeShare(p.lift.vertices);
+      targets = readableFirst ? std::vector<Target>{r, p} : std::vector<Target>{p, r};
     } else {
-      auto s = spreadAligned(aligned, {}, &out.spreading);
-      if (!s) return false;
-      aligned = s.value();
-      out.target = aligned.lift;
-    }
-    out.spread = true;
-    return true;
-  };
-  // Weave and untangle: the rope the target carries (suggestedRopeRadius), or a share of
-  // it on the last tries (below), for a target not too tight for a rope (tooTight).
-  double ropeScale = 1;
-  bool pullThrough = false;  // untangle: the fallback untanglePullThrough
-  auto weaveOptions = [&]() {
-    FoldOptions o;
-    if (ropeScale < 1 && !tooTight(aligned.lift.vertices))
-      o.ropeRadius = ropeScale * suggestedRopeRadius(aligned.lift.vertices);
-    return o;
-  };
-  // Plans on the current target and certifies.
-  auto planAndCertify = [&]() -> Result<std::pair<Motion, MotionCheckReport>> {
-    Result<Motion> motion = Error::internal("no motion");
-    MotionCheckReport report;
-    switch (kind) {
-      case MotionKind::FoldSliding:
-        motion = foldSliding(out.target);
-        break;
-      case MotionKind::FoldFixed:
-        motion = foldFixedCertified(out.target, fps, {}, &report);
-        break;
-      case MotionKind::Weave:
-        motion = weaveMotion(aligned, w, weaveOptions());
-        break;
-      case MotionKind::Untangle:
-        motion = pullThrough ? untanglePullThrough(aligned, w, weaveOptions()) : untangleMotion(aligned, w, weaveOptions());
-        break;
-    }
-    if (!motion) return motion.error();
-    if (kind != MotionKind::FoldFixed) {  // foldFixedCertified has certified it
-      auto cert = certifyMotion(motion.value(), fps);
-      if (!cert) return cert.error();
-      report = cert.value();
-    }
-    return std::make_pair(motion.value(), report);
-  };
-  // The target as laid out first, unless it is too tight for a rope; then the other.
-  auto planSpreadOrNot = [&]() -> Result<std::pair<Motion, MotionCheckReport>> {
-    const Lift original = out.target;
-    const AlignedDiagram originalAligned = aligned;
-    const bool spreadFirst = tooTight(original.vertices);
-    if (spreadFirst) spreadTarget();
-    auto planned = planAndCertify();
-    if (planned) return planned;
-    const std::string first = planned.error().message;
-    bool retry = false;
-    if (spreadFirst) {
-      out.target = original;
-      aligned = originalAligned;
-      out.spread = false;
-      out.spreading = {};
-      retry = true;
-    } else {
-      retry = spreadTarget();
-    }
-    if (!retry) return planned;
-    planned = planAndCertify();
-    if (planned) return planned;
-    return Error::internal(first + (spreadFirst ? " (spread); as laid out: " : "; spread: ") + planned.error().message);
-  };
-  // Weave and untangle: ALIGN's plain result and its readable one (AlignOptions::readable:
-  // relaxed with the drag line pinned, which gives the rope room where the straightening
-  // squeezed the diagram against the line). The readable one is tried first when it
-  // carries a rope kReadableRopeGain times as thick relative to its size (a thin rope is
-  // hard to see and needs many certified states); else the plain one, which keeps the
-  // layout's geometry. The other is tried if the first fails.
-  std::optional<AlignedDiagram> readableAligned;
-  if (!fold) {
-    AlignOptions readable;
-    readable.readable = true;
-    auto a = alignDiagram(diagram, w, readable);
-    if (a) readableAligned = a.value();
-  }
-  const AlignedDiagram plainAligned = aligned;
-  auto useAligned = [&](const AlignedDiagram& a, bool relaxed) {
-    aligned = a;
-    out.target = aligned.lift;
-    out.spread = false;
-    out.spreading = {};
-    out.relaxedAlign = relaxed;
-    out.alignMethod = aligned.method;
-  };
-  const bool readableFirst =
-      readableAligned && ropeShare(readableAligned->lift.vertices) >= kReadableRopeGain * ropeShare(plainAligned.lift.vertices);
-  // Both targets, the first one first; for weave and untangle, once more with a rope of
-  // kThinnerRope of the radius each carries when neither certifies (a near miss of the
-  // loop, a post or a finger by a fraction of a diameter).
-  auto planTargets = [&]() -> Result<std::pair<Motion, MotionCheckReport>> {
-    if (!fold) useAligned(readableFirst ? *readableAligned : plainAligned, readableFirst);
-    auto planned = planSpreadOrNot();
-    if (!planned && !fold && (readableFirst || readableAligned)) {
-      if (readableFirst) useAligned(plainAligned, false);
-      else useAligned(*readableAligned, true);
-      auto again = planSpreadOrNot();
-      if (!again)
-        return Error::internal(planned.error().message + (readableFirst ? "; plain ALIGN: " : "; readable ALIGN: ") +
-                               again.error().message);
-      planned = std::move(again);
-    }
-    return planned;
-  };
-  auto planned = planTargets();
-  if (!planned && !fold) {
-    ropeScale = kThinnerRope;
-    auto thinner = planTargets();
-    if (thinner) {
-      planned = std::move(thinner);
-      out.ropeThinned = true;
-    } else if (kind == MotionKind::Untangle) {
-      // §6's pulls (the weave played backwards) do not certify: pull the whole string out
-      // through its own path instead, which keeps clear of itself by construction.
-      ropeScale = 1;
-      pullThrough = true;
-      auto through = planTargets();
-      if (!through)
-        return Error::internal(planned.error().message + "; with a rope 0.6 as thick: " + thinner.error().message +
-                               "; pulled through: " + through.error().message);
-      planned = std::move(through);
-      out.untangleMethod = "pull-through";
-    } else {
-      return Error::internal(planned.error().message + "; with a rope 0.6 as thick: " + thinner.error().message);
+      targets = {p};
     }
   }
-  if (!planned) return planned.error();
-  if (kind == MotionKind::Untangle && out.untangleMethod.empty()) out.untangleMethod = "reverse-weave";
-  out.motion = planned->first;
-  out.statesChecked = planned->second.statesChecked;
-  out.minClearance = planned->second.minClearance;
-  return out;
+
+  // The rounds: the rope each target carries, then kThinnerRope of it (a near miss of the
+  // loop, a post or a finger by a fraction of a diameter); an untangle whose §6 pulls do
+  // not certify is then pulled through its own path, which keeps clear of itself by
+  // construction.
+  struct Round {
+    std::string method;
+    double ropeScale;
+  };
+  std::vector<Round> rounds;
+  if (fold) rounds = {{"", 1}};
+  else if (kind == MotionKind::Weave) rounds = {{"", 1}, {"", kThinnerRope}};
+  else rounds = {{"reverse-weave", 1}, {"reverse-weave", kThinnerRope}, {"pull-through", 1}};
+
+  for (const Round& round : rounds) {
+    for (const Target& target : targets) {
+      // As laid out, then spread; spread first when the target is too tight for a rope.
+      const bool spreadFirst = tooTight(target.lift.vertices);
+      for (const bool spread : {spreadFirst, !spreadFirst}) {
+        MotionAttempt a;
+        a.align = target.align;
+        a.alignMethod = target.aligned.method;
+        a.spread = spread;
+        a.ropeScale = round.ropeScale;
+        a.method = round.method;
+        Lift lift = target.lift;
+        AlignedDiagram aligned = target.aligned;
+        SpreadReport spreading;
+        if (spread) {
+          if (fold) {
+            auto s = spreadLift(lift, {}, &spreading);
+            if (!s) {
+              a.failure = "cannot be spread: " + s.error().message;
+              record(a);
+              continue;
+            }
+            lift = s.value();
+          } else {
+            auto s = spreadAligned(aligned, {}, &spreading);
+            if (!s) {
+              a.failure = "cannot be spread: " + s.error().message;
+              record(a);
+              continue;
+            }
+            aligned = s.value();
+            lift = aligned.lift;
+          }
+        }
+        FoldOptions options;
+        if (!fold && round.ropeScale < 1 && !tooTight(aligned.lift.vertices))
+          options.ropeRadius = round.ropeScale * suggestedRopeRadius(aligned.lift.vertices);
+        Result<Motion> motion = Error::internal("no motion");
+        MotionCheckReport report;
+        switch (kind) {
+          case MotionKind::FoldSliding: motion = foldSliding(lift); break;
+          case MotionKind::FoldFixed: motion = foldFixedCertified(lift, fps, {}, &report); break;
+          case MotionKind::Weave: motion = weaveMotion(aligned, w, options); break;
+          case MotionKind::Untangle:
+            motion = round.method == "pull-through" ? untanglePullThrough(aligned, w, options)
+                                                    : untangleMotion(aligned, w, options);
+            break;
+        }
+        if (motion && kind != MotionKind::FoldFixed) {  // foldFixedCertified has certified it
+          auto cert = certifyMotion(motion.value(), fps);
+          if (cert) report = cert.value();
+          else motion = cert.error();
+        }
+        if (!motion) {
+          a.failure = motion.error().message;
+          record(a);
+          continue;
+        }
+        a.succeeded = true;
+        record(a);
+        PlannedMotion out;
+        out.motion = std::move(motion).value();
+        out.target = lift;
+        out.fps = fps;
+        out.statesChecked = report.statesChecked;
+        out.minClearance = report.minClearance;
+        out.weaveRegrasps = fold ? 0 : w.regrasps();
+        out.spread = spread;
+        out.spreading = spread ? spreading : SpreadReport{};
+        out.relaxedAlign = target.align == "readable";
+        out.alignMethod = aligned.method;
+        out.ropeThinned = round.ropeScale < 1;
+        out.untangleMethod = round.method;
+        out.attempts = tried;
+        return out;
+      }
+    }
+  }
+  std::string why;
+  for (const MotionAttempt& a : tried) why += (why.empty() ? "" : "; ") + ("[" + describeAttempt(a) + "] " + a.failure);
+  return Error::internal(std::string(motionKindName(kind)) + ": no try certifies: " + why);
 }
 
 namespace {

@@ -3,6 +3,7 @@
 // certificate (paper §4–§6), and the motion's stable JSON form.
 
 #include <string>
+#include <vector>
 
 #include "core/diagram/diagram.hpp"
 #include "core/base/json.hpp"
@@ -14,6 +15,24 @@ namespace knot::core {
 
 // Parses "fold-sliding", "fold-fixed", "weave" or "untangle".
 Result<MotionKind> parseMotionKind(const std::string& name);
+
+// One try of planMotion: which target, which rope, and how it ended.
+struct MotionAttempt {
+  // Weave and untangle: which ALIGN result the target is, "plain" or "readable"
+  // (AlignOptions::readable), and how ALIGN made it ("algorithm5" or "straightened").
+  std::string align;
+  std::string alignMethod;
+  bool spread = false;     // the target spread for the rope first (spreadLift)
+  double ropeScale = 1;    // share of the rope the target carries that the motion uses
+  // Untangle: "reverse-weave" (§6's pulls, untangleMotion) or "pull-through"
+  // (untanglePullThrough); empty for the other motions.
+  std::string method;
+  bool succeeded = false;
+  std::string failure;     // why it failed: the certificate's message, naming frame and segments
+};
+
+// "readable ALIGN, spread, rope 0.6": the attempt's target and rope, for messages.
+std::string describeAttempt(const MotionAttempt& a);
 
 // A certified motion with what it was planned from.
 struct PlannedMotion {
@@ -31,21 +50,24 @@ struct PlannedMotion {
   // untangle: "reverse-weave" (§6's pulls, untangleMotion) or, where that does not
   // certify, "pull-through" (untanglePullThrough).
   std::string untangleMethod;
+  std::vector<MotionAttempt> attempts;  // every try, in order; the last one succeeded
 };
 
 // Plans a motion of `kind` for the certified diagram and certifies it with certifyMotion
-// at `fps`. If that fails, the target (the Theorem 11 lift, or the aligned
-// configuration) is spread (spreadLift) and the motion planned again; a target too tight
-// for a rope of a thousandth of its size is spread first and tried as laid out second.
-// Weave and untangle have two targets, ALIGN's plain result and its readable one
-// (AlignOptions::readable: relaxed, with room for the rope): the readable one is tried
-// first when it carries a rope 1.5 times as thick relative to its size, the other if
-// the first fails (each as laid out and spread, as above). When neither certifies, both
-// are tried once more with a rope 0.6 as thick (ropeThinned); an untangle that still
-// fails is pulled through its own path (untanglePullThrough, untangleMethod). A failed
-// certificate is Error::internal naming the frame, the segments and the phase (of every
-// try).
-Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double fps);
+// at `fps`, trying targets and ropes in a fixed order until one certifies; every try is
+// recorded (PlannedMotion::attempts, and `attempts` when given, also on failure):
+//  - Targets. Folds: the Theorem 11 lift. Weave and untangle: ALIGN's plain result and
+//    its readable one (AlignOptions::readable: relaxed, with room for the rope); the
+//    readable one first when it carries a rope 1.5 times as thick relative to its size.
+//  - Each target as laid out, then spread (spreadLift); spread first when it is too
+//    tight for a rope of a thousandth of its size.
+//  - Ropes (weave and untangle): the rope each target carries, then 0.6 of it.
+//  - Untangle: §6's pulls first; where no target certifies them, the string pulled out
+//    through its own path (untanglePullThrough) with the whole rope.
+// Error::input for a weave or untangle of a code without weaving sequence; a failed
+// certificate on every try is Error::internal listing each try and its failure.
+Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double fps,
+                                 std::vector<MotionAttempt>* attempts = nullptr);
 
 // The stable JSON of a certified motion (docs/json.md): fps, target_code, links,
 // fingers_used, regrasps, frames [{t, chain, fingers [{id, pos, holding}]}].
