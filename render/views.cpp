@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/renderer.hpp"
 #include "render/tessellate.hpp"
 
 namespace knot::render {
@@ -74,18 +73,30 @@ core::Lift scaledLift(const core::Lift& lift, const ViewOptions& o) {
   return out;
 }
 
-// The rope (and fingers) of a lift.
-void addLift(Node& root, const core::Lift& liftIn, const ViewOptions& o, bool fingers) {
+// The rope of a lift (heights scaled for display), with the view's colours and radius.
+Node ropeNode(const core::Lift& liftIn, const ViewOptions& o) {
   const core::Lift lift = scaledLift(liftIn, o);
   RopeNode rope;
   rope.points = lift.vertices;
   rope.smooth = o.smoothRope;
   rope.gradient = o.ropeGradient;
-  const double radius = ropeRadius(rope);
-  rope.radius = radius;
+  rope.startColor = o.ropeStartColor;
+  rope.endColor = o.ropeEndColor;
+  rope.radius = o.ropeRadius > 0 ? o.ropeRadius : ropeRadius(rope);
   Material ropeMat;
-  root.add(makeNode("rope", rope, ropeMat));
-  if (!fingers || lift.vertices.empty()) return;
+  if (o.ropeColor) ropeMat.color = *o.ropeColor;
+  return makeNode("rope", rope, ropeMat);
+}
+
+// A finger at every grasp point of `graspIn` (heights scaled for display), pressing on the
+// top of its rope.
+std::optional<Node> fingersNode(const core::Lift& graspIn, const ViewOptions& o) {
+  const core::Lift lift = scaledLift(graspIn, o);
+  if (lift.vertices.empty()) return std::nullopt;
+  RopeNode rope;
+  rope.points = lift.vertices;
+  rope.smooth = o.smoothRope;
+  const double radius = ropeRadius(rope);
   // Each finger presses on the top of the rope at a grasp vertex, tilted outward from the
   // knot's centre so the fingers do not hide one another.
   Eigen::AlignedBox3d box;
@@ -94,7 +105,7 @@ void addLift(Node& root, const core::Lift& liftIn, const ViewOptions& o, bool fi
   const double span = std::max(box.diagonal().head<2>().norm(), 1e-9);
   FingersNode f;
   f.shape = o.fingerShape;
-  f.size = radius * 1.4;
+  f.size = o.fingerSize > 0 ? o.fingerSize : radius * 1.4;
   // The tube bends through short fillets, so the rope passes near (not through) a sharp
   // vertex: each finger presses on the tube where it passes closest to its vertex.
   TubeOptions tube;
@@ -115,7 +126,9 @@ void addLift(Node& root, const core::Lift& liftIn, const ViewOptions& o, bool fi
     f.tips.push_back(onRope + dir * radius);
     f.directions.push_back(dir);
   }
-  root.add(makeNode("fingers", f, fingerMaterial(o.fingerShape)));
+  Material m = fingerMaterial(o.fingerShape);
+  if (o.fingerColor) m.color = *o.fingerColor;
+  return makeNode("fingers", f, m);
 }
 
 // A ground grid just below a lift.
@@ -175,7 +188,9 @@ Camera diagramCamera(const Scene& scene, const ViewOptions&, double aspect) {
 Scene liftScene(const core::Lift& lift, const ViewOptions& o) {
   Scene s;
   s.root.name = "lift-view";
-  addLift(s.root, lift, o, o.fingers);
+  s.root.add(ropeNode(lift, o));
+  if (o.fingers)
+    if (auto f = fingersNode(lift, o)) s.root.add(std::move(*f));
   addGround(s.root, lift, o);
   return s;
 }
@@ -191,7 +206,7 @@ Camera liftCamera(const Scene& scene, const ViewOptions& o, double aspect) {
 Scene topScene(const core::Diagram& diagram, const core::Lift& lift, const ViewOptions& o) {
   Scene s;
   s.root.name = "top-view";
-  addLift(s.root, lift, o, false);
+  s.root.add(ropeNode(lift, o));
   double zmin = 0;
   for (const auto& p : lift.vertices) zmin = std::min(zmin, p.z() * liftHeightScale(lift, o));
   RopeNode probe;
@@ -208,57 +223,6 @@ Scene topScene(const core::Diagram& diagram, const core::Lift& lift, const ViewO
   n.transform.translate(Vector3d(0, 0, zmin - 4 * ropeRadius(probe)));
   s.root.add(std::move(n));
   return s;
-}
-
-Result<Image> renderView(Renderer& r, View view, const core::Diagram& diagram, const core::Lift* lift,
-                         const ViewOptions& o) {
-  if (view != View::Diagram && !lift)
-    return Error::input("the " + viewName(view) + " view needs a lift of the diagram");
-  RenderSettings rs;
-  rs.width = o.width;
-  rs.height = o.height;
-  rs.background = o.background;
-  rs.samples = o.samples;
-  auto renderOne = [&](const Scene& s, const Camera& c, int w, int h) {
-    RenderSettings x = rs;
-    x.width = w;
-    x.height = h;
-    return r.render(s, c, x);
-  };
-  const double aspect = double(o.width) / std::max(1, o.height);
-  switch (view) {
-    case View::Diagram: {
-      const Scene s = diagramScene(diagram, o);
-      return renderOne(s, diagramCamera(s, o, aspect), o.width, o.height);
-    }
-    case View::Lift: {
-      const Scene s = liftScene(*lift, o);
-      return renderOne(s, liftCamera(s, o, aspect), o.width, o.height);
-    }
-    case View::Top: {
-      const Scene s = topScene(diagram, *lift, o);
-      Camera c;
-      c.projection = Projection::Orthographic;
-      c.azimuthDeg = -90;
-      c.elevationDeg = 90;
-      return renderOne(s, fitToScene(c, s, aspect, 1.16), o.width, o.height);
-    }
-    case View::Both: {
-      if (o.width < 2) return Error::input("the both view needs an image at least 2 pixels wide");
-      const int wl = o.width / 2, wr = o.width - wl;
-      const Scene sd = diagramScene(diagram, o);
-      auto left = renderOne(sd, diagramCamera(sd, o, double(wl) / o.height), wl, o.height);
-      if (!left) return left.error();
-      const Scene sl = liftScene(*lift, o);
-      auto right = renderOne(sl, liftCamera(sl, o, double(wr) / o.height), wr, o.height);
-      if (!right) return right.error();
-      Image out(o.width, o.height);
-      blitImage(out, left.value(), 0, 0);
-      blitImage(out, right.value(), wl, 0);
-      return out;
-    }
-  }
-  return Error::internal("renderView(): unknown view");
 }
 
 }  // namespace knot::render

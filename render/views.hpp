@@ -14,8 +14,6 @@
 
 namespace knot::render {
 
-class Renderer;
-
 // Which view to draw.
 enum class View {
   Diagram,  // the 2D diagram, orthographic from above
@@ -49,6 +47,16 @@ struct ViewOptions {
   double azimuthDeg = -60;                   // lift camera orbit
   double elevationDeg = 35;                  // lift camera elevation
   Projection projection = Projection::Perspective;
+  // The rope's look: a plain colour (the default material's if unset), the gradient's
+  // ends, and its radius (0: 1.2 % of the chain's diameter).
+  std::optional<Color> ropeColor;
+  Color ropeStartColor = Color::hex(0x2a6fdb);
+  Color ropeEndColor = Color::hex(0xd9352b);
+  double ropeRadius = 0;
+  // The fingers' colour (the shape's default if unset) and fingertip radius (0: 1.4
+  // rope radii).
+  std::optional<Color> fingerColor;
+  double fingerSize = 0;
 };
 
 // The grasp vertices of a lift: every interior vertex of the chain (paper §3 grasps the
@@ -63,15 +71,14 @@ Camera diagramCamera(const Scene& scene, const ViewOptions& options, double aspe
 // The height scale a view uses for a lift (heightScale, or the automatic one).
 double liftHeightScale(const core::Lift& lift, const ViewOptions& options);
 
-// A scene holding the lift as a rope, its fingers and the ground grid.
+// A scene holding the lift as a rope, its fingers at the grasp points (graspPoints: on a
+// smoothed lift, the diagram's corners, at the rope's height) and the ground grid.
 Scene liftScene(const core::Lift& lift, const ViewOptions& options);
+
 Camera liftCamera(const Scene& scene, const ViewOptions& options, double aspect);
 
 // The lift from above with the diagram drawn flat beneath it.
 Scene topScene(const core::Diagram& diagram, const core::Lift& lift, const ViewOptions& options);
 
-// Renders a view. The Lift, Both and Top views need `lift`; Error::input otherwise.
-core::Result<Image> renderView(Renderer& renderer, View view, const core::Diagram& diagram,
-                               const core::Lift* lift, const ViewOptions& options);
 
 }  // namespace knot::render

@@ -58,6 +58,11 @@ foreach(script ${KNOT_TEST_SCRIPTS})
   set_tests_properties(script_${name} PROPERTIES LABELS gl)
 endforeach()
 
+# app/ builds through the pipeline only: no layout, lift, certificate, ALIGN or motion
+# planning of core called or included directly.
+add_test(NAME app_pipeline_boundary
+         COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/app -P ${CMAKE_CURRENT_SOURCE_DIR}/check_app_pipeline.cmake)
+
 # core/ must know nothing of GL, assimp, render/ or app/.
 add_test(NAME core_include_boundary
          COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/core -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_includes.cmake)

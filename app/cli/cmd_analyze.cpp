@@ -2,11 +2,11 @@
 #include <iostream>
 #include <sstream>
 
-#include "app/exec/analyze_report.hpp"
 #include "app/cli/cli.hpp"
-#include "app/lang/commands.hpp"
+#include "app/cli/cli_args.hpp"
+#include "app/exec/analyze_report.hpp"
+#include "app/exec/session.hpp"
 #include "app/exec/weave_report.hpp"
-#include "core/codes/catalog.hpp"
 
 namespace knot::app {
 
@@ -42,40 +42,39 @@ void printReport(std::ostream& os, const AnalyzeReport& r) {
 
 }  // namespace
 
-// `knotbench analyze KNOT [--layout paper|balanced] [--cut N] [--json]` (paper §3).
+// `knotbench analyze KNOT [--layout paper|balanced] [--cut N] [--table FILE] [--json]` (paper §3).
 int cmdAnalyze(ArgList& args) {
   const bool json = args.flag("--json");
-  const std::string method = args.value("--layout").value_or("balanced");
-  std::size_t cut = 0;
-  if (!readCutOption(args, cut)) return reportUsage("--cut takes a pass index (0, 1, ...)");
-  auto pos = args.positionals();
-  if (!args.error().empty()) return reportUsage(args.error());
-  if (pos.size() != 1) return reportUsage("analyze takes one KNOT (see 'knotbench analyze --help')");
-  bool known = false;
-  for (const auto& m : layoutMethods()) known = known || m == method;
-  if (!known) return reportUsage("unknown layout '" + method + "' (balanced or paper)");
-  auto knot = core::resolveKnot(pos[0], cut);
-  if (!knot) return reportError(knot.error(), pos[0]);
-
-  auto report = analyzeCode(knot->code.open, method);
-  if (!report) return reportError(report.error());
+  KnotArgs knot;
+  LayoutArgs layout;
+  std::optional<std::string> err = readKnotOptions(args, knot);
+  if (!err) err = readLayoutOption(args, layout);
+  if (!err) err = readKnotPositional(args, knot, "analyze");
+  if (err) return reportUsage("analyze: " + *err);
+  Session s;
+  s.setLayout(layout);
+  if (auto ok = s.setKnot(knot); !ok) return reportError(ok.error(), knot.spec.text);
+  auto built = s.build();
+  if (!built) return reportError(built.error());
+  const core::BuildResult& b = **built;
+  const AnalyzeReport report = analyzeReport(b);
   if (json) {
     core::Json j = core::Json::object();
-    j.set("name", knot->name);
-    core::Json body = analyzeJson(*report);
-    if (knot->code.closed) body["input"].set("cut", cut);
+    j.set("name", b.knot.name);
+    core::Json body = analyzeJson(report);
+    if (b.knot.code.closed) body["input"].set("cut", knot.spec.cut);
     // Keys in documented order: name, input, layout, lift, bounds, used, weaving.
     for (const char* key : {"input", "layout", "lift", "bounds", "used"}) j.set(key, body[key]);
-    const WeaveReport weaving = makeWeaveReport(knot->code);
+    const WeaveReport weaving = makeWeaveReport(b.knot.code);
     core::Json w = weavingJson(weaving);
-    w.set("aligned", alignedJson(alignFirstSequence(report->diagram, weaving.best)));
+    w.set("aligned", alignedJson(core::alignBuilt(b, core::AlignSpec{0, true})));
     j.set("weaving", w);
     std::cout << j.dump() << '\n';
     return kExitOk;
   }
-  if (!knot->name.empty()) std::cout << "name:         " << knot->name << '\n';
-  if (knot->code.closed) std::cout << "cut:          " << cut << " of " << knot->code.closed->size() << '\n';
-  printReport(std::cout, *report);
+  if (!b.knot.name.empty()) std::cout << "name:         " << b.knot.name << '\n';
+  if (b.knot.code.closed) std::cout << "cut:          " << knot.spec.cut << " of " << b.knot.code.closed->size() << '\n';
+  printReport(std::cout, report);
   return kExitOk;
 }
 

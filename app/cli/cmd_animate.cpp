@@ -1,27 +1,21 @@
 // knotbench animate: a camera motion around a knot's certified lift, or a certified tying
 // motion of the knot, rendered off screen and encoded in process (docs/animation.md).
+#include <cmath>
 #include <iostream>
 
-#include "app/exec/animate_render.hpp"
 #include "app/cli/cli.hpp"
-#include "app/exec/interrupt.hpp"
-#include "app/exec/tying.hpp"
-#include "core/codes/catalog.hpp"
-#include "render/image.hpp"
-#include "render/views.hpp"
+#include "app/cli/cli_args.hpp"
+#include "app/exec/session.hpp"
+#include "app/exec/values.hpp"
 
 namespace knot::app {
 
 namespace {
 
 bool toNumber(const std::string& s, double& v) {
-  try {
-    std::size_t n = 0;
-    v = std::stod(s, &n);
-    return n == s.size() && std::isfinite(v);
-  } catch (...) {
-    return false;
-  }
+  const auto n = parseNumber(s);
+  if (n) v = *n;
+  return n.has_value();
 }
 
 // Splits "a:b:c" at colons.
@@ -34,25 +28,9 @@ std::vector<std::string> splitColons(const std::string& s) {
   return out;
 }
 
-struct CliAnimation {
-  std::string knot, layout = "balanced";
-  std::size_t cut = 0;
-  AnimateOptions options;
-  std::vector<std::string> outputs;
-  std::optional<std::string> motionJson;  // --motion-json: the certified tying motion
-  render::ViewOptions view;
-  bool azimuthGiven = false;  // --azimuth: else a tying motion chooses one (tyingAzimuth)
-  ProgressMode progress = ProgressMode::Auto;
-  bool captions = true;
-  int crf = 18;
-};
-
-// Reads the options; returns a usage message, empty if fine.
-std::string readArgs(ArgList& args, CliAnimation& a) {
-  a.view.width = 1280;
-  a.view.height = 720;
-  a.outputs = args.values("-o");
-  for (const std::string& o : args.values("--output")) a.outputs.push_back(o);
+// Reads the animation's own options into `a`; returns a usage message, empty if fine.
+std::string readAnimateOptions(ArgList& args, AnimateArgs& a) {
+  a.outputs = readOutputs(args);
   if (auto m = args.value("--motion")) a.options.motion = *m;
   a.motionJson = args.value("--motion-json");
   if (auto f = args.value("--frames")) {
@@ -63,7 +41,7 @@ std::string readArgs(ArgList& args, CliAnimation& a) {
   }
   double v = 0;
   if (auto f = args.value("--fps")) {
-    if (!toNumber(*f, v) || v <= 0 || v > 1000) return "--fps takes frames per second (0 < F <= 1000)";
+    if (!toNumber(*f, v) || !checkFps(v)) return "--fps takes frames per second (0 < F <= 1000)";
     a.options.fps = v;
   }
   if (auto d = args.value("--duration")) {
@@ -126,46 +104,6 @@ std::string readArgs(ArgList& args, CliAnimation& a) {
     if (!toNumber(*c, v) || v < 0 || v > 51 || v != std::floor(v)) return "--crf takes 0 … 51";
     a.crf = static_cast<int>(v);
   }
-  if (auto l = args.value("--layout")) a.layout = *l;
-  if (auto c = args.value("--cut")) {
-    if (!toNumber(*c, v) || v < 0 || v != std::floor(v)) return "--cut takes a pass index (0, 1, ...)";
-    a.cut = static_cast<std::size_t>(v);
-  }
-  if (auto s = args.value("--size")) {
-    const auto x = s->find_first_of("xX");
-    double w = 0, h = 0;
-    if (x == std::string::npos || !toNumber(s->substr(0, x), w) || !toNumber(s->substr(x + 1), h) || w < 1 ||
-        h < 1 || w > 16384 || h > 16384 || w != std::floor(w) || h != std::floor(h))
-      return "--size takes WxH, e.g. 1280x720";
-    a.view.width = static_cast<int>(w);
-    a.view.height = static_cast<int>(h);
-  }
-  if (auto az = args.value("--azimuth")) {
-    if (!toNumber(*az, a.view.azimuthDeg)) return "--azimuth takes degrees";
-    a.azimuthGiven = true;
-  }
-  if (auto el = args.value("--elevation"))
-    if (!toNumber(*el, a.view.elevationDeg) || std::abs(a.view.elevationDeg) > 90)
-      return "--elevation takes degrees between -90 and 90";
-  if (auto s = args.value("--samples")) {
-    if (!toNumber(*s, v) || v < 1 || v > 16 || v != std::floor(v)) return "--samples takes 1 … 16";
-    a.view.samples = static_cast<int>(v);
-  }
-  if (auto b = args.value("--background")) {
-    std::string hex = *b;
-    if (!hex.empty() && hex[0] == '#') hex.erase(0, 1);
-    if (hex.size() != 6 || hex.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
-      return "--background takes a colour RRGGBB, e.g. ffffff";
-    a.view.background = render::Color::hex(static_cast<unsigned>(std::stoul(hex, nullptr, 16)));
-  }
-  a.view.smoothRope = args.flag("--smooth");
-  if (args.flag("--spheres")) a.view.fingerShape = render::FingerShape::Sphere;
-  if (args.flag("--no-fingers")) a.view.fingers = false;
-  if (args.flag("--no-grid")) a.view.grid = false;
-  auto pos = args.positionals();
-  if (!args.error().empty()) return args.error();
-  if (pos.size() != 1) return "takes one KNOT (see 'knotbench animate --help')";
-  a.knot = pos[0];
   if (a.outputs.empty()) return "needs an output: -o out.mp4 (or .gif, .webm, 'frames/%04d.png')";
   return {};
 }
@@ -173,75 +111,27 @@ std::string readArgs(ArgList& args, CliAnimation& a) {
 }  // namespace
 
 int cmdAnimate(ArgList& args) {
-  CliAnimation a;
-  if (const std::string err = readArgs(args, a); !err.empty()) return reportUsage("animate: " + err);
-  for (const std::string& o : a.outputs)
-    if (auto kind = render::videoKindForPath(o); !kind) return reportError(kind.error());
-  // Motion, parameters and frame range are checked before any layout or rendering.
-  if (auto early = planAnimation(optionsForEarlyCheck(a.options), core::CameraPose{}); !early)
-    return reportError(early.error());
-  if (a.motionJson && !isTyingMotion(a.options.motion))
-    return reportUsage("animate: --motion-json needs a tying motion (fold-sliding, fold-fixed, weave, untangle)");
-  auto knot = core::resolveKnot(a.knot, a.cut);
-  if (!knot) return reportError(knot.error(), a.knot);
-  const bool tying = isTyingMotion(a.options.motion);
-  const double aspect = double(a.view.width) / a.view.height;
-  core::CameraPose start;
-  start.azimuth = a.view.azimuthDeg;
-  start.elevation = a.view.elevationDeg;
-
-  // The certified diagram and its lift (paper §3), or the certified tying motion
-  // (paper §4–§6): nothing uncertified is drawn.
-  render::Scene scene;
-  std::optional<TyingSetup> setup;
-  if (tying) {
-    auto diagram = certifiedDiagramFor(knot->code.open, a.layout);
-    if (!diagram) return reportError(diagram.error(), a.knot);
-    auto prepared = prepareTying(a.options.motion, *diagram, a.options.fps, a.view);
-    if (!prepared) return reportError(prepared.error(), a.knot);
-    setup = std::move(prepared).value();
-    a.options.tying = setup->motion;
-    if (!a.azimuthGiven) start.azimuth = tyingAzimuth(*setup->motion, start.azimuth);
-  } else {
-    auto built = liftSceneFor(knot->code.open, a.layout, a.view.smoothRope, a.view);
-    if (!built) return reportError(built.error(), a.knot);
-    scene = std::move(built).value();
-  }
-  auto plan = planForScene(a.options, setup ? setup->bounds : scene, start, aspect);
-  if (!plan) return reportError(plan.error());
-
-  auto backend = render::backendFromEnvironment();
-  if (!backend) return reportError(backend.error());
-  auto renderer = render::Renderer::create(*backend);
-  if (!renderer) return reportError(renderer.error());
-
-  AnimationLook look;
-  look.settings.width = a.view.width;
-  look.settings.height = a.view.height;
-  look.settings.background = a.view.background;
-  look.settings.samples = a.view.samples;
-  look.captions = a.captions;
-  AnimationJob job;
-  job.timeline = plan->timeline;
-  job.range = plan->range;
-  job.outputs = a.outputs;
-  job.video.width = a.view.width;
-  job.video.height = a.view.height;
-  job.video.h264Crf = a.crf;
-  job.progress = a.progress;
-  InterruptGuard guard;
-  const FrameSource frames = setup ? tyingFrames(**renderer, *plan, setup->stage, a.view, look)
-                                   : renderedFrames(**renderer, scene, *plan, look);
-  auto report = runAnimation(job, frames, std::cerr);
-  if (!report) return reportError(report.error());
-  if (setup) std::cout << setup->summary << '\n';
-  if (setup && a.motionJson) {
-    // The motion every frame was drawn from, as certified (docs/json.md).
-    auto w = render::writeFileAtomic(*a.motionJson, core::motionJson(setup->planned).dump() + "\n");
-    if (!w) return reportError(w.error());
-    std::cout << "wrote " << *a.motionJson << " (the certified motion)\n";
-  }
-  for (const std::string& line : report->summary) std::cout << line << '\n';
+  AnimateArgs a;
+  KnotArgs knot;
+  LayoutArgs layout;
+  core::LiftSpec lift;
+  Session s;
+  std::string err = readAnimateOptions(args, a);
+  auto more = [&](std::optional<std::string> e) {
+    if (err.empty() && e) err = *e;
+  };
+  more(readKnotOptions(args, knot));
+  more(readLayoutOption(args, layout));
+  readLiftOption(args, lift);
+  more(readSceneOptions(args, s.scene(), false));
+  more(readKnotPositional(args, knot, "animate"));
+  if (!err.empty()) return reportUsage("animate: " + err);
+  s.setLayout(layout);
+  s.setLift(lift);
+  if (auto ok = s.setKnot(knot); !ok) return reportError(ok.error(), knot.spec.text);
+  auto lines = s.animate(a, std::cerr);
+  if (!lines) return reportError(lines.error(), knot.spec.text);
+  for (const std::string& line : *lines) std::cout << line << '\n';
   return kExitOk;
 }
 

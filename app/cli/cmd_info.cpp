@@ -2,6 +2,8 @@
 #include <optional>
 
 #include "app/cli/cli.hpp"
+#include "app/cli/cli_args.hpp"
+#include "app/exec/session.hpp"
 #include "core/codes/catalog.hpp"
 #include "core/base/json.hpp"
 
@@ -20,37 +22,16 @@ const char* formatName(core::CodeFormat f) {
   return "";
 }
 
-// Loads the table of --table FILE [--column NAME], if given; returns an exit code on
-// error, or -1 on success.
-int readTable(ArgList& args, std::optional<core::KnotTable>& table) {
-  auto file = args.value("--table");
-  auto column = args.value("--column");
-  if (!args.error().empty()) return reportUsage(args.error());
-  if (!file) {
-    if (column) return reportUsage("--column needs --table FILE");
-    return -1;
-  }
-  core::KnotTableOptions options;
-  if (column) options.column = *column;
-  auto t = core::loadKnotTable(*file, options);
-  if (!t) return reportError(t.error());
-  table = std::move(t.value());
-  return -1;
-}
-
 }  // namespace
 
 int cmdInfo(ArgList& args) {
   const bool json = args.flag("--json");
-  std::size_t cut = 0;
-  if (!readCutOption(args, cut)) return reportUsage("--cut takes a pass index (0, 1, ...)");
-  std::optional<core::KnotTable> table;
-  if (int rc = readTable(args, table); rc >= 0) return rc;
-  auto pos = args.positionals();
-  if (!args.error().empty()) return reportUsage(args.error());
-  if (pos.size() != 1) return reportUsage("info takes one KNOT (see 'knotbench info --help')");
-  auto knot = table ? core::resolveKnot(pos[0], cut, *table) : core::resolveKnot(pos[0], cut);
-  if (!knot) return reportError(knot.error(), pos[0]);
+  KnotArgs knotArgs;
+  std::optional<std::string> err = readKnotOptions(args, knotArgs);
+  if (!err) err = readKnotPositional(args, knotArgs, "info");
+  if (err) return reportUsage("info: " + *err);
+  auto knot = resolveKnotArgs(knotArgs, false);
+  if (!knot) return reportError(knot.error(), knotArgs.spec.text);
   const core::GaussCode& code = knot->code.open;
   const auto units = code.knotUnits();
   // The Jones polynomial: exact from a PD diagram, else up to mirror image (per knot unit).
@@ -96,10 +77,17 @@ int cmdInfo(ArgList& args) {
 
 int cmdList(ArgList& args) {
   const bool json = args.flag("--json");
-  std::optional<core::KnotTable> table;
-  if (int rc = readTable(args, table); rc >= 0) return rc;
+  KnotArgs knotArgs;  // only --table and --column apply
+  if (auto err = readKnotOptions(args, knotArgs)) return reportUsage("list: " + *err);
+  if (knotArgs.spec.cut != 0) return reportUsage("list: --cut applies to a knot; list takes none");
   if (!args.positionals().empty()) return reportUsage("list takes no KNOT");
   if (!args.error().empty()) return reportUsage(args.error());
+  std::shared_ptr<const core::KnotTable> table;
+  if (knotArgs.table) {
+    auto t = loadTable(*knotArgs.table, knotArgs.column);
+    if (!t) return reportError(t.error());
+    table = t.value();
+  }
   core::Json j = core::Json::array();
   if (table) {
     // A user table: its names, crossing numbers and codes as read.

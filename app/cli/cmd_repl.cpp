@@ -126,7 +126,7 @@ int cmdRepl(ArgList& args) {
     if (dirty && target.hasKnot() && !noPreview) {
       dirty = false;
       try {
-        target.renderTo(previewPath, {});
+        target.renderTo(preview, {});
       } catch (const ScriptError& e) {
         printDiagnostic(e.diagnostic());
       }

@@ -1,52 +1,49 @@
 #include <iostream>
 
-#include "app/exec/analyze_report.hpp"
 #include "app/cli/cli.hpp"
+#include "app/cli/cli_args.hpp"
+#include "app/exec/session.hpp"
 #include "app/exec/weave_report.hpp"
-#include "core/codes/catalog.hpp"
 
 namespace knot::app {
 
-// `knotbench weave KNOT [--cut N] [--layout M] [--plain] [--json]`: Algorithm 4 from both
-// ends and Algorithm 5 on the chosen layout (paper §5).
+// `knotbench weave KNOT [--cut N] [--table FILE] [--layout M] [--plain] [--json]`:
+// Algorithm 4 from both ends and Algorithm 5 on the chosen layout (paper §5).
 int cmdWeave(ArgList& args) {
   const bool json = args.flag("--json");
   const bool plain = args.flag("--plain");
-  const std::string method = args.value("--layout").value_or("balanced");
-  std::size_t cut = 0;
-  if (!readCutOption(args, cut)) return reportUsage("--cut takes a pass index (0, 1, ...)");
-  auto pos = args.positionals();
-  if (!args.error().empty()) return reportUsage(args.error());
-  if (pos.size() != 1) return reportUsage("weave takes one KNOT (see 'knotbench weave --help')");
-  auto knot = core::resolveKnot(pos[0], cut);
-  if (!knot) return reportError(knot.error(), pos[0]);
-
-  const WeaveReport report = makeWeaveReport(knot->code);
-  // ALIGN needs a certified layout; a layout missing from this build leaves it out.
-  core::Result<core::AlignedDiagram> aligned = core::Error::runtime("no layout");
-  auto layout = layoutByMethod(report.code, method);
-  if (layout) {
-    aligned = alignFirstSequence(*layout, report.best, plain);
-    if (!aligned && aligned.error().kind == core::ErrorKind::Internal) return reportError(aligned.error());
-  } else if (layout.error().kind == core::ErrorKind::Refused) {
-    aligned = layout.error();
-  } else {
-    return reportError(layout.error());
-  }
+  KnotArgs knot;
+  LayoutArgs layout;
+  std::optional<std::string> err = readKnotOptions(args, knot);
+  if (!err) err = readLayoutOption(args, layout);
+  if (!err) err = readKnotPositional(args, knot, "weave");
+  if (err) return reportUsage("weave: " + *err);
+  auto resolved = resolveKnotArgs(knot, false);
+  if (!resolved) return reportError(resolved.error(), knot.spec.text);
+  const WeaveReport report = makeWeaveReport(resolved->code);
+  // ALIGN of the first weaving sequence of the better end, on the layout; a code the
+  // layout declines, or one without weaving sequence, is reported as not aligned.
+  Session s;
+  s.setLayout(layout);
+  if (auto ok = s.setKnot(knot); !ok) return reportError(ok.error(), knot.spec.text);
+  core::Result<core::AlignedDiagram> aligned = core::Error::input("no layout");
+  if (auto built = s.build(); !built) aligned = built.error();
+  else aligned = core::alignBuilt(**built, core::AlignSpec{0, !plain});
+  if (!aligned && !aligned.error().userSide()) return reportError(aligned.error());
   if (json) {
     core::Json j = core::Json::object();
-    j.set("name", knot->name);
+    j.set("name", resolved->name);
     j.set("code", report.code.toString());
     j.set("crossings", report.code.crossingCount());
-    if (knot->code.closed) j.set("cut", cut);
+    if (resolved->code.closed) j.set("cut", knot.spec.cut);
     core::Json w = weavingJson(report);
     w.set("aligned", alignedJson(aligned));
     j.set("weaving", w);
     std::cout << j.dump() << '\n';
     return kExitOk;
   }
-  if (!knot->name.empty()) std::cout << "name:        " << knot->name << '\n';
-  if (knot->code.closed) std::cout << "cut:         " << cut << " of " << knot->code.closed->size() << '\n';
+  if (!resolved->name.empty()) std::cout << "name:        " << resolved->name << '\n';
+  if (resolved->code.closed) std::cout << "cut:         " << knot.spec.cut << " of " << resolved->code.closed->size() << '\n';
   printWeaveReport(std::cout, report);
   std::cout << "aligned:     " << alignedSummary(aligned) << '\n';
   return kExitOk;

@@ -1,10 +1,5 @@
 #include "app/exec/analyze_report.hpp"
 
-#include "core/diagram/certificate.hpp"
-#include "core/diagram/layout_balanced.hpp"
-#include "core/diagram/layout_paper.hpp"
-#include "core/diagram/lift.hpp"
-#include "core/diagram/planar_embedding.hpp"
 
 namespace knot::app {
 
@@ -46,28 +41,12 @@ core::Json passSites(const std::vector<core::PassSite>& passes) {
 
 }  // namespace
 
-core::Result<core::Diagram> layoutByMethod(const core::GaussCode& code, const std::string& method) {
-  if (method == "paper") return core::layoutPaper(code);
-  if (method == "balanced") return core::layoutBalanced(code);
-  return core::Error::input("unknown layout '" + method + "' (balanced or paper)");
-}
-
-core::Result<AnalyzeReport> analyzeCode(const core::GaussCode& code, const std::string& method) {
-  // Realizability first (Lemma 6: both ends in the outer face), whatever the layout.
-  if (auto embedding = core::embedDiagram(code); !embedding) return embedding.error();
-  auto layout = layoutByMethod(code, method);
-  if (!layout) return layout.error();
-  // Layouts certify what they return; certify again here so that nothing uncertified is
-  // ever written, whatever a layout does.
-  auto diagram = core::certifyDiagram(code, layout->vertices, layout->method);
-  if (!diagram) return diagram.error();
-  auto lift = core::liftPolygonal(*diagram);
-  if (!lift) return lift.error();
+AnalyzeReport analyzeReport(const core::BuildResult& built) {
   AnalyzeReport r;
-  r.code = code;
-  r.diagram = std::move(diagram).value();
-  r.lift = std::move(lift).value();
-  r.bounds = core::graspBounds(code.crossingCount());
+  r.code = built.knot.code.open;
+  r.diagram = built.diagram;
+  r.lift = built.grasp;
+  r.bounds = core::graspBounds(r.code.crossingCount());
   r.used = core::graspUse(r.diagram);
   return r;
 }

@@ -10,6 +10,7 @@
 #include "core/codes/gauss_code.hpp"
 #include "core/base/json.hpp"
 #include "core/base/result.hpp"
+#include "core/pipeline/pipeline.hpp"
 
 namespace knot::app {
 
@@ -22,13 +23,8 @@ struct AnalyzeReport {
   core::GraspUse used;       // what the layout uses
 };
 
-// Lays out `code` with `method` ("balanced" or "paper"). Input error "no planar
-// diagram: …" if the code has no diagram with both ends outside; an internal error if
-// a layout or its certificate fails.
-core::Result<core::Diagram> layoutByMethod(const core::GaussCode& code, const std::string& method);
-
-// Realizability check, layout, re-certification, lift and figures.
-core::Result<AnalyzeReport> analyzeCode(const core::GaussCode& code, const std::string& method);
+// The report of a build: its code, diagram and Theorem 11 lift, and the figures.
+AnalyzeReport analyzeReport(const core::BuildResult& built);
 
 // The `input`, `layout`, `lift`, `bounds` and `used` objects of docs/json.md.
 core::Json analyzeJson(const AnalyzeReport& report);

@@ -3,9 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/exec/analyze_report.hpp"
-#include "core/diagram/certificate.hpp"
-#include "core/diagram/lift.hpp"
 #include "render/camera_pose.hpp"
 #include "render/views.hpp"
 
@@ -13,22 +10,6 @@ namespace knot::app {
 
 using core::Error;
 using core::Result;
-
-Result<core::Diagram> certifiedDiagramFor(const core::GaussCode& code, const std::string& layout) {
-  auto laid = layoutByMethod(code, layout);
-  if (!laid) return laid.error();
-  // Nothing uncertified is drawn: the layout is certified again here.
-  return core::certifyDiagram(code, laid->vertices, laid->method);
-}
-
-Result<render::Scene> liftSceneFor(const core::GaussCode& code, const std::string& layout, bool smooth,
-                                   const render::ViewOptions& view) {
-  auto diagram = certifiedDiagramFor(code, layout);
-  if (!diagram) return diagram.error();
-  auto lift = smooth ? core::liftSmooth(*diagram) : core::liftPolygonal(*diagram);
-  if (!lift) return lift.error();
-  return render::liftScene(*lift, view);
-}
 
 Result<AnimationPlan> planForScene(const AnimateOptions& given, const render::Scene& scene,
                                    const core::CameraPose& start, double aspect, bool fit) {

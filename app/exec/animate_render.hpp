@@ -22,15 +22,6 @@ struct AnimationLook {
   float captionPixels = 0;
 };
 
-// The certified diagram of `code` by `layout` (balanced|paper): laid out, then certified
-// in exact arithmetic (paper §3).
-core::Result<core::Diagram> certifiedDiagramFor(const core::GaussCode& code, const std::string& layout);
-
-// The scene of a knot's certified lift (paper §3): layout by `layout` (balanced|paper),
-// re-certified, lifted (Theorem 11, or smoothed), drawn as render::liftScene draws it.
-core::Result<render::Scene> liftSceneFor(const core::GaussCode& code, const std::string& layout, bool smooth,
-                                         const render::ViewOptions& view);
-
 // Plans an animation whose camera looks at the centre of the scene's bounds from
 // `start` (azimuth, elevation, fov; distance ignored unless fitting is off), at a distance
 // that keeps the scene in view at every sampled frame of the whole timeline (so every

@@ -9,6 +9,29 @@
 
 namespace knot::app {
 
+const std::vector<std::string>& tolerancePresetNames() {
+  static const std::vector<std::string> n = {"exact", "strict", "default"};
+  return n;
+}
+
+std::optional<Tolerance> tolerancePreset(const std::string& name) {
+  Tolerance t;
+  t.preset = name;
+  if (name == "exact") {
+    t.channelDelta = 0;
+    t.maxPixels = 0;
+    t.maxRatio = 0;
+  } else if (name == "strict") {
+    t.channelDelta = 1;
+    t.maxPixels = 0;
+    t.maxRatio = 0;
+  } else if (name != "default") {
+    return std::nullopt;
+  }
+  return t;
+}
+
+
 namespace fs = std::filesystem;
 
 core::Json sidecarJson(const GoldenSidecar& s) {

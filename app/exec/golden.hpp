@@ -7,13 +7,23 @@
 #include <string>
 #include <vector>
 
-#include "app/lang/commands.hpp"
 #include "core/base/json.hpp"
 #include "core/base/result.hpp"
 #include "render/golden.hpp"
 #include "render/image.hpp"
 
 namespace knot::app {
+
+// The layered tolerance of a golden comparison (docs/language.md, "expect").
+struct Tolerance {
+  std::string preset = "default";  // exact | strict | default
+  int channelDelta = 3;            // a pixel differs if a channel moves by more than this
+  std::size_t maxPixels = 400;     // at most this many differing pixels ...
+  double maxRatio = 0.001;         // ... and at most this share of all pixels
+};
+// The named presets: exact (no change at all), strict (rounding only) and default.
+std::optional<Tolerance> tolerancePreset(const std::string& name);
+const std::vector<std::string>& tolerancePresetNames();
 
 // When `expect golden` may write golden files (docs/cli.md). CI uses None.
 enum class UpdateGoldens { None, Missing, All };

@@ -107,23 +107,17 @@ double timelineTimeOf(const AnimationPlan& plan, double motionTime) {
   return end * 0.5 * (lo + hi);
 }
 
-Result<TyingSetup> prepareTying(const std::string& name, const core::Diagram& diagram, double fps,
-                                const render::ViewOptions& view) {
-  auto kind = core::parseMotionKind(name);
-  if (!kind) return kind.error();
-  // Every motion is certified before a frame is written (core/motion/motion_check.cpp).
-  auto planned = core::planMotion(*kind, diagram, fps);
-  if (!planned) return planned.error();
+TyingSetup prepareTying(core::PlannedMotion planned, const render::ViewOptions& view) {
   TyingSetup s;
-  s.planned = std::move(planned).value();
+  s.planned = std::move(planned);
   s.motion = std::make_shared<const core::Motion>(s.planned.motion);
   s.stage = render::motionStage(*s.motion);
   s.bounds = render::motionBoundsScene(*s.motion, s.stage, view);
   std::ostringstream line;
   line.precision(3);
-  line << name << ": certified (" << s.planned.statesChecked << " states checked, minimum clearance "
-       << s.planned.minClearance << " rope diameters; " << s.motion->links << " links, " << s.motion->fingersUsed
-       << " fingers, " << s.motion->regrasps << " re-grasps)";
+  line << core::motionKindName(s.motion->kind) << ": certified (" << s.planned.statesChecked
+       << " states checked, minimum clearance " << s.planned.minClearance << " rope diameters; " << s.motion->links
+       << " links, " << s.motion->fingersUsed << " fingers, " << s.motion->regrasps << " re-grasps)";
   s.summary = line.str();
   return s;
 }

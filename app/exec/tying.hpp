@@ -11,7 +11,7 @@
 #include "app/exec/animate_render.hpp"
 #include "app/exec/motions.hpp"
 #include "core/diagram/diagram.hpp"
-#include "core/motion/motion_plan.hpp"
+#include "core/pipeline/pipeline.hpp"
 #include "render/motion_view.hpp"
 
 namespace knot::app {
@@ -54,10 +54,9 @@ struct TyingSetup {
   std::string summary;                          // "fold-sliding: certified (… states checked, …)"
 };
 
-// Plans and certifies motion `name` for the certified `diagram` at `fps` (the weaving
-// motions use the aligned configuration of Algorithm 5). Errors: the certificate's.
-core::Result<TyingSetup> prepareTying(const std::string& name, const core::Diagram& diagram, double fps,
-                                      const render::ViewOptions& view);
+// A certified motion (core/pipeline: planMotionFor) made ready to animate: its stage,
+// the bounds a fixed camera is fitted to, and the summary line.
+TyingSetup prepareTying(core::PlannedMotion planned, const render::ViewOptions& view);
 
 // The camera azimuth (degrees) for a tying motion when the user gave none: across its
 // straight string (the start's; untangling: the end's), so that the string runs over the

@@ -138,14 +138,6 @@ core::Json weavingJson(const WeaveReport& report) {
   return j;
 }
 
-core::Result<core::AlignedDiagram> alignFirstSequence(const core::Diagram& diagram, const core::WeaveResult& weave,
-                                                      bool plain) {
-  if (weave.regrasps() == 0) return core::Error::input("no weaving sequence to align (m = 0)");
-  core::AlignOptions options;
-  options.readable = !plain;  // spread out for reading, as docs/weaving.md shows it
-  return core::alignDiagram(diagram, weave, options);
-}
-
 core::Json alignedJson(const core::Result<core::AlignedDiagram>& aligned) {
   core::Json j = core::Json::object();
   if (!aligned) {

@@ -5,7 +5,7 @@
 #include <iosfwd>
 #include <optional>
 
-#include "core/weave/align.hpp"
+#include "core/pipeline/pipeline.hpp"
 #include "core/codes/gauss_parser.hpp"
 #include "core/base/json.hpp"
 #include "core/weave/weaving.hpp"
@@ -29,12 +29,6 @@ core::Json weaveResultJson(const core::WeaveResult& r);
 // The `weaving` object: the best end's keys at top level, `ends` with both ends, and
 // `best_cut` for closed inputs. The `aligned` object is added by the caller.
 core::Json weavingJson(const WeaveReport& report);
-
-// ALIGN (Algorithm 5) of the first weaving sequence of `weave` in `diagram`, readable
-// (AlignOptions::readable) unless `plain` (the geometry the tying motions plan on); an
-// input error when there is no weaving sequence (m = 0).
-core::Result<core::AlignedDiagram> alignFirstSequence(const core::Diagram& diagram, const core::WeaveResult& weave,
-                                                      bool plain = false);
 
 // The `aligned` object: method, the labels on the line, the certified lift's `vertices`,
 // the `line` (two points), `certified`, and the segment count against Lemma 18; for a

@@ -3,6 +3,8 @@
 #include <cctype>
 #include <cmath>
 
+#include "app/exec/tying.hpp"
+#include "app/exec/values.hpp"
 #include "render/video_writer.hpp"
 
 namespace knot::app {
@@ -39,9 +41,10 @@ core::Result<core::FramesOption> framesOptionOf(const Value& v) {
   return core::parseFramesOption(v.text);
 }
 
-AnimateArgs decodeAnimate(ParamDict& p) {
-  AnimateArgs a;
-  a.loc = p.loc();
+AnimateCommand decodeAnimate(ParamDict& p) {
+  AnimateCommand c;
+  c.loc = p.loc();
+  AnimateArgs& a = c.args;
   const Value& motion = p.requirePositional("a motion: animate orbit \"orbit.mp4\" (motions: orbit, elevation, zoom, keys, still, ...)");
   a.options.motion = ParamDict::asText(motion, "the motion of 'animate'");
   const MotionInfo* info = findMotion(a.options.motion);
@@ -49,12 +52,10 @@ AnimateArgs decodeAnimate(ParamDict& p) {
     throw ScriptError(motion.loc, "unknown motion '" + a.options.motion + "'" +
                                       didYouMean(a.options.motion, motionNames()));
   for (const Value& v : p.takeAllPositionals()) {
-    OutputArgs o;
-    o.path = ParamDict::asText(v, "an output of 'animate'");
-    o.loc = v.loc;
-    auto kind = render::videoKindForPath(o.path);
+    const std::string path = ParamDict::asText(v, "an output of 'animate'");
+    auto kind = render::videoKindForPath(path);
     if (!kind) throw ScriptError(v.loc, kind.error().message);
-    a.outputs.push_back(o);
+    a.outputs.push_back(path);
   }
   if (a.outputs.empty())
     throw ScriptError(p.loc(), "'animate' needs at least one output: animate " + a.options.motion +
@@ -66,7 +67,8 @@ AnimateArgs decodeAnimate(ParamDict& p) {
     a.options.range = fo->range;
   }
   if (auto fps = p.findNumber("fps")) {
-    if (!(*fps > 0) || *fps > 1000) throw ScriptError(p.find("fps")->loc, "fps must be between 0 and 1000");
+    auto checked = checkFps(*fps);
+    if (!checked) throw ScriptError(p.find("fps")->loc, checked.error().message);
     a.options.fps = *fps;
   }
   if (auto d = p.findNumber("duration")) {
@@ -80,6 +82,12 @@ AnimateArgs decodeAnimate(ParamDict& p) {
   a.options.loop = p.findBool("loop");
   a.captions = p.getBool("captions", true);
   if (auto m = p.findEnum("progress", {"auto", "bar", "json", "none"})) a.progress = *parseProgressMode(*m);
+  if (auto crf = p.findInt("crf", 0, 51)) a.crf = static_cast<int>(*crf);
+  if (auto json = p.findString("motion_json")) {
+    if (!isTyingMotion(a.options.motion))
+      throw ScriptError(p.find("motion_json")->loc, "motion_json needs a tying motion (fold-sliding, fold-fixed, weave, untangle)");
+    a.motionJson = *json;
+  }
   for (const std::string& name : info->params) {
     if (name == "interpolation") {
       if (auto i = p.findEnum("interpolation", {"smooth", "linear"})) a.options.params[name] = *i == "smooth" ? 1 : 0;
@@ -92,7 +100,7 @@ AnimateArgs decodeAnimate(ParamDict& p) {
     if (auto v = p.findNumber(name)) a.options.params[name] = *v;
   }
   p.finish();
-  return a;
+  return c;
 }
 
 core::CameraKey CamkeyArgs::resolve(const core::CameraPose& base) const {

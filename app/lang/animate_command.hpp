@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/lang/commands.hpp"
+#include "app/exec/args.hpp"
 #include "app/exec/motions.hpp"
 #include "app/lang/param_dict.hpp"
 #include "app/exec/progress.hpp"
@@ -15,17 +16,15 @@
 namespace knot::app {
 
 // animate MOTION "OUT"... [frames=N|A-B] [fps=F] [duration=S] [easing=E] [loop=on|off]
-//         [captions=on|off] [progress=auto|bar|json|none] [motion parameters]
-struct AnimateArgs {
-  AnimateOptions options;          // motion, timeline and motion parameters
-  std::vector<OutputArgs> outputs; // .mp4, .gif, .webm or "frames/%04d.png" templates
-  bool captions = true;            // draw the caption of the active keyframe
-  ProgressMode progress = ProgressMode::Auto;
+//         [captions=on|off] [progress=auto|bar|json|none] [crf=N] [motion_json="m.json"]
+//         [motion parameters]
+struct AnimateCommand {
+  AnimateArgs args;  // the options, outputs and encoder settings
   SourceLoc loc;
 };
 // Reads the arguments; keys and keyframes gathered by earlier camkey/keyframe commands
 // are added by the caller.
-AnimateArgs decodeAnimate(ParamDict& p);
+AnimateCommand decodeAnimate(ParamDict& p);
 
 // camkey TIME [orbit=DEG] [elevation=DEG] [distance=D] [fov=DEG]: fields not given are
 // those of the camera the animation starts from (`base`). camkey clear forgets the keys.

@@ -2,7 +2,7 @@
 
 #include "app/lang/animate_command.hpp"
 #include "app/exec/tying.hpp"
-#include "core/diagram/planar_embedding.hpp"
+#include "app/exec/session.hpp"
 
 namespace knot::app {
 
@@ -13,10 +13,9 @@ void CheckTarget::needKnot(const ParamDict& p) const {
 
 void CheckTarget::knot(ParamDict& p) {
   ++commands_;
-  KnotArgs k = decodeKnot(p);
-  core::ResolvedKnot knot = resolveKnotArgs(k);
-  // Realizability (Lemma 6) is checked as a run checks it; layouts are not computed.
-  if (auto embedding = core::embedDiagram(knot.code.open); !embedding) throwCoreError(embedding.error(), k.spec);
+  KnotCommand k = decodeKnot(p);
+  // Resolved and realizable (Lemma 6), as a run checks it; layouts are not computed.
+  if (auto knot = resolveKnotArgs(k.args, true); !knot) throwKnotError(knot.error(), k);
   haveKnot_ = true;
 }
 
@@ -32,39 +31,39 @@ void CheckTarget::lift(ParamDict& p) {
 
 void CheckTarget::view(ParamDict& p) {
   ++commands_;
-  settings_.view = decodeView(p);
+  scene_.view = decodeView(p);
 }
 
 void CheckTarget::show(ParamDict& p) {
   ++commands_;
-  for (const std::string& part : decodeParts(p)) settings_.parts[part] = true;
+  for (render::ScenePart part : decodeParts(p)) scene_.parts[part] = true;
 }
 
 void CheckTarget::hide(ParamDict& p) {
   ++commands_;
-  for (const std::string& part : decodeParts(p)) settings_.parts[part] = false;
+  for (render::ScenePart part : decodeParts(p)) scene_.parts[part] = false;
 }
 
 void CheckTarget::camera(ParamDict& p) {
   ++commands_;
-  settings_.apply(decodeCamera(p));
+  applyCamera(scene_.camera, decodeCamera(p));
 }
 
 void CheckTarget::style(ParamDict& p) {
   ++commands_;
-  settings_.apply(decodeStyle(p));
+  scene_.style.apply(decodeStyle(p));
 }
 
 void CheckTarget::size(ParamDict& p) {
   ++commands_;
-  SizeArgs s = decodeSize(p);
-  settings_.width = s.width;
-  settings_.height = s.height;
+  const ImageSize s = decodeSize(p);
+  scene_.width = s.width;
+  scene_.height = s.height;
 }
 
 void CheckTarget::msaa(ParamDict& p) {
   ++commands_;
-  settings_.msaa = decodeMsaa(p);
+  scene_.samples = decodeMsaa(p);
 }
 
 void CheckTarget::render(ParamDict& p) {
@@ -82,7 +81,7 @@ void CheckTarget::exportScene(ParamDict& p) {
 void CheckTarget::print(ParamDict& p) {
   ++commands_;
   for (const PrintItem& it : decodePrint(p))
-    if (it.query && queryNeedsKnot(it.name)) needKnot(p);
+    if (it.query && queryNeedsKnot(*it.query)) needKnot(p);
 }
 
 void CheckTarget::expect(ParamDict& p) {
@@ -95,7 +94,8 @@ void CheckTarget::expect(ParamDict& p) {
 
 void CheckTarget::animate(ParamDict& p) {
   ++commands_;
-  AnimateArgs a = decodeAnimate(p);
+  AnimateCommand c = decodeAnimate(p);
+  AnimateArgs& a = c.args;
   needKnot(p);
   a.options.cameraKeys = cameraKeys_;
   a.options.keyframes = keyframes_;
@@ -103,7 +103,7 @@ void CheckTarget::animate(ParamDict& p) {
   keyframes_.clear();
   // The same planning as a run, from a default camera: motion parameters, frame range.
   auto plan = planAnimation(optionsForEarlyCheck(a.options), core::CameraPose{});
-  if (!plan) throw ScriptError(a.loc, plan.error().message);
+  if (!plan) throw ScriptError(c.loc, plan.error().message);
 }
 
 void CheckTarget::camkey(ParamDict& p) {

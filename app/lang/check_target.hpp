@@ -39,7 +39,7 @@ class CheckTarget : public ScriptTarget {
   void needKnot(const ParamDict& p) const;
   bool haveKnot_ = false;
   std::size_t commands_ = 0;
-  SceneSettings settings_;
+  render::SceneSpec scene_;
   std::vector<core::CameraKey> cameraKeys_;  // gathered by camkey for the next animate
   std::vector<core::Keyframe> keyframes_;    // gathered by keyframe for the next animate
 };

@@ -8,10 +8,6 @@ namespace knot::app {
 
 namespace {
 
-bool contains(const std::vector<std::string>& v, const std::string& s) {
-  return std::find(v.begin(), v.end(), s) != v.end();
-}
-
 std::string joined(const std::vector<std::string>& v) {
   std::string out;
   for (const std::string& s : v) out += (out.empty() ? "" : ", ") + s;
@@ -37,60 +33,38 @@ std::string lowerExtension(const std::string& path) {
 
 }  // namespace
 
-KnotArgs decodeKnot(ParamDict& p) {
-  KnotArgs k;
+KnotCommand decodeKnot(ParamDict& p) {
+  KnotCommand k;
   const std::string kind = p.takeOneOf({"gauss", "dt"});
-  if (kind == "gauss") k.kind = KnotArgs::Kind::Gauss;
-  if (kind == "dt") k.kind = KnotArgs::Kind::DT;
-  const char* what = k.kind == KnotArgs::Kind::Auto ? "a catalog name or a code: knot overhand, knot gauss \"1+ 2- 3+ 1- 2+ 3-\""
-                                                    : "the code, quoted: knot gauss \"1+ 2- 3+ 1- 2+ 3-\"";
+  if (kind == "gauss") k.args.spec.notation = core::KnotNotation::Gauss;
+  if (kind == "dt") k.args.spec.notation = core::KnotNotation::DT;
+  const char* what = kind.empty() ? "a catalog name or a code: knot overhand, knot gauss \"1+ 2- 3+ 1- 2+ 3-\""
+                                  : "the code, quoted: knot gauss \"1+ 2- 3+ 1- 2+ 3-\"";
   k.spec = p.requirePositional(what);
   if (k.spec.isNumber()) {
     // A lone number is a one-entry code; keep its text.
     k.spec = Value::makeString(k.spec.toString(), k.spec.loc);
   }
   if (k.spec.text.empty()) throw ScriptError(k.spec.loc, "the knot's name or code is empty");
-  k.cutLoc = k.spec.loc;
+  k.args.spec.text = k.spec.text;
+  k.cutLoc = k.tableLoc = k.spec.loc;
   if (const Value* c = p.find("cut")) k.cutLoc = c->loc;
-  k.cut = static_cast<std::size_t>(p.getInt("cut", 0, 0, 1000000));
+  k.args.spec.cut = static_cast<std::size_t>(p.getInt("cut", 0, 0, 1000000));
+  if (const Value* t = p.find("table")) {
+    k.tableLoc = t->loc;
+    k.args.table = ParamDict::asText(*t, "the table of 'knot'");
+  }
+  k.args.column = p.findString("column");
+  if (k.args.column && !k.args.table)
+    throw ScriptError(p.find("column")->loc, "option 'column' of 'knot' needs table=\"FILE\"");
   p.finish();
   return k;
 }
 
-core::ResolvedKnot resolveKnotArgs(const KnotArgs& k) {
-  const std::string& text = k.spec.text;
-  auto cutOf = [&](const core::ClosedGaussCode& closed) {
-    if (k.cut >= closed.size())
-      throw ScriptError(k.cutLoc, "cut point " + std::to_string(k.cut) + " is out of range 0.." +
-                                        std::to_string(closed.size() - 1));
-    return closed.cut(k.cut);
-  };
-  if (k.kind == KnotArgs::Kind::Auto) {
-    auto r = core::resolveKnot(text, k.cut);
-    if (!r && r.error().subject == core::ErrorSubject::Cut) throwCoreError(r.error(), k.cutLoc);
-    if (!r) throwCoreError(r.error(), k.spec);
-    return r.value();
-  }
-  core::ResolvedKnot out;
-  if (k.kind == KnotArgs::Kind::DT) {
-    auto closed = core::parseDTCode(text);
-    if (!closed) throwCoreError(closed.error(), k.spec);
-    out.code.format = core::CodeFormat::DT;
-    out.code.closed = closed.value();
-    out.code.open = cutOf(closed.value());
-    return out;
-  }
-  auto open = core::parseGaussCode(text);
-  if (!open) throwCoreError(open.error(), k.spec);
-  out.code.format = core::CodeFormat::Paper;
-  out.code.open = open.value().normalized();
-  if (k.cut != 0) out.code.open = cutOf(out.code.open.closure());
-  return out;
-}
-
-const std::vector<std::string>& layoutMethods() {
-  static const std::vector<std::string> m = {"balanced", "paper"};
-  return m;
+void throwKnotError(const core::Error& e, const KnotCommand& k) {
+  if (e.subject == core::ErrorSubject::Cut) throwCoreError(e, k.cutLoc);
+  if (e.subject == core::ErrorSubject::Table) throwCoreError(e, k.tableLoc);
+  throwCoreError(e, k.spec);
 }
 
 const std::vector<std::string>& paperSteps() {
@@ -98,36 +72,47 @@ const std::vector<std::string>& paperSteps() {
   return s;
 }
 
-LayoutArgs decodeLayout(ParamDict& p) {
-  LayoutArgs a;
-  a.loc = p.loc();
+LayoutCommand decodeLayout(ParamDict& p) {
+  LayoutCommand c;
+  c.loc = p.loc();
+  LayoutArgs& a = c.args;
   const Value& m = p.requirePositional("a method: layout balanced, layout paper or layout aligned");
   static const std::vector<std::string> methods = {"balanced", "paper", "aligned"};
-  a.method = ParamDict::asEnum(m, "the layout method", methods);
-  if (a.method == "aligned") {
+  const std::string method = ParamDict::asEnum(m, "the layout method", methods);
+  if (method == "aligned") {
     // ALIGN (Algorithm 5, paper §5.4) of a weaving sequence of the better end (Algorithm 4).
-    a.from = p.getEnum("from", layoutMethods(), "balanced");
-    a.sequence = p.findInt("sequence", 1, 1000000).value_or(1);
-  } else if (a.method == "paper") {
-    a.looseRerouting = p.getEnum("rerouting", {"tight", "loose"}, "tight") == "loose";
-    a.step = p.findEnum("step", paperSteps());
+    a.layout.method = core::layoutMethodFromName(p.getEnum("from", core::layoutMethodNames(), "balanced"));
+    a.align = core::AlignSpec{static_cast<int>(p.findInt("sequence", 1, 1000000).value_or(1) - 1), true};
+  } else if (method == "paper") {
+    a.layout.method = core::LayoutMethod::Paper;
+    if (p.getEnum("rerouting", {"tight", "loose"}, "tight") == "loose") a.layout.paper.rerouting = core::PaperRerouting::Loose;
+    if (auto step = p.findEnum("step", paperSteps())) {
+      render::ConstructionStep s = render::ConstructionStep::Final;
+      render::parseConstructionStep(*step, s);
+      a.step = s;
+    }
   } else {
-    a.relax = p.findInt("relax", 0, 100000);
-    a.removeBends = p.findBool("bends");
-    a.tail = p.findNumber("tail");
-    if (a.tail && *a.tail <= 0) throw ScriptError(p.find("tail")->loc, "option 'tail' of 'layout' must be positive");
+    a.layout.method = core::LayoutMethod::Balanced;
+    if (auto relax = p.findInt("relax", 0, 100000)) a.layout.balanced.relaxIterations = static_cast<int>(*relax);
+    if (auto bends = p.findBool("bends")) a.layout.balanced.removeBends = *bends;
+    if (auto tail = p.findNumber("tail")) {
+      if (*tail <= 0) throw ScriptError(p.find("tail")->loc, "option 'tail' of 'layout' must be positive");
+      a.layout.balanced.tailLength = *tail;
+    }
   }
   p.finish();
-  return a;
+  return c;
 }
 
-LiftArgs decodeLift(ParamDict& p) {
-  LiftArgs a;
-  a.loc = p.loc();
-  if (const Value* m = p.nextPositional()) a.method = ParamDict::asEnum(*m, "the lift method", {"polygonal", "smooth"});
-  if (a.method == "smooth") a.samples = p.findInt("samples", 1, 256);
+LiftCommand decodeLift(ParamDict& p) {
+  LiftCommand c;
+  c.loc = p.loc();
+  if (const Value* m = p.nextPositional())
+    c.spec.kind = *core::liftKindFromName(ParamDict::asEnum(*m, "the lift method", {"polygonal", "smooth"}));
+  if (c.spec.kind == core::LiftKind::Smooth)
+    if (auto samples = p.findInt("samples", 1, 256)) c.spec.samples = static_cast<int>(*samples);
   p.finish();
-  return a;
+  return c;
 }
 
 const std::vector<std::string>& viewNames() {
@@ -135,26 +120,20 @@ const std::vector<std::string>& viewNames() {
   return v;
 }
 
-std::string decodeView(ParamDict& p) {
+render::View decodeView(ParamDict& p) {
   const Value& v = p.requirePositional("a view: diagram, lift, both or top");
-  std::string name = ParamDict::asEnum(v, "the view", viewNames());
+  const std::string name = ParamDict::asEnum(v, "the view", viewNames());
   p.finish();
-  return name;
+  return render::parseView(name).value();
 }
 
-const std::vector<std::string>& sceneParts() {
-  static const std::vector<std::string> parts = {"diagram", "rope",     "fingers", "labels",  "cells",
-                                                 "grid",    "axes",     "exterior", "ends",   "vertices",
-                                                 "dragline"};
-  return parts;
-}
-
-std::vector<std::string> decodeParts(ParamDict& p) {
+std::vector<render::ScenePart> decodeParts(ParamDict& p) {
   std::vector<Value> vals = p.takeAllPositionals();
   if (vals.empty())
-    throw ScriptError(p.loc(), "'" + p.command() + "' needs at least one part: " + joined(sceneParts()));
-  std::vector<std::string> out;
-  for (const Value& v : vals) out.push_back(ParamDict::asEnum(v, "a part to " + p.command(), sceneParts()));
+    throw ScriptError(p.loc(), "'" + p.command() + "' needs at least one part: " + joined(render::scenePartNames()));
+  std::vector<render::ScenePart> out;
+  for (const Value& v : vals)
+    out.push_back(*render::scenePartFromName(ParamDict::asEnum(v, "a part to " + p.command(), render::scenePartNames())));
   p.finish();
   return out;
 }
@@ -163,25 +142,42 @@ CameraArgs decodeCamera(ParamDict& p) {
   CameraArgs c;
   c.reset = p.takeWord("reset");
   c.fit = p.takeWord("fit");
-  std::string proj = p.takeOneOf({"ortho", "persp"});
-  if (!proj.empty()) c.ortho = proj == "ortho";
-  c.orbit = p.findNumber("orbit");
-  c.elevation = p.findNumber("elevation");
-  if (c.elevation && (*c.elevation < -90 || *c.elevation > 90))
+  const std::string proj = p.takeOneOf({"ortho", "persp"});
+  if (!proj.empty()) c.set.projection = proj == "ortho" ? render::Projection::Orthographic : render::Projection::Perspective;
+  c.set.azimuth = p.findNumber("orbit");
+  c.set.elevation = p.findNumber("elevation");
+  if (c.set.elevation && (*c.set.elevation < -90 || *c.set.elevation > 90))
     throw ScriptError(p.find("elevation")->loc, "option 'elevation' of 'camera' must be in -90..90 degrees");
-  c.distance = p.findNumber("distance");
-  if (c.distance && *c.distance <= 0)
+  c.set.distance = p.findNumber("distance");
+  if (c.set.distance && *c.set.distance <= 0)
     throw ScriptError(p.find("distance")->loc, "option 'distance' of 'camera' must be positive");
-  c.fov = p.findNumber("fov");
-  if (c.fov && (*c.fov <= 1 || *c.fov >= 170))
+  c.set.fov = p.findNumber("fov");
+  if (c.set.fov && (*c.set.fov <= 1 || *c.set.fov >= 170))
     throw ScriptError(p.find("fov")->loc, "option 'fov' of 'camera' must be between 1 and 170 degrees");
-  c.height = p.findNumber("height");
-  if (c.height && *c.height <= 0)
+  c.set.orthoHeight = p.findNumber("height");
+  if (c.set.orthoHeight && *c.set.orthoHeight <= 0)
     throw ScriptError(p.find("height")->loc, "option 'height' of 'camera' must be positive");
-  if (c.fit && (c.distance || c.height))
+  if (c.fit && (c.set.distance || c.set.orthoHeight))
     throw ScriptError(p.loc(), "'camera fit' frames the scene itself: give either fit or distance/height");
   p.finish();
   return c;
+}
+
+void applyCamera(render::SceneCamera& camera, const CameraArgs& c) {
+  if (c.reset) camera = render::SceneCamera{};
+  auto set = [](std::optional<double>& dst, const std::optional<double>& src) {
+    if (src) dst = src;
+  };
+  set(camera.azimuth, c.set.azimuth);
+  set(camera.elevation, c.set.elevation);
+  set(camera.fov, c.set.fov);
+  if (c.set.projection) camera.projection = c.set.projection;
+  if (c.fit) {
+    camera.distance.reset();
+    camera.orthoHeight.reset();
+  }
+  set(camera.distance, c.set.distance);
+  set(camera.orthoHeight, c.set.orthoHeight);
 }
 
 const std::vector<std::string>& styleColourNames() {
@@ -191,46 +187,43 @@ const std::vector<std::string>& styleColourNames() {
 }
 
 const std::vector<std::string>& styleNumberNames() {
-  static const std::vector<std::string> n = {"radius", "stroke", "label_size", "finger_size", "gap"};
+  static const std::vector<std::string> n = {"radius", "stroke", "label_size", "finger_size", "gap", "height_scale"};
   return n;
 }
 
-StyleArgs decodeStyle(ParamDict& p) {
-  StyleArgs s;
-  for (const std::string& name : styleColourNames())
-    if (auto c = p.findColour(name)) s.colours[name] = *c;
-  for (const std::string& name : styleNumberNames()) {
+render::SceneStyle decodeStyle(ParamDict& p) {
+  render::SceneStyle s;
+  std::optional<render::Color>* colours[] = {&s.background, &s.rope,     &s.start,  &s.end,
+                                             &s.diagram,    &s.exterior, &s.labels, &s.fingers};
+  for (std::size_t i = 0; i < styleColourNames().size(); ++i)
+    if (auto c = p.findColour(styleColourNames()[i])) *colours[i] = *c;
+  std::optional<double>* numbers[] = {&s.radius, &s.stroke, &s.labelSize, &s.fingerSize, &s.gap, &s.heightScale};
+  for (std::size_t i = 0; i < styleNumberNames().size(); ++i) {
+    const std::string& name = styleNumberNames()[i];
     if (auto d = p.findNumber(name)) {
       if (*d <= 0) throw ScriptError(p.find(name)->loc, "option '" + name + "' of 'style' must be positive");
-      s.numbers[name] = *d;
+      *numbers[i] = *d;
     }
   }
-  s.fingerShape = p.findEnum("finger_shape", {"fingertip", "sphere"});
+  if (auto shape = p.findEnum("finger_shape", {"fingertip", "sphere"}))
+    s.fingerShape = *shape == "sphere" ? render::FingerShape::Sphere : render::FingerShape::Fingertip;
   s.gradient = p.findBool("gradient");
   p.finish();
-  if (s.colours.empty() && s.numbers.empty() && !s.fingerShape && !s.gradient)
-    throw ScriptError(p.loc(), "'style' needs at least one option, e.g. style rope=#c8553d radius=0.03");
+  if (s.empty()) throw ScriptError(p.loc(), "'style' needs at least one option, e.g. style rope=#c8553d radius=0.03");
   return s;
 }
 
-SizeArgs decodeSize(ParamDict& p) {
-  SizeArgs s;
+ImageSize decodeSize(ParamDict& p) {
   const Value& a = p.requirePositional("a size: size 1280x720 or size 1280 720");
   auto side = [](const Value& v, const std::string& what) {
     return static_cast<int>(ParamDict::asInt(v, what, 1, kMaxImageSide));
   };
+  ImageSize s;
   if (a.isText()) {
     // 1280x720 is one word.
-    std::size_t x = a.text.find('x');
-    auto digits = [](const std::string& t) {
-      return !t.empty() && std::all_of(t.begin(), t.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
-    };
-    if (x == std::string::npos || !digits(a.text.substr(0, x)) || !digits(a.text.substr(x + 1)))
-      throw ScriptError(a.loc, "the size must be WIDTHxHEIGHT, e.g. 1280x720, not '" + a.text + "'");
-    long w = std::stol(a.text.substr(0, std::min<std::size_t>(x, 9)));
-    long h = std::stol(a.text.substr(x + 1, 9));
-    s.width = side(Value::makeNumber(static_cast<double>(w), a.loc), "the width");
-    s.height = side(Value::makeNumber(static_cast<double>(h), a.loc), "the height");
+    auto parsed = parseImageSize(a.text);
+    if (!parsed) throw ScriptError(a.loc, parsed.error().message);
+    s = parsed.value();
   } else {
     s.width = side(a, "the width");
     const Value& b = p.requirePositional("a height after the width: size 1280 720");
@@ -244,13 +237,12 @@ int decodeMsaa(ParamDict& p) {
   const Value& v = p.requirePositional("a sample count: msaa 4, or msaa off");
   int n = 0;
   if (v.isText()) {
-    std::string t = ParamDict::asEnum(v, "msaa", {"off", "on"});
+    const std::string t = ParamDict::asEnum(v, "msaa", {"off", "on"});
     n = t == "on" ? 4 : 1;
   } else {
-    n = static_cast<int>(ParamDict::asInt(v, "msaa", 0, 16));
-    if (n == 0) n = 1;
-    if (n != 1 && n != 2 && n != 4 && n != 8 && n != 16)
-      throw ScriptError(v.loc, "msaa takes 0 or 1 (off), 2, 4, 8 or 16 samples, not " + std::to_string(n));
+    auto checked = checkSamples(ParamDict::asInt(v, "msaa", 0, 16));
+    if (!checked) throw ScriptError(v.loc, checked.error().message);
+    n = checked.value();
   }
   p.finish();
   return n;
@@ -264,58 +256,49 @@ OutputArgs decodeRender(ParamDict& p) {
   return o;
 }
 
-const std::vector<std::string>& exportFormats() {
-  static const std::vector<std::string> f = {"svg", "obj", "glb", "stl", "ply", "json"};
-  return f;
-}
-
-ExportArgs decodeExport(ParamDict& p) {
-  ExportArgs e;
+ExportCommand decodeExport(ParamDict& p) {
+  ExportCommand c;
+  ExportArgs& e = c.args;
   if (p.takeWord("motion")) {
     static const std::vector<std::string> kinds = {"fold-sliding", "fold-fixed", "weave", "untangle"};
-    e.motion = p.takeOneOf(kinds);
-    if (e.motion.empty())
+    const std::string kind = p.takeOneOf(kinds);
+    if (kind.empty())
       throw ScriptError(p.loc(), "'export motion' needs a motion: export motion fold-sliding \"m.json\" (" +
                                      joined(kinds) + ")");
+    e.motion.kind = core::parseMotionKind(kind).value();
     OutputArgs o = filePositional(p, "a file name: export motion fold-sliding \"m.json\"");
     e.path = o.path;
-    e.loc = o.loc;
-    e.format = "json";
+    c.loc = o.loc;
+    e.format = ExportFormat::Motion;
     if (lowerExtension(e.path) != "json")
       throw ScriptError(o.loc, "the file name '" + e.path + "' does not end in .json");
     if (auto fps = p.findNumber("fps")) {
-      if (!(*fps > 0) || *fps > 1000) throw ScriptError(p.find("fps")->loc, "fps must be between 0 and 1000");
-      e.fps = *fps;
+      auto checked = checkFps(*fps);
+      if (!checked) throw ScriptError(p.find("fps")->loc, checked.error().message);
+      e.motion.fps = *fps;
     }
     p.finish();
-    return e;
+    return c;
   }
-  e.format = p.takeOneOf(exportFormats());
+  const std::string format = p.takeOneOf(exportFormatNames());
   OutputArgs o = filePositional(p, "a file name: export svg \"diagram.svg\"");
   e.path = o.path;
-  e.loc = o.loc;
+  c.loc = o.loc;
   const std::string ext = lowerExtension(e.path);
-  if (e.format.empty()) {
-    if (!contains(exportFormats(), ext))
+  if (format.empty()) {
+    auto f = exportFormatOfPath(e.path);
+    if (!f)
       throw ScriptError(o.loc, "cannot tell the export format from '" + e.path + "': name one of " +
-                                   joined(exportFormats()) + " (export glb \"rope.glb\")");
-    e.format = ext;
-  } else if (ext != e.format) {
-    throw ScriptError(o.loc, "the file name '" + e.path + "' does not end in ." + e.format);
+                                   joined(exportFormatNames()) + " (export glb \"rope.glb\")");
+    e.format = *f;
+  } else if (ext != format) {
+    throw ScriptError(o.loc, "the file name '" + e.path + "' does not end in ." + format);
+  } else {
+    e.format = *exportFormatFromName(format);
   }
   p.finish();
-  return e;
+  return c;
 }
-
-const std::vector<std::string>& printQueries() {
-  static const std::vector<std::string> q = {
-      "name",     "code",  "closed",   "crossings", "units",     "layout",   "segments", "vertices", "fingers",
-      "bounds",   "used",  "quality",  "certified", "exterior",  "lift",     "view",     "size",     "camera",
-      "aligned"};
-  return q;
-}
-
-bool queryNeedsKnot(const std::string& query) { return query != "view" && query != "size" && query != "camera"; }
 
 std::vector<PrintItem> decodePrint(ParamDict& p) {
   std::vector<Value> vals = p.takeAllPositionals();
@@ -325,37 +308,14 @@ std::vector<PrintItem> decodePrint(ParamDict& p) {
     PrintItem it;
     it.loc = v.loc;
     if (v.type == Value::Type::Word && v.literal) {  // a word from a variable prints as text
-      it.query = true;
-      it.name = ParamDict::asEnum(v, "the value to print", printQueries());
+      it.query = queryFromName(ParamDict::asEnum(v, "the value to print", queryNames()));
     } else {
-      it.name = v.toString();
+      it.text = v.toString();
     }
     out.push_back(it);
   }
   p.finish();
   return out;
-}
-
-const std::vector<std::string>& tolerancePresetNames() {
-  static const std::vector<std::string> n = {"exact", "strict", "default"};
-  return n;
-}
-
-std::optional<Tolerance> tolerancePreset(const std::string& name) {
-  Tolerance t;
-  t.preset = name;
-  if (name == "exact") {
-    t.channelDelta = 0;
-    t.maxPixels = 0;
-    t.maxRatio = 0;
-  } else if (name == "strict") {
-    t.channelDelta = 1;
-    t.maxPixels = 0;
-    t.maxRatio = 0;
-  } else if (name != "default") {
-    return std::nullopt;
-  }
-  return t;
 }
 
 ExpectArgs decodeExpect(ParamDict& p) {
@@ -365,10 +325,11 @@ ExpectArgs decodeExpect(ParamDict& p) {
     // expect segments=15 exterior="1 4 5 6 7"
     for (const std::string& name : p.optionNames()) {
       const Value* v = p.find(name);
-      if (std::find(printQueries().begin(), printQueries().end(), name) == printQueries().end())
+      const auto q = queryFromName(name);
+      if (!q)
         throw ScriptError(v->loc, "'expect " + name + "=…' names no value that print knows" +
-                                      didYouMean(name, printQueries()));
-      e.values.push_back({name, v->toString(), v->loc});
+                                      didYouMean(name, queryNames()));
+      e.values.push_back({*q, name, v->toString(), v->loc});
     }
     if (e.values.empty())
       throw ScriptError(p.loc(), "'expect' needs golden \"name.png\" or values to check, e.g. expect segments=15");
@@ -390,37 +351,6 @@ ExpectArgs decodeExpect(ParamDict& p) {
   }
   p.finish();
   return e;
-}
-
-void SceneSettings::apply(const CameraArgs& c) {
-  if (c.reset) camera = CameraArgs{};
-  auto set = [](std::optional<double>& dst, const std::optional<double>& src) {
-    if (src) dst = src;
-  };
-  set(camera.orbit, c.orbit);
-  set(camera.elevation, c.elevation);
-  set(camera.fov, c.fov);
-  if (c.ortho) camera.ortho = c.ortho;
-  if (c.fit) {
-    camera.distance.reset();
-    camera.height.reset();
-  }
-  set(camera.distance, c.distance);
-  set(camera.height, c.height);
-}
-
-void SceneSettings::apply(const StyleArgs& s) {
-  for (const auto& [k, v] : s.colours) style.colours[k] = v;
-  for (const auto& [k, v] : s.numbers) style.numbers[k] = v;
-  if (s.fingerShape) style.fingerShape = s.fingerShape;
-  if (s.gradient) style.gradient = s.gradient;
-  // A plain rope colour means no gradient, unless gradient was asked for in the same breath.
-  if (s.colours.count("rope") && !s.gradient) style.gradient = false;
-}
-
-bool SceneSettings::shown(const std::string& part, bool def) const {
-  auto it = parts.find(part);
-  return it == parts.end() ? def : it->second;
 }
 
 void throwCoreError(const core::Error& e, const SourceLoc& loc, const std::string& prefix) {

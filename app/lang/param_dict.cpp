@@ -50,62 +50,6 @@ std::string Value::describe() const {
   return "value";
 }
 
-namespace {
-
-struct NamedColour {
-  const char* name;
-  unsigned rgb;
-};
-
-const NamedColour kColours[] = {
-    {"black", 0x000000},  {"white", 0xffffff},  {"grey", 0x808080},     {"gray", 0x808080},
-    {"lightgrey", 0xd3d3d3}, {"darkgrey", 0x404040}, {"red", 0xd62728}, {"green", 0x2ca02c},
-    {"blue", 0x1f77b4},   {"orange", 0xff7f0e}, {"purple", 0x9467bd},   {"brown", 0x8c564b},
-    {"pink", 0xe377c2},   {"olive", 0xbcbd22},  {"cyan", 0x17becf},     {"yellow", 0xffd700},
-    {"magenta", 0xff00ff}, {"navy", 0x1b2a49},  {"cream", 0xfaf6ec},    {"rope", 0xc8553d},
-};
-
-int hexDigit(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
-
-}  // namespace
-
-const std::vector<std::string>& colourNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const auto& c : kColours) n.push_back(c.name);
-    return n;
-  }();
-  return names;
-}
-
-std::optional<Rgba> parseColour(const std::string& text) {
-  if (!text.empty() && text[0] == '#') {
-    std::string h = text.substr(1);
-    for (char c : h)
-      if (hexDigit(c) < 0) return std::nullopt;
-    std::vector<int> comps;
-    if (h.size() == 3 || h.size() == 4) {
-      for (char c : h) comps.push_back(hexDigit(c) * 17);
-    } else if (h.size() == 6 || h.size() == 8) {
-      for (std::size_t i = 0; i < h.size(); i += 2) comps.push_back(hexDigit(h[i]) * 16 + hexDigit(h[i + 1]));
-    } else {
-      return std::nullopt;
-    }
-    if (comps.size() == 3) comps.push_back(255);
-    return Rgba{comps[0] / 255.0f, comps[1] / 255.0f, comps[2] / 255.0f, comps[3] / 255.0f};
-  }
-  for (const auto& c : kColours) {
-    if (text == c.name)
-      return Rgba{((c.rgb >> 16) & 255) / 255.0f, ((c.rgb >> 8) & 255) / 255.0f, (c.rgb & 255) / 255.0f, 1.0f};
-  }
-  return std::nullopt;
-}
-
 ParamDict::ParamDict(std::string command, SourceLoc commandLoc)
     : command_(std::move(command)), loc_(std::move(commandLoc)) {}
 
@@ -232,7 +176,7 @@ bool ParamDict::asBool(const Value& v, const std::string& what) {
   throw ScriptError(v.loc, what + " takes on or off, not " + v.describe());
 }
 
-Rgba ParamDict::asColour(const Value& v, const std::string& what) {
+render::Color ParamDict::asColour(const Value& v, const std::string& what) {
   if (!v.isNumber())
     if (auto c = parseColour(v.text)) return *c;
   throw ScriptError(v.loc, what + " takes a colour (#rrggbb, #rgb, #rrggbbaa or a name such as red), not " +
@@ -281,7 +225,7 @@ std::optional<std::string> ParamDict::findEnum(const std::string& name, const st
   return std::nullopt;
 }
 
-std::optional<Rgba> ParamDict::findColour(const std::string& name) {
+std::optional<render::Color> ParamDict::findColour(const std::string& name) {
   if (const Value* v = find(name)) return asColour(*v, optionLabel(name));
   return std::nullopt;
 }

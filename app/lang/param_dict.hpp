@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/exec/values.hpp"
 #include "app/lang/source.hpp"
 
 namespace knot::app {
@@ -39,13 +40,6 @@ struct Value {
 // Formats a number as toString() does.
 std::string formatNumber(double d);
 
-// An RGBA colour with components in [0, 1].
-using Rgba = std::array<float, 4>;
-
-// Parses #rgb, #rrggbb, #rrggbbaa or a colour name (black, white, red, …).
-std::optional<Rgba> parseColour(const std::string& text);
-// The colour names parseColour knows.
-const std::vector<std::string>& colourNames();
 
 // The arguments of one command: positional values and name=value options, each
 // remembering whether a command has read it.
@@ -91,7 +85,7 @@ class ParamDict {
   // One of `choices`; anything else is an error listing them.
   std::string getEnum(const std::string& name, const std::vector<std::string>& choices, const std::string& def);
   std::optional<std::string> findEnum(const std::string& name, const std::vector<std::string>& choices);
-  std::optional<Rgba> findColour(const std::string& name);
+  std::optional<render::Color> findColour(const std::string& name);
 
   // Checks of a value already taken (errors point at the value).
   static double asNumber(const Value& v, const std::string& what);
@@ -99,7 +93,7 @@ class ParamDict {
   static std::string asText(const Value& v, const std::string& what);
   static std::string asEnum(const Value& v, const std::string& what, const std::vector<std::string>& choices);
   static bool asBool(const Value& v, const std::string& what);
-  static Rgba asColour(const Value& v, const std::string& what);
+  static render::Color asColour(const Value& v, const std::string& what);
 
   // Throws for the first option or positional argument nobody read. Commands call it
   // after reading and before acting, so that nothing happens on a typo.

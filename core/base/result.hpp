@@ -29,6 +29,8 @@ enum class ErrorSubject {
   UnknownToken,  // the code: a token that no notation knows (offset/length point at it)
   Cut,           // the cut point
   Table,         // a knot table
+  Layout,        // the layout (or ALIGN) chosen
+  Lift,          // the lift chosen
 };
 
 // An error value: what is wrong and, for text input, where.

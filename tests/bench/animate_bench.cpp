@@ -14,7 +14,8 @@
 
 #include "app/exec/animate_render.hpp"
 #include "app/exec/animation.hpp"
-#include "core/codes/catalog.hpp"
+#include "core/pipeline/pipeline.hpp"
+#include "render/scene_spec.hpp"
 #include "render/renderer.hpp"
 
 namespace {
@@ -43,12 +44,14 @@ struct Setup {
 Setup& setup() {
   static Setup s = [] {
     Setup s;
-    auto knot = core::resolveKnot("double-coin");
-    if (!knot) throw std::runtime_error(knot.error().message);
-    render::ViewOptions view;  // 1280x720, 4 samples
-    auto scene = app::liftSceneFor(knot->code.open, "paper", false, view);
-    if (!scene) throw std::runtime_error(scene.error().message);
-    s.scene = *scene;
+    core::BuildSpec spec;
+    spec.knot.text = "double-coin";
+    spec.layout.method = core::LayoutMethod::Paper;
+    auto built = core::build(spec);
+    if (!built) throw std::runtime_error(built.error().message);
+    const render::SceneSpec sceneSpec;  // 1280x720, 4 samples
+    const render::ViewOptions view = sceneSpec.viewOptions(false);
+    s.scene = render::buildScene({*built, std::nullopt}, sceneSpec, render::View::Lift);
     app::AnimateOptions opt;
     opt.frames = kFrames;
     core::CameraPose start;

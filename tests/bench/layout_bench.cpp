@@ -7,7 +7,7 @@
 
 #include <map>
 
-#include "app/exec/analyze_report.hpp"
+#include "core/pipeline/pipeline.hpp"
 #include "core/diagram/certificate.hpp"
 #include "core/diagram/layout_balanced.hpp"
 #include "core/diagram/lift.hpp"
@@ -152,13 +152,16 @@ void BM_CertifyBalanced(benchmark::State& state) {
   setCounters(state, layout->vertices.size());
 }
 
-// Everything `knotbench analyze` computes: realizability, balanced layout, certificate
-// again, Theorem 11 lift with its certificate, bounds.
+// Everything `knotbench analyze` computes: realizability, balanced layout with its
+// certificate, Theorem 11 lift with its certificate (core/pipeline: build).
 void BM_AnalyzeBalanced(benchmark::State& state) {
   const RandomKnot& knot = knotFor(static_cast<int>(state.range(0)));
   std::size_t vertices = 0;
+  knot::core::BuildSpec spec;
+  spec.knot.code = knot.code;
+  spec.layout.method = knot::core::LayoutMethod::Balanced;
   for (auto _ : state) {
-    auto r = knot::app::analyzeCode(knot.code, "balanced");
+    auto r = knot::core::build(spec);
     if (!r) {
       state.SkipWithError(r.error().message.c_str());
       break;

@@ -9,7 +9,7 @@
 
 #include <iostream>
 
-#include "app/exec/analyze_report.hpp"
+#include "core/pipeline/pipeline.hpp"
 #include "core/codes/catalog.hpp"
 #include "core/diagram/certificate.hpp"
 #include "core/diagram/lift.hpp"
@@ -35,16 +35,12 @@ struct Setup {
 const Setup& setup() {
   static const Setup s = [] {
     Setup out;
-    const auto knot = core::resolveKnot("double-coin").value();
-    auto d = app::layoutByMethod(knot.code.open, "balanced");
-    out.layout = "balanced";
-    if (!d) {
-      d = app::layoutByMethod(knot.code.open, "paper");
-      out.layout = "paper";
-    }
-    if (!d) throw std::runtime_error(d.error().message);
-    const auto diagram = core::certifyDiagram(knot.code.open, d->vertices, d->method).value();
-    const auto lift = core::liftPolygonal(diagram).value();
+    core::BuildSpec spec;
+    spec.knot.text = "double-coin";
+    auto built = core::build(spec);
+    if (!built) throw std::runtime_error(built.error().message);
+    out.layout = core::layoutMethodName(built->layout);
+    const core::Lift& lift = built->lift;
     render::ViewOptions o;
     o.width = kWidth;
     o.height = kHeight;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "render/diagram_geometry.hpp"
+#include "render/scene_spec.hpp"
 #include "render/views.hpp"
 #include "gl_support.hpp"
 #include "test_scenes.hpp"
@@ -34,21 +35,22 @@ TEST(RendererGLTest, EveryShaderProgramCompilesAndLinks) {
 }
 
 TEST(RendererGLTest, LiftViewHasBackgroundCornersRopeColoursAndTheRequestedSize) {
-  ViewOptions o;
+  SceneSpec o;
   o.width = 320;
   o.height = 200;
-  o.background = Color::hex(0xe8f0ff);
-  o.grid = false;
-  o.fingers = false;
+  o.style.background = Color::hex(0xe8f0ff);
+  o.parts[ScenePart::Grid] = false;
+  o.parts[ScenePart::Fingers] = false;
   const core::Diagram d = test::overhandDiagram();
   const core::Lift l = test::simpleLift(d, 0.5);
-  auto img = renderView(test::sharedRenderer(), View::Lift, d, &l, o);
+  const core::BuildResult b = test::built(d, l);
+  auto img = renderScene(test::sharedRenderer(), {b, std::nullopt}, o);
   ASSERT_TRUE(img.ok()) << img.error().message;
   ASSERT_EQ(img->width, 320);
   ASSERT_EQ(img->height, 200);
   ASSERT_EQ(img->rgba.size(), 320u * 200 * 4);
   for (auto [x, y] : {std::pair{0, 0}, {319, 0}, {0, 199}, {319, 199}})
-    EXPECT_TRUE(near(img->at(x, y), o.background, 0)) << x << "," << y;
+    EXPECT_TRUE(near(img->at(x, y), *o.style.background, 0)) << x << "," << y;
   // The rope runs from blue to red: both ends of the gradient are on screen, shaded (more
   // than one brightness level of each).
   int blue = 0, red = 0, lightBlue = 0, darkBlue = 0;
@@ -138,13 +140,15 @@ TEST(RendererGLTest, DiagramShowsGapsAtUnderCrossings) {
 }
 
 TEST(RendererGLTest, SameSceneGivesIdenticalBytes) {
-  ViewOptions o;
+  SceneSpec o;
   o.width = 256;
   o.height = 160;
+  o.view = View::Both;
   const core::Diagram d = test::overhandDiagram();
   const core::Lift l = test::simpleLift(d, 0.5);
-  auto a = renderView(test::sharedRenderer(), View::Both, d, &l, o);
-  auto b = renderView(test::sharedRenderer(), View::Both, d, &l, o);
+  const core::BuildResult built = test::built(d, l);
+  auto a = renderScene(test::sharedRenderer(), {built, std::nullopt}, o);
+  auto b = renderScene(test::sharedRenderer(), {built, std::nullopt}, o);
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_EQ(a->rgba, b->rgba);
 }
@@ -152,13 +156,14 @@ TEST(RendererGLTest, SameSceneGivesIdenticalBytes) {
 TEST(RendererGLTest, EglBackendMatchesOSMesa) {
   auto egl = Renderer::create(GlBackend::EglSurfaceless);
   if (!egl) GTEST_SKIP() << "no EGL surfaceless context here: " << egl.error().message;
-  ViewOptions o;
+  SceneSpec o;
   o.width = 200;
   o.height = 120;
   const core::Diagram d = test::overhandDiagram();
   const core::Lift l = test::simpleLift(d, 0.5);
-  auto a = renderView(test::sharedRenderer(), View::Lift, d, &l, o);
-  auto b = renderView(*egl.value(), View::Lift, d, &l, o);
+  const core::BuildResult built = test::built(d, l);
+  auto a = renderScene(test::sharedRenderer(), {built, std::nullopt}, o);
+  auto b = renderScene(*egl.value(), {built, std::nullopt}, o);
   ASSERT_TRUE(a.ok() && b.ok()) << (a.ok() ? b.error().message : a.error().message);
   EXPECT_EQ(a->rgba, b->rgba);  // same llvmpipe, same rows (top first)
 }

@@ -12,6 +12,7 @@
 
 #include "core/diagram/diagram.hpp"
 #include "core/codes/gauss_code.hpp"
+#include "core/pipeline/pipeline.hpp"
 
 namespace knot::test {
 
@@ -104,6 +105,16 @@ inline core::Lift simpleLift(const core::Diagram& d, double h) {
   for (const auto& v : d.vertices) l.vertices.emplace_back(v.x(), v.y(), 0.0);
   for (std::size_t i = 0; i < d.passes.size(); ++i) l.vertices[d.passes[i].segment].z() = d.code[i].over ? h : -h / 2;
   return l;
+}
+
+// A pipeline result holding a hand-made diagram and lift (the lift is also the grasp),
+// for drawing through render/scene_spec.hpp.
+inline core::BuildResult built(const core::Diagram& d, const core::Lift& l) {
+  core::BuildResult b;
+  b.knot.code.open = d.code;
+  b.diagram = d;
+  b.lift = b.grasp = l;
+  return b;
 }
 
 }  // namespace knot::test

@@ -164,8 +164,9 @@ RandomKnot randomKnot(int crossings, std::uint64_t seed, const RandomKnotOptions
       Eigen::Vector2d w;
       do {
         const double r = options.step * std::sqrt(rng.uniform()), a = rng.uniform(0, 2 * kPi);
-        w = (poly.size() == 1 ? Eigen::Vector2d(rng.uniform(-1, 1), rng.uniform(-1, 1))
-                              : Eigen::Vector2d(last.x() + r * std::cos(a), last.y() + r * std::sin(a)));
+        w = (poly.size() == 1 || options.family == RandomFamily::LongSegments
+                 ? Eigen::Vector2d(rng.uniform(-1, 1), rng.uniform(-1, 1))
+                 : Eigen::Vector2d(last.x() + r * std::cos(a), last.y() + r * std::sin(a)));
       } while (w.norm() >= 1.0);
       const P2 pw(w.x(), w.y());
       const std::size_t lastSeg = pts.size() - 2;  // segment ending at `last` (none if size 1)

@@ -27,9 +27,16 @@ struct RandomKnot {
   std::vector<Eigen::Vector2d> crossingsAtVertices() const;
 };
 
-// Parameters of the random walk that draws the polygon.
+// The kinds of random polygons.
+enum class RandomFamily {
+  Walk,          // a random walk of short steps (at most `step`) inside the unit disk
+  LongSegments,  // every vertex uniform in the unit disk: long segments across the knot
+};
+
+// Parameters of the random polygon.
 struct RandomKnotOptions {
-  double step = 0.5;  // largest step of the walk, inside the unit disk
+  RandomFamily family = RandomFamily::Walk;
+  double step = 0.5;  // Walk: largest step of the walk, inside the unit disk
 };
 
 // A random knot with exactly `crossings` crossings, determined by `seed` alone. The walk

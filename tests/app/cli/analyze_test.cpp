@@ -3,12 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include <iostream>
-
 #include "core/diagram/certificate.hpp"
 #include "core/codes/gauss_parser.hpp"
 #include "core/diagram/lift.hpp"
-#include "support/random_knots.hpp"
 #include "test_support.hpp"
 
 namespace knot::app {
@@ -107,87 +104,6 @@ TEST(AnalyzeCli, HelpNamesTheOptions) {
   auto r = runKnotbench("analyze --help");
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(has(r.out, "--layout M")) << r.out;
-}
-
-// Every row of the shared table, cut at its first pass and two other cut points: the
-// paper layout either succeeds, with a certified layout and Theorem 11 lift, or says that
-// the construction fails for the code (a runtime error); a certificate or lift failure
-// (an internal error) is a bug. The smooth lift (for rendering) is refused by its
-// certificate on a few paper-layout diagrams whose margins are of rounding size
-// (docs/certificate.md); their number must not grow.
-TEST(AnalyzeTable, PaperLayoutOnEveryRow) {
-  const auto rows = knot::test::sharedKnotTable();
-  if (rows.empty()) GTEST_SKIP() << "shared knot table not found (../shared/data/knots_upto10.tsv)";
-  int total = 0, laidOut = 0, smoothRefused = 0;
-  for (const auto& row : rows) {
-    const std::string closed = row.at("gauss_over_plus");
-    const std::size_t passes = 2 * static_cast<std::size_t>(std::stoi(row.at("crossings")));
-    for (std::size_t cut : {std::size_t(0), passes / 3, 2 * passes / 3}) {
-      auto parsed = core::parseKnotCode(closed, cut);
-      ASSERT_TRUE(parsed.ok()) << row.at("name");
-      ++total;
-      auto r = analyzeCode(parsed->open, "paper");
-      if (!r.ok()) {
-        EXPECT_EQ(r.error().kind, core::ErrorKind::Refused) << row.at("name") << " cut " << cut << ": " << r.error().message;
-        EXPECT_EQ(r.error().message.rfind("paper layout:", 0), 0u) << r.error().message;
-        continue;
-      }
-      ++laidOut;
-      EXPECT_TRUE(r->diagram.certified && r->lift.certified);
-      auto smooth = core::liftSmooth(r->diagram, 8);
-      if (!smooth) {
-        // Refused, never wrong: the certificate names what it saw.
-        EXPECT_EQ(smooth.error().kind, core::ErrorKind::Internal);
-        EXPECT_EQ(smooth.error().message.rfind("certificate:", 0), 0u) << smooth.error().message;
-        ++smoothRefused;
-      }
-      EXPECT_GE(r->used.segments, r->bounds.segmentsLower) << row.at("name");
-    }
-  }
-  EXPECT_EQ(total, 747);
-  // 14 when this was written (8_16, 9_4 twice, 9_7, 9_29, 10_2, 10_13, 10_41, 10_72,
-  // 10_75, 10_81, 10_96, 10_123, 10_128).
-  EXPECT_LE(smoothRefused, 14);
-  std::cout << "[ info ] smooth lift refused on " << smoothRefused << " paper-layout diagrams\n";
-  // 581 when this test was written (cuts 0, N/3, 2N/3); a drop is a regression.
-  EXPECT_GE(laidOut, 581) << laidOut << " of " << total;
-  std::cout << "[ info ] paper layout: " << laidOut << " of " << total << " cut codes\n";
-}
-
-// The balanced layout draws every row at every tested cut; each layout and lift certified.
-TEST(AnalyzeTable, BalancedLayoutOnEveryRow) {
-  const auto rows = knot::test::sharedKnotTable();
-  if (rows.empty()) GTEST_SKIP() << "shared knot table not found (../shared/data/knots_upto10.tsv)";
-  int total = 0;
-  for (const auto& row : rows) {
-    const std::size_t passes = 2 * static_cast<std::size_t>(std::stoi(row.at("crossings")));
-    for (std::size_t cut : {std::size_t(0), passes / 3, 2 * passes / 3}) {
-      auto parsed = core::parseKnotCode(row.at("gauss_over_plus"), cut);
-      ASSERT_TRUE(parsed.ok()) << row.at("name");
-      auto r = analyzeCode(parsed->open, "balanced");
-      ASSERT_TRUE(r.ok()) << row.at("name") << " cut " << cut << ": " << r.error().message;
-      ++total;
-      EXPECT_TRUE(r->diagram.certified && r->lift.certified);
-      EXPECT_EQ(r->lift.vertices.size(), r->diagram.vertices.size());
-      auto smooth = core::liftSmooth(r->diagram, 8);
-      EXPECT_TRUE(smooth.ok()) << row.at("name") << " cut " << cut << ": " << smooth.error().message;
-      EXPECT_GE(r->used.segments, r->bounds.segmentsLower) << row.at("name");
-      EXPECT_GT(r->diagram.quality.minCrossingAngleDeg, 0.0);
-      EXPECT_GT(r->diagram.quality.minClearance, 0.0);
-    }
-  }
-  EXPECT_EQ(total, 747);
-}
-
-// Random realizable codes from projected 3D polygons, through the whole analysis.
-TEST(AnalyzeRandom, BalancedLayoutOfRandomCodes) {
-  for (int k : {5, 30, 120, 220}) {
-    const auto knot = knot::test::randomKnot(k, 21);
-    auto r = analyzeCode(knot.code, "balanced");
-    ASSERT_TRUE(r.ok()) << "k=" << k << ": " << r.error().message;
-    EXPECT_EQ(r->code.crossingCount(), k);
-    EXPECT_TRUE(r->lift.certified);
-  }
 }
 
 }  // namespace

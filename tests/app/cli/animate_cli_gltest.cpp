@@ -7,16 +7,13 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/exec/analyze_report.hpp"
 #include "app/exec/animate_render.hpp"
-#include "core/codes/catalog.hpp"
-#include "core/diagram/certificate.hpp"
 #include "core/base/json.hpp"
-#include "core/diagram/lift.hpp"
+#include "core/pipeline/pipeline.hpp"
 #include "render/golden.hpp"
 #include "render/video_join.hpp"
 #include "render/video_probe.hpp"
-#include "render/views.hpp"
+#include "render/scene_spec.hpp"
 #include "golden_check.hpp"
 #include "test_support.hpp"
 
@@ -99,18 +96,16 @@ TEST_F(AnimateCli, OrbitToPngMp4AndGif) {
 TEST_F(AnimateCli, FrameZeroEqualsTheStillRenderOfTheSameCamera) {
   ASSERT_EQ(result_.exitCode, 0) << result_.err;
   // The same scene and camera, built from the library, rendered as a still.
-  auto knot = core::resolveKnot("double-coin");
-  ASSERT_TRUE(knot.ok());
-  auto layout = layoutByMethod(knot->code.open, "paper");
-  ASSERT_TRUE(layout.ok()) << layout.error().message;
-  auto diagram = core::certifyDiagram(knot->code.open, layout->vertices, layout->method);
-  ASSERT_TRUE(diagram.ok());
-  auto lift = core::liftPolygonal(*diagram);
-  ASSERT_TRUE(lift.ok());
-  render::ViewOptions view;
-  view.width = kW;
-  view.height = kH;
-  const render::Scene scene = render::liftScene(*lift, view);
+  core::BuildSpec spec;
+  spec.knot.text = "double-coin";
+  spec.layout.method = core::LayoutMethod::Paper;
+  auto built = core::build(spec);
+  ASSERT_TRUE(built.ok()) << built.error().message;
+  render::SceneSpec sceneSpec;
+  sceneSpec.width = kW;
+  sceneSpec.height = kH;
+  const render::ViewOptions view = sceneSpec.viewOptions(false);
+  const render::Scene scene = render::buildScene({*built, std::nullopt}, sceneSpec, render::View::Lift);
   AnimateOptions opt;
   opt.duration = 0.4;
   core::CameraPose start;

@@ -86,10 +86,10 @@ TEST(InfoCli, InputErrorsExitWith2) {
   EXPECT_EQ(r.err, "knotbench: error: cut point 6 is out of range 0..5\n");
   r = runKnotbench("info");
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_TRUE(has(r.err, "knotbench: error: info takes one KNOT")) << r.err;
+  EXPECT_TRUE(has(r.err, "knotbench: error: info: takes one KNOT")) << r.err;
   r = runKnotbench("info overhand --bogus");
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_TRUE(has(r.err, "knotbench: error: unknown option '--bogus'")) << r.err;
+  EXPECT_TRUE(has(r.err, "knotbench: error: info: unknown option '--bogus'")) << r.err;
 }
 
 TEST(InfoCli, UserTables) {

@@ -35,62 +35,62 @@ TEST(MotionCli, WeaveShowsOneRegrasp) {
 }
 
 // The granny has two weaving sequences, and no paper layout: without --layout the motion
-// is planned on the balanced layout and says so; with --layout paper it is an error.
+// is planned on the default (balanced) layout; with --layout paper the construction
+// declines the code (exit 2). --json lists the tries.
 TEST(MotionCli, WeaveShowsARegraspPerSequenceOnTheBalancedLayoutWhereThePapersFails) {
   auto r = runKnotbench("motion granny --motion weave --json");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("\"layout\": \"balanced\""), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"regrasps\": 2"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"weave_regrasps\": 2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"attempts\": [\n    {\n      \"layout\": \"balanced\",\n      \"align\": \"plain\","),
+            std::string::npos)
+      << r.out;
   auto text = runKnotbench("motion granny --motion weave");
   ASSERT_EQ(text.exitCode, 0) << text.err;
-  EXPECT_NE(text.out.find("layout:          balanced (the paper's layout fails for this code)"), std::string::npos)
-      << text.out;
+  EXPECT_NE(text.out.find("layout:          balanced\n"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("re-grasps shown: 2"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("tries:           1 (0 did not certify)"), std::string::npos) << text.out;
   auto paper = runKnotbench("motion granny --motion weave --layout paper");
-  EXPECT_NE(paper.exitCode, 0);
+  EXPECT_EQ(paper.exitCode, 2);
   EXPECT_NE(paper.err.find("paper layout: construction fails"), std::string::npos) << paper.err;
-  // A code the paper lays out keeps its layout.
-  auto overhand = runKnotbench("motion overhand --motion weave --json");
+  // A code the paper lays out keeps the layout it is given.
+  auto overhand = runKnotbench("motion overhand --motion weave --layout paper --json");
   ASSERT_EQ(overhand.exitCode, 0) << overhand.err;
   EXPECT_NE(overhand.out.find("\"layout\": \"paper\""), std::string::npos) << overhand.out;
 }
 
 // Theorem 12 beside its proof's count for the target actually folded: 3 links per link.
 TEST(MotionCli, FoldFixedReportsTheProofsCountForItsTarget) {
-  auto r = runKnotbench("motion overhand --motion fold-fixed --json");
+  auto r = runKnotbench("motion overhand --motion fold-fixed --layout paper --json");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("\"fold_fixed_links\": 15"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"target_links\": 5"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"fold_fixed_links_for_target\": 15"), std::string::npos) << r.out;
-  auto text = runKnotbench("motion overhand --motion fold-fixed");
+  auto text = runKnotbench("motion overhand --motion fold-fixed --layout paper");
   ASSERT_EQ(text.exitCode, 0) << text.err;
   EXPECT_NE(text.out.find("(fixed fingers, Theorem 12: at most 15; its proof on this 5-link target: 15)"),
             std::string::npos)
       << text.out;
 }
 
-// Without --layout, a motion that does not certify on the paper's layout is planned on the
-// balanced one: 10_121 of the shared table (cut 0) weaves so. With --layout paper it fails,
-// exit 3, naming the frame and the phase.
-TEST(MotionCli, WeaveFallsBackToTheBalancedLayoutWhereThePapersDoesNotCertify) {
+// 10_121 of the shared table (cut 0): its weave certifies on the default (balanced)
+// layout; on the paper's it does not (exit 3, naming each try, the frame and the phase),
+// and its untangle there can only be pulled through.
+TEST(MotionCli, TenOneTwentyOneWeavesOnTheBalancedLayoutButNotOnThePapers) {
   const std::string code = knot::test::sharedOpenCode("10_121");
   if (code.empty()) GTEST_SKIP() << "no shared knot table";
   auto r = runKnotbench("motion '" + code + "' --motion weave");
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find("layout:          balanced (the motion on the paper's layout does not certify)"),
-            std::string::npos)
-      << r.out;
+  EXPECT_NE(r.out.find("layout:          balanced\n"), std::string::npos) << r.out;
   auto paper = runKnotbench("motion '" + code + "' --motion weave --layout paper");
   EXPECT_EQ(paper.exitCode, 3);
+  EXPECT_NE(paper.err.find("weave: no try certifies: [readable ALIGN, as laid out] "), std::string::npos) << paper.err;
   EXPECT_NE(paper.err.find("motion certificate (weave): at t = "), std::string::npos) << paper.err;
   EXPECT_NE(paper.err.find("(during \""), std::string::npos) << paper.err;
-  // Its untangle: on the paper's layout only pulled through, so §6's pulls on the balanced.
+  EXPECT_NE(paper.err.find("[plain ALIGN, spread, rope 0.6 as thick] "), std::string::npos) << paper.err;
   auto untangle = runKnotbench("motion '" + code + "' --motion untangle");
   ASSERT_EQ(untangle.exitCode, 0) << untangle.err;
-  EXPECT_NE(untangle.out.find("layout:          balanced (on the paper's layout the untangle could only be pulled through)"),
-            std::string::npos)
-      << untangle.out;
   EXPECT_NE(untangle.out.find("untangled by:    reverse-weave"), std::string::npos) << untangle.out;
   auto through = runKnotbench("motion '" + code + "' --motion untangle --layout paper --json");
   ASSERT_EQ(through.exitCode, 0) << through.err;

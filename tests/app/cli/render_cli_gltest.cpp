@@ -33,7 +33,7 @@ TEST(RenderCliGLTest, NoGlContextIsARuntimeErrorWithAReason) {
   const std::string out = test::tempDir("nogl") + "/x.png";
   const auto r = runWithEnv("MESA_GL_VERSION_OVERRIDE", "2.1", "render overhand -o '" + out + "'");
   EXPECT_EQ(r.exitCode, 3) << r.err;
-  EXPECT_NE(r.err.find("knotbench: error: GL context: OSMesaCreateContextAttribs"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("knotbench: error: cannot render: GL context: OSMesaCreateContextAttribs"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
@@ -41,7 +41,7 @@ TEST(RenderCliGLTest, UsageErrorsExitTwo) {
   EXPECT_EQ(test::runKnotbench("render overhand").exitCode, 2);
   const auto size = test::runKnotbench("render overhand -o x.png --size 12");
   EXPECT_EQ(size.exitCode, 2);
-  EXPECT_NE(size.err.find("--size takes WxH"), std::string::npos) << size.err;
+  EXPECT_NE(size.err.find("--size: the size must be WIDTHxHEIGHT"), std::string::npos) << size.err;
   const auto view = test::runKnotbench("render overhand -o x.png --view sideways");
   EXPECT_EQ(view.exitCode, 2);
   EXPECT_NE(view.err.find("unknown view 'sideways'"), std::string::npos) << view.err;

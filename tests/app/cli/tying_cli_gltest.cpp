@@ -169,7 +169,7 @@ TEST(TyingCliJson, TheCertifiedMotionAsJson) {
   auto orbit = runKnotbench("animate overhand --motion orbit -o " + quoted(dir + "/o.mp4") + " --motion-json " +
                             quoted(dir + "/o.json"));
   EXPECT_EQ(orbit.exitCode, 2);
-  EXPECT_NE(orbit.err.find("--motion-json needs a tying motion"), std::string::npos) << orbit.err;
+  EXPECT_NE(orbit.err.find("the motion JSON needs a tying motion"), std::string::npos) << orbit.err;
   std::ofstream(dir + "/bad.kb") << "knot overhand\nexport motion fold-slidng \"s.json\"\n";
   auto bad = runKnotbench("check " + quoted(dir + "/bad.kb"));
   EXPECT_EQ(bad.exitCode, 2);

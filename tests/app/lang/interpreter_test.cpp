@@ -15,12 +15,12 @@
 namespace knot::app {
 namespace {
 
-struct Session {
+struct ScriptRun {
   std::ostringstream out;
   std::string dir = knot::test::tempDir("interp");
   Interpreter target;
   Evaluator ev;
-  Session() : target(options()), ev(target) {}
+  ScriptRun() : target(options()), ev(target) {}
   InterpreterOptions options() {
     InterpreterOptions o;
     o.outDir = dir;
@@ -38,7 +38,7 @@ struct Session {
 };
 
 TEST(Interpreter, PrintsTheAnalysisOfThePapersDoubleCoin) {
-  Session run;
+  ScriptRun run;
   auto errs = run("layout paper\nknot double-coin-paper\nprint name code crossings units\nprint layout segments "
                   "exterior\nprint bounds\nprint certified\n");
   ASSERT_TRUE(errs.empty()) << errs[0];
@@ -58,7 +58,7 @@ TEST(Interpreter, PrintsTheAnalysisOfThePapersDoubleCoin) {
 TEST(Interpreter, AlignedLayoutPutsThePapersWeavingSequenceOnTheDragLine) {
   // The double coin from the right end: one weaving sequence 5, 8, 3, 7, 1 (paper §5.3),
   // aligned by Algorithm 5 (§5.4) with its lift.
-  Session run;
+  ScriptRun run;
   auto errs = run("knot double-coin-paper\nlayout aligned\nshow dragline\nprint layout aligned\nprint certified\n");
   ASSERT_TRUE(errs.empty()) << errs[0];
   std::istringstream lines(run.out.str());
@@ -72,7 +72,7 @@ TEST(Interpreter, AlignedLayoutPutsThePapersWeavingSequenceOnTheDragLine) {
 
 TEST(Interpreter, AlignedLayoutErrors) {
   auto errorOf = [](const std::string& script) {
-    Session run;
+    ScriptRun run;
     auto errs = run(script);
     return errs.empty() ? std::string("(no error)") : errs[0];
   };
@@ -88,30 +88,30 @@ TEST(Interpreter, AlignedLayoutErrors) {
 }
 
 TEST(Interpreter, SettingsQueriesNeedNoKnot) {
-  Session run;
+  ScriptRun run;
   auto errs = run("size 320x200\nview both\ncamera orbit=10 elevation=20 distance=5 ortho\nprint size view camera\n");
   ASSERT_TRUE(errs.empty()) << errs[0];
   EXPECT_EQ(run.out.str(), "320x200 both orbit=10 elevation=20 distance=5 ortho\n");
 }
 
 TEST(Interpreter, OnlyWordsWrittenInTheScriptAreQueries) {
-  Session run;
+  ScriptRun run;
   auto errs = run("size 10x10\nset w = size\nfor k in view { print $w $k size }\n");
   ASSERT_TRUE(errs.empty()) << errs[0];
   EXPECT_EQ(run.out.str(), "size view 10x10\n");
 }
 
 TEST(Interpreter, AnalysisQueriesNeedAKnot) {
-  Session run;
+  ScriptRun run;
   EXPECT_EQ(run("print segments\n"),
             (std::vector<std::string>{"t.kb:1:7: error: 'print segments' needs a knot first (e.g. knot overhand)"}));
-  Session r2;
+  ScriptRun r2;
   EXPECT_EQ(r2("render \"x.png\"\n"),
             (std::vector<std::string>{"t.kb:1:1: error: 'render' needs a knot first (e.g. knot overhand)"}));
 }
 
 TEST(Interpreter, AnUnrealizableCodeIsAScriptErrorAndKeepsThePreviousKnot) {
-  Session run;
+  ScriptRun run;
   auto errs = run("layout paper\nknot overhand\n");
   ASSERT_TRUE(errs.empty()) << errs[0];
   // 1+ 2- 1- 2+ can only be drawn with an end trapped inside a loop.
@@ -127,7 +127,7 @@ TEST(Interpreter, AnUnrealizableCodeIsAScriptErrorAndKeepsThePreviousKnot) {
 }
 
 TEST(Interpreter, ExportsSvgJsonAndMeshesAtomically) {
-  Session run;
+  ScriptRun run;
   auto errs = run("layout paper\nknot overhand\nexport svg \"d/o.svg\"\nexport \"o.json\"\nexport glb \"m/o.glb\"\n"
                   "export \"o.stl\"\n");
   ASSERT_TRUE(errs.empty()) << errs[0];
@@ -145,15 +145,15 @@ TEST(Interpreter, ExportsSvgJsonAndMeshesAtomically) {
 }
 
 TEST(Interpreter, ExportFormatErrors) {
-  Session run;
+  ScriptRun run;
   EXPECT_EQ(run("export \"x.pdf\"\n").at(0).substr(0, 51), "t.kb:1:8: error: cannot tell the export format from");
-  Session r2;
+  ScriptRun r2;
   EXPECT_EQ(r2("export svg \"x.glb\"\n"),
             (std::vector<std::string>{"t.kb:1:12: error: the file name 'x.glb' does not end in .svg"}));
 }
 
 TEST(Interpreter, KnotsFromDtCodesAndCutPoints) {
-  Session run;
+  ScriptRun run;
   // The trefoil's DT code, with and without brackets; the closure is the signed code.
   auto errs = run("knot dt \"4 6 2\"\nprint name code closed crossings\nknot dt \"[4, 6, 2]\" cut=1\nprint code\n"
                   "knot 4_1\nprint code\nknot 4_1 cut=3\nprint code closed\n");
@@ -170,14 +170,14 @@ TEST(Interpreter, KnotsFromDtCodesAndCutPoints) {
 }
 
 TEST(Interpreter, BadDtCodesAndCutPointsArePlacedErrors) {
-  Session a;
+  ScriptRun a;
   EXPECT_EQ(a("knot 4_1 cut=99\n"), (std::vector<std::string>{"t.kb:1:14: error: cut point 99 is out of range 0..7"}));
   EXPECT_EQ(a.ev.exitCode(), 2);
-  Session b;
+  ScriptRun b;
   // The column is that of the bad entry inside the quoted code.
   EXPECT_EQ(b("knot dt \"4 6 3\"\n"),
             (std::vector<std::string>{"t.kb:1:14: error: DT entry 3 is odd: DT codes list even numbers"}));
-  Session c;
+  ScriptRun c;
   EXPECT_EQ(c("knot dt \"4 6\"\n"),
             (std::vector<std::string>{
                 "t.kb:1:12: error: DT entry 6 exceeds 2n = 4: not a permutation of the even numbers 2..4"}));
@@ -210,7 +210,7 @@ std::pair<long, long> plyCounts(const std::string& path) {
 }
 
 TEST(Interpreter, ShowAndHideChooseWhatMeshExportsHold) {
-  Session run;
+  ScriptRun run;
   auto errs = run("layout paper\nknot overhand\nexport obj \"all.obj\"\nexport ply \"all.ply\"\nhide fingers\n"
                   "export obj \"rope.obj\"\nexport ply \"rope.ply\"\nshow fingers\nhide rope\nexport obj \"fingers.obj\"\n");
   ASSERT_TRUE(errs.empty()) << errs[0];

@@ -9,7 +9,7 @@
 #include "core/diagram/layout_paper.hpp"
 #include "render/scene.hpp"
 
-namespace knot::app {
+namespace knot::render {
 
 // The construction steps that can be drawn, in order.
 enum class ConstructionStep {
@@ -24,7 +24,7 @@ bool parseConstructionStep(const std::string& name, ConstructionStep& step);
 // A flat scene (z = 0, seen from above) of the construction up to `step`. `code` is the
 // normalised code the trace was made for; `style` gives colours, label size and stroke.
 // Throws nothing; an incomplete trace draws what it has.
-render::Scene constructionScene(const core::PaperLayoutTrace& trace, const core::GaussCode& code,
-                                ConstructionStep step, const render::DiagramStyle& style);
+Scene constructionScene(const core::PaperLayoutTrace& trace, const core::GaussCode& code,
+                                ConstructionStep step, const DiagramStyle& style);
 
-}  // namespace knot::app
+}  // namespace knot::render

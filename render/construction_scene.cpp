@@ -1,11 +1,11 @@
-#include "app/exec/construction_scene.hpp"
+#include "render/construction_scene.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <vector>
 
-namespace knot::app {
+namespace knot::render {
 
 using Eigen::Vector2d;
 using Eigen::Vector3d;
@@ -24,16 +24,16 @@ namespace {
 constexpr double kStroke = 0.018;
 
 // A plain polyline drawn as diagram strokes: no code, so no gaps and no labels.
-render::Node polylineNode(const std::string& name, std::vector<Vector2d> pts, double width, render::Color colour) {
+Node polylineNode(const std::string& name, std::vector<Vector2d> pts, double width, Color colour) {
   core::Diagram d;
   d.vertices = std::move(pts);
   d.method = "figure";
-  render::DiagramStyle st;
+  DiagramStyle st;
   st.strokeWidth = width;
   st.strokeColor = colour;
   st.crossingLabels = false;
   st.endMarkers = false;
-  return render::makeNode(name, render::DiagramNode{d, st});
+  return makeNode(name, DiagramNode{d, st});
 }
 
 std::vector<Vector2d> circle(double r) {
@@ -47,9 +47,9 @@ std::vector<Vector2d> circle(double r) {
 }
 
 // A crossing number beside `p`, pushed along `away` (off the strokes that meet there).
-void addLabel(render::LabelsNode& labels, const Vector2d& p, const Vector2d& away, const std::string& text,
-              const render::DiagramStyle& st) {
-  render::Label l;
+void addLabel(LabelsNode& labels, const Vector2d& p, const Vector2d& away, const std::string& text,
+              const DiagramStyle& st) {
+  Label l;
   l.position = Vector3d(p.x(), p.y(), 0);
   l.text = text;
   l.pixelSize = st.labelPixelSize;
@@ -78,28 +78,28 @@ Vector2d widestGapDirection(std::vector<double> angles, const Vector2d& fallback
 
 }  // namespace
 
-render::Scene constructionScene(const core::PaperLayoutTrace& trace, const core::GaussCode& code,
-                                ConstructionStep step, const render::DiagramStyle& style) {
-  render::Scene s;
+Scene constructionScene(const core::PaperLayoutTrace& trace, const core::GaussCode& code,
+                                ConstructionStep step, const DiagramStyle& style) {
+  Scene s;
   s.root.name = "construction";
-  const render::Color faint = render::Color::hex(0xc3c8cf);
-  const render::Color accent = style.exteriorColor;
+  const Color faint = Color::hex(0xc3c8cf);
+  const Color accent = style.exteriorColor;
   // The circles the crossings are placed on: radius 1 (Algorithm 2), 1/2, 1/4, ... (Algorithm 3).
   s.root.add(polylineNode("circle-1", circle(1.0), kStroke * 0.35, faint));
   // An invisible ring just outside, so that framing the scene leaves room for the labels.
-  s.root.add(polylineNode("frame", circle(1.18), kStroke * 0.35, render::Color{1, 1, 1, 0}));
+  s.root.add(polylineNode("frame", circle(1.18), kStroke * 0.35, Color{1, 1, 1, 0}));
   const std::size_t rings = step == ConstructionStep::Exterior ? 0 : trace.rings.size();
   for (std::size_t i = 0; i < rings; ++i)
     s.root.add(polylineNode("circle-" + std::to_string(i + 2), circle(std::ldexp(1.0, -int(i) - 1)), kStroke * 0.35, faint));
 
   std::map<int, Vector2d> at;
   for (const core::PaperPlacement& p : trace.exterior) at[p.label] = p.point;
-  render::MarkersNode exteriorMarks, ringMarks;
+  MarkersNode exteriorMarks, ringMarks;
   exteriorMarks.color = style.strokeColor;
   exteriorMarks.pixelRadius = 6;
   ringMarks.color = accent;
   ringMarks.pixelRadius = 6;
-  render::LabelsNode labels;
+  LabelsNode labels;
 
   if (step == ConstructionStep::Final) {
     // Fig. 6: every pass at its crossing's placement, with the code's over/under gaps.
@@ -108,9 +108,9 @@ render::Scene constructionScene(const core::PaperLayoutTrace& trace, const core:
     d.vertices = trace.straightVertices;
     for (std::size_t i = 0; i < trace.straightVertices.size() && i < code.size(); ++i) d.passes.push_back({i, 0.0});
     d.method = "paper (before Lemma 9)";
-    render::DiagramStyle st = style;
+    DiagramStyle st = style;
     if (st.strokeWidth <= 0) st.strokeWidth = kStroke;
-    s.root.add(render::makeNode("diagram", render::DiagramNode{d, st}));
+    s.root.add(makeNode("diagram", DiagramNode{d, st}));
     return s;
   }
 
@@ -146,15 +146,15 @@ render::Scene constructionScene(const core::PaperLayoutTrace& trace, const core:
       }
     }
   }
-  render::MarkersNode origin;
+  MarkersNode origin;
   origin.points.emplace_back(0, 0, 0);
   origin.pixelRadius = 3;
   origin.color = faint;
-  s.root.add(render::makeNode("origin", origin));
-  s.root.add(render::makeNode("exterior-crossings", exteriorMarks));
-  if (!ringMarks.points.empty()) s.root.add(render::makeNode("ring-crossings", ringMarks));
-  s.root.add(render::makeNode("labels", labels));
+  s.root.add(makeNode("origin", origin));
+  s.root.add(makeNode("exterior-crossings", exteriorMarks));
+  if (!ringMarks.points.empty()) s.root.add(makeNode("ring-crossings", ringMarks));
+  s.root.add(makeNode("labels", labels));
   return s;
 }
 
-}  // namespace knot::app
+}  // namespace knot::render

@@ -1,0 +1,485 @@
+#include "app/exec/session.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <ostream>
+
+#include "app/exec/analyze_report.hpp"
+#include "app/exec/animate_render.hpp"
+#include "app/exec/animation.hpp"
+#include "app/exec/interrupt.hpp"
+#include "app/exec/tying.hpp"
+#include "core/diagram/bounds.hpp"
+#include "render/mesh_export.hpp"
+#include "render/svg_export.hpp"
+#include "render/video_writer.hpp"
+
+namespace knot::app {
+
+namespace fs = std::filesystem;
+using core::Error;
+using core::Result;
+
+Result<std::unique_ptr<render::Renderer>> environmentRenderer() {
+  auto backend = render::backendFromEnvironment();
+  if (!backend) return backend.error();
+  return render::Renderer::create(backend.value());
+}
+
+std::string layoutName(const LayoutArgs& l) {
+  return l.align ? "aligned" : core::layoutMethodName(l.layout.chosen());
+}
+
+const std::vector<std::string>& exportFormatNames() {
+  static const std::vector<std::string> f = {"svg", "obj", "glb", "stl", "ply", "json"};
+  return f;
+}
+
+std::optional<ExportFormat> exportFormatFromName(const std::string& name) {
+  static const ExportFormat formats[] = {ExportFormat::Svg, ExportFormat::Obj, ExportFormat::Glb,
+                                         ExportFormat::Stl, ExportFormat::Ply, ExportFormat::Json};
+  const auto& names = exportFormatNames();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return formats[i];
+  return std::nullopt;
+}
+
+std::optional<ExportFormat> exportFormatOfPath(const std::string& path) {
+  std::string e = fs::path(path).extension().string();
+  if (!e.empty() && e[0] == '.') e.erase(0, 1);
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return exportFormatFromName(e);
+}
+
+const std::vector<std::string>& queryNames() {
+  static const std::vector<std::string> q = {
+      "name",     "code",  "closed",   "crossings", "units",     "layout",   "segments", "vertices", "fingers",
+      "bounds",   "used",  "quality",  "certified", "exterior",  "lift",     "view",     "size",     "camera",
+      "aligned"};
+  return q;
+}
+
+std::optional<Query> queryFromName(const std::string& name) {
+  const auto& names = queryNames();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return static_cast<Query>(i);
+  return std::nullopt;
+}
+
+bool queryNeedsKnot(Query q) { return q != Query::View && q != Query::Size && q != Query::Camera; }
+
+Result<std::shared_ptr<const core::KnotTable>> loadTable(const std::string& path,
+                                                         const std::optional<std::string>& column) {
+  core::KnotTableOptions options;
+  if (column) options.column = *column;
+  auto t = core::loadKnotTable(path, options);
+  if (!t) return t.error().about(core::ErrorSubject::Table);
+  return std::make_shared<const core::KnotTable>(std::move(t).value());
+}
+
+Result<core::ResolvedKnot> resolveKnotArgs(const KnotArgs& args, bool realizable) {
+  core::BuildSpec spec;
+  spec.knot = args.spec;
+  if (args.table) {
+    auto t = loadTable(*args.table, args.column);
+    if (!t) return t.error();
+    spec.knot.table = t.value();
+  } else if (args.column) {
+    return Error::input("a table column needs a table (--table FILE, or table= in a script)")
+        .about(core::ErrorSubject::Table);
+  }
+  auto knot = core::resolveKnot(spec.knot);
+  if (!knot) return knot.error();
+  if (realizable)
+    if (auto ok = core::checkRealizable(knot->code.open); !ok) return ok.error();
+  return knot;
+}
+
+Session::Session(SessionOptions options) : options_(std::move(options)) {}
+Session::~Session() = default;
+
+Result<void> Session::setKnot(const KnotArgs& args) {
+  KnotArgs loaded = args;
+  if (args.table) {
+    auto t = loadTable(*args.table, args.column);
+    if (!t) return t.error();
+    loaded.spec.table = t.value();
+    loaded.table.reset();
+    loaded.column.reset();
+  }
+  auto knot = resolveKnotArgs(loaded, true);
+  if (!knot) return knot.error();
+  knotArgs_ = loaded;
+  knot_ = std::move(knot).value();
+  built_.reset();
+  return core::success();
+}
+
+void Session::setLayout(const LayoutArgs& layout) {
+  layout_ = layout;
+  // The paper construction's steps, for `print exterior` and the step figures.
+  layout_.layout.keepTrace = true;
+  built_.reset();
+}
+
+void Session::setLift(const core::LiftSpec& lift) {
+  lift_ = lift;
+  built_.reset();
+}
+
+core::BuildSpec Session::buildSpec() const {
+  core::BuildSpec spec;
+  spec.knot = knotArgs_.spec;
+  spec.layout = layout_.layout;
+  spec.align = layout_.align;
+  spec.lift = lift_;
+  return spec;
+}
+
+Result<const core::BuildResult*> Session::build() {
+  if (!knot_) return Error::input("this needs a knot first (e.g. knot overhand)");
+  if (!built_) {
+    auto b = core::build(buildSpec());
+    if (!b) return b.error();
+    built_ = std::move(b).value();
+  }
+  return &*built_;
+}
+
+Result<render::Renderer*> Session::renderer() {
+  if (!renderer_) {
+    auto r = options_.renderer();
+    if (!r) return r.error().prefixed("cannot render: ");
+    renderer_ = std::move(r).value();
+  }
+  return renderer_.get();
+}
+
+Result<render::Image> Session::image(const render::Camera* liftCamera) {
+  auto b = build();
+  if (!b) return b.error();
+  auto r = renderer();
+  if (!r) return r.error();
+  auto img = render::renderScene(**r, {**b, layout_.step}, scene_, liftCamera);
+  if (!img) return img.error().userSide() ? img.error() : img.error().prefixed("cannot render: ");
+  return img;
+}
+
+Result<render::Camera> Session::liftCamera() {
+  auto b = build();
+  if (!b) return b.error();
+  const render::Scene s = render::buildScene({**b, layout_.step}, scene_, render::View::Lift);
+  return render::sceneCamera(s, scene_, render::View::Lift,
+                             double(render::liftViewWidth(scene_)) / std::max(1, scene_.height));
+}
+
+std::string Session::outputPath(const std::string& path) const {
+  fs::path p(path);
+  if (p.is_relative()) p = fs::path(options_.outDir) / p;
+  return p.lexically_normal().string();
+}
+
+Result<std::string> Session::prepareOutput(const std::string& path) const {
+  if (path.empty()) return Error::input("the output file name is empty");
+  const std::string out = outputPath(path);
+  const fs::path parent = fs::path(out).parent_path();
+  if (!parent.empty()) {
+    std::error_code ec;
+    fs::create_directories(parent, ec);
+    if (ec) return Error::runtime("cannot create folder '" + parent.string() + "': " + ec.message());
+  }
+  return out;
+}
+
+Result<Written> Session::writeImage(const std::string& path) {
+  auto img = image();
+  if (!img) return img.error();
+  auto out = prepareOutput(path);
+  if (!out) return out.error();
+  if (auto ok = render::writePng(*img, *out); !ok) return ok.error();
+  written_.push_back(*out);
+  const core::BuildResult& b = *built_;
+  return Written{*out, "wrote " + *out + " (" + std::to_string(img->width) + "x" + std::to_string(img->height) +
+                           ", view " + render::viewName(scene_.view) + ", " + b.diagram.method + " layout, " +
+                           std::to_string(b.diagram.code.crossingCount()) + " crossings)"};
+}
+
+Result<std::string> Session::analysisJson() {
+  auto b = build();
+  if (!b) return b.error();
+  return analyzeJson(analyzeReport(**b)).dump() + "\n";
+}
+
+Result<Written> Session::exportFile(const ExportArgs& e) {
+  auto b = build();
+  if (!b) return b.error();
+  const int k = (*b)->diagram.code.crossingCount();
+  std::string detail;
+  if (e.format == ExportFormat::Motion) {
+    auto planned = planMotion(e.motion);
+    if (!planned) return planned.error();
+    return writeMotion(e.path, planned.value());
+  }
+  auto out = prepareOutput(e.path);
+  if (!out) return out.error();
+  if (e.format == ExportFormat::Svg) {
+    const render::ViewOptions o = scene_.viewOptions(lift_.kind == core::LiftKind::Smooth);
+    render::SvgOptions so;
+    so.width = o.width;
+    so.height = o.height;
+    so.background = o.background;
+    if (auto ok = render::writeDiagramSvg((*b)->diagram, o.diagramStyle, *out, so); !ok) return ok.error();
+    detail = "SVG diagram, " + std::to_string(k) + " crossings";
+  } else if (e.format == ExportFormat::Json) {
+    auto json = analysisJson();
+    if (!json) return json.error();
+    if (auto ok = render::writeFileAtomic(*out, *json); !ok) return ok.error();
+    detail = "the analysis as JSON";
+  } else {
+    auto format = render::meshFormatFromPath(*out);
+    if (!format) return format.error();
+    // Meshes are the rope and its fingers, at true heights unless a height scale is set.
+    render::SceneSpec spec = scene_;
+    spec.view = render::View::Lift;
+    spec.parts[render::ScenePart::Grid] = false;
+    spec.parts[render::ScenePart::Axes] = false;
+    if (!spec.style.heightScale) spec.style.heightScale = 1;
+    auto stats = render::exportMeshes(render::buildScene({**b, std::nullopt}, spec, render::View::Lift), *out,
+                                      format.value());
+    if (!stats) return stats.error();
+    detail = std::to_string(stats->meshes) + " mesh" + (stats->meshes == 1 ? "" : "es") + ", " +
+             std::to_string(stats->vertices) + " vertices, " + std::to_string(stats->faces) + " triangles";
+  }
+  written_.push_back(*out);
+  return Written{*out, "wrote " + *out + " (" + detail + ")"};
+}
+
+namespace {
+
+std::string fmt(double x, const char* spec = "%.4g") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, spec, x);
+  return buf;
+}
+
+std::string labels(const std::vector<int>& v) {
+  std::string out;
+  for (int c : v) out += (out.empty() ? "" : " ") + std::to_string(c);
+  return out;
+}
+
+}  // namespace
+
+Result<std::string> Session::query(Query q) {
+  const render::SceneSpec& spec = scene_;
+  switch (q) {
+    case Query::View: return render::viewName(spec.view);
+    case Query::Size: return std::to_string(spec.width) + "x" + std::to_string(spec.height);
+    case Query::Camera: {
+      const render::ViewOptions o = spec.viewOptions(false);
+      const render::SceneCamera& c = spec.camera;
+      std::string s = "orbit=" + fmt(o.azimuthDeg) + " elevation=" + fmt(o.elevationDeg);
+      if (c.distance) s += " distance=" + fmt(*c.distance);
+      if (c.orthoHeight) s += " height=" + fmt(*c.orthoHeight);
+      if (!c.distance && !c.orthoHeight) s += " fit";
+      if (c.fov) s += " fov=" + fmt(*c.fov);
+      s += o.projection == render::Projection::Orthographic ? " ortho" : " persp";
+      return s;
+    }
+    default: break;
+  }
+  if (!knot_) return Error::input("this needs a knot first (e.g. knot overhand)");
+  const core::GaussCode& code = knot_->code.open;
+  switch (q) {
+    case Query::Name: return knot_->name.empty() ? std::string("(code)") : knot_->name;
+    case Query::Code: return code.toString();
+    case Query::Closed: return code.closure().toString(core::Notation::Signed);
+    case Query::Crossings: return std::to_string(code.crossingCount());
+    case Query::Units: return std::to_string(code.knotUnits().size());
+    default: break;
+  }
+  auto built = build();
+  if (!built) return built.error();
+  const core::BuildResult& b = **built;
+  switch (q) {
+    case Query::Layout: return b.diagram.method;
+    case Query::Segments: return std::to_string(b.diagram.segmentCount());
+    case Query::Vertices: return std::to_string(b.diagram.vertices.size());
+    case Query::Fingers: return std::to_string(core::graspUse(b.diagram).fingers);
+    case Query::Bounds: {
+      const core::GraspBounds g = core::graspBounds(code.crossingCount());
+      return "segments=" + std::to_string(g.segmentsLower) + ".." + std::to_string(g.segmentsUpper) +
+             " fingers=" + std::to_string(g.fingersLower) + ".." + std::to_string(g.fingersUpper) +
+             " fold_links=" + std::to_string(g.foldLinks) + " fold_fingers=" + std::to_string(g.foldFingers) +
+             " sliding_fingers=" + std::to_string(g.slidingFingers);
+    }
+    case Query::Used: {
+      const core::GraspUse u = core::graspUse(b.diagram);
+      return "segments=" + std::to_string(u.segments) + " fingers=" + std::to_string(u.fingers) +
+             " within_bounds=" + (u.segmentsWithinBounds && u.fingersWithinBounds ? "yes" : "no");
+    }
+    case Query::Quality:
+      return "min_angle=" + fmt(b.diagram.quality.minCrossingAngleDeg, "%.1f") +
+             " min_clearance=" + fmt(b.diagram.quality.minClearance);
+    case Query::Certified:
+      return std::string("diagram=") + (b.diagram.certified ? "yes" : "no") + " lift=" + (b.lift.certified ? "yes" : "no");
+    case Query::Exterior: {
+      // Algorithm 1 (paper §3.2): the exterior crossings, from the paper layout's trace.
+      const core::PaperLayoutTrace trace = b.trace ? *b.trace : core::paperConstruction(code);
+      if (trace.exteriorCrossings.empty())
+        return Error::runtime("Algorithm 1 found no exterior crossings for this code" +
+                              (trace.failure.empty() ? std::string() : ": " + trace.failure));
+      return labels(trace.exteriorCrossings);
+    }
+    case Query::Lift: return b.lift.method + " " + std::to_string(b.lift.vertices.size()) + " vertices";
+    case Query::Aligned: {
+      if (!b.aligned)
+        return Error::input("'print aligned' needs 'layout aligned' (ALIGN, Algorithm 5)").about(core::ErrorSubject::Layout);
+      const core::AlignedDiagram& a = *b.aligned;
+      std::string out = labels(a.aligned);
+      out += " (" + a.method + ", " + std::to_string(a.segments) + " segments, Lemma 18: " +
+             std::to_string(a.segmentBound) + ")";
+      if (!a.unaligned.empty()) out += " left off: " + std::to_string(a.unaligned.size());
+      return out;
+    }
+    default: break;
+  }
+  return Error::internal("Session::query(): no such query");
+}
+
+Result<MotionReport> Session::planMotion(const core::MotionSpec& spec) {
+  if (!knot_) return Error::input("this needs a knot first (e.g. knot overhand)");
+  core::BuildSpec b = buildSpec();
+  auto planned = core::planMotionFor(b, spec);
+  if (!planned) return planned.error();
+  MotionReport r;
+  r.built = std::move(planned).value();
+  if (!layout_.layout.method && r.built.build.layout != core::kDefaultLayout) {
+    // Why the default layout was not used.
+    const std::string name = core::layoutMethodName(core::kDefaultLayout);
+    bool planned = false, certified = false;
+    for (const core::Attempt& a : r.built.attempts) {
+      if (a.layout != core::kDefaultLayout) continue;
+      planned = planned || a.motion.has_value();
+      certified = certified || a.succeeded;
+    }
+    r.layoutNote = certified  ? "on the " + name + " layout the untangle could only be pulled through"
+                   : planned ? "the motion on the " + name + " layout does not certify"
+                             : "the " + name + " layout fails for this code";
+  }
+  return r;
+}
+
+Result<Written> Session::writeMotion(const std::string& path, const MotionReport& report) {
+  auto out = prepareOutput(path);
+  if (!out) return out.error();
+  if (auto ok = render::writeFileAtomic(*out, core::motionJson(report.built.planned).dump() + "\n"); !ok)
+    return ok.error();
+  written_.push_back(*out);
+  return Written{*out, "wrote " + *out};
+}
+
+core::CameraPose Session::startPose() const {
+  const render::ViewOptions view = scene_.viewOptions(false);
+  core::CameraPose start;
+  start.azimuth = view.azimuthDeg;
+  start.elevation = view.elevationDeg;
+  if (scene_.camera.fov) start.fov = *scene_.camera.fov;
+  start.distance = scene_.camera.distance.value_or(0);
+  return start;
+}
+
+Result<std::vector<std::string>> Session::animate(AnimateArgs a, std::ostream& progressOut) {
+  if (scene_.view != render::View::Lift)
+    return Error::input("animate draws the lift view; say 'view lift' before it (view " + render::viewName(scene_.view) +
+                        " is not animated)");
+  for (const std::string& o : a.outputs)
+    if (auto kind = render::videoKindForPath(o); !kind) return kind.error();
+  // Motion, parameters and frame range are checked before any layout or rendering.
+  if (auto early = planAnimation(optionsForEarlyCheck(a.options), core::CameraPose{}); !early) return early.error();
+  const bool tying = isTyingMotion(a.options.motion);
+  if (a.motionJson && !tying)
+    return Error::input("the motion JSON needs a tying motion (fold-sliding, fold-fixed, weave, untangle)");
+  auto built = build();
+  if (!built) return built.error();
+  const render::ViewOptions view = scene_.viewOptions(lift_.kind == core::LiftKind::Smooth);
+  const render::Scene scene = render::buildScene({**built, layout_.step}, scene_, render::View::Lift);
+  core::CameraPose start = startPose();
+  start.distance = core::CameraPose{}.distance;
+  const double aspect = double(view.width) / view.height;
+  // A tying motion is planned and certified before any frame is drawn.
+  std::optional<TyingSetup> setup;
+  if (tying) {
+    auto kind = core::parseMotionKind(a.options.motion);
+    if (!kind) return kind.error();
+    auto planned = planMotion({*kind, a.options.fps});
+    if (!planned) return planned.error();
+    setup = prepareTying(std::move(planned->built.planned), view);
+    a.options.tying = setup->motion;
+    if (!scene_.camera.azimuth) start.azimuth = tyingAzimuth(*setup->motion, start.azimuth);
+  }
+  auto plan = planForScene(a.options, setup ? setup->bounds : scene, start, aspect);
+  if (!plan) return plan.error();
+  AnimationLook look;
+  look.settings.width = view.width;
+  look.settings.height = view.height;
+  look.settings.background = view.background;
+  look.settings.samples = view.samples;
+  look.projection = view.projection;
+  look.captions = a.captions;
+  AnimationJob job;
+  job.timeline = plan->timeline;
+  job.range = plan->range;
+  for (const std::string& o : a.outputs) {
+    auto out = prepareOutput(o);
+    if (!out) return out.error();
+    job.outputs.push_back(*out);
+  }
+  std::optional<std::string> motionJson;
+  if (a.motionJson) {
+    auto out = prepareOutput(*a.motionJson);
+    if (!out) return out.error();
+    motionJson = *out;
+  }
+  job.video.width = view.width;
+  job.video.height = view.height;
+  job.video.h264Crf = a.crf;
+  job.progress = a.progress;
+  auto r = renderer();
+  if (!r) return r.error();
+  InterruptGuard guard;
+  const FrameSource frames = setup ? tyingFrames(**r, *plan, setup->stage, view, look)
+                                   : renderedFrames(**r, scene, *plan, look);
+  auto report = runAnimation(job, frames, progressOut);
+  if (!report) return report.error();
+  std::vector<std::string> lines;
+  if (setup) lines.push_back(setup->summary);
+  written_.insert(written_.end(), report->files.begin(), report->files.end());
+  if (setup && motionJson) {
+    // The motion every frame was drawn from, as certified (docs/json.md).
+    if (auto ok = render::writeFileAtomic(*motionJson, core::motionJson(setup->planned).dump() + "\n"); !ok)
+      return ok.error();
+    written_.push_back(*motionJson);
+  }
+  lines.insert(lines.end(), report->summary.begin(), report->summary.end());
+  if (setup && motionJson) lines.push_back("wrote " + *motionJson + " (the certified motion)");
+  return lines;
+}
+
+Result<GoldenResult> Session::checkGolden(GoldenRequest rq) {
+  auto img = image();
+  if (!img) return img.error();
+  auto r = renderer();
+  if (!r) return r.error();
+  const render::RendererInfo& info = (*r)->info();
+  rq.sidecar.glRenderer = info.glRenderer;
+  rq.sidecar.glVersion = info.glVersion;
+  rq.sidecar.backend = info.backend;
+  rq.sidecar.width = img->width;
+  rq.sidecar.height = img->height;
+  rq.sidecar.msaa = scene_.samples;
+  rq.sidecar.knotbench = KNOTBENCH_VERSION;
+  return app::checkGolden(*img, rq);
+}
+
+}  // namespace knot::app

@@ -1,0 +1,47 @@
+#pragma once
+// The values both front ends read, parsed by one set of functions with one set of limits:
+// colours, image sizes, sample counts, frame rates and numbers (docs/cli.md lists them).
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/base/result.hpp"
+#include "render/scene.hpp"
+
+namespace knot::app {
+
+// The longest side an image may have, in pixels (scripts and the command line).
+constexpr int kMaxImageSide = 8192;
+// The frame rates an animation or motion may have: 0 < fps <= kMaxFps.
+constexpr double kMaxFps = 1000;
+
+// Parses #rgb, #rrggbb, #rrggbbaa, bare rrggbb or rrggbbaa, or a colour name (black,
+// white, red, …).
+std::optional<render::Color> parseColour(std::string_view text);
+// The colour names parseColour knows.
+const std::vector<std::string>& colourNames();
+
+// A whole token read as a finite number ("3", "-0.5", "1e3"); nothing else.
+std::optional<double> parseNumber(std::string_view text);
+// A whole token read as an integer in [lo, hi].
+std::optional<long> parseInteger(std::string_view text, long lo, long hi);
+
+// An image size.
+struct ImageSize {
+  int width = 0;
+  int height = 0;
+};
+// Parses "WxH" (each side 1 … kMaxImageSide); an input error saying what is wrong.
+core::Result<ImageSize> parseImageSize(std::string_view text);
+// Checks one side of an image (1 … kMaxImageSide); `what` names it in the message.
+core::Result<int> checkImageSide(double side, const std::string& what);
+
+// Checks an MSAA sample count: 0 or 1 (none), 2, 4, 8 or 16; returns 1 for 0.
+core::Result<int> checkSamples(long samples);
+
+// Checks a frame rate: 0 < fps <= kMaxFps.
+core::Result<double> checkFps(double fps);
+
+}  // namespace knot::app

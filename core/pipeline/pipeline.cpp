@@ -1,0 +1,247 @@
+#include "core/pipeline/pipeline.hpp"
+
+#include <algorithm>
+
+#include "core/codes/gauss_parser.hpp"
+#include "core/diagram/layout_balanced.hpp"
+#include "core/diagram/lift.hpp"
+#include "core/diagram/planar_embedding.hpp"
+#include "core/weave/weaving.hpp"
+
+namespace knot::core {
+
+const char* layoutMethodName(LayoutMethod m) {
+  switch (m) {
+    case LayoutMethod::Balanced: return "balanced";
+    case LayoutMethod::Paper: return "paper";
+  }
+  return "";
+}
+
+std::optional<LayoutMethod> layoutMethodFromName(std::string_view name) {
+  for (LayoutMethod m : {LayoutMethod::Balanced, LayoutMethod::Paper})
+    if (name == layoutMethodName(m)) return m;
+  return std::nullopt;
+}
+
+const std::vector<std::string>& layoutMethodNames() {
+  static const std::vector<std::string> names = {"balanced", "paper"};
+  return names;
+}
+
+const char* liftKindName(LiftKind k) { return k == LiftKind::Smooth ? "smooth" : "polygonal"; }
+
+std::optional<LiftKind> liftKindFromName(std::string_view name) {
+  if (name == "polygonal") return LiftKind::Polygonal;
+  if (name == "smooth") return LiftKind::Smooth;
+  return std::nullopt;
+}
+
+std::string describeAttempt(const Attempt& a) {
+  std::string s = std::string(layoutMethodName(a.layout)) + " layout";
+  if (a.motion) s += ", " + describeAttempt(*a.motion);
+  return s;
+}
+
+Result<ResolvedKnot> resolveKnot(const KnotSpec& spec) {
+  const std::string& text = spec.text;
+  if (spec.code) {
+    ResolvedKnot out;
+    out.code.format = CodeFormat::Paper;
+    out.code.open = spec.code->normalized();
+    if (spec.cut != 0) {
+      auto cut = cutClosedCode(out.code.open.closure(), spec.cut);
+      if (!cut) return cut.error();
+      out.code.open = cut.value();
+    }
+    return out;
+  }
+  if (spec.notation == KnotNotation::Auto) {
+    auto r = spec.table ? core::resolveKnot(text, spec.cut, *spec.table) : core::resolveKnot(text, spec.cut);
+    if (!r) return r.error().subject == ErrorSubject::Unspecified ? r.error().about(ErrorSubject::Code) : r.error();
+    return r;
+  }
+  ResolvedKnot out;
+  if (spec.notation == KnotNotation::DT) {
+    auto closed = parseDTCode(text);
+    if (!closed) return closed.error().about(ErrorSubject::Code);
+    auto open = cutClosedCode(closed.value(), spec.cut);
+    if (!open) return open.error();
+    out.code.format = CodeFormat::DT;
+    out.code.closed = closed.value();
+    out.code.open = open.value();
+    return out;
+  }
+  auto open = parseGaussCode(text);
+  if (!open) return open.error().about(ErrorSubject::Code);
+  out.code.format = CodeFormat::Paper;
+  out.code.open = open.value().normalized();
+  if (spec.cut != 0) {
+    auto cut = cutClosedCode(out.code.open.closure(), spec.cut);
+    if (!cut) return cut.error();
+    out.code.open = cut.value();
+  }
+  return out;
+}
+
+Result<void> checkRealizable(const GaussCode& code) {
+  auto embedding = embedDiagram(code);
+  if (!embedding) return embedding.error().about(ErrorSubject::Code);
+  return success();
+}
+
+namespace {
+
+// The layout of `code` by `method`, certified by the layout itself.
+Result<Diagram> layOut(const GaussCode& code, const LayoutSpec& spec, LayoutMethod method,
+                       std::optional<PaperLayoutTrace>* trace) {
+  if (method == LayoutMethod::Paper) {
+    PaperLayoutTrace steps;
+    auto d = layoutPaper(code, spec.paper, spec.keepTrace ? &steps : nullptr);
+    if (spec.keepTrace) *trace = std::move(steps);
+    return d;
+  }
+  return layoutBalanced(code, spec.balanced);
+}
+
+// The errors of several layouts as one: the first one when there is one, else every
+// layout's message, of the gravest kind among them.
+Error combined(const std::vector<std::pair<LayoutMethod, Error>>& errors) {
+  if (errors.size() == 1) return errors.front().second;
+  auto rank = [](ErrorKind k) {
+    switch (k) {
+      case ErrorKind::Internal: return 3;
+      case ErrorKind::Runtime: return 2;
+      case ErrorKind::Input: return 1;
+      case ErrorKind::Refused: return 0;
+    }
+    return 0;
+  };
+  Error out = errors.front().second;
+  out.message.clear();
+  out.offset.reset();
+  for (const auto& [layout, e] : errors) {
+    if (rank(e.kind) > rank(out.kind)) out.kind = e.kind;
+    out.message += (out.message.empty() ? "" : "; ") + std::string(layoutMethodName(layout)) + " layout: " + e.message;
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<BuildResult> build(const BuildSpec& spec) {
+  auto knot = resolveKnot(spec.knot);
+  if (!knot) return knot.error();
+  BuildResult r;
+  r.knot = std::move(knot).value();
+  const GaussCode& code = r.knot.code.open;
+  if (auto ok = checkRealizable(code); !ok) return ok.error();
+  r.layout = spec.layout.chosen();
+  auto diagram = layOut(code, spec.layout, r.layout, &r.trace);
+  Attempt tried{r.layout, std::nullopt, diagram.ok(), diagram ? "" : diagram.error().message};
+  r.attempts.push_back(tried);
+  if (!diagram) return diagram.error().about(ErrorSubject::Layout);
+  r.diagram = std::move(diagram).value();
+  if (!r.diagram.certified)
+    return Error::internal(std::string("the ") + layoutMethodName(r.layout) + " layout returned an uncertified diagram");
+  if (spec.align) {
+    if (spec.lift.kind == LiftKind::Smooth) {
+      // Checked after the sequence exists, so that a missing one is named first.
+      const WeaveResult weave = weaveBest(code);
+      if (weave.regrasps() > 0 && spec.align->sequence < weave.regrasps())
+        return Error::input("the aligned layout has its own lift (Algorithm 5, step 5); use 'lift polygonal'")
+            .about(ErrorSubject::Lift);
+    }
+    auto aligned = alignBuilt(r, *spec.align);
+    if (!aligned) return aligned.error();
+    r.diagram = aligned->diagram;
+    r.grasp = r.lift = aligned->lift;
+    r.aligned = std::move(aligned).value();
+    return r;
+  }
+  auto grasp = liftPolygonal(r.diagram);
+  if (!grasp) return grasp.error().about(ErrorSubject::Lift);
+  r.grasp = std::move(grasp).value();
+  if (spec.lift.kind == LiftKind::Smooth) {
+    auto smooth = liftSmooth(r.diagram, spec.lift.samples);
+    if (!smooth) return smooth.error().about(ErrorSubject::Lift);
+    r.lift = std::move(smooth).value();
+  } else {
+    r.lift = r.grasp;
+  }
+  if (!r.lift.certified || !r.grasp.certified)
+    return Error::internal(std::string("the ") + liftKindName(spec.lift.kind) + " lift is not certified");
+  return r;
+}
+
+Result<AlignedDiagram> alignBuilt(const BuildResult& built, const AlignSpec& spec) {
+  if (built.aligned) return Error::input("the diagram is aligned already").about(ErrorSubject::Layout);
+  // Algorithm 4 from the better end, then ALIGN (Algorithm 5) of the chosen sequence; the
+  // aligned diagram comes with its own certified lift (step 5: the weft crossings on one
+  // line).
+  const WeaveResult weave = weaveBest(built.knot.code.open);
+  if (weave.regrasps() == 0) return Error::input("no weaving sequence to align (m = 0)").about(ErrorSubject::Layout);
+  if (spec.sequence < 0 || spec.sequence >= weave.regrasps())
+    return Error::input("sequence=" + std::to_string(spec.sequence + 1) + " but the better end has " +
+                        std::to_string(weave.regrasps()) + " weaving sequence(s)")
+        .about(ErrorSubject::Layout);
+  AlignOptions options;
+  options.sequence = spec.sequence;
+  options.readable = spec.readable;
+  auto aligned = alignDiagram(built.diagram, weave, options);
+  if (!aligned) return aligned.error().about(ErrorSubject::Layout);
+  return aligned;
+}
+
+Result<MotionBuild> planMotionFor(const BuildSpec& spec, const MotionSpec& motion) {
+  std::vector<LayoutMethod> layouts;
+  if (spec.layout.method) layouts = {*spec.layout.method};
+  else layouts = {kDefaultLayout, kDefaultLayout == LayoutMethod::Balanced ? LayoutMethod::Paper : LayoutMethod::Balanced};
+  std::vector<Attempt> attempts;
+  std::vector<std::pair<LayoutMethod, Error>> errors;
+  std::optional<MotionBuild> secondBest;
+  for (std::size_t i = 0; i < layouts.size(); ++i) {
+    BuildSpec s = spec;
+    s.layout.method = layouts[i];
+    auto built = build(s);
+    if (!built) {
+      attempts.push_back({layouts[i], std::nullopt, false, built.error().message});
+      // The knot itself is wrong, whatever the layout.
+      if (built.error().subject != ErrorSubject::Layout && built.error().subject != ErrorSubject::Lift)
+        return built.error();
+      errors.emplace_back(layouts[i], built.error());
+      continue;
+    }
+    std::vector<MotionAttempt> tries;
+    auto planned = planMotion(motion.kind, built->diagram, motion.fps, &tries);
+    for (const MotionAttempt& t : tries) attempts.push_back({layouts[i], t, t.succeeded, t.failure});
+    if (!planned) {
+      // A code with no weaving sequence has none on any layout.
+      if (planned.error().kind == ErrorKind::Input) return planned.error();
+      errors.emplace_back(layouts[i], planned.error());
+      continue;
+    }
+    MotionBuild mb{std::move(built).value(), std::move(planned).value(), {}};
+    // An untangle pulled through its own path is kept only if no later layout certifies
+    // §6's pulls.
+    if (motion.kind == MotionKind::Untangle && mb.planned.untangleMethod == "pull-through" && layouts.size() > 1) {
+      if (!secondBest) secondBest = std::move(mb);
+      continue;
+    }
+    mb.attempts = attempts;
+    return mb;
+  }
+  if (secondBest) {
+    secondBest->attempts = attempts;
+    return *secondBest;
+  }
+  return combined(errors);
+}
+
+PaperLayoutTrace paperConstruction(const GaussCode& code, const PaperLayoutOptions& options) {
+  PaperLayoutTrace trace;
+  (void)layoutPaper(code, options, &trace);
+  return trace;
+}
+
+}  // namespace knot::core
