@@ -55,8 +55,10 @@ constexpr LayoutMethod kDefaultLayout = LayoutMethod::Balanced;
 // How the diagram is laid out.
 struct LayoutSpec {
   // The method; unset means kDefaultLayout, and lets a tying motion that does not
-  // certify on it try the other layout (pipeline.hpp, planMotionFor).
+  // certify on it try the next of motionOrder (pipeline.hpp, planMotionFor).
   std::optional<LayoutMethod> method;
+  // Without a method, the layouts a tying motion tries, in order: the default first.
+  std::vector<LayoutMethod> motionOrder = {kDefaultLayout, LayoutMethod::Paper};
   BalancedOptions balanced;   // balanced only
   PaperLayoutOptions paper;   // paper only
   bool keepTrace = false;     // paper: keep the construction's steps (Figs. 3, 5, 6)

@@ -194,9 +194,9 @@ Result<AlignedDiagram> alignBuilt(const BuildResult& built, const AlignSpec& spe
 }
 
 Result<MotionBuild> planMotionFor(const BuildSpec& spec, const MotionSpec& motion) {
-  std::vector<LayoutMethod> layouts;
-  if (spec.layout.method) layouts = {*spec.layout.method};
-  else layouts = {kDefaultLayout, kDefaultLayout == LayoutMethod::Balanced ? LayoutMethod::Paper : LayoutMethod::Balanced};
+  const std::vector<LayoutMethod> layouts =
+      spec.layout.method ? std::vector<LayoutMethod>{*spec.layout.method} : spec.layout.motionOrder;
+  if (layouts.empty()) return Error::internal("planMotionFor(): no layout to try");
   std::vector<Attempt> attempts;
   std::vector<std::pair<LayoutMethod, Error>> errors;
   std::optional<MotionBuild> secondBest;

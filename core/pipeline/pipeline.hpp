@@ -70,9 +70,9 @@ Result<BuildResult> build(const BuildSpec& spec);
 Result<AlignedDiagram> alignBuilt(const BuildResult& built, const AlignSpec& spec);
 
 // Plans and certifies a tying motion for the spec's diagram. Without a layout method in
-// the spec it tries kDefaultLayout, then the other layout where the motion does not
-// certify on the first (or where an untangle could only be pulled through there); with
-// one, that layout alone. Each layout's motion tries are planMotion's. Errors: the
+// the spec it tries the layouts of LayoutSpec::motionOrder (the default one, then the
+// paper's) until the motion certifies; an untangle that could only be pulled through is
+// kept only where no later layout certifies §6's pulls. With a method, that layout alone. Each layout's motion tries are planMotion's. Errors: the
 // build's, and the motion's (the first layout's when several fail alike).
 Result<MotionBuild> planMotionFor(const BuildSpec& spec, const MotionSpec& motion);
 

@@ -180,6 +180,51 @@ TEST(Pipeline, AMotionOnALayoutThatDeclinesTheCodeIsThatRefusal) {
   EXPECT_EQ(any->planned.motion.regrasps, 2);
 }
 
+// The fallback policy, with the paper's layout tried first: a code it declines is woven
+// on the next layout, and the report says why.
+TEST(Pipeline, AMotionFallsBackToTheNextLayoutWhereTheFirstDeclinesTheCode) {
+  BuildSpec s = specOf("granny");
+  s.layout.motionOrder = {LayoutMethod::Paper, LayoutMethod::Balanced};
+  auto m = planMotionFor(s, MotionSpec{MotionKind::Weave, 30});
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  EXPECT_EQ(m->build.layout, LayoutMethod::Balanced);
+  ASSERT_GE(m->attempts.size(), 2u);
+  EXPECT_EQ(m->attempts.front().layout, LayoutMethod::Paper);
+  EXPECT_FALSE(m->attempts.front().motion);  // it failed at the layout
+  EXPECT_EQ(m->attempts.front().failure.rfind("paper layout: construction fails", 0), 0u);
+  EXPECT_EQ(m->attempts.back().layout, LayoutMethod::Balanced);
+}
+
+// 10_121 of the shared table (cut 0): on the paper's layout its weave does not certify
+// and its untangle can only be pulled through; with the paper's layout first, both go on
+// to the balanced layout, where §6's pulls certify.
+TEST(Pipeline, AMotionThatDoesNotCertifyOrIsOnlyPulledThroughTriesTheNextLayout) {
+  const std::string code = knot::test::sharedOpenCode("10_121");
+  if (code.empty()) GTEST_SKIP() << "no shared knot table";
+  BuildSpec s = specOf(code);
+  s.layout.motionOrder = {LayoutMethod::Paper, LayoutMethod::Balanced};
+  auto weave = planMotionFor(s, MotionSpec{MotionKind::Weave, 30});
+  ASSERT_TRUE(weave.ok()) << weave.error().message;
+  EXPECT_EQ(weave->build.layout, LayoutMethod::Balanced);
+  bool paperTried = false;
+  for (const Attempt& a : weave->attempts) paperTried = paperTried || (a.layout == LayoutMethod::Paper && a.motion);
+  EXPECT_TRUE(paperTried);
+  auto untangle = planMotionFor(s, MotionSpec{MotionKind::Untangle, 30});
+  ASSERT_TRUE(untangle.ok()) << untangle.error().message;
+  EXPECT_EQ(untangle->build.layout, LayoutMethod::Balanced);
+  EXPECT_EQ(untangle->planned.untangleMethod, "reverse-weave");
+  // The paper's layout alone: the weave fails on every try, each named.
+  BuildSpec paper = specOf(code, LayoutMethod::Paper);
+  auto none = planMotionFor(paper, MotionSpec{MotionKind::Weave, 30});
+  ASSERT_FALSE(none.ok());
+  EXPECT_EQ(none.error().kind, ErrorKind::Internal);
+  EXPECT_NE(none.error().message.find("[readable ALIGN, spread, rope 0.6 as thick]"), std::string::npos)
+      << none.error().message;
+  auto through = planMotionFor(paper, MotionSpec{MotionKind::Untangle, 30});
+  ASSERT_TRUE(through.ok()) << through.error().message;
+  EXPECT_EQ(through->planned.untangleMethod, "pull-through");
+}
+
 TEST(Pipeline, AWeaveOfACodeWithoutWeavingSequenceFailsOnEveryLayoutAlike) {
   auto m = planMotionFor(specOf("1+ 2+ 2- 1-"), MotionSpec{MotionKind::Weave, 30});
   ASSERT_FALSE(m.ok());
