@@ -21,7 +21,7 @@ Result<GlBackend> backendFromEnvironment() {
   const char* v = std::getenv("KNOT_GL_BACKEND");
   if (!v || !*v || std::strcmp(v, "osmesa") == 0) return GlBackend::OSMesa;
   if (std::strcmp(v, "egl") == 0) return GlBackend::EglSurfaceless;
-  return Error::input(std::string("KNOT_GL_BACKEND: unknown back end '") + v + "' (osmesa or egl)");
+  return Error::input(std::string("KNOT_GL_BACKEND: unknown back end '") + v + "' (osmesa, egl or recording)");
 }
 
 GlContext::GlContext() : gl_(std::make_unique<GlFunctions>()) {}

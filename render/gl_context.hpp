@@ -22,7 +22,8 @@ enum class GlBackend {
 
 // "osmesa" or "egl".
 std::string backendName(GlBackend b);
-// The back end named by KNOT_GL_BACKEND (osmesa|egl), OSMesa when unset.
+// The GL back end named by KNOT_GL_BACKEND (osmesa|egl), OSMesa when unset; "recording"
+// is the renderer's (Renderer::fromEnvironment), not a GL context.
 core::Result<GlBackend> backendFromEnvironment();
 
 // A current GL context that can render w×h images off screen.

@@ -20,11 +20,7 @@ namespace fs = std::filesystem;
 using core::Error;
 using core::Result;
 
-Result<std::unique_ptr<render::Renderer>> environmentRenderer() {
-  auto backend = render::backendFromEnvironment();
-  if (!backend) return backend.error();
-  return render::Renderer::create(backend.value());
-}
+Result<std::unique_ptr<render::Renderer>> environmentRenderer() { return render::Renderer::fromEnvironment(); }
 
 std::string layoutName(const LayoutArgs& l) {
   return l.align ? "aligned" : core::layoutMethodName(l.layout.chosen());

@@ -1,0 +1,120 @@
+#pragma once
+// Frame assembly, GL-free: a scene and a camera become the draw lists of one frame
+// (tessellated meshes, screen-space lines, markers, laid-out text) that a render back end
+// draws. The assembler keeps what it tessellated, keyed by the node's content, so a rope,
+// finger or fixture that did not change between frames of an animation is not
+// tessellated again (Magnum's MeshTools beside its GL code is the model).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/base/result.hpp"
+#include "render/camera.hpp"
+#include "render/scene.hpp"
+#include "render/tessellate.hpp"
+#include "render/text.hpp"
+
+namespace knot::render {
+
+// Vertex of the line program: a screen-space quad along a world segment.
+struct LineVertex {
+  float pos[3], other[3], side, color[4];
+};
+// Vertex of the marker program: a screen-space disc or ring.
+struct MarkerVertex {
+  float center[3], corner[2], color[4], shape[4];  // shape: radius, ring width, pixel offset x, y
+};
+// Vertex of the text program, in pixels.
+struct TextVertex {
+  float pixel[2], uv[2], color[4];
+};
+
+// Lines of one width.
+struct LineBatch {
+  std::size_t firstIndex, count;
+  float width;
+};
+
+// A lit or flat mesh and where it goes.
+struct DrawMesh {
+  std::shared_ptr<const TriMesh> mesh;
+  Eigen::Affine3d model = Eigen::Affine3d::Identity();
+  Material material;
+  std::string node;  // the scene node it came from
+};
+
+// The text of one glyph size, laid out in pixels.
+struct TextBatch {
+  int pixelSize = 0;
+  const FontAtlas* atlas = nullptr;  // owned by the assembler
+  std::vector<TextVertex> vertices;
+  std::vector<std::uint32_t> indices;
+};
+
+// One label as laid out: its text, pen start and size, in pixels.
+struct FrameLabel {
+  std::string text;
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // centre of the text
+  int pixelSize = 0;
+  Color color;
+};
+
+// Matrices, depth range and pixel scale of a frame.
+struct FrameCamera {
+  Eigen::Matrix4d view, proj, viewProj;
+  double depthRadius = 1;
+  double ppu = 1;  // on-screen pixels per world unit at the target
+  int width = 1, height = 1;
+  bool orthographic = false;
+  Camera source;  // the camera the frame was assembled for
+};
+
+// Everything a frame draws, in drawing order: lines, flat meshes, lit meshes, markers,
+// badges, then text.
+struct Frame {
+  FrameCamera camera;
+  Lights lights;
+  std::vector<DrawMesh> flat, lit;
+  std::vector<LineVertex> lines;
+  std::vector<std::uint32_t> lineIdx;
+  std::vector<LineBatch> lineBatches;
+  std::vector<MarkerVertex> markers;
+  std::vector<std::uint32_t> markerIdx;
+  std::vector<MarkerVertex> badges;  // discs behind badge labels
+  std::vector<std::uint32_t> badgeIdx;
+  std::vector<TextBatch> text;       // by glyph size, ascending
+  std::vector<FrameLabel> labels;    // every label drawn
+};
+
+// Assembles frames, caching tessellations across calls.
+class FrameAssembler {
+ public:
+  FrameAssembler();
+  ~FrameAssembler();
+  FrameAssembler(const FrameAssembler&) = delete;
+  FrameAssembler& operator=(const FrameAssembler&) = delete;
+
+  // The frame of `scene` seen through `camera` in a width×height image.
+  core::Result<Frame> assemble(const Scene& scene, const Camera& camera, int width, int height);
+
+  // Meshes of the last frame tessellated anew and taken from the cache.
+  struct CacheStats {
+    std::size_t built = 0, reused = 0;
+  };
+  const CacheStats& lastStats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The triangle meshes (diagram strokes, then lit meshes) a w×h frame of the scene draws, in
+// world coordinates, tessellated exactly as a frame is (no GL needed). For the
+// benchmark's floor program, the mesh export and tests.
+core::Result<std::vector<NamedMesh>> frameMeshes(const Scene& scene, const Camera& camera, int width, int height);
+
+}  // namespace knot::render
