@@ -66,12 +66,12 @@ std::string readAnimateOptions(ArgList& args, AnimateArgs& a) {
     }
   }
   if (auto f = args.value("--framing")) {
-    if (*f != "follow" && *f != "stage") return "--framing takes follow or stage";
-    a.options.params["framing"] = *f == "follow" ? 1 : 0;
+    a.options.framing = framingFromName(*f);
+    if (!a.options.framing) return "--framing takes follow or stage";
   }
   if (auto i = args.value("--interpolation")) {
     if (*i != "smooth" && *i != "linear") return "--interpolation takes smooth or linear";
-    a.options.params["interpolation"] = *i == "smooth" ? 1 : 0;
+    a.options.interpolation = *i == "smooth" ? core::KeyInterpolation::Smooth : core::KeyInterpolation::Linear;
   }
   for (const std::string& k : args.values("--key")) {
     // T:AZ:EL[:DIST]

@@ -71,8 +71,7 @@ std::vector<MotionInfo>& registry() {
          core::KeyframedPath path;
          path.keys = o.cameraKeys;
          path.easing = o.easing;
-         path.interpolation = param(o, "interpolation", 1) != 0 ? core::KeyInterpolation::Smooth
-                                                                : core::KeyInterpolation::Linear;
+         path.interpolation = o.interpolation.value_or(core::KeyInterpolation::Smooth);
          double last = 0;
          for (const auto& k : path.keys) last = std::max(last, k.time);
          if (last > 0) plan.duration = last;
@@ -96,6 +95,14 @@ std::vector<MotionInfo>& registry() {
 }
 
 }  // namespace
+
+const char* framingName(Framing f) { return f == Framing::Stage ? "stage" : "follow"; }
+
+std::optional<Framing> framingFromName(const std::string& name) {
+  if (name == "follow") return Framing::Follow;
+  if (name == "stage") return Framing::Stage;
+  return std::nullopt;
+}
 
 const std::vector<MotionInfo>& motions() { return registry(); }
 
@@ -129,7 +136,10 @@ Result<AnimationPlan> planAnimation(const AnimateOptions& o, const core::CameraP
     return Error::input("unknown motion '" + o.motion + "'" + didYouMean(o.motion, motionNames()) +
                         " (motions: " + list + ")");
   }
-  for (const auto& [name, value] : o.params) {
+  std::vector<std::pair<std::string, double>> given(o.params.begin(), o.params.end());
+  if (o.framing) given.emplace_back("framing", 0);
+  if (o.interpolation) given.emplace_back("interpolation", 0);
+  for (const auto& [name, value] : given) {
     if (std::find(info->params.begin(), info->params.end(), name) == info->params.end()) {
       std::string list;
       for (const std::string& n : info->params) list += (list.empty() ? "" : ", ") + n;

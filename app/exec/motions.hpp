@@ -16,6 +16,15 @@
 
 namespace knot::app {
 
+// How a tying motion's camera frames it.
+enum class Framing {
+  Follow,  // each frame fitted to what the motion shows around that instant
+  Stage,   // one camera for every frame, fitted to the knot and its fixtures
+};
+// "follow" or "stage"; the framing called `name`, if any.
+const char* framingName(Framing f);
+std::optional<Framing> framingFromName(const std::string& name);
+
 // What the animate command and `knotbench animate` were told.
 struct AnimateOptions {
   std::string motion = "orbit";
@@ -25,7 +34,9 @@ struct AnimateOptions {
   double fps = 30;
   core::Easing easing = core::Easing::Linear;
   std::optional<bool> loop;                    // default: the motion's choice
-  std::map<std::string, double> params;        // motion parameters: angle, from, to, factor, ...
+  std::map<std::string, double> params;        // numeric motion parameters: angle, from, to, factor, ...
+  std::optional<Framing> framing;              // tying motions: how the camera frames them
+  std::optional<core::KeyInterpolation> interpolation;  // keys: between camera keys
   std::vector<core::CameraKey> cameraKeys;     // for the `keys` motion
   std::vector<core::Keyframe> keyframes;       // named keyframes, shown as captions
   // The certified tying motion of the current knot, for the tying motions (fold-sliding,

@@ -48,8 +48,7 @@ Result<void> planTyingMotion(const AnimateOptions& o, MotionPlan& plan) {
     plan.motionKeyframes.push_back(
         {m.finalIsUnknot ? "untangled" : "tied: " + m.target.toString(), d, "", 0});
   // framing=follow (the default, 1) unless camera keys place the camera themselves.
-  auto framing = o.params.find("framing");
-  plan.followCamera = (framing == o.params.end() || framing->second != 0) && o.cameraKeys.empty();
+  plan.followCamera = o.framing.value_or(Framing::Follow) == Framing::Follow && o.cameraKeys.empty();
   auto angle = o.params.find("angle");
   if (angle != o.params.end() && angle->second != 0) {
     core::PathWindow w;

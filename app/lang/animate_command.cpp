@@ -90,11 +90,12 @@ AnimateCommand decodeAnimate(ParamDict& p) {
   }
   for (const std::string& name : info->params) {
     if (name == "interpolation") {
-      if (auto i = p.findEnum("interpolation", {"smooth", "linear"})) a.options.params[name] = *i == "smooth" ? 1 : 0;
+      if (auto i = p.findEnum("interpolation", {"smooth", "linear"}))
+        a.options.interpolation = *i == "smooth" ? core::KeyInterpolation::Smooth : core::KeyInterpolation::Linear;
       continue;
     }
     if (name == "framing") {
-      if (auto f = p.findEnum("framing", {"follow", "stage"})) a.options.params[name] = *f == "follow" ? 1 : 0;
+      if (auto f = p.findEnum("framing", {"follow", "stage"})) a.options.framing = framingFromName(*f);
       continue;
     }
     if (auto v = p.findNumber(name)) a.options.params[name] = *v;

@@ -122,7 +122,7 @@ TEST(Tying, TheCameraFollowsUnlessToldOrKeyed) {
   ASSERT_TRUE(plan.ok()) << plan.error().message;
   EXPECT_TRUE(plan->followCamera);
   AnimateOptions stage = tyingOptions();
-  stage.params["framing"] = 0;
+  stage.framing = Framing::Stage;
   EXPECT_FALSE(planAnimation(stage, core::CameraPose{})->followCamera);
   AnimateOptions keyed = tyingOptions();
   core::CameraKey key;
