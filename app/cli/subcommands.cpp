@@ -18,24 +18,29 @@ const std::vector<Subcommand>& subcommands() {
        "  --json         machine-readable output (docs/json.md)\n",
        cmdInfo},
       {"motion", "plan and certify a tying motion (fold-sliding, fold-fixed, weave, untangle), export it as JSON",
-       "usage: knotbench motion KNOT [--motion fold-sliding|fold-fixed|weave|untangle] [--layout paper|balanced]\n"
-       "                        [--cut N] [--fps F] [-o motion.json] [--json]\n"
+       "usage: knotbench motion KNOT [--motion fold-sliding|fold-fixed|weave|untangle] [--layout balanced|paper]\n"
+       "                        [--cut N] [--table FILE [--column NAME]] [--fps F] [-o motion.json] [--json]\n"
        "\n"
        "Plans the motion from a straight string to the certified lift (folding, paper §4),\n"
        "to the aligned configuration (weaving, §5), or from it to a straight string\n"
        "(untangling, §6), certifies it (continuous collision check, constant length, the\n"
        "final knot in exact arithmetic) and reports links, fingers and re-grasps beside the\n"
-       "paper's bounds. -o writes every frame (docs/json.md). A failed certificate is a bug:\n"
-       "exit 3, naming the frame and the segments.\n"
-       "  --layout M   the target's layout: paper (default; Algorithms 1-3, the paper's figures)\n"
-       "               or balanced (where the paper's layout fails); animate's default is balanced\n",
+       "paper's bounds. -o writes every frame (docs/json.md); --json also lists every try of the\n"
+       "planner (layout, ALIGN result, spreading, rope). A failed certificate on every try is\n"
+       "exit 3, naming the frames and the segments.\n"
+       "  --layout M   the target's layout: balanced (the default of every command) or paper\n"
+       "               (Algorithms 1-3, the paper's figures); without it, a motion that does not\n"
+       "               certify on the balanced layout is planned on the paper's\n"
+       "  --cut N      for closed codes: cut before pass N (default 0)\n"
+       "  --table FILE also look KNOT up in a CSV/TSV knot table in KnotInfo's style\n"
+       "  --fps F      the certificate's frame rate (default 30; at most 1000)\n",
        cmdMotion},
       {"list", "list the built-in knot catalog",
        "usage: knotbench list [--table FILE [--column NAME]] [--json]\n\n"
        "Lists every catalog name, its aliases and its code; with --table, the table's knots.\n",
        cmdList},
       {"analyze", "certified layout, Theorem 11 lift and the grasp/fold bounds of a knot (paper §3)",
-       "usage: knotbench analyze KNOT [--layout balanced|paper] [--cut N] [--json]\n"
+       "usage: knotbench analyze KNOT [--layout balanced|paper] [--cut N] [--table FILE [--column NAME]] [--json]\n"
        "\n"
        "Decides whether the open code has a diagram with both ends outside (exit 2,\n"
        "'no planar diagram: ...', if not), lays it out with straight segments, certifies the\n"
@@ -44,10 +49,12 @@ const std::vector<Subcommand>& subcommands() {
        "certificate is a bug: exit 3.\n"
        "  --layout M  balanced (default) or paper (Algorithms 1-3 and Lemma 9)\n"
        "  --cut N     for closed codes (DT, signed, catalog): cut before pass N (default 0)\n"
+       "  --table FILE  also look KNOT up in a CSV/TSV knot table in KnotInfo's style\n"
        "  --json      machine-readable output (docs/json.md)\n",
        cmdAnalyze},
       {"weave", "weaving sequences, warp and weft, re-grasps m and the best cut (paper §5, Algorithm 4)",
-       "usage: knotbench weave KNOT [--cut N] [--layout balanced|paper] [--plain] [--json]\n"
+       "usage: knotbench weave KNOT [--cut N] [--table FILE [--column NAME]] [--layout balanced|paper] [--plain]\n"
+       "                       [--json]\n"
        "\n"
        "Runs Algorithm 4 (WEAVE) from the right and the left end of the open code and\n"
        "prints the weaving sequences (labels in removal order), the weft and warp crossings,\n"
@@ -56,6 +63,7 @@ const std::vector<Subcommand>& subcommands() {
        "best cut. Then it aligns the first weaving sequence of the better end on one\n"
        "straight line in a certified layout (Algorithm 5). docs/weaving.md explains all.\n"
        "  --cut N      for closed codes: cut before pass N (default 0)\n"
+       "  --table FILE also look KNOT up in a CSV/TSV knot table in KnotInfo's style\n"
        "  --layout M   the layout ALIGN starts from: balanced (default) or paper\n"
        "  --plain      ALIGN's plain result, as the tying motions use it (default: relaxed\n"
        "               for reading)\n"
@@ -89,10 +97,11 @@ const std::vector<Subcommand>& subcommands() {
        "  --key T:AZ:EL[:DIST]  keys: a camera key (repeat); --interpolation smooth|linear\n"
        "  --caption T:TEXT  a named keyframe at T seconds, drawn as a caption (repeat)\n"
        "  --no-captions     do not draw captions\n"
-       "  --size WxH        image size (default 1280x720)\n"
+       "  --size WxH        image size (default 1280x720; each side at most 8192)\n"
        "  --azimuth DEG --elevation DEG  the starting camera direction (default -60, 35)\n"
-       "  --samples N       MSAA samples (default 4)   --background RRGGBB\n"
-       "  --layout balanced|paper   --cut N   --smooth   --spheres   --no-fingers   --no-grid\n"
+       "  --samples N       MSAA samples (default 4)   --background COLOUR (#rrggbb, a name, ...)\n"
+       "  --layout balanced|paper (default balanced)   --cut N   --table FILE   --smooth\n"
+       "  --spheres   --no-fingers   --no-grid   --axes   --ortho   --height-scale S\n"
        "  --crf N           H.264 quality (default 18)\n"
        "  --progress MODE   auto: a bar if stderr is a terminal; json: one JSON line per frame\n"
        "Ctrl-C stops between frames and leaves no partial video. Exit 0 ok, 2 usage, 3 runtime.\n"
@@ -100,16 +109,18 @@ const std::vector<Subcommand>& subcommands() {
        cmdAnimate},
       {"render", "render a knot's diagram and lift to a PNG (off-screen, OSMesa)",
        "usage: knotbench render KNOT -o OUT.png [--view diagram|lift|both|top] [--size WxH]\n"
-       "                        [--layout balanced|paper] [options]\n"
+       "                        [--layout balanced|paper] [--cut N] [--table FILE] [options]\n"
        "\n"
        "Lays the knot out (certified), lifts it (Theorem 11) and draws it off screen with\n"
        "4x MSAA (docs/rendering.md). The PNG is written atomically.\n"
-       "  --view V         diagram, lift, both (default: side by side) or top (lift from above,\n"
+       "  --view V         lift (default), diagram, both (side by side) or top (lift from above,\n"
        "                   diagram beneath)\n"
-       "  --size WxH       image size (default 1280x720)\n"
+       "  --size WxH       image size (default 1280x720; each side at most 8192)\n"
        "  --layout M       balanced (default) or paper\n"
        "  --cut N          for closed codes: cut before pass N (default 0)\n"
-       "  --background C   colour RRGGBB (default ffffff)\n"
+       "  --table FILE     also look KNOT up in a CSV/TSV knot table (--column NAME: its column)\n"
+       "  --background C   colour: #rrggbb, #rrggbbaa, rrggbb or a name (default white)\n"
+       "  --label-size PX  crossing label height in pixels (default 18)\n"
        "  --smooth         smoothed rope (smooth lift) instead of sharp bends\n"
        "  --spheres        plain spheres instead of fingertips; --no-fingers for none\n"
        "  --cells          letter the interior cells (paper §2.2); --exterior highlights the\n"
@@ -118,17 +129,19 @@ const std::vector<Subcommand>& subcommands() {
        "  --azimuth D, --elevation D, --ortho   the lift camera (default -60, 35, perspective)\n"
        "  --height-scale S scale the lift's heights for display (default: shrink so the lift\n"
        "                   is at most 35 % as tall as it is wide; 1 = true heights)\n"
-       "  --no-grid, --axes, --samples N (MSAA samples, default 4)\n"
+       "  --no-grid, --axes, --samples N (MSAA samples: 1, 2, 4 (default), 8 or 16)\n"
        "Exit 3 if no GL context can be created (the message says why).\n",
        cmdRender},
       {"export", "export a knot as SVG (diagram) or OBJ/GLB/STL/PLY (rope and fingers)",
-       "usage: knotbench export KNOT -o FILE.{svg,obj,glb,stl,ply} [--layout balanced|paper] [options]\n"
+       "usage: knotbench export KNOT -o FILE.{svg,obj,glb,stl,ply,json} [--layout balanced|paper] [--cut N]\n"
+       "                        [--table FILE] [options]\n"
        "\n"
        "SVG: the diagram with gaps at under-crossings and crossing numbers, for teaching\n"
-       "documents (--size WxH, default 800x800; --cells, --exterior, --gradient,\n"
-       "--no-labels, --background as for render). Meshes (through assimp): the rope tube\n"
-       "and a fingertip at each grasp vertex, in world units, for Blender and 3D printing\n"
-       "(--smooth, --spheres, --no-fingers). STL and PLY hold one merged mesh.\n",
+       "documents (--size WxH, default 1280x720; --cells, --exterior, --gradient,\n"
+       "--no-labels, --label-size, --background as for render). Meshes (through assimp): the\n"
+       "rope tube and a fingertip at each grasp vertex, in world units at true heights\n"
+       "(--height-scale S to change them), for Blender and 3D printing (--smooth, --spheres,\n"
+       "--no-fingers). STL and PLY hold one merged mesh. JSON: the analysis (docs/json.md).\n",
        cmdExport},
       {"join", "join the MP4/WebM parts of a split animation render without re-encoding",
        "usage: knotbench join PART... -o OUT.mp4\n"
