@@ -136,11 +136,7 @@ Scene liftViewScene(const SceneContent& content, const SceneSpec& spec, const Vi
       n.visible = spec.shown(ScenePart::Rope, true);
       radius = ropeRadius(*rope);
     }
-  if (spec.shown(ScenePart::Diagram, view == View::Top)) {
-    Scene t = topScene(b.diagram, b.lift, o);
-    for (Node& n : t.root.children)
-      if (n.name == "diagram") s.root.add(std::move(n));
-  }
+  if (spec.shown(ScenePart::Diagram, view == View::Top)) s.root.add(topDiagramNode(b.diagram, b.lift, o));
   if (b.aligned && spec.shown(ScenePart::DragLine, false))
     s.root.add(dragLineNode(*b.aligned, liftHeightScale(b.lift, o), 0.0, 0.4 * radius, 2.2 * radius, false));
   return s;

@@ -203,10 +203,7 @@ Camera liftCamera(const Scene& scene, const ViewOptions& o, double aspect) {
   return fitToScene(c, scene, aspect, 1.15);
 }
 
-Scene topScene(const core::Diagram& diagram, const core::Lift& lift, const ViewOptions& o) {
-  Scene s;
-  s.root.name = "top-view";
-  s.root.add(ropeNode(lift, o));
+Node topDiagramNode(const core::Diagram& diagram, const core::Lift& lift, const ViewOptions& o) {
   double zmin = 0;
   for (const auto& p : lift.vertices) zmin = std::min(zmin, p.z() * liftHeightScale(lift, o));
   RopeNode probe;
@@ -221,7 +218,14 @@ Scene topScene(const core::Diagram& diagram, const core::Lift& lift, const ViewO
   d.style.endMarkers = false;
   Node n = makeNode("diagram", d);
   n.transform.translate(Vector3d(0, 0, zmin - 4 * ropeRadius(probe)));
-  s.root.add(std::move(n));
+  return n;
+}
+
+Scene topScene(const core::Diagram& diagram, const core::Lift& lift, const ViewOptions& o) {
+  Scene s;
+  s.root.name = "top-view";
+  s.root.add(ropeNode(lift, o));
+  s.root.add(topDiagramNode(diagram, lift, o));
   return s;
 }
 

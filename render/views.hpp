@@ -79,6 +79,8 @@ Camera liftCamera(const Scene& scene, const ViewOptions& options, double aspect)
 
 // The lift from above with the diagram drawn flat beneath it.
 Scene topScene(const core::Diagram& diagram, const core::Lift& lift, const ViewOptions& options);
+// The diagram beneath a lift: pale strokes wider than the rope, just under its lowest point.
+Node topDiagramNode(const core::Diagram& diagram, const core::Lift& lift, const ViewOptions& options);
 
 
 }  // namespace knot::render
