@@ -12,7 +12,7 @@ PACKAGES := cmake g++ make pkg-config \
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri \
   libassimp-dev libpng-dev libfreetype-dev fonts-dejavu-core \
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libreadline-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev libxml2-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libxml2-dev nlohmann-json3-dev
 
 .PHONY: all deps configure build demo docs-images test asan bench clean format
 

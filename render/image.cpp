@@ -1,5 +1,7 @@
 #include "render/image.hpp"
 
+#include "render/output_file.hpp"
+
 #include <png.h>
 #include <unistd.h>
 
@@ -25,23 +27,21 @@ void blitImage(Image& dst, const Image& src, int x0, int y0) {
 }
 
 Result<void> writeFileAtomic(const std::string& path, const std::string& bytes) {
-  const std::string tmp = path + ".tmp" + std::to_string(static_cast<long>(getpid()));
+  auto tmp = makeTempPathBeside(path);
+  if (!tmp) return tmp.error();
   {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return Error::runtime("cannot write '" + path + "': " + std::strerror(errno));
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
+    std::ofstream out(*tmp, std::ios::binary | std::ios::trunc);
+    if (out) {
+      out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+      out.flush();
+    }
     if (!out) {
-      std::remove(tmp.c_str());
-      return Error::runtime("cannot write '" + path + "': write failed");
+      const std::string why = std::strerror(errno);
+      discardTempFile(*tmp);
+      return Error::runtime("cannot write '" + path + "': " + why);
     }
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp.c_str());
-    return Error::runtime("cannot write '" + path + "': " + why);
-  }
-  return core::success();
+  return commitTempFile(*tmp, path);
 }
 
 namespace {

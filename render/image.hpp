@@ -33,7 +33,8 @@ struct Image {
 // Copies `src` into `dst` with its top-left corner at (x, y), clipped to `dst`.
 void blitImage(Image& dst, const Image& src, int x, int y);
 
-// Writes `bytes` to `path` atomically: a temporary file in the same folder, then rename.
+// Writes `bytes` to `path` atomically: a temporary file in the same folder, then rename
+// (render/output_file.hpp: devices, FIFOs, folders and read-only files are refused).
 core::Result<void> writeFileAtomic(const std::string& path, const std::string& bytes);
 
 // Encodes an image as PNG (8-bit RGBA, no timestamps, fixed compression: deterministic).

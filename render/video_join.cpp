@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "render/output_file.hpp"
 #include "render/video_probe.hpp"
 #include "render/video_writer.hpp"
 
@@ -46,9 +47,15 @@ Result<int> joinVideos(const std::vector<std::string>& parts, const std::string&
     return Error::input("join: '" + output + "' must be .mp4 or .webm (join PNG frames by listing them together)");
   // Every part must match the first in codec, size and rate.
   VideoProbe first;
+  // A part must be a video of the output's kind: H.264 for MP4, VP8/VP9 for WebM.
+  const bool mp4 = *kind == VideoKind::Mp4;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     auto p = probeVideo(parts[i]);
-    if (!p) return p.error();
+    if (!p) return Error::input("join: '" + parts[i] + "' is not a video: " + p.error().message);
+    const bool fits = mp4 ? p->codec == "h264" : (p->codec == "vp9" || p->codec == "vp8");
+    if (!fits)
+      return Error::input("join: '" + parts[i] + "' is not " + (mp4 ? "an H.264 (MP4)" : "a VP9 (WebM)") +
+                          " video part (its stream is " + p->codec + ")");
     if (i == 0) {
       first = *p;
       continue;
@@ -64,7 +71,7 @@ Result<int> joinVideos(const std::vector<std::string>& parts, const std::string&
   if (!listPath) return listPath.error();
   auto tmpOut = makeTempPathBeside(output);
   if (!tmpOut) {
-    fs::remove(*listPath);
+    discardTempFile(*listPath);
     return tmpOut.error();
   }
   struct Cleanup {
@@ -79,9 +86,8 @@ Result<int> joinVideos(const std::vector<std::string>& parts, const std::string&
         if (mux->pb) avio_closep(&mux->pb);
         avformat_free_context(mux);
       }
-      std::error_code ec;
-      fs::remove(list, ec);
-      if (!out.empty()) fs::remove(out, ec);
+      discardTempFile(list);
+      if (!out.empty()) discardTempFile(out);
     }
   } c{*listPath, *tmpOut};
   {
@@ -137,10 +143,9 @@ Result<int> joinVideos(const std::vector<std::string>& parts, const std::string&
   rc = av_write_trailer(c.mux);
   if (rc < 0) return Error::runtime("join: cannot write the trailer: " + avError(rc));
   avio_closep(&c.mux->pb);
-  std::error_code ec;
-  fs::rename(c.out, output, ec);
-  if (ec) return Error::runtime("join: cannot rename into '" + output + "': " + ec.message());
+  auto committed = commitTempFile(c.out, output);
   c.out.clear();
+  if (!committed) return committed.error().prefixed("join: ");
   return packets;
 }
 

@@ -1,5 +1,7 @@
 #include "render/video_writer.hpp"
 
+#include "render/output_file.hpp"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -119,24 +121,6 @@ Result<std::string> expandFrameTemplate(const std::string& pattern, int n) {
   return std::string(buf.data(), static_cast<std::size_t>(len));
 }
 
-Result<std::string> makeTempPathBeside(const std::string& path) {
-  const fs::path p(path);
-  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    return Error::runtime("cannot write '" + path + "': folder '" + dir.string() + "' does not exist");
-  std::string tmpl = (dir / ("." + p.filename().string() + ".part-XXXXXX")).string();
-  std::vector<char> buf(tmpl.begin(), tmpl.end());
-  buf.push_back('\0');
-  const int fd = mkstemp(buf.data());
-  if (fd < 0) return Error::runtime("cannot write '" + path + "': " + std::strerror(errno));
-  // mkstemp makes the file private (0600); the final file gets the usual 0666 & ~umask.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::fchmod(fd, 0666 & ~mask);
-  ::close(fd);
-  return std::string(buf.data());
-}
 
 namespace {
 
@@ -226,12 +210,10 @@ class AvOutput {
     if (rc < 0) return fail(what, "cannot write the trailer", rc);
     rc = avio_closep(&fmt_->pb);
     if (rc < 0) return fail(what, "cannot close the file", rc);
-    std::error_code ec;
-    fs::rename(tmpPath_, finalPath_, ec);
-    if (ec) return fail(what, "cannot rename into place: " + ec.message(), 0);
+    auto committed = commitTempFile(tmpPath_, finalPath_);
     tmpPath_.clear();
     release();
-    return core::success();
+    return committed;
   }
 
   // Frees everything and removes the temporary file.
@@ -244,8 +226,7 @@ class AvOutput {
       fmt_ = nullptr;
     }
     if (!tmpPath_.empty()) {
-      std::error_code ec;
-      fs::remove(tmpPath_, ec);
+      discardTempFile(tmpPath_);
       tmpPath_.clear();
     }
   }

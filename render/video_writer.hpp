@@ -91,8 +91,5 @@ class VideoWriter {
   int frames_ = 0;
 };
 
-// A temporary path beside `path` (same folder, hidden, unique), created empty; the caller
-// renames it into place or removes it.
-core::Result<std::string> makeTempPathBeside(const std::string& path);
 
 }  // namespace knot::render

@@ -1,5 +1,9 @@
 #include "app/cli/cli.hpp"
 
+#include <new>
+
+#include "app/exec/interrupt.hpp"
+
 #include <algorithm>
 #include <iostream>
 
@@ -10,12 +14,12 @@ int exitCodeFor(const core::Error& e) {
 }
 
 int reportError(const core::Error& e, const std::string& input) {
-  std::cerr << "knotbench: error: " << core::describe(e, input) << '\n';
+  std::cerr << "knotbench: error: " << core::printable(core::describe(e, input)) << '\n';
   return exitCodeFor(e);
 }
 
 int reportUsage(const std::string& message) {
-  std::cerr << "knotbench: error: " << message << '\n';
+  std::cerr << "knotbench: error: " << core::printable(message) << '\n';
   return kExitUsage;
 }
 
@@ -23,10 +27,20 @@ bool ArgList::flag(const std::string& name) {
   auto it = std::find(args_.begin(), args_.end(), name);
   if (it == args_.end()) return false;
   args_.erase(it);
+  if (std::find(args_.begin(), args_.end(), name) != args_.end()) {
+    args_.erase(std::remove(args_.begin(), args_.end(), name), args_.end());
+    if (error_.empty()) error_ = "option " + name + " given twice";
+  }
   return true;
 }
 
 std::optional<std::string> ArgList::value(const std::string& name) {
+  auto v = take(name);
+  if (v && take(name) && error_.empty()) error_ = "option " + name + " given twice";
+  return v;
+}
+
+std::optional<std::string> ArgList::take(const std::string& name) {
   for (std::size_t i = 0; i < args_.size(); ++i) {
     if (args_[i] == name) {
       if (i + 1 >= args_.size()) {
@@ -49,7 +63,7 @@ std::optional<std::string> ArgList::value(const std::string& name) {
 
 std::vector<std::string> ArgList::values(const std::string& name) {
   std::vector<std::string> out;
-  while (auto v = value(name)) out.push_back(*v);
+  while (auto v = take(name)) out.push_back(*v);
   return out;
 }
 
@@ -65,20 +79,6 @@ std::vector<std::string> ArgList::positionals() {
   return out;
 }
 
-bool readCutOption(ArgList& args, std::size_t& cut) {
-  cut = 0;
-  if (auto c = args.value("--cut")) {
-    try {
-      std::size_t used = 0;
-      const long v = std::stol(*c, &used);
-      if (v < 0 || used != c->size()) return false;
-      cut = static_cast<std::size_t>(v);
-    } catch (...) {
-      return false;
-    }
-  }
-  return true;
-}
 
 namespace {
 
@@ -105,6 +105,7 @@ void printTopHelp(std::ostream& os) {
 }  // namespace
 
 int runCli(int argc, char** argv) {
+  installSignalHandlers();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     printTopHelp(std::cerr);
@@ -127,7 +128,13 @@ int runCli(int argc, char** argv) {
       return kExitOk;
     }
     try {
-      return s.run(rest);
+      const int rc = s.run(rest);
+      // A render stopped by SIGINT or SIGTERM exits as the signal asks (130, 143).
+      if (const int signalled = interruptExitCode()) return signalled;
+      return rc;
+    } catch (const std::bad_alloc&) {
+      std::cerr << "knotbench: error: out of memory (the input needs more than this machine has)\n";
+      return kExitRuntime;
     } catch (const std::exception& e) {
       std::cerr << "knotbench: error: internal: " << e.what() << '\n';
       return kExitRuntime;

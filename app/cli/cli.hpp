@@ -30,9 +30,10 @@ int reportUsage(const std::string& message);
 class ArgList {
  public:
   ArgList(std::vector<std::string> args) : args_(std::move(args)) {}
-  // True (and consumed) if --name is present.
+  // True (and consumed) if --name is present; sets error() if it is given twice.
   bool flag(const std::string& name);
-  // The value of --name (consumed), if present; sets error() if the value is missing.
+  // The value of --name (consumed), if present; sets error() if the value is missing or
+  // the option is given twice.
   std::optional<std::string> value(const std::string& name);
   // Every value of a repeatable option.
   std::vector<std::string> values(const std::string& name);
@@ -41,13 +42,11 @@ class ArgList {
   const std::string& error() const { return error_; }
 
  private:
+  std::optional<std::string> take(const std::string& name);
   std::vector<std::string> args_;
   std::string error_;
 };
 
-// Reads `--cut N` (a pass index, default 0) into `cut`; false if N is not a
-// non-negative integer.
-bool readCutOption(ArgList& args, std::size_t& cut);
 
 // One subcommand: name, one-line summary, full help text and its entry point.
 struct Subcommand {

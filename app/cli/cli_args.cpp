@@ -87,7 +87,9 @@ std::optional<std::string> readSceneOptions(ArgList& args, render::SceneSpec& sc
   }
   if (auto l = args.value("--label-size")) {
     auto v = parseNumber(*l);
-    if (!v || *v <= 0) return "--label-size takes a positive glyph height in pixels, not '" + *l + "'";
+    if (!v || !checkLabelSize(*v))
+      return "--label-size takes a glyph height in pixels, 0 < PX <= " + std::to_string(int(kMaxLabelPixels)) + ", not '" +
+             shown(*l) + "'";
     scene.style.labelSize = *v;
   }
   return std::nullopt;

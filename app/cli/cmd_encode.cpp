@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/cli/cli.hpp"
+#include "app/exec/values.hpp"
 #include "render/frame_sequence.hpp"
 
 namespace knot::app {
@@ -17,13 +18,9 @@ int cmdEncode(ArgList& args) {
   if (pos.size() != 1) return reportUsage("encode needs one frame template, e.g. 'frames/%04d.png'");
   render::VideoOptions options;
   if (fpsText) {
-    try {
-      std::size_t used = 0;
-      options.fps = std::stod(*fpsText, &used);
-      if (used != fpsText->size()) throw std::invalid_argument("trailing");
-    } catch (const std::exception&) {
-      return reportUsage("--fps '" + *fpsText + "' is not a number");
-    }
+    const auto fps = parseNumber(*fpsText);
+    if (!fps || !checkFps(*fps)) return reportUsage("encode: --fps takes frames per second (0 < F <= 1000), not '" + shown(*fpsText) + "'");
+    options.fps = *fps;
   }
   std::optional<core::FrameRange> range;
   if (framesText) {

@@ -109,8 +109,10 @@ int cmdRepl(ArgList& args) {
   LineReader reader(interactive);
   std::string line;
   while (reader.read("kb> ", line)) {
-    std::string entry = line;
-    while (needsMoreInput(entry) && reader.read("... ", line)) entry += "\n" + line;
+    EntryAssembler assembler;
+    assembler.add(line);
+    while (!assembler.complete() && reader.read("... ", line)) assembler.add(line);
+    const std::string entry = assembler.text();
     reader.remember(entry);
     std::string word = entry.substr(0, entry.find_first_of(" \t"));
     if (word == "quit" || word == "exit") break;

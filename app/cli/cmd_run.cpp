@@ -11,6 +11,8 @@
 #include "app/lang/evaluator.hpp"
 #include "app/lang/interpreter.hpp"
 #include "app/cli/script_cli.hpp"
+#include "app/exec/values.hpp"
+#include "core/base/file.hpp"
 
 namespace knot::app {
 
@@ -45,10 +47,11 @@ bool applySetOptions(ArgList& args, Evaluator& ev, std::string& error) {
   return true;
 }
 
-SourcePtr loadScriptArg(const std::string& arg) {
+core::Result<SourcePtr> loadScriptArg(const std::string& arg) {
   if (arg == "-") {
-    std::string text((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
-    return makeSource("<stdin>", text, ".");
+    auto text = core::readBoundedFile("/dev/stdin", kMaxScriptBytes);
+    if (!text) return text.error();
+    return makeSource("<stdin>", std::move(text).value(), ".");
   }
   return loadSourceFile(arg);
 }
@@ -63,8 +66,9 @@ int readScriptArgs(ArgList& args, Evaluator& ev, const std::string& cmd, bool wa
   const std::string help = "see 'knotbench " + cmd + " --help'";
   if (!wantScript) return pos.empty() ? 0 : reportUsage(cmd + " takes no arguments (" + help + ")");
   if (pos.size() != 1) return reportUsage(cmd + " takes one SCRIPT (a .kb file, or - for stdin); " + help);
-  src = loadScriptArg(pos[0]);
-  if (!src) return reportUsage("cannot read script '" + pos[0] + "'");
+  auto loaded = loadScriptArg(pos[0]);
+  if (!loaded) return reportError(loaded.error().prefixed("cannot read the script: "));
+  src = *loaded;
   ev.setDiagnosticHandler(printDiagnostic);
   return 0;
 }

@@ -12,8 +12,8 @@ namespace knot::app {
 bool parseSetOption(const std::string& arg, std::string& name, Value& value, std::string& error);
 // Applies every --set of `args` as an override; false (with `error`) on a malformed one.
 bool applySetOptions(ArgList& args, Evaluator& ev, std::string& error);
-// Loads a script file, or stdin for "-"; nullptr if unreadable.
-SourcePtr loadScriptArg(const std::string& arg);
+// Loads a script file, or stdin for "-" (at most kMaxScriptBytes either way).
+core::Result<SourcePtr> loadScriptArg(const std::string& arg);
 // Applies --set and reads the positional arguments: one SCRIPT if `wantScript` (loaded
 // into `src`), else none. Returns 0, or the exit code of the usage error it reported.
 int readScriptArgs(ArgList& args, Evaluator& ev, const std::string& cmd, bool wantScript, SourcePtr& src);

@@ -1,5 +1,7 @@
 #include "app/exec/animate_render.hpp"
 
+#include "app/exec/values.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -91,7 +93,7 @@ render::Scene frameScene(const render::Scene& scene, const AnimationPlan& plan, 
   const std::string caption = plan.timeline.captionAt(ft.t);
   if (caption.empty()) return s;
   const int w = look.settings.width, h = look.settings.height;
-  float px = look.captionPixels > 0 ? look.captionPixels : std::max(12.0f, h / 20.0f);
+  float px = std::min(float(kMaxLabelPixels), look.captionPixels > 0 ? look.captionPixels : std::max(12.0f, h / 20.0f));
   // A long caption (a long code after "tied: ") is wrapped at spaces onto up to three
   // lines, then shrunk until it fits the width; glyphs of the caption font average
   // about 0.52 of their height across.

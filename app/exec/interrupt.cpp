@@ -1,38 +1,52 @@
 #include "app/exec/interrupt.hpp"
 
+#include <unistd.h>
+
 #include <csignal>
+
+#include "render/output_file.hpp"
 
 namespace knot::app {
 
 namespace {
 
 volatile std::sig_atomic_t gInterrupted = 0;
-struct sigaction gOldInt, gOldTerm;
+volatile std::sig_atomic_t gSignal = 0;
+volatile std::sig_atomic_t gGuards = 0;
 
-extern "C" void onInterrupt(int sig) {
-  gInterrupted = 1;
-  // A second signal takes the default action.
-  std::signal(sig, SIG_DFL);
+extern "C" void onSignal(int sig) {
+  gSignal = sig;
+  if (gGuards > 0 && !gInterrupted) {
+    gInterrupted = 1;  // the render stops between frames and cleans up
+    return;
+  }
+  // No render to stop, or a second signal: clean up and end now (async-signal-safe).
+  render::removeTemporaryFilesNow();
+  _exit(128 + sig);
 }
 
 }  // namespace
 
-InterruptGuard::InterruptGuard() {
-  gInterrupted = 0;
+void installSignalHandlers() {
   struct sigaction sa {};
-  sa.sa_handler = onInterrupt;
+  sa.sa_handler = onSignal;
   sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, &gOldInt);
-  sigaction(SIGTERM, &sa, &gOldTerm);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
 }
 
-InterruptGuard::~InterruptGuard() {
-  sigaction(SIGINT, &gOldInt, nullptr);
-  sigaction(SIGTERM, &gOldTerm, nullptr);
+InterruptGuard::InterruptGuard() {
+  gInterrupted = 0;
+  gSignal = 0;
+  gGuards = gGuards + 1;
 }
+
+InterruptGuard::~InterruptGuard() { gGuards = gGuards - 1; }
 
 bool interruptRequested() { return gInterrupted != 0; }
 
 void requestInterrupt() { gInterrupted = 1; }
+
+int interruptExitCode() { return gSignal == 0 ? 0 : 128 + gSignal; }
 
 }  // namespace knot::app

@@ -10,7 +10,9 @@
 #include "app/exec/interrupt.hpp"
 #include "app/exec/tying.hpp"
 #include "core/diagram/bounds.hpp"
+#include "app/exec/values.hpp"
 #include "render/mesh_export.hpp"
+#include "render/output_file.hpp"
 #include "render/svg_export.hpp"
 #include "render/video_writer.hpp"
 
@@ -46,6 +48,7 @@ std::optional<ExportFormat> exportFormatOfPath(const std::string& path) {
   for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return exportFormatFromName(e);
 }
+
 
 const std::vector<std::string>& queryNames() {
   static const std::vector<std::string> q = {
@@ -132,6 +135,23 @@ core::BuildSpec Session::buildSpec() const {
   return spec;
 }
 
+Result<void> Session::checkBuild() const {
+  if (!knot_) return Error::input("this needs a knot first (e.g. knot overhand)");
+  auto ok = core::checkSpec(buildSpec());
+  if (!ok) return ok.error();
+  return core::success();
+}
+
+Result<void> Session::checkImage() const { return checkImageBudget(scene_.width, scene_.height, scene_.samples); }
+
+Result<void> Session::checkQuery(Query q) const {
+  if (!queryNeedsKnot(q)) return core::success();
+  if (!knot_) return Error::input("this needs a knot first (e.g. knot overhand)");
+  if (q == Query::Aligned && !layout_.align)
+    return Error::input("'print aligned' needs 'layout aligned' (ALIGN, Algorithm 5)").about(core::ErrorSubject::Layout);
+  return core::success();
+}
+
 Result<const core::BuildResult*> Session::build() {
   if (!knot_) return Error::input("this needs a knot first (e.g. knot overhand)");
   if (!built_) {
@@ -152,6 +172,7 @@ Result<render::Renderer*> Session::renderer() {
 }
 
 Result<render::Image> Session::image(const render::Camera* liftCamera) {
+  if (auto ok = checkImage(); !ok) return ok.error();
   auto b = build();
   if (!b) return b.error();
   auto r = renderer();
@@ -178,6 +199,7 @@ std::string Session::outputPath(const std::string& path) const {
 Result<std::string> Session::prepareOutput(const std::string& path) const {
   if (path.empty()) return Error::input("the output file name is empty");
   const std::string out = outputPath(path);
+  if (auto ok = render::checkOutputTarget(out); !ok) return ok.error();
   const fs::path parent = fs::path(out).parent_path();
   if (!parent.empty()) {
     std::error_code ec;
@@ -187,7 +209,21 @@ Result<std::string> Session::prepareOutput(const std::string& path) const {
   return out;
 }
 
+namespace {
+
+// The lower-case extension of a file name, without its dot.
+std::string extensionOf(const std::string& path) {
+  std::string e = fs::path(path).extension().string();
+  if (!e.empty() && e[0] == '.') e.erase(0, 1);
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+}  // namespace
+
 Result<Written> Session::writeImage(const std::string& path) {
+  if (extensionOf(path) != "png")
+    return Error::input("'" + shown(path) + "': images are written as PNG; the name must end in .png (SVG and meshes: export)");
   auto img = image();
   if (!img) return img.error();
   auto out = prepareOutput(path);
@@ -267,6 +303,7 @@ std::string labels(const std::vector<int>& v) {
 }  // namespace
 
 Result<std::string> Session::query(Query q) {
+  if (auto ok = checkQuery(q); !ok) return ok.error();
   const render::SceneSpec& spec = scene_;
   switch (q) {
     case Query::View: return render::viewName(spec.view);
@@ -329,8 +366,7 @@ Result<std::string> Session::query(Query q) {
     }
     case Query::Lift: return b.lift.method + " " + std::to_string(b.lift.vertices.size()) + " vertices";
     case Query::Aligned: {
-      if (!b.aligned)
-        return Error::input("'print aligned' needs 'layout aligned' (ALIGN, Algorithm 5)").about(core::ErrorSubject::Layout);
+      if (!b.aligned) return Error::internal("Session::query(): the aligned layout has no ALIGN result");
       const core::AlignedDiagram& a = *b.aligned;
       std::string out = labels(a.aligned);
       out += " (" + a.method + ", " + std::to_string(a.segments) + " segments, Lemma 18: " +
@@ -367,6 +403,8 @@ Result<MotionReport> Session::planMotion(const core::MotionSpec& spec) {
 }
 
 Result<Written> Session::writeMotion(const std::string& path, const MotionReport& report) {
+  if (extensionOf(path) != "json")
+    return Error::input("'" + shown(path) + "': a motion is written as JSON; the name must end in .json");
   auto out = prepareOutput(path);
   if (!out) return out.error();
   if (auto ok = render::writeFileAtomic(*out, core::motionJson(report.built.planned).dump() + "\n"); !ok)
@@ -385,17 +423,26 @@ core::CameraPose Session::startPose() const {
   return start;
 }
 
-Result<std::vector<std::string>> Session::animate(AnimateArgs a, std::ostream& progressOut) {
+Result<void> Session::checkAnimate(const AnimateArgs& a) const {
+  if (auto ok = checkImage(); !ok) return ok.error();
+  if (a.motionJson && extensionOf(*a.motionJson) != "json")
+    return Error::input("'" + shown(*a.motionJson) + "': a motion is written as JSON; the name must end in .json");
   if (scene_.view != render::View::Lift)
     return Error::input("animate draws the lift view; say 'view lift' before it (view " + render::viewName(scene_.view) +
                         " is not animated)");
+  if (a.outputs.empty()) return Error::input("animate needs an output (out.mp4, .gif, .webm or frames/%04d.png)");
   for (const std::string& o : a.outputs)
     if (auto kind = render::videoKindForPath(o); !kind) return kind.error();
   // Motion, parameters and frame range are checked before any layout or rendering.
   if (auto early = planAnimation(optionsForEarlyCheck(a.options), core::CameraPose{}); !early) return early.error();
-  const bool tying = isTyingMotion(a.options.motion);
-  if (a.motionJson && !tying)
+  if (a.motionJson && !isTyingMotion(a.options.motion))
     return Error::input("the motion JSON needs a tying motion (fold-sliding, fold-fixed, weave, untangle)");
+  return checkBuild();
+}
+
+Result<std::vector<std::string>> Session::animate(AnimateArgs a, std::ostream& progressOut) {
+  if (auto ok = checkAnimate(a); !ok) return ok.error();
+  const bool tying = isTyingMotion(a.options.motion);
   auto built = build();
   if (!built) return built.error();
   const render::ViewOptions view = scene_.viewOptions(lift_.kind == core::LiftKind::Smooth);

@@ -80,6 +80,17 @@ class Session {
 
   // The pipeline's spec of the current knot, layout and lift.
   core::BuildSpec buildSpec() const;
+
+  // What a command would fail on from the settings alone, before any work (the script
+  // checker runs these; every command runs them first too):
+  // a build (the knot, realizability, ALIGN's sequence, the lift: core::checkSpec);
+  core::Result<void> checkBuild() const;
+  // an image of the current size and samples (the limit of values.hpp);
+  core::Result<void> checkImage() const;
+  // a query (a knot, `layout aligned` for `aligned`);
+  core::Result<void> checkQuery(Query q) const;
+  // an animation (its outputs, its motion and parameters, the view, the image).
+  core::Result<void> checkAnimate(const AnimateArgs& args) const;
   // The certified diagram and lifts, built on first use after a change.
   core::Result<const core::BuildResult*> build();
 

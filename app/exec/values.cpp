@@ -2,7 +2,11 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 
 namespace knot::app {
 
@@ -112,6 +116,23 @@ Result<int> checkSamples(long n) {
   if (n != 1 && n != 2 && n != 4 && n != 8 && n != 16)
     return Error::input("MSAA takes 0 or 1 (off), 2, 4, 8 or 16 samples, not " + std::to_string(n));
   return static_cast<int>(n);
+}
+
+Result<void> checkImageBudget(int width, int height, int samples) {
+  const long long need = static_cast<long long>(width) * height * std::max(1, samples);
+  if (need > kMaxImageSamples)
+    return Error::input("an image of " + std::to_string(width) + "x" + std::to_string(height) + " with " +
+                        std::to_string(std::max(1, samples)) + " samples per pixel needs " + std::to_string(need) +
+                        " samples, more than the limit of " + std::to_string(kMaxImageSamples) +
+                        " (4096x2048 with 4x MSAA); make it smaller or lower msaa");
+  return core::success();
+}
+
+Result<double> checkLabelSize(double pixels) {
+  if (!(pixels > 0) || pixels > kMaxLabelPixels)
+    return Error::input("the label size must be between 0 and " + std::to_string(int(kMaxLabelPixels)) +
+                        " pixels, not " + shown(std::to_string(pixels)));
+  return pixels;
 }
 
 Result<double> checkFps(double fps) {

@@ -12,10 +12,26 @@
 
 namespace knot::app {
 
+// The limits of knotbench, one place for all (docs/reliability.md tabulates them). Each
+// is checked before work starts and is an input error (exit 2) naming the limit.
+
 // The longest side an image may have, in pixels (scripts and the command line).
 constexpr int kMaxImageSide = 8192;
+// Pixels × MSAA samples of one image: 4096x2048 with 4x MSAA, or 8192x4096 without.
+constexpr long long kMaxImageSamples = 1LL << 25;
 // The frame rates an animation or motion may have: 0 < fps <= kMaxFps.
 constexpr double kMaxFps = 1000;
+// Frames of one animation.
+constexpr long kMaxFrames = 10'000'000;
+// The glyph height of labels and captions, in pixels.
+constexpr double kMaxLabelPixels = 256;
+// Nesting of blocks and parentheses in a script.
+constexpr int kMaxNesting = 200;
+// Bytes of one string value of a script.
+constexpr std::size_t kMaxStringBytes = 1 << 20;
+// Bytes of a script, an included file or a knot code file read.
+constexpr std::size_t kMaxScriptBytes = 16 << 20;
+// Bytes of a knot table read (core/codes/knot_table.hpp: kMaxTableBytes).
 
 // Parses #rgb, #rrggbb, #rrggbbaa, bare rrggbb or rrggbbaa, or a colour name (black,
 // white, red, …).
@@ -43,5 +59,14 @@ core::Result<int> checkSamples(long samples);
 
 // Checks a frame rate: 0 < fps <= kMaxFps.
 core::Result<double> checkFps(double fps);
+
+// Checks an image's size with its samples against kMaxImageSamples.
+core::Result<void> checkImageBudget(int width, int height, int samples);
+
+// Checks a label size: 0 < pixels <= kMaxLabelPixels.
+core::Result<double> checkLabelSize(double pixels);
+
+// Quoting user text in messages: core::shown (core/base/result.hpp).
+using core::shown;
 
 }  // namespace knot::app

@@ -1,116 +1,148 @@
 #include "app/lang/check_target.hpp"
 
-#include "app/lang/animate_command.hpp"
 #include "app/exec/tying.hpp"
-#include "app/exec/session.hpp"
 
 namespace knot::app {
 
+namespace {
+
+// A session that never draws: a check must not need a GL context.
+SessionOptions checkOnly() {
+  SessionOptions o;
+  o.renderer = []() -> core::Result<std::unique_ptr<render::Renderer>> {
+    return core::Error::internal("knotbench check draws nothing");
+  };
+  return o;
+}
+
+}  // namespace
+
+CheckTarget::CheckTarget() : session_(checkOnly()) {}
+
 void CheckTarget::needKnot(const ParamDict& p) const {
-  if (!haveKnot_)
+  if (!session_.hasKnot())
     throw ScriptError(p.loc(), "'" + p.command() + "' needs a knot first (e.g. knot overhand)");
+}
+
+void CheckTarget::check(core::Result<void> r, const SourceLoc& loc) const {
+  if (!r) throwSessionError(r.error(), loc, {knotLoc_, layoutLoc_, liftLoc_}, session_);
 }
 
 void CheckTarget::knot(ParamDict& p) {
   ++commands_;
   KnotCommand k = decodeKnot(p);
   // Resolved and realizable (Lemma 6), as a run checks it; layouts are not computed.
-  if (auto knot = resolveKnotArgs(k.args, true); !knot) throwKnotError(knot.error(), k);
-  haveKnot_ = true;
+  if (auto ok = session_.setKnot(k.args); !ok) throwKnotError(ok.error(), k);
+  knotLoc_ = k.spec.loc;
 }
 
 void CheckTarget::layout(ParamDict& p) {
   ++commands_;
-  decodeLayout(p);
+  LayoutCommand c = decodeLayout(p);
+  session_.setLayout(c.args);
+  layoutLoc_ = c.loc;
 }
 
 void CheckTarget::lift(ParamDict& p) {
   ++commands_;
-  decodeLift(p);
+  LiftCommand c = decodeLift(p);
+  session_.setLift(c.spec);
+  liftLoc_ = c.loc;
 }
 
 void CheckTarget::view(ParamDict& p) {
   ++commands_;
-  scene_.view = decodeView(p);
+  session_.scene().view = decodeView(p);
 }
 
 void CheckTarget::show(ParamDict& p) {
   ++commands_;
-  for (render::ScenePart part : decodeParts(p)) scene_.parts[part] = true;
+  for (render::ScenePart part : decodeParts(p)) session_.scene().parts[part] = true;
 }
 
 void CheckTarget::hide(ParamDict& p) {
   ++commands_;
-  for (render::ScenePart part : decodeParts(p)) scene_.parts[part] = false;
+  for (render::ScenePart part : decodeParts(p)) session_.scene().parts[part] = false;
 }
 
 void CheckTarget::camera(ParamDict& p) {
   ++commands_;
-  applyCamera(scene_.camera, decodeCamera(p));
+  applyCamera(session_.scene().camera, decodeCamera(p));
 }
 
 void CheckTarget::style(ParamDict& p) {
   ++commands_;
-  scene_.style.apply(decodeStyle(p));
+  session_.scene().style.apply(decodeStyle(p));
 }
 
 void CheckTarget::size(ParamDict& p) {
   ++commands_;
   const ImageSize s = decodeSize(p);
-  scene_.width = s.width;
-  scene_.height = s.height;
+  session_.scene().width = s.width;
+  session_.scene().height = s.height;
 }
 
 void CheckTarget::msaa(ParamDict& p) {
   ++commands_;
-  scene_.samples = decodeMsaa(p);
+  session_.scene().samples = decodeMsaa(p);
 }
 
 void CheckTarget::render(ParamDict& p) {
   ++commands_;
-  decodeRender(p);
+  OutputArgs o = decodeRender(p);
   needKnot(p);
+  check(session_.checkImage(), o.loc);
+  check(session_.checkBuild(), o.loc);
 }
 
 void CheckTarget::exportScene(ParamDict& p) {
   ++commands_;
-  decodeExport(p);
+  ExportCommand e = decodeExport(p);
   needKnot(p);
+  check(session_.checkBuild(), e.loc);
 }
 
 void CheckTarget::print(ParamDict& p) {
   ++commands_;
-  for (const PrintItem& it : decodePrint(p))
-    if (it.query && queryNeedsKnot(*it.query)) needKnot(p);
+  for (const PrintItem& it : decodePrint(p)) {
+    if (!it.query) continue;
+    if (queryNeedsKnot(*it.query)) needKnot(p);
+    check(session_.checkQuery(*it.query), it.loc);
+    if (queryNeedsKnot(*it.query)) check(session_.checkBuild(), it.loc);
+  }
 }
 
 void CheckTarget::expect(ParamDict& p) {
   ++commands_;
   ExpectArgs e = decodeExpect(p);
-  if (!e.golden.empty()) needKnot(p);
-  for (const auto& v : e.values)
+  if (!e.golden.empty()) {
+    needKnot(p);
+    check(session_.checkImage(), e.loc);
+    check(session_.checkBuild(), e.loc);
+  }
+  for (const auto& v : e.values) {
     if (queryNeedsKnot(v.query)) needKnot(p);
+    check(session_.checkQuery(v.query), v.loc);
+  }
 }
 
 void CheckTarget::animate(ParamDict& p) {
   ++commands_;
   AnimateCommand c = decodeAnimate(p);
-  AnimateArgs& a = c.args;
   needKnot(p);
-  a.options.cameraKeys = cameraKeys_;
-  a.options.keyframes = keyframes_;
-  cameraKeys_.clear();
+  const core::CameraPose keyBase = session_.startPose();
+  for (const CamkeyArgs& k : camkeys_) c.args.options.cameraKeys.push_back(k.resolve(keyBase));
+  c.args.options.keyframes.insert(c.args.options.keyframes.end(), keyframes_.begin(), keyframes_.end());
+  camkeys_.clear();
   keyframes_.clear();
-  // The same planning as a run, from a default camera: motion parameters, frame range.
-  auto plan = planAnimation(optionsForEarlyCheck(a.options), core::CameraPose{});
-  if (!plan) throw ScriptError(c.loc, plan.error().message);
+  check(session_.checkAnimate(c.args), c.loc);
 }
 
 void CheckTarget::camkey(ParamDict& p) {
   ++commands_;
   CamkeyArgs c = decodeCamkey(p);
-  if (c.clear) cameraKeys_.clear();
-  else cameraKeys_.push_back(c.resolve(core::CameraPose{}));
+  if (c.clear) camkeys_.clear();
+  else camkeys_.push_back(c);
 }
 
 void CheckTarget::keyframe(ParamDict& p) {

@@ -1,19 +1,26 @@
 #pragma once
 // The checking target: validates every command of a script (names, options, types,
-// knot codes, order) without computing layouts or rendering (`knotbench check`).
+// knot codes, order, limits) without computing layouts or rendering (`knotbench check`).
 
 #include <string>
+#include <vector>
 
+#include "app/exec/session.hpp"
+#include "app/lang/animate_command.hpp"
 #include "app/lang/commands.hpp"
-#include "core/motion/timeline.hpp"
 #include "app/lang/script_target.hpp"
+#include "core/motion/timeline.hpp"
 
 namespace knot::app {
 
-// Decodes each command as the Interpreter would and tracks just enough state to catch
-// commands that cannot run (a render before any knot). Writes nothing.
+// Decodes each command as the Interpreter does, into the same Session, and runs the
+// Session's checks of what the command would fail on from the settings alone (the knot,
+// ALIGN's sequence, the lift, the image limit, the animation's options): a check raises
+// what a run raises from the script alone. Computes no layout, draws and writes nothing.
 class CheckTarget : public ScriptTarget {
  public:
+  CheckTarget();
+
   void knot(ParamDict& p) override;
   void layout(ParamDict& p) override;
   void lift(ParamDict& p) override;
@@ -37,11 +44,13 @@ class CheckTarget : public ScriptTarget {
 
  private:
   void needKnot(const ParamDict& p) const;
-  bool haveKnot_ = false;
+  // Throws a Session check's error at `loc`, located as a run locates it.
+  void check(core::Result<void> r, const SourceLoc& loc) const;
   std::size_t commands_ = 0;
-  render::SceneSpec scene_;
-  std::vector<core::CameraKey> cameraKeys_;  // gathered by camkey for the next animate
-  std::vector<core::Keyframe> keyframes_;    // gathered by keyframe for the next animate
+  Session session_;
+  SourceLoc knotLoc_, layoutLoc_, liftLoc_;
+  std::vector<CamkeyArgs> camkeys_;        // gathered by camkey for the next animate
+  std::vector<core::Keyframe> keyframes_;  // gathered by keyframe for the next animate
 };
 
 }  // namespace knot::app

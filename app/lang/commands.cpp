@@ -202,6 +202,8 @@ render::SceneStyle decodeStyle(ParamDict& p) {
     const std::string& name = styleNumberNames()[i];
     if (auto d = p.findNumber(name)) {
       if (*d <= 0) throw ScriptError(p.find(name)->loc, "option '" + name + "' of 'style' must be positive");
+      if (name == "label_size")
+        if (auto ok = checkLabelSize(*d); !ok) throw ScriptError(p.find(name)->loc, ok.error().message);
       *numbers[i] = *d;
     }
   }
@@ -351,6 +353,25 @@ ExpectArgs decodeExpect(ParamDict& p) {
   }
   p.finish();
   return e;
+}
+
+void throwSessionError(const core::Error& e, const SourceLoc& loc, const SettingLocations& settings,
+                       const Session& session) {
+  const bool input = e.kind == core::ErrorKind::Input;
+  SourceLoc at = loc;
+  if (input && e.subject == core::ErrorSubject::Layout && settings.layout.valid()) at = settings.layout;
+  if (input && e.subject == core::ErrorSubject::Lift && settings.lift.valid()) at = settings.lift;
+  const bool built = e.subject == core::ErrorSubject::Layout || e.subject == core::ErrorSubject::Lift ||
+                     e.kind == core::ErrorKind::Internal || e.kind == core::ErrorKind::Refused;
+  Diagnostic d{e.userSide() ? DiagnosticKind::Script : DiagnosticKind::Runtime, at, e.message, {}};
+  if (built && session.hasKnot()) {
+    d.notes.emplace_back(settings.knot, "the knot was chosen here");
+    if (settings.layout.valid())
+      d.notes.emplace_back(settings.layout, "the " + layoutName(session.layout()) + " layout was chosen here");
+    if (settings.lift.valid())
+      d.notes.emplace_back(settings.lift, std::string("the ") + core::liftKindName(session.lift().kind) + " lift was chosen here");
+  }
+  throw ScriptError(d);
 }
 
 void throwCoreError(const core::Error& e, const SourceLoc& loc, const std::string& prefix) {

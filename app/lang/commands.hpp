@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/exec/args.hpp"
+#include "app/exec/session.hpp"
 #include "app/exec/golden.hpp"
 #include "app/exec/values.hpp"
 #include "app/lang/param_dict.hpp"
@@ -112,6 +113,17 @@ struct ExpectArgs {
   std::vector<ValueCheck> values;
 };
 ExpectArgs decodeExpect(ParamDict& p);
+
+// Where the settings of a session were chosen (invalid: never chosen), for locating its
+// errors.
+struct SettingLocations {
+  SourceLoc knot, layout, lift;
+};
+// Throws a Session's error at what it is about: an input error about the layout or the
+// lift at that command, else at `loc`, with notes naming where the knot and the methods
+// were chosen when the error comes from building them.
+[[noreturn]] void throwSessionError(const core::Error& e, const SourceLoc& loc, const SettingLocations& at,
+                                    const Session& session);
 
 // Throws ScriptError for a core error about `v`, pointing into v's text when the error
 // carries an offset and v is a plain literal. Exit 2 for user-side errors, 3 otherwise.

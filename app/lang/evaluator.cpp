@@ -1,5 +1,7 @@
 #include "app/lang/evaluator.hpp"
 
+#include "app/exec/values.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -7,6 +9,11 @@
 namespace knot::app {
 
 namespace fs = std::filesystem;
+
+namespace {
+// The widest field and the longest precision a template conversion may ask for.
+constexpr long kMaxField = 100;
+}  // namespace
 
 Evaluator::Evaluator(ScriptTarget& target, EvalOptions options) : target_(target), opt_(options) {
   vars_["pi"] = Value::makeNumber(M_PI);
@@ -64,12 +71,13 @@ void Evaluator::record(Diagnostic d) {
 bool Evaluator::shouldStop() const { return stopped_; }
 
 bool Evaluator::runFile(const std::string& path) {
-  SourcePtr src = loadSourceFile(path);
+  auto src = loadSourceFile(path);
   if (!src) {
-    record(Diagnostic{DiagnosticKind::Script, {}, "cannot read script '" + path + "'", {}});
+    record(Diagnostic{src.error().userSide() ? DiagnosticKind::Script : DiagnosticKind::Runtime, {},
+                      "cannot read script: " + src.error().message, {}});
     return false;
   }
-  return runSource(src);
+  return runSource(*src);
 }
 
 bool Evaluator::runSource(const SourcePtr& source) {
@@ -206,8 +214,11 @@ void Evaluator::runInclude(const Statement& s) {
     throw ScriptError(v.loc, "include cycle: " + chain);
   }
   if (includeStack_.size() >= 64) throw ScriptError(v.loc, "includes nested more than 64 deep");
-  SourcePtr src = loadSourceFile(p.string());
-  if (!src) throw ScriptError(v.loc, "cannot read included file '" + p.string() + "'");
+  auto loaded = loadSourceFile(p.string());
+  if (!loaded)
+    throw ScriptError(v.loc, "cannot include: " + loaded.error().message,
+                      loaded.error().userSide() ? DiagnosticKind::Script : DiagnosticKind::Runtime);
+  SourcePtr src = *loaded;
   includeStack_.push_back(canon);
   context_.push_back({s.loc, "included from here"});
   runScript(src, s.loc);
@@ -329,7 +340,13 @@ Value Evaluator::evalBinary(const Expr& e) {
   if (op == "+" && (a.isText() || b.isText())) {
     bool tmpl = a.isTemplate || b.isTemplate;
     auto piece = [&](const Value& v) { return tmpl && !v.isTemplate ? escapePercent(v.toString()) : v.toString(); };
-    Value out = Value::makeString(piece(a) + piece(b), e.span);
+    std::string joined = piece(a);
+    const std::string right = piece(b);
+    if (joined.size() + right.size() > kMaxStringBytes)
+      throw ScriptError(e.span, "the string would be longer than the limit of " + std::to_string(kMaxStringBytes >> 20) +
+                                    " MiB");
+    joined += right;
+    Value out = Value::makeString(std::move(joined), e.span);
     out.isTemplate = tmpl;
     return out;
   }
@@ -433,7 +450,20 @@ std::string Evaluator::formatTemplate(const std::string& tmpl, const std::vector
       while (j < tmpl.size() && std::isdigit(static_cast<unsigned char>(tmpl[j]))) ++j;
     }
     if (j < tmpl.size() && std::string("diuxXofFeEgGs").find(tmpl[j]) != std::string::npos) {
-      if (j - i > 12) throw ScriptError(loc, "template conversion '" + tmpl.substr(i, j - i + 1) + "' is too long");
+      if (j - i > 12) throw ScriptError(loc, "template conversion '" + shown(tmpl.substr(i, j - i + 1)) + "' is too long");
+      // Width and precision: at most kMaxField each, so a conversion stays a short text.
+      std::size_t k = i + 1;
+      while (std::string("-+#0").find(tmpl[k]) != std::string::npos) ++k;
+      long width = 0, precision = 0;
+      while (std::isdigit(static_cast<unsigned char>(tmpl[k]))) width = std::min(10000L, width * 10 + (tmpl[k++] - '0'));
+      if (tmpl[k] == '.') {
+        ++k;
+        while (std::isdigit(static_cast<unsigned char>(tmpl[k])))
+          precision = std::min(10000L, precision * 10 + (tmpl[k++] - '0'));
+      }
+      if (width > kMaxField || precision > kMaxField)
+        throw ScriptError(loc, "the template conversion '" + shown(tmpl.substr(i, j - i + 1)) +
+                                   "' asks for more than " + std::to_string(kMaxField) + " characters");
       convs.push_back({i, j + 1, tmpl[j]});
       i = j;
     }
@@ -455,26 +485,37 @@ std::string Evaluator::formatTemplate(const std::string& tmpl, const std::vector
       const Conv& c = convs[ci];
       const Value& v = values[first + ci];
       std::string spec = tmpl.substr(c.begin, c.end - c.begin);
-      char buf[512];
+      // Formats with a buffer as long as the text needs (widths and precisions are
+      // bounded above, strings by kMaxStringBytes).
+      auto format = [&](auto arg) {
+        const int n = std::snprintf(nullptr, 0, spec.c_str(), arg);
+        if (n < 0) throw ScriptError(loc, "the template conversion '" + spec + "' cannot format its value");
+        std::string text(static_cast<std::size_t>(n) + 1, '\0');
+        std::snprintf(text.data(), text.size(), spec.c_str(), arg);
+        text.resize(static_cast<std::size_t>(n));
+        return text;
+      };
       if (c.type == 's') {
-        std::string s = v.toString();
-        std::snprintf(buf, sizeof buf, spec.c_str(), s.c_str());
+        const std::string s = v.toString();
+        out += format(s.c_str());
       } else if (std::string("diuxXo").find(c.type) != std::string::npos) {
         double d = ParamDict::asNumber(v, "the template conversion '" + spec + "'");
         if (std::fabs(d - std::round(d)) > 1e-9)
           throw ScriptError(loc, "the template conversion '" + spec + "' needs a whole number, not " + formatNumber(d));
+        // Whole numbers a double holds exactly: |n| <= 2^53.
+        if (std::fabs(d) > 9007199254740992.0)
+          throw ScriptError(loc, "the template conversion '" + spec + "' needs a whole number within ±2^53, not " +
+                                     formatNumber(d));
         spec.insert(spec.size() - 1, "ll");
-        long long n = std::llround(d);
-        if (c.type == 'd' || c.type == 'i') {
-          std::snprintf(buf, sizeof buf, spec.c_str(), n);
-        } else {
-          std::snprintf(buf, sizeof buf, spec.c_str(), static_cast<unsigned long long>(n));
-        }
+        const long long n = std::llround(d);
+        if (c.type == 'd' || c.type == 'i') out += format(n);
+        else out += format(static_cast<unsigned long long>(n));
       } else {
-        double d = ParamDict::asNumber(v, "the template conversion '" + spec + "'");
-        std::snprintf(buf, sizeof buf, spec.c_str(), d);
+        const double d = ParamDict::asNumber(v, "the template conversion '" + spec + "'");
+        out += format(d);
       }
-      out += buf;
+      if (out.size() > kMaxStringBytes)
+        throw ScriptError(loc, "the string would be longer than the limit of " + std::to_string(kMaxStringBytes >> 20) + " MiB");
       pos = c.end;
       ++ci;
       continue;

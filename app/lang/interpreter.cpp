@@ -39,20 +39,7 @@ void Interpreter::needKnot(const ParamDict& p) const {
 }
 
 void Interpreter::fail(const core::Error& e, const SourceLoc& loc) const {
-  const bool input = e.kind == core::ErrorKind::Input;
-  SourceLoc at = loc;
-  if (input && e.subject == core::ErrorSubject::Layout && layoutLoc_.valid()) at = layoutLoc_;
-  if (input && e.subject == core::ErrorSubject::Lift && liftLoc_.valid()) at = liftLoc_;
-  const bool built = e.subject == core::ErrorSubject::Layout || e.subject == core::ErrorSubject::Lift ||
-                     e.kind == core::ErrorKind::Internal || e.kind == core::ErrorKind::Refused;
-  Diagnostic d{e.userSide() ? DiagnosticKind::Script : DiagnosticKind::Runtime, at, e.message, {}};
-  if (built && session_.hasKnot()) {
-    d.notes.emplace_back(knotLoc_, "the knot was chosen here");
-    if (layoutLoc_.valid()) d.notes.emplace_back(layoutLoc_, "the " + layoutName(session_.layout()) + " layout was chosen here");
-    if (liftLoc_.valid())
-      d.notes.emplace_back(liftLoc_, std::string("the ") + core::liftKindName(session_.lift().kind) + " lift was chosen here");
-  }
-  throw ScriptError(d);
+  throwSessionError(e, loc, {knotLoc_, layoutLoc_, liftLoc_}, session_);
 }
 
 void Interpreter::knot(ParamDict& p) {

@@ -1,5 +1,7 @@
 #include "app/lang/parser.hpp"
 
+#include "app/exec/values.hpp"
+
 #include <algorithm>
 
 namespace knot::app {
@@ -32,12 +34,25 @@ class Parser {
   }
   [[noreturn]] void fail(const Token& at, const std::string& msg) const { throw ScriptError(at.loc, msg); }
 
+  // Counts nesting (blocks, parentheses, signs) while a construct is parsed, so that no
+  // script can exhaust the stack: deeper than kMaxNesting is an error.
+  struct Nest {
+    Parser& p;
+    explicit Nest(Parser& parser) : p(parser) {
+      if (++p.depth_ > kMaxNesting)
+        p.fail(p.peek(), "the script nests blocks, parentheses or signs deeper than the limit of " +
+                             std::to_string(kMaxNesting));
+    }
+    ~Nest() { --p.depth_; }
+  };
+
   // The end of a statement: a newline, ';', the end, or a '}' closing the block.
   void endOfStatement(const char* what) {
     if (!atLineEnd()) fail(peek(), "unexpected " + describeToken(peek()) + " after " + what);
   }
 
   Block block(bool braced) {
+    Nest nest(*this);
     Block out;
     for (;;) {
       skipNewlines();
@@ -190,11 +205,22 @@ class Parser {
     return e;
   }
 
+  // A chain of binary operators nests its tree one level per operator: at most
+  // kMaxOperators in one expression.
+  static constexpr int kMaxOperators = 1000;
+  void countOperator(int& n, const Token& op) const {
+    if (++n > kMaxOperators)
+      fail(op, "the expression has more than " + std::to_string(kMaxOperators) + " operators");
+  }
+
   Expr expression() {
+    Nest nest(*this);
     static const char* const kAdd[] = {"+", "-", nullptr};
     Expr lhs = term();
+    int n = 0;
     while (binaryAhead(kAdd)) {
       const Token& op = take();
+      countOperator(n, op);
       lhs = binary(std::move(lhs), op, term());
     }
     return lhs;
@@ -203,8 +229,10 @@ class Parser {
   Expr term() {
     static const char* const kMul[] = {"*", "/", "%", nullptr};
     Expr lhs = unary();
+    int n = 0;
     while (binaryAhead(kMul)) {
       const Token& op = take();
+      countOperator(n, op);
       lhs = binary(std::move(lhs), op, unary());
     }
     return lhs;
@@ -213,6 +241,7 @@ class Parser {
   Expr unary() {
     const Token& t = peek();
     if (t.isPunct("-") || t.isPunct("+")) {
+      Nest nest(*this);
       take();
       Expr inner = unary();
       Expr e;
@@ -274,28 +303,43 @@ class Parser {
 
   std::vector<Token> toks_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace
 
 Script parseScript(const SourcePtr& file) { return Parser(file).run(file); }
 
-bool needsMoreInput(const std::string& text) {
-  std::vector<Token> toks;
+void EntryAssembler::add(const std::string& line) {
+  if (!text_.empty()) text_ += '\n';
+  text_ += line;
+  // A trailing backslash continues the line; the rest of the line is read on its own
+  // (strings and comments end on their line), so each line is tokenized once.
+  const std::size_t e = line.find_last_not_of(" \t\r");
+  continued_ = e != std::string::npos && line[e] == '\\';
+  if (broken_) return;
   try {
-    toks = tokenize(makeSource("<input>", text));
+    for (const Token& t : tokenize(makeSource("<input>", continued_ ? line.substr(0, e) : line))) {
+      if (t.isPunct("{")) ++depth_;
+      if (t.isPunct("}")) --depth_;
+    }
   } catch (const ScriptError&) {
-    return false;  // let the parser report it
+    broken_ = true;  // the parser reports it
   }
-  int depth = 0;
-  for (const Token& t : toks) {
-    if (t.isPunct("{")) ++depth;
-    if (t.isPunct("}")) --depth;
+}
+
+bool EntryAssembler::complete() const { return broken_ || (depth_ <= 0 && !continued_); }
+
+bool needsMoreInput(const std::string& text) {
+  EntryAssembler a;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t nl = text.find('\n', start);
+    a.add(text.substr(start, nl == std::string::npos ? std::string::npos : nl - start));
+    if (nl == std::string::npos) break;
+    start = nl + 1;
   }
-  if (depth > 0) return true;
-  // A trailing backslash continues the line.
-  std::size_t e = text.find_last_not_of(" \t\r\n");
-  return e != std::string::npos && text[e] == '\\';
+  return !a.complete();
 }
 
 }  // namespace knot::app

@@ -60,4 +60,20 @@ Script parseScript(const SourcePtr& file);
 // should read another line before parsing.
 bool needsMoreInput(const std::string& text);
 
+// The REPL's entries assembled line by line: an entry is complete when no block is left
+// open and its last line does not end in a backslash (or when it cannot be tokenized,
+// so that the parser reports why). Each line is read once.
+class EntryAssembler {
+ public:
+  void add(const std::string& line);
+  bool complete() const;
+  const std::string& text() const { return text_; }
+
+ private:
+  std::string text_;
+  int depth_ = 0;
+  bool continued_ = false;
+  bool broken_ = false;
+};
+
 }  // namespace knot::app

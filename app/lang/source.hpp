@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/result.hpp"
+
 namespace knot::app {
 
 // The text of one script and the name diagnostics call it by.
@@ -24,9 +26,12 @@ struct SourceFile {
 // Shared ownership: tokens and diagnostics keep their file alive.
 using SourcePtr = std::shared_ptr<const SourceFile>;
 
-// Reads a script from disk; a missing or unreadable file gives an empty pointer.
-SourcePtr loadSourceFile(const std::string& path);
-// Wraps text (stdin, a REPL line, a test) as a source called `name`.
+// Reads a script from disk, at most kMaxScriptBytes (app/exec/values.hpp); a leading
+// UTF-8 byte-order mark is dropped. Errors: a folder, a larger file (input), a file that
+// cannot be read (runtime).
+core::Result<SourcePtr> loadSourceFile(const std::string& path);
+// Wraps text (stdin, a REPL line, a test) as a source called `name`; a leading UTF-8
+// byte-order mark is dropped.
 SourcePtr makeSource(std::string name, std::string text, std::string dir = ".");
 
 // A position in a script: file, 1-based line and column (in characters), and the

@@ -1,7 +1,9 @@
 #include "core/base/json.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace knot::core {
 
@@ -62,10 +64,12 @@ void Json::write(std::string& out, int indent, int depth) const {
     case Type::Bool: out += b_ ? "true" : "false"; break;
     case Type::Integer: out += std::to_string(i_); break;
     case Type::Number: {
-      if (!std::isfinite(d_)) { out += "null"; break; }
+      // A number that is not finite has no JSON form: writing one is a bug of the caller.
+      if (!std::isfinite(d_)) throw std::domain_error("JSON: a number to write is not finite");
+      // The shortest text that reads back to the same double.
       char buf[32];
-      std::snprintf(buf, sizeof buf, "%.12g", d_ == 0 ? 0.0 : d_);
-      out += buf;
+      const auto r = std::to_chars(buf, buf + sizeof buf, d_ == 0 ? 0.0 : d_);
+      out.append(buf, r.ptr);
       break;
     }
     case Type::String: writeString(out, s_); break;

@@ -40,8 +40,10 @@ class Json {
   Type type() const { return type_; }
   std::size_t size() const { return type_ == Type::Array ? a_.size() : o_.size(); }
 
-  // Serialises; indent < 0 gives one line. Numbers use up to 12 significant digits,
-  // so output is stable across runs.
+  // Serialises; indent < 0 gives one line. A number is written as the shortest text
+  // that reads back to the same double, so printed geometry is the computed geometry.
+  // Throws std::domain_error for a number that is not finite (a bug of the caller: the
+  // CLI reports it as an internal error, exit 3).
   std::string dump(int indent = 2) const;
 
  private:

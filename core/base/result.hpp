@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 
@@ -67,8 +68,15 @@ struct Error {
 };
 
 // Formats an error with its position: "column 7: message", plus the input and a caret
-// when `input` is given.
+// when `input` is given (a long input is shown around the position only).
 std::string describe(const Error& e, const std::string& input = {});
+
+// `text` as a message may quote it: control bytes as \xNN, at most `max` bytes of it (the
+// rest replaced by "…").
+std::string shown(std::string_view text, std::size_t max = 80);
+
+// A message made safe to print: control bytes other than newlines and tabs as \xNN.
+std::string printable(std::string_view message);
 
 template <class T>
 class [[nodiscard]] Result {

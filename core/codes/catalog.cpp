@@ -139,7 +139,7 @@ Result<ResolvedKnot> resolveKnot(std::string_view nameOrCode, std::size_t cut) {
                 parsed.error().subject == ErrorSubject::UnknownToken;
     if (word) {
       const std::string near = nearestName(nameOrCode);
-      return Error::input("unknown knot '" + std::string(nameOrCode) +
+      return Error::input("unknown knot '" + shown(nameOrCode, 60) +
                           "': not a catalog name (see 'knotbench list') nor a code" +
                           (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
     }

@@ -106,12 +106,12 @@ Result<Lexed> lex(std::string_view text) {
     TokKind k = classify(t.text);
     if (k == TokKind::Bad)
       return Error::at(t.offset, t.text.size(),
-                       "unknown token '" + std::string(t.text) + "': expected a pass such as 3+, 3^-, O3, U3 or -3")
+                       "unknown token '" + shown(t.text, 40) + "': expected a pass such as 3+, 3^-, O3, U3 or -3")
           .about(ErrorSubject::UnknownToken);
     if (lx.kind == TokKind::Bad) lx.kind = k;
     else if (k != lx.kind)
       return Error::at(t.offset, t.text.size(),
-                       "notations mixed in one code: '" + std::string(t.text) + "' is " + kindName(k) +
+                       "notations mixed in one code: '" + shown(t.text, 40) + "' is " + kindName(k) +
                            " but the code began in " + kindName(lx.kind));
   }
   return lx;
@@ -125,7 +125,8 @@ Result<std::vector<int>> readIntegers(const std::vector<Token>& toks) {
     if (d[0] == '-' || d[0] == '+') { neg = d[0] == '-'; d.remove_prefix(1); }
     int x = 0;
     if (!readLabel(d, x))
-      return Error::at(t.offset, t.text.size(), "'" + std::string(t.text) + "' is not a non-zero label");
+      return Error::at(t.offset, t.text.size(),
+                       "'" + shown(t.text, 40) + "' is not a label: labels are whole numbers from 1 to 999999");
     v.push_back(neg ? -x : x);
   }
   return v;
@@ -152,7 +153,8 @@ Result<std::vector<Pass>> readPasses(const Lexed& lx) {
       d.remove_prefix(1);
     }
     if (!readLabel(d, p.label))
-      return Error::at(t.offset, t.text.size(), "'" + std::string(t.text) + "': crossing labels start at 1");
+      return Error::at(t.offset, t.text.size(),
+                       "'" + shown(t.text, 40) + "': crossing labels are whole numbers from 1 to 999999");
     passes.push_back(p);
   }
   return passes;
@@ -204,14 +206,14 @@ Result<ClosedGaussCode> parseDTCode(std::string_view text) {
     const Token& t = lx->tokens[i];
     int a = std::abs(v[i]);
     if (a % 2 != 0)
-      return Error::at(t.offset, t.text.size(), "DT entry " + std::string(t.text) + " is odd: DT codes list even numbers");
+      return Error::at(t.offset, t.text.size(), "DT entry " + shown(t.text, 40) + " is odd: DT codes list even numbers");
     if (a > 2 * n)
       return Error::at(t.offset, t.text.size(),
-                       "DT entry " + std::string(t.text) + " exceeds 2n = " + std::to_string(2 * n) +
+                       "DT entry " + shown(t.text, 40) + " exceeds 2n = " + std::to_string(2 * n) +
                            ": not a permutation of the even numbers 2.." + std::to_string(2 * n));
     if (!seen.insert(a).second)
       return Error::at(t.offset, t.text.size(),
-                       "DT entry " + std::string(t.text) + " repeats: not a permutation of the even numbers 2.." +
+                       "DT entry " + shown(t.text, 40) + " repeats: not a permutation of the even numbers 2.." +
                            std::to_string(2 * n));
   }
   auto closed = closedCodeFromDT(v);
@@ -224,6 +226,7 @@ Result<ClosedGaussCode> parseDTCode(std::string_view text) {
 }
 
 Result<GaussCode> cutClosedCode(const ClosedGaussCode& closed, std::size_t cut) {
+  if (closed.size() == 0) return Error::input("the code has no pass to cut at").about(ErrorSubject::Cut);
   if (cut >= closed.size())
     return Error::input("cut point " + std::to_string(cut) + " is out of range 0.." +
                         std::to_string(closed.size() - 1))

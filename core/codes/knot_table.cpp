@@ -1,5 +1,7 @@
 #include "core/codes/knot_table.hpp"
 
+#include "core/base/file.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -167,12 +169,17 @@ Result<ParsedCode> parseTableCode(std::string_view cell, TableCodeKind kind, std
       return out;
     }
     case TableCodeKind::Gauss: {
+      // KnotInfo's signed integers, or the paper's or O/U notation of an open string;
+      // every row is a closed code (its open string is cut before pass 0).
       auto parsed = parseKnotCode(cell);
-      if (parsed && parsed->format != CodeFormat::DT) return parsed;
-      if (!parsed && parsed.error().message.find("DT") == std::string::npos) return parsed.error();
+      if (parsed && parsed->format != CodeFormat::DT) {
+        if (!parsed->closed) parsed->closed = parsed->open.closure();
+        parsed->open = parsed->closed->cut(0);
+        return parsed;
+      }
       // All labels even: parseKnotCode took it for DT, but this column holds Gauss codes.
       auto g = parseGaussCode(cell);
-      if (!g) return g.error();
+      if (!g) return parsed ? g.error() : parsed.error();
       out.format = CodeFormat::Signed;
       out.closed = g->closure();
       out.open = out.closed->cut(0);
@@ -258,11 +265,9 @@ Result<KnotTable> parseKnotTable(std::string_view text, const std::string& sourc
 }
 
 Result<KnotTable> loadKnotTable(const std::string& path, const KnotTableOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error::runtime(path + ": cannot read the knot table: " + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parseKnotTable(ss.str(), path, options);
+  auto text = readBoundedFile(path, kMaxTableBytes);
+  if (!text) return text.error().prefixed("the knot table: ");
+  return parseKnotTable(*text, path, options);
 }
 
 }  // namespace knot::core

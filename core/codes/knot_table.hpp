@@ -65,7 +65,11 @@ Result<ParsedCode> parseTableCode(std::string_view cell, TableCodeKind kind,
 Result<KnotTable> parseKnotTable(std::string_view text, const std::string& source,
                                  const KnotTableOptions& options = {});
 
-// Reads and parses a table file; Error::runtime if it cannot be read.
+// The largest table file read.
+constexpr std::size_t kMaxTableBytes = 64 << 20;
+
+// Reads and parses a table file of at most kMaxTableBytes; an input error (exit 2) if it
+// cannot be read, is a folder or is larger.
 Result<KnotTable> loadKnotTable(const std::string& path, const KnotTableOptions& options = {});
 
 }  // namespace knot::core

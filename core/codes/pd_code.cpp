@@ -200,8 +200,8 @@ Result<PlanarDiagram> parsePDCode(std::string_view text) {
     if (!digits || tok.size() > 6) {
       bool negative = tok.size() > 1 && tok[0] == '-';
       return Error::at(b, tok.size(),
-                       negative ? "edge labels must be positive, not '" + std::string(tok) + "'"
-                                : "unknown token '" + std::string(tok) + "' in a PD code such as [[1,5,2,4],...]");
+                       negative ? "edge labels must be positive, not '" + shown(tok, 40) + "'"
+                                : "unknown token '" + shown(tok, 40) + "' in a PD code such as [[1,5,2,4],...]");
     }
     if (stack.empty() || stack.back().hasGroups)
       return Error::at(b, tok.size(), "edge label outside a crossing: a PD code is a list of crossings [a,b,c,d]");

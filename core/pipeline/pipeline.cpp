@@ -129,13 +129,31 @@ Error combined(const std::vector<std::pair<LayoutMethod, Error>>& errors) {
 
 }  // namespace
 
-Result<BuildResult> build(const BuildSpec& spec) {
+Result<ResolvedKnot> checkSpec(const BuildSpec& spec) {
   auto knot = resolveKnot(spec.knot);
+  if (!knot) return knot.error();
+  if (auto ok = checkRealizable(knot->code.open); !ok) return ok.error();
+  if (spec.align) {
+    // Algorithm 4 alone decides whether the sequence to align exists.
+    const WeaveResult weave = weaveBest(knot->code.open);
+    if (weave.regrasps() == 0) return Error::input("no weaving sequence to align (m = 0)").about(ErrorSubject::Layout);
+    if (spec.align->sequence < 0 || spec.align->sequence >= weave.regrasps())
+      return Error::input("sequence=" + std::to_string(spec.align->sequence + 1) + " but the better end has " +
+                          std::to_string(weave.regrasps()) + " weaving sequence(s)")
+          .about(ErrorSubject::Layout);
+    if (spec.lift.kind == LiftKind::Smooth)
+      return Error::input("the aligned layout has its own lift (Algorithm 5, step 5); use 'lift polygonal'")
+          .about(ErrorSubject::Lift);
+  }
+  return knot;
+}
+
+Result<BuildResult> build(const BuildSpec& spec) {
+  auto knot = checkSpec(spec);
   if (!knot) return knot.error();
   BuildResult r;
   r.knot = std::move(knot).value();
   const GaussCode& code = r.knot.code.open;
-  if (auto ok = checkRealizable(code); !ok) return ok.error();
   r.layout = spec.layout.chosen();
   auto diagram = layOut(code, spec.layout, r.layout, &r.trace);
   Attempt tried{r.layout, std::nullopt, diagram.ok(), diagram ? "" : diagram.error().message};
@@ -145,13 +163,6 @@ Result<BuildResult> build(const BuildSpec& spec) {
   if (!r.diagram.certified)
     return Error::internal(std::string("the ") + layoutMethodName(r.layout) + " layout returned an uncertified diagram");
   if (spec.align) {
-    if (spec.lift.kind == LiftKind::Smooth) {
-      // Checked after the sequence exists, so that a missing one is named first.
-      const WeaveResult weave = weaveBest(code);
-      if (weave.regrasps() > 0 && spec.align->sequence < weave.regrasps())
-        return Error::input("the aligned layout has its own lift (Algorithm 5, step 5); use 'lift polygonal'")
-            .about(ErrorSubject::Lift);
-    }
     auto aligned = alignBuilt(r, *spec.align);
     if (!aligned) return aligned.error();
     r.diagram = aligned->diagram;

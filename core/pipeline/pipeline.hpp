@@ -58,6 +58,12 @@ Result<ResolvedKnot> resolveKnot(const KnotSpec& spec);
 // exterior cell. Error::input("no planar diagram: …") with ErrorSubject::Code if not.
 Result<void> checkRealizable(const GaussCode& code);
 
+// What build() checks before any layout, from the spec alone: the knot resolves and is
+// realizable; for ALIGN, the weaving sequence exists (Algorithm 4) and the lift is
+// polygonal. Returns the knot; errors as build's. `knotbench check` uses it, so that a
+// check raises what a run would from the script alone.
+Result<ResolvedKnot> checkSpec(const BuildSpec& spec);
+
 // Builds the diagram and its lifts. Errors: the knot's (as resolveKnot); the layout's
 // and ALIGN's, with ErrorSubject::Layout (a layout that declines the code is
 // ErrorKind::Refused); the lift's, with ErrorSubject::Lift.

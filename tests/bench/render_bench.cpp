@@ -10,9 +10,6 @@
 #include <iostream>
 
 #include "core/pipeline/pipeline.hpp"
-#include "core/codes/catalog.hpp"
-#include "core/diagram/certificate.hpp"
-#include "core/diagram/lift.hpp"
 #include "render/embedded_shaders.hpp"
 #include "render/gl_functions.hpp"
 #include "render/renderer.hpp"

@@ -288,7 +288,7 @@ TEST(AnimateCliErrors, CtrlCStopsCleanlyAndLeavesNoVideo) {
                           "/../sigint.err 2>/dev/null && break; sleep 0.1; done; "
                           "kill -INT $pid; wait $pid; echo $? >" + base + "/sigint.rc";
   std::system(cmd.c_str());
-  EXPECT_EQ(readFile(base + "/sigint.rc"), "3\n");
+  EXPECT_EQ(readFile(base + "/sigint.rc"), "130\n");  // 128 + SIGINT, as make and xargs expect
   const std::string err = readFile(base + "/sigint.err");
   EXPECT_NE(err.find("knotbench: error: animate: interrupted at frame"), std::string::npos) << err;
   EXPECT_NE(err.find("\"event\":\"stopped\""), std::string::npos) << err;

@@ -112,8 +112,8 @@ TEST(InfoCli, UserTables) {
   EXPECT_TRUE(has(r.err, "knotbench: error: " + dir + "/bad.csv:2:8: column 'dt_notation' of 'k': DT entry 6 repeats"))
       << r.err;
   r = runKnotbench("list --table '" + dir + "/absent.csv'");
-  EXPECT_EQ(r.exitCode, 3);
-  EXPECT_TRUE(has(r.err, "knotbench: error: " + dir + "/absent.csv: cannot read the knot table")) << r.err;
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(has(r.err, "knotbench: error: the knot table: cannot read '" + dir + "/absent.csv'")) << r.err;
 }
 
 TEST(ListCli, ListsTheCatalog) {

@@ -86,7 +86,8 @@ TEST(RunCli, UsageErrors) {
   EXPECT_EQ(runKnotbench("run a.kb b.kb").exitCode, 2);
   auto missing = runKnotbench("run /nonexistent/x.kb");
   EXPECT_EQ(missing.exitCode, 2);
-  EXPECT_NE(missing.err.find("knotbench: error: cannot read script '/nonexistent/x.kb'"), std::string::npos);
+  EXPECT_NE(missing.err.find("knotbench: error: cannot read the script: cannot read '/nonexistent/x.kb'"), std::string::npos)
+      << missing.err;
   auto upd = runKnotbench("run - --update-goldens=sometimes", "print 1\n");
   EXPECT_EQ(upd.exitCode, 2);
   EXPECT_NE(upd.err.find("--update-goldens takes none, missing or all"), std::string::npos) << upd.err;

@@ -76,7 +76,7 @@ TEST_F(TableCli, ScriptsNameTheTableOnTheKnotCommand) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(r.out, "my-eight 4\n");
   auto missing = runKnotbench("run -", "knot my-eight table=\"" + dir_ + "/none.tsv\"\n");
-  EXPECT_EQ(missing.exitCode, 3) << missing.err;  // a file that cannot be read
+  EXPECT_EQ(missing.exitCode, 2) << missing.err;  // a file that cannot be read: the user's input
   EXPECT_NE(missing.err.find("<stdin>:1:21: error:"), std::string::npos) << missing.err;
 }
 

@@ -218,7 +218,7 @@ TEST_F(IncludeTest, ASelfIncludeAndAMissingFile) {
   write("m.kb", "include \"nope.kb\"\n");
   Evaluator ev2(target);
   EXPECT_FALSE(ev2.runFile(dir_ + "/m.kb"));
-  EXPECT_EQ(ev2.diagnostics()[0].message, "cannot read included file '" + dir_ + "/nope.kb'");
+  EXPECT_EQ(ev2.diagnostics()[0].message, "cannot include: cannot read '" + dir_ + "/nope.kb': No such file or directory");
 }
 
 TEST(Evaluator, VariablesPersistAcrossRuns) {

@@ -114,11 +114,11 @@ TEST(KnotTable, ErrorsNameLineAndColumn) {
   EXPECT_EQ(errorOf(""), "mine.csv:1:1: empty table: expected a header line with a 'name' column");
 }
 
-TEST(KnotTable, MissingFileIsARuntimeError) {
+TEST(KnotTable, AMissingFileIsAnInputError) {
   auto t = loadKnotTable(knot::test::tempDir("table") + "/absent.csv");
   ASSERT_FALSE(t.ok());
-  EXPECT_EQ(t.error().kind, ErrorKind::Runtime);
-  EXPECT_NE(t.error().message.find("cannot read the knot table"), std::string::npos);
+  EXPECT_EQ(t.error().kind, ErrorKind::Input);
+  EXPECT_EQ(t.error().message.rfind("the knot table: cannot read '", 0), 0u) << t.error().message;
 }
 
 TEST(KnotTable, LoadsAFileFromDisk) {
