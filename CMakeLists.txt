@@ -11,10 +11,19 @@ endif()
 option(KNOT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KNOT_BUILD_TESTS "Build the test suite" ON)
 option(KNOT_BUILD_BENCH "Build the benchmarks under tests/bench" ON)
+option(KNOT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; make fuzz)" OFF)
 
 # Warnings for every target of ours.
 add_library(knot_warnings INTERFACE)
 target_compile_options(knot_warnings INTERFACE -Wall -Wextra)
+
+if(KNOT_FUZZ)
+  # Coverage for libFuzzer in every library, with ASan and UBSan (float-cast-overflow
+  # included, which GCC's UBSan lacks).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
 
 if(KNOT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -34,4 +43,6 @@ add_subdirectory(app)
 if(KNOT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(KNOT_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -14,17 +14,23 @@ PACKAGES := cmake g++ make pkg-config \
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libreadline-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libxml2-dev nlohmann-json3-dev
 
-.PHONY: all deps configure build demo docs-images test asan bench clean format
+# What `make fuzz` adds: clang with libFuzzer (docs/reliability.md).
+FUZZ_PACKAGES := clang libclang-rt-14-dev
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS := codes table script repl
+DEPS ?= $(PACKAGES)
+
+.PHONY: all deps configure build demo docs-images test asan bench fuzz clean format
 
 all: build
 
 # Installs what is missing, with apt; idempotent, runs apt-get update only when needed.
 deps:
 	@missing=""; \
-	for p in $(PACKAGES); do \
+	for p in $(DEPS); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'install ok installed' || missing="$$missing $$p"; \
 	done; \
-	if [ -z "$$missing" ]; then echo "knotbench: all $(words $(PACKAGES)) build packages are installed"; exit 0; fi; \
+	if [ -z "$$missing" ]; then echo "knotbench: all $(words $(DEPS)) packages are installed"; exit 0; fi; \
 	echo "knotbench: installing missing packages:$$missing"; \
 	SUDO=""; if [ "$$(id -u)" -ne 0 ]; then \
 	  if command -v sudo >/dev/null 2>&1; then SUDO=sudo; else \
@@ -91,6 +97,19 @@ test: build
 asan:
 	@$(MAKE) test BUILD=build-asan CMAKE_FLAGS="-DKNOT_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKNOT_BUILD_BENCH=OFF"
 
+# Fuzzes each target of tests/fuzz for FUZZ_SECONDS with libFuzzer, ASan and UBSan, in
+# build-fuzz/ (clang). New inputs go to build-fuzz/corpus/NAME; the seed corpus in
+# tests/fuzz/corpus/NAME is read, never written.
+fuzz:
+	@$(MAKE) --no-print-directory deps DEPS="$(PACKAGES) $(FUZZ_PACKAGES)"
+	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKNOT_FUZZ=ON \
+	  -DKNOT_BUILD_TESTS=OFF -DKNOT_BUILD_BENCH=OFF >/dev/null
+	@cmake --build build-fuzz -j $(JOBS) --target $(addprefix fuzz_,$(FUZZ_TARGETS))
+	@for t in $(FUZZ_TARGETS); do mkdir -p build-fuzz/corpus/$$t; \
+	  echo "knotbench: fuzzing $$t for $(FUZZ_SECONDS) s"; \
+	  build-fuzz/tests/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 \
+	    -rss_limit_mb=2048 -print_final_stats=1 build-fuzz/corpus/$$t tests/fuzz/corpus/$$t || exit 1; done
+
 bench: build
 	@for b in $(BUILD)/tests/bench/*_bench; do [ -x "$$b" ] && $$b; done; true
 
@@ -98,4 +117,4 @@ format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	@rm -rf $(BUILD) build-asan $(OUT)
+	@rm -rf $(BUILD) build-asan build-fuzz $(OUT)

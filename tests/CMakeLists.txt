@@ -92,6 +92,9 @@ if(KNOT_SANITIZE)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/sanitizer_env.cmake)
 endif()
 
+# The fuzz targets, run once over their corpora (make fuzz runs them for real).
+add_subdirectory(fuzz)
+
 if(KNOT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

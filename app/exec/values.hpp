@@ -21,8 +21,7 @@ constexpr int kMaxImageSide = 8192;
 constexpr long long kMaxImageSamples = 1LL << 25;
 // The frame rates an animation or motion may have: 0 < fps <= kMaxFps.
 constexpr double kMaxFps = 1000;
-// Frames of one animation.
-constexpr long kMaxFrames = 10'000'000;
+// Frames of one animation: core::kMaxFrames (core/motion/timeline.hpp).
 // The glyph height of labels and captions, in pixels.
 constexpr double kMaxLabelPixels = 256;
 // Nesting of blocks and parentheses in a script.

@@ -32,7 +32,7 @@ core::Result<core::FramesOption> framesOptionOf(const Value& v) {
     const std::size_t dash = text.find('-');
     if (dash != std::string::npos && dash > 0 && text.find_first_not_of("0123456789-") == std::string::npos)
       return core::parseFramesOption(text);
-    if (v.number != std::floor(v.number) || v.number < 1 || v.number > 10'000'000)
+    if (v.number != std::floor(v.number) || v.number < 1 || v.number > core::kMaxFrames)
       return core::Error::input("frames must be a whole frame count N >= 1 or a range A-B, not " + v.toString());
     core::FramesOption o;
     o.count = static_cast<int>(v.number);

@@ -200,6 +200,7 @@ void Evaluator::runFor(const Statement& s) {
 
 void Evaluator::runInclude(const Statement& s) {
   Value v = evalTop(s.args.at(0).value);
+  if (!opt_.includes) throw ScriptError(v.loc, "include is not allowed here");
   std::string name = ParamDict::asText(v, "'include'");
   fs::path p(name);
   if (p.is_relative() && s.loc.file) p = fs::path(s.loc.file->dir) / p;

@@ -18,6 +18,7 @@ struct EvalOptions {
   bool keepGoing = false;      // report every error (check mode) instead of stopping at the first
   std::size_t maxErrors = 20;  // with keepGoing: stop after this many
   std::size_t maxIterations = 1000000;  // per loop, against runaway ranges
+  bool includes = true;        // false: `include` is an error (the fuzzers read no files)
 };
 
 // Runs scripts against a target. One evaluator keeps its variables across runs (the

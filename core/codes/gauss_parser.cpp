@@ -101,6 +101,9 @@ struct Lexed {
 Result<Lexed> lex(std::string_view text) {
   Lexed lx;
   lx.tokens = tokenize(text);
+  if (lx.tokens.size() > 2 * kMaxCrossings)
+    return Error::at(0, 0, "the code has " + std::to_string(lx.tokens.size()) + " entries, more than the limit of " +
+                               std::to_string(2 * kMaxCrossings) + " (" + std::to_string(kMaxCrossings) + " crossings)");
   if (lx.tokens.empty()) return Error::at(0, 0, "empty code: a knot needs at least one crossing");
   for (const Token& t : lx.tokens) {
     TokKind k = classify(t.text);

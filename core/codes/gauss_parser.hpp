@@ -22,6 +22,10 @@ enum class CodeFormat {
 
 // A parsed code: always an open string, normalised (labels 1..k by first appearance), plus the closed code it was cut from when the
 // input described a closed knot.
+// The most crossings a code may have (each notation is checked as it is read): beyond
+// it the realizability test alone would need gigabytes.
+constexpr std::size_t kMaxCrossings = 50000;
+
 struct ParsedCode {
   GaussCode open;
   std::optional<ClosedGaussCode> closed;

@@ -1,5 +1,7 @@
 #include "core/codes/pd_code.hpp"
 
+#include "core/codes/gauss_parser.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <cctype>
@@ -182,6 +184,8 @@ Result<PlanarDiagram> parsePDCode(std::string_view text) {
           return Error::at(f.offset, i + 1 - f.offset,
                            "a crossing lists 4 edge labels, this one has " + std::to_string(f.ints.size()));
         crossings.push_back({f.ints[0], f.ints[1], f.ints[2], f.ints[3]});
+        if (crossings.size() > kMaxCrossings)
+          return Error::at(0, 0, "the PD code has more than the limit of " + std::to_string(kMaxCrossings) + " crossings");
         crossingOffset.push_back(f.offset);
         crossingLength.push_back(i + 1 - f.offset);
       }

@@ -38,6 +38,9 @@ Result<FrameRange> parseFrameRange(std::string_view text) {
                         "' must be two frame numbers A-B, e.g. 100-199");
   if (*b < *a)
     return Error::input("frame range '" + std::string(text) + "' ends before it starts");
+  if (*b >= kMaxFrames)
+    return Error::input("frame range '" + std::string(text) + "' goes beyond the limit of " + std::to_string(kMaxFrames) +
+                        " frames");
   return FrameRange{*a, *b};
 }
 
@@ -53,6 +56,8 @@ Result<FramesOption> parseFramesOption(std::string_view text) {
   if (!n || *n < 1)
     return Error::input("frames '" + std::string(text) +
                         "' must be a frame count N >= 1 or a range A-B, e.g. 120 or 100-199");
+  if (*n > kMaxFrames)
+    return Error::input("frames " + std::string(text) + " is more than the limit of " + std::to_string(kMaxFrames));
   opt.count = *n;
   return opt;
 }
@@ -62,7 +67,8 @@ Result<int> framesForDuration(double seconds, double fps) {
   if (!(seconds > 0) || !std::isfinite(seconds))
     return Error::input("duration must be a positive number of seconds");
   const double n = std::round(seconds * fps);
-  if (n > 10'000'000) return Error::input("duration * fps is too many frames");
+  if (n > kMaxFrames)
+    return Error::input("duration × fps gives more than the limit of " + std::to_string(kMaxFrames) + " frames");
   return std::max(1, static_cast<int>(n));
 }
 

@@ -14,6 +14,9 @@
 
 namespace knot::core {
 
+// The most frames an animation may have (docs/reliability.md).
+constexpr int kMaxFrames = 10'000'000;
+
 // An inclusive range of frame indices first..last.
 struct FrameRange {
   int first = 0;

@@ -1,0 +1,24 @@
+// Fuzz target: the knot code parsers (paper, O/U, signed and DT notations, PD codes) and
+// the resolution of a name or code, on any bytes. No input may crash, hang or exit; bad
+// input is an error value.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "core/codes/catalog.hpp"
+#include "core/codes/gauss_parser.hpp"
+#include "core/codes/pd_code.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  using namespace knot::core;
+  (void)parseGaussCode(text);
+  (void)parseDTCode(text);
+  (void)parsePDCode(text);
+  for (std::size_t cut : {std::size_t(0), std::size_t(3), size}) {
+    auto parsed = parseKnotCode(text, cut);
+    if (parsed) (void)parsed->open.toString();
+    (void)resolveKnot(text, cut);
+  }
+  return 0;
+}
