@@ -172,10 +172,15 @@ Camera sceneCamera(const Scene& scene, const SceneSpec& spec, View view, double 
 
 int liftViewWidth(const SceneSpec& spec) { return spec.view == View::Both ? spec.width - spec.width / 2 : spec.width; }
 
-Result<Image> renderScene(Renderer& r, const SceneContent& content, const SceneSpec& spec, const Camera* liftCamera) {
-  if (content.step && spec.view != View::Diagram)
+Result<void> checkSceneStep(const SceneSpec& spec, std::optional<ConstructionStep> step) {
+  if (step && spec.view != View::Diagram)
     return Error::input("a construction step (layout paper step=…) is drawn by the diagram view only; say 'view "
                         "diagram', or drop step= for the finished layout");
+  return core::success();
+}
+
+Result<Image> renderScene(Renderer& r, const SceneContent& content, const SceneSpec& spec, const Camera* liftCamera) {
+  if (auto ok = checkSceneStep(spec, content.step); !ok) return ok.error();
   const ViewOptions o = spec.viewOptions(content.built.lift.method == "smooth");
   RenderSettings rs;
   rs.background = o.background;

@@ -91,6 +91,10 @@ Scene buildScene(const SceneContent& content, const SceneSpec& spec, View view);
 // The camera of one view of a scene built by buildScene at `aspect` (width / height).
 Camera sceneCamera(const Scene& scene, const SceneSpec& spec, View view, double aspect);
 
+// Whether the spec can draw `step`: a construction step is drawn by the diagram view
+// only (Error::input otherwise).
+core::Result<void> checkSceneStep(const SceneSpec& spec, std::optional<ConstructionStep> step);
+
 // Renders the spec's view (Both: the diagram left, the lift right). `liftCamera`, if
 // given, replaces the lift camera (animation frames). Error::input for a construction
 // step with a view other than the diagram.

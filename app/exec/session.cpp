@@ -142,11 +142,15 @@ Result<void> Session::checkBuild() const {
   return core::success();
 }
 
-Result<void> Session::checkImage() const { return checkImageBudget(scene_.width, scene_.height, scene_.samples); }
+Result<void> Session::checkImage() const {
+  if (auto ok = checkImageBudget(scene_.width, scene_.height, scene_.samples); !ok) return ok.error();
+  return render::checkSceneStep(scene_, layout_.step);
+}
 
 Result<void> Session::checkQuery(Query q) const {
   if (!queryNeedsKnot(q)) return core::success();
-  if (!knot_) return Error::input("this needs a knot first (e.g. knot overhand)");
+  if (!knot_)
+    return Error::input("'print " + queryNames()[static_cast<std::size_t>(q)] + "' needs a knot first (e.g. knot overhand)");
   if (q == Query::Aligned && !layout_.align)
     return Error::input("'print aligned' needs 'layout aligned' (ALIGN, Algorithm 5)").about(core::ErrorSubject::Layout);
   return core::success();
@@ -424,7 +428,7 @@ core::CameraPose Session::startPose() const {
 }
 
 Result<void> Session::checkAnimate(const AnimateArgs& a) const {
-  if (auto ok = checkImage(); !ok) return ok.error();
+  if (auto ok = checkImageBudget(scene_.width, scene_.height, scene_.samples); !ok) return ok.error();
   if (a.motionJson && extensionOf(*a.motionJson) != "json")
     return Error::input("'" + shown(*a.motionJson) + "': a motion is written as JSON; the name must end in .json");
   if (scene_.view != render::View::Lift)

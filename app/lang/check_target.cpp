@@ -106,7 +106,6 @@ void CheckTarget::print(ParamDict& p) {
   ++commands_;
   for (const PrintItem& it : decodePrint(p)) {
     if (!it.query) continue;
-    if (queryNeedsKnot(*it.query)) needKnot(p);
     check(session_.checkQuery(*it.query), it.loc);
     if (queryNeedsKnot(*it.query)) check(session_.checkBuild(), it.loc);
   }
@@ -121,8 +120,8 @@ void CheckTarget::expect(ParamDict& p) {
     check(session_.checkBuild(), e.loc);
   }
   for (const auto& v : e.values) {
-    if (queryNeedsKnot(v.query)) needKnot(p);
     check(session_.checkQuery(v.query), v.loc);
+    if (queryNeedsKnot(v.query)) check(session_.checkBuild(), v.loc);
   }
 }
 

@@ -98,11 +98,7 @@ void Interpreter::exportScene(ParamDict& p) {
   take(session_.exportFile(e.args), e.loc);
 }
 
-std::string Interpreter::query(Query q, const SourceLoc& loc) {
-  if (queryNeedsKnot(q) && !session_.hasKnot())
-    throw ScriptError(loc, "'print " + queryNames()[static_cast<std::size_t>(q)] + "' needs a knot first (e.g. knot overhand)");
-  return take(session_.query(q), loc);
-}
+std::string Interpreter::query(Query q, const SourceLoc& loc) { return take(session_.query(q), loc); }
 
 void Interpreter::print(ParamDict& p) {
   std::string line;

@@ -110,7 +110,7 @@ TEST(CheckCli, ReportsEveryErrorWithoutRunning) {
                         "print \"fine\"\n");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_EQ(r.out, "");  // check never prints the script's output
-  EXPECT_NE(r.err.find("<stdin>:1:1: error: 'print' needs a knot first"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("<stdin>:1:7: error: 'print crossings' needs a knot first"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("<stdin>:3:6: error: a part to show must be one of"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("(did you mean 'rope'?)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("<stdin>:4:1: error: 'camera fit' frames the scene itself"), std::string::npos) << r.err;
