@@ -3,7 +3,9 @@ file(GLOB_RECURSE KNOT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 list(REMOVE_ITEM KNOT_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(knot_app STATIC ${KNOT_APP_SOURCES})
 target_include_directories(knot_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(knot_app PUBLIC knot_render knot_core PRIVATE knot_warnings)
+# libxml2 reads JUnit reports back (knotbench test --merge-reports, app/testing/junit.cpp).
+find_package(LibXml2 REQUIRED)
+target_link_libraries(knot_app PUBLIC knot_render knot_core PRIVATE knot_warnings LibXml2::LibXml2)
 
 add_executable(knotbench main.cpp)
 target_link_libraries(knotbench PRIVATE knot_app knot_warnings)

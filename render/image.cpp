@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -41,6 +42,15 @@ Result<void> writeFileAtomic(const std::string& path, const std::string& bytes) 
     std::remove(tmp.c_str());
     return Error::runtime("cannot write '" + path + "': " + why);
   }
+  return core::success();
+}
+
+Result<void> createParentFolders(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (parent.empty()) return core::success();
+  std::error_code ec;
+  std::filesystem::create_directories(parent, ec);
+  if (ec) return Error::runtime("cannot create folder '" + parent.string() + "': " + ec.message());
   return core::success();
 }
 

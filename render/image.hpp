@@ -35,6 +35,8 @@ void blitImage(Image& dst, const Image& src, int x, int y);
 
 // Writes `bytes` to `path` atomically: a temporary file in the same folder, then rename.
 core::Result<void> writeFileAtomic(const std::string& path, const std::string& bytes);
+// Creates the missing folders above `path` (none for a bare file name).
+core::Result<void> createParentFolders(const std::string& path);
 
 // Encodes an image as PNG (8-bit RGBA, no timestamps, fixed compression: deterministic).
 core::Result<std::string> encodePng(const Image& image);

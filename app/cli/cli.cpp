@@ -43,6 +43,28 @@ std::optional<std::string> ArgList::value(const std::string& name) {
       args_.erase(args_.begin() + i);
       return v;
     }
+    // A short option takes its value attached too, as getopt does: -j4.
+    if (name.size() == 2 && name[0] == '-' && name[1] != '-' && args_[i].size() > 2 && args_[i].rfind(name, 0) == 0) {
+      std::string v = args_[i].substr(2);
+      args_.erase(args_.begin() + i);
+      return v;
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> ArgList::optionalValue(const std::string& name, const std::vector<std::string>& choices) {
+  for (std::size_t i = 0; i < args_.size(); ++i) {
+    if (args_[i].rfind(name + "=", 0) == 0) {
+      std::string v = args_[i].substr(name.size() + 1);
+      args_.erase(args_.begin() + i);
+      return v;
+    }
+    if (args_[i] != name) continue;
+    const bool next = i + 1 < args_.size() && std::find(choices.begin(), choices.end(), args_[i + 1]) != choices.end();
+    std::string v = next ? args_[i + 1] : "";
+    args_.erase(args_.begin() + i, args_.begin() + i + (next ? 2 : 1));
+    return v;
   }
   return std::nullopt;
 }

@@ -34,6 +34,9 @@ class ArgList {
   bool flag(const std::string& name);
   // The value of --name (consumed), if present; sets error() if the value is missing.
   std::optional<std::string> value(const std::string& name);
+  // The value of an option whose value may be left out: --name=V, or --name V when V is
+  // one of `choices`; "" for a bare --name; nullopt if absent. Consumed.
+  std::optional<std::string> optionalValue(const std::string& name, const std::vector<std::string>& choices);
   // Every value of a repeatable option.
   std::vector<std::string> values(const std::string& name);
   // Remaining positional arguments; an unknown --option left over is an error.
@@ -79,5 +82,6 @@ int cmdCheck(ArgList& args);    // app/cli/cmd_run.cpp
 int cmdRepl(ArgList& args);     // app/cli/cmd_repl.cpp
 int cmdCompare(ArgList& args);  // app/cli/cmd_compare.cpp
 int cmdAnalyze(ArgList& args);  // app/cli/cmd_analyze.cpp
+int cmdTest(ArgList& args);     // app/cli/cmd_test.cpp
 
 }  // namespace knot::app

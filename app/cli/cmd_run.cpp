@@ -1,6 +1,8 @@
 // knotbench run and knotbench check: run or validate a script in batch mode.
 
+#include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <iterator>
@@ -11,6 +13,7 @@
 #include "app/lang/evaluator.hpp"
 #include "app/lang/interpreter.hpp"
 #include "app/cli/script_cli.hpp"
+#include "app/testing/junit.hpp"
 
 namespace knot::app {
 
@@ -35,8 +38,8 @@ bool parseSetOption(const std::string& arg, std::string& name, Value& value, std
   return true;
 }
 
-bool applySetOptions(ArgList& args, Evaluator& ev, std::string& error) {
-  for (const std::string& s : args.values("--set")) {
+bool applySetOptions(const std::vector<std::string>& sets, Evaluator& ev, std::string& error) {
+  for (const std::string& s : sets) {
     std::string name;
     Value v;
     if (!parseSetOption(s, name, v, error)) return false;
@@ -55,9 +58,12 @@ SourcePtr loadScriptArg(const std::string& arg) {
 
 void printDiagnostic(const Diagnostic& d) { std::cerr << formatDiagnostic(d); }
 
-int readScriptArgs(ArgList& args, Evaluator& ev, const std::string& cmd, bool wantScript, SourcePtr& src) {
+int readScriptArgs(ArgList& args, Evaluator& ev, const std::string& cmd, bool wantScript, SourcePtr& src,
+                   std::vector<std::string>* sets) {
   std::string error;
-  if (!applySetOptions(args, ev, error)) return reportUsage(error);
+  const std::vector<std::string> given = args.values("--set");
+  if (!applySetOptions(given, ev, error)) return reportUsage(error);
+  if (sets) *sets = given;
   auto pos = args.positionals();
   if (!args.error().empty()) return reportUsage(args.error());
   const std::string help = "see 'knotbench " + cmd + " --help'";
@@ -69,36 +75,79 @@ int readScriptArgs(ArgList& args, Evaluator& ev, const std::string& cmd, bool wa
   return 0;
 }
 
-namespace {
-
-bool parseUpdatePolicy(const std::string& s, UpdateGoldens& u) {
-  if (s == "none") u = UpdateGoldens::None;
-  else if (s == "missing") u = UpdateGoldens::Missing;
-  else if (s == "all") u = UpdateGoldens::All;
-  else return false;
-  return true;
+int readUpdatePolicy(ArgList& args, UpdateGoldens& update) {
+  const std::vector<std::string> names = {"none", "missing", "all"};
+  const auto u = args.optionalValue("--update-goldens", names);
+  if (!u) return 0;
+  if (u->empty() || *u == "all") update = UpdateGoldens::All;
+  else if (*u == "missing") update = UpdateGoldens::Missing;
+  else if (*u == "none") update = UpdateGoldens::None;
+  else return reportUsage("--update-goldens takes none, missing or all (got '" + *u + "'); alone it means all");
+  return 0;
 }
 
-}  // namespace
+std::vector<CheckResult> plannedChecks(const SourcePtr& src, const std::vector<std::string>& sets) {
+  CheckTarget target;
+  EvalOptions eo;
+  eo.keepGoing = true;
+  Evaluator ev(target, eo);
+  std::string error;  // already reported by the run
+  applySetOptions(sets, ev, error);
+  ev.runSource(src);
+  return target.plannedChecks();
+}
 
 int cmdRun(ArgList& args) {
   InterpreterOptions opt;
-  if (auto o = args.value("--out")) opt.outDir = *o;
-  if (auto g = args.value("--golden-dir")) opt.goldenDir = *g;
-  if (auto u = args.value("--update-goldens")) {
-    if (!parseUpdatePolicy(*u, opt.update)) return reportUsage("--update-goldens takes none, missing or all (got '" + *u + "')");
-  }
+  const std::optional<std::string> out = args.value("--out");
+  const std::optional<std::string> goldenDir = args.value("--golden-dir");
+  const std::optional<std::string> junit = args.value("--junit");
+  if (out) opt.outDir = *out;
+  if (goldenDir) opt.goldenDir = *goldenDir;
+  if (int rc = readUpdatePolicy(args, opt.update)) return rc;
   Interpreter target(opt);
   Evaluator ev(target);
   SourcePtr src;
-  if (int rc = readScriptArgs(args, ev, "run", true, src)) return rc;
+  std::vector<std::string> sets;
+  if (int rc = readScriptArgs(args, ev, "run", true, src, &sets)) return rc;
+  ev.setDiagnosticHandler([&target](const Diagnostic& d) {
+    printDiagnostic(d);
+    target.noteDiagnostic(d);
+  });
+  const auto started = std::chrono::steady_clock::now();
   ev.runSource(src);
   int code = ev.exitCode();
-  std::size_t mismatches = 0;
-  for (const Diagnostic& d : ev.diagnostics()) mismatches += d.kind == DiagnosticKind::Mismatch;
+  // Goldens the update policy accepted are written only if the script completed: no script
+  // or runtime error, and no value expectation failed.
+  if (target.hasPendingGoldens()) {
+    const bool valueFailed = std::any_of(target.checks().begin(), target.checks().end(), [](const CheckResult& c) {
+      return c.kind != CheckKind::Golden && c.status != CheckStatus::Passed;
+    });
+    const bool completed = code != kExitUsage && code != kExitRuntime && !valueFailed;
+    auto lines = target.finishGoldens(completed);
+    if (!lines) return reportError(lines.error());
+    for (const std::string& l : *lines) (completed ? std::cout : std::cerr) << (completed ? "" : "note: ") << l << '\n';
+  }
+  std::size_t failed = 0;
+  for (const CheckResult& c : target.checks()) failed += c.status == CheckStatus::Failed;
+  if (code == kExitOk && failed) code = kExitGoldenMismatch;
   if (code == kExitGoldenMismatch)
-    std::cerr << "knotbench: " << mismatches << " expectation" << (mismatches == 1 ? "" : "s") << " failed in "
-              << src->name << '\n';
+    std::cerr << "knotbench: " << failed << " expectation" << (failed == 1 ? "" : "s") << " failed in " << src->name
+              << '\n';
+  if (junit) {
+    ScriptResult r;
+    r.script = src->name;
+    r.exitCode = code;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    r.checks = target.checks();
+    if (code == kExitUsage || code == kExitRuntime) appendSkipped(r, plannedChecks(src, sets));
+    std::string again = "knotbench run " + shellWord(src->name);
+    if (goldenDir) again += " --golden-dir " + shellWord(*goldenDir);
+    if (out) again += " --out " + shellWord(*out);
+    for (const std::string& s : sets) again += " --set " + shellWord(s);
+    setUpdateCommands(r, again);
+    if (auto w = writeJUnit(*junit, {r}); !w) return reportError(w.error());
+  }
   return code;
 }
 

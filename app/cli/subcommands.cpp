@@ -160,20 +160,46 @@ const std::vector<Subcommand>& subcommands() {
        "  --frames A-B   only these frames\n",
        cmdEncode},
       {"run", "run a .kb script: render, export, print and check golden frames",
-       "usage: knotbench run SCRIPT|- [--out DIR] [--set NAME=VALUE]... [--update-goldens=none|missing|all]\n"
-       "                     [--golden-dir DIR]\n"
+       "usage: knotbench run SCRIPT|- [--out DIR] [--set NAME=VALUE]... [--update-goldens[=none|missing|all]]\n"
+       "                     [--golden-dir DIR] [--junit FILE.xml]\n"
        "\n"
        "Runs a script of the command language (docs/language.md); '-' reads it from stdin.\n"
        "Stops at the first error. Every file is written atomically.\n"
        "  --out DIR              relative output paths resolve in DIR (default: the current folder)\n"
        "  --set NAME=VALUE       defines $NAME; the script's own 'set NAME' does not change it\n"
-       "  --update-goldens=none|missing|all\n"
+       "  --update-goldens[=none|missing|all]\n"
        "                         none (default, and in CI): goldens are only read; missing: write\n"
-       "                         goldens that do not exist; all: also rewrite goldens that differ\n"
+       "                         goldens that do not exist; all (also a bare --update-goldens): also\n"
+       "                         rewrite goldens that differ. Written only if the script completes.\n"
        "  --golden-dir DIR       relative golden paths resolve in DIR (default: the script's folder)\n"
+       "  --junit FILE           a JUnit XML report of the script's checks (docs/cli.md)\n"
        "Exit codes: 0 ok, 1 a golden frame did not match, 2 script or usage error, 3 render or\n"
        "runtime error (docs/cli.md).\n",
        cmdRun},
+      {"test", "run a suite of .kb scripts as golden-frame tests: parallel, JUnit and HTML reports, shards",
+       "usage: knotbench test [PATH...] [-j N] [--junit FILE.xml] [--report FILE.html] [--shard i/n]\n"
+       "                      [--update-goldens[=missing|all|none]] [--golden-dir DIR] [--out DIR]\n"
+       "                      [--set NAME=VALUE]... [--durations REPORT.xml] [--config FILE]\n"
+       "       knotbench test --merge-reports REPORT.xml|DIR... [--junit FILE.xml] [--report FILE.html]\n"
+       "\n"
+       "Runs every .kb script under the files and folders given (default: the 'scripts' of the\n"
+       "knotbench.conf found in this folder or above, else tests/scripts/), each in a 'knotbench\n"
+       "run' of its own, several at a time. Every 'expect' is a test case. Prints one line per\n"
+       "failure and then 'N passed, N failed' (', N skipped', ', N errors'). docs/cli.md.\n"
+       "  -j N                 scripts at a time (default: the number of cores)\n"
+       "  --junit FILE         a JUnit XML report: a testsuite per script, a testcase per check\n"
+       "  --report FILE        a self-contained HTML report: expected, actual and diff of each\n"
+       "                       failure, a slider and blink toggle, the tolerance, the command to accept\n"
+       "  --shard i/n          run only shard i of n (a deterministic partition of the scripts, by\n"
+       "                       count, or by the durations of --durations REPORT.xml)\n"
+       "  --merge-reports      combine the JUnit reports of the shards (and print their summary)\n"
+       "  --update-goldens[=M] missing: write goldens that do not exist; all (alone means all):\n"
+       "                       also rewrite those that differ; never from a script that failed\n"
+       "  --golden-dir DIR     relative golden paths resolve in DIR (default: each script's folder)\n"
+       "  --out DIR            each script writes in DIR/NAME/ (default: test-results)\n"
+       "  --config FILE        the suite's config (default: knotbench.conf here or above)\n"
+       "Exit codes: 0 all passed, 1 a check failed, 2 a script or usage error, 3 a runtime error.\n",
+       cmdTest},
       {"check", "parse and validate a .kb script without rendering",
        "usage: knotbench check SCRIPT|- [--set NAME=VALUE]...\n"
        "\n"

@@ -80,17 +80,8 @@ std::string percent(double ratio) {
   return buf;
 }
 
-core::Result<void> ensureParent(const std::string& path) {
-  fs::path parent = fs::path(path).parent_path();
-  if (parent.empty()) return core::success();
-  std::error_code ec;
-  fs::create_directories(parent, ec);
-  if (ec) return core::Error::runtime("cannot create folder '" + parent.string() + "': " + ec.message());
-  return core::success();
-}
-
 core::Result<void> writeImage(const render::Image& img, const std::string& path) {
-  if (auto d = ensureParent(path); !d) return d.error();
+  if (auto d = render::createParentFolders(path); !d) return d.error();
   return render::writePng(img, path);
 }
 
@@ -147,31 +138,80 @@ render::GoldenTolerance renderTolerance(const Tolerance& t) {
   return r;
 }
 
-std::string describeComparison(const render::GoldenComparison& c, const Tolerance& t) {
+std::string describeMeasured(const render::GoldenComparison& c) {
   if (!c.sizeMatches) return c.summary;
   if (c.exact) return "identical pixels";
   std::ostringstream s;
   s << c.differingPixels << (c.differingPixels == 1 ? " pixel differs (" : " pixels differ (") << percent(c.ratio)
-    << "), max channel delta " << c.maxChannelDelta << "; allowed: channel delta > " << t.channelDelta
-    << " on at most " << t.maxPixels << " pixel" << (t.maxPixels == 1 ? "" : "s") << " and " << percent(t.maxRatio)
-    << " (tolerance " << t.preset << ")";
+    << "), max channel delta " << c.maxChannelDelta;
   return s.str();
 }
 
+std::string describeAllowed(const Tolerance& t) {
+  std::ostringstream s;
+  s << "channel delta > " << t.channelDelta << " on at most " << t.maxPixels << " pixel" << (t.maxPixels == 1 ? "" : "s")
+    << " and " << percent(t.maxRatio) << " (tolerance " << t.preset << ")";
+  return s.str();
+}
+
+std::string describeComparison(const render::GoldenComparison& c, const Tolerance& t) {
+  if (!c.sizeMatches || c.exact) return describeMeasured(c);
+  return describeMeasured(c) + "; allowed: " + describeAllowed(t);
+}
+
+namespace {
+
+// Removes files an earlier run of the same check left behind, if present.
+core::Result<void> removeStale(std::initializer_list<std::string> paths) {
+  for (const std::string& p : paths) {
+    std::error_code ec;
+    fs::remove(p, ec);
+    if (ec) return core::Error::runtime("cannot remove the stale file '" + p + "': " + ec.message());
+  }
+  return core::success();
+}
+
+// The golden --update-goldens=all rewrites: the one among NAME.png and its variants whose
+// sidecar names this run's renderer, so that one platform's update leaves the goldens of
+// the others alone; NAME.png when none does.
+std::string updateTarget(const GoldenRequest& rq, const std::vector<std::string>& variants) {
+  std::vector<std::string> all = {rq.goldenPath};
+  all.insert(all.end(), variants.begin(), variants.end());
+  for (const std::string& g : all) {
+    auto side = readSidecar(sidecarPath(g));
+    if (side && side->glRenderer == rq.sidecar.glRenderer && side->glVersion == rq.sidecar.glVersion) return g;
+  }
+  return rq.goldenPath;
+}
+
+}  // namespace
+
 core::Result<GoldenResult> checkGolden(const render::Image& actual, const GoldenRequest& rq) {
   GoldenResult r;
+  r.allowed = describeAllowed(rq.tolerance);
   const std::string name = fs::path(rq.goldenPath).filename().string();
+  const std::string candidate = rq.outStem + ".candidate.png";
+  const std::string actualPath = rq.outStem + ".actual.png";
+  const std::string expectedPath = rq.outStem + ".expected.png";
+  const std::string diffPath = rq.outStem + ".diff.png";
+  auto passes = [&](GoldenResult::Status status, std::string message) -> core::Result<GoldenResult> {
+    if (auto rm = removeStale({candidate, sidecarPath(candidate), actualPath, expectedPath, diffPath}); !rm)
+      return rm.error();
+    r.status = status;
+    r.message = std::move(message);
+    return r;
+  };
   std::error_code ec;
   if (!fs::exists(rq.goldenPath, ec)) {
     if (rq.update != UpdateGoldens::None) {
-      if (auto w = writeGoldenWithSidecar(actual, rq.goldenPath, rq.sidecar); !w) return w.error();
-      r.status = GoldenResult::Status::Written;
-      r.message = "wrote the missing golden '" + rq.goldenPath + "' and its sidecar";
-      return r;
+      r.write = GoldenWrite{rq.goldenPath, actual, rq.sidecar};
+      return passes(GoldenResult::Status::Accepted,
+                    "golden '" + rq.goldenPath + "' is missing: accepted, written with its sidecar when the script completes");
     }
-    const std::string candidate = rq.outStem + ".candidate.png";
+    if (auto rm = removeStale({actualPath, expectedPath, diffPath}); !rm) return rm.error();
     if (auto w = writeGoldenWithSidecar(actual, candidate, rq.sidecar); !w) return w.error();
     r.status = GoldenResult::Status::Missing;
+    r.candidatePath = candidate;
     r.message = "golden '" + rq.goldenPath + "' does not exist; a candidate was written to '" + candidate +
                 "' (accept it with --update-goldens=missing, or copy it and its .json beside the goldens)";
     return r;
@@ -179,44 +219,41 @@ core::Result<GoldenResult> checkGolden(const render::Image& actual, const Golden
   auto expected = render::readPng(rq.goldenPath);
   if (!expected) return expected.error();
   const render::GoldenComparison c = render::compareImages(actual, expected.value(), renderTolerance(rq.tolerance));
+  r.measured = describeMeasured(c);
   const std::string metric = describeComparison(c, rq.tolerance);
-  if (c.exact) {
-    r.status = GoldenResult::Status::Exact;
-    r.message = "golden '" + name + "': " + metric;
-    return r;
-  }
-  if (rq.update == UpdateGoldens::All) {
-    if (auto w = writeGoldenWithSidecar(actual, rq.goldenPath, rq.sidecar); !w) return w.error();
-    r.status = GoldenResult::Status::Written;
-    r.message = "rewrote golden '" + rq.goldenPath + "' (" + metric + ")";
-    return r;
-  }
-  if (c.withinTolerance) {
-    r.status = GoldenResult::Status::WithinTolerance;
-    r.message = "golden '" + name + "': within tolerance, " + metric;
-    return r;
-  }
+  if (c.exact) return passes(GoldenResult::Status::Exact, "golden '" + name + "': " + metric);
+  const bool rewrite = rq.update == UpdateGoldens::All;
+  if (c.withinTolerance && !rewrite)
+    return passes(GoldenResult::Status::WithinTolerance, "golden '" + name + "': within tolerance, " + metric);
   // Another approved golden of the same frame, for a platform that renders differently:
-  // NAME@TAG.png beside NAME.png.
-  for (const std::string& alt : goldenVariants(rq.goldenPath)) {
+  // NAME@TAG.png beside NAME.png. An exact match is never rewritten.
+  const std::vector<std::string> variants = goldenVariants(rq.goldenPath);
+  for (const std::string& alt : variants) {
     auto other = render::readPng(alt);
     if (!other) continue;
     const render::GoldenComparison ca = render::compareImages(actual, other.value(), renderTolerance(rq.tolerance));
-    if (!ca.withinTolerance) continue;
-    r.status = ca.exact ? GoldenResult::Status::Exact : GoldenResult::Status::WithinTolerance;
-    r.message = "golden '" + fs::path(alt).filename().string() + "' (a variant of '" + name +
-                "'): " + describeComparison(ca, rq.tolerance);
-    return r;
+    if (!ca.exact && (!ca.withinTolerance || rewrite)) continue;
+    r.measured = describeMeasured(ca);
+    return passes(ca.exact ? GoldenResult::Status::Exact : GoldenResult::Status::WithinTolerance,
+                  "golden '" + fs::path(alt).filename().string() + "' (a variant of '" + name +
+                      "'): " + describeComparison(ca, rq.tolerance));
   }
+  if (rewrite) {
+    const std::string target = updateTarget(rq, variants);
+    r.write = GoldenWrite{target, actual, rq.sidecar};
+    return passes(GoldenResult::Status::Accepted,
+                  "golden '" + target + "' differs (" + metric + "): accepted, rewritten when the script completes");
+  }
+  if (auto rm = removeStale({candidate, sidecarPath(candidate)}); !rm) return rm.error();
   r.status = GoldenResult::Status::Mismatch;
   r.message = "golden '" + rq.goldenPath + "' does not match: " + metric;
-  const std::string actualPath = rq.outStem + ".actual.png";
-  const std::string expectedPath = rq.outStem + ".expected.png";
-  const std::string diffPath = rq.outStem + ".diff.png";
   if (auto w = writeImage(actual, actualPath); !w) return w.error();
   if (auto w = writeImage(expected.value(), expectedPath); !w) return w.error();
   if (auto w = writeImage(render::diffImage(actual, expected.value(), rq.tolerance.channelDelta), diffPath); !w)
     return w.error();
+  r.actualPath = actualPath;
+  r.expectedPath = expectedPath;
+  r.diffPath = diffPath;
   r.notes.push_back("wrote " + actualPath + ", " + expectedPath + " and " + diffPath + " (differences in red)");
   if (auto side = readSidecar(sidecarPath(rq.goldenPath))) {
     if (side->glRenderer != rq.sidecar.glRenderer || side->glVersion != rq.sidecar.glVersion)
@@ -228,5 +265,7 @@ core::Result<GoldenResult> checkGolden(const render::Image& actual, const Golden
   }
   return r;
 }
+
+core::Result<void> commitGolden(const GoldenWrite& w) { return writeGoldenWithSidecar(w.image, w.path, w.sidecar); }
 
 }  // namespace knot::app

@@ -53,8 +53,15 @@ std::vector<std::string> goldenVariants(const std::string& pngPath);
 // The render library's thresholds for a tolerance.
 render::GoldenTolerance renderTolerance(const Tolerance& t);
 
+// What a comparison measured: "5120 pixels differ (6.67 %), max channel delta 255" (or
+// "identical pixels", or the sizes).
+std::string describeMeasured(const render::GoldenComparison& c);
+// What a tolerance allows: "channel delta > 3 on at most 400 pixels and 0.1 % (tolerance
+// default)".
+std::string describeAllowed(const Tolerance& t);
 // One line: "5120 pixels differ (6.67 %), max channel delta 255; allowed: channel delta
-// > 3 on at most 400 pixels and 0.1 %" (or "exact match", or the sizes).
+// > 3 on at most 400 pixels and 0.1 % (tolerance default)" (or "identical pixels", or the
+// sizes).
 std::string describeComparison(const render::GoldenComparison& c, const Tolerance& t);
 
 // A golden check to run.
@@ -66,24 +73,43 @@ struct GoldenRequest {
   GoldenSidecar sidecar;   // of the image being checked
 };
 
+// A golden the update policy accepted: written by commitGolden only once the whole
+// script has run without error (a failed script never writes a golden).
+struct GoldenWrite {
+  std::string path;  // the golden to write: NAME.png, or the NAME@TAG.png of this platform
+  render::Image image;
+  GoldenSidecar sidecar;
+};
+
 // What a golden check found and wrote.
 struct GoldenResult {
   enum class Status {
-    Exact,            // identical pixels
+    Exact,            // identical pixels (to the golden or a variant)
     WithinTolerance,  // differs, within every threshold
-    Mismatch,         // beyond a threshold (or another size); files written
+    Mismatch,         // beyond a threshold (or another size); actual/expected/diff written
     Missing,          // no golden; a candidate written
-    Written,          // the golden was written (--update-goldens)
+    Accepted,         // the update policy accepts the image: `write` holds the golden
   };
   Status status = Status::Exact;
   std::string message;             // one line for the user
   std::vector<std::string> notes;  // the files written, a renderer difference
-  bool passed() const { return status == Status::Exact || status == Status::WithinTolerance || status == Status::Written; }
+  std::string measured;            // describeMeasured, "" when there was nothing to compare
+  std::string allowed;             // describeAllowed of the request's tolerance
+  // The files this check left in the out folder ("" for those it did not write).
+  std::string actualPath, expectedPath, diffPath, candidatePath;
+  std::optional<GoldenWrite> write;  // with Accepted: what commitGolden writes
+  bool passed() const { return status == Status::Exact || status == Status::WithinTolerance || status == Status::Accepted; }
 };
 
-// Compares `actual` with the golden and acts on the outcome: writes actual/expected/diff
-// on a mismatch, a candidate when the golden is missing, or the golden itself when the
-// update policy allows. Error::runtime if a file cannot be read or written.
+// Compares `actual` with the golden (and its NAME@TAG.png variants) and acts on the
+// outcome: writes actual/expected/diff on a mismatch and a candidate (with its sidecar)
+// when the golden is missing. Files an earlier run left for this check that no longer
+// apply (the candidate, actual, expected and diff of a check that now passes) are removed.
+// A golden the update policy accepts is not written here but returned in `write`.
+// Error::runtime if a file cannot be read, written or removed.
 core::Result<GoldenResult> checkGolden(const render::Image& actual, const GoldenRequest& request);
+
+// Writes an accepted golden and its sidecar, atomically.
+core::Result<void> commitGolden(const GoldenWrite& write);
 
 }  // namespace knot::app

@@ -178,12 +178,7 @@ std::string Session::outputPath(const std::string& path) const {
 Result<std::string> Session::prepareOutput(const std::string& path) const {
   if (path.empty()) return Error::input("the output file name is empty");
   const std::string out = outputPath(path);
-  const fs::path parent = fs::path(out).parent_path();
-  if (!parent.empty()) {
-    std::error_code ec;
-    fs::create_directories(parent, ec);
-    if (ec) return Error::runtime("cannot create folder '" + parent.string() + "': " + ec.message());
-  }
+  if (auto ok = render::createParentFolders(out); !ok) return ok.error();
   return out;
 }
 

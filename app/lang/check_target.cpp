@@ -87,6 +87,12 @@ void CheckTarget::print(ParamDict& p) {
 void CheckTarget::expect(ParamDict& p) {
   ++commands_;
   ExpectArgs e = decodeExpect(p);
+  CheckResult c;
+  c.kind = e.golden.empty() ? CheckKind::Value : CheckKind::Golden;
+  c.name = expectName(e);
+  c.location = e.loc.str();
+  c.line = e.loc.line;
+  planned_.push_back(c);
   if (!e.golden.empty()) needKnot(p);
   for (const auto& v : e.values)
     if (queryNeedsKnot(v.query)) needKnot(p);

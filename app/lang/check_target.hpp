@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "app/exec/test_results.hpp"
 #include "app/lang/commands.hpp"
 #include "core/motion/timeline.hpp"
 #include "app/lang/script_target.hpp"
@@ -34,11 +35,15 @@ class CheckTarget : public ScriptTarget {
 
   // How many commands were checked.
   std::size_t commandCount() const { return commands_; }
+  // Every `expect` a run would perform, in order: the test cases of the script (a run
+  // that stops at an error skips the rest). Location and name only.
+  const std::vector<CheckResult>& plannedChecks() const { return planned_; }
 
  private:
   void needKnot(const ParamDict& p) const;
   bool haveKnot_ = false;
   std::size_t commands_ = 0;
+  std::vector<CheckResult> planned_;
   render::SceneSpec scene_;
   std::vector<core::CameraKey> cameraKeys_;  // gathered by camkey for the next animate
   std::vector<core::Keyframe> keyframes_;    // gathered by keyframe for the next animate

@@ -353,6 +353,16 @@ ExpectArgs decodeExpect(ParamDict& p) {
   return e;
 }
 
+std::string expectName(const ExpectArgs& e) {
+  if (!e.golden.empty()) return e.golden;
+  std::string name;
+  for (const auto& v : e.values) {
+    const bool quote = v.expected.empty() || v.expected.find(' ') != std::string::npos;
+    name += (name.empty() ? "" : " ") + v.name + "=" + (quote ? "\"" + v.expected + "\"" : v.expected);
+  }
+  return name;
+}
+
 void throwCoreError(const core::Error& e, const SourceLoc& loc, const std::string& prefix) {
   DiagnosticKind kind = e.userSide() ? DiagnosticKind::Script : DiagnosticKind::Runtime;
   throw ScriptError(loc, prefix + e.message, kind);

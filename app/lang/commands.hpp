@@ -112,6 +112,9 @@ struct ExpectArgs {
   std::vector<ValueCheck> values;
 };
 ExpectArgs decodeExpect(ParamDict& p);
+// The name of an expectation as a test case: the golden as the script names it
+// ("overhand_lift.png"), or the values checked ("crossings=3 code=\"1+ 2- 3+ 1- 2+ 3-\"").
+std::string expectName(const ExpectArgs& e);
 
 // Throws ScriptError for a core error about `v`, pointing into v's text when the error
 // carries an offset and v is a plain literal. Exit 2 for user-side errors, 3 otherwise.

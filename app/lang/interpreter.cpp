@@ -1,5 +1,6 @@
 #include "app/lang/interpreter.hpp"
 
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 
@@ -127,22 +128,63 @@ void Interpreter::print(ParamDict& p) {
 
 void Interpreter::expect(ParamDict& p) {
   ExpectArgs e = decodeExpect(p);
-  if (!e.values.empty()) {
-    std::string failed;
-    for (const auto& v : e.values) {
-      const std::string got = query(v.query, v.loc);
-      if (got != v.expected) failed += (failed.empty() ? "" : "; ") + v.name + " is '" + got + "', not '" + v.expected + "'";
+  const auto started = std::chrono::steady_clock::now();
+  CheckResult check;
+  check.kind = e.golden.empty() ? CheckKind::Value : CheckKind::Golden;
+  check.name = expectName(e);
+  check.location = e.loc.str();
+  check.line = e.loc.line;
+  auto record = [&](CheckStatus status) {
+    check.status = status;
+    check.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    checks_.push_back(check);
+    awaitingDiagnostic_.reset();
+    if (status == CheckStatus::Failed || status == CheckStatus::Error) awaitingDiagnostic_ = checks_.size() - 1;
+  };
+  try {
+    if (check.kind == CheckKind::Golden) {
+      expectGolden(e, check);
+    } else {
+      std::string failed, found;
+      for (const auto& v : e.values) {
+        const std::string got = query(v.query, v.loc);
+        if (got != v.expected) failed += (failed.empty() ? "" : "; ") + v.name + " is '" + got + "', not '" + v.expected + "'";
+        found += (found.empty() ? "" : ", ") + v.name + " is '" + got + "'";
+      }
+      if (!failed.empty()) throw ScriptError(e.loc, "expectation failed: " + failed, DiagnosticKind::Mismatch);
+      check.message = found;
     }
-    if (!failed.empty()) throw ScriptError(e.loc, "expectation failed: " + failed, DiagnosticKind::Mismatch);
-    return;
+  } catch (const ScriptError& err) {
+    check.message = err.diagnostic().message;
+    for (const auto& n : err.diagnostic().notes) check.notes.push_back(n.second);
+    record(err.diagnostic().kind == DiagnosticKind::Mismatch ? CheckStatus::Failed : CheckStatus::Error);
+    throw;
   }
-  needKnot(p);
+  record(CheckStatus::Passed);
+}
+
+void Interpreter::expectGolden(const ExpectArgs& e, CheckResult& check) {
+  if (!session_.hasKnot()) throw ScriptError(e.loc, "'expect' needs a knot first (e.g. knot overhand)");
   GoldenRequest rq;
   rq.goldenPath = goldenPath(e.golden, e.loc);
   rq.outStem = session_.outputPath(fs::path(e.golden).replace_extension().string());
   rq.tolerance = e.tolerance;
   rq.update = opt_.update;
-  const GoldenResult r = take(session_.checkGolden(rq), e.loc);
+  check.golden = rq.goldenPath;
+  check.allowed = describeAllowed(rq.tolerance);
+  GoldenResult r = take(session_.checkGolden(rq), e.loc);
+  check.measured = r.measured;
+  check.actual = r.actualPath;
+  check.expected = r.expectedPath;
+  check.diff = r.diffPath;
+  check.candidate = r.candidatePath;
+  check.message = r.message;
+  if (r.write) {
+    GoldenRequest again = rq;
+    again.update = UpdateGoldens::None;
+    // The check is recorded after this returns, at index checks_.size().
+    pending_.push_back({std::move(*r.write), again, checks_.size()});
+  }
   if (r.passed()) {
     out() << r.message << '\n';
     return;
@@ -150,6 +192,55 @@ void Interpreter::expect(ParamDict& p) {
   Diagnostic d{DiagnosticKind::Mismatch, e.loc, r.message, {}};
   for (const std::string& n : r.notes) d.notes.emplace_back(SourceLoc{}, n);
   throw ScriptError(d);
+}
+
+void Interpreter::noteDiagnostic(const Diagnostic& d) {
+  if (awaitingDiagnostic_) {
+    CheckResult& c = checks_[*awaitingDiagnostic_];
+    c.detail = formatDiagnostic(d);
+    c.notes.clear();
+    for (const auto& n : d.notes) c.notes.push_back(n.first.valid() ? n.first.str() + ": " + n.second : n.second);
+    awaitingDiagnostic_.reset();
+    return;
+  }
+  CheckResult c;
+  c.kind = CheckKind::Script;
+  c.name = d.loc.file ? fs::path(d.loc.file->name).filename().string() : "script";
+  c.status = d.kind == DiagnosticKind::Mismatch ? CheckStatus::Failed : CheckStatus::Error;
+  c.location = d.loc.valid() ? d.loc.str() : "";
+  c.line = d.loc.line;
+  c.message = d.message;
+  c.detail = formatDiagnostic(d);
+  for (const auto& n : d.notes) c.notes.push_back(n.first.valid() ? n.first.str() + ": " + n.second : n.second);
+  checks_.push_back(c);
+}
+
+core::Result<std::vector<std::string>> Interpreter::finishGoldens(bool commit) {
+  std::vector<std::string> lines;
+  std::vector<PendingGolden> pending;
+  pending.swap(pending_);
+  for (PendingGolden& p : pending) {
+    CheckResult& c = checks_[p.check];
+    if (commit) {
+      if (auto w = commitGolden(p.write); !w) return w.error();
+      c.written = p.write.path;
+      lines.push_back("wrote golden '" + p.write.path + "' and its sidecar");
+      continue;
+    }
+    auto r = checkGolden(p.write.image, p.request);
+    if (!r) return r.error();
+    const std::string why = "not updated: the script failed";
+    c.status = r->passed() ? CheckStatus::Passed : CheckStatus::Failed;
+    c.message = r->message + " (" + why + ")";
+    c.measured = r->measured;
+    c.actual = r->actualPath;
+    c.expected = r->expectedPath;
+    c.diff = r->diffPath;
+    c.candidate = r->candidatePath;
+    c.notes = r->notes;
+    lines.push_back("golden '" + p.write.path + "' " + why + ", so it was not written");
+  }
+  return lines;
 }
 
 // ---- animation (docs/animation.md) ----

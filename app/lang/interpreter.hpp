@@ -4,11 +4,13 @@
 // locations they are about.
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/exec/golden.hpp"
 #include "app/exec/session.hpp"
+#include "app/exec/test_results.hpp"
 #include "app/lang/animate_command.hpp"
 #include "app/lang/commands.hpp"
 #include "app/lang/script_target.hpp"
@@ -59,6 +61,18 @@ class Interpreter : public ScriptTarget {
   // Every file written so far, in order.
   const std::vector<std::string>& written() const { return session_.written(); }
 
+  // Every `expect` run so far, in order, as test cases (app/exec/test_results.hpp).
+  const std::vector<CheckResult>& checks() const { return checks_; }
+  // Tells the interpreter about a diagnostic the evaluator recorded: the full text of the
+  // check that just failed, or, for an error outside any check, a test case of its own.
+  void noteDiagnostic(const Diagnostic& d);
+  // Whether a golden the update policy accepted is waiting for finishGoldens.
+  bool hasPendingGoldens() const { return !pending_.empty(); }
+  // Ends a run under --update-goldens: with `commit` (the script completed), writes the
+  // goldens accepted so far; otherwise writes none of them and checks their images again
+  // as if no update had been asked, leaving candidates and diffs. One line per golden.
+  core::Result<std::vector<std::string>> finishGoldens(bool commit);
+
  private:
   std::ostream& out() const;
   std::string goldenPath(const std::string& path, const SourceLoc& loc) const;
@@ -75,6 +89,14 @@ class Interpreter : public ScriptTarget {
     if (!r) fail(r.error(), loc);
   }
   std::string query(Query q, const SourceLoc& loc);
+  void expectGolden(const ExpectArgs& e, CheckResult& check);
+
+  // A golden accepted by the update policy, written when the script completes.
+  struct PendingGolden {
+    GoldenWrite write;
+    GoldenRequest request;  // to check again without updating if the script fails
+    std::size_t check;      // index into checks_
+  };
 
   InterpreterOptions opt_;
   Session session_;
@@ -83,6 +105,9 @@ class Interpreter : public ScriptTarget {
   SourceLoc liftLoc_;    // where the lift was chosen (invalid: the default)
   std::vector<CamkeyArgs> camkeys_;        // gathered by camkey for the next animate
   std::vector<core::Keyframe> keyframes_;  // gathered by keyframe for the next animate
+  std::vector<CheckResult> checks_;
+  std::optional<std::size_t> awaitingDiagnostic_;  // the check whose failure is being reported
+  std::vector<PendingGolden> pending_;
 };
 
 }  // namespace knot::app

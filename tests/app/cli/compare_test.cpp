@@ -1,4 +1,5 @@
-// The layered golden tolerance and its presets, on synthetic images and through the CLI.
+// The layered golden tolerance and its presets, the files a golden check writes and removes,
+// and the update policy, on synthetic images and through the CLI.
 
 #include <gtest/gtest.h>
 
@@ -123,6 +124,12 @@ class GoldenFiles : public ::testing::Test {
     return r;
   }
   bool exists(const std::string& rel) const { return std::filesystem::exists(dir_ + "/" + rel); }
+  // Writes `img` as the golden NAME.png, as --update-goldens=missing does.
+  void accept(const std::string& name, const render::Image& img) {
+    auto r = checkGolden(img, request(name, UpdateGoldens::Missing));
+    ASSERT_TRUE(r.ok() && r->write.has_value());
+    ASSERT_TRUE(commitGolden(*r->write).ok());
+  }
   std::string dir_;
 };
 
@@ -139,7 +146,13 @@ TEST_F(GoldenFiles, AMissingGoldenFailsAndWritesACandidate) {
 TEST_F(GoldenFiles, UpdateMissingWritesTheGoldenAndItsSidecar) {
   auto r = checkGolden(card(), request("b", UpdateGoldens::Missing));
   ASSERT_TRUE(r.ok());
-  EXPECT_EQ(r->status, GoldenResult::Status::Written);
+  EXPECT_EQ(r->status, GoldenResult::Status::Accepted);
+  EXPECT_TRUE(r->passed());
+  // Accepted, not yet written: the caller commits it once the script has completed.
+  EXPECT_FALSE(exists("golden/b.png"));
+  ASSERT_TRUE(r->write.has_value());
+  EXPECT_EQ(r->write->path, dir_ + "/golden/b.png");
+  ASSERT_TRUE(commitGolden(*r->write).ok());
   ASSERT_TRUE(exists("golden/b.png"));
   auto side = readSidecar(dir_ + "/golden/b.json");
   ASSERT_TRUE(side.has_value());
@@ -156,7 +169,7 @@ TEST_F(GoldenFiles, UpdateMissingWritesTheGoldenAndItsSidecar) {
 }
 
 TEST_F(GoldenFiles, AMismatchWritesActualExpectedAndDiff) {
-  ASSERT_TRUE(checkGolden(card(), request("c", UpdateGoldens::Missing)).ok());
+  accept("c", card());
   render::Image changed = card();
   for (int y = 0; y < 48; ++y) changed.at(5, y)[0] ^= 0xff;
   GoldenRequest rq = request("c");
@@ -181,12 +194,14 @@ TEST_F(GoldenFiles, AMismatchWritesActualExpectedAndDiff) {
   // --update-goldens=all rewrites it.
   auto upd = checkGolden(changed, request("c", UpdateGoldens::All));
   ASSERT_TRUE(upd.ok());
-  EXPECT_EQ(upd->status, GoldenResult::Status::Written);
+  EXPECT_EQ(upd->status, GoldenResult::Status::Accepted);
+  ASSERT_TRUE(upd->write.has_value());
+  ASSERT_TRUE(commitGolden(*upd->write).ok());
   EXPECT_EQ(checkGolden(changed, request("c"))->status, GoldenResult::Status::Exact);
 }
 
 TEST_F(GoldenFiles, AVariantGoldenAlsoApproves) {
-  ASSERT_TRUE(checkGolden(card(), request("v", UpdateGoldens::Missing)).ok());
+  accept("v", card());
   render::Image other = card();
   for (int y = 0; y < 48; ++y) other.at(9, y)[1] ^= 0xff;
   EXPECT_EQ(checkGolden(other, request("v"))->status, GoldenResult::Status::Mismatch);
@@ -197,6 +212,67 @@ TEST_F(GoldenFiles, AVariantGoldenAlsoApproves) {
   EXPECT_EQ(r->status, GoldenResult::Status::Exact);
   EXPECT_EQ(r->message, "golden 'v@other-cpu.png' (a variant of 'v.png'): identical pixels");
   EXPECT_EQ(checkGolden(card(), request("v"))->status, GoldenResult::Status::Exact);
+}
+
+TEST_F(GoldenFiles, AStaleCandidateActualAndDiffGoAwayOnceTheCheckPasses) {
+  // Missing: a candidate (with its sidecar) is left for review.
+  ASSERT_EQ(checkGolden(card(), request("s"))->status, GoldenResult::Status::Missing);
+  EXPECT_TRUE(exists("out/s.candidate.png"));
+  EXPECT_TRUE(exists("out/s.candidate.json"));
+  // Accepted: the golden exists, and the candidate of the missing golden is gone.
+  accept("s", card());
+  EXPECT_FALSE(exists("out/s.candidate.png"));
+  EXPECT_FALSE(exists("out/s.candidate.json"));
+  // A mismatch leaves actual, expected and diff; a later passing run removes them.
+  render::Image changed = card();
+  for (int y = 0; y < 48; ++y) changed.at(3, y)[2] ^= 0xff;
+  auto bad = checkGolden(changed, request("s"));
+  ASSERT_EQ(bad->status, GoldenResult::Status::Mismatch);
+  EXPECT_EQ(bad->actualPath, dir_ + "/out/s.actual.png");
+  EXPECT_EQ(bad->diffPath, dir_ + "/out/s.diff.png");
+  EXPECT_EQ(bad->measured, "48 pixels differ (1.56 %), max channel delta 145");
+  EXPECT_EQ(bad->allowed, "channel delta > 3 on at most 400 pixels and 0.1 % (tolerance default)");
+  EXPECT_TRUE(exists("out/s.actual.png") && exists("out/s.expected.png") && exists("out/s.diff.png"));
+  auto good = checkGolden(card(), request("s"));
+  ASSERT_EQ(good->status, GoldenResult::Status::Exact);
+  EXPECT_TRUE(good->actualPath.empty());
+  EXPECT_FALSE(exists("out/s.actual.png"));
+  EXPECT_FALSE(exists("out/s.expected.png"));
+  EXPECT_FALSE(exists("out/s.diff.png"));
+  // A golden that goes missing after a mismatch: the stale mismatch files go, a candidate comes.
+  ASSERT_EQ(checkGolden(changed, request("s"))->status, GoldenResult::Status::Mismatch);
+  std::filesystem::remove(dir_ + "/golden/s.png");
+  ASSERT_EQ(checkGolden(changed, request("s"))->status, GoldenResult::Status::Missing);
+  EXPECT_FALSE(exists("out/s.actual.png") || exists("out/s.diff.png") || exists("out/s.expected.png"));
+  EXPECT_TRUE(exists("out/s.candidate.png"));
+}
+
+TEST_F(GoldenFiles, UpdateAllRewritesTheGoldenOfThisPlatformOnly) {
+  // x.png was made elsewhere; x@here.png by this renderer.
+  GoldenRequest elsewhere = request("x", UpdateGoldens::Missing);
+  elsewhere.sidecar.glRenderer = "another renderer";
+  auto first = checkGolden(card(), elsewhere);
+  ASSERT_TRUE(commitGolden(*first->write).ok());
+  render::Image mine = card();
+  for (int y = 0; y < 48; ++y) mine.at(9, y)[1] ^= 0xff;
+  GoldenWrite variant{dir_ + "/golden/x@here.png", mine, request("x").sidecar};
+  ASSERT_TRUE(commitGolden(variant).ok());
+  // An exact match with this platform's variant is never rewritten.
+  auto same = checkGolden(mine, request("x", UpdateGoldens::All));
+  EXPECT_EQ(same->status, GoldenResult::Status::Exact);
+  EXPECT_FALSE(same->write.has_value());
+  // A change is written into the variant whose sidecar names this renderer, not into x.png.
+  render::Image changed = mine;
+  changed.at(0, 0)[0] ^= 0x01;
+  auto upd = checkGolden(changed, request("x", UpdateGoldens::All));
+  ASSERT_EQ(upd->status, GoldenResult::Status::Accepted);
+  EXPECT_EQ(upd->write->path, dir_ + "/golden/x@here.png");
+  ASSERT_TRUE(commitGolden(*upd->write).ok());
+  EXPECT_EQ(readSidecar(dir_ + "/golden/x@here.json")->glRenderer, "test renderer");
+  EXPECT_EQ(readSidecar(dir_ + "/golden/x.json")->glRenderer, "another renderer");
+  auto original = render::readPng(dir_ + "/golden/x.png");
+  ASSERT_TRUE(original.ok());
+  EXPECT_TRUE(render::compareImages(card(), *original, renderTolerance(*tolerancePreset("exact"))).exact);
 }
 
 class CompareCli : public GoldenFiles {};
