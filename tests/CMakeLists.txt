@@ -46,17 +46,23 @@ knot_add_test_dir(render "knot_render;assimp::assimp;LibXml2::LibXml2")
 knot_add_test_dir(app "knot_app;LibXml2::LibXml2")
 target_sources(knot_app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/random_knots.cpp)
 
-# Every script in tests/scripts/ is checked, then run against the goldens in tests/golden/
-# (docs/cli.md). Goldens are never updated here; failures leave actual, expected and diff
-# images in golden-out/.
+# Every script in tests/scripts/ is checked, and the scripts run as one suite through
+# `knotbench test` against the goldens in tests/golden/ (knotbench.conf at the root; docs/cli.md):
+# a test case per check, in parallel, with a JUnit report (golden-junit.xml) and an HTML
+# report (golden-report.html) here. Goldens are never updated here; failures leave actual,
+# expected and diff images in golden-out/SCRIPT/.
 file(GLOB KNOT_TEST_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*.kb)
 foreach(script ${KNOT_TEST_SCRIPTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME script_check_${name} COMMAND knotbench check ${script})
-  add_test(NAME script_${name} COMMAND knotbench run ${script} --golden-dir ${CMAKE_CURRENT_SOURCE_DIR}/golden
-                                       --out ${CMAKE_CURRENT_BINARY_DIR}/golden-out)
-  set_tests_properties(script_${name} PROPERTIES LABELS gl)
 endforeach()
+add_test(NAME golden_scripts
+         COMMAND knotbench test --config ${PROJECT_SOURCE_DIR}/knotbench.conf -j 2
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/golden-out
+                 --junit ${CMAKE_CURRENT_BINARY_DIR}/golden-junit.xml
+                 --report ${CMAKE_CURRENT_BINARY_DIR}/golden-report.html
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(golden_scripts PROPERTIES LABELS gl PROCESSORS 2)
 
 # app/ builds through the pipeline only: no layout, lift, certificate, ALIGN or motion
 # planning of core called or included directly.

@@ -321,14 +321,23 @@ void readSuite(const xmlNode* suite, std::vector<ReportedScript>& out) {
 core::Result<std::vector<ReportedScript>> readJUnit(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return core::Error::input("cannot read the JUnit report '" + path + "'");
-  xmlResetLastError();
-  std::unique_ptr<xmlDoc, DocFree> doc(xmlReadFile(path.c_str(), nullptr, XML_PARSE_NONET | XML_PARSE_NOERROR |
-                                                                               XML_PARSE_NOWARNING));
-  if (!doc) {
-    const xmlError* e = xmlGetLastError();
-    std::string msg = e && e->message ? e->message : "unreadable";
+  // The first error is the one to show: later ones follow from it.
+  struct FirstError {
+    std::string message;
+    int line = 0;
+  } first;
+  xmlSetStructuredErrorFunc(&first, [](void* ctx, xmlErrorPtr e) {
+    auto* f = static_cast<FirstError*>(ctx);
+    if (!f->message.empty() || !e || e->level < XML_ERR_ERROR) return;
+    f->message = e->message ? e->message : "unreadable";
+    f->line = e->line;
+  });
+  std::unique_ptr<xmlDoc, DocFree> doc(xmlReadFile(path.c_str(), nullptr, XML_PARSE_NONET));
+  xmlSetStructuredErrorFunc(nullptr, nullptr);
+  if (!doc || !first.message.empty()) {
+    std::string msg = first.message.empty() ? "unreadable" : first.message;
     while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' ')) msg.pop_back();
-    return core::Error::input(path + ":" + std::to_string(e ? e->line : 0) + ": not well-formed XML: " + msg);
+    return core::Error::input(path + ":" + std::to_string(first.line) + ": not well-formed XML: " + msg);
   }
   const xmlNode* root = xmlDocGetRootElement(doc.get());
   std::vector<ReportedScript> out;
