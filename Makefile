@@ -12,9 +12,9 @@ PACKAGES := cmake g++ make pkg-config \
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri \
   libassimp-dev libpng-dev libfreetype-dev fonts-dejavu-core \
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libreadline-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev libxml2-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libxml2-dev chromium
 
-.PHONY: all deps configure build demo docs-images test asan bench clean format
+.PHONY: all deps configure build demo docs-images docs-report test asan bench clean format
 
 all: build
 
@@ -83,6 +83,26 @@ docs-images: build
 	@cp $(OUT)/weaving/*.png docs/images/weaving/
 	@echo "knotbench: docs/images/ rendered afresh from assets/scripts/"
 
+# Headless Chromium as this project starts it (the report test and docs-report): no sandbox,
+# GPU, QUIC, first-run or background networking, and a fresh profile.
+CHROMIUM = chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+  --disable-background-networking --disable-component-update --disable-sync
+
+# The screenshot of knotbench test's HTML report in docs/cli.md: tests/scripts/overhand_views.kb
+# with its camera turned by 5 degrees, so that two of its goldens fail, beside a passing script.
+docs-report: build
+	@rm -rf $(OUT)/report-demo && mkdir -p $(OUT)/report-demo/scripts
+	@cp -r tests/scripts/include tests/scripts/figure_eight_style.kb $(OUT)/report-demo/scripts/
+	@sed 's/camera orbit=-55/camera orbit=-50/' tests/scripts/overhand_views.kb > $(OUT)/report-demo/scripts/overhand_views.kb
+	@$(KNOTBENCH) test $(OUT)/report-demo/scripts/overhand_views.kb $(OUT)/report-demo/scripts/figure_eight_style.kb \
+	  --golden-dir tests/golden --out $(OUT)/report-demo/out --report $(OUT)/report-demo/report.html; test $$? -eq 1
+	@profile=$$(mktemp -d) && $(CHROMIUM) --user-data-dir=$$profile --window-size=1280,1500 \
+	  --screenshot=$(CURDIR)/docs/images/test_report.png file://$(CURDIR)/$(OUT)/report-demo/report.html 2>/dev/null; \
+	  rc=$$?; rm -rf $$profile; exit $$rc
+	@echo "knotbench: docs/images/test_report.png shot from $(OUT)/report-demo/report.html"
+
+# The whole suite, including tests/scripts run through `knotbench test` (ctest's golden_scripts,
+# with its JUnit and HTML reports in $(BUILD)/tests/).
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 

@@ -86,11 +86,11 @@ Png loadPng(const std::string& path) {
 // A figure with a caption, at most 360 pixels wide; `id` lets the comparison reuse the
 // image without embedding it twice.
 std::string figure(const Png& png, const std::string& caption, const std::string& id) {
-  std::string h = "<figure><figcaption>" + esc(caption) + "</figcaption>";
+  const int w = png.ok() ? std::min(png.width, 360) : 240, hgt = png.ok() ? png.height * w / png.width : 0;
+  std::string h = "<figure style=\"width:" + std::to_string(w) + "px\"><figcaption>" + esc(caption) + "</figcaption>";
   if (!png.ok()) {
     h += "<div class=\"missing\">image not found: " + esc(png.path) + "</div>";
   } else {
-    const int w = std::min(png.width, 360), hgt = png.height * w / png.width;
     h += "<img id=\"" + id + "\" width=\"" + std::to_string(w) + "\" height=\"" + std::to_string(hgt) + "\" alt=\"" +
          esc(caption) + "\" title=\"" + esc(png.path) + "\" src=\"data:image/png;base64," + base64(png.bytes) + "\">";
   }
@@ -120,7 +120,9 @@ std::string figuresTable(const CheckResult& c) {
   row("measured", c.measured);
   row("allowed", c.allowed);
   row("golden", c.golden, "mono");
-  for (const std::string& n : c.notes) row("note", n);
+  // The files written are shown as figures below; the other notes say why it differs.
+  for (const std::string& n : c.notes)
+    if (n.rfind("wrote ", 0) != 0) row("note", n);
   return h + "</table>";
 }
 
@@ -157,7 +159,8 @@ std::string failureArticle(const ScriptResult& s, const CheckResult& c, std::siz
            figure(actual, "actual", id + "-actual") + figure(diff, "diff (differences in red)", id + "-diff") + "</div>";
     } else if (!c.candidate.empty()) {
       const Png candidate = loadPng(c.candidate);
-      h += "<div class=\"images\"><figure><figcaption>candidate (no golden yet)</figcaption>";
+      h += "<div class=\"images\"><figure style=\"width:" + std::to_string(candidate.ok() ? candidate.shownWidth() : 240) +
+           "px\"><figcaption>candidate (no golden yet)</figcaption>";
       if (candidate.ok())
         h += "<img class=\"" + std::string(candidate.width <= 400 ? "px" : "") + "\" width=\"" +
              std::to_string(candidate.shownWidth()) + "\" height=\"" + std::to_string(candidate.shownHeight()) +
