@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/base/markup.hpp"
 #include "render/crossing_labels.hpp"
 #include "render/diagram_geometry.hpp"
 #include "render/image.hpp"
@@ -27,21 +28,6 @@ std::string num(double v) {
   return buf;
 }
 
-std::string escapeXml(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 std::string diagramSvg(const core::Diagram& diagram, const DiagramStyle& style, const SvgOptions& o) {
@@ -61,8 +47,8 @@ std::string diagramSvg(const core::Diagram& diagram, const DiagramStyle& style, 
   s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << o.width << "\" height=\"" << o.height
     << "\" viewBox=\"0 0 " << o.width << " " << o.height << "\">\n"
-    << "  <title>" << escapeXml(diagram.code.toString()) << "</title>\n"
-    << "  <desc>Knot diagram drawn by knotbench (method: " << escapeXml(diagram.method)
+    << "  <title>" << core::escapeMarkup(diagram.code.toString()) << "</title>\n"
+    << "  <desc>Knot diagram drawn by knotbench (method: " << core::escapeMarkup(diagram.method)
     << "); gaps mark under-crossings.</desc>\n"
     << "  <rect width=\"100%\" height=\"100%\" fill=\"" << hexColor(o.background) << "\"/>\n";
   s << "  <g id=\"strokes\" fill=\"none\" stroke-linejoin=\"round\" stroke-width=\"" << num(sw) << "\">\n";
@@ -133,7 +119,7 @@ std::string diagramSvg(const core::Diagram& diagram, const DiagramStyle& style, 
   if (style.cellLabels) {
     for (const CellMark& cm : dd.cells)
       s << "    <text class=\"cell\" x=\"" << num(X(cm.labelPoint)) << "\" y=\"" << num(Y(cm.labelPoint))
-        << "\" font-size=\"" << num(fs * 1.1) << "\" fill=\"#5a5f66\">" << escapeXml(cm.name) << "</text>\n";
+        << "\" font-size=\"" << num(fs * 1.1) << "\" fill=\"#5a5f66\">" << core::escapeMarkup(cm.name) << "</text>\n";
   }
   s << "  </g>\n</svg>\n";
   return s.str();

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <map>
 #include <iostream>
+#include <map>
 #include <set>
 #include <thread>
 
@@ -66,7 +66,8 @@ core::Result<std::vector<std::string>> reportFiles(const std::vector<std::string
 }
 
 int mergeReports(const std::vector<std::string>& paths, const ReportOutputs& out) {
-  if (paths.empty()) return reportUsage("--merge-reports takes the JUnit reports to merge (files or folders)");
+  if (paths.empty())
+    return reportUsage("--merge-reports takes the JUnit reports to merge (files or folders)");
   auto files = reportFiles(paths);
   if (!files) return reportError(files.error());
   std::vector<ScriptResult> scripts;
@@ -94,13 +95,16 @@ int mergeReports(const std::vector<std::string>& paths, const ReportOutputs& out
   if (shardCounts.size() == 1 && scripts.size() < *suiteSizes.begin()) {
     std::string missing;
     for (int i = 1; i <= *shardCounts.begin(); ++i)
-      if (!shardsSeen.count(i)) missing += (missing.empty() ? "" : ", ") + std::to_string(i) + "/" + std::to_string(*shardCounts.begin());
+      if (!shardsSeen.count(i))
+        missing +=
+            (missing.empty() ? "" : ", ") + std::to_string(i) + "/" + std::to_string(*shardCounts.begin());
     return reportUsage("the reports hold " + std::to_string(scripts.size()) + " of the suite's " +
                        std::to_string(*suiteSizes.begin()) + " scripts; missing: shard " + missing);
   }
   sortScripts(scripts);
   ReportContext context;
-  context.origin = "merged from " + std::to_string(files->size()) + (files->size() == 1 ? " report" : " reports");
+  context.origin =
+      "merged from " + std::to_string(files->size()) + (files->size() == 1 ? " report" : " reports");
   context.command = "knotbench test --merge-reports";
   for (const std::string& p : paths) context.command += " " + shellWord(p);
   return finish(scripts, out, {}, context);
@@ -126,7 +130,8 @@ int jobsOption(ArgList& args, int& jobs) {
   if (!j) return 0;
   char* end = nullptr;
   const long v = std::strtol(j->c_str(), &end, 10);
-  if (j->empty() || *end || v < 1 || v > 1024) return reportUsage("-j takes a number of scripts to run at a time, 1 to 1024 (got '" + *j + "')");
+  if (j->empty() || *end || v < 1 || v > 1024)
+    return reportUsage("-j takes a number of scripts to run at a time, 1 to 1024 (got '" + *j + "')");
   jobs = static_cast<int>(v);
   return 0;
 }
@@ -140,7 +145,8 @@ int cmdTest(ArgList& args) {
   if (args.flag("--merge-reports")) {
     auto paths = args.positionals();
     if (!args.error().empty())
-      return reportUsage(args.error() + " (--merge-reports takes only REPORT files or folders, --junit and --report)");
+      return reportUsage(args.error() +
+                         " (--merge-reports takes only REPORT files or folders, --junit and --report)");
     return mergeReports(paths, out);
   }
   RunnerOptions opt;
@@ -176,7 +182,9 @@ int cmdTest(ArgList& args) {
 
   opt.executable = selfExecutable();
   opt.goldenDir = goldenArg ? goldenArg : config.goldenDir;
-  opt.outDir = outArg ? *outArg : config.outDir ? *config.outDir : (root / "test-results").lexically_normal().string();
+  opt.outDir = outArg          ? *outArg
+               : config.outDir ? *config.outDir
+                               : (root / "test-results").lexically_normal().string();
 
   std::map<std::string, double> durations;
   if (const auto d = durationsArg ? durationsArg : config.durations) durations = readDurations(*d);

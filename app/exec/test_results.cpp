@@ -7,10 +7,14 @@ namespace knot::app {
 
 const char* checkStatusName(CheckStatus s) {
   switch (s) {
-    case CheckStatus::Passed: return "passed";
-    case CheckStatus::Failed: return "failed";
-    case CheckStatus::Error: return "error";
-    case CheckStatus::Skipped: return "skipped";
+    case CheckStatus::Passed:
+      return "passed";
+    case CheckStatus::Failed:
+      return "failed";
+    case CheckStatus::Error:
+      return "error";
+    case CheckStatus::Skipped:
+      return "skipped";
   }
   return "?";
 }
@@ -20,10 +24,18 @@ TestTotals totals(const std::vector<ScriptResult>& scripts) {
   for (const ScriptResult& s : scripts) {
     for (const CheckResult& c : s.checks) {
       switch (c.status) {
-        case CheckStatus::Passed: ++t.passed; break;
-        case CheckStatus::Failed: ++t.failed; break;
-        case CheckStatus::Error: ++t.errors; break;
-        case CheckStatus::Skipped: ++t.skipped; break;
+        case CheckStatus::Passed:
+          ++t.passed;
+          break;
+        case CheckStatus::Failed:
+          ++t.failed;
+          break;
+        case CheckStatus::Error:
+          ++t.errors;
+          break;
+        case CheckStatus::Skipped:
+          ++t.skipped;
+          break;
       }
       t.written += !c.written.empty();
     }
@@ -44,7 +56,8 @@ std::vector<std::string> failureLines(const std::vector<ScriptResult>& scripts) 
     for (const CheckResult& c : s.checks) {
       if (c.status != CheckStatus::Failed && c.status != CheckStatus::Error) continue;
       const std::string where = c.location.empty() ? s.script : c.location;
-      lines.push_back(std::string(c.status == CheckStatus::Failed ? "FAILED " : "ERROR ") + where + ": " + c.message);
+      lines.push_back(std::string(c.status == CheckStatus::Failed ? "FAILED " : "ERROR ") + where + ": " +
+                      c.message);
     }
   }
   return lines;
@@ -69,7 +82,8 @@ void appendSkipped(ScriptResult& script, const std::vector<CheckResult>& planned
     if (c.status == CheckStatus::Error) stop = &c;
   }
   if (!stop) return;
-  const std::string why = "not run: the script stopped at " + (stop->location.empty() ? script.script : stop->location);
+  const std::string why =
+      "not run: the script stopped at " + (stop->location.empty() ? script.script : stop->location);
   std::vector<CheckResult> skipped;
   for (std::size_t i = ran; i < planned.size(); ++i) {
     CheckResult c = planned[i];
@@ -89,7 +103,8 @@ void setUpdateCommands(ScriptResult& script, const std::string& prefix) {
 
 std::string shellWord(const std::string& s) {
   const bool plain = !s.empty() && std::all_of(s.begin(), s.end(), [](char ch) {
-    return std::isalnum(static_cast<unsigned char>(ch)) || std::string("_./:=@%+-,").find(ch) != std::string::npos;
+    return std::isalnum(static_cast<unsigned char>(ch)) ||
+           std::string("_./:=@%+-,").find(ch) != std::string::npos;
   });
   if (plain) return s;
   std::string q = "'";

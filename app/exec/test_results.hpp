@@ -42,8 +42,8 @@ struct CheckResult {
   std::string measured;  // "2242 pixels differ (5.19 %), max channel delta 164"
   std::string allowed;   // "channel delta > 3 on at most 400 pixels and 0.1 % (tolerance default)"
   std::string actual, expected, diff, candidate;  // images the check left in the out folder
-  std::string written;   // the golden the update policy wrote ("" if none)
-  std::string update;    // the command that accepts this check's image as its golden
+  std::string written;                            // the golden the update policy wrote ("" if none)
+  std::string update;                             // the command that accepts this check's image as its golden
   double seconds = 0;
 };
 

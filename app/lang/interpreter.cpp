@@ -10,6 +10,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// What a golden check found, into its test case.
+void recordGolden(CheckResult& c, const GoldenResult& r) {
+  c.message = r.message;
+  c.measured = r.measured;
+  c.actual = r.actualPath;
+  c.expected = r.expectedPath;
+  c.diff = r.diffPath;
+  c.candidate = r.candidatePath;
+}
+
 SessionOptions sessionOptions(const InterpreterOptions& o) {
   SessionOptions s;
   s.outDir = o.outDir;
@@ -173,12 +183,7 @@ void Interpreter::expectGolden(const ExpectArgs& e, CheckResult& check) {
   check.golden = rq.goldenPath;
   check.allowed = describeAllowed(rq.tolerance);
   GoldenResult r = take(session_.checkGolden(rq), e.loc);
-  check.measured = r.measured;
-  check.actual = r.actualPath;
-  check.expected = r.expectedPath;
-  check.diff = r.diffPath;
-  check.candidate = r.candidatePath;
-  check.message = r.message;
+  recordGolden(check, r);
   if (r.write) {
     GoldenRequest again = rq;
     again.update = UpdateGoldens::None;
@@ -231,12 +236,8 @@ core::Result<std::vector<std::string>> Interpreter::finishGoldens(bool commit) {
     if (!r) return r.error();
     const std::string why = "not updated: the script failed";
     c.status = r->passed() ? CheckStatus::Passed : CheckStatus::Failed;
-    c.message = r->message + " (" + why + ")";
-    c.measured = r->measured;
-    c.actual = r->actualPath;
-    c.expected = r->expectedPath;
-    c.diff = r->diffPath;
-    c.candidate = r->candidatePath;
+    recordGolden(c, *r);
+    c.message += " (" + why + ")";
     c.notes = r->notes;
     lines.push_back("golden '" + p.write.path + "' " + why + ", so it was not written");
   }

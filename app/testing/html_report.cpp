@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/base/markup.hpp"
 #include "render/image.hpp"
 
 namespace knot::app {
@@ -15,21 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string esc(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string esc(const std::string& s) { return core::escapeMarkup(s); }
 
 std::string base64(const std::string& bytes) {
   static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -87,35 +74,43 @@ Png loadPng(const std::string& path) {
 // image without embedding it twice.
 std::string figure(const Png& png, const std::string& caption, const std::string& id) {
   const int w = png.ok() ? std::min(png.width, 360) : 240, hgt = png.ok() ? png.height * w / png.width : 0;
-  std::string h = "<figure style=\"width:" + std::to_string(w) + "px\"><figcaption>" + esc(caption) + "</figcaption>";
+  std::string h =
+      "<figure style=\"width:" + std::to_string(w) + "px\"><figcaption>" + esc(caption) + "</figcaption>";
   if (!png.ok()) {
     h += "<div class=\"missing\">image not found: " + esc(png.path) + "</div>";
   } else {
-    h += "<img id=\"" + id + "\" width=\"" + std::to_string(w) + "\" height=\"" + std::to_string(hgt) + "\" alt=\"" +
-         esc(caption) + "\" title=\"" + esc(png.path) + "\" src=\"data:image/png;base64," + base64(png.bytes) + "\">";
+    h += "<img id=\"" + id + "\" width=\"" + std::to_string(w) + "\" height=\"" + std::to_string(hgt) +
+         "\" alt=\"" + esc(caption) + "\" title=\"" + esc(png.path) + "\" src=\"data:image/png;base64," +
+         base64(png.bytes) + "\">";
   }
   return h + "<a class=\"path\">" + esc(png.path) + "</a></figure>";
 }
 
 // The slider and blink view of expected against actual, drawn from the figures' images.
 std::string comparison(const Png& expected, const Png& actual, const std::string& id) {
-  if (!expected.ok() || !actual.ok() || expected.width != actual.width || expected.height != actual.height) return {};
-  const std::string size = "width:" + std::to_string(actual.shownWidth()) + "px;aspect-ratio:" +
-                           std::to_string(actual.width) + " / " + std::to_string(actual.height);
+  if (!expected.ok() || !actual.ok() || expected.width != actual.width || expected.height != actual.height)
+    return {};
+  const std::string size = "width:" + std::to_string(actual.shownWidth()) +
+                           "px;aspect-ratio:" + std::to_string(actual.width) + " / " +
+                           std::to_string(actual.height);
   return "<div class=\"compare\" data-expected=\"" + id + "-expected\" data-actual=\"" + id +
          "-actual\"><div class=\"controls\"><span class=\"label\">expected</span>"
-         "<input type=\"range\" min=\"0\" max=\"100\" value=\"50\" aria-label=\"split between expected and actual\">"
+         "<input type=\"range\" min=\"0\" max=\"100\" value=\"50\" aria-label=\"split between expected and "
+         "actual\">"
          "<span class=\"label\">actual</span><button type=\"button\" class=\"blink\">blink</button>"
          "<span class=\"showing\"></span></div><div class=\"stage" +
          std::string(actual.width <= 400 ? " px" : "") + "\" style=\"" + size +
-         "\"><img class=\"under\" alt=\"expected\"><img class=\"over\" alt=\"actual\"><div class=\"split\"></div>"
+         "\"><img class=\"under\" alt=\"expected\"><img class=\"over\" alt=\"actual\"><div "
+         "class=\"split\"></div>"
          "</div></div>";
 }
 
 std::string figuresTable(const CheckResult& c) {
   std::string h = "<table class=\"figures\">";
   auto row = [&](const std::string& k, const std::string& v, const std::string& cls = {}) {
-    if (!v.empty()) h += "<tr><th>" + k + "</th><td" + (cls.empty() ? "" : " class=\"" + cls + "\"") + ">" + esc(v) + "</td></tr>";
+    if (!v.empty())
+      h += "<tr><th>" + k + "</th><td" + (cls.empty() ? "" : " class=\"" + cls + "\"") + ">" + esc(v) +
+           "</td></tr>";
   };
   row("measured", c.measured);
   row("allowed", c.allowed);
@@ -130,10 +125,11 @@ std::string updateBlock(const CheckResult& c) {
   if (c.update.empty()) return {};
   const bool missing = !c.candidate.empty();
   return "<div class=\"update\"><span>" +
-         std::string(missing ? "Accept this image as the new golden (writes the missing goldens of the script):"
-                             : "Accept the actual image as the golden (rewrites the script's goldens that differ):") +
-         "</span><code>" + esc(c.update) + "</code><button type=\"button\" class=\"copy\" data-text=\"" + esc(c.update) +
-         "\">copy</button></div>";
+         std::string(
+             missing ? "Accept this image as the new golden (writes the missing goldens of the script):"
+                     : "Accept the actual image as the golden (rewrites the script's goldens that differ):") +
+         "</span><code>" + esc(c.update) + "</code><button type=\"button\" class=\"copy\" data-text=\"" +
+         esc(c.update) + "\">copy</button></div>";
 }
 
 std::string anchor(const ScriptResult& s, std::size_t i) {
@@ -145,10 +141,11 @@ std::string anchor(const ScriptResult& s, std::size_t i) {
 std::string failureArticle(const ScriptResult& s, const CheckResult& c, std::size_t i) {
   const std::string id = anchor(s, i);
   const bool error = c.status == CheckStatus::Error;
-  std::string h = "<article class=\"check " + std::string(checkStatusName(c.status)) + "\" id=\"" + id + "\">";
-  h += "<h3><span class=\"badge " + std::string(checkStatusName(c.status)) + "\">" + checkStatusName(c.status) +
-       "</span><span class=\"name\">" + esc(c.name) + "</span><span class=\"where\">" +
-       esc(c.location.empty() ? s.script : c.location) + "</span></h3>";
+  std::string h =
+      "<article class=\"check " + std::string(checkStatusName(c.status)) + "\" id=\"" + id + "\">";
+  h += "<h3><span class=\"badge " + std::string(checkStatusName(c.status)) + "\">" +
+       checkStatusName(c.status) + "</span><span class=\"name\">" + esc(c.name) +
+       "</span><span class=\"where\">" + esc(c.location.empty() ? s.script : c.location) + "</span></h3>";
   h += "<p class=\"message\">" + esc(c.message) + "</p>";
   if (c.kind == CheckKind::Golden) {
     h += figuresTable(c);
@@ -156,15 +153,18 @@ std::string failureArticle(const ScriptResult& s, const CheckResult& c, std::siz
       const Png expected = loadPng(c.expected), actual = loadPng(c.actual), diff = loadPng(c.diff);
       h += comparison(expected, actual, id);
       h += "<div class=\"images\">" + figure(expected, "expected", id + "-expected") +
-           figure(actual, "actual", id + "-actual") + figure(diff, "diff (differences in red)", id + "-diff") + "</div>";
+           figure(actual, "actual", id + "-actual") +
+           figure(diff, "diff (differences in red)", id + "-diff") + "</div>";
     } else if (!c.candidate.empty()) {
       const Png candidate = loadPng(c.candidate);
-      h += "<div class=\"images\"><figure style=\"width:" + std::to_string(candidate.ok() ? candidate.shownWidth() : 240) +
+      h += "<div class=\"images\"><figure style=\"width:" +
+           std::to_string(candidate.ok() ? candidate.shownWidth() : 240) +
            "px\"><figcaption>candidate (no golden yet)</figcaption>";
       if (candidate.ok())
         h += "<img class=\"" + std::string(candidate.width <= 400 ? "px" : "") + "\" width=\"" +
-             std::to_string(candidate.shownWidth()) + "\" height=\"" + std::to_string(candidate.shownHeight()) +
-             "\" alt=\"candidate\" src=\"data:image/png;base64," + base64(candidate.bytes) + "\">";
+             std::to_string(candidate.shownWidth()) + "\" height=\"" +
+             std::to_string(candidate.shownHeight()) + "\" alt=\"candidate\" src=\"data:image/png;base64," +
+             base64(candidate.bytes) + "\">";
       else
         h += "<div class=\"missing\">image not found: " + esc(candidate.path) + "</div>";
       h += "<a class=\"path\">" + esc(candidate.path) + "</a></figure></div>";
@@ -267,15 +267,17 @@ document.querySelectorAll('button.copy').forEach(function(b){
 )";
 
 std::string chip(std::size_t n, const char* what, const char* cls) {
-  return "<span class=\"chip " + std::string(n ? cls : "zero") + "\">" + std::to_string(n) + " " + what + "</span>";
+  return "<span class=\"chip " + std::string(n ? cls : "zero") + "\">" + std::to_string(n) + " " + what +
+         "</span>";
 }
 
 std::string listTable(const std::vector<std::pair<const ScriptResult*, const CheckResult*>>& rows) {
   std::string h = "<table class=\"list\"><tr><th>script</th><th>check</th><th>result</th><th>time</th></tr>";
   for (const auto& [s, c] : rows)
-    h += "<tr><td class=\"n\">" + esc(c->location.empty() ? s->script : c->location) + "</td><td class=\"n\">" +
-         esc(c->name) + "</td><td>" + esc(c->message) + (c->written.empty() ? "" : " (wrote " + esc(c->written) + ")") +
-         "</td><td>" + seconds(c->seconds) + "</td></tr>";
+    h += "<tr><td class=\"n\">" + esc(c->location.empty() ? s->script : c->location) +
+         "</td><td class=\"n\">" + esc(c->name) + "</td><td>" + esc(c->message) +
+         (c->written.empty() ? "" : " (wrote " + esc(c->written) + ")") + "</td><td>" + seconds(c->seconds) +
+         "</td></tr>";
   return h + "</table>";
 }
 
@@ -289,17 +291,27 @@ std::string htmlReport(const std::vector<ScriptResult>& scripts, const ReportCon
     for (std::size_t i = 0; i < s.checks.size(); ++i) {
       const CheckResult& c = s.checks[i];
       switch (c.status) {
-        case CheckStatus::Failed: failures += failureArticle(s, c, i); break;
-        case CheckStatus::Error: errors += failureArticle(s, c, i); break;
-        case CheckStatus::Passed: passed.emplace_back(&s, &c); break;
-        case CheckStatus::Skipped: skipped.emplace_back(&s, &c); break;
+        case CheckStatus::Failed:
+          failures += failureArticle(s, c, i);
+          break;
+        case CheckStatus::Error:
+          errors += failureArticle(s, c, i);
+          break;
+        case CheckStatus::Passed:
+          passed.emplace_back(&s, &c);
+          break;
+        case CheckStatus::Skipped:
+          skipped.emplace_back(&s, &c);
+          break;
       }
     }
   }
   const std::string summary = summaryLine(t);
-  std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-                  "<meta name=\"viewport\" content=\"width=device-width,initial-scale=1\">"
-                  "<title>knotbench test: " + esc(summary) + "</title><style>" + kStyle + "</style></head><body>\n";
+  std::string h =
+      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+      "<meta name=\"viewport\" content=\"width=device-width,initial-scale=1\">"
+      "<title>knotbench test: " +
+      esc(summary) + "</title><style>" + kStyle + "</style></head><body>\n";
   h += "<header><h1>knotbench test</h1><p class=\"summary\">" + chip(t.failed, "failed", "failed") +
        chip(t.errors, t.errors == 1 ? "error" : "errors", "error") + chip(t.passed, "passed", "passed") +
        chip(t.skipped, "skipped", "skipped") + "</p><p class=\"meta\">" + std::to_string(scripts.size()) +
@@ -310,12 +322,14 @@ std::string htmlReport(const std::vector<ScriptResult>& scripts, const ReportCon
   h += "</p></header>\n<main>\n";
   h += "<section id=\"failures\"><h2>Failures (" + std::to_string(t.failed) + ")</h2>" +
        (failures.empty() ? "<p class=\"none\">No check failed.</p>" : failures) + "</section>\n";
-  if (!errors.empty()) h += "<section id=\"errors\"><h2>Script errors (" + std::to_string(t.errors) + ")</h2>" + errors + "</section>\n";
+  if (!errors.empty())
+    h += "<section id=\"errors\"><h2>Script errors (" + std::to_string(t.errors) + ")</h2>" + errors +
+         "</section>\n";
   if (!skipped.empty())
-    h += "<details class=\"folded\" id=\"skipped\"><summary>Skipped (" + std::to_string(skipped.size()) + ")</summary>" +
-         listTable(skipped) + "</details>\n";
-  h += "<details class=\"folded\" id=\"passed\"><summary>Passed (" + std::to_string(passed.size()) + ")</summary>" +
-       listTable(passed) + "</details>\n";
+    h += "<details class=\"folded\" id=\"skipped\"><summary>Skipped (" + std::to_string(skipped.size()) +
+         ")</summary>" + listTable(skipped) + "</details>\n";
+  h += "<details class=\"folded\" id=\"passed\"><summary>Passed (" + std::to_string(passed.size()) +
+       ")</summary>" + listTable(passed) + "</details>\n";
   h += "</main><script>" + std::string(kScript) + "</script></body></html>\n";
   return h;
 }

@@ -38,8 +38,8 @@ void putUtf8(std::string& out, unsigned cp) {
 
 // Whether XML 1.0 may hold code point `cp`.
 bool allowedInXml(unsigned cp) {
-  return cp == 0x9 || cp == 0xA || cp == 0xD || (cp >= 0x20 && cp <= 0xD7FF) || (cp >= 0xE000 && cp <= 0xFFFD) ||
-         (cp >= 0x10000 && cp <= 0x10FFFF);
+  return cp == 0x9 || cp == 0xA || cp == 0xD || (cp >= 0x20 && cp <= 0xD7FF) ||
+         (cp >= 0xE000 && cp <= 0xFFFD) || (cp >= 0x10000 && cp <= 0x10FFFF);
 }
 
 // `s` escaped for XML text (or, with `attribute`, an attribute value): malformed UTF-8 and
@@ -51,10 +51,14 @@ std::string escape(const std::string& s, bool attribute) {
     const unsigned char b = static_cast<unsigned char>(s[i]);
     unsigned cp = 0;
     std::size_t len = 0;
-    if (b < 0x80) cp = b, len = 1;
-    else if ((b & 0xE0) == 0xC0) cp = b & 0x1F, len = 2;
-    else if ((b & 0xF0) == 0xE0) cp = b & 0x0F, len = 3;
-    else if ((b & 0xF8) == 0xF0) cp = b & 0x07, len = 4;
+    if (b < 0x80)
+      cp = b, len = 1;
+    else if ((b & 0xE0) == 0xC0)
+      cp = b & 0x1F, len = 2;
+    else if ((b & 0xF0) == 0xE0)
+      cp = b & 0x0F, len = 3;
+    else if ((b & 0xF8) == 0xF0)
+      cp = b & 0x07, len = 4;
     bool ok = len > 0 && i + len <= s.size();
     for (std::size_t k = 1; ok && k < len; ++k) {
       const unsigned char c = static_cast<unsigned char>(s[i + k]);
@@ -69,14 +73,29 @@ std::string escape(const std::string& s, bool attribute) {
     }
     i += len;
     switch (cp) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += attribute ? "&quot;" : "\""; break;
-      case '\n': out += attribute ? "&#10;" : "\n"; break;
-      case '\r': out += "&#13;"; break;
-      case '\t': out += attribute ? "&#9;" : "\t"; break;
-      default: putUtf8(out, cp);
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += attribute ? "&quot;" : "\"";
+        break;
+      case '\n':
+        out += attribute ? "&#10;" : "\n";
+        break;
+      case '\r':
+        out += "&#13;";
+        break;
+      case '\t':
+        out += attribute ? "&#9;" : "\t";
+        break;
+      default:
+        putUtf8(out, cp);
     }
   }
   return out;
@@ -108,9 +127,12 @@ std::string classname(const std::string& script) {
 
 const char* kindName(CheckKind k) {
   switch (k) {
-    case CheckKind::Golden: return "golden";
-    case CheckKind::Value: return "value";
-    case CheckKind::Script: return "script";
+    case CheckKind::Golden:
+      return "golden";
+    case CheckKind::Value:
+      return "value";
+    case CheckKind::Script:
+      return "script";
   }
   return "value";
 }
@@ -125,21 +147,25 @@ void keyLine(std::string& out, const std::string& key, const std::string& value)
 }
 
 std::string testcaseXml(const ScriptResult& s, const CheckResult& c) {
-  std::string x = "    <testcase" + attr("name", c.name) + attr("classname", classname(s.script)) + attr("file", s.script);
+  std::string x = "    <testcase" + attr("name", c.name) + attr("classname", classname(s.script)) +
+                  attr("file", s.script);
   if (c.line > 0) x += attr("line", std::to_string(c.line));
   x += attr("time", secondsText(c.seconds)) + ">\n";
   const std::string body = c.detail.empty() ? c.message : c.detail;
   switch (c.status) {
-    case CheckStatus::Passed: break;
+    case CheckStatus::Passed:
+      break;
     case CheckStatus::Failed:
-      x += "      <failure" + attr("type", kindName(c.kind)) + attr("message", c.message) + ">" + escape(body, false) +
-           "</failure>\n";
+      x += "      <failure" + attr("type", kindName(c.kind)) + attr("message", c.message) + ">" +
+           escape(body, false) + "</failure>\n";
       break;
     case CheckStatus::Error:
-      x += "      <error" + attr("type", kindName(c.kind)) + attr("message", c.message) + ">" + escape(body, false) +
-           "</error>\n";
+      x += "      <error" + attr("type", kindName(c.kind)) + attr("message", c.message) + ">" +
+           escape(body, false) + "</error>\n";
       break;
-    case CheckStatus::Skipped: x += "      <skipped" + attr("message", c.message) + "/>\n"; break;
+    case CheckStatus::Skipped:
+      x += "      <skipped" + attr("message", c.message) + "/>\n";
+      break;
   }
   std::string out;
   keyLine(out, "check", kindName(c.kind));
@@ -177,8 +203,8 @@ std::string junitXml(const std::vector<ScriptResult>& scripts, const ShardInfo& 
     if (shard.sharded()) {
       x += "      <property" + attr("name", "shard") +
            attr("value", std::to_string(shard.index) + "/" + std::to_string(shard.count)) + "/>\n";
-      x += "      <property" + attr("name", "suite_scripts") + attr("value", std::to_string(shard.suiteScripts)) +
-           "/>\n";
+      x += "      <property" + attr("name", "suite_scripts") +
+           attr("value", std::to_string(shard.suiteScripts)) + "/>\n";
     }
     x += "    </properties>\n";
     for (const CheckResult& c : s.checks) x += testcaseXml(s, c);
@@ -213,7 +239,9 @@ std::string prop(const xmlNode* n, const char* name) {
   return s;
 }
 
-bool hasProp(const xmlNode* n, const char* name) { return xmlHasProp(n, reinterpret_cast<const xmlChar*>(name)); }
+bool hasProp(const xmlNode* n, const char* name) {
+  return xmlHasProp(n, reinterpret_cast<const xmlChar*>(name));
+}
 
 std::string text(const xmlNode* n) {
   xmlChar* v = xmlNodeGetContent(n);
@@ -236,25 +264,40 @@ void readCaseOutput(const std::string& out, CheckResult& c) {
   while (std::getline(in, line)) {
     if (line.rfind("[[ATTACHMENT|", 0) == 0 && endsWith(line, "]]")) {
       const std::string p = line.substr(13, line.size() - 15);
-      if (endsWith(p, ".actual.png")) c.actual = p;
-      else if (endsWith(p, ".expected.png")) c.expected = p;
-      else if (endsWith(p, ".diff.png")) c.diff = p;
-      else if (endsWith(p, ".candidate.png")) c.candidate = p;
+      if (endsWith(p, ".actual.png"))
+        c.actual = p;
+      else if (endsWith(p, ".expected.png"))
+        c.expected = p;
+      else if (endsWith(p, ".diff.png"))
+        c.diff = p;
+      else if (endsWith(p, ".candidate.png"))
+        c.candidate = p;
       continue;
     }
     const std::size_t colon = line.find(": ");
     if (colon == std::string::npos) continue;
     const std::string key = line.substr(0, colon);
     const std::string value = line.substr(colon + 2);
-    if (key == "check") c.kind = value == "golden" ? CheckKind::Golden : value == "script" ? CheckKind::Script : CheckKind::Value;
-    else if (key == "location") c.location = value;
-    else if (key == "message" && c.message.empty()) c.message = value;
-    else if (key == "golden") c.golden = value;
-    else if (key == "measured") c.measured = value;
-    else if (key == "allowed") c.allowed = value;
-    else if (key == "written") c.written = value;
-    else if (key == "update") c.update = value;
-    else if (key == "note") c.notes.push_back(value);
+    if (key == "check")
+      c.kind = value == "golden"   ? CheckKind::Golden
+               : value == "script" ? CheckKind::Script
+                                   : CheckKind::Value;
+    else if (key == "location")
+      c.location = value;
+    else if (key == "message" && c.message.empty())
+      c.message = value;
+    else if (key == "golden")
+      c.golden = value;
+    else if (key == "measured")
+      c.measured = value;
+    else if (key == "allowed")
+      c.allowed = value;
+    else if (key == "written")
+      c.written = value;
+    else if (key == "update")
+      c.update = value;
+    else if (key == "note")
+      c.notes.push_back(value);
   }
 }
 
@@ -320,7 +363,8 @@ void readSuite(const xmlNode* suite, std::vector<ReportedScript>& out) {
 
 core::Result<std::vector<ReportedScript>> readJUnit(const std::string& path) {
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return core::Error::input("cannot read the JUnit report '" + path + "'");
+  if (!fs::is_regular_file(path, ec))
+    return core::Error::input("cannot read the JUnit report '" + path + "'");
   // The first error is the one to show: later ones follow from it.
   struct FirstError {
     std::string message;

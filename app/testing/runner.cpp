@@ -22,7 +22,8 @@ class TempFolder {
   core::Result<void> create() {
     std::error_code ec;
     std::string tmpl = (fs::temp_directory_path(ec) / "knotbench-test-XXXXXX").string();
-    if (ec || !::mkdtemp(tmpl.data())) return core::Error::runtime("cannot create a temporary folder for the reports");
+    if (ec || !::mkdtemp(tmpl.data()))
+      return core::Error::runtime("cannot create a temporary folder for the reports");
     path_ = tmpl;
     return core::success();
   }
@@ -38,9 +39,12 @@ class TempFolder {
 
 const char* updateName(UpdateGoldens u) {
   switch (u) {
-    case UpdateGoldens::None: return "none";
-    case UpdateGoldens::Missing: return "missing";
-    case UpdateGoldens::All: return "all";
+    case UpdateGoldens::None:
+      return "none";
+    case UpdateGoldens::Missing:
+      return "missing";
+    case UpdateGoldens::All:
+      return "all";
   }
   return "none";
 }
@@ -66,16 +70,20 @@ ScriptResult crashed(const SuiteScript& s, const ProcessResult& p, const std::st
 
 }  // namespace
 
-std::vector<std::string> runCommand(const SuiteScript& script, const RunnerOptions& o, const std::string& junitPath) {
-  std::vector<std::string> argv = {o.executable, "run", script.path, "--out", (fs::path(o.outDir) / script.outName).string(),
-                                   "--junit", junitPath};
+std::vector<std::string> runCommand(const SuiteScript& script, const RunnerOptions& o,
+                                    const std::string& junitPath) {
+  std::vector<std::string> argv = {
+      o.executable, "run",    script.path, "--out", (fs::path(o.outDir) / script.outName).string(),
+      "--junit",    junitPath};
   if (o.goldenDir) argv.insert(argv.end(), {"--golden-dir", *o.goldenDir});
-  if (o.update != UpdateGoldens::None) argv.push_back(std::string("--update-goldens=") + updateName(o.update));
+  if (o.update != UpdateGoldens::None)
+    argv.push_back(std::string("--update-goldens=") + updateName(o.update));
   for (const std::string& s : o.sets) argv.insert(argv.end(), {"--set", s});
   return argv;
 }
 
-core::Result<std::vector<ScriptResult>> runScripts(const std::vector<SuiteScript>& scripts, const RunnerOptions& o,
+core::Result<std::vector<ScriptResult>> runScripts(const std::vector<SuiteScript>& scripts,
+                                                   const RunnerOptions& o,
                                                    const std::map<std::string, double>& durations) {
   TempFolder tmp;
   if (auto ok = tmp.create(); !ok) return ok.error();
@@ -86,7 +94,8 @@ core::Result<std::vector<ScriptResult>> runScripts(const std::vector<SuiteScript
     auto it = durations.find(scripts[i].path);
     return it == durations.end() ? 0.0 : it->second;
   };
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost(a) > cost(b); });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return cost(a) > cost(b); });
   std::vector<ProcessSpec> specs;
   std::vector<std::string> junits;
   for (std::size_t i : order) {
@@ -103,14 +112,16 @@ core::Result<std::vector<ScriptResult>> runScripts(const std::vector<SuiteScript
       continue;
     }
     if (p.signal) {
-      results.push_back(crashed(s, p, "its run was killed by signal " + std::to_string(p.signal) + " (" +
-                                          strsignal(p.signal) + ")"));
+      results.push_back(crashed(
+          s, p,
+          "its run was killed by signal " + std::to_string(p.signal) + " (" + strsignal(p.signal) + ")"));
       continue;
     }
     auto report = readJUnit(junits[k]);
     if (!report || report->size() != 1) {
-      results.push_back(crashed(s, p, "its run ended (exit " + std::to_string(p.exitCode) + ") without a report" +
-                                          (report ? std::string() : ": " + report.error().message)));
+      results.push_back(crashed(s, p,
+                                "its run ended (exit " + std::to_string(p.exitCode) + ") without a report" +
+                                    (report ? std::string() : ": " + report.error().message)));
       continue;
     }
     ScriptResult r = std::move((*report)[0].result);

@@ -16,12 +16,12 @@ namespace knot::app {
 
 // How the scripts run.
 struct RunnerOptions {
-  std::string executable;               // knotbench (selfExecutable())
+  std::string executable;                // knotbench (selfExecutable())
   std::string outDir = "knotbench-out";  // each script writes in OUT/<its outName>/
   std::optional<std::string> goldenDir;  // "": each script's own folder
   UpdateGoldens update = UpdateGoldens::None;
-  std::vector<std::string> sets;        // --set NAME=VALUE for every script
-  int jobs = 1;                         // scripts at a time
+  std::vector<std::string> sets;  // --set NAME=VALUE for every script
+  int jobs = 1;                   // scripts at a time
 };
 
 // The `knotbench run` command line of one script.

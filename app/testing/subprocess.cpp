@@ -54,12 +54,14 @@ bool start(const ProcessSpec& spec, Running& r, ProcessResult& result) {
   for (const std::string& a : spec.argv) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   r.started = Clock::now();
-  const int rc = spec.argv.empty() ? EINVAL : posix_spawn(&r.pid, argv[0], &fa, nullptr, argv.data(), environ);
+  const int rc =
+      spec.argv.empty() ? EINVAL : posix_spawn(&r.pid, argv[0], &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
   ::close(outPipe[1]);
   ::close(errPipe[1]);
   if (rc != 0) {
-    result.startError = "cannot run '" + (spec.argv.empty() ? std::string() : spec.argv[0]) + "': " + std::strerror(rc);
+    result.startError =
+        "cannot run '" + (spec.argv.empty() ? std::string() : spec.argv[0]) + "': " + std::strerror(rc);
     ::close(outPipe[0]);
     ::close(errPipe[0]);
     return false;
@@ -98,8 +100,9 @@ void reap(Running& r, ProcessResult& result) {
 
 }  // namespace
 
-std::vector<ProcessResult> runProcesses(const std::vector<ProcessSpec>& specs, int jobs,
-                                        const std::function<void(std::size_t, const ProcessResult&)>& onDone) {
+std::vector<ProcessResult> runProcesses(
+    const std::vector<ProcessSpec>& specs, int jobs,
+    const std::function<void(std::size_t, const ProcessResult&)>& onDone) {
   std::vector<ProcessResult> results(specs.size());
   std::vector<Running> running;
   std::size_t next = 0;
@@ -108,8 +111,10 @@ std::vector<ProcessResult> runProcesses(const std::vector<ProcessSpec>& specs, i
     while (next < specs.size() && running.size() < limit) {
       Running r;
       r.index = next;
-      if (start(specs[next], r, results[next])) running.push_back(r);
-      else if (onDone) onDone(next, results[next]);
+      if (start(specs[next], r, results[next]))
+        running.push_back(r);
+      else if (onDone)
+        onDone(next, results[next]);
       ++next;
     }
     if (running.empty()) continue;

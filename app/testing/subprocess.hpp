@@ -16,18 +16,19 @@ struct ProcessSpec {
 
 // How a command ended.
 struct ProcessResult {
-  int exitCode = -1;   // its exit status, or -1 if it did not exit normally
-  int signal = 0;      // the signal that ended it, if one did
-  std::string out;     // everything it wrote to stdout
-  std::string err;     // and to stderr
-  double seconds = 0;  // wall time from start to end
+  int exitCode = -1;       // its exit status, or -1 if it did not exit normally
+  int signal = 0;          // the signal that ended it, if one did
+  std::string out;         // everything it wrote to stdout
+  std::string err;         // and to stderr
+  double seconds = 0;      // wall time from start to end
   std::string startError;  // why it could not be started ("" if it was)
 };
 
 // Runs every command, at most `jobs` (>= 1) at a time, starting them in the order given;
 // returns their results in that order. `onDone`, if set, is called as each one ends.
-std::vector<ProcessResult> runProcesses(const std::vector<ProcessSpec>& specs, int jobs,
-                                        const std::function<void(std::size_t, const ProcessResult&)>& onDone = {});
+std::vector<ProcessResult> runProcesses(
+    const std::vector<ProcessSpec>& specs, int jobs,
+    const std::function<void(std::size_t, const ProcessResult&)>& onDone = {});
 
 // The executable of this process (to run knotbench itself).
 std::string selfExecutable();

@@ -78,19 +78,26 @@ core::Result<SuiteConfig> readSuiteConfig(const std::string& path) {
     if (text.empty()) continue;
     const std::size_t eq = text.find('=');
     if (eq == std::string::npos)
-      return core::Error::input(where + "expected 'key = value' (keys: scripts, exclude, golden-dir, out, durations)");
+      return core::Error::input(
+          where + "expected 'key = value' (keys: scripts, exclude, golden-dir, out, durations)");
     const std::string key = trim(text.substr(0, eq));
     std::string value = trim(text.substr(eq + 1));
-    if (value.size() >= 2 && value.front() == '"' && value.back() == '"') value = value.substr(1, value.size() - 2);
+    if (value.size() >= 2 && value.front() == '"' && value.back() == '"')
+      value = value.substr(1, value.size() - 2);
     if (std::find(keys.begin(), keys.end(), key) == keys.end())
       return core::Error::input(where + "unknown key '" + key + "'" + didYouMean(key, keys));
     if (value.empty()) return core::Error::input(where + "'" + key + "' needs a value");
     const std::string p = fromCwd(base, value);
-    if (key == "scripts") c.scripts.push_back(p);
-    else if (key == "exclude") c.exclude.push_back(p);
-    else if (key == "golden-dir") c.goldenDir = p;
-    else if (key == "out") c.outDir = p;
-    else c.durations = p;
+    if (key == "scripts")
+      c.scripts.push_back(p);
+    else if (key == "exclude")
+      c.exclude.push_back(p);
+    else if (key == "golden-dir")
+      c.goldenDir = p;
+    else if (key == "out")
+      c.outDir = p;
+    else
+      c.durations = p;
   }
   return c;
 }
@@ -107,7 +114,8 @@ core::Result<std::vector<SuiteScript>> discoverScripts(const std::vector<std::st
   std::set<fs::path> seen;
   auto add = [&](const fs::path& file, const fs::path& outName) {
     if (!seen.insert(comparable(file)).second) return;
-    found.push_back({file.lexically_normal().string(), outName.lexically_normal().replace_extension().string()});
+    found.push_back(
+        {file.lexically_normal().string(), outName.lexically_normal().replace_extension().string()});
   };
   for (const std::string& given : paths) {
     std::error_code ec;
@@ -131,13 +139,15 @@ core::Result<std::vector<SuiteScript>> discoverScripts(const std::vector<std::st
     if (files.empty()) return core::Error::input("no .kb scripts under '" + given + "'");
     for (const fs::path& f : files) add(f, f.lexically_relative(p));
   }
-  std::sort(found.begin(), found.end(), [](const SuiteScript& a, const SuiteScript& b) { return a.path < b.path; });
+  std::sort(found.begin(), found.end(),
+            [](const SuiteScript& a, const SuiteScript& b) { return a.path < b.path; });
   std::map<std::string, std::string> byOut;
   for (const SuiteScript& s : found) {
     auto [at, fresh] = byOut.emplace(s.outName, s.path);
     if (!fresh)
-      return core::Error::input("scripts '" + at->second + "' and '" + s.path + "' would share the output folder '" +
-                                s.outName + "'; run them in separate runs or with separate --out folders");
+      return core::Error::input("scripts '" + at->second + "' and '" + s.path +
+                                "' would share the output folder '" + s.outName +
+                                "'; run them in separate runs or with separate --out folders");
   }
   return found;
 }
@@ -146,7 +156,8 @@ std::optional<Shard> parseShard(const std::string& text) {
   const std::size_t slash = text.find('/');
   if (slash == std::string::npos) return std::nullopt;
   auto number = [](const std::string& s) -> std::optional<int> {
-    if (s.empty() || s.size() > 6 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    if (s.empty() || s.size() > 6 ||
+        !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }))
       return std::nullopt;
     return std::stoi(s);
   };
@@ -178,10 +189,12 @@ std::vector<std::size_t> shardScripts(const std::vector<SuiteScript>& scripts, c
   }
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
   std::vector<double> load(k, 0.0);
   for (std::size_t i : order) {
-    const std::size_t to = static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+    const std::size_t to =
+        static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
     load[to] += cost[i];
     if (to == me) mine.push_back(i);
   }

@@ -18,9 +18,9 @@ inline constexpr const char* kSuiteConfigName = "knotbench.conf";
 // A suite's defaults, read from its knotbench.conf. Paths are resolved against the
 // file's folder and given relative to the current folder.
 struct SuiteConfig {
-  std::string path;                   // the config file
-  std::vector<std::string> scripts;   // files and folders of scripts (`scripts = …`, repeatable)
-  std::vector<std::string> exclude;   // files and folders not searched (`exclude = …`, repeatable)
+  std::string path;                      // the config file
+  std::vector<std::string> scripts;      // files and folders of scripts (`scripts = …`, repeatable)
+  std::vector<std::string> exclude;      // files and folders not searched (`exclude = …`, repeatable)
   std::optional<std::string> goldenDir;  // `golden-dir = …`
   std::optional<std::string> outDir;     // `out = …`
   std::optional<std::string> durations;  // `durations = …`: a JUnit report to balance shards by

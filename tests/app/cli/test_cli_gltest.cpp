@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 std::map<std::string, std::string> files(const std::string& dir) {
   std::map<std::string, std::string> out;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) out[fs::relative(e.path(), dir).string()] = knot::test::readFile(e.path().string());
+    if (e.is_regular_file())
+      out[fs::relative(e.path(), dir).string()] = knot::test::readFile(e.path().string());
   return out;
 }
 
@@ -30,13 +31,14 @@ TEST(TestCliGL, TheSuitesFramesAreIdenticalAcrossRunsAndThreadCounts) {
   for (const char* threads : {"2", "0", "1", "2"}) {
     // No goldens: every frame is written as a candidate, to compare byte for byte.
     const std::string out = dir + "/out" + std::to_string(n++);
-    auto r = knot::test::runKnotbench("test --config '" + config + "' --golden-dir '" + dir + "/no-goldens' --out '" +
-                                          out + "' -j 2",
-                                      {}, std::string("LP_NUM_THREADS=") + threads);
+    auto r = knot::test::runKnotbench(
+        "test --config '" + config + "' --golden-dir '" + dir + "/no-goldens' --out '" + out + "' -j 2", {},
+        std::string("LP_NUM_THREADS=") + threads);
     EXPECT_EQ(r.exitCode, 1) << r.out << r.err;  // every golden is missing
     const auto frames = files(out);
     std::size_t pngs = 0;
-    for (const auto& [name, bytes] : frames) pngs += name.size() > 14 && name.substr(name.size() - 14) == ".candidate.png";
+    for (const auto& [name, bytes] : frames)
+      pngs += name.size() > 14 && name.substr(name.size() - 14) == ".candidate.png";
     EXPECT_GE(pngs, 10u) << "too few frames rendered with LP_NUM_THREADS=" << threads;
     if (first.empty()) {
       first = frames;

@@ -39,8 +39,11 @@ class TestCli : public ::testing::Test {
     dir_ = knot::test::tempDir("testcli");
     fs::current_path(dir_);
     write("scripts/pass.kb", "size 40x30\nknot overhand\nexpect golden \"a.png\"\nexpect crossings=3\n");
-    write("scripts/fail.kb", "size 40x30\nknot overhand\nstyle background=$bg\nexpect golden \"b.png\"\nexpect golden \"c.png\"\n");
-    write("scripts/error.kb", "size 40x30\nknot overhand\nexpect golden \"a.png\"\nrendr \"x.png\"\nexpect golden \"d.png\"\n");
+    write("scripts/fail.kb",
+          "size 40x30\nknot overhand\nstyle background=$bg\nexpect golden \"b.png\"\nexpect golden "
+          "\"c.png\"\n");
+    write("scripts/error.kb",
+          "size 40x30\nknot overhand\nexpect golden \"a.png\"\nrendr \"x.png\"\nexpect golden \"d.png\"\n");
     // The goldens, drawn on white: fail.kb draws on red unless told otherwise.
     write("make.kb", "size 40x30\nknot overhand\nfor g in a b c d {\n  expect golden \"$g.png\"\n}\n");
     auto made = run("run make.kb --golden-dir golden --out made --update-goldens=missing");
@@ -58,7 +61,8 @@ class TestCli : public ::testing::Test {
     const std::size_t end = out.find_last_not_of('\n');
     if (end == std::string::npos) return {};
     const std::size_t start = out.rfind('\n', end);
-    return out.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1) + 1);
+    return out.substr(start == std::string::npos ? 0 : start + 1,
+                      end - (start == std::string::npos ? 0 : start + 1) + 1);
   }
   // A report without its times, to compare runs.
   static std::string timeless(const std::string& xml) {
@@ -72,13 +76,14 @@ TEST_F(TestCli, PassFailAndScriptErrorsAreTestCases) {
   auto r = test("scripts --junit out/junit.xml");
   EXPECT_EQ(r.exitCode, 2) << r.out << r.err;  // a script error outranks the mismatches
   const std::string mismatch =
-      " does not match: 1200 pixels differ (100 %), max channel delta 216; allowed: channel delta > 3 on at most 400 "
+      " does not match: 1200 pixels differ (100 %), max channel delta 216; allowed: channel delta > 3 on at "
+      "most 400 "
       "pixels and 0.1 % (tolerance default)\n";
   EXPECT_EQ(r.out,
             "ERROR scripts/error.kb:4:1: unknown command 'rendr' (did you mean 'render'?)\n"
-            "FAILED scripts/fail.kb:5:15: golden 'golden/b.png'" + mismatch +
-            "FAILED scripts/fail.kb:6:15: golden 'golden/c.png'" + mismatch +
-            "3 passed, 2 failed, 1 skipped, 1 error\n");
+            "FAILED scripts/fail.kb:5:15: golden 'golden/b.png'" +
+                mismatch + "FAILED scripts/fail.kb:6:15: golden 'golden/c.png'" + mismatch +
+                "3 passed, 2 failed, 1 skipped, 1 error\n");
   EXPECT_EQ(r.err, "");
   EXPECT_EQ(knot::test::junitProblems("out/junit.xml"), "");
   // Each script writes in a folder of its own.
@@ -118,7 +123,8 @@ TEST_F(TestCli, ExitCodesFollowTheWorstScript) {
 }
 
 TEST_F(TestCli, ParallelRunsGiveTheSameResults) {
-  for (int i = 0; i < 3; ++i) write("scripts/more" + std::to_string(i) + ".kb", knot::test::readFile("scripts/pass.kb"));
+  for (int i = 0; i < 3; ++i)
+    write("scripts/more" + std::to_string(i) + ".kb", knot::test::readFile("scripts/pass.kb"));
   auto one = test("scripts -j 1 --junit out/one.xml");
   auto two = test("scripts -j2 --junit out/two.xml");
   auto many = test("scripts --jobs 4 --junit out/many.xml");
@@ -132,7 +138,8 @@ TEST_F(TestCli, ParallelRunsGiveTheSameResults) {
 }
 
 TEST_F(TestCli, ShardsPartitionTheSuiteAndTheirMergeMatchesTheWholeRun) {
-  for (int i = 0; i < 5; ++i) write("scripts/more" + std::to_string(i) + ".kb", knot::test::readFile("scripts/pass.kb"));
+  for (int i = 0; i < 5; ++i)
+    write("scripts/more" + std::to_string(i) + ".kb", knot::test::readFile("scripts/pass.kb"));
   auto whole = test("scripts --junit out/whole.xml");
   ASSERT_EQ(knot::test::junitProblems("out/whole.xml"), "");
   auto names = [](const std::string& path) {
@@ -166,7 +173,8 @@ TEST_F(TestCli, ShardsPartitionTheSuiteAndTheirMergeMatchesTheWholeRun) {
     EXPECT_EQ(merged.exitCode, whole.exitCode) << merged.err;
     EXPECT_EQ(merged.out, whole.out);  // the same failure lines and the same counts
     EXPECT_EQ(knot::test::junitProblems("out/merged.xml"), "");
-    EXPECT_EQ(timeless(knot::test::readFile("out/merged.xml")), timeless(knot::test::readFile("out/whole.xml")));
+    EXPECT_EQ(timeless(knot::test::readFile("out/merged.xml")),
+              timeless(knot::test::readFile("out/whole.xml")));
     // A folder of reports merges the same.
     auto folder = run("test --merge-reports shards");
     EXPECT_EQ(folder.out, whole.out);
@@ -181,18 +189,21 @@ TEST_F(TestCli, MergeRefusesAReportTwiceAndAMissingShard) {
   EXPECT_NE(twice.err.find("is in both 's/1.xml' and 's/1.xml'"), std::string::npos) << twice.err;
   auto missing = run("test --merge-reports s/1.xml");
   EXPECT_EQ(missing.exitCode, 2);
-  EXPECT_NE(missing.err.find("the reports hold 1 of the suite's 3 scripts; missing: shard 2/2"), std::string::npos)
+  EXPECT_NE(missing.err.find("the reports hold 1 of the suite's 3 scripts; missing: shard 2/2"),
+            std::string::npos)
       << missing.err;
   auto unreadable = run("test --merge-reports s/3.xml");
   EXPECT_EQ(unreadable.exitCode, 2);
-  EXPECT_NE(unreadable.err.find("cannot read the JUnit report 's/3.xml'"), std::string::npos) << unreadable.err;
+  EXPECT_NE(unreadable.err.find("cannot read the JUnit report 's/3.xml'"), std::string::npos)
+      << unreadable.err;
 }
 
 TEST_F(TestCli, ABareUpdateGoldensRewritesThemAndAFailedScriptWritesNone) {
   auto upd = test("scripts/fail.kb --update-goldens");
   EXPECT_EQ(upd.exitCode, 0) << upd.out << upd.err;
   EXPECT_EQ(upd.out,
-            "WROTE golden/b.png (scripts/fail.kb:5:15)\nWROTE golden/c.png (scripts/fail.kb:6:15)\n2 passed, 0 failed\n");
+            "WROTE golden/b.png (scripts/fail.kb:5:15)\nWROTE golden/c.png (scripts/fail.kb:6:15)\n2 passed, "
+            "0 failed\n");
   EXPECT_EQ(knot::app::readSidecar("golden/b.json")->backend, "recording");  // the platform's sidecar
   EXPECT_EQ(test("scripts/fail.kb").out, "2 passed, 0 failed\n");
   // A script that fails after a missing golden: nothing is written, the candidate is left.
@@ -201,9 +212,11 @@ TEST_F(TestCli, ABareUpdateGoldensRewritesThemAndAFailedScriptWritesNone) {
   EXPECT_EQ(late.exitCode, 2);
   EXPECT_FALSE(fs::exists("golden/new.png"));
   EXPECT_TRUE(fs::exists("out/late/new.candidate.png"));
-  EXPECT_NE(late.out.find("FAILED scripts/late.kb:3:15: golden 'golden/new.png' does not exist; a candidate was written "
-                          "to 'out/late/new.candidate.png'"),
-            std::string::npos)
+  EXPECT_NE(
+      late.out.find(
+          "FAILED scripts/late.kb:3:15: golden 'golden/new.png' does not exist; a candidate was written "
+          "to 'out/late/new.candidate.png'"),
+      std::string::npos)
       << late.out;
   EXPECT_NE(late.out.find("(not updated: the script failed)"), std::string::npos) << late.out;
   // A failed value expectation counts as a failed script too.
@@ -218,8 +231,9 @@ TEST_F(TestCli, ABareUpdateGoldensRewritesThemAndAFailedScriptWritesNone) {
   EXPECT_TRUE(fs::exists("golden/fresh.json"));
   auto badPolicy = run("run scripts/fresh.kb --update-goldens=some");
   EXPECT_EQ(badPolicy.exitCode, 2);
-  EXPECT_NE(badPolicy.err.find("--update-goldens takes none, missing or all (got 'some'); alone it means all"),
-            std::string::npos);
+  EXPECT_NE(
+      badPolicy.err.find("--update-goldens takes none, missing or all (got 'some'); alone it means all"),
+      std::string::npos);
 }
 
 TEST_F(TestCli, FilesOfAFailureAreRemovedOnceItPasses) {
@@ -227,7 +241,8 @@ TEST_F(TestCli, FilesOfAFailureAreRemovedOnceItPasses) {
   ASSERT_TRUE(fs::exists("out/fail/b.actual.png"));
   write("scripts/fail.kb", "size 40x30\nknot overhand\nexpect golden \"b.png\"\nexpect golden \"c.png\"\n");
   ASSERT_EQ(test("scripts/fail.kb").exitCode, 0);
-  for (const char* f : {"b.actual.png", "b.expected.png", "b.diff.png", "c.actual.png", "c.expected.png", "c.diff.png"})
+  for (const char* f :
+       {"b.actual.png", "b.expected.png", "b.diff.png", "c.actual.png", "c.expected.png", "c.diff.png"})
     EXPECT_FALSE(fs::exists(std::string("out/fail/") + f)) << f;
   // And a candidate, once its golden is accepted.
   write("scripts/new.kb", "size 40x30\nknot overhand\nexpect golden \"e.png\"\n");
@@ -239,8 +254,9 @@ TEST_F(TestCli, FilesOfAFailureAreRemovedOnceItPasses) {
 }
 
 TEST_F(TestCli, TheSuitesConfigGivesItsDefaults) {
-  write("knotbench.conf", "scripts = scripts\nexclude = scripts/fail.kb\nexclude = scripts/error.kb\n"
-                          "golden-dir = golden\nout = build/results\n");
+  write("knotbench.conf",
+        "scripts = scripts\nexclude = scripts/fail.kb\nexclude = scripts/error.kb\n"
+        "golden-dir = golden\nout = build/results\n");
   auto r = run("test");
   EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
   EXPECT_EQ(r.out, "2 passed, 0 failed\n");
@@ -256,7 +272,8 @@ TEST_F(TestCli, TheSuitesConfigGivesItsDefaults) {
   write("knotbench.conf", "scripts = scripts\ngolden = golden\n");
   auto bad = run("test");
   EXPECT_EQ(bad.exitCode, 2);
-  EXPECT_EQ(bad.err, "knotbench: error: knotbench.conf:2: unknown key 'golden' (did you mean 'golden-dir'?)\n");
+  EXPECT_EQ(bad.err,
+            "knotbench: error: knotbench.conf:2: unknown key 'golden' (did you mean 'golden-dir'?)\n");
 }
 
 TEST_F(TestCli, WithoutPathsOrConfigItRunsTestsScripts) {
@@ -301,7 +318,8 @@ TEST_F(TestCli, RunWritesAJUnitReportOfOneScript) {
   auto report = knot::app::readJUnit("out/run.xml");
   ASSERT_TRUE(report.ok());
   ASSERT_EQ(report->size(), 1u);
-  EXPECT_EQ(knot::app::summaryLine(knot::app::totals({(*report)[0].result})), "1 passed, 0 failed, 1 skipped, 1 error");
+  EXPECT_EQ(knot::app::summaryLine(knot::app::totals({(*report)[0].result})),
+            "1 passed, 0 failed, 1 skipped, 1 error");
   auto f = run("run scripts/fail.kb --golden-dir golden --out out --junit out/fail.xml");
   auto failed = knot::app::readJUnit("out/fail.xml");
   ASSERT_TRUE(failed.ok());

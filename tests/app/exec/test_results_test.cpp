@@ -41,7 +41,8 @@ TEST(TestResults, TheSummaryLineCountsTestCases) {
   TestTotals two;
   two.errors = 2;
   EXPECT_EQ(summaryLine(two), "0 passed, 0 failed, 2 errors");
-  EXPECT_EQ(failureLines({a, b}), (std::vector<std::string>{"FAILED s.kb:1:1: y.png failed", "ERROR s.kb:1:1: b.kb error"}));
+  EXPECT_EQ(failureLines({a, b}),
+            (std::vector<std::string>{"FAILED s.kb:1:1: y.png failed", "ERROR s.kb:1:1: b.kb error"}));
 }
 
 TEST(TestResults, TheExitCodeIsTheWorstScripts) {
@@ -57,7 +58,8 @@ TEST(TestResults, TheExitCodeIsTheWorstScripts) {
 }
 
 TEST(TestResults, AStoppedScriptSkipsTheChecksItNeverReached) {
-  const std::vector<CheckResult> planned = {check("a.png", CheckStatus::Passed), check("b.png", CheckStatus::Passed),
+  const std::vector<CheckResult> planned = {check("a.png", CheckStatus::Passed),
+                                            check("b.png", CheckStatus::Passed),
                                             check("c.png", CheckStatus::Passed)};
   ScriptResult s;
   s.script = "s.kb";
@@ -85,7 +87,8 @@ TEST(TestResults, AStoppedScriptSkipsTheChecksItNeverReached) {
 TEST(TestResults, UpdateCommandsAcceptMissingOrChangedGoldens) {
   ScriptResult s;
   s.checks = {check("changed.png", CheckStatus::Failed), check("missing.png", CheckStatus::Failed),
-              check("crossings=3", CheckStatus::Failed, CheckKind::Value), check("ok.png", CheckStatus::Passed)};
+              check("crossings=3", CheckStatus::Failed, CheckKind::Value),
+              check("ok.png", CheckStatus::Passed)};
   s.checks[1].candidate = "out/missing.candidate.png";
   setUpdateCommands(s, "knotbench test s.kb");
   EXPECT_EQ(s.checks[0].update, "knotbench test s.kb --update-goldens");

@@ -61,16 +61,18 @@ TEST_F(HtmlReport, ShowsEachFailureWithItsImagesFiguresAndCommand) {
   EXPECT_EQ(count(h, "<article class=\"check failed\""), 2u);
   // Expected, actual and diff embedded once each, and the slider draws from them.
   EXPECT_EQ(count(h, "src=\"data:image/png;base64,"), 5u);  // x: 3; y: actual and diff
-  EXPECT_EQ(count(h, "<div class=\"compare\""), 1u);           // y's expected is missing: no slider
+  EXPECT_EQ(count(h, "<div class=\"compare\""), 1u);        // y's expected is missing: no slider
   EXPECT_NE(h.find("type=\"range\""), std::string::npos);
   EXPECT_NE(h.find("class=\"blink\""), std::string::npos);
   EXPECT_NE(h.find("image not found: " + dir_ + "/y.expected.png"), std::string::npos);
-  EXPECT_NE(h.find("<th>measured</th><td>1200 pixels differ (100 %), max channel delta 255</td>"), std::string::npos);
+  EXPECT_NE(h.find("<th>measured</th><td>1200 pixels differ (100 %), max channel delta 255</td>"),
+            std::string::npos);
   EXPECT_NE(h.find("<th>allowed</th><td>channel delta &gt; 3 on at most 400 pixels"), std::string::npos);
   EXPECT_NE(h.find("<code>knotbench test &#39;tests/scripts/&lt;views&gt;.kb&#39; --update-goldens</code>"),
             std::string::npos);
   // Passing checks are listed, folded.
-  EXPECT_NE(h.find("<details class=\"folded\" id=\"passed\"><summary>Passed (1)</summary>"), std::string::npos);
+  EXPECT_NE(h.find("<details class=\"folded\" id=\"passed\"><summary>Passed (1)</summary>"),
+            std::string::npos);
   EXPECT_NE(h.find("golden &#39;z.png&#39;: identical pixels"), std::string::npos);
   // Text is escaped: no raw markup from the results.
   EXPECT_EQ(h.find("<views>"), std::string::npos);

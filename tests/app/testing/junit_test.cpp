@@ -29,7 +29,8 @@ std::vector<ScriptResult> sample() {
   failed.line = 9;
   failed.message = "golden 'tests/golden/overhand_lift.png' does not match: 2242 pixels differ (5.19 %)";
   failed.detail = "tests/scripts/views.kb:9:17: error: golden ...\n    expect golden \"overhand_%s.png\"\n";
-  failed.notes = {"the golden was made with msaa 4, this run uses msaa 1", "tests/scripts/views.kb:7:1: in the loop with v = lift"};
+  failed.notes = {"the golden was made with msaa 4, this run uses msaa 1",
+                  "tests/scripts/views.kb:7:1: in the loop with v = lift"};
   failed.golden = "tests/golden/overhand_lift.png";
   failed.measured = "2242 pixels differ (5.19 %), max channel delta 164";
   failed.allowed = "channel delta > 3 on at most 400 pixels and 0.1 % (tolerance default)";
@@ -74,7 +75,9 @@ std::vector<ScriptResult> sample() {
   error.location = "tests/scripts/broken.kb:3:1";
   error.line = 3;
   error.message = "unknown command 'rendr' (did you mean 'render'?)";
-  error.detail = "tests/scripts/broken.kb:3:1: error: unknown command 'rendr' (did you mean 'render'?)\n  rendr \"x.png\"\n  ^~~~~\n";
+  error.detail =
+      "tests/scripts/broken.kb:3:1: error: unknown command 'rendr' (did you mean 'render'?)\n  rendr "
+      "\"x.png\"\n  ^~~~~\n";
   CheckResult skipped;
   skipped.kind = CheckKind::Golden;
   skipped.name = "later.png";
@@ -144,7 +147,8 @@ TEST(JUnit, TheSameResultsGiveTheSameBytes) {
   // Test cases carry the conventions CI systems read: dotted class names, the file and
   // line, and image attachments.
   const std::string x = junitXml(sample());
-  EXPECT_NE(x.find("classname=\"tests.scripts.views\" file=\"tests/scripts/views.kb\" line=\"9\""), std::string::npos);
+  EXPECT_NE(x.find("classname=\"tests.scripts.views\" file=\"tests/scripts/views.kb\" line=\"9\""),
+            std::string::npos);
   EXPECT_NE(x.find("[[ATTACHMENT|out/views/overhand_lift.diff.png]]"), std::string::npos);
   EXPECT_EQ(x.find("shard"), std::string::npos);  // an unsharded run says nothing of shards
 }
@@ -162,7 +166,8 @@ TEST(JUnit, OtherToolsReportsAreReadByTheirOutcomes) {
   const std::string path = test::tempDir("junit-other") + "/pytest.xml";
   std::ofstream(path) << "<?xml version=\"1.0\"?>\n<testsuite name=\"pytest\" tests=\"3\">"
                          "<testcase classname=\"t\" name=\"ok\" time=\"0.1\"/>"
-                         "<testcase classname=\"t\" name=\"bad\" file=\"t.py\" line=\"12\"><failure>assert 1 == 2</failure></testcase>"
+                         "<testcase classname=\"t\" name=\"bad\" file=\"t.py\" line=\"12\"><failure>assert 1 "
+                         "== 2</failure></testcase>"
                          "<testcase classname=\"t\" name=\"later\"><skipped message=\"not yet\"/></testcase>"
                          "</testsuite>\n";
   auto back = readJUnit(path);
@@ -186,7 +191,8 @@ TEST(JUnit, ReadingSomethingElseFailsNamingTheFile) {
   auto broken = readJUnit(dir + "/broken.xml");
   ASSERT_FALSE(broken.ok());
   EXPECT_EQ(broken.error().kind, core::ErrorKind::Input);
-  EXPECT_EQ(broken.error().message.rfind(dir + "/broken.xml:3: not well-formed XML: ", 0), 0u) << broken.error().message;
+  EXPECT_EQ(broken.error().message.rfind(dir + "/broken.xml:3: not well-formed XML: ", 0), 0u)
+      << broken.error().message;
   std::ofstream(dir + "/html.xml") << "<html><body/></html>\n";
   auto other = readJUnit(dir + "/html.xml");
   ASSERT_FALSE(other.ok());

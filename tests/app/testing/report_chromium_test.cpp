@@ -27,7 +27,8 @@ std::string findChromium() {
     if (end == std::string::npos) end = dirs.size();
     const fs::path candidate = fs::path(dirs.substr(start, end - start)) / "chromium";
     std::error_code ec;
-    if (fs::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0) return candidate.string();
+    if (fs::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0)
+      return candidate.string();
     start = end + 1;
   }
   return {};
@@ -36,13 +37,14 @@ std::string findChromium() {
 // Runs headless chromium on `page` with `what` (--dump-dom or --screenshot=FILE); its
 // stdout goes to `out`. Started as this platform needs: no sandbox, GPU, QUIC, first-run
 // or background networking, and a fresh profile.
-int chromium(const std::string& exe, const std::string& page, const std::string& what, const std::string& out) {
+int chromium(const std::string& exe, const std::string& page, const std::string& what,
+             const std::string& out) {
   const std::string profile = knot::test::tempDir("chromium-profile");
-  const std::string cmd = "timeout 120 '" + exe +
-                          "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
-                          "--disable-background-networking --disable-component-update --disable-sync --user-data-dir='" +
-                          profile + "' --window-size=1280,1400 " + what + " 'file://" + page + "' >'" + out +
-                          "' 2>/dev/null";
+  const std::string cmd =
+      "timeout 120 '" + exe +
+      "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+      "--disable-background-networking --disable-component-update --disable-sync --user-data-dir='" +
+      profile + "' --window-size=1280,1400 " + what + " 'file://" + page + "' >'" + out + "' 2>/dev/null";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -69,14 +71,18 @@ class ReportInChromium : public ::testing::Test {
   void SetUp() override {
     exe_ = findChromium();
     if (exe_.empty())
-      GTEST_SKIP() << "chromium is not installed (Debian's chromium; 'make test' installs it): the HTML report is not "
-                      "checked in a browser";
+      GTEST_SKIP()
+          << "chromium is not installed (Debian's chromium; 'make test' installs it): the HTML report is not "
+             "checked in a browser";
     dir_ = knot::test::tempDir("report-chromium");
     write("make.kb", "size 80x60\nknot overhand\nexpect golden \"a.png\"\nexpect golden \"b.png\"\n");
     write("scripts/pass.kb", "size 80x60\nknot overhand\nexpect golden \"a.png\"\nexpect crossings=3\n");
-    write("scripts/fail.kb", "size 80x60\nknot overhand\nstyle background=red\nexpect golden \"a.png\"\n"
-                             "expect golden \"b.png\"\n");
-    ASSERT_EQ(knotbench("run '" + dir_ + "/make.kb' --golden-dir '" + dir_ + "/golden' --update-goldens").exitCode, 0);
+    write("scripts/fail.kb",
+          "size 80x60\nknot overhand\nstyle background=red\nexpect golden \"a.png\"\n"
+          "expect golden \"b.png\"\n");
+    ASSERT_EQ(
+        knotbench("run '" + dir_ + "/make.kb' --golden-dir '" + dir_ + "/golden' --update-goldens").exitCode,
+        0);
   }
   void write(const std::string& rel, const std::string& text) {
     fs::create_directories(fs::path(dir_ + "/" + rel).parent_path());
@@ -88,7 +94,8 @@ class ReportInChromium : public ::testing::Test {
   // The report of the given scripts.
   std::string report(const std::string& scripts, const std::string& name) {
     const std::string page = dir_ + "/" + name + ".html";
-    knotbench("test " + scripts + " --golden-dir '" + dir_ + "/golden' --out '" + dir_ + "/out' --report '" + page + "'");
+    knotbench("test " + scripts + " --golden-dir '" + dir_ + "/golden' --out '" + dir_ + "/out' --report '" +
+              page + "'");
     return page;
   }
   std::string exe_, dir_;
@@ -101,7 +108,8 @@ TEST_F(ReportInChromium, TheReportOfAFailingRunShowsItsFailures) {
   const std::string dom = dir_ + "/dom.html";
   ASSERT_EQ(chromium(exe_, page, "--dump-dom", dom), 0);
   const std::string html = knot::test::readFile(dom);
-  EXPECT_NE(html.find("<html lang=\"en\" class=\"js\">"), std::string::npos) << "the report's script did not run";
+  EXPECT_NE(html.find("<html lang=\"en\" class=\"js\">"), std::string::npos)
+      << "the report's script did not run";
   EXPECT_EQ(count(html, "<article class=\"check failed\""), 2u);
   EXPECT_NE(html.find("<title>knotbench test: 2 passed, 2 failed</title>"), std::string::npos);
   // The slider drew its images from the figures: expected beneath, actual above.

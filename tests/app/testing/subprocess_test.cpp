@@ -16,9 +16,8 @@ namespace {
 ProcessSpec sh(const std::string& script) { return {{"/bin/sh", "-c", script}}; }
 
 TEST(Subprocess, OutputExitCodesAndSignals) {
-  const auto r = runProcesses({sh("echo out; echo err >&2; exit 3"), sh("kill -TERM $$"), sh("cat"),
-                               {{"/nonexistent/program"}}},
-                              2);
+  const auto r = runProcesses(
+      {sh("echo out; echo err >&2; exit 3"), sh("kill -TERM $$"), sh("cat"), {{"/nonexistent/program"}}}, 2);
   ASSERT_EQ(r.size(), 4u);
   EXPECT_EQ(r[0].out, "out\n");
   EXPECT_EQ(r[0].err, "err\n");
@@ -33,7 +32,8 @@ TEST(Subprocess, OutputExitCodesAndSignals) {
 
 TEST(Subprocess, LargeOutputOnBothStreamsDoesNotBlock) {
   // Far more than a pipe holds, on both streams at once.
-  const auto r = runProcesses({sh("head -c 3000000 /dev/zero | tr '\\0' a; head -c 2000000 /dev/zero | tr '\\0' b >&2")}, 1);
+  const auto r = runProcesses(
+      {sh("head -c 3000000 /dev/zero | tr '\\0' a; head -c 2000000 /dev/zero | tr '\\0' b >&2")}, 1);
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0].exitCode, 0);
   EXPECT_EQ(r[0].out.size(), 3000000u);
@@ -43,7 +43,8 @@ TEST(Subprocess, LargeOutputOnBothStreamsDoesNotBlock) {
 TEST(Subprocess, AtMostJobsRunAtOnce) {
   // Each child records how many are running when it starts, through files in a folder.
   const std::string dir = test::tempDir("jobs");
-  const std::string body = "d=" + dir + "; touch $d/run.$$; ls $d | grep -c '^run' > $d/seen.$$; sleep 0.3; rm $d/run.$$";
+  const std::string body =
+      "d=" + dir + "; touch $d/run.$$; ls $d | grep -c '^run' > $d/seen.$$; sleep 0.3; rm $d/run.$$";
   std::vector<ProcessSpec> specs(6, sh(body));
   std::size_t done = 0;
   const auto r = runProcesses(specs, 2, [&](std::size_t, const ProcessResult&) { ++done; });

@@ -62,18 +62,20 @@ TEST_F(SuiteFolder, BadPathsAndSharedOutputFoldersAreErrors) {
   touch("empty/readme.txt");
   auto clash = discoverScripts({"a", "b"});
   ASSERT_FALSE(clash.ok());
-  EXPECT_EQ(clash.error().message,
-            "scripts 'a/x.kb' and 'b/x.kb' would share the output folder 'x'; run them in separate runs or with "
-            "separate --out folders");
+  EXPECT_EQ(
+      clash.error().message,
+      "scripts 'a/x.kb' and 'b/x.kb' would share the output folder 'x'; run them in separate runs or with "
+      "separate --out folders");
   EXPECT_EQ(discoverScripts({"nowhere"}).error().message, "no such script or folder: 'nowhere'");
   EXPECT_EQ(discoverScripts({"empty"}).error().message, "no .kb scripts under 'empty'");
   EXPECT_EQ(discoverScripts({"empty/readme.txt"}).error().message, "'empty/readme.txt' is not a .kb script");
 }
 
 TEST_F(SuiteFolder, TheConfigIsFoundAboveAndItsPathsAreRelativeToIt) {
-  std::ofstream("knotbench.conf") << "# the suite\nscripts = tests/scripts\nscripts = more  # a second folder\n"
-                                     "exclude = tests/scripts/include\ngolden-dir = \"tests/golden\"\nout = build/out\n"
-                                     "durations = ci/durations.xml\n";
+  std::ofstream("knotbench.conf")
+      << "# the suite\nscripts = tests/scripts\nscripts = more  # a second folder\n"
+         "exclude = tests/scripts/include\ngolden-dir = \"tests/golden\"\nout = build/out\n"
+         "durations = ci/durations.xml\n";
   fs::create_directories("tests/scripts/sub");
   fs::current_path("tests/scripts/sub");
   auto found = findSuiteConfig(".");
@@ -123,7 +125,8 @@ void expectPartition(const std::vector<SuiteScript>& scripts, int n, const std::
   std::vector<int> owner(scripts.size(), 0);
   for (int i = 1; i <= n; ++i)
     for (std::size_t k : shardScripts(scripts, Shard{i, n}, d)) ++owner[k];
-  for (std::size_t k = 0; k < scripts.size(); ++k) EXPECT_EQ(owner[k], 1) << scripts[k].path << " with " << n << " shards";
+  for (std::size_t k = 0; k < scripts.size(); ++k)
+    EXPECT_EQ(owner[k], 1) << scripts[k].path << " with " << n << " shards";
 }
 
 TEST(Shards, EveryScriptIsInExactlyOneShard) {
