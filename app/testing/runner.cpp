@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <numeric>
 
+#include "app/exec/interrupt.hpp"
 #include "app/testing/junit.hpp"
 #include "app/testing/subprocess.hpp"
 
@@ -102,7 +103,12 @@ core::Result<std::vector<ScriptResult>> runScripts(const std::vector<SuiteScript
     junits.push_back(tmp.path() + "/" + std::to_string(i) + ".xml");
     specs.push_back({runCommand(scripts[i], o, junits.back())});
   }
-  const std::vector<ProcessResult> done = runProcesses(specs, o.jobs);
+  // Ctrl-C or SIGTERM: no further script starts, the running ones are ended, and the run
+  // reports the interruption instead of partial results.
+  InterruptGuard guard;
+  const std::vector<ProcessResult> done = runProcesses(specs, o.jobs, {}, interruptRequested);
+  if (interruptRequested())
+    return core::Error::runtime("interrupted: the scripts were stopped, and no report was written");
   std::vector<ScriptResult> results;
   for (std::size_t k = 0; k < order.size(); ++k) {
     const SuiteScript& s = scripts[order[k]];

@@ -31,6 +31,7 @@ std::vector<std::string> runCommand(const SuiteScript& script, const RunnerOptio
 // Runs the scripts, `jobs` at a time, the longest first when `durations` (seconds by
 // path) know them; returns their results sorted by path, each with what its run printed.
 // A run that ends without a report (a crash) is a script error naming how it ended.
+// Error::runtime if interrupted (Ctrl-C, SIGTERM): the running scripts are ended.
 core::Result<std::vector<ScriptResult>> runScripts(const std::vector<SuiteScript>& scripts,
                                                    const RunnerOptions& options,
                                                    const std::map<std::string, double>& durations = {});

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -100,14 +101,20 @@ void reap(Running& r, ProcessResult& result) {
 
 }  // namespace
 
-std::vector<ProcessResult> runProcesses(
-    const std::vector<ProcessSpec>& specs, int jobs,
-    const std::function<void(std::size_t, const ProcessResult&)>& onDone) {
+std::vector<ProcessResult> runProcesses(const std::vector<ProcessSpec>& specs, int jobs,
+                                        const std::function<void(std::size_t, const ProcessResult&)>& onDone,
+                                        const std::function<bool()>& stop) {
   std::vector<ProcessResult> results(specs.size());
   std::vector<Running> running;
   std::size_t next = 0;
+  bool stopping = false;
   const std::size_t limit = static_cast<std::size_t>(jobs < 1 ? 1 : jobs);
   while (next < specs.size() || !running.empty()) {
+    if (!stopping && stop && stop()) {
+      stopping = true;
+      for (const Running& r : running) ::kill(r.pid, SIGTERM);
+      for (; next < specs.size(); ++next) results[next].startError = "not started: interrupted";
+    }
     while (next < specs.size() && running.size() < limit) {
       Running r;
       r.index = next;
@@ -123,7 +130,9 @@ std::vector<ProcessResult> runProcesses(
       for (int fd : r.fd)
         if (fd >= 0) fds.push_back({fd, POLLIN, 0});
     // Reads are non-blocking, so a failed poll only costs a short wait before trying again.
-    if (!fds.empty() && ::poll(fds.data(), fds.size(), -1) < 0 && errno != EINTR) ::usleep(10000);
+    // With `stop` to watch, wake up now and then to ask it.
+    const int timeout = stop ? 100 : -1;
+    if (!fds.empty() && ::poll(fds.data(), fds.size(), timeout) < 0 && errno != EINTR) ::usleep(10000);
     for (std::size_t i = 0; i < running.size();) {
       Running& r = running[i];
       ProcessResult& res = results[r.index];

@@ -25,10 +25,13 @@ struct ProcessResult {
 };
 
 // Runs every command, at most `jobs` (>= 1) at a time, starting them in the order given;
-// returns their results in that order. `onDone`, if set, is called as each one ends.
+// returns their results in that order. `onDone`, if set, is called as each one ends. Once
+// `stop` (if set) returns true, no further command starts (its startError says so) and
+// those running are sent SIGTERM.
 std::vector<ProcessResult> runProcesses(
     const std::vector<ProcessSpec>& specs, int jobs,
-    const std::function<void(std::size_t, const ProcessResult&)>& onDone = {});
+    const std::function<void(std::size_t, const ProcessResult&)>& onDone = {},
+    const std::function<bool()>& stop = {});
 
 // The executable of this process (to run knotbench itself).
 std::string selfExecutable();

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <csignal>
 #include <fstream>
 
@@ -60,6 +61,18 @@ TEST(Subprocess, AtMostJobsRunAtOnce) {
     EXPECT_EQ(p.exitCode, 0) << p.err;
     EXPECT_GT(p.seconds, 0.25);
   }
+}
+
+TEST(Subprocess, StoppingEndsTheRunningAndStartsNoMore) {
+  std::size_t polls = 0;
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = runProcesses({sh("exec sleep 30"), sh("exec sleep 30"), sh("exec sleep 30")}, 1, {},
+                              [&] { return ++polls > 1; });
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 20.0);
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_EQ(r[0].signal, SIGTERM);
+  EXPECT_EQ(r[1].startError, "not started: interrupted");
+  EXPECT_EQ(r[2].startError, "not started: interrupted");
 }
 
 }  // namespace
