@@ -138,6 +138,14 @@ std::string anchor(const ScriptResult& s, std::size_t i) {
   return a + "-" + std::to_string(i);
 }
 
+// A line of the header's list of failures and errors, linking to its article.
+std::string indexEntry(const ScriptResult& s, const CheckResult& c, std::size_t i) {
+  return "<li><a href=\"#" + anchor(s, i) + "\"><span class=\"badge " + checkStatusName(c.status) + "\">" +
+         checkStatusName(c.status) + "</span> <span class=\"name\">" + esc(c.name) +
+         "</span> <span class=\"where\">" + esc(c.location.empty() ? s.script : c.location) +
+         "</span></a></li>";
+}
+
 std::string failureArticle(const ScriptResult& s, const CheckResult& c, std::size_t i) {
   const std::string id = anchor(s, i);
   const bool error = c.status == CheckStatus::Error;
@@ -196,6 +204,10 @@ h1{margin:0 0 8px;font-size:22px}
 .chip.failed{background:var(--failed)}.chip.error{background:var(--error)}.chip.passed{background:var(--passed)}.chip.skipped{background:var(--skipped)}
 .chip.zero{background:#e4e4e8;color:#55555a}
 .meta{margin:10px 0 0;color:#55555a;font-size:13px}
+ol.index{margin:10px 0 0;padding:0;list-style:none;font-size:13px;columns:2 420px}
+ol.index li{margin:2px 0}
+ol.index a{color:inherit;text-decoration:none}
+ol.index a:hover .name{text-decoration:underline}
 .meta code{font-size:12px}
 main{padding:8px 32px 40px}
 h2{font-size:18px;margin:26px 0 10px}
@@ -285,7 +297,7 @@ std::string listTable(const std::vector<std::pair<const ScriptResult*, const Che
 
 std::string htmlReport(const std::vector<ScriptResult>& scripts, const ReportContext& context) {
   const TestTotals t = totals(scripts);
-  std::string failures, errors;
+  std::string failures, errors, index, errorIndex;
   std::vector<std::pair<const ScriptResult*, const CheckResult*>> passed, skipped;
   for (const ScriptResult& s : scripts) {
     for (std::size_t i = 0; i < s.checks.size(); ++i) {
@@ -293,9 +305,11 @@ std::string htmlReport(const std::vector<ScriptResult>& scripts, const ReportCon
       switch (c.status) {
         case CheckStatus::Failed:
           failures += failureArticle(s, c, i);
+          index += indexEntry(s, c, i);
           break;
         case CheckStatus::Error:
           errors += failureArticle(s, c, i);
+          errorIndex += indexEntry(s, c, i);
           break;
         case CheckStatus::Passed:
           passed.emplace_back(&s, &c);
@@ -319,7 +333,9 @@ std::string htmlReport(const std::vector<ScriptResult>& scripts, const ReportCon
   if (t.written) h += ", " + std::to_string(t.written) + " goldens written";
   if (!context.origin.empty()) h += " · " + esc(context.origin);
   if (!context.command.empty()) h += " · <code>" + esc(context.command) + "</code>";
-  h += "</p></header>\n<main>\n";
+  h += "</p>";
+  if (!index.empty() || !errorIndex.empty()) h += "<ol class=\"index\">" + index + errorIndex + "</ol>";
+  h += "</header>\n<main>\n";
   h += "<section id=\"failures\"><h2>Failures (" + std::to_string(t.failed) + ")</h2>" +
        (failures.empty() ? "<p class=\"none\">No check failed.</p>" : failures) + "</section>\n";
   if (!errors.empty())

@@ -46,11 +46,12 @@ struct SuiteScript {
 core::Result<std::vector<SuiteScript>> discoverScripts(const std::vector<std::string>& paths,
                                                        const std::vector<std::string>& exclude = {});
 
-// Shard `index` of `count`, from "i/n" with 1 <= i <= n; nullopt if malformed.
+// Shard `index` of `count` (1 <= index <= count).
 struct Shard {
   int index = 1;
   int count = 1;
 };
+// The shard of "i/n" (--shard); nullopt if malformed or out of range.
 std::optional<Shard> parseShard(const std::string& text);
 
 // The positions in `scripts` (sorted by path) of shard i/n's scripts, in that order. Every
