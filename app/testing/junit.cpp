@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 
+#include "core/base/markup.hpp"
 #include "render/image.hpp"
 
 namespace knot::app {
@@ -42,23 +43,29 @@ bool allowedInXml(unsigned cp) {
          (cp >= 0xE000 && cp <= 0xFFFD) || (cp >= 0x10000 && cp <= 0x10FFFF);
 }
 
-// `s` escaped for XML text (or, with `attribute`, an attribute value): malformed UTF-8 and
-// characters XML cannot hold (the escape of a progress bar) become U+FFFD.
-std::string escape(const std::string& s, bool attribute) {
+// The bytes of one UTF-8 sequence starting with `b` (0 for a byte no sequence starts with),
+// and the bits it contributes to the code point.
+std::size_t utf8Lead(unsigned char b, unsigned& bits) {
+  static const struct {
+    unsigned char mask, lead;
+    std::size_t length;
+  } kinds[] = {{0x80, 0x00, 1}, {0xE0, 0xC0, 2}, {0xF0, 0xE0, 3}, {0xF8, 0xF0, 4}};
+  for (const auto& k : kinds) {
+    if ((b & k.mask) != k.lead) continue;
+    bits = b & static_cast<unsigned char>(~k.mask);
+    return k.length;
+  }
+  return 0;
+}
+
+// `s` with malformed UTF-8 and the characters XML cannot hold (the escape of a progress
+// bar) replaced by U+FFFD.
+std::string xmlSafe(const std::string& s) {
   std::string out;
   out.reserve(s.size());
   for (std::size_t i = 0; i < s.size();) {
-    const unsigned char b = static_cast<unsigned char>(s[i]);
     unsigned cp = 0;
-    std::size_t len = 0;
-    if (b < 0x80)
-      cp = b, len = 1;
-    else if ((b & 0xE0) == 0xC0)
-      cp = b & 0x1F, len = 2;
-    else if ((b & 0xF0) == 0xE0)
-      cp = b & 0x0F, len = 3;
-    else if ((b & 0xF8) == 0xF0)
-      cp = b & 0x07, len = 4;
+    const std::size_t len = utf8Lead(static_cast<unsigned char>(s[i]), cp);
     bool ok = len > 0 && i + len <= s.size();
     for (std::size_t k = 1; ok && k < len; ++k) {
       const unsigned char c = static_cast<unsigned char>(s[i + k]);
@@ -71,32 +78,25 @@ std::string escape(const std::string& s, bool attribute) {
       i += ok ? len : 1;
       continue;
     }
+    out.append(s, i, len);
     i += len;
-    switch (cp) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += attribute ? "&quot;" : "\"";
-        break;
-      case '\n':
-        out += attribute ? "&#10;" : "\n";
-        break;
-      case '\r':
-        out += "&#13;";
-        break;
-      case '\t':
-        out += attribute ? "&#9;" : "\t";
-        break;
-      default:
-        putUtf8(out, cp);
-    }
+  }
+  return out;
+}
+
+// `s` escaped for XML text, or with `attribute` for an attribute value (whose line breaks
+// and tabs must be character references to survive).
+std::string escape(const std::string& s, bool attribute) {
+  std::string out;
+  for (char c : core::escapeMarkup(xmlSafe(s))) {
+    if (c == '\r')
+      out += "&#13;";
+    else if (attribute && c == '\n')
+      out += "&#10;";
+    else if (attribute && c == '\t')
+      out += "&#9;";
+    else
+      out += c;
   }
   return out;
 }
