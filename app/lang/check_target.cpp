@@ -114,6 +114,12 @@ void CheckTarget::print(ParamDict& p) {
 void CheckTarget::expect(ParamDict& p) {
   ++commands_;
   ExpectArgs e = decodeExpect(p);
+  CheckResult c;
+  c.kind = e.golden.empty() ? CheckKind::Value : CheckKind::Golden;
+  c.name = expectName(e);
+  c.location = e.loc.str();
+  c.line = e.loc.line;
+  planned_.push_back(c);
   if (!e.golden.empty()) {
     needKnot(p);
     check(session_.checkImage(), e.loc);

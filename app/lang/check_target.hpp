@@ -7,6 +7,7 @@
 
 #include "app/exec/session.hpp"
 #include "app/lang/animate_command.hpp"
+#include "app/exec/test_results.hpp"
 #include "app/lang/commands.hpp"
 #include "app/lang/script_target.hpp"
 #include "core/motion/timeline.hpp"
@@ -41,12 +42,16 @@ class CheckTarget : public ScriptTarget {
 
   // How many commands were checked.
   std::size_t commandCount() const { return commands_; }
+  // Every `expect` a run would perform, in order: the test cases of the script (a run
+  // that stops at an error skips the rest). Location and name only.
+  const std::vector<CheckResult>& plannedChecks() const { return planned_; }
 
  private:
   void needKnot(const ParamDict& p) const;
   // Throws a Session check's error at `loc`, located as a run locates it.
   void check(core::Result<void> r, const SourceLoc& loc) const;
   std::size_t commands_ = 0;
+  std::vector<CheckResult> planned_;
   Session session_;
   SourceLoc knotLoc_, layoutLoc_, liftLoc_;
   std::vector<CamkeyArgs> camkeys_;        // gathered by camkey for the next animate

@@ -113,6 +113,9 @@ struct ExpectArgs {
   std::vector<ValueCheck> values;
 };
 ExpectArgs decodeExpect(ParamDict& p);
+// The name of an expectation as a test case: the golden as the script names it
+// ("overhand_lift.png"), or the values checked ("crossings=3 code=\"1+ 2- 3+ 1- 2+ 3-\"").
+std::string expectName(const ExpectArgs& e);
 
 // Where the settings of a session were chosen (invalid: never chosen), for locating its
 // errors.
