@@ -27,7 +27,7 @@ std::optional<std::string> readKnotPositional(ArgList& args, KnotArgs& knot, con
 std::optional<std::string> readLayoutOption(ArgList& args, LayoutArgs& layout) {
   if (auto l = args.value("--layout")) {
     auto m = core::layoutMethodFromName(*l);
-    if (!m) return "unknown layout '" + *l + "' (balanced or paper)";
+    if (!m) return "unknown layout '" + *l + "' (balanced, paper, compact or minimal)";
     layout.layout.method = *m;
   }
   return std::nullopt;

@@ -19,7 +19,7 @@ namespace knot::app {
 std::optional<std::string> readKnotOptions(ArgList& args, KnotArgs& knot);
 // The one KNOT positional (after every option was read): "takes one KNOT" otherwise.
 std::optional<std::string> readKnotPositional(ArgList& args, KnotArgs& knot, const std::string& command);
-// --layout balanced|paper.
+// --layout balanced|paper|compact|minimal.
 std::optional<std::string> readLayoutOption(ArgList& args, LayoutArgs& layout);
 // --smooth: the smooth lift.
 void readLiftOption(ArgList& args, core::LiftSpec& lift);

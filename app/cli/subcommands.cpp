@@ -18,7 +18,7 @@ const std::vector<Subcommand>& subcommands() {
        "  --json         machine-readable output (docs/json.md)\n",
        cmdInfo},
       {"motion", "plan and certify a tying motion (fold-sliding, fold-fixed, weave, untangle), export it as JSON",
-       "usage: knotbench motion KNOT [--motion fold-sliding|fold-fixed|weave|untangle] [--layout balanced|paper]\n"
+       "usage: knotbench motion KNOT [--motion fold-sliding|fold-fixed|weave|untangle] [--layout balanced|paper|compact|minimal]\n"
        "                        [--cut N] [--table FILE [--column NAME]] [--fps F] [-o motion.json] [--json]\n"
        "\n"
        "Plans the motion from a straight string to the certified lift (folding, paper §4),\n"
@@ -28,9 +28,10 @@ const std::vector<Subcommand>& subcommands() {
        "paper's bounds. -o writes every frame (docs/json.md); --json also lists every try of the\n"
        "planner (layout, ALIGN result, spreading, rope). A failed certificate on every try is\n"
        "exit 3, naming the frames and the segments.\n"
-       "  --layout M   the target's layout: balanced (the default of every command) or paper\n"
-       "               (Algorithms 1-3, the paper's figures); without it, a motion that does not\n"
-       "               certify on the balanced layout is planned on the paper's\n"
+       "  --layout M   the target's layout: balanced (the default of every command), paper\n"
+       "               (Algorithms 1-3, the paper's figures), compact (within 2k - 1 segments,\n"
+       "               readable) or minimal (k <= 10: fewer segments still); without it, a motion\n"
+       "               that does not certify on the balanced layout is planned on the paper's\n"
        "  --cut N      for closed codes: cut before pass N (default 0)\n"
        "  --table FILE also look KNOT up in a CSV/TSV knot table in KnotInfo's style\n"
        "  --fps F      the certificate's frame rate (default 30; at most 1000)\n",
@@ -40,20 +41,21 @@ const std::vector<Subcommand>& subcommands() {
        "Lists every catalog name, its aliases and its code; with --table, the table's knots.\n",
        cmdList},
       {"analyze", "certified layout, Theorem 11 lift and the grasp/fold bounds of a knot (paper §3)",
-       "usage: knotbench analyze KNOT [--layout balanced|paper] [--cut N] [--table FILE [--column NAME]] [--json]\n"
+       "usage: knotbench analyze KNOT [--layout balanced|paper|compact|minimal] [--cut N] [--table FILE [--column NAME]] [--json]\n"
        "\n"
        "Decides whether the open code has a diagram with both ends outside (exit 2,\n"
        "'no planar diagram: ...', if not), lays it out with straight segments, certifies the\n"
        "layout in exact arithmetic, lifts it to 3D (Theorem 11, certified too) and prints the\n"
        "quality figures and the paper's bounds beside what the layout uses. A failed\n"
        "certificate is a bug: exit 3.\n"
-       "  --layout M  balanced (default) or paper (Algorithms 1-3 and Lemma 9)\n"
+       "  --layout M  balanced (default), paper (Algorithms 1-3 and Lemma 9), compact (within\n"
+       "              2k - 1 segments, readable) or minimal (k <= 10: fewer segments still)\n"
        "  --cut N     for closed codes (DT, signed, catalog): cut before pass N (default 0)\n"
        "  --table FILE  also look KNOT up in a CSV/TSV knot table in KnotInfo's style\n"
        "  --json      machine-readable output (docs/json.md)\n",
        cmdAnalyze},
       {"weave", "weaving sequences, warp and weft, re-grasps m and the best cut (paper §5, Algorithm 4)",
-       "usage: knotbench weave KNOT [--cut N] [--table FILE [--column NAME]] [--layout balanced|paper] [--plain]\n"
+       "usage: knotbench weave KNOT [--cut N] [--table FILE [--column NAME]] [--layout balanced|paper|compact|minimal] [--plain]\n"
        "                       [--json]\n"
        "\n"
        "Runs Algorithm 4 (WEAVE) from the right and the left end of the open code and\n"
@@ -64,7 +66,7 @@ const std::vector<Subcommand>& subcommands() {
        "straight line in a certified layout (Algorithm 5). docs/weaving.md explains all.\n"
        "  --cut N      for closed codes: cut before pass N (default 0)\n"
        "  --table FILE also look KNOT up in a CSV/TSV knot table in KnotInfo's style\n"
-       "  --layout M   the layout ALIGN starts from: balanced (default) or paper\n"
+       "  --layout M   the layout ALIGN starts from: balanced (default), paper, compact or minimal\n"
        "  --plain      ALIGN's plain result, as the tying motions use it (default: relaxed\n"
        "               for reading)\n"
        "  --json       machine-readable output (docs/json.md)\n",
@@ -100,7 +102,7 @@ const std::vector<Subcommand>& subcommands() {
        "  --size WxH        image size (default 1280x720; each side at most 8192)\n"
        "  --azimuth DEG --elevation DEG  the starting camera direction (default -60, 35)\n"
        "  --samples N       MSAA samples (default 4)   --background COLOUR (#rrggbb, a name, ...)\n"
-       "  --layout balanced|paper (default balanced)   --cut N   --table FILE   --smooth\n"
+       "  --layout balanced|paper|compact|minimal (default balanced)   --cut N   --table FILE   --smooth\n"
        "  --spheres   --no-fingers   --no-grid   --axes   --ortho   --height-scale S\n"
        "  --crf N           H.264 quality (default 18)\n"
        "  --progress MODE   auto: a bar if stderr is a terminal; json: one JSON line per frame\n"
@@ -109,14 +111,14 @@ const std::vector<Subcommand>& subcommands() {
        cmdAnimate},
       {"render", "render a knot's diagram and lift to a PNG (off-screen, OSMesa)",
        "usage: knotbench render KNOT -o OUT.png [--view diagram|lift|both|top] [--size WxH]\n"
-       "                        [--layout balanced|paper] [--cut N] [--table FILE] [options]\n"
+       "                        [--layout balanced|paper|compact|minimal] [--cut N] [--table FILE] [options]\n"
        "\n"
        "Lays the knot out (certified), lifts it (Theorem 11) and draws it off screen with\n"
        "4x MSAA (docs/rendering.md). The PNG is written atomically.\n"
        "  --view V         lift (default), diagram, both (side by side) or top (lift from above,\n"
        "                   diagram beneath)\n"
        "  --size WxH       image size (default 1280x720; each side at most 8192)\n"
-       "  --layout M       balanced (default) or paper\n"
+       "  --layout M       balanced (default), paper, compact or minimal (docs/diagrams.md)\n"
        "  --cut N          for closed codes: cut before pass N (default 0)\n"
        "  --table FILE     also look KNOT up in a CSV/TSV knot table (--column NAME: its column)\n"
        "  --background C   colour: #rrggbb, #rrggbbaa, rrggbb or a name (default white)\n"
@@ -133,7 +135,7 @@ const std::vector<Subcommand>& subcommands() {
        "Exit 3 if no GL context can be created (the message says why).\n",
        cmdRender},
       {"export", "export a knot as SVG (diagram) or OBJ/GLB/STL/PLY (rope and fingers)",
-       "usage: knotbench export KNOT -o FILE.{svg,obj,glb,stl,ply,json} [--layout balanced|paper] [--cut N]\n"
+       "usage: knotbench export KNOT -o FILE.{svg,obj,glb,stl,ply,json} [--layout balanced|paper|compact|minimal] [--cut N]\n"
        "                        [--table FILE] [options]\n"
        "\n"
        "SVG: the diagram with gaps at under-crossings and crossing numbers, for teaching\n"

@@ -21,14 +21,15 @@ struct KnotArgs {
   std::optional<std::string> column;  // the table's code column (default: its first code column)
 };
 
-// layout balanced|paper|aligned [...]: how the diagram is laid out.
+// layout balanced|paper|compact|minimal|aligned [...]: how the diagram is laid out.
 struct LayoutArgs {
   core::LayoutSpec layout;                       // the method and its options
   std::optional<core::AlignSpec> align;          // layout aligned: ALIGN on top of the layout
   std::optional<render::ConstructionStep> step;  // layout paper step=…: draw that step
 };
 
-// The name a layout is reported by: "balanced", "paper", or "aligned" (on top of one).
+// The name a layout is reported by: "balanced", "paper", "compact", "minimal", or
+// "aligned" (on top of one).
 std::string layoutName(const LayoutArgs& l);
 
 // What `export` writes.

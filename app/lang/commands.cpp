@@ -76,8 +76,9 @@ LayoutCommand decodeLayout(ParamDict& p) {
   LayoutCommand c;
   c.loc = p.loc();
   LayoutArgs& a = c.args;
-  const Value& m = p.requirePositional("a method: layout balanced, layout paper or layout aligned");
-  static const std::vector<std::string> methods = {"balanced", "paper", "aligned"};
+  const Value& m =
+      p.requirePositional("a method: layout balanced, layout paper, layout compact, layout minimal or layout aligned");
+  static const std::vector<std::string> methods = {"balanced", "paper", "compact", "minimal", "aligned"};
   const std::string method = ParamDict::asEnum(m, "the layout method", methods);
   if (method == "aligned") {
     // ALIGN (Algorithm 5, paper §5.4) of a weaving sequence of the better end (Algorithm 4).
@@ -91,6 +92,8 @@ LayoutCommand decodeLayout(ParamDict& p) {
       render::parseConstructionStep(*step, s);
       a.step = s;
     }
+  } else if (method == "compact" || method == "minimal") {
+    a.layout.method = method == "compact" ? core::LayoutMethod::Compact : core::LayoutMethod::Minimal;
   } else {
     a.layout.method = core::LayoutMethod::Balanced;
     if (auto relax = p.findInt("relax", 0, 100000)) a.layout.balanced.relaxIterations = static_cast<int>(*relax);

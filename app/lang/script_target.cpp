@@ -6,7 +6,7 @@ const std::vector<CommandInfo>& scriptCommands() {
   static const std::vector<CommandInfo> list = {
       {"knot", &ScriptTarget::knot, "knot NAME | gauss \"CODE\" | dt \"CODE\" [cut=N]",
        "choose the knot: a catalog name or a code", true},
-      {"layout", &ScriptTarget::layout, "layout balanced [relax=N] [bends=on|off] [tail=L] | paper [rerouting=tight|loose] [step=...] | aligned [from=M] [sequence=N]", "choose how the diagram is drawn", true},
+      {"layout", &ScriptTarget::layout, "layout balanced [relax=N] [bends=on|off] [tail=L] | paper [rerouting=tight|loose] [step=...] | compact | minimal | aligned [from=M] [sequence=N]", "choose how the diagram is drawn", true},
       {"lift", &ScriptTarget::lift, "lift polygonal | smooth [samples=N]", "choose how the diagram is lifted to 3D",
        true},
       {"view", &ScriptTarget::view, "view diagram|lift|both|top", "choose what an image shows", true},

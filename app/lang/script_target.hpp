@@ -19,7 +19,7 @@ class ScriptTarget {
 
   // knot NAME | knot gauss "CODE" | knot dt "CODE" [cut=N]: the knot to work on.
   virtual void knot(ParamDict& p) = 0;
-  // layout balanced|paper [...]: how the diagram is drawn.
+  // layout balanced|paper|compact|minimal [...]: how the diagram is drawn.
   virtual void layout(ParamDict& p) = 0;
   // lift polygonal|smooth [...]: how the diagram is lifted to 3D.
   virtual void lift(ParamDict& p) = 0;

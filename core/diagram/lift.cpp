@@ -92,6 +92,31 @@ bool solveHeights(const std::vector<Gap>& gaps, const std::set<std::size_t>& fre
   return true;
 }
 
+// Heights for every gap by the relaxation method for linear inequalities (Agmon; Motzkin
+// and Schoenberg): each violated gap is projected onto, aiming a quarter above the margin,
+// heights clamped to ±kMaxHeight, for at most `sweeps` sweeps. Floating point: the lift it
+// gives is certified exactly afterwards. False if some gap is still short.
+bool relaxHeights(const std::vector<Gap>& gaps, std::vector<double>& z, int sweeps) {
+  const double target = 1.25 * kMargin;
+  for (int s = 0; s < sweeps; ++s) {
+    bool ok = true;
+    for (const Gap& g : gaps) {
+      const double value = g.value(z);
+      if (value >= kMargin) continue;
+      ok = false;
+      double norm2 = 0;
+      for (const auto& [v, c] : g.coef) norm2 += c * c;
+      if (!(norm2 > 0)) return false;
+      const double step = (target - value) / norm2;
+      for (const auto& [v, c] : g.coef) z[v] = std::clamp(z[v] + step * c, -kMaxHeight, kMaxHeight);
+    }
+    if (ok) return true;
+  }
+  for (const Gap& g : gaps)
+    if (g.value(z) < kMargin) return false;
+  return true;
+}
+
 std::vector<Eigen::Vector3d> withHeights(const std::vector<Eigen::Vector2d>& xy, const std::vector<double>& z) {
   std::vector<Eigen::Vector3d> out;
   out.reserve(xy.size());
@@ -180,7 +205,7 @@ std::vector<bool> fragileSegments(const Diagram& d) {
 }  // namespace
 
 // Theorem 11 (paper §3.3): z = ±1 at over/under passes, 0 at degree-2 vertices.
-Result<Lift> liftPolygonal(const Diagram& diagram) {
+Result<Lift> liftPolygonal(const Diagram& diagram, bool exactFallback) {
   if (!diagram.certified) return Error::internal("lift: the diagram is not certified");
   const std::size_t n = diagram.vertices.size();
   std::vector<double> z(n, 0.0);
@@ -190,6 +215,18 @@ Result<Lift> liftPolygonal(const Diagram& diagram) {
   // Lemma 9's rerouting puts some passes inside segments; re-solve the heights of the
   // vertices those crossings depend on, widening to their neighbours' crossings if needed.
   const std::vector<Gap> gaps = crossingGaps(diagram);
+  // The paper's layout and ALIGN's have a few passes inside segments (Lemma 9's
+  // rerouting, aligned crossings) and keep the least-change heights of the exact linear
+  // program. Other drawings (the compact and minimal layouts put most crossings inside
+  // segments) go to the relaxation method first: the exact program can take very long
+  // on them.
+  if ((diagram.method != "paper" && diagram.method != "aligned") || !exactFallback) {
+    std::vector<double> trial = z;
+    if (relaxHeights(gaps, trial, 2000)) return certifyLift(diagram, withHeights(diagram.vertices, trial), "polygonal");
+    if (!exactFallback)
+      return Error::internal("lift: the relaxation method found no heights within ±8 that put every over pass at "
+                             "least 1 above its under pass");
+  }
   std::set<std::size_t> free;
   for (const Gap& g : gaps) {
     if (g.value(z) >= kMargin) continue;

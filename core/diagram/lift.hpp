@@ -12,9 +12,13 @@ namespace knot::core {
 // rerouting) and those heights would not order it, the heights of as few vertices as
 // needed are changed by a small exact linear program (least total change, every over
 // pass at least 1 above its under pass, |z| ≤ 8). Some straight-line diagrams have no
-// such lift (e.g. a 4-segment overhand, cf. Theorem 13): then an internal error.
-// Certified with certifyLift.
-Result<Lift> liftPolygonal(const Diagram& diagram);
+// such lift (e.g. a 4-segment overhand, cf. Theorem 13): then an internal error. A diagram
+// of another layout than the paper's or ALIGN's (the compact and minimal layouts put most
+// passes inside segments) gets its heights from the relaxation method for linear
+// inequalities first, in floating point, and the exact program only if that finds none
+// and `exactFallback`. Certified with
+// certifyLift.
+Result<Lift> liftPolygonal(const Diagram& diagram, bool exactFallback = true);
 
 // A smooth rope lift for rendering: each segment subdivided into `samplesPerSegment`
 // pieces (plus a vertex at every pass inside a segment), heights blended along arc length

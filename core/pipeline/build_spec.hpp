@@ -13,6 +13,7 @@
 
 #include "core/codes/knot_table.hpp"
 #include "core/diagram/layout_balanced.hpp"
+#include "core/diagram/layout_compact.hpp"
 #include "core/diagram/layout_paper.hpp"
 #include "core/motion/motion.hpp"
 
@@ -40,9 +41,11 @@ struct KnotSpec {
 enum class LayoutMethod {
   Balanced,  // the planar embedding drawn with relaxed, readable straight segments
   Paper,     // the paper's construction: Algorithms 1–3 and Lemma 9
+  Compact,   // the balanced drawing within 2k − 1 segments (Lemma 9's bound), readable
+  Minimal,   // a search for fewer segments than 2k − 1 (k ≤ 10), towards Lemma 4's bound
 };
 
-// "balanced" or "paper".
+// "balanced", "paper", "compact" or "minimal".
 const char* layoutMethodName(LayoutMethod m);
 // The method called `name`, if any.
 std::optional<LayoutMethod> layoutMethodFromName(std::string_view name);
@@ -61,6 +64,7 @@ struct LayoutSpec {
   std::vector<LayoutMethod> motionOrder = {kDefaultLayout, LayoutMethod::Paper};
   BalancedOptions balanced;   // balanced only
   PaperLayoutOptions paper;   // paper only
+  CompactOptions compact;     // compact (and minimal, which starts from it)
   bool keepTrace = false;     // paper: keep the construction's steps (Figs. 3, 5, 6)
 
   LayoutMethod chosen() const { return method.value_or(kDefaultLayout); }

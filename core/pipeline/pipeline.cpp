@@ -4,6 +4,7 @@
 
 #include "core/codes/gauss_parser.hpp"
 #include "core/diagram/layout_balanced.hpp"
+#include "core/diagram/layout_compact.hpp"
 #include "core/diagram/lift.hpp"
 #include "core/diagram/planar_embedding.hpp"
 #include "core/weave/weaving.hpp"
@@ -14,18 +15,20 @@ const char* layoutMethodName(LayoutMethod m) {
   switch (m) {
     case LayoutMethod::Balanced: return "balanced";
     case LayoutMethod::Paper: return "paper";
+    case LayoutMethod::Compact: return "compact";
+    case LayoutMethod::Minimal: return "minimal";
   }
   return "";
 }
 
 std::optional<LayoutMethod> layoutMethodFromName(std::string_view name) {
-  for (LayoutMethod m : {LayoutMethod::Balanced, LayoutMethod::Paper})
+  for (LayoutMethod m : {LayoutMethod::Balanced, LayoutMethod::Paper, LayoutMethod::Compact, LayoutMethod::Minimal})
     if (name == layoutMethodName(m)) return m;
   return std::nullopt;
 }
 
 const std::vector<std::string>& layoutMethodNames() {
-  static const std::vector<std::string> names = {"balanced", "paper"};
+  static const std::vector<std::string> names = {"balanced", "paper", "compact", "minimal"};
   return names;
 }
 
@@ -101,6 +104,8 @@ Result<Diagram> layOut(const GaussCode& code, const LayoutSpec& spec, LayoutMeth
     if (spec.keepTrace) *trace = std::move(steps);
     return d;
   }
+  if (method == LayoutMethod::Compact) return layoutCompact(code, spec.compact);
+  if (method == LayoutMethod::Minimal) return layoutMinimal(code, spec.compact);
   return layoutBalanced(code, spec.balanced);
 }
 

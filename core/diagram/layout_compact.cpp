@@ -1,0 +1,400 @@
+// The compact layout (docs/diagrams.md): the balanced drawing with its crossings taken off
+// the vertices, bends merged and positions optimised, every step decided by the exact
+// certificate. Lemma 9's bound of 2k − 1 segments is the target.
+#include "core/diagram/layout_compact.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "core/diagram/certificate.hpp"
+#include "core/diagram/layout_balanced.hpp"
+#include "core/diagram/lift.hpp"
+
+namespace knot::core {
+namespace {
+
+using Vec = Eigen::Vector2d;
+constexpr double kPi = 3.14159265358979323846;
+
+// The polyline without the vertices `drop` (sorted indices, no end among them).
+std::vector<Vec> without(const std::vector<Vec>& v, const std::vector<std::size_t>& drop) {
+  std::vector<Vec> out;
+  out.reserve(v.size());
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (j < drop.size() && drop[j] == i) {
+      ++j;
+      continue;
+    }
+    out.push_back(v[i]);
+  }
+  return out;
+}
+
+// The turn of the string at inner vertex i, in degrees (0: straight on).
+double turnDeg(const std::vector<Vec>& v, std::size_t i) {
+  const Vec a = v[i] - v[i - 1], b = v[i + 1] - v[i];
+  return std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b)) * 180.0 / kPi;
+}
+
+// The working drawing: a certified diagram that has a polygonal lift on its own vertices.
+class Compactor {
+ public:
+  Compactor(const GaussCode& code, const CompactOptions& o) : code_(code), o_(o) {}
+
+  // Certifies `v` and checks that it is still readable and liftable: the diagram it makes,
+  // or nothing. `floors`: the crossing angle and clearance may not fall below
+  // min(floor, what they are now).
+  std::optional<Diagram> accept(std::vector<Vec> v, bool floors) const {
+    auto d = certifyDiagram(code_, std::move(v), "compact");
+    if (!d) return std::nullopt;
+    if (floors) {
+      const DiagramQuality& now = current_.quality;
+      if (d->quality.minCrossingAngleDeg < std::min(o_.minAngleDeg, now.minCrossingAngleDeg)) return std::nullopt;
+      if (d->quality.minClearance < std::min(o_.minClearance, now.minClearance)) return std::nullopt;
+    }
+    // Theorem 11 on the diagram's own vertices: a straight 3D segment has linear heights,
+    // so a segment through several crossings constrains them (a 4-segment overhand has
+    // no lift, cf. Theorem 13).
+    if (!liftPolygonal(*d, false)) return std::nullopt;
+    return std::move(d).value();
+  }
+
+  void set(Diagram d) { current_ = std::move(d); }
+  const Diagram& current() const { return current_; }
+
+  // Drops the vertex groups `groups` (each a sorted set of inner vertices) that can go:
+  // all of them at once when the result is accepted, else each half in turn (group
+  // testing, so a long list that mostly succeeds costs few certificates).
+  std::size_t dropGroups(std::vector<std::vector<std::size_t>> groups, bool floors) {
+    groups.erase(std::remove_if(groups.begin(), groups.end(), [](const auto& g) { return g.empty(); }),
+                 groups.end());
+    if (groups.empty()) return 0;
+    std::vector<std::size_t> drop;
+    for (const auto& g : groups) drop.insert(drop.end(), g.begin(), g.end());
+    std::sort(drop.begin(), drop.end());
+    drop.erase(std::unique(drop.begin(), drop.end()), drop.end());
+    if (auto d = accept(without(current_.vertices, drop), floors)) {
+      set(std::move(*d));
+      return groups.size();
+    }
+    if (groups.size() == 1) return 0;
+    // Indices of the second half shift by what the first half removed.
+    const std::size_t half = groups.size() / 2;
+    std::vector<std::vector<std::size_t>> first(groups.begin(), groups.begin() + static_cast<std::ptrdiff_t>(half));
+    std::vector<std::vector<std::size_t>> second(groups.begin() + static_cast<std::ptrdiff_t>(half), groups.end());
+    const std::vector<Vec> before = current_.vertices;
+    const std::size_t a = dropGroups(first, floors);
+    if (a > 0) remap(second, before, current_.vertices);
+    return a + dropGroups(second, floors);
+  }
+
+  // Moves vertices to raise the smallest crossing angle and clearance (soft penalties
+  // below twice the floors), each move kept only if it is certified, liftable and lowers
+  // the penalty without pushing the measured figures under min(floor, what they were).
+  void optimise(int sweeps) {
+    for (int s = 0; s < sweeps; ++s) {
+      const double h = diameter() * 0.04 * std::pow(0.6, s % 6);
+      bool moved = false;
+      for (std::size_t i = 0; i < current_.vertices.size(); ++i) {
+        double best = penalty(current_, current_.vertices);
+        if (best == 0) return;
+        for (int q = 0; q < 8; ++q) {
+          const double a = 2 * kPi * q / 8;
+          std::vector<Vec> v = current_.vertices;
+          v[i] += h * Vec(std::cos(a), std::sin(a));
+          // A quick look in floating point with the old crossing structure first.
+          if (penalty(current_, v) >= best) continue;
+          auto d = accept(v, true);
+          if (!d) continue;
+          const double p = penalty(*d, d->vertices);
+          if (p >= best) continue;
+          best = p;
+          set(std::move(*d));
+          moved = true;
+        }
+      }
+      if (!moved && s % 6 == 5) break;
+    }
+  }
+
+  // Soft penalty of a drawing's crossing angles and clearances, in floating point, with
+  // the crossing structure of `d` (which segments cross, which vertex is a crossing).
+  double penalty(const Diagram& d, const std::vector<Vec>& v) const {
+    const double targetAngle = 2 * o_.minAngleDeg, targetClear = 2 * o_.minClearance;
+    const double diam = diameterOf(v);
+    if (!(diam > 0)) return std::numeric_limits<double>::infinity();
+    double e = 0;
+    const std::size_t n = v.size();
+    // Crossings: the angle between the two strands (rays from the crossing point).
+    std::vector<int> partner(d.passes.size(), -1);
+    {
+      std::vector<int> first(d.passes.size() + 1, -1);
+      for (std::size_t i = 0; i < d.code.size(); ++i) {
+        int& f = first[static_cast<std::size_t>(d.code[i].label)];
+        if (f < 0) {
+          f = static_cast<int>(i);
+        } else {
+          partner[i] = f;
+          partner[static_cast<std::size_t>(f)] = static_cast<int>(i);
+        }
+      }
+    }
+    auto rays = [&](const PassSite& s) -> std::vector<Vec> {
+      if (s.atVertex()) return {v[s.segment - 1] - v[s.segment], v[s.segment + 1] - v[s.segment]};
+      const Vec dir = v[s.segment + 1] - v[s.segment];
+      return {dir, -dir};
+    };
+    // Vertices at a crossing may touch the other strand's segments there.
+    std::vector<std::array<std::size_t, 2>> touch(n, {n, n});
+    for (std::size_t i = 0; i < d.passes.size(); ++i) {
+      const PassSite& s = d.passes[i];
+      const PassSite& o = d.passes[static_cast<std::size_t>(partner[i])];
+      if (s.atVertex()) touch[s.segment] = o.atVertex() ? std::array<std::size_t, 2>{o.segment - 1, o.segment}
+                                                        : std::array<std::size_t, 2>{o.segment, o.segment};
+      if (partner[i] < static_cast<int>(i)) continue;
+      double angle = 90;
+      for (const Vec& a : rays(s))
+        for (const Vec& b : rays(o))
+          angle = std::min(angle, std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b)) * 180.0 / kPi);
+      if (angle < targetAngle) e += std::pow((targetAngle - angle) / targetAngle, 2);
+    }
+    // Clearance between each vertex and the segments not at it.
+    for (std::size_t m = 0; m < n; ++m)
+      for (std::size_t s = 0; s + 1 < n; ++s) {
+        if (s == m || s + 1 == m || touch[m][0] == s || touch[m][1] == s) continue;
+        const Vec ab = v[s + 1] - v[s];
+        const double t = std::clamp((v[m] - v[s]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+        const double dist = (v[m] - (v[s] + t * ab)).norm() / diam;
+        if (dist < targetClear) e += std::pow((targetClear - dist) / targetClear, 2);
+      }
+    return e;
+  }
+
+ private:
+  static double diameterOf(const std::vector<Vec>& v) {
+    double best = 0;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      for (std::size_t j = i + 1; j < v.size(); ++j) best = std::max(best, (v[i] - v[j]).squaredNorm());
+    return std::sqrt(best);
+  }
+  double diameter() const { return diameterOf(current_.vertices); }
+
+
+ public:
+  // Renumbers the vertex indices of `groups` from polyline `before` to `after` (a
+  // subsequence of it); vertices no longer there are dropped from their group (which may
+  // leave it empty).
+  static void remap(std::vector<std::vector<std::size_t>>& groups, const std::vector<Vec>& before,
+                    const std::vector<Vec>& after) {
+    std::vector<std::size_t> to(before.size(), before.size());
+    for (std::size_t i = 0, j = 0; i < before.size() && j < after.size(); ++i)
+      if (before[i] == after[j]) to[i] = j++;
+    for (auto& g : groups) {
+      std::vector<std::size_t> r;
+      for (std::size_t i : g)
+        if (to[i] < before.size()) r.push_back(to[i]);
+      g = r;
+    }
+  }
+
+  // Removes one inner vertex i while moving a vertex j near it (i ± 1, i ± 2): by steps
+  // of 2 %, 5 %, 10 % and 20 % of the diameter in 12 directions, or onto a crossing point
+  // of j's segments (then j is a crossing at a vertex, shared by both strands). Each
+  // candidate is certified exactly and must lift; the first accepted one is kept. Spends
+  // at most `budget` certificates (decremented); false if none was accepted.
+  bool removeWithNudge(std::size_t& budget) {
+    const std::vector<Vec>& v = current_.vertices;
+    const std::size_t n = v.size();
+    const double diam = diameter();
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      std::vector<Vec> base = without(v, {i});
+      std::vector<Vec> targets;
+      for (int off : {-1, 1, -2, 2}) {
+        const long jl = static_cast<long>(i) + off;
+        if (jl < 0 || jl >= static_cast<long>(n)) continue;
+        // Index of j in the polyline without i.
+        const std::size_t j = static_cast<std::size_t>(jl) - (jl > static_cast<long>(i) ? 1 : 0);
+        std::vector<Vec> cands;
+        for (double r : {0.02, 0.05, 0.1, 0.2})
+          for (int q = 0; q < 12; ++q) {
+            const double a = 2 * kPi * q / 12;
+            cands.push_back(base[j] + r * diam * Vec(std::cos(a), std::sin(a)));
+          }
+        // The crossings on the segments at j, as vertex positions for j.
+        for (const PassSite& s : current_.passes)
+          if (!s.atVertex()) {
+            const Vec p = (1 - s.t) * v[s.segment] + s.t * v[s.segment + 1];
+            if ((p - base[j]).norm() < 0.3 * diam) cands.push_back(p);
+          }
+        for (const Vec& p : cands) {
+          if (budget == 0) return false;
+          --budget;
+          std::vector<Vec> t = base;
+          t[j] = p;
+          if (auto d = accept(std::move(t), false)) {
+            set(std::move(*d));
+            return true;
+          }
+        }
+      }
+    }
+    return false;
+  }
+
+ private:
+
+  const GaussCode& code_;
+  const CompactOptions& o_;
+  Diagram current_;
+};
+
+// The two visits of each crossing that lies at polyline vertices of `d` on both strands,
+// as vertex groups, straightest crossings first.
+std::vector<std::vector<std::size_t>> crossingVertexGroups(const Diagram& d) {
+  std::vector<std::pair<double, std::vector<std::size_t>>> found;
+  const std::size_t n = d.vertices.size();
+  for (std::size_t i = 0; i < d.code.size(); ++i) {
+    const auto pos = d.code.positionsOf(d.code[i].label);
+    if (pos[0] != i) continue;
+    const PassSite &a = d.passes[pos[0]], &b = d.passes[pos[1]];
+    if (!a.atVertex() || !b.atVertex()) continue;
+    std::vector<std::size_t> g;
+    double turn = 0;
+    for (std::size_t m : {a.segment, b.segment})
+      if (m > 0 && m + 1 < n) {
+        g.push_back(m);
+        turn = std::max(turn, turnDeg(d.vertices, m));
+      }
+    std::sort(g.begin(), g.end());
+    if (!g.empty()) found.push_back({turn, g});
+  }
+  std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<std::vector<std::size_t>> out;
+  for (auto& f : found) out.push_back(std::move(f.second));
+  return out;
+}
+
+// Every inner vertex that is not a crossing of `d`, straightest bends first.
+std::vector<std::vector<std::size_t>> bendGroups(const Diagram& d) {
+  const std::size_t n = d.vertices.size();
+  std::vector<char> crossing(n, 0);
+  for (const PassSite& s : d.passes)
+    if (s.atVertex()) crossing[s.segment] = 1;
+  std::vector<std::pair<double, std::size_t>> found;
+  for (std::size_t i = 1; i + 1 < n; ++i)
+    if (!crossing[i]) found.push_back({turnDeg(d.vertices, i), i});
+  std::stable_sort(found.begin(), found.end());
+  std::vector<std::vector<std::size_t>> out;
+  for (const auto& f : found) out.push_back({f.second});
+  return out;
+}
+
+// Drops the vertex groups that can go. Large drawings: group testing in one go; small
+// ones: one group at a time, in order, where the order matters more than the count of
+// certificates.
+std::size_t dropAll(Compactor& c, std::vector<std::vector<std::size_t>> groups, bool floors, bool small) {
+  if (!small) return c.dropGroups(std::move(groups), floors);
+  std::size_t dropped = 0;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const std::vector<Vec> before = c.current().vertices;
+    if (groups[g].empty() || c.dropGroups({groups[g]}, floors) == 0) continue;
+    ++dropped;
+    // Later groups' indices shift past the removed vertices.
+    std::vector<std::vector<std::size_t>> rest(groups.begin() + static_cast<std::ptrdiff_t>(g) + 1, groups.end());
+    c.remap(rest, before, c.current().vertices);
+    std::copy(rest.begin(), rest.end(), groups.begin() + static_cast<std::ptrdiff_t>(g) + 1);
+  }
+  return dropped;
+}
+
+// Every inner vertex of `d`, crossings and bends alike, straightest first.
+std::vector<std::vector<std::size_t>> innerGroups(const Diagram& d) {
+  std::vector<std::pair<double, std::size_t>> found;
+  for (std::size_t i = 1; i + 1 < d.vertices.size(); ++i) found.push_back({turnDeg(d.vertices, i), i});
+  std::stable_sort(found.begin(), found.end());
+  std::vector<std::vector<std::size_t>> out;
+  for (const auto& f : found) out.push_back({f.second});
+  return out;
+}
+
+// Lemma 4: ⌈(3 + √(8k + 1))/2⌉ segments at least.
+std::size_t lemma4(std::size_t k) {
+  std::size_t n = 1;
+  while ((n - 1) * (n - 2) / 2 < k) ++n;
+  return n;
+}
+
+}  // namespace
+
+Result<Diagram> layoutCompact(const GaussCode& code, const CompactOptions& options) {
+  auto balanced = layoutBalanced(code);
+  if (!balanced) return balanced.error();
+  const std::size_t k = static_cast<std::size_t>(code.crossingCount());
+  const std::size_t bound = k == 0 ? 1 : 2 * k - 1;  // Lemma 9
+  Compactor c(code, options);
+  {
+    auto start = certifyDiagram(code, balanced->vertices, "compact");
+    if (!start) return start.error();
+    c.set(std::move(start).value());
+  }
+  const bool small = c.current().vertices.size() <= options.optimiseLimit;
+  // 1. Straight through the crossings: the balanced layout runs each strand (nearly)
+  //    straight through its crossing, so both visits leave the polyline's vertices and
+  //    the crossing lies inside two segments.
+  dropAll(c, crossingVertexGroups(c.current()), true, small);
+  // 2. Merge bends, readable first; optimise between rounds so that more can go.
+  for (int round = 0; round < 4; ++round) {
+    const std::size_t merged = dropAll(c, bendGroups(c.current()), true, small);
+    if (small && options.optimiseSweeps > 0) c.optimise(options.optimiseSweeps);
+    if (merged == 0 && round > 0) break;
+  }
+  // 3. Within Lemma 9's bound whatever it costs in readability: any vertex whose removal
+  //    still certifies and lifts, crossings included.
+  if (c.current().segmentCount() > bound) {
+    dropAll(c, bendGroups(c.current()), false, small);
+    dropAll(c, crossingVertexGroups(c.current()), false, small);
+    // Then vertices that can go once a vertex near them moves (layoutMinimal's step).
+    std::size_t budget = 4000;
+    while (small && c.current().segmentCount() > bound && c.removeWithNudge(budget)) {
+    }
+    if (small && options.optimiseSweeps > 0) c.optimise(options.optimiseSweeps);
+  }
+  if (c.current().segmentCount() > bound)
+    return Error::refused("compact layout: no drawing within 2k − 1 = " + std::to_string(bound) +
+                          " segments found (best " + std::to_string(c.current().segmentCount()) + ")");
+  return c.current();
+}
+
+Result<Diagram> layoutMinimal(const GaussCode& code, const CompactOptions& options) {
+  const int k = code.crossingCount();
+  if (k > kMinimalMaxCrossings)
+    return Error::refused("minimal layout: the search is for codes of at most " +
+                          std::to_string(kMinimalMaxCrossings) + " crossings; this one has " + std::to_string(k) +
+                          " (use layout compact)");
+  auto compact = layoutCompact(code, options);
+  if (!compact) return compact.error();
+  const std::size_t floor = lemma4(static_cast<std::size_t>(k));
+  Compactor c(code, options);
+  c.set(std::move(compact).value());
+  // A fixed budget of certificates keeps the search to seconds.
+  std::size_t budget = 6000;
+  for (int round = 0; round < 12 && c.current().segmentCount() > floor && budget > 0; ++round) {
+    if (dropAll(c, innerGroups(c.current()), false, true) > 0) continue;
+    // Removal with a nudge: vertex i goes, and a vertex near it moves by one of a fixed
+    // set of steps, or onto a crossing of its segments (a bend shared by both strands).
+    if (!c.removeWithNudge(budget)) break;
+  }
+  c.optimise(2 * options.optimiseSweeps);
+  Diagram d = c.current();
+  d.method = "minimal";
+  auto out = certifyDiagram(code, d.vertices, "minimal");
+  if (!out) return out.error();
+  return out;
+}
+
+}  // namespace knot::core
