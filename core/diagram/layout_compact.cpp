@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <random>
 #include <vector>
 
 #include "core/diagram/certificate.hpp"
@@ -175,7 +176,88 @@ class Compactor {
     return e;
   }
 
+  // Removes inner vertex `drop` and searches, by simulated annealing of the vertex
+  // positions in floating point, for a polyline whose crossing word (each pass's partner,
+  // in string order) is the code's; a candidate that matches goes through the exact
+  // certificate and must lift. Deterministic for a given `rng` state. True if accepted.
+  bool anneal(std::size_t drop, std::mt19937& rng, int iterations) {
+    std::vector<Vec> v = without(current_.vertices, {drop});
+    const double diam = diameter();
+    std::vector<int> target(code_.size());
+    for (std::size_t i = 0; i < code_.size(); ++i) {
+      const auto pos = code_.positionsOf(code_[i].label);
+      target[i] = static_cast<int>(pos[0] == i ? pos[1] : pos[0]);
+    }
+    int cost = wordCost(v, target);
+    std::uniform_int_distribution<std::size_t> pick(0, v.size() - 1);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int rejected = 0;
+    for (int it = 0; it < iterations; ++it) {
+      const double f = static_cast<double>(it) / iterations;
+      const double sigma = diam * (0.15 * (1 - f) + 0.005);
+      const double temperature = 1.5 * (1 - f) + 0.05;
+      const std::size_t i = pick(rng);
+      const Vec old = v[i];
+      v[i] += sigma * Vec(normal(rng), normal(rng));
+      const int c = wordCost(v, target);
+      if (c <= cost || unit(rng) < std::exp(-(c - cost) / temperature)) {
+        cost = c;
+        if (cost == 0) {
+          if (auto d = accept(v, false)) {
+            set(std::move(*d));
+            return true;
+          }
+          // Matched in floating point only, or no lift: search on, a while.
+          if (++rejected == 40) return false;
+          cost = 1;
+        }
+      } else {
+        v[i] = old;
+      }
+    }
+    return false;
+  }
+
  private:
+  // How far the crossing word of polyline v (floating point, proper crossings of
+  // non-adjacent segments) is from the code's: twice the difference in the number of
+  // passes plus the passes whose partner differs.
+  static int wordCost(const std::vector<Vec>& v, const std::vector<int>& target) {
+    struct Hit {
+      std::size_t seg;
+      double t;
+      std::size_t id;
+    };
+    std::vector<Hit> hits;
+    std::size_t pairs = 0;
+    const std::size_t n = v.size();
+    for (std::size_t i = 0; i + 1 < n; ++i)
+      for (std::size_t j = i + 2; j + 1 < n; ++j) {
+        const Vec r = v[i + 1] - v[i], s = v[j + 1] - v[j], qp = v[j] - v[i];
+        const double den = r.x() * s.y() - r.y() * s.x();
+        if (den == 0) continue;
+        const double t = (qp.x() * s.y() - qp.y() * s.x()) / den;
+        const double u = (qp.x() * r.y() - qp.y() * r.x()) / den;
+        if (!(t > 0 && t < 1 && u > 0 && u < 1)) continue;
+        hits.push_back({i, t, pairs});
+        hits.push_back({j, u, pairs});
+        ++pairs;
+      }
+    std::sort(hits.begin(), hits.end(),
+              [](const Hit& a, const Hit& b) { return a.seg != b.seg ? a.seg < b.seg : a.t < b.t; });
+    std::vector<int> at(pairs * 2, -1);  // per crossing id: its two positions in the word
+    for (std::size_t p = 0; p < hits.size(); ++p) at[2 * hits[p].id + (at[2 * hits[p].id] < 0 ? 0 : 1)] = static_cast<int>(p);
+    const std::size_t m = std::min(hits.size(), target.size());
+    int cost = 2 * static_cast<int>(hits.size() > target.size() ? hits.size() - target.size() : target.size() - hits.size());
+    for (std::size_t p = 0; p < m; ++p) {
+      const std::size_t id = hits[p].id;
+      const int other = at[2 * id] == static_cast<int>(p) ? at[2 * id + 1] : at[2 * id];
+      if (other != target[p]) ++cost;
+    }
+    return cost;
+  }
+
   static double diameterOf(const std::vector<Vec>& v) {
     double best = 0;
     for (std::size_t i = 0; i < v.size(); ++i)
@@ -383,11 +465,18 @@ Result<Diagram> layoutMinimal(const GaussCode& code, const CompactOptions& optio
   c.set(std::move(compact).value());
   // A fixed budget of certificates keeps the search to seconds.
   std::size_t budget = 6000;
-  for (int round = 0; round < 12 && c.current().segmentCount() > floor && budget > 0; ++round) {
+  std::mt19937 rng(20260101u);
+  for (int round = 0; round < 16 && c.current().segmentCount() > floor; ++round) {
     if (dropAll(c, innerGroups(c.current()), false, true) > 0) continue;
     // Removal with a nudge: vertex i goes, and a vertex near it moves by one of a fixed
     // set of steps, or onto a crossing of its segments (a bend shared by both strands).
-    if (!c.removeWithNudge(budget)) break;
+    if (budget > 0 && c.removeWithNudge(budget)) continue;
+    // Removal with a search: vertex i goes and all the others move (annealing), straightest
+    // vertex first.
+    bool found = false;
+    for (const auto& g : innerGroups(c.current()))
+      if ((found = c.anneal(g.front(), rng, options.annealIterations))) break;
+    if (!found) break;
   }
   c.optimise(2 * options.optimiseSweeps);
   Diagram d = c.current();

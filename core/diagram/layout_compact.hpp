@@ -25,6 +25,8 @@ struct CompactOptions {
   // Drawings with more vertices than this are merged in batches and not optimised, which
   // keeps large codes near-linear.
   std::size_t optimiseLimit = 200;
+  // layoutMinimal: annealing steps per removal tried.
+  int annealIterations = 20000;
 };
 
 // Lays out a realizable open Gauss code within 2k − 1 segments (Lemma 9's bound) where it
@@ -40,9 +42,10 @@ constexpr int kMinimalMaxCrossings = 10;
 // A search for fewer segments than 2k − 1, towards Lemma 4's ⌈(3 + √(8k + 1))/2⌉: from the
 // compact drawing, vertices are removed (bends and crossings alike) wherever the result is
 // certified and liftable, also after moving a nearby vertex by one of a fixed set of
-// steps, or onto another strand, so that a bend is shared by both strands there (a
-// crossing at a vertex, as the paper's construction has them); then positions are
-// optimised for readability with the count fixed. Every candidate goes through the exact
+// steps, or onto a crossing of its segments (then it is a crossing at a vertex, as the
+// paper's construction has them), or after a search of all positions (simulated
+// annealing towards the code's crossing word); then positions are optimised for
+// readability with the count fixed. Every candidate goes through the exact
 // certificate. Method "minimal". Error::refused for more than kMinimalMaxCrossings
 // crossings; otherwise as layoutCompact.
 Result<Diagram> layoutMinimal(const GaussCode& code, const CompactOptions& options = {});

@@ -484,9 +484,12 @@ Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, bool sprea
       const double z = F[k - 1].z() + t * (F[k + 1].z() - F[k - 1].z());
       for (std::size_t j = 0; j < F.size(); ++j)
         if (j != k && meta[j].label == meta[k].label) merge = merge && (meta[k].over ? z > F[j].z() : z < F[j].z());
+      // The rope radius is at most 0.3 of the least distance between links, and a joint on
+      // the straight line of its neighbours (a crossing inside one of the lift's segments)
+      // leaves every distance as it was: rounding must not keep it.
       for (std::size_t i = 0; merge && i + 1 < F.size(); ++i)
         if (i + 2 < k || i > k + 1)
-          merge = segmentSegmentDistance(F[k - 1], F[k + 1], F[i], F[i + 1]) * 0.3 >= pl.r;
+          merge = segmentSegmentDistance(F[k - 1], F[k + 1], F[i], F[i + 1]) * 0.3 >= pl.r * (1 - 1e-9);
     }
     if (!merge) {
       ++k;
