@@ -20,6 +20,7 @@ namespace {
 
 using Vec = Eigen::Vector2d;
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kCornerTargetDeg = 50;  // interior angles at vertices below this cost in optimise()
 
 // The polyline without the vertices `drop` (sorted indices, no end among them).
 std::vector<Vec> without(const std::vector<Vec>& v, const std::vector<std::size_t>& drop) {
@@ -163,6 +164,13 @@ class Compactor {
         for (const Vec& b : rays(o))
           angle = std::min(angle, std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b)) * 180.0 / kPi);
       if (angle < targetAngle) e += std::pow((targetAngle - angle) / targetAngle, 2);
+    }
+    // Corners: a spike reads badly, and the fixed-finger fold cuts corners sharper than 40°
+    // (a link each), so interior angles below 50° cost too.
+    for (std::size_t m = 1; m + 1 < n; ++m) {
+      const Vec a = v[m - 1] - v[m], b = v[m + 1] - v[m];
+      const double corner = std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b)) * 180.0 / kPi;
+      if (corner < kCornerTargetDeg) e += std::pow((kCornerTargetDeg - corner) / kCornerTargetDeg, 2);
     }
     // Clearance between each vertex and the segments not at it.
     for (std::size_t m = 0; m < n; ++m)

@@ -26,6 +26,7 @@ constexpr double kPassAtVertex = 1e-9;   // a pass this close to a segment's sta
 constexpr double kMaxSlopeDeg = 45;      // steepest link of the final chain
 constexpr double kClearRadii = 2.5;      // planar clearance of a ray or a slot, in rope radii
 constexpr double kCapFraction = 0.8;     // links after a threading, relative to its U-turn
+constexpr double kChordFraction = 0.95;  // the link a threading places, relative to its U-turn
 constexpr double kMinRayAngleDeg = 50;   // least angle between a ray and the link into its pivot
 constexpr int kRayDirections = 360;
 constexpr double kMinCornerDeg = 40;     // sharper corners of the diagram are cut first
@@ -53,7 +54,7 @@ struct Joint {
   V3 p = V3::Zero();
   int label = 0;  // crossing label, 0 for none
   bool over = false;
-  bool inner = false;  // a pass the diagram has inside a segment (Lemma 9's rerouting)
+  bool inner = false;  // a pass inside a segment (Lemma 9's rerouting, the compact layout)
 };
 
 // The target's diagram with every pass made a joint, at the target's heights (a pass
@@ -103,7 +104,15 @@ std::vector<Joint> jointsOf(const Lift& lift) {
     std::size_t k = 0;
     if (k < here.size() && here[k].first < kPassAtVertex) {
       const std::size_t i = here[k++].second;
-      start = {withHeight(point.at(code[i].label), V[s].z()), code[i].label, code[i].over, false};
+      // A crossing at a vertex where the string runs straight on (in projection) is a
+      // crossing inside a segment too: it was one before the diagram was spread or had its
+      // corners cut, which make every crossing a vertex.
+      bool straight = false;
+      if (s > 0) {
+        const V3 a = flat(V[s] - V[s - 1]), b = flat(V[s + 1] - V[s]);
+        straight = a.dot(b) > 0 && std::abs(a.x() * b.y() - a.y() * b.x()) <= 1e-9 * a.norm() * b.norm();
+      }
+      start = {withHeight(point.at(code[i].label), V[s].z()), code[i].label, code[i].over, straight};
     }
     out.push_back(start);
     for (; k < here.size(); ++k) {
@@ -210,7 +219,10 @@ struct Planner {
     best.direction = dir;
     best.width = hi;
     best.reach = reachFactor * hi;
-    best.chord = std::min(hi, cap);  // no longer than the U-turn is wide: it always reaches it
+    // Shorter than the U-turn is wide, so it always reaches it: a chord as long as the
+    // U-turn's diameter ends where the half circle meets the far leg, and closing the
+    // U-turn onto it would hang on rounding there (the link jumping to the far leg).
+    best.chord = std::min(kChordFraction * hi, cap);
     best.clearance = need;
   }
 };

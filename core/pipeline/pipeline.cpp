@@ -209,35 +209,82 @@ Result<AlignedDiagram> alignBuilt(const BuildResult& built, const AlignSpec& spe
   return aligned;
 }
 
+namespace {
+
+// Where a try on one layout stopped.
+enum class TryStage { Done, Build, Plan };
+
+// Builds `spec` on `layout` and plans the motion there; every try goes to `attempts`,
+// and `stage` says where a failure came from.
+Result<MotionBuild> planOn(const BuildSpec& spec, LayoutMethod layout, const MotionSpec& motion,
+                           std::vector<Attempt>& attempts, TryStage& stage) {
+  BuildSpec s = spec;
+  s.layout.method = layout;
+  auto built = build(s);
+  if (!built) {
+    attempts.push_back({layout, std::nullopt, false, built.error().message});
+    stage = TryStage::Build;
+    return built.error();
+  }
+  std::vector<MotionAttempt> tries;
+  auto planned = planMotion(motion.kind, built->diagram, motion.fps, &tries);
+  for (const MotionAttempt& t : tries) attempts.push_back({layout, t, t.succeeded, t.failure});
+  if (!planned) {
+    stage = TryStage::Plan;
+    return planned.error();
+  }
+  stage = TryStage::Done;
+  return MotionBuild{std::move(built).value(), std::move(planned).value(), {}};
+}
+
+// Fixed fingers count links, which the layout's segments bound (Theorem 12): without a
+// layout in the spec, a fixed-finger fold is planned on the layouts with the fewest
+// segments (minimal for k ≤ 10, then compact), and the one with the fewest links is
+// kept. Unset if neither certifies (then the usual order is tried); tries go to
+// `attempts`.
+std::optional<MotionBuild> fewestLinks(const BuildSpec& spec, const MotionSpec& motion,
+                                       std::vector<Attempt>& attempts) {
+  std::optional<MotionBuild> best;
+  auto knot = resolveKnot(spec.knot);
+  if (!knot) return best;
+  std::vector<LayoutMethod> layouts = {LayoutMethod::Compact};
+  if (knot->code.open.crossingCount() <= kMinimalMaxCrossings) layouts.insert(layouts.begin(), LayoutMethod::Minimal);
+  for (LayoutMethod layout : layouts) {
+    TryStage stage = TryStage::Done;
+    auto mb = planOn(spec, layout, motion, attempts, stage);
+    if (mb && (!best || mb->planned.motion.links < best->planned.motion.links)) best = std::move(mb).value();
+  }
+  return best;
+}
+
+}  // namespace
+
 Result<MotionBuild> planMotionFor(const BuildSpec& spec, const MotionSpec& motion) {
   const std::vector<LayoutMethod> layouts =
       spec.layout.method ? std::vector<LayoutMethod>{*spec.layout.method} : spec.layout.motionOrder;
   if (layouts.empty()) return Error::internal("planMotionFor(): no layout to try");
   std::vector<Attempt> attempts;
+  if (!spec.layout.method && motion.kind == MotionKind::FoldFixed) {
+    if (auto mb = fewestLinks(spec, motion, attempts)) {
+      mb->attempts = attempts;
+      return std::move(*mb);
+    }
+  }
   std::vector<std::pair<LayoutMethod, Error>> errors;
   std::optional<MotionBuild> secondBest;
   for (std::size_t i = 0; i < layouts.size(); ++i) {
-    BuildSpec s = spec;
-    s.layout.method = layouts[i];
-    auto built = build(s);
-    if (!built) {
-      attempts.push_back({layouts[i], std::nullopt, false, built.error().message});
+    TryStage stage = TryStage::Done;
+    auto tried = planOn(spec, layouts[i], motion, attempts, stage);
+    if (!tried) {
+      const Error& e = tried.error();
       // The knot itself is wrong, whatever the layout.
-      if (built.error().subject != ErrorSubject::Layout && built.error().subject != ErrorSubject::Lift)
-        return built.error();
-      errors.emplace_back(layouts[i], built.error());
-      continue;
-    }
-    std::vector<MotionAttempt> tries;
-    auto planned = planMotion(motion.kind, built->diagram, motion.fps, &tries);
-    for (const MotionAttempt& t : tries) attempts.push_back({layouts[i], t, t.succeeded, t.failure});
-    if (!planned) {
+      if (stage == TryStage::Build && e.subject != ErrorSubject::Layout && e.subject != ErrorSubject::Lift) return e;
       // A code with no weaving sequence has none on any layout.
-      if (planned.error().kind == ErrorKind::Input) return planned.error();
-      errors.emplace_back(layouts[i], planned.error());
+      if (stage == TryStage::Plan && e.kind == ErrorKind::Input) return e;
+      errors.emplace_back(layouts[i], e);
       continue;
     }
-    MotionBuild mb{std::move(built).value(), std::move(planned).value(), {}};
+    MotionBuild mb = std::move(tried).value();
     // An untangle pulled through its own path is kept only if no later layout certifies
     // §6's pulls.
     if (motion.kind == MotionKind::Untangle && mb.planned.untangleMethod == "pull-through" && layouts.size() > 1) {

@@ -78,7 +78,10 @@ Result<AlignedDiagram> alignBuilt(const BuildResult& built, const AlignSpec& spe
 // Plans and certifies a tying motion for the spec's diagram. Without a layout method in
 // the spec it tries the layouts of LayoutSpec::motionOrder (the default one, then the
 // paper's) until the motion certifies; an untangle that could only be pulled through is
-// kept only where no later layout certifies §6's pulls. With a method, that layout alone. Each layout's motion tries are planMotion's. Errors: the
+// kept only where no later layout certifies §6's pulls. A fixed-finger fold without a
+// method is planned on the minimal (k ≤ 10) and compact layouts first and keeps the one
+// with fewer links (fixed fingers count links; Theorem 12); only if neither certifies does
+// it try motionOrder. With a method, that layout alone. Each layout's motion tries are planMotion's. Errors: the
 // build's, and the motion's (the first layout's when several fail alike).
 Result<MotionBuild> planMotionFor(const BuildSpec& spec, const MotionSpec& motion);
 

@@ -2,6 +2,8 @@
 
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "test_support.hpp"
 
@@ -72,6 +74,26 @@ TEST(MotionCli, FoldFixedReportsTheProofsCountForItsTarget) {
   EXPECT_NE(text.out.find("(fixed fingers, Theorem 12: at most 15; its proof on this 5-link target: 15)"),
             std::string::npos)
       << text.out;
+}
+
+// Without a layout, fixed fingers fold on the layouts with the fewest segments (minimal,
+// compact) and keep the fewer links: the overhand in at most 7 links and the paper's
+// double coin in at most 18, the paper's figures (§4.1), each within 3S of its target.
+TEST(MotionCli, FoldFixedWithoutALayoutMatchesThePapersFigures) {
+  for (const auto& [knot, most] : {std::pair<std::string, int>{"overhand", 7}, {"double-coin-paper", 18}}) {
+    auto r = runKnotbench("motion " + knot + " --motion fold-fixed --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto links = r.out.find("\"links\": ");
+    ASSERT_NE(links, std::string::npos) << r.out;
+    const int n = std::stoi(r.out.substr(links + 9));
+    EXPECT_LE(n, most) << knot << ": " << r.out.substr(0, 400);
+    const auto target = r.out.find("\"target_links\": ");
+    ASSERT_NE(target, std::string::npos);
+    EXPECT_LE(n, 3 * std::stoi(r.out.substr(target + 16))) << knot;
+    EXPECT_TRUE(r.out.find("\"layout\": \"minimal\"") != std::string::npos ||
+                r.out.find("\"layout\": \"compact\"") != std::string::npos)
+        << r.out.substr(0, 400);
+  }
 }
 
 // 10_121 of the shared table (cut 0): its weave certifies on the default (balanced)
