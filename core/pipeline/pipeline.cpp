@@ -1,6 +1,7 @@
 #include "core/pipeline/pipeline.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "core/codes/gauss_parser.hpp"
 #include "core/diagram/layout_balanced.hpp"
@@ -239,20 +240,29 @@ Result<MotionBuild> planOn(const BuildSpec& spec, LayoutMethod layout, const Mot
 
 // Fixed fingers count links, which the layout's segments bound (Theorem 12): without a
 // layout in the spec, a fixed-finger fold is planned on the layouts with the fewest
-// segments (minimal for k ≤ 10, then compact), and the one with the fewest links is
-// kept. Unset if neither certifies (then the usual order is tried); tries go to
-// `attempts`.
+// segments (minimal for k ≤ 10, compact) and on those of `order`, and the one with the
+// fewest links is kept (the first of them on a tie), among those within the proof's 3S
+// of their own target where there are any. Unset if none certifies; tries go
+// to `attempts`.
 std::optional<MotionBuild> fewestLinks(const BuildSpec& spec, const MotionSpec& motion,
-                                       std::vector<Attempt>& attempts) {
+                                       const std::vector<LayoutMethod>& order, std::vector<Attempt>& attempts) {
   std::optional<MotionBuild> best;
   auto knot = resolveKnot(spec.knot);
   if (!knot) return best;
   std::vector<LayoutMethod> layouts = {LayoutMethod::Compact};
   if (knot->code.open.crossingCount() <= kMinimalMaxCrossings) layouts.insert(layouts.begin(), LayoutMethod::Minimal);
+  for (LayoutMethod m : order)
+    if (std::find(layouts.begin(), layouts.end(), m) == layouts.end()) layouts.push_back(m);
   for (LayoutMethod layout : layouts) {
     TryStage stage = TryStage::Done;
     auto mb = planOn(spec, layout, motion, attempts, stage);
-    if (mb && (!best || mb->planned.motion.links < best->planned.motion.links)) best = std::move(mb).value();
+    if (!mb) continue;
+    // Within the proof's 3S for its own target of S segments first, then fewest links.
+    auto key = [](const MotionBuild& m) {
+      const int links = m.planned.motion.links;
+      return std::make_pair(links > 3 * static_cast<int>(m.build.diagram.segmentCount()), links);
+    };
+    if (!best || key(*mb) < key(*best)) best = std::move(mb).value();
   }
   return best;
 }
@@ -265,7 +275,7 @@ Result<MotionBuild> planMotionFor(const BuildSpec& spec, const MotionSpec& motio
   if (layouts.empty()) return Error::internal("planMotionFor(): no layout to try");
   std::vector<Attempt> attempts;
   if (!spec.layout.method && motion.kind == MotionKind::FoldFixed) {
-    if (auto mb = fewestLinks(spec, motion, attempts)) {
+    if (auto mb = fewestLinks(spec, motion, layouts, attempts)) {
       mb->attempts = attempts;
       return std::move(*mb);
     }

@@ -79,9 +79,9 @@ Result<AlignedDiagram> alignBuilt(const BuildResult& built, const AlignSpec& spe
 // the spec it tries the layouts of LayoutSpec::motionOrder (the default one, then the
 // paper's) until the motion certifies; an untangle that could only be pulled through is
 // kept only where no later layout certifies §6's pulls. A fixed-finger fold without a
-// method is planned on the minimal (k ≤ 10) and compact layouts first and keeps the one
-// with fewer links (fixed fingers count links; Theorem 12); only if neither certifies does
-// it try motionOrder. With a method, that layout alone. Each layout's motion tries are planMotion's. Errors: the
+// method is planned on the minimal (k ≤ 10) and compact layouts and on those of
+// motionOrder, and keeps the one with the fewest links (fixed fingers count links;
+// Theorem 12), within 3S of its own target of S segments where it can. With a method, that layout alone. Each layout's motion tries are planMotion's. Errors: the
 // build's, and the motion's (the first layout's when several fail alike).
 Result<MotionBuild> planMotionFor(const BuildSpec& spec, const MotionSpec& motion);
 
