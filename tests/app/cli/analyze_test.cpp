@@ -52,7 +52,7 @@ TEST(AnalyzeCli, NonRealizableCodeIsAnInputError) {
 TEST(AnalyzeCli, UsageErrors) {
   auto bad = runKnotbench("analyze overhand --layout tutte");
   EXPECT_EQ(bad.exitCode, 2);
-  EXPECT_TRUE(has(bad.err, "unknown layout 'tutte' (balanced or paper)")) << bad.err;
+  EXPECT_TRUE(has(bad.err, "unknown layout 'tutte' (balanced, paper, compact or minimal)")) << bad.err;
   EXPECT_EQ(runKnotbench("analyze").exitCode, 2);
   EXPECT_EQ(runKnotbench("analyze overhand --cut x").exitCode, 2);
   EXPECT_EQ(runKnotbench("analyze overhand --frobnicate").exitCode, 2);
