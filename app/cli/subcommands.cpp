@@ -31,7 +31,8 @@ const std::vector<Subcommand>& subcommands() {
        "  --layout M   the target's layout: balanced (the default of every command), paper\n"
        "               (Algorithms 1-3, the paper's figures), compact (within 2k - 1 segments,\n"
        "               readable) or minimal (k <= 10: fewer segments still); without it, a motion\n"
-       "               that does not certify on the balanced layout is planned on the paper's\n"
+       "               that does not certify on the balanced layout is planned on the paper's,\n"
+       "               and fold-fixed keeps the fewest links of minimal, compact, balanced, paper\n"
        "  --cut N      for closed codes: cut before pass N (default 0)\n"
        "  --table FILE also look KNOT up in a CSV/TSV knot table in KnotInfo's style\n"
        "  --fps F      the certificate's frame rate (default 30; at most 1000)\n",
