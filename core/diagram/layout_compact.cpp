@@ -21,6 +21,7 @@ namespace {
 using Vec = Eigen::Vector2d;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kCornerTargetDeg = 50;  // interior angles at vertices below this cost in optimise()
+constexpr double kMaxStrandTurnDeg = 10;  // readable turn of a strand through a crossing at a vertex
 
 // The polyline without the vertices `drop` (sorted indices, no end among them).
 std::vector<Vec> without(const std::vector<Vec>& v, const std::vector<std::size_t>& drop) {
@@ -58,6 +59,8 @@ class Compactor {
       const DiagramQuality& now = current_.quality;
       if (d->quality.minCrossingAngleDeg < std::min(o_.minAngleDeg, now.minCrossingAngleDeg)) return std::nullopt;
       if (d->quality.minClearance < std::min(o_.minClearance, now.minClearance)) return std::nullopt;
+      // A strand that turns at a crossing left at a vertex reads as two strands touching.
+      if (d->quality.maxStrandTurnDeg > std::max(kMaxStrandTurnDeg, now.maxStrandTurnDeg)) return std::nullopt;
     }
     // Theorem 11 on the diagram's own vertices: a straight 3D segment has linear heights,
     // so a segment through several crossings constrains them (a 4-segment overhand has

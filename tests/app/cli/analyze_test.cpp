@@ -59,6 +59,21 @@ TEST(AnalyzeCli, UsageErrors) {
   EXPECT_EQ(runKnotbench("analyze 'not a knot'").exitCode, 2);
 }
 
+// The compact layout draws the double coin in fewer segments than 2k − 1; the minimal one
+// takes codes of at most 10 crossings and declines larger ones with exit 2.
+TEST(AnalyzeCli, CompactAndMinimalLayouts) {
+  auto compact = runKnotbench("analyze double-coin-paper --layout compact");
+  ASSERT_EQ(compact.exitCode, 0) << compact.err;
+  EXPECT_TRUE(has(compact.out, "layout:       compact, 12 segments, certified\n")) << compact.out;
+  const std::string twelve = "'1+ 2- 3+ 1- 2+ 3- 4+ 5- 6+ 4- 5+ 6- 7+ 8- 9+ 7- 8+ 9- 10+ 11- 12+ 10- 11+ 12-'";
+  auto big = runKnotbench("analyze " + twelve + " --layout minimal");
+  EXPECT_EQ(big.exitCode, 2);
+  EXPECT_TRUE(has(big.err, "minimal layout: the search is for codes of at most 10 crossings; this one has 12 "
+                           "(use layout compact)"))
+      << big.err;
+  EXPECT_EQ(runKnotbench("analyze " + twelve + " --layout compact").exitCode, 0);
+}
+
 TEST(AnalyzeCli, BalancedIsTheDefaultLayout) {
   auto r = runKnotbench("analyze overhand --json");
   EXPECT_EQ(r.exitCode, 0) << r.err;

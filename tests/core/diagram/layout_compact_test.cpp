@@ -23,6 +23,8 @@ namespace {
 // The readability floors of the compact layout (docs/diagrams.md).
 constexpr double kMinAngleDeg = 25.0;
 constexpr double kMinClearance = 0.02;
+// Largest turn of a strand through a crossing left at a vertex, over the shared table.
+constexpr double kTableMaxTurnDeg = 20.0;
 
 // Table knots that may miss the floors at cut 0, each named in docs/diagrams.md with
 // the reason. None today; at most 5 % of the table may ever be listed.
@@ -121,7 +123,7 @@ TEST(LayoutCompact, SharedTableWithinLemma9AndReadable) {
   const auto rows = knot::test::sharedKnotTable();
   if (rows.empty()) GTEST_SKIP() << "shared knot table absent (../shared/data/knots_upto10.tsv)";
   std::size_t count = 0, segments = 0, bound = 0;
-  double angleSum = 0, clearSum = 0, minAngle = 90, minClear = 1;
+  double angleSum = 0, clearSum = 0, minAngle = 90, minClear = 1, maxTurn = 0;
   std::set<std::string> misses;
   for (const auto& row : rows) {
     const std::string& name = row.at("name");
@@ -139,11 +141,15 @@ TEST(LayoutCompact, SharedTableWithinLemma9AndReadable) {
     minClear = std::min(minClear, d->quality.minClearance);
     if (d->quality.minCrossingAngleDeg < kMinAngleDeg || d->quality.minClearance < kMinClearance)
       misses.insert(name);
+    // Crossings left at vertices: the strands run (nearly) straight through them.
+    EXPECT_LE(d->quality.maxStrandTurnDeg, kTableMaxTurnDeg);
+    maxTurn = std::max(maxTurn, d->quality.maxStrandTurnDeg);
   }
   std::cout << "compact layout on " << count << " table knots: " << segments << " segments (2k - 1: " << bound
             << "), mean " << static_cast<double>(segments) / static_cast<double>(count) << "; smallest crossing angle "
             << minAngle << " deg (mean " << angleSum / static_cast<double>(count) << "), clearance " << minClear
-            << " (mean " << clearSum / static_cast<double>(count) << "); " << misses.size() << " miss the floors\n";
+            << " (mean " << clearSum / static_cast<double>(count) << "); largest strand turn at a crossing " << maxTurn
+            << " deg; " << misses.size() << " miss the floors\n";
   EXPECT_EQ(count, 249u);
   for (const std::string& m : misses) EXPECT_TRUE(kDocumentedMisses.count(m)) << m << " misses the floors";
   EXPECT_LE(misses.size(), count / 20);
