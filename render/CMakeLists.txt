@@ -17,8 +17,8 @@ string(REPLACE ";" "|" KNOT_SHADER_LIST "${KNOT_SHADER_FILES}")
 add_custom_command(
   OUTPUT ${KNOT_EMBEDDED_SHADERS}
   COMMAND ${CMAKE_COMMAND} -DOUT=${KNOT_EMBEDDED_SHADERS} "-DFILES=${KNOT_SHADER_LIST}"
-          -P ${PROJECT_SOURCE_DIR}/render/embed_files.cmake
-  DEPENDS ${KNOT_SHADER_FILES} ${PROJECT_SOURCE_DIR}/render/embed_files.cmake
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${KNOT_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding GLSL shaders" VERBATIM)
 
 # Meshes in assets/ (the fingertip) are embedded the same way.
@@ -28,8 +28,8 @@ string(REPLACE ";" "|" KNOT_ASSET_LIST "${KNOT_ASSET_FILES}")
 add_custom_command(
   OUTPUT ${KNOT_EMBEDDED_ASSETS}
   COMMAND ${CMAKE_COMMAND} -DOUT=${KNOT_EMBEDDED_ASSETS} "-DFILES=${KNOT_ASSET_LIST}" -DFUNC=embeddedAsset
-          -P ${PROJECT_SOURCE_DIR}/render/embed_files.cmake
-  DEPENDS ${KNOT_ASSET_FILES} ${PROJECT_SOURCE_DIR}/render/embed_files.cmake
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${KNOT_ASSET_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding mesh assets" VERBATIM)
 
 file(GLOB KNOT_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -1,5 +1,5 @@
 #pragma once
-// Files from assets/ (meshes), embedded at build time (render/embed_files.cmake), so the
+// Files from assets/ (meshes), embedded at build time (cmake/embed_files.cmake), so the
 // binary runs from any directory.
 
 #include <string>

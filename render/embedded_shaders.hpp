@@ -1,5 +1,5 @@
 #pragma once
-// GLSL sources from shaders/, embedded at build time (render/embed_files.cmake).
+// GLSL sources from shaders/, embedded at build time (cmake/embed_files.cmake).
 
 #include <string>
 

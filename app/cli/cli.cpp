@@ -88,8 +88,10 @@ const char* kTopHelp =
     "usage: knotbench <command> [options]\n"
     "       knotbench --help | --version\n"
     "\n"
-    "KNOT is a catalog name (overhand, 8_18, ...) or a quoted code in the paper's\n"
-    "notation ('1+ 2- 3+ 1- 2+ 3-'), O/U notation, KnotInfo signed integers or a DT code.\n"
+    "KNOT is a name (overhand, 8_18, any prime knot to 10 crossings such as 10_165, m3_1 for\n"
+    "a mirror image, 3_1#4_1 for a connected sum) or a quoted code in the paper's notation\n"
+    "('1+ 2- 3+ 1- 2+ 3-'), O/U notation, KnotInfo signed integers, a DT or a PD code;\n"
+    "@FILE reads it from a file and - from standard input.\n"
     "\n"
     "commands:\n";
 

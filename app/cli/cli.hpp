@@ -65,6 +65,7 @@ int runCli(int argc, char** argv);
 
 // Subcommand entry points, one file each (app/cmd_*.cpp).
 int cmdInfo(ArgList& args);
+int cmdIdentify(ArgList& args);  // app/cli/cmd_identify.cpp
 int cmdList(ArgList& args);
 int cmdMotion(ArgList& args);
 // `knotbench render` and `knotbench export` (app/cli/cmd_render.cpp).

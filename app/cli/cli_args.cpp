@@ -1,5 +1,12 @@
 #include "app/cli/cli_args.hpp"
 
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
 #include "app/exec/values.hpp"
 
 namespace knot::app {
@@ -21,7 +28,61 @@ std::optional<std::string> readKnotPositional(ArgList& args, KnotArgs& knot, con
   if (!args.error().empty()) return args.error();
   if (pos.size() != 1) return "takes one KNOT (see 'knotbench " + command + " --help')";
   knot.spec.text = pos[0];
+  if (pos[0] == "-" || (pos[0].size() > 1 && pos[0][0] == '@')) {
+    std::ostringstream text;
+    if (pos[0] == "-") {
+      text << std::cin.rdbuf();
+      knot.source = "standard input";
+    } else {
+      const std::string path = pos[0].substr(1);
+      std::ifstream in(path, std::ios::binary);
+      if (!in) return "cannot read the knot file '" + path + "': " + std::strerror(errno);
+      text << in.rdbuf();
+      knot.source = path;
+    }
+    // Trailing blanks and newlines are dropped; leading ones are kept, so that the offsets
+    // of errors count from the file's first byte.
+    const std::string raw = text.str();
+    const std::size_t last = raw.find_last_not_of(" \t\r\n");
+    if (last == std::string::npos) return "the knot in " + *knot.source + " is empty";
+    knot.spec.text = raw.substr(0, last + 1);
+  }
   return std::nullopt;
+}
+
+std::optional<std::string> readInvariantOptions(ArgList& args, core::InvariantOptions& options) {
+  for (auto [name, mode] : {std::pair<const char*, core::InvariantMode*>{"--jones", &options.jones},
+                            std::pair<const char*, core::InvariantMode*>{"--invariants", &options.exact}}) {
+    if (auto v = args.value(name)) {
+      auto m = core::invariantModeFromName(*v);
+      if (!m) return std::string(name) + " takes auto, force or skip, not '" + *v + "'";
+      *mode = *m;
+    }
+  }
+  return std::nullopt;
+}
+
+int reportKnotError(const core::Error& e, const KnotArgs& knot) {
+  const std::string& text = knot.spec.text;
+  const bool aboutText = e.offset && *e.offset <= text.size() &&
+                         (e.subject == core::ErrorSubject::Code || e.subject == core::ErrorSubject::UnknownToken);
+  if (!aboutText || (!knot.source && text.size() <= 200)) return reportError(e, text);
+  // Line and column of the offset, and the line around it.
+  const std::size_t at = *e.offset;
+  std::size_t lineStart = at == 0 ? std::string::npos : text.rfind('\n', at - 1);
+  lineStart = lineStart == std::string::npos ? 0 : lineStart + 1;
+  std::size_t lineEnd = text.find('\n', at);
+  if (lineEnd == std::string::npos) lineEnd = text.size();
+  const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + lineStart, '\n'));
+  const std::size_t column = at - lineStart + 1;
+  const std::size_t from = at - lineStart > 60 ? at - 60 : lineStart;
+  const std::size_t to = std::min(lineEnd, at + std::max<std::size_t>(e.length, 1) + 60);
+  const std::string before = from > lineStart ? "..." : "", after = to < lineEnd ? "..." : "";
+  std::cerr << "knotbench: error: " << (knot.source ? *knot.source : std::string("the knot")) << ":" << line << ":"
+            << column << ": " << e.message << "\n  " << before << text.substr(from, to - from) << after << "\n  "
+            << std::string(before.size() + (at - from), ' ') << '^'
+            << (e.length > 1 ? std::string(e.length - 1, '~') : std::string()) << '\n';
+  return exitCodeFor(e);
 }
 
 std::optional<std::string> readLayoutOption(ArgList& args, LayoutArgs& layout) {

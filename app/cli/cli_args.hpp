@@ -8,6 +8,7 @@
 
 #include "app/cli/cli.hpp"
 #include "app/exec/args.hpp"
+#include "core/codes/invariants.hpp"
 #include "render/scene_spec.hpp"
 
 namespace knot::app {
@@ -18,7 +19,14 @@ namespace knot::app {
 // --cut N --table FILE --column NAME.
 std::optional<std::string> readKnotOptions(ArgList& args, KnotArgs& knot);
 // The one KNOT positional (after every option was read): "takes one KNOT" otherwise.
+// "@FILE" reads the knot (a name or a code, over any number of lines) from FILE and "-"
+// from standard input, for codes too long for a command line; KnotArgs::source says so.
 std::optional<std::string> readKnotPositional(ArgList& args, KnotArgs& knot, const std::string& command);
+// --jones auto|force|skip and --invariants auto|force|skip (core/codes/invariants.hpp).
+std::optional<std::string> readInvariantOptions(ArgList& args, core::InvariantOptions& options);
+// Prints an error about the knot, pointing into its text (from a file or standard input:
+// SOURCE:LINE:COLUMN, and an excerpt of a long line), and returns its exit code.
+int reportKnotError(const core::Error& e, const KnotArgs& knot);
 // --layout balanced|paper.
 std::optional<std::string> readLayoutOption(ArgList& args, LayoutArgs& layout);
 // --smooth: the smooth lift.

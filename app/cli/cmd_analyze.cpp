@@ -53,7 +53,7 @@ int cmdAnalyze(ArgList& args) {
   if (err) return reportUsage("analyze: " + *err);
   Session s;
   s.setLayout(layout);
-  if (auto ok = s.setKnot(knot); !ok) return reportError(ok.error(), knot.spec.text);
+  if (auto ok = s.setKnot(knot); !ok) return reportKnotError(ok.error(), knot);
   auto built = s.build();
   if (!built) return reportError(built.error());
   const core::BuildResult& b = **built;

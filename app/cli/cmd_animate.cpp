@@ -128,9 +128,9 @@ int cmdAnimate(ArgList& args) {
   if (!err.empty()) return reportUsage("animate: " + err);
   s.setLayout(layout);
   s.setLift(lift);
-  if (auto ok = s.setKnot(knot); !ok) return reportError(ok.error(), knot.spec.text);
+  if (auto ok = s.setKnot(knot); !ok) return reportKnotError(ok.error(), knot);
   auto lines = s.animate(a, std::cerr);
-  if (!lines) return reportError(lines.error(), knot.spec.text);
+  if (!lines) return reportKnotError(lines.error(), knot);
   for (const std::string& line : *lines) std::cout << line << '\n';
   return kExitOk;
 }

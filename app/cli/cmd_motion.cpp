@@ -6,6 +6,7 @@
 
 #include "app/cli/cli.hpp"
 #include "app/cli/cli_args.hpp"
+#include "app/exec/identify_report.hpp"
 #include "app/exec/session.hpp"
 #include "app/exec/values.hpp"
 #include "render/image.hpp"
@@ -32,6 +33,15 @@ core::Json attemptJson(const core::Attempt& a) {
   return j;
 }
 
+// "3_1 (chirality table)" or "unknot" for the text report.
+std::string tiedText(const core::Identification& id) {
+  const auto lines = identificationLines(id, true);
+  std::string s = lines.front().second;
+  for (const auto& [label, value] : lines)
+    if (label == "chirality") s += " (chirality " + value.substr(0, value.find(':')) + ")";
+  return s;
+}
+
 }  // namespace
 
 int cmdMotion(ArgList& args) {
@@ -56,7 +66,7 @@ int cmdMotion(ArgList& args) {
   spec.kind = *kind;
   Session s;
   s.setLayout(layout);
-  if (auto ok = s.setKnot(knot); !ok) return reportError(ok.error(), knot.spec.text);
+  if (auto ok = s.setKnot(knot); !ok) return reportKnotError(ok.error(), knot);
   auto report = s.planMotion(spec);
   if (!report) return reportError(report.error());
   const core::PlannedMotion& planned = report->built.planned;
@@ -64,6 +74,8 @@ int cmdMotion(ArgList& args) {
   const std::string layoutUsed = core::layoutMethodName(report->built.build.layout);
   const int k = report->built.build.knot.code.open.crossingCount();
   const int targetLinks = static_cast<int>(planned.target.vertices.size()) - 1;
+  // The knot the final frame ties, named from that frame's projection (signs included).
+  const auto tied = core::identifyFinalFrame(planned);
   std::optional<Written> wrote;
   if (!outputs.empty()) {
     auto w = s.writeMotion(outputs.front(), report.value());
@@ -97,6 +109,13 @@ int cmdMotion(ArgList& args) {
     b.set("sliding_fingers", 2 * k);
     b.set("weave_regrasps", planned.weaveRegrasps);
     j.set("bounds", b);
+    if (tied) {
+      j.set("final_knot", identificationJson(tied.value()));
+    } else {
+      core::Json e = core::Json::object();
+      e.set("error", tied.error().message);
+      j.set("final_knot", e);
+    }
     core::Json tries = core::Json::array();
     for (const core::Attempt& a : report->built.attempts) tries.push(attemptJson(a));
     j.set("attempts", tries);
@@ -110,6 +129,7 @@ int cmdMotion(ArgList& args) {
             << "layout:          " << layoutUsed << (report->layoutNote.empty() ? "" : " (" + report->layoutNote + ")")
             << '\n'
             << "target:          " << m.target.toString() << '\n'
+            << "ties:            " << (tied ? tiedText(tied.value()) : "not named: " + tied.error().message) << '\n'
             << "duration:        " << m.duration() << " s at " << spec.fps << " fps\n"
             << "links:           " << m.links << "   (fixed fingers, Theorem 12: at most " << 6 * k - 3
             << "; its proof on this " << targetLinks << "-link target: " << 3 * targetLinks << ")\n"

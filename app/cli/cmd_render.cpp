@@ -29,7 +29,7 @@ int readShared(ArgList& args, Session& s, std::string& output, bool withView, co
   output = outputs.front();
   s.setLayout(layout);
   s.setLift(lift);
-  if (auto ok = s.setKnot(knot); !ok) return reportError(ok.error(), knot.spec.text);
+  if (auto ok = s.setKnot(knot); !ok) return reportKnotError(ok.error(), knot);
   return -1;
 }
 
@@ -40,7 +40,7 @@ int cmdRender(ArgList& args) {
   std::string output;
   if (int rc = readShared(args, s, output, true, "render"); rc >= 0) return rc;
   auto wrote = s.writeImage(output);
-  if (!wrote) return reportError(wrote.error(), s.knotArgs().spec.text);
+  if (!wrote) return reportKnotError(wrote.error(), s.knotArgs());
   std::cout << wrote->summary << '\n';
   return kExitOk;
 }
@@ -55,7 +55,7 @@ int cmdExport(ArgList& args) {
   if (!format) return reportUsage("export: '" + output + "': unknown format (use .svg, .obj, .glb, .stl, .ply or .json)");
   e.format = *format;
   auto wrote = s.exportFile(e);
-  if (!wrote) return reportError(wrote.error(), s.knotArgs().spec.text);
+  if (!wrote) return reportKnotError(wrote.error(), s.knotArgs());
   std::cout << wrote->summary << '\n';
   return kExitOk;
 }

@@ -19,13 +19,13 @@ int cmdWeave(ArgList& args) {
   if (!err) err = readKnotPositional(args, knot, "weave");
   if (err) return reportUsage("weave: " + *err);
   auto resolved = resolveKnotArgs(knot, false);
-  if (!resolved) return reportError(resolved.error(), knot.spec.text);
+  if (!resolved) return reportKnotError(resolved.error(), knot);
   const WeaveReport report = makeWeaveReport(resolved->code);
   // ALIGN of the first weaving sequence of the better end, on the layout; a code the
   // layout declines, or one without weaving sequence, is reported as not aligned.
   Session s;
   s.setLayout(layout);
-  if (auto ok = s.setKnot(knot); !ok) return reportError(ok.error(), knot.spec.text);
+  if (auto ok = s.setKnot(knot); !ok) return reportKnotError(ok.error(), knot);
   core::Result<core::AlignedDiagram> aligned = core::Error::input("no layout");
   if (auto built = s.build(); !built) aligned = built.error();
   else aligned = core::alignBuilt(**built, core::AlignSpec{0, !plain});

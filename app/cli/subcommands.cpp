@@ -4,19 +4,43 @@ namespace knot::app {
 
 const std::vector<Subcommand>& subcommands() {
   static const std::vector<Subcommand> list = {
-      {"info", "describe a knot: normalised code, crossings, knot units, closed code, Jones polynomial",
-       "usage: knotbench info KNOT [--cut N] [--table FILE [--column NAME]] [--json]\n"
+      {"info", "describe a knot: code, crossings, knot units, invariants (Jones, Alexander, signature) and its name",
+       "usage: knotbench info KNOT [--cut N] [--table FILE [--column NAME]] [--jones=auto|force|skip]\n"
+       "                      [--invariants=auto|force|skip] [--json]\n"
        "\n"
        "Prints the normalised open-string code, the crossing count k, the knot units,\n"
-       "the closed code and the Jones polynomial of the closure. KNOT is a catalog name,\n"
-       "a name in --table, or a code: paper, O/U, signed, DT or PD (docs/notation.md).\n"
-       "The Jones polynomial of a Gauss or DT code is fixed only up to mirror image;\n"
-       "a PD code fixes it exactly.\n"
-       "  --cut N        for closed codes (DT, signed, PD, catalog): cut before pass N (default 0)\n"
-       "  --table FILE   also look KNOT up in a CSV/TSV knot table in KnotInfo's style\n"
+       "the closed code, the invariants of the closure (the Jones polynomial, the Alexander\n"
+       "polynomial and determinant, the signature) and which knot it is (see 'identify').\n"
+       "KNOT is a name (the 249 prime knots to 10 crossings, catalog names such as overhand,\n"
+       "m3_1 for a mirror image, 3_1#4_1 for a connected sum), a name in --table, or a code:\n"
+       "paper, O/U, signed, DT or PD (docs/notation.md); @FILE reads it from a file, - from\n"
+       "standard input. A Gauss or DT code fixes the Jones polynomial and the signature only\n"
+       "up to mirror image; a PD code or a name fixes them exactly.\n"
+       "  --cut N        for closed codes (DT, signed, PD, names): cut before pass N (default 0)\n"
+       "  --table FILE   also look KNOT up, and compare it, in a CSV/TSV knot table in KnotInfo's style\n"
        "  --column NAME  the table's code column (default: pd_notation, gauss_notation, dt_notation)\n"
+       "  --jones M      auto (default): computed if its estimated work is within the budget (about\n"
+       "                 a second), else skipped, saying so; force: whatever it costs; skip: never\n"
+       "  --invariants M the same for the Alexander polynomial and the signature\n"
        "  --json         machine-readable output (docs/json.md)\n",
        cmdInfo},
+      {"identify", "name a knot from its code: simplify, compute invariants, look them up in the table",
+       "usage: knotbench identify KNOT [--cut N] [--table FILE [--column NAME]] [--jones=auto|force|skip]\n"
+       "                          [--invariants=auto|force|skip] [--json]\n"
+       "\n"
+       "Simplifies the closure of KNOT by Reidemeister moves (kinks, bigons, and III moves that\n"
+       "lead to more), splits it into its diagram factors and names each from its diagram or\n"
+       "its invariants (Jones, Alexander, determinant, signature), against the built-in table\n"
+       "of the 249 prime knots to 10 crossings (KnotInfo) and --table. Says unknot for a code\n"
+       "that simplifies to no crossings; lists the candidates when the invariants do not tell\n"
+       "them apart; says whether the knot is the table's chirality, its mirror image (named\n"
+       "m3_1), or undetermined: a Gauss or DT code fixes no handedness, a PD code does. A\n"
+       "composite knot is named as a sum (3_1#4_1), and each knot unit of the code on its own.\n"
+       "The code given is not changed: simplification is for naming only (docs/notation.md).\n"
+       "KNOT as for info: a name, a code, @FILE or - (standard input).\n"
+       "  --cut N, --table FILE, --column NAME, --jones M, --invariants M   as for info\n"
+       "  --json         machine-readable output (docs/json.md)\n",
+       cmdIdentify},
       {"motion", "plan and certify a tying motion (fold-sliding, fold-fixed, weave, untangle), export it as JSON",
        "usage: knotbench motion KNOT [--motion fold-sliding|fold-fixed|weave|untangle] [--layout balanced|paper]\n"
        "                        [--cut N] [--table FILE [--column NAME]] [--fps F] [-o motion.json] [--json]\n"
@@ -27,7 +51,9 @@ const std::vector<Subcommand>& subcommands() {
        "final knot in exact arithmetic) and reports links, fingers and re-grasps beside the\n"
        "paper's bounds. -o writes every frame (docs/json.md); --json also lists every try of the\n"
        "planner (layout, ALIGN result, spreading, rope). A failed certificate on every try is\n"
-       "exit 3, naming the frames and the segments.\n"
+       "exit 3, naming the frames and the segments. --json also names the knot the final frame\n"
+       "ties (final_knot), read from that frame's projection with its crossing signs.\n"
+       "KNOT is a name, a code, @FILE or - (standard input), as for info.\n"
        "  --layout M   the target's layout: balanced (the default of every command) or paper\n"
        "               (Algorithms 1-3, the paper's figures); without it, a motion that does not\n"
        "               certify on the balanced layout is planned on the paper's\n"
@@ -35,9 +61,12 @@ const std::vector<Subcommand>& subcommands() {
        "  --table FILE also look KNOT up in a CSV/TSV knot table in KnotInfo's style\n"
        "  --fps F      the certificate's frame rate (default 30; at most 1000)\n",
        cmdMotion},
-      {"list", "list the built-in knot catalog",
-       "usage: knotbench list [--table FILE [--column NAME]] [--json]\n\n"
-       "Lists every catalog name, its aliases and its code; with --table, the table's knots.\n",
+      {"list", "list the built-in knots: the 249 prime knots to 10 crossings and the catalog's names",
+       "usage: knotbench list [--crossings N] [--table FILE [--column NAME]] [--json]\n\n"
+       "Lists the built-in table of the prime knots to 10 crossings (KnotInfo's names, with the\n"
+       "catalog's descriptions and aliases), then the catalog's other entries (the paper's codes,\n"
+       "the granny and square knots); with --table, the table's knots.\n"
+       "  --crossings N  only the knots of N crossings\n",
        cmdList},
       {"analyze", "certified layout, Theorem 11 lift and the grasp/fold bounds of a knot (paper §3)",
        "usage: knotbench analyze KNOT [--layout balanced|paper] [--cut N] [--table FILE [--column NAME]] [--json]\n"
@@ -46,7 +75,7 @@ const std::vector<Subcommand>& subcommands() {
        "'no planar diagram: ...', if not), lays it out with straight segments, certifies the\n"
        "layout in exact arithmetic, lifts it to 3D (Theorem 11, certified too) and prints the\n"
        "quality figures and the paper's bounds beside what the layout uses. A failed\n"
-       "certificate is a bug: exit 3.\n"
+       "certificate is a bug: exit 3. KNOT is a name, a code, @FILE or - (standard input).\n"
        "  --layout M  balanced (default) or paper (Algorithms 1-3 and Lemma 9)\n"
        "  --cut N     for closed codes (DT, signed, catalog): cut before pass N (default 0)\n"
        "  --table FILE  also look KNOT up in a CSV/TSV knot table in KnotInfo's style\n"
@@ -62,6 +91,7 @@ const std::vector<Subcommand>& subcommands() {
        "Lemma 18 and Theorem 19. For closed codes (DT, signed, catalog) it also finds the\n"
        "best cut. Then it aligns the first weaving sequence of the better end on one\n"
        "straight line in a certified layout (Algorithm 5). docs/weaving.md explains all.\n"
+       "KNOT is a name, a code, @FILE or - (standard input), as for info.\n"
        "  --cut N      for closed codes: cut before pass N (default 0)\n"
        "  --table FILE also look KNOT up in a CSV/TSV knot table in KnotInfo's style\n"
        "  --layout M   the layout ALIGN starts from: balanced (default) or paper\n"
@@ -77,7 +107,7 @@ const std::vector<Subcommand>& subcommands() {
        "knot from a straight string with a motion certified before any frame is drawn\n"
        "(paper §4-§6), sampling t = n / fps, and encodes in process. Outputs: .mp4 (H.264,\n"
        "even sizes), .gif, .webm (VP9) or a PNG template such as 'frames/%04d.png';\n"
-       "written atomically.\n"
+       "written atomically. KNOT is a name, a code, @FILE or - (standard input).\n"
        "  --motion M        camera: orbit (default), elevation, zoom, keys, still;\n"
        "                    tying: fold-sliding, fold-fixed, weave, untangle (docs/motions.md)\n"
        "  --frames N|A-B    N frames, or only frames A..B of the whole animation (split renders)\n"
@@ -112,7 +142,8 @@ const std::vector<Subcommand>& subcommands() {
        "                        [--layout balanced|paper] [--cut N] [--table FILE] [options]\n"
        "\n"
        "Lays the knot out (certified), lifts it (Theorem 11) and draws it off screen with\n"
-       "4x MSAA (docs/rendering.md). The PNG is written atomically.\n"
+       "4x MSAA (docs/rendering.md). The PNG is written atomically. KNOT is a name, a code,\n"
+       "@FILE or - (standard input), as for info.\n"
        "  --view V         lift (default), diagram, both (side by side) or top (lift from above,\n"
        "                   diagram beneath)\n"
        "  --size WxH       image size (default 1280x720; each side at most 8192)\n"
@@ -141,7 +172,8 @@ const std::vector<Subcommand>& subcommands() {
        "--no-labels, --label-size, --background as for render). Meshes (through assimp): the\n"
        "rope tube and a fingertip at each grasp vertex, in world units at true heights\n"
        "(--height-scale S to change them), for Blender and 3D printing (--smooth, --spheres,\n"
-       "--no-fingers). STL and PLY hold one merged mesh. JSON: the analysis (docs/json.md).\n",
+       "--no-fingers). STL and PLY hold one merged mesh. JSON: the analysis (docs/json.md).\n"
+       "KNOT is a name, a code, @FILE or - (standard input), as for info.\n",
        cmdExport},
       {"join", "join the MP4/WebM parts of a split animation render without re-encoding",
        "usage: knotbench join PART... -o OUT.mp4\n"

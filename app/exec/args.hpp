@@ -19,6 +19,9 @@ struct KnotArgs {
   core::KnotSpec spec;                // text, notation and cut; the table is loaded from `table`
   std::optional<std::string> table;   // a CSV/TSV table in KnotInfo's style, looked up first
   std::optional<std::string> column;  // the table's code column (default: its first code column)
+  // Where spec.text was read from, when not from the command line itself: a file's name
+  // (KNOT given as @FILE) or "standard input" (KNOT given as -).
+  std::optional<std::string> source;
 };
 
 // layout balanced|paper|aligned [...]: how the diagram is laid out.

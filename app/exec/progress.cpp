@@ -37,8 +37,9 @@ std::string formatDuration(double seconds) {
   return buf;
 }
 
-Progress::Progress(ProgressMode mode, std::ostream& out, int total, std::string what, ProgressClock clock, int isTty)
-    : mode_(mode), out_(out), total_(total), what_(std::move(what)), clock_(std::move(clock)) {
+Progress::Progress(ProgressMode mode, std::ostream& out, int total, std::string what, ProgressClock clock, int isTty,
+                   std::string unit)
+    : mode_(mode), out_(out), total_(total), what_(std::move(what)), unit_(std::move(unit)), clock_(std::move(clock)) {
   if (!clock_) {
     clock_ = [] {
       using namespace std::chrono;
@@ -89,8 +90,12 @@ void Progress::drawBar(int frame) {
   std::string bar(static_cast<std::size_t>(filled), '#');
   bar.resize(kWidth, '.');
   char buf[256];
-  std::snprintf(buf, sizeof buf, "\r%s [%s] %d/%d (frame %d) %.1f fps ETA %s\x1b[K", what_.c_str(), bar.c_str(),
-                done_, total_, frame, fps, formatDuration(eta).c_str());
+  if (unit_.empty())
+    std::snprintf(buf, sizeof buf, "\r%s [%s] %d/%d (frame %d) %.1f fps ETA %s\x1b[K", what_.c_str(), bar.c_str(),
+                  done_, total_, frame, fps, formatDuration(eta).c_str());
+  else
+    std::snprintf(buf, sizeof buf, "\r%s [%s] %d/%d %s ETA %s\x1b[K", what_.c_str(), bar.c_str(), done_, total_,
+                  unit_.c_str(), formatDuration(eta).c_str());
   out_ << buf << std::flush;
   barOpen_ = true;
 }

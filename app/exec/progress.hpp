@@ -31,8 +31,10 @@ class Progress {
  public:
   // `total` frames will be reported for `what` (e.g. "orbit.mp4"); Auto is resolved here
   // against whether `isTty` (the stream is a terminal; by default: is stderr one).
+  // `unit` names what is counted when it is not frames ("crossings"): the bar then shows
+  // "done/total unit" and the ETA, without frame numbers or a frame rate.
   Progress(ProgressMode mode, std::ostream& out, int total, std::string what, ProgressClock clock = {},
-           int isTty = -1);
+           int isTty = -1, std::string unit = {});
   // The mode in effect after resolving Auto.
   ProgressMode mode() const { return mode_; }
   // One more frame is done; `frame` is its number in the animation.
@@ -48,6 +50,7 @@ class Progress {
   std::ostream& out_;
   int total_;
   std::string what_;
+  std::string unit_;
   ProgressClock clock_;
   double start_ = 0;
   double lastDraw_ = -1;

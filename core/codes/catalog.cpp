@@ -2,10 +2,37 @@
 
 #include <algorithm>
 #include <cctype>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/codes/builtin_knots.hpp"
+#include "core/codes/signature.hpp"
+#include "core/codes/signed_code.hpp"
+
 namespace knot::core {
+
+namespace {
+
+// The PD code of a table knot's catalog code with the chirality the table means: the
+// signs of the code's embedding, or all of them reversed, whichever gives the table's
+// Jones polynomial and signature (both do for an amphichiral knot). "" if neither does,
+// which the catalog test reports.
+std::string chiralPD(const CatalogEntry& e, const TableKnot& k) {
+  auto parsed = parseKnotCode(e.code);
+  if (!parsed) return "";
+  auto code = signedCodeOfOpen(parsed->open);
+  if (!code) return "";
+  for (const SignedCode& c : {code.value(), mirrored(code.value())}) {
+    const PlanarDiagram pd = planarDiagramOf(c);
+    auto v = jonesPolynomial(pd);
+    auto sigma = knotSignature(c);
+    if (v && sigma && v.value() == k.jones && sigma.value() == k.signature) return pd.toString();
+  }
+  return "";
+}
+
+}  // namespace
 
 const std::vector<CatalogEntry>& builtinCatalog() {
   // Knot-table codes are DT codes in their usual published form, except 9_30, 9_31 and
@@ -17,7 +44,8 @@ const std::vector<CatalogEntry>& builtinCatalog() {
       "over/under codes cannot tell the granny and square knots apart: their classical codes "
       "coincide (a trefoil's code is its mirror image's, cut elsewhere); the PD code fixes the "
       "handedness of each trefoil";
-  static const std::vector<CatalogEntry> entries = {
+  static const std::vector<CatalogEntry> entries = [] {
+  std::vector<CatalogEntry> list = {
       {"3_1", {"overhand", "trefoil"}, "4 6 2", "the overhand knot (trefoil)", "", ""},
       {"4_1", {"figure-eight"}, "4 6 8 2", "the figure-eight knot", "", ""},
       {"5_1", {}, "6 8 10 2 4", "the cinquefoil, torus knot T(2,5)", "", ""},
@@ -55,6 +83,11 @@ const std::vector<CatalogEntry>& builtinCatalog() {
        "the square (reef) knot, 3_1 # mirror 3_1", kCompositeNote,
        "[[4,2,5,1],[2,6,3,5],[6,4,7,3],[10,7,11,8],[8,11,9,12],[12,9,1,10]]"},
   };
+  // The table knots carry their crossing signs: the chirality of the built-in table.
+  for (CatalogEntry& e : list)
+    if (const TableKnot* k = findBuiltinKnot(e.name); k && e.pd.empty()) e.pd = chiralPD(e, *k);
+  return list;
+  }();
   return entries;
 }
 
@@ -85,15 +118,120 @@ std::string nearestName(std::string_view name) {
   const std::string n = lower(name);
   std::string best;
   std::size_t bestDistance = 3;
+  auto consider = [&](const std::string& x) {
+    const std::size_t d = editDistance(n, lower(x));
+    if (d < bestDistance) best = x, bestDistance = d;
+  };
   for (const CatalogEntry& e : builtinCatalog()) {
-    std::vector<std::string> names = e.aliases;
-    names.insert(names.begin(), e.name);
-    for (const std::string& x : names) {
-      const std::size_t d = editDistance(n, lower(x));
-      if (d < bestDistance) best = x, bestDistance = d;
-    }
+    consider(e.name);
+    for (const std::string& x : e.aliases) consider(x);
   }
+  if (builtinKnots())
+    for (const TableKnot& k : *builtinKnots()) consider(k.name);
   return best;
+}
+
+std::string trimmed(std::string_view s) {
+  std::size_t b = 0, e = s.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+  return std::string(s.substr(b, e - b));
+}
+
+// A catalog entry resolved at a cut.
+Result<ResolvedKnot> resolveEntry(const CatalogEntry& e, std::size_t cut) {
+  auto parsed = parseKnotCode(e.code, cut);
+  if (!parsed) return parsed.error();
+  ResolvedKnot out;
+  out.name = e.name;
+  out.entry = &e;
+  out.code = parsed.value();
+  if (!e.pd.empty()) {
+    auto pd = parsePDCode(e.pd);
+    if (!pd) return Error::internal("catalog entry " + e.name + ": bad PD code: " + pd.error().message);
+    out.diagram = pd.value();
+  }
+  return out;
+}
+
+// A knot of the built-in table at a cut: its PD code, which fixes the chirality.
+Result<ResolvedKnot> resolveTableKnot(const TableKnot& k, std::size_t cut) {
+  auto parsed = parsedCodeOfPD(k.pd, cut);
+  if (!parsed) return parsed.error();
+  ResolvedKnot out;
+  out.name = k.name;
+  out.code = parsed.value();
+  out.diagram = k.pd;
+  return out;
+}
+
+// The knot of a name without '#': a catalog name or alias, a table knot, or "m" and one
+// of those with crossing signs (its mirror image: the same code, every sign reversed).
+// Nothing if `name` is none of these.
+std::optional<Result<ResolvedKnot>> resolveSingleName(std::string_view name, std::size_t cut) {
+  auto unmirrored = [cut](std::string_view n) -> std::optional<Result<ResolvedKnot>> {
+    if (const CatalogEntry* e = findCatalogEntry(n)) return resolveEntry(*e, cut);
+    if (const TableKnot* k = findBuiltinKnot(n)) return resolveTableKnot(*k, cut);
+    return std::nullopt;
+  };
+  if (auto knot = unmirrored(name)) return knot;
+  if (name.size() < 2 || (name[0] != 'm' && name[0] != 'M')) return std::nullopt;
+  auto knot = unmirrored(name.substr(1));
+  if (!knot || !knot->ok() || !knot->value().diagram) return std::nullopt;
+  ResolvedKnot out = knot->value();
+  auto walk = signedCodeOfPD(*out.diagram);
+  if (!walk) return Result<ResolvedKnot>(walk.error());
+  out.diagram = planarDiagramOf(mirrored(walk.value()));
+  out.name = "m" + out.name;
+  out.entry = nullptr;
+  return Result<ResolvedKnot>(out);
+}
+
+// A connected sum of named knots, "3_1#4_1": the factors' codes cut before their first
+// pass and joined end to end, as long knots are; with every factor's signs when each has
+// them.
+Result<ResolvedKnot> resolveConnectedSum(std::string_view text, std::size_t cut) {
+  std::vector<std::string> names;
+  for (std::size_t at = 0;;) {
+    const std::size_t hash = text.find('#', at);
+    names.push_back(trimmed(text.substr(at, hash == std::string_view::npos ? std::string_view::npos : hash - at)));
+    if (hash == std::string_view::npos) break;
+    at = hash + 1;
+  }
+  SignedCode sum;
+  bool signsKnown = true;
+  std::string name;
+  for (const std::string& n : names) {
+    auto factor = n.empty() ? std::nullopt : resolveSingleName(n, 0);
+    if (!factor) {
+      const std::string near = nearestName(n);
+      return Error::input("unknown knot '" + n + "' in the connected sum '" + std::string(text) +
+                          "': not a catalog name (see 'knotbench list')" +
+                          (near.empty() || n.empty() ? std::string() : "; did you mean '" + near + "'?"));
+    }
+    if (!factor->ok()) return factor->error();
+    const ResolvedKnot& f = factor->value();
+    auto code = f.diagram ? signedCodeOfPD(*f.diagram) : signedCodeOfOpen(f.code.open);
+    if (!code) return code.error().prefixed("'" + n + "': ");
+    signsKnown = signsKnown && f.diagram.has_value();
+    sum = connectedSum(sum, code.value());
+    name += (name.empty() ? "" : "#") + f.name;
+  }
+  auto closed = ClosedGaussCode::fromPasses(sum.passes);
+  if (!closed) return Error::internal("connected sum '" + name + "': " + closed.error().message);
+  auto open = cutClosedCode(closed.value(), cut);
+  if (!open) return open.error();
+  ResolvedKnot out;
+  out.name = name;
+  out.code.format = signsKnown ? CodeFormat::PD : CodeFormat::Signed;
+  out.code.closed = closed.value();
+  out.code.open = open.value();
+  if (signsKnown) {
+    if (auto faces = diagramFaces(sum); !faces)
+      return Error::internal("connected sum '" + name + "': " + faces.error().message);
+    out.diagram = planarDiagramOf(sum);
+  }
+  return out;
 }
 
 }  // namespace
@@ -109,20 +247,10 @@ const CatalogEntry* findCatalogEntry(std::string_view name) {
 }
 
 Result<ResolvedKnot> resolveKnot(std::string_view nameOrCode, std::size_t cut) {
+  if (!builtinKnots()) return builtinKnots().error();
   ResolvedKnot out;
-  if (const CatalogEntry* e = findCatalogEntry(nameOrCode)) {
-    auto parsed = parseKnotCode(e->code, cut);
-    if (!parsed) return parsed.error();
-    out.name = e->name;
-    out.entry = e;
-    out.code = parsed.value();
-    if (!e->pd.empty()) {
-      auto pd = parsePDCode(e->pd);
-      if (!pd) return Error::internal("catalog entry " + e->name + ": bad PD code: " + pd.error().message);
-      out.diagram = pd.value();
-    }
-    return out;
-  }
+  if (auto named = resolveSingleName(trimmed(nameOrCode), cut)) return *named;
+  if (nameOrCode.find('#') != std::string_view::npos) return resolveConnectedSum(nameOrCode, cut);
   if (looksLikePDCode(nameOrCode)) {
     auto pd = parsePDCode(nameOrCode);
     if (!pd) return pd.error();

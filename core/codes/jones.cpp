@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <climits>
+#include <cmath>
 #include <cstdlib>
 #include <set>
 #include <unordered_map>
@@ -68,25 +69,32 @@ LaurentPolynomial LaurentPolynomial::substitutePower(int k) const {
   return p;
 }
 
-std::string LaurentPolynomial::toString(char var) const {
-  if (terms_.empty()) return "0";
+std::string formatLaurentTerms(const std::vector<std::pair<int, std::string>>& terms, char var) {
+  if (terms.empty()) return "0";
   std::string s;
   bool first = true;
-  for (const auto& [e, c] : terms_) {
-    if (c < 0) s += '-';
+  for (const auto& [e, c] : terms) {
+    const bool negative = !c.empty() && c[0] == '-';
+    const std::string mag = negative ? c.substr(1) : c;
+    if (negative) s += '-';
     else if (!first) s += "+ ";
     first = false;
-    const unsigned long long mag = c < 0 ? 0ULL - static_cast<unsigned long long>(c) : c;
     if (e == 0) {
-      s += std::to_string(mag);
+      s += mag;
       continue;
     }
-    if (mag != 1) s += std::to_string(mag) + "*";
+    if (mag != "1") s += mag + "*";
     s += var;
     if (e > 0 && e != 1) s += "^" + std::to_string(e);
     if (e < 0) s += "^(" + std::to_string(e) + ")";
   }
   return s;
+}
+
+std::string LaurentPolynomial::toString(char var) const {
+  std::vector<std::pair<int, std::string>> terms;
+  for (const auto& [e, c] : terms_) terms.emplace_back(e, std::to_string(c));
+  return formatLaurentTerms(terms, var);
 }
 
 Result<LaurentPolynomial> parseLaurentPolynomial(std::string_view text, char var) {
@@ -230,42 +238,96 @@ bool accumulate(DensePoly& dst, const DensePoly& src, int shift, int loops) {
 // Pairs of boundary edges (e < f), sorted by e, packed as 16-bit characters.
 using StateKey = std::u16string;
 
-}  // namespace
+// A diagram's crossings as dense edge indices.
+struct DenseDiagram {
+  std::vector<std::array<int, 4>> x;
+  int edges = 0;
+};
 
-Result<LaurentPolynomial> kauffmanBracket(const PlanarDiagram& pd) {
-  const int n = static_cast<int>(pd.crossings.size());
-  if (n == 0) return LaurentPolynomial::constant(1);
-  // Dense edge indices.
+Result<DenseDiagram> denseDiagram(const PlanarDiagram& pd) {
   std::vector<int> labels;
   for (const PDCrossing& c : pd.crossings) labels.insert(labels.end(), c.edges.begin(), c.edges.end());
   std::sort(labels.begin(), labels.end());
   labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
   if (labels.size() > 60000) return Error::runtime("kauffmanBracket(): diagram too large");
-  std::vector<std::array<int, 4>> x(n);
-  for (int i = 0; i < n; ++i)
+  DenseDiagram d;
+  d.x.resize(pd.crossings.size());
+  for (std::size_t i = 0; i < pd.crossings.size(); ++i)
     for (int s = 0; s < 4; ++s)
-      x[i][s] = static_cast<int>(std::lower_bound(labels.begin(), labels.end(), pd.crossings[i].edges[s]) -
-                                 labels.begin());
-  const int edges = static_cast<int>(labels.size());
+      d.x[i][s] = static_cast<int>(std::lower_bound(labels.begin(), labels.end(), pd.crossings[i].edges[s]) -
+                                   labels.begin());
+  d.edges = static_cast<int>(labels.size());
+  return d;
+}
+
+// The order in which the crossings are added: each next the one with most edges on the
+// boundary, then the smallest index; with the boundary's size after each step.
+void contractionOrder(const DenseDiagram& d, std::vector<int>& order, std::vector<int>& width) {
+  const int n = static_cast<int>(d.x.size());
+  std::vector<int> count(d.edges, 0);
+  std::vector<bool> added(n, false);
+  int boundary = 0;
+  order.clear();
+  width.clear();
+  for (int step = 0; step < n; ++step) {
+    int best = -1, bestShared = -1;
+    for (int i = 0; i < n; ++i) {
+      if (added[i]) continue;
+      int shared = 0;
+      for (int s = 0; s < 4; ++s) shared += count[d.x[i][s]] == 1 ? 1 : 0;
+      if (shared > bestShared) best = i, bestShared = shared;
+    }
+    added[best] = true;
+    for (int s = 0; s < 4; ++s) {
+      const int c = ++count[d.x[best][s]];
+      boundary += c == 1 ? 1 : -1;
+    }
+    order.push_back(best);
+    width.push_back(boundary);
+  }
+}
+
+}  // namespace
+
+JonesCost estimateJonesCost(const PlanarDiagram& pd) {
+  JonesCost cost;
+  auto d = denseDiagram(pd);
+  if (!d) return cost;
+  std::vector<int> order, width;
+  contractionOrder(d.value(), order, width);
+  // The states after a step pair the boundary's edges without crossing (at most the
+  // Catalan number of half the boundary) and number at most 2^step; each carries a
+  // polynomial of about 4·step + 4 terms.
+  for (std::size_t step = 0; step < width.size(); ++step) {
+    cost.width = std::max(cost.width, width[step]);
+    const int half = width[step] / 2;
+    double catalan = 1;
+    for (int k = 0; k < half && catalan < 1e30; ++k) catalan = catalan * 2 * (2 * k + 1) / (k + 2);
+    const double states = std::min(catalan, std::pow(2.0, std::min<double>(static_cast<double>(step) + 1, 100)));
+    cost.work += states * (4.0 * static_cast<double>(step) + 8 + width[step]);
+  }
+  return cost;
+}
+
+Result<LaurentPolynomial> kauffmanBracket(const PlanarDiagram& pd, const BracketProgress& progress) {
+  const int n = static_cast<int>(pd.crossings.size());
+  if (n == 0) return LaurentPolynomial::constant(1);
+  auto dense = denseDiagram(pd);
+  if (!dense) return dense.error();
+  const std::vector<std::array<int, 4>>& x = dense->x;
+  const int edges = dense->edges;
+  std::vector<int> order, width;
+  contractionOrder(dense.value(), order, width);
 
   std::vector<int> count(edges, 0);      // ends of each edge among the added crossings
-  std::vector<bool> added(n, false);
   std::vector<int> partner(edges, -1);   // scratch: the pairing of one state
   std::set<int> boundary;
   std::unordered_map<StateKey, DensePoly> states, next;
   states.emplace(StateKey(), DensePoly{0, {1}});
 
   for (int step = 0; step < n; ++step) {
-    // The next crossing: most edges on the boundary, then the smallest index.
-    int best = -1, bestShared = -1;
-    for (int i = 0; i < n; ++i) {
-      if (added[i]) continue;
-      int shared = 0;
-      for (int s = 0; s < 4; ++s) shared += count[x[i][s]] == 1 ? 1 : 0;
-      if (shared > bestShared) best = i, bestShared = shared;
-    }
-    added[best] = true;
-    const std::array<int, 4>& e = x[best];
+    if (progress) progress(step, n);
+    const std::array<int, 4>& e = x[order[step]];
     for (int s = 0; s < 4; ++s) ++count[e[s]];
     for (int s = 0; s < 4; ++s) {
       if (count[e[s]] == 1) boundary.insert(e[s]);
@@ -342,8 +404,8 @@ Result<LaurentPolynomial> kauffmanBracket(const PlanarDiagram& pd) {
   return out;
 }
 
-Result<LaurentPolynomial> jonesPolynomial(const PlanarDiagram& pd) {
-  auto bracket = kauffmanBracket(pd);
+Result<LaurentPolynomial> jonesPolynomial(const PlanarDiagram& pd, const BracketProgress& progress) {
+  auto bracket = kauffmanBracket(pd, progress);
   if (!bracket) return bracket.error();
   // V(t) = (−A³)^(−w) ⟨D⟩, then A = t^(−1/4): A^m becomes t^(−m/4).
   const int w = pd.writhe();

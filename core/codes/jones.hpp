@@ -2,9 +2,12 @@
 // The Jones polynomial of a knot, computed exactly through the Kauffman bracket, and
 // the Laurent polynomials it lives in. Method and limits: docs/notation.md.
 
+#include <functional>
 #include <map>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "core/codes/gauss_code.hpp"
 #include "core/codes/pd_code.hpp"
@@ -55,17 +58,32 @@ class LaurentPolynomial {
   std::map<int, long long> terms_;
 };
 
+// KnotInfo's text form of the terms (exponent, signed decimal coefficient), in increasing
+// exponent with no zero coefficient: LaurentPolynomial::toString for any coefficient size.
+std::string formatLaurentTerms(const std::vector<std::pair<int, std::string>>& terms, char var = 't');
+
 // Parses KnotInfo's text form (see toString); spaces are optional, "t^-2" and "t^{-2}"
 // are accepted besides "t^(-2)". Errors carry the byte offset of the bad term.
 Result<LaurentPolynomial> parseLaurentPolynomial(std::string_view text, char var = 't');
 
+// Called before each crossing the bracket adds: (crossings added, all crossings).
+using BracketProgress = std::function<void(int done, int total)>;
+
 // The Kauffman bracket ⟨D⟩ as a Laurent polynomial in A, normalised so that a diagram
 // with one loop and no crossing is 1. Exact; Error::runtime if a coefficient would
 // overflow 64 bits.
-Result<LaurentPolynomial> kauffmanBracket(const PlanarDiagram& pd);
+Result<LaurentPolynomial> kauffmanBracket(const PlanarDiagram& pd, const BracketProgress& progress = {});
 
 // The Jones polynomial V(t) = (−A³)^(−w) ⟨D⟩ with A = t^(−1/4), w the writhe.
-Result<LaurentPolynomial> jonesPolynomial(const PlanarDiagram& pd);
+Result<LaurentPolynomial> jonesPolynomial(const PlanarDiagram& pd, const BracketProgress& progress = {});
+
+// What the bracket of a diagram will cost, found from its contraction order alone (the
+// order kauffmanBracket adds the crossings in) in time linear in the crossings squared.
+struct JonesCost {
+  int width = 0;    // the most boundary edges after any step: the contraction's width
+  double work = 0;  // an upper estimate of the coefficient operations
+};
+JonesCost estimateJonesCost(const PlanarDiagram& pd);
 
 // The Jones polynomial of the closure of an open Gauss code, with the crossing signs of
 // its planar embedding (embedDiagram). A classical code fixes them only up to a mirror

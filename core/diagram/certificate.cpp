@@ -480,4 +480,39 @@ Result<Lift> certifyLift(const Diagram& diagram, std::vector<Eigen::Vector3d> ve
   return lift;
 }
 
+Result<std::vector<int>> crossingSigns(const Lift& lift) {
+  if (!lift.certified) return fail("the lift whose crossing signs are read is not certified");
+  std::vector<Point> v;
+  v.reserve(lift.vertices.size());
+  for (const auto& x : lift.vertices) v.emplace_back(x.x(), x.y());
+  auto crossings = findCrossings(v);
+  if (!crossings) return crossings.error();
+  const GaussCode& code = lift.code;
+  if (auto m = matchCode(code, *crossings); !m) return m.error();
+  // The points a strand comes from and goes to at a visit: its neighbours at a vertex,
+  // the ends of its segment inside one.
+  auto from = [&](const Visit& x) { return x.atVertex() ? v[x.seg - 1] : v[x.seg]; };
+  auto to = [&](const Visit& x) { return v[x.seg + 1]; };
+  std::vector<int> signs(static_cast<std::size_t>(code.crossingCount()), 0);
+  for (std::size_t k = 0; k < crossings->visits.size(); ++k) {
+    if (!code[k].over) continue;
+    const Visit& over = crossings->visits[k];
+    const Visit& under = crossings->visits[crossings->partner[k]];
+    bool positive = false;
+    if (!over.atVertex() && !under.atVertex()) {
+      // Straight through both: the sign of (over direction) × (under direction).
+      const Rational ox = Rational(to(over).x()) - Rational(from(over).x());
+      const Rational oy = Rational(to(over).y()) - Rational(from(over).y());
+      const Rational ux = Rational(to(under).x()) - Rational(from(under).x());
+      const Rational uy = Rational(to(under).y()) - Rational(from(under).y());
+      positive = ox * uy - oy * ux > 0;
+    } else {
+      const Point& c = over.atVertex() ? v[over.seg] : v[under.seg];
+      positive = strictlyInSector(c, from(under), to(under), to(over));
+    }
+    signs[static_cast<std::size_t>(code[k].label - 1)] = positive ? 1 : -1;
+  }
+  return signs;
+}
+
 }  // namespace knot::core

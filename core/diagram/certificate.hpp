@@ -30,4 +30,10 @@ Result<Diagram> certifyDiagram(const GaussCode& code, std::vector<Eigen::Vector2
 // and certified = true. On failure: Error::internal("certificate: …").
 Result<Lift> certifyLift(const Diagram& diagram, std::vector<Eigen::Vector3d> vertices, std::string method);
 
+// The sign of every crossing of a certified lift, read exactly from its projection: +1
+// (positive, right-handed) where the over-strand's outgoing ray lies counter-clockwise
+// between the under-strand's incoming and outgoing rays, else -1; signs[label-1] for the
+// labels of lift.code. Error::internal if the projection is no certified diagram of it.
+Result<std::vector<int>> crossingSigns(const Lift& lift);
+
 }  // namespace knot::core

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/codes/gauss_parser.hpp"
+#include "core/diagram/certificate.hpp"
 #include "core/diagram/layout_balanced.hpp"
 #include "core/diagram/lift.hpp"
 #include "core/diagram/planar_embedding.hpp"
@@ -236,6 +237,23 @@ Result<MotionBuild> planMotionFor(const BuildSpec& spec, const MotionSpec& motio
     return *secondBest;
   }
   return combined(errors);
+}
+
+Result<Identification> identifyFinalFrame(const PlannedMotion& planned, const IdentifyOptions& options) {
+  const Motion& m = planned.motion;
+  if (m.finalIsUnknot) return identifyCode(SignedCode{}, true, options);
+  const MotionState last = m.at(m.duration());
+  std::vector<Eigen::Vector2d> xy;
+  for (const auto& p : last.chain) xy.emplace_back(p.x(), p.y());
+  auto diagram = certifyDiagram(m.target, xy, "motion-final");
+  if (!diagram) return diagram.error();
+  auto lift = certifyLift(diagram.value(), last.chain, "motion-final");
+  if (!lift) return lift.error();
+  auto signs = crossingSigns(lift.value());
+  if (!signs) return signs.error();
+  std::vector<int> signByLabel(signs->size() + 1, 1);
+  for (std::size_t l = 0; l < signs->size(); ++l) signByLabel[l + 1] = (*signs)[l];
+  return identifyCode(normalizedSignedCode(m.target.passes(), signByLabel), true, options);
 }
 
 PaperLayoutTrace paperConstruction(const GaussCode& code, const PaperLayoutOptions& options) {

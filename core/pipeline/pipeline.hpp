@@ -11,6 +11,7 @@
 
 #include "core/base/result.hpp"
 #include "core/codes/catalog.hpp"
+#include "core/codes/identify.hpp"
 #include "core/diagram/diagram.hpp"
 #include "core/diagram/layout_paper.hpp"
 #include "core/motion/motion_plan.hpp"
@@ -75,6 +76,12 @@ Result<AlignedDiagram> alignBuilt(const BuildResult& built, const AlignSpec& spe
 // kept only where no later layout certifies §6's pulls. With a method, that layout alone. Each layout's motion tries are planMotion's. Errors: the
 // build's, and the motion's (the first layout's when several fail alike).
 Result<MotionBuild> planMotionFor(const BuildSpec& spec, const MotionSpec& motion);
+
+// Names the knot the final frame of a certified motion ties (core/codes/identify.hpp):
+// the frame's projection is certified as a diagram of the motion's target code, its
+// crossing signs are read from it exactly (crossingSigns), and the closure of that signed
+// code is identified, chirality included. An untangling ends at the unknot.
+Result<Identification> identifyFinalFrame(const PlannedMotion& planned, const IdentifyOptions& options = {});
 
 // The paper construction's steps for a code (Algorithms 1–3, Lemma 9), as far as it
 // gets: also for a code it fails on (then trace.failure says why).

@@ -1,0 +1,89 @@
+#include "core/codes/invariants.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/codes/signature.hpp"
+
+namespace knot::core {
+
+namespace {
+
+std::string scientific(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1e", x);
+  return buf;
+}
+
+// "" if an invariant of this cost is to be computed, else why it is skipped.
+std::string skipReason(InvariantMode mode, double cost, double budget, const char* option) {
+  if (mode == InvariantMode::Skip) return std::string("skipped (") + option + "=skip)";
+  if (mode == InvariantMode::Force || cost <= budget) return "";
+  return "skipped: its estimated work (" + scientific(cost) + " operations) exceeds the budget (" +
+         scientific(budget) + "); " + option + "=force computes it";
+}
+
+}  // namespace
+
+const char* invariantModeName(InvariantMode m) {
+  switch (m) {
+    case InvariantMode::Auto:
+      return "auto";
+    case InvariantMode::Force:
+      return "force";
+    case InvariantMode::Skip:
+      return "skip";
+  }
+  return "";
+}
+
+std::optional<InvariantMode> invariantModeFromName(const std::string& name) {
+  for (InvariantMode m : {InvariantMode::Auto, InvariantMode::Force, InvariantMode::Skip})
+    if (name == invariantModeName(m)) return m;
+  return std::nullopt;
+}
+
+KnotInvariants computeInvariants(const SignedCode& code, const InvariantOptions& options) {
+  KnotInvariants out;
+  if (code.empty()) {
+    out.jones = LaurentPolynomial::constant(1);
+    out.alexander = BigLaurent{0, {BigInt(1)}};
+    out.determinant = BigInt(1);
+    out.signature = 0;
+    return out;
+  }
+  const PlanarDiagram pd = planarDiagramOf(code);
+  const JonesCost jc = estimateJonesCost(pd);
+  out.jonesNote = skipReason(options.jones, jc.work, options.jonesBudget, "--jones");
+  if (out.jonesNote.empty()) {
+    // Progress only for a computation long enough to watch (about a tenth of a second).
+    auto v = jonesPolynomial(pd, jc.work > 3e7 ? options.jonesProgress : BracketProgress());
+    if (v)
+      out.jones = v.value();
+    else
+      out.jonesNote = "none: " + v.error().message;
+  } else if (options.jones != InvariantMode::Skip) {
+    out.jonesNote += " (contraction width " + std::to_string(jc.width) + ")";
+  }
+  out.alexanderNote = skipReason(options.exact, alexanderCost(code), options.exactBudget, "--invariants");
+  if (out.alexanderNote.empty()) {
+    auto a = alexanderPolynomial(code);
+    if (a) {
+      out.alexander = a.value();
+      out.determinant = boost::multiprecision::abs(a->valueAt(-1));
+    } else {
+      out.alexanderNote = "none: " + a.error().message;
+    }
+  }
+  out.signatureNote = skipReason(options.exact, signatureCost(code), options.exactBudget, "--invariants");
+  if (out.signatureNote.empty()) {
+    auto s = knotSignature(code);
+    if (s)
+      out.signature = s.value();
+    else
+      out.signatureNote = "none: " + s.error().message;
+  }
+  return out;
+}
+
+}  // namespace knot::core
