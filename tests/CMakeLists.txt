@@ -38,13 +38,15 @@ endfunction()
 
 knot_add_test_dir(core knot_core)
 # The random knot generator is shared by the core tests and the benchmarks.
-target_sources(knot_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/random_knots.cpp)
+target_sources(knot_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/random_knots.cpp
+                                       ${CMAKE_CURRENT_SOURCE_DIR}/support/random_moves.cpp)
 # The render tests re-import exported meshes with assimp and parse SVG with libxml2.
 find_package(assimp REQUIRED)
 find_package(LibXml2 REQUIRED)
 knot_add_test_dir(render "knot_render;assimp::assimp;LibXml2::LibXml2")
 knot_add_test_dir(app "knot_app;LibXml2::LibXml2")
-target_sources(knot_app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/random_knots.cpp)
+target_sources(knot_app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/random_knots.cpp
+                                      ${CMAKE_CURRENT_SOURCE_DIR}/support/random_moves.cpp)
 
 # Every script in tests/scripts/ is checked, then run against the goldens in tests/golden/
 # (docs/cli.md). Goldens are never updated here; failures leave actual, expected and diff

@@ -135,11 +135,10 @@ void decideChirality(FactorIdentification& id, const Reference& r, bool signsKno
 
 // Names one diagram factor against the references.
 FactorIdentification identifyFactor(const SignedCode& code, bool signsKnown,
-                                    const std::vector<Reference>& refs, const InvariantOptions& options,
-                                    const KnotInvariants* known) {
+                                    const std::vector<Reference>& refs, const InvariantOptions& options) {
   FactorIdentification id;
   id.code = code;
-  id.invariants = known ? *known : computeInvariants(code, options);
+  id.invariants = computeInvariants(code, options);
   const int n = code.crossingCount();
   // The same diagram as a reference's, up to mirror image: a proof of the knot type.
   std::string classical, key;
@@ -162,13 +161,18 @@ FactorIdentification identifyFactor(const SignedCode& code, bool signsKnown,
     id.note = "not identified: no invariant was computed";
     return id;
   }
+  // The built-in table first; a user table's rows only for a knot it does not have.
   const Reference* one = nullptr;
-  for (const Reference& r : refs) {
-    if (r.crossingNumber > n) continue;  // no diagram of it has as few crossings
-    if (!matches(f, r)) continue;
-    if (std::find(id.candidates.begin(), id.candidates.end(), r.name) != id.candidates.end()) continue;
-    id.candidates.push_back(r.name);
-    one = &r;
+  for (bool builtin : {true, false}) {
+    for (const Reference& r : refs) {
+      if ((r.source == kBuiltin) != builtin) continue;
+      if (r.crossingNumber > n) continue;  // no diagram of it has as few crossings
+      if (!matches(f, r)) continue;
+      if (std::find(id.candidates.begin(), id.candidates.end(), r.name) != id.candidates.end()) continue;
+      id.candidates.push_back(r.name);
+      one = &r;
+    }
+    if (!id.candidates.empty()) break;
   }
   if (id.candidates.size() == 1) {
     id.source = one->source;
@@ -236,22 +240,24 @@ Result<Identification> identifyWith(const SignedCode& code, bool signsKnown, con
   id.signsKnown = signsKnown;
   id.simplified = simplify(code, options.simplify);
   const SignedCode& simple = id.simplified.code;
-  id.invariants = computeInvariants(simple, options.invariants);
   if (simple.empty()) {
+    id.invariants = computeInvariants(simple, options.invariants);
     id.unknot = true;
     id.name = "unknot";
     return id;
   }
-  const std::vector<SignedCode> parts = diagramFactors(simple);
+  // Each factor is named on its own; the whole knot's invariants are the sum's.
   std::vector<std::string> names;
+  std::vector<KnotInvariants> summands;
   bool named = true;
-  for (const SignedCode& part : parts) {
-    id.factors.push_back(identifyFactor(part, signsKnown, refs, options.invariants,
-                                        parts.size() == 1 ? &id.invariants : nullptr));
+  for (const SignedCode& part : diagramFactors(simple)) {
+    id.factors.push_back(identifyFactor(part, signsKnown, refs, options.invariants));
+    summands.push_back(id.factors.back().invariants);
     const std::string n = id.factors.back().name();
     named = named && !n.empty();
     if (n != "unknot") names.push_back(n);
   }
+  id.invariants = summands.size() == 1 ? summands.front() : connectedSumInvariants(summands);
   if (named) id.name = names.empty() ? "unknot" : joinNames(names);
   return id;
 }

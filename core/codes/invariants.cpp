@@ -86,4 +86,53 @@ KnotInvariants computeInvariants(const SignedCode& code, const InvariantOptions&
   return out;
 }
 
+KnotInvariants connectedSumInvariants(const std::vector<KnotInvariants>& summands) {
+  KnotInvariants sum = computeInvariants(SignedCode{});
+  for (std::size_t i = 0; i < summands.size(); ++i) {
+    const KnotInvariants& f = summands[i];
+    const std::string which = "not computed for factor " + std::to_string(i + 1);
+    if (sum.jones && f.jones) {
+      LaurentPolynomial product;
+      bool overflow = false;
+      for (const auto& [ea, ca] : sum.jones->terms())
+        for (const auto& [eb, cb] : f.jones->terms()) {
+          long long c = 0;
+          overflow = overflow || __builtin_mul_overflow(ca, cb, &c) ||
+                     __builtin_add_overflow(product.coefficient(ea + eb), c, &c);
+          if (!overflow) product += LaurentPolynomial::monomial(c - product.coefficient(ea + eb), ea + eb);
+        }
+      if (overflow) sum.jonesNote = "none: a coefficient of the product overflows 64 bits";
+      if (overflow)
+        sum.jones.reset();
+      else
+        sum.jones = product;
+    } else if (sum.jones) {
+      sum.jones.reset();
+      sum.jonesNote = which + ": " + f.jonesNote;
+    }
+    if (sum.alexander && f.alexander) {
+      BigLaurent product;
+      product.minDegree = sum.alexander->minDegree + f.alexander->minDegree;
+      product.coefficients.assign(sum.alexander->coefficients.size() + f.alexander->coefficients.size() - 1,
+                                  0);
+      for (std::size_t a = 0; a < sum.alexander->coefficients.size(); ++a)
+        for (std::size_t b = 0; b < f.alexander->coefficients.size(); ++b)
+          product.coefficients[a + b] += sum.alexander->coefficients[a] * f.alexander->coefficients[b];
+      sum.alexander = product;
+      sum.determinant = *sum.determinant * *f.determinant;
+    } else if (sum.alexander) {
+      sum.alexander.reset();
+      sum.determinant.reset();
+      sum.alexanderNote = which + ": " + f.alexanderNote;
+    }
+    if (sum.signature && f.signature) {
+      sum.signature = *sum.signature + *f.signature;
+    } else if (sum.signature) {
+      sum.signature.reset();
+      sum.signatureNote = which + ": " + f.signatureNote;
+    }
+  }
+  return sum;
+}
+
 }  // namespace knot::core

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/codes/alexander.hpp"
 #include "core/codes/jones.hpp"
@@ -51,5 +52,10 @@ struct KnotInvariants {
 // signs from a Gauss code's embedding, the Jones polynomial and the signature are those of
 // one of the mirror images of each knot unit).
 KnotInvariants computeInvariants(const SignedCode& code, const InvariantOptions& options = {});
+
+// The invariants of a connected sum from its summands': the Jones and Alexander
+// polynomials and the determinant multiply, the signatures add. One that a summand lacks
+// (or a Jones coefficient past 64 bits) is missing, with a note saying why.
+KnotInvariants connectedSumInvariants(const std::vector<KnotInvariants>& summands);
 
 }  // namespace knot::core

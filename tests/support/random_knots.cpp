@@ -19,24 +19,6 @@ using Rational = CGAL::Exact_rational;
 
 constexpr double kPi = 3.14159265358979323846;
 
-// splitmix64: a small generator whose output is the same on every platform.
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : s_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (s_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  // Uniform in [0, 1).
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-
- private:
-  std::uint64_t s_;
-};
-
 // How two non-adjacent segments of the projection meet.
 enum class Meet { None, Cross, Degenerate };
 
@@ -150,7 +132,7 @@ std::vector<Eigen::Vector2d> RandomKnot::crossingsAtVertices() const {
 
 RandomKnot randomKnot(int crossings, std::uint64_t seed, const RandomKnotOptions& options) {
   if (crossings < 0) throw std::invalid_argument("randomKnot: negative crossing count");
-  Rng rng(seed);
+  SplitMix64 rng(seed);
   constexpr int kClosures = 8;
   constexpr int kMaxFailures = 2000;
   while (true) {

@@ -11,6 +11,26 @@
 
 namespace knot::test {
 
+// splitmix64: a small generator whose output is the same on every platform.
+class SplitMix64 {
+ public:
+  explicit SplitMix64(std::uint64_t seed) : s_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (s_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  // Uniform in [0, 1).
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  // Uniform in 0 .. n-1 (n > 0).
+  std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }
+
+ private:
+  std::uint64_t s_;
+};
+
 // A random polygonal knot: a 3D polygon whose projection to z = 0 is a regular diagram
 // (transversal crossings of two strands, none at a vertex) with both ends of the string
 // on the convex hull, hence in the outer face, and the code that projection shows.

@@ -106,9 +106,10 @@ TEST(Catalog, TableKnotsMatchTheSharedTableByJones) {
     EXPECT_EQ(std::to_string(r->code.open.crossingCount()), row->at("crossings"));
     auto v = knotJones(r.value());
     ASSERT_TRUE(v.ok()) << v.error().message;
+    // The entry carries the crossing signs of the table's chirality: exactly its polynomial.
     const LaurentPolynomial expected = poly(row->at("jones_polynomial_knotinfo"));
-    EXPECT_TRUE(jonesUpToMirror(v->polynomial, expected))
-        << "catalog " << v->polynomial.toString() << " vs table " << expected.toString();
+    EXPECT_TRUE(v->exact);
+    EXPECT_EQ(v->polynomial, expected) << "catalog " << v->polynomial.toString() << " vs table " << expected.toString();
     ++checked;
   }
   EXPECT_EQ(checked, 25);
@@ -170,4 +171,79 @@ TEST(Catalog, PdCodesResolveAsLiterals) {
   EXPECT_EQ(resolveKnot("[[1,5,2,4],[3,1,4,6],[5,3,6,2]]", 1)->code.open.toString(), "1+ 2- 3+ 1- 2+ 3-");
   EXPECT_FALSE(resolveKnot("[[1,5,2,4],[3,1,4,6],[5,3,6,2]]", 6).ok());
   EXPECT_FALSE(resolveKnot("[[1,5,2,4],[3,1,4,6]]").ok());
+}
+
+TEST(Catalog, EveryTableKnotResolvesByName) {
+  const auto table = knot::test::sharedKnotTable();
+  if (table.empty()) GTEST_SKIP() << "shared knot table absent";
+  for (const auto& row : table) {
+    const std::string name = row.at("name");
+    SCOPED_TRACE(name);
+    auto r = resolveKnot(name);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(r->name, name);
+    ASSERT_TRUE(r->diagram.has_value());
+    EXPECT_EQ(std::to_string(r->code.open.crossingCount()), row.at("crossings"));
+    auto v = knotJones(r.value());
+    ASSERT_TRUE(v.ok());
+    EXPECT_TRUE(v->exact);
+    EXPECT_EQ(v->polynomial, poly(row.at("jones_polynomial_knotinfo")));
+    if (!findCatalogEntry(name)) {
+      // Not one of the catalog's own codes: the table's PD code, cut where asked.
+      EXPECT_EQ(r->code.format, CodeFormat::PD);
+      EXPECT_EQ(r->diagram->toString(), row.at("pd_notation"));
+      EXPECT_EQ(r->code.open.toString(), row.at("open_string_gauss"));
+      EXPECT_EQ(resolveKnot(name, 3)->code.open, r->code.closed->cut(3));
+    }
+  }
+}
+
+TEST(Catalog, MirrorNamesReverseEverySign) {
+  for (const char* name : {"3_1", "8_19", "10_165", "overhand"}) {
+    SCOPED_TRACE(name);
+    auto k = resolveKnot(name), m = resolveKnot(std::string("m") + name);
+    ASSERT_TRUE(k.ok() && m.ok());
+    EXPECT_EQ(m->name, "m" + k->name);
+    EXPECT_EQ(m->code.open, k->code.open);  // the same classical code
+    auto vk = knotJones(k.value()), vm = knotJones(m.value());
+    ASSERT_TRUE(vk.ok() && vm.ok());
+    EXPECT_EQ(vm->polynomial, vk->polynomial.mirrored());
+  }
+  // Only names with crossing signs have a mirror name; "mshoelace" is nothing.
+  EXPECT_FALSE(resolveKnot("mshoelace").ok());
+}
+
+TEST(Catalog, ConnectedSumsOfNames) {
+  const LaurentPolynomial j = poly("t+ t^3-t^4");
+  auto granny = resolveKnot("3_1#3_1"), square = resolveKnot("3_1 # m3_1");
+  ASSERT_TRUE(granny.ok()) << granny.error().message;
+  ASSERT_TRUE(square.ok()) << square.error().message;
+  EXPECT_EQ(granny->name, "3_1#3_1");
+  EXPECT_EQ(square->name, "3_1#m3_1");
+  EXPECT_EQ(granny->code.open.crossingCount(), 6);
+  EXPECT_EQ(granny->code.open.knotUnits().size(), 2u);
+  EXPECT_EQ(knotJones(granny.value())->polynomial, j * j);
+  EXPECT_EQ(knotJones(square.value())->polynomial, j * j.mirrored());
+  auto sum = resolveKnot("overhand#figure-eight#8_19", 5);
+  ASSERT_TRUE(sum.ok());
+  EXPECT_EQ(sum->name, "3_1#4_1#8_19");
+  EXPECT_EQ(sum->code.open.crossingCount(), 15);
+  EXPECT_EQ(knotJones(sum.value())->polynomial,
+            j * poly("t^(-2)-t^(-1)+ 1-t+ t^2") * knotJones(resolveKnot("8_19").value())->polynomial);
+  // A factor without crossing signs makes a classical sum.
+  auto classical = resolveKnot("shoelace#3_1");
+  ASSERT_TRUE(classical.ok());
+  EXPECT_FALSE(classical->diagram.has_value());
+  EXPECT_EQ(classical->code.open.crossingCount(), 10);
+  // A misspelt factor is named, with a suggestion.
+  auto bad = resolveKnot("3_1#8_199");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message,
+            "unknown knot '8_199' in the connected sum '3_1#8_199': not a catalog name (see 'knotbench list'); did "
+            "you mean '8_19'?");
+  EXPECT_FALSE(resolveKnot("3_1#").ok());
+  // Table names are suggested too.
+  auto near = resolveKnot("10-165");
+  ASSERT_FALSE(near.ok());
+  EXPECT_NE(near.error().message.find("did you mean '10_165'?"), std::string::npos) << near.error().message;
 }

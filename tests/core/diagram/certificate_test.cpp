@@ -298,4 +298,53 @@ TEST(CertificateRandom, GeneratorIsDeterministic) {
 }
 
 }  // namespace
+// The crossing signs of a lift, read from its projection: at a vertex, inside segments,
+// and mirrored by a reflection of the plane or by swapping over and under.
+TEST(Certificate, CrossingSignsOfALift) {
+  auto lifted = [](const char* text, const Poly& xy, const std::vector<double>& z) {
+    auto d = certifyDiagram(code(text), xy, "hand");
+    EXPECT_TRUE(d.ok()) << d.error().message;
+    std::vector<Eigen::Vector3d> v;
+    for (std::size_t i = 0; i < xy.size(); ++i) v.emplace_back(xy[i].x(), xy[i].y(), z[i]);
+    auto l = certifyLift(d.value(), v, "hand");
+    EXPECT_TRUE(l.ok()) << l.error().message;
+    auto s = crossingSigns(l.value());
+    EXPECT_TRUE(s.ok()) << s.error().message;
+    return s.value();
+  };
+  // Segment 0 runs east over the strand that comes down from (4, 2) through vertex 3 at
+  // (2, 0) and leaves to the south-west: over × under < 0, a negative crossing.
+  const Poly atVertex = poly({{0, 0}, {4, 0}, {4, 2}, {2, 0}, {1, -2}});
+  EXPECT_EQ(lifted("1+ 1-", atVertex, {1, 1, 0, -1, 0}), std::vector<int>{-1});
+  EXPECT_EQ(lifted("1- 1+", atVertex, {-1, -1, 0, 1, 0}), std::vector<int>{1});
+  Poly reflected = atVertex;
+  for (auto& p : reflected) p.x() = -p.x();
+  EXPECT_EQ(lifted("1+ 1-", reflected, {1, 1, 0, -1, 0}), std::vector<int>{1});
+  // Random knots, every crossing inside two segments: the sign of over × under, and the
+  // opposite for the knot reflected in a plane through the z axis.
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const knot::test::RandomKnot k = knot::test::randomKnot(12, seed);
+    for (bool reflect : {false, true}) {
+      std::vector<Eigen::Vector3d> chain = k.polygon;
+      if (reflect)
+        for (auto& p : chain) p.x() = -p.x();
+      Poly xy;
+      for (const auto& p : chain) xy.emplace_back(p.x(), p.y());
+      auto d = certifyDiagram(k.code, xy, "random");
+      ASSERT_TRUE(d.ok()) << d.error().message;
+      auto l = certifyLift(d.value(), chain, "random");
+      ASSERT_TRUE(l.ok()) << l.error().message;
+      auto s = crossingSigns(l.value());
+      ASSERT_TRUE(s.ok()) << s.error().message;
+      for (int label = 1; label <= k.code.crossingCount(); ++label) {
+        const std::size_t o = k.code.overPosition(label), u = k.code.underPosition(label);
+        const Eigen::Vector2d od = xy[k.passes[o].segment + 1] - xy[k.passes[o].segment];
+        const Eigen::Vector2d ud = xy[k.passes[u].segment + 1] - xy[k.passes[u].segment];
+        const int expected = od.x() * ud.y() - od.y() * ud.x() > 0 ? 1 : -1;
+        EXPECT_EQ((*s)[label - 1], expected) << "seed " << seed << " label " << label;
+      }
+    }
+  }
+}
+
 }  // namespace knot::core

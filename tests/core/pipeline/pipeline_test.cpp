@@ -9,6 +9,7 @@
 
 #include "core/codes/gauss_parser.hpp"
 #include "core/diagram/bounds.hpp"
+#include "core/diagram/certificate.hpp"
 #include "core/diagram/lift.hpp"
 #include "support/random_knots.hpp"
 #include "test_support.hpp"
@@ -353,4 +354,43 @@ TEST(PipelineRandom, BalancedLayoutOfLargerRandomCodes) {
 }
 
 }  // namespace
+// The knot a motion's final frame ties, named from that frame's projection with its
+// crossing signs: the knot asked for, of a definite chirality (the one the target lift
+// draws), and the unknot after an untangling.
+TEST(Pipeline, TheFinalFrameOfAMotionIsNamed) {
+  for (const char* knot : {"overhand", "figure-eight", "8_19", "3_1#4_1"}) {
+    SCOPED_TRACE(knot);
+    auto m = planMotionFor(specOf(knot), MotionSpec{MotionKind::FoldSliding, 30});
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    auto tied = identifyFinalFrame(m->planned);
+    ASSERT_TRUE(tied.ok()) << tied.error().message;
+    EXPECT_TRUE(tied->signsKnown);
+    const std::string expected = m->build.knot.name;
+    std::string plain;  // the name with no mirror marks
+    for (std::size_t at = 0; at <= tied->name.size();) {
+      std::size_t hash = std::min(tied->name.find('#', at), tied->name.size());
+      std::string part = tied->name.substr(at, hash - at);
+      if (!part.empty() && part[0] == 'm') part.erase(0, 1);
+      plain += (plain.empty() ? "" : "#") + part;
+      at = hash + 1;
+    }
+    EXPECT_EQ(plain, expected) << tied->name;
+    for (const FactorIdentification& f : tied->factors) EXPECT_NE(f.chirality, Chirality::Undetermined);
+    // The target lift's own signs name the same knot.
+    auto signs = crossingSigns(m->planned.target);
+    ASSERT_TRUE(signs.ok());
+    std::vector<int> byLabel(signs->size() + 1);
+    for (std::size_t l = 0; l < signs->size(); ++l) byLabel[l + 1] = (*signs)[l];
+    auto target = identifyCode(normalizedSignedCode(m->planned.target.code.passes(), byLabel), true);
+    ASSERT_TRUE(target.ok());
+    EXPECT_EQ(target->name, tied->name);
+  }
+  auto untangle = planMotionFor(specOf("overhand"), MotionSpec{MotionKind::Untangle, 30});
+  ASSERT_TRUE(untangle.ok()) << untangle.error().message;
+  auto tied = identifyFinalFrame(untangle->planned);
+  ASSERT_TRUE(tied.ok()) << tied.error().message;
+  EXPECT_TRUE(tied->unknot);
+  EXPECT_EQ(tied->name, "unknot");
+}
+
 }  // namespace knot::core
