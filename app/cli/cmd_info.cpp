@@ -6,9 +6,9 @@
 #include "app/exec/identify_report.hpp"
 #include "app/exec/session.hpp"
 #include "app/exec/values.hpp"
+#include "core/base/json.hpp"
 #include "core/codes/builtin_knots.hpp"
 #include "core/codes/catalog.hpp"
-#include "core/base/json.hpp"
 
 namespace knot::app {
 
@@ -16,11 +16,16 @@ namespace {
 
 const char* formatName(core::CodeFormat f) {
   switch (f) {
-    case core::CodeFormat::Paper: return "paper";
-    case core::CodeFormat::OverUnder: return "over-under";
-    case core::CodeFormat::Signed: return "signed";
-    case core::CodeFormat::DT: return "dt";
-    case core::CodeFormat::PD: return "pd";
+    case core::CodeFormat::Paper:
+      return "paper";
+    case core::CodeFormat::OverUnder:
+      return "over-under";
+    case core::CodeFormat::Signed:
+      return "signed";
+    case core::CodeFormat::DT:
+      return "dt";
+    case core::CodeFormat::PD:
+      return "pd";
   }
   return "";
 }
@@ -44,9 +49,7 @@ int cmdInfo(ArgList& args) {
   const std::optional<core::Identification>& id = named->identification;
   // Without a diagram nothing is computed; every invariant says why.
   core::KnotInvariants none;
-  if (!id) {
-    none.jonesNote = none.alexanderNote = none.signatureNote = "none: " + named->error->message;
-  }
+  if (!id) none.jonesNote = none.alexanderNote = none.signatureNote = named->error->message;
   const core::KnotInvariants& inv = id ? id->invariants : none;
   const bool signsKnown = id && id->signsKnown;
 
@@ -82,11 +85,14 @@ int cmdInfo(ArgList& args) {
               << core::GaussCode::fromPasses(p).value().toString() << '\n';
   }
   print("closed code", code.closure().toString(core::Notation::Signed));
-  for (const auto& [label, value] : invariantLines(inv, signsKnown)) print(label, value);
-  if (id)
+  if (id) {
+    for (const auto& [label, value] : invariantLines(inv, signsKnown)) print(label, value);
     for (const auto& [label, value] : identificationLines(*id, true)) print(label, value);
-  else
-    print("identified", "none: " + named->error->message);
+  } else {
+    // Nothing can be computed without a diagram: one line says why.
+    print("jones", "none: " + named->error->message);
+    print("identified", "none (no invariant without a diagram)");
+  }
   if (knot.entry && !knot.entry->note.empty()) print("note", knot.entry->note);
   return kExitOk;
 }
@@ -96,7 +102,9 @@ int cmdList(ArgList& args) {
   std::optional<int> crossings;
   if (auto c = args.value("--crossings")) {
     const auto n = parseInteger(*c, 0, 1000);
-    if (!n) return reportUsage("list: --crossings takes a crossing number (3 to 10 in the built-in table), not '" + *c + "'");
+    if (!n)
+      return reportUsage("list: --crossings takes a crossing number (3 to 10 in the built-in table), not '" +
+                         *c + "'");
     crossings = static_cast<int>(*n);
   }
   KnotArgs knotArgs;  // only --table and --column apply
@@ -140,6 +148,7 @@ int cmdList(ArgList& args) {
     o.set("aliases", a);
     o.set("code", e.code);
     o.set("description", e.description);
+    o.set("catalog", true);
     return o;
   };
   auto entryLine = [&](const core::CatalogEntry& e) {
@@ -161,6 +170,7 @@ int cmdList(ArgList& args) {
         o.set("aliases", core::Json::array());
         o.set("code", k.pd.toString());
         o.set("description", "knot " + k.name);
+        o.set("catalog", false);
       }
       o.set("crossings", k.crossings);
       o.set("alternating", k.alternating);
@@ -174,8 +184,10 @@ int cmdList(ArgList& args) {
   if (!crossings)
     for (const core::CatalogEntry& e : core::builtinCatalog()) {
       if (core::findBuiltinKnot(e.name)) continue;
-      if (json) j.push(entryJson(e));
-      else entryLine(e);
+      if (json)
+        j.push(entryJson(e));
+      else
+        entryLine(e);
     }
   if (json) std::cout << j.dump() << '\n';
   return kExitOk;

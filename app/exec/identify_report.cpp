@@ -100,13 +100,17 @@ void addInvariantsJson(core::Json& j, const core::KnotInvariants& inv, bool sign
 std::vector<std::pair<std::string, std::string>> invariantLines(const core::KnotInvariants& inv,
                                                                 bool signsKnown) {
   const std::string upToMirror = signsKnown ? "" : "   (up to mirror image: the code fixes no handedness)";
+  // A skipped invariant says so; one that failed reads "none: why".
+  auto missing = [](const std::string& note) {
+    return note.rfind("skipped", 0) == 0 ? note : "none: " + note;
+  };
   std::vector<std::pair<std::string, std::string>> lines;
-  lines.emplace_back("jones", inv.jones ? inv.jones->toString() + upToMirror : inv.jonesNote);
-  lines.emplace_back("alexander", inv.alexander ? inv.alexander->toString() : inv.alexanderNote);
+  lines.emplace_back("jones", inv.jones ? inv.jones->toString() + upToMirror : missing(inv.jonesNote));
+  lines.emplace_back("alexander", inv.alexander ? inv.alexander->toString() : missing(inv.alexanderNote));
   if (inv.determinant) lines.emplace_back("determinant", inv.determinant->str());
   lines.emplace_back("signature", inv.signature
                                       ? std::to_string(*inv.signature) + (signsKnown ? "" : "   (up to sign)")
-                                      : inv.signatureNote);
+                                      : missing(inv.signatureNote));
   return lines;
 }
 

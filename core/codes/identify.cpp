@@ -157,8 +157,14 @@ FactorIdentification identifyFactor(const SignedCode& code, bool signsKnown,
     return id;
   }
   const KnotInvariants& f = id.invariants;
-  if (!f.alexander && !f.jones && !f.signature) {
-    id.note = "not identified: no invariant was computed";
+  if (!f.alexander && !f.jones) {
+    // The signature alone narrows nothing down to a name.
+    const bool skipped = f.jonesNote.rfind("skipped", 0) == 0 && f.alexanderNote.rfind("skipped", 0) == 0;
+    id.note =
+        skipped ? "the Jones and Alexander polynomials were skipped (their notes say why; --jones=force and "
+                  "--invariants=force compute them)"
+                : "neither the Jones polynomial (" + f.jonesNote + ") nor the Alexander polynomial (" +
+                      f.alexanderNote + ") was computed";
     return id;
   }
   // The built-in table first; a user table's rows only for a knot it does not have.

@@ -72,7 +72,7 @@ KnotInvariants computeInvariants(const SignedCode& code, const InvariantOptions&
       out.alexander = a.value();
       out.determinant = boost::multiprecision::abs(a->valueAt(-1));
     } else {
-      out.alexanderNote = "none: " + a.error().message;
+      out.alexanderNote = a.error().message;
     }
   }
   out.signatureNote = skipReason(options.exact, signatureCost(code), options.exactBudget, "--invariants");
@@ -101,7 +101,7 @@ KnotInvariants connectedSumInvariants(const std::vector<KnotInvariants>& summand
                      __builtin_add_overflow(product.coefficient(ea + eb), c, &c);
           if (!overflow) product += LaurentPolynomial::monomial(c - product.coefficient(ea + eb), ea + eb);
         }
-      if (overflow) sum.jonesNote = "none: a coefficient of the product overflows 64 bits";
+      if (overflow) sum.jonesNote = "a coefficient of the product overflows 64 bits";
       if (overflow)
         sum.jones.reset();
       else

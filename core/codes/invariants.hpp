@@ -32,12 +32,13 @@ struct InvariantOptions {
   // Budgets in estimated operations (estimateJonesCost, alexanderCost, signatureCost): the
   // defaults take about a second each on one core.
   double jonesBudget = 3e8;
-  double exactBudget = 3e8;
+  double exactBudget = 3e9;
   // Called while the Jones polynomial is computed, when its estimated work is over 3·10^7.
   BracketProgress jonesProgress;
 };
 
-// The invariants of one diagram; an absent one says why in its note.
+// The invariants of one diagram; an absent one says why in its note: "skipped: …" past
+// its budget or by request, else the error that stopped it.
 struct KnotInvariants {
   std::optional<LaurentPolynomial> jones;
   std::string jonesNote;

@@ -21,10 +21,20 @@ TEST(InfoCli, DescribesACatalogKnot) {
   EXPECT_TRUE(has(r.out, "crossings:    3\n")) << r.out;
   EXPECT_TRUE(has(r.out, "knot units:   1\n")) << r.out;
   EXPECT_TRUE(has(r.out, "closed code:  1 -2 3 -1 2 -3\n")) << r.out;
-  // The trefoil from a DT code: one of the two mirror images, and says so.
+  // The catalog's trefoil carries the built-in table's crossing signs: the right-handed
+  // trefoil, its invariants exact, and named.
+  for (const char* line : {"jones:        t+ t^3-t^4\n", "alexander:    t^(-1)-1+ t\n", "determinant:  3\n",
+                           "signature:    -2\n", "identified:   3_1\n",
+                           "chirality:    table: the diagram is the table's, with its crossing signs\n"})
+    EXPECT_TRUE(has(r.out, line)) << line << r.out;
+  // Its code alone is either trefoil, and says so.
+  r = runKnotbench("info '1+ 2- 3+ 1- 2+ 3-'");
   EXPECT_TRUE(has(r.out, "jones:        -t^(-4)+ t^(-3)+ t^(-1)   (up to mirror image") ||
               has(r.out, "jones:        t+ t^3-t^4   (up to mirror image"))
       << r.out;
+  EXPECT_TRUE(has(r.out, "signature:    2   (up to sign)\n") || has(r.out, "signature:    -2   (up to sign)\n"))
+      << r.out;
+  EXPECT_TRUE(has(r.out, "identified:   3_1\nchirality:    undetermined: the code carries no crossing signs")) << r.out;
 }
 
 TEST(InfoCli, JsonHasTheDocumentedKeys) {
@@ -32,7 +42,9 @@ TEST(InfoCli, JsonHasTheDocumentedKeys) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   for (const char* key : {"\"name\": \"4_1\"", "\"format\": \"dt\"", "\"code\": \"1+ 2- 3+ 1- 4+ 3- 2+ 4-\"",
                           "\"crossings\": 4", "\"knot_units\": [", "\"closed_code\": ",
-                          "\"jones\": \"t^(-2)-t^(-1)+ 1-t+ t^2\"", "\"jones_exact\": false"})
+                          "\"jones\": \"t^(-2)-t^(-1)+ 1-t+ t^2\"", "\"jones_exact\": true",
+                          "\"alexander\": \"-t^(-1)+ 3-t\"", "\"determinant\": 5", "\"signature\": 0",
+                          "\"signature_exact\": true", "\"identified\": {", "\"chirality\": \"amphichiral\""})
     EXPECT_TRUE(has(r.out, key)) << key << "\n" << r.out;
 }
 
@@ -55,9 +67,12 @@ TEST(InfoCli, PaperCodes) {
   auto r = runKnotbench("info shoelace");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(has(r.out, "jones:        1   (up to mirror image")) << r.out;
+  EXPECT_TRUE(has(r.out, "identified:   unknot (the code simplifies to no crossings)\n")) << r.out;
+  // A literal code is named by what it ties: the paper's double coin is 8_18.
   r = runKnotbench("info '1+ 2- 3+ 4- 5+ 6- 2+ 7- 4+ 8- 6+ 1- 7+ 3- 8+ 5-' --json");
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_TRUE(has(r.out, "\"name\": \"\"")) << r.out;
+  EXPECT_TRUE(has(r.out, "\"name\": \"8_18\"")) << r.out;
+  EXPECT_TRUE(has(r.out, "\"jones_exact\": false")) << r.out;
   EXPECT_TRUE(has(r.out, "\"jones\": \"t^(-4)-4*t^(-3)+ 6*t^(-2)-7*t^(-1)+ 9-7*t+ 6*t^2-4*t^3+ t^4\"")) << r.out;
 }
 
@@ -66,8 +81,10 @@ TEST(InfoCli, UnrealizableCodesHaveNoJonesPolynomial) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(has(r.out, "\"jones\": null")) << r.out;
   EXPECT_TRUE(has(r.out, "\"jones_error\": \"no planar diagram")) << r.out;
+  EXPECT_TRUE(has(r.out, "\"identified\": null")) << r.out;
   r = runKnotbench("info '1+ 2- 1- 2+'");
   EXPECT_TRUE(has(r.out, "jones:        none: no planar diagram")) << r.out;
+  EXPECT_TRUE(has(r.out, "identified:   none (no invariant without a diagram)\n")) << r.out;
 }
 
 TEST(InfoCli, InputErrorsExitWith2) {

@@ -58,15 +58,19 @@ TEST(WeaveCli, UsageErrors) {
 // layout when the build has it, else the paper layout; knots that layout cannot draw are
 // counted, not aligned.
 TEST(WeaveCli, CatalogAlignsCertified) {
-  const auto list = runKnotbench("list");
+  // The catalog's own entries ("catalog": true in list --json), not the whole built-in
+  // table: the pipeline tests sweep that.
+  const auto list = runKnotbench("list --json");
   ASSERT_EQ(list.exitCode, 0);
   std::vector<std::string> names;
-  for (std::size_t at = 0; at < list.out.size();) {
-    const std::size_t eol = list.out.find('\n', at);
-    const std::string line = list.out.substr(at, eol - at);
-    if (!line.empty()) names.push_back(line.substr(0, line.find(' ')));
-    at = eol == std::string::npos ? list.out.size() : eol + 1;
+  for (std::size_t at = list.out.find("\"name\": \""); at != std::string::npos;
+       at = list.out.find("\"name\": \"", at + 1)) {
+    const std::size_t b = at + 9, e = list.out.find('"', b);
+    const std::size_t end = list.out.find('}', at);
+    if (list.out.substr(at, end - at).find("\"catalog\": true") != std::string::npos)
+      names.push_back(list.out.substr(b, e - b));
   }
+  EXPECT_EQ(names.size(), 29u);
   ASSERT_GT(names.size(), 20u);
   std::string layout;
   if (runKnotbench("weave overhand").out.find("is not part of this build") != std::string::npos)

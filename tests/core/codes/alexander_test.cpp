@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/codes/jones.hpp"
+#include "core/codes/invariants.hpp"
 #include "core/codes/signature.hpp"
 #include "test_support.hpp"
 
@@ -118,5 +119,5 @@ TEST(Alexander, LargeDeterminantsAreExact) {
 TEST(Alexander, CostGrowsWithTheCrossings) {
   const SignedCode small = braidClosure(3, alternatingWord(4)), large = braidClosure(3, alternatingWord(40));
   EXPECT_LT(alexanderCost(small), alexanderCost(large));
-  EXPECT_LT(alexanderCost(large), 3e8);  // within the default budget
+  EXPECT_LT(alexanderCost(large), InvariantOptions().exactBudget);  // within the default budget
 }
