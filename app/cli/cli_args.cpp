@@ -78,8 +78,10 @@ int reportKnotError(const core::Error& e, const KnotArgs& knot) {
   const std::size_t from = at - lineStart > 60 ? at - 60 : lineStart;
   const std::size_t to = std::min(lineEnd, at + std::max<std::size_t>(e.length, 1) + 60);
   const std::string before = from > lineStart ? "..." : "", after = to < lineEnd ? "..." : "";
-  std::cerr << "knotbench: error: " << (knot.source ? *knot.source : std::string("the knot")) << ":" << line << ":"
-            << column << ": " << e.message << "\n  " << before << text.substr(from, to - from) << after << "\n  "
+  // From a file: FILE:LINE:COLUMN; a long code on the command line: its column, as describe() says.
+  const std::string where = knot.source ? *knot.source + ":" + std::to_string(line) + ":" + std::to_string(column)
+                                        : "column " + std::to_string(at + 1);
+  std::cerr << "knotbench: error: " << where << ": " << e.message << "\n  " << before << text.substr(from, to - from) << after << "\n  "
             << std::string(before.size() + (at - from), ' ') << '^'
             << (e.length > 1 ? std::string(e.length - 1, '~') : std::string()) << '\n';
   return exitCodeFor(e);

@@ -100,6 +100,13 @@ void decideChirality(FactorIdentification& id, const Reference& r, bool signsKno
     id.chiralityNote = "the unknot is its own mirror image";
     return;
   }
+  if (!signsKnown && r.signsKnown && !r.classicalKeys.empty() && id.byDiagram &&
+      canonicalKey(id.code, false) == r.classicalKeys.front() && r.signedKey == r.mirrorKey) {
+    // A classical code is its diagram or that diagram's mirror image; this one is both.
+    id.chirality = Chirality::Amphichiral;
+    id.chiralityNote = "the diagram is the table's, which is its own mirror image";
+    return;
+  }
   if (!signsKnown) {
     id.chirality = Chirality::Undetermined;
     id.chiralityNote =

@@ -56,7 +56,11 @@ SignedCode addRandomPoke(const SignedCode& code, SplitMix64& rng) {
   // Edge 1 pushed across edge 2 inside the face: along edge 1 the new crossings a then b,
   // both over (or both under); along edge 2 in the reverse order when the face lies on
   // the same side of both edges. Crossing a's sign is side2 for an over push, b's the
-  // opposite (docs/notation.md works this out).
+  // opposite. (Draw edge 2 running east with the face to its north, side2 = +1: the finger
+  // from edge 1 comes down through edge 2 at a and goes back up at b; at a the over-strand
+  // runs south and the under-strand east, over × under = (0,−1) × (1,0) = +1 > 0, a
+  // positive crossing. Reversing edge 2 reverses the sign, reversing edge 1 the order
+  // along edge 2, and an under push every sign.)
   const bool over = rng.below(2) == 0;
   const int a = code.crossingCount() + 1, b = a + 1;
   std::vector<int> signs = signsByLabel(code, 2);

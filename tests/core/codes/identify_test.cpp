@@ -70,7 +70,9 @@ TEST(Identify, EveryTableKnotAtSeveralCuts) {
       EXPECT_EQ(gauss.name, name);
       EXPECT_FALSE(gauss.signsKnown);
       ASSERT_EQ(gauss.factors.size(), 1u);
-      EXPECT_EQ(gauss.factors[0].chirality, Chirality::Undetermined);
+      // Undetermined, unless the table's diagram is its own mirror image.
+      EXPECT_EQ(gauss.factors[0].chirality,
+                k->signedKey == k->mirrorKey ? Chirality::Amphichiral : Chirality::Undetermined);
     }
     const Identification dt = identified(row.at("dt_notation"));
     EXPECT_EQ(dt.name, name);
@@ -120,7 +122,11 @@ TEST(Identify, TableKnotsAfterRandomKinksAndPokes) {
       EXPECT_EQ(plain.factors[0].candidates, f.candidates);
       if (f.candidates.size() > 1) continue;
       ++named;
-      EXPECT_EQ(plain.factors[0].chirality, Chirality::Undetermined);
+      if (plain.factors[0].chirality != Chirality::Undetermined) {
+        EXPECT_EQ(plain.factors[0].chirality, Chirality::Amphichiral);
+        EXPECT_EQ(k.signedKey, k.mirrorKey);
+        EXPECT_TRUE(plain.factors[0].byDiagram);
+      }
       if (chiralByInvariants(k)) {
         EXPECT_EQ(id.name, k.name);
         EXPECT_EQ(f.chirality, Chirality::Table);
