@@ -48,7 +48,7 @@ def cell(a):
 
 def main():
     binary = sys.argv[1]
-    names = [e["name"] for e in run(binary, "list", "--json")]
+    names = [e["name"] for e in run(binary, "list", "--json") if e["catalog"]]
     counts = {layout: {"algorithm5": 0, "straightened": 0} for layout in LAYOUTS}
     rows = []
     for name in names:

@@ -55,7 +55,8 @@ def main():
     binary = sys.argv[1]
     motions = sys.argv[2].split(",") if len(sys.argv) > 2 else MOTIONS
     names = [e["name"] for e in json.loads(subprocess.run([binary, "list", "--json"], check=True,
-                                                           capture_output=True, text=True).stdout)]
+                                                           capture_output=True, text=True).stdout)
+             if e["catalog"]]
     print("| knot | motion | layout | links | fingers | re-grasps | paper's figure | states checked | "
           "min clearance | CPU s |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")

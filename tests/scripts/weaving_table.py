@@ -40,6 +40,8 @@ def catalog(binary, layout):
     """(name, cut or None, weave JSON at cut 0, weave JSON at the cut the image shows)."""
     out = []
     for entry in run(binary, "list", "--json"):
+        if not entry["catalog"]:
+            continue  # the catalog's entries, not the whole built-in table
         name = entry["name"]
         r = run(binary, "weave", name, "--layout", layout, "--json")
         best = r["weaving"].get("best_cut")
