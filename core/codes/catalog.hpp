@@ -1,6 +1,7 @@
 #pragma once
-// The knot catalog: named knots (standard table, aliases, the paper's worked codes) and
-// user tables in KnotInfo's CSV/TSV style.
+// The knot catalog: named knots (standard table, aliases, the paper's worked codes), the
+// names of the built-in table, mirror images and connected sums, and user tables in
+// KnotInfo's CSV/TSV style.
 
 #include <optional>
 #include <string>
@@ -23,7 +24,7 @@ struct CatalogEntry {
   std::string code;                  // the code as written (DT or Gauss), parsed on use
   std::string description;           // one line for listings
   std::string note;                  // caveats, e.g. granny/square indistinguishable
-  std::string pd;                    // optional PD code fixing the chirality ("" if none)
+  std::string pd;                    // PD code fixing the chirality ("" if none; set for table knots)
 };
 
 // Every built-in entry, in a stable order.
@@ -41,8 +42,11 @@ struct ResolvedKnot {
   std::optional<PlanarDiagram> diagram;
 };
 
-// Resolves a name or a code (any notation of parseKnotCode, or a PD code); `cut`
-// applies to closed codes (see parseKnotCode).
+// Resolves a name or a code; `cut` applies to closed codes (see parseKnotCode). Names: a
+// catalog name or alias, a knot of the built-in table (builtin_knots.hpp: its PD code), "m"
+// and one of those with crossing signs for its mirror image (the same code, every sign
+// reversed), names joined by '#' for their connected sum (the codes joined end to end).
+// Codes: any notation of parseKnotCode, or a PD code.
 Result<ResolvedKnot> resolveKnot(std::string_view nameOrCode, std::size_t cut = 0);
 
 // Resolves a name of a user table's row first, then as above.

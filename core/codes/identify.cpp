@@ -293,11 +293,24 @@ Result<SignedCode> signedOpenCode(const ResolvedKnot& knot, bool& signsKnown) {
   if (m != open.size()) return Error::internal("signedOpenCode(): the diagram and the code differ in size");
   std::vector<int> signByLabel(walk->signs.size() + 1);
   for (std::size_t l = 0; l < walk->signs.size(); ++l) signByLabel[l + 1] = walk->signs[l];
-  std::vector<Pass> rotated(m);
+  // Relabelling on the fly, a wrong cut is usually told within a few passes; a stamp per
+  // cut saves clearing the relabelling.
+  std::vector<int> relabel(walk->signs.size() + 1, 0), stamp(walk->signs.size() + 1, -1);
   for (std::size_t r = 0; r < m; ++r) {
-    for (std::size_t i = 0; i < m; ++i) rotated[i] = walk->passes[(r + i) % m];
-    SignedCode s = normalizedSignedCode(rotated, signByLabel);
-    if (s.passes == open.passes()) return s;
+    int next = 0;
+    std::size_t i = 0;
+    for (; i < m; ++i) {
+      const Pass& p = walk->passes[(r + i) % m];
+      if (stamp[p.label] != static_cast<int>(r)) {
+        stamp[p.label] = static_cast<int>(r);
+        relabel[p.label] = ++next;
+      }
+      if (relabel[p.label] != open[i].label || p.over != open[i].over) break;
+    }
+    if (i < m) continue;
+    std::vector<Pass> rotated(m);
+    for (std::size_t k = 0; k < m; ++k) rotated[k] = walk->passes[(r + k) % m];
+    return normalizedSignedCode(rotated, signByLabel);
   }
   return Error::internal("signedOpenCode(): the open code is no cut of its diagram's walk");
 }
