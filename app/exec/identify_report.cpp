@@ -51,21 +51,15 @@ std::string factorText(const core::FactorIdentification& f) {
 }  // namespace
 
 core::Result<NamedKnot> nameKnotArgs(const KnotArgs& args, const core::InvariantOptions& invariants) {
-  KnotArgs loaded = args;
-  if (args.table) {
-    auto t = loadTable(*args.table, args.column);
-    if (!t) return t.error();
-    loaded.spec.table = t.value();
-    loaded.table.reset();
-    loaded.column.reset();
-  }
-  auto knot = resolveKnotArgs(loaded, false);
+  auto loaded = withTableLoaded(args);
+  if (!loaded) return loaded.error();
+  auto knot = resolveKnotArgs(loaded.value(), false);
   if (!knot) return knot.error();
   NamedKnot out;
   out.knot = std::move(knot).value();
   core::IdentifyOptions options;
   options.invariants = invariants;
-  options.table = loaded.spec.table.get();
+  options.table = loaded->spec.table.get();
   auto id = core::identifyKnot(out.knot, options);
   if (id)
     out.identification = std::move(id).value();

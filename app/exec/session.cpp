@@ -94,7 +94,7 @@ Result<core::ResolvedKnot> resolveKnotArgs(const KnotArgs& args, bool realizable
 Session::Session(SessionOptions options) : options_(std::move(options)) {}
 Session::~Session() = default;
 
-Result<void> Session::setKnot(const KnotArgs& args) {
+Result<KnotArgs> withTableLoaded(const KnotArgs& args) {
   KnotArgs loaded = args;
   if (args.table) {
     auto t = loadTable(*args.table, args.column);
@@ -103,9 +103,15 @@ Result<void> Session::setKnot(const KnotArgs& args) {
     loaded.table.reset();
     loaded.column.reset();
   }
-  auto knot = resolveKnotArgs(loaded, true);
+  return loaded;
+}
+
+Result<void> Session::setKnot(const KnotArgs& args) {
+  auto loaded = withTableLoaded(args);
+  if (!loaded) return loaded.error();
+  auto knot = resolveKnotArgs(loaded.value(), true);
   if (!knot) return knot.error();
-  knotArgs_ = loaded;
+  knotArgs_ = loaded.value();
   knot_ = std::move(knot).value();
   built_.reset();
   return core::success();

@@ -41,6 +41,9 @@ struct SessionOptions {
 core::Result<std::shared_ptr<const core::KnotTable>> loadTable(const std::string& path,
                                                                const std::optional<std::string>& column);
 
+// `args` with its table (if any) loaded into spec.table, and table/column cleared.
+core::Result<KnotArgs> withTableLoaded(const KnotArgs& args);
+
 // The knot of `args` (its table loaded), resolved; with `realizable`, also checked to have
 // a diagram with both ends outside (Lemma 6).
 core::Result<core::ResolvedKnot> resolveKnotArgs(const KnotArgs& args, bool realizable);

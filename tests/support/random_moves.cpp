@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/codes/pd_code.hpp"
+
 namespace knot::test {
 
 namespace {
@@ -24,6 +26,14 @@ SignedCode checked(const SignedCode& code, const char* what) {
 }
 
 }  // namespace
+
+SignedCode signedCodeOfPD(const std::string& text) {
+  auto pd = core::parsePDCode(text);
+  if (!pd) throw std::logic_error("signedCodeOfPD(): " + text + ": " + pd.error().message);
+  auto code = core::signedCodeOfPD(pd.value());
+  if (!code) throw std::logic_error("signedCodeOfPD(): " + text + ": " + code.error().message);
+  return code.value();
+}
 
 SignedCode addRandomKink(const SignedCode& code, SplitMix64& rng) {
   const int a = code.crossingCount() + 1;

@@ -4,11 +4,15 @@
 // over or under another across a face (II), and III moves on triangular faces.
 
 #include <cstdint>
+#include <string>
 
 #include "core/codes/signed_code.hpp"
 #include "support/random_knots.hpp"
 
 namespace knot::test {
+
+// The signed code of a PD code's text, for tests (std::logic_error if it does not parse).
+core::SignedCode signedCodeOfPD(const std::string& text);
 
 // A kink on a random edge: two passes of a new crossing, over first or under first, of
 // either sign (both are planar: the loop lies on one side of the edge or the other).

@@ -5,17 +5,12 @@
 #include "core/codes/jones.hpp"
 #include "core/codes/invariants.hpp"
 #include "core/codes/signature.hpp"
+#include "support/random_moves.hpp"
 #include "test_support.hpp"
 
 using namespace knot::core;
 
 namespace {
-
-SignedCode codeOfPD(const std::string& text) {
-  auto pd = parsePDCode(text);
-  EXPECT_TRUE(pd.ok()) << text;
-  return signedCodeOfPD(pd.value()).value();
-}
 
 SignedCode braidClosure(int strands, const std::vector<int>& word) {
   auto pd = braidClosureDiagram(strands, word);
@@ -49,8 +44,8 @@ BigInt valueAtMinusOne(const LaurentPolynomial& v) {
 
 TEST(Alexander, KnownPolynomials) {
   EXPECT_EQ(alexander(SignedCode{}), "1");
-  EXPECT_EQ(alexander(codeOfPD("[[1,5,2,4],[3,1,4,6],[5,3,6,2]]")), "t^(-1)-1+ t");
-  EXPECT_EQ(alexander(codeOfPD("[[4,2,5,1],[8,6,1,5],[6,3,7,4],[2,7,3,8]]")), "-t^(-1)+ 3-t");
+  EXPECT_EQ(alexander(knot::test::signedCodeOfPD("[[1,5,2,4],[3,1,4,6],[5,3,6,2]]")), "t^(-1)-1+ t");
+  EXPECT_EQ(alexander(knot::test::signedCodeOfPD("[[4,2,5,1],[8,6,1,5],[6,3,7,4],[2,7,3,8]]")), "-t^(-1)+ 3-t");
   // Torus knots T(2,5), T(3,4) = 8_19 and T(3,5) = 10_124: (t^(pq) − 1)(t − 1)/((t^p − 1)(t^q − 1)).
   EXPECT_EQ(alexander(braidClosure(2, {1, 1, 1, 1, 1})), "t^(-2)-t^(-1)+ 1-t+ t^2");
   EXPECT_EQ(alexander(braidClosure(3, {1, 2, 1, 2, 1, 2, 1, 2})), "t^(-3)-t^(-2)+ 1-t^2+ t^3");
@@ -59,8 +54,8 @@ TEST(Alexander, KnownPolynomials) {
 }
 
 TEST(Alexander, MirrorImagesReversalAndSums) {
-  const SignedCode t = codeOfPD("[[1,5,2,4],[3,1,4,6],[5,3,6,2]]");
-  const SignedCode e = codeOfPD("[[4,2,5,1],[8,6,1,5],[6,3,7,4],[2,7,3,8]]");
+  const SignedCode t = knot::test::signedCodeOfPD("[[1,5,2,4],[3,1,4,6],[5,3,6,2]]");
+  const SignedCode e = knot::test::signedCodeOfPD("[[4,2,5,1],[8,6,1,5],[6,3,7,4],[2,7,3,8]]");
   EXPECT_EQ(alexander(mirrored(t)), alexander(t));
   SignedCode reversed = t;
   std::reverse(reversed.passes.begin(), reversed.passes.end());
@@ -75,7 +70,7 @@ TEST(Alexander, DeterminantIsTheJonesPolynomialAtMinusOneForEveryTableKnot) {
   int checked = 0;
   for (const auto& row : table) {
     SCOPED_TRACE(row.at("name"));
-    auto a = alexanderPolynomial(codeOfPD(row.at("pd_notation")));
+    auto a = alexanderPolynomial(knot::test::signedCodeOfPD(row.at("pd_notation")));
     ASSERT_TRUE(a.ok()) << a.error().message;
     auto v = parseLaurentPolynomial(row.at("jones_polynomial_knotinfo"));
     ASSERT_TRUE(v.ok());
@@ -93,7 +88,7 @@ TEST(Alexander, FamousCoincidences) {
   const auto table = knot::test::sharedKnotTable();
   if (table.empty()) GTEST_SKIP() << "shared knot table absent";
   std::map<std::string, std::string> a;
-  for (const auto& row : table) a[row.at("name")] = alexander(codeOfPD(row.at("pd_notation")));
+  for (const auto& row : table) a[row.at("name")] = alexander(knot::test::signedCodeOfPD(row.at("pd_notation")));
   EXPECT_EQ(a["10_132"], a["5_1"]);                     // the same Alexander (and Jones) polynomial
   EXPECT_EQ(a["8_20"], "t^(-2)-2*t^(-1)+ 3-2*t+ t^2");  // the granny's: (t^(-1) − 1 + t)²
   EXPECT_EQ(a["6_1"], a["9_46"]);                       // slice knots with Δ = −2t^(-1) + 5 − 2t

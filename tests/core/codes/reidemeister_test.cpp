@@ -13,12 +13,6 @@ using namespace knot::core;
 
 namespace {
 
-SignedCode codeOfPD(const std::string& text) {
-  auto pd = parsePDCode(text);
-  EXPECT_TRUE(pd.ok()) << text;
-  return signedCodeOfPD(pd.value()).value();
-}
-
 LaurentPolynomial jones(const SignedCode& c) {
   if (c.empty()) return LaurentPolynomial::constant(1);
   auto v = jonesPolynomial(planarDiagramOf(c));
@@ -32,7 +26,7 @@ const char* kTrefoilPD = "[[1,5,2,4],[3,1,4,6],[5,3,6,2]]";
 
 TEST(Reidemeister, KinksAndBigonsAreRemoved) {
   // A kink: 1+ 1- then the trefoil.
-  const SignedCode t = codeOfPD(kTrefoilPD);
+  const SignedCode t = knot::test::signedCodeOfPD(kTrefoilPD);
   SignedCode kinked = connectedSum(SignedCode{{{1, true}, {1, false}}, {-1}}, t);
   ASSERT_TRUE(diagramFaces(kinked).ok());
   EXPECT_EQ(findKink(kinked), 0);
@@ -56,7 +50,7 @@ TEST(Reidemeister, TableDiagramsAreAlreadySimplest) {
   const auto table = knot::test::sharedKnotTable();
   if (table.empty()) GTEST_SKIP() << "shared knot table absent";
   for (const auto& row : table) {
-    const Simplification s = simplify(codeOfPD(row.at("pd_notation")));
+    const Simplification s = simplify(knot::test::signedCodeOfPD(row.at("pd_notation")));
     EXPECT_EQ(s.moves(), 0) << row.at("name");
   }
 }
@@ -69,7 +63,7 @@ TEST(Reidemeister, RandomKinksAndPokesComeOffTheTableKnots) {
   if (table.empty()) GTEST_SKIP() << "shared knot table absent";
   int minimal = 0, total = 0, usedIII = 0;
   for (const auto& row : table) {
-    const SignedCode c = codeOfPD(row.at("pd_notation"));
+    const SignedCode c = knot::test::signedCodeOfPD(row.at("pd_notation"));
     const LaurentPolynomial v = jones(c);
     for (std::uint64_t seed : {1u, 2u, 3u}) {
       SCOPED_TRACE(row.at("name") + " seed " + std::to_string(seed));
@@ -103,7 +97,7 @@ TEST(Reidemeister, RandomKinkedUnknotsSimplifyToNothing) {
 // III moves scramble the diagram; the knot stays, and the simplification still reaches
 // the crossing number on most of them.
 TEST(Reidemeister, MoveIIIKeepsTheKnot) {
-  const SignedCode t = codeOfPD("[[4,2,5,1],[8,6,1,5],[6,3,7,4],[2,7,3,8]]");
+  const SignedCode t = knot::test::signedCodeOfPD("[[4,2,5,1],[8,6,1,5],[6,3,7,4],[2,7,3,8]]");
   int minimal = 0;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     const SignedCode big = knot::test::addRandomMoves(t, 2, 3, seed, 4);

@@ -4,17 +4,12 @@
 
 #include "core/codes/alexander.hpp"
 #include "core/codes/jones.hpp"
+#include "support/random_moves.hpp"
 #include "test_support.hpp"
 
 using namespace knot::core;
 
 namespace {
-
-SignedCode codeOfPD(const std::string& text) {
-  auto pd = parsePDCode(text);
-  EXPECT_TRUE(pd.ok()) << text;
-  return signedCodeOfPD(pd.value()).value();
-}
 
 int sigma(const SignedCode& c) {
   auto s = knotSignature(c);
@@ -31,10 +26,10 @@ SignedCode torus2(int n) {
 }  // namespace
 
 TEST(Signature, PositiveKnotsHaveNegativeSignature) {
-  const SignedCode right = codeOfPD("[[1,5,2,4],[3,1,4,6],[5,3,6,2]]");
+  const SignedCode right = knot::test::signedCodeOfPD("[[1,5,2,4],[3,1,4,6],[5,3,6,2]]");
   EXPECT_EQ(sigma(right), -2);
   EXPECT_EQ(sigma(mirrored(right)), 2);
-  EXPECT_EQ(sigma(codeOfPD("[[4,2,5,1],[8,6,1,5],[6,3,7,4],[2,7,3,8]]")), 0);
+  EXPECT_EQ(sigma(knot::test::signedCodeOfPD("[[4,2,5,1],[8,6,1,5],[6,3,7,4],[2,7,3,8]]")), 0);
   EXPECT_EQ(sigma(SignedCode{}), 0);
   // T(2, n): −(n − 1).
   for (int n : {3, 5, 7, 9, 15}) EXPECT_EQ(sigma(torus2(n)), -(n - 1)) << n;
@@ -44,7 +39,7 @@ TEST(Signature, PositiveKnotsHaveNegativeSignature) {
 }
 
 TEST(Signature, AddsUnderConnectedSum) {
-  const SignedCode t = codeOfPD("[[1,5,2,4],[3,1,4,6],[5,3,6,2]]");
+  const SignedCode t = knot::test::signedCodeOfPD("[[1,5,2,4],[3,1,4,6],[5,3,6,2]]");
   EXPECT_EQ(sigma(connectedSum(t, t)), -4);           // the granny knot
   EXPECT_EQ(sigma(connectedSum(t, mirrored(t))), 0);  // the square knot
   EXPECT_EQ(sigma(connectedSum(torus2(5), mirrored(t))), -2);
@@ -60,7 +55,7 @@ TEST(Signature, RelationsOverTheTable) {
   int alternating = 0;
   for (const auto& row : table) {
     SCOPED_TRACE(row.at("name"));
-    const SignedCode c = codeOfPD(row.at("pd_notation"));
+    const SignedCode c = knot::test::signedCodeOfPD(row.at("pd_notation"));
     const int s = sigma(c);
     EXPECT_EQ(sigma(mirrored(c)), -s);
     auto a = alexanderPolynomial(c);

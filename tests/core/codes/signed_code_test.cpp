@@ -6,6 +6,7 @@
 
 #include "core/codes/catalog.hpp"
 #include "core/codes/gauss_parser.hpp"
+#include "support/random_moves.hpp"
 #include "test_support.hpp"
 
 using namespace knot::core;
@@ -13,14 +14,6 @@ using namespace knot::core;
 namespace {
 
 const char* kTrefoilPD = "[[1,5,2,4],[3,1,4,6],[5,3,6,2]]";
-
-SignedCode codeOfPD(const std::string& text) {
-  auto pd = parsePDCode(text);
-  EXPECT_TRUE(pd.ok()) << text;
-  auto c = signedCodeOfPD(pd.value());
-  EXPECT_TRUE(c.ok());
-  return c.value();
-}
 
 // The code rotated by r passes and, with `reverse`, walked backwards.
 SignedCode turned(const SignedCode& c, std::size_t r, bool reverse) {
@@ -35,7 +28,7 @@ SignedCode turned(const SignedCode& c, std::size_t r, bool reverse) {
 }  // namespace
 
 TEST(SignedCode, TheTrefoilHasFiveFacesInTwoColours) {
-  const SignedCode c = codeOfPD(kTrefoilPD);
+  const SignedCode c = knot::test::signedCodeOfPD(kTrefoilPD);
   EXPECT_EQ(c.crossingCount(), 3);
   EXPECT_EQ(c.signs, (std::vector<int>{1, 1, 1}));
   auto f = diagramFaces(c);
@@ -55,7 +48,7 @@ TEST(SignedCode, TheTrefoilHasFiveFacesInTwoColours) {
 }
 
 TEST(SignedCode, SignsOfNoPlanarDrawingAreRefused) {
-  SignedCode c = codeOfPD(kTrefoilPD);
+  SignedCode c = knot::test::signedCodeOfPD(kTrefoilPD);
   c.signs[1] = -1;
   auto f = diagramFaces(c);
   ASSERT_FALSE(f.ok());
@@ -68,7 +61,7 @@ TEST(SignedCode, EveryTableDiagramAndItsMirrorIsPlanar) {
   if (table.empty()) GTEST_SKIP() << "shared knot table absent";
   for (const auto& row : table) {
     SCOPED_TRACE(row.at("name"));
-    const SignedCode c = codeOfPD(row.at("pd_notation"));
+    const SignedCode c = knot::test::signedCodeOfPD(row.at("pd_notation"));
     auto f = diagramFaces(c);
     ASSERT_TRUE(f.ok()) << f.error().message;
     EXPECT_EQ(static_cast<int>(f->faces.size()), c.crossingCount() + 2);
@@ -81,7 +74,7 @@ TEST(SignedCode, EveryTableDiagramAndItsMirrorIsPlanar) {
 }
 
 TEST(SignedCode, CanonicalKeysForgetCutsDirectionAndTurningOver) {
-  const SignedCode c = codeOfPD(kTrefoilPD);
+  const SignedCode c = knot::test::signedCodeOfPD(kTrefoilPD);
   const std::string key = canonicalKey(c, true);
   for (std::size_t r = 0; r < 6; ++r)
     for (bool rev : {false, true}) EXPECT_EQ(canonicalKey(turned(c, r, rev), true), key);
@@ -93,14 +86,14 @@ TEST(SignedCode, CanonicalKeysForgetCutsDirectionAndTurningOver) {
   EXPECT_NE(canonicalKey(mirrored(c), true), key);
   EXPECT_EQ(canonicalKey(mirrored(c), false), canonicalKey(c, false));
   // The figure-eight's diagram is its own mirror image.
-  const SignedCode e = codeOfPD("[[4,2,5,1],[8,6,1,5],[6,3,7,4],[2,7,3,8]]");
+  const SignedCode e = knot::test::signedCodeOfPD("[[4,2,5,1],[8,6,1,5],[6,3,7,4],[2,7,3,8]]");
   EXPECT_EQ(canonicalKey(mirrored(e), true), canonicalKey(e, true));
   EXPECT_NE(canonicalKey(e, false), canonicalKey(c, false));
 }
 
 TEST(SignedCode, DiagramFactorsOfConnectedSums) {
-  const SignedCode t = codeOfPD(kTrefoilPD);
-  const SignedCode e = codeOfPD("[[4,2,5,1],[8,6,1,5],[6,3,7,4],[2,7,3,8]]");
+  const SignedCode t = knot::test::signedCodeOfPD(kTrefoilPD);
+  const SignedCode e = knot::test::signedCodeOfPD("[[4,2,5,1],[8,6,1,5],[6,3,7,4],[2,7,3,8]]");
   EXPECT_EQ(diagramFactors(t).size(), 1u);
   EXPECT_TRUE(diagramFactors(SignedCode{}).empty());
   const SignedCode sum = connectedSum(connectedSum(t, e), mirrored(t));
