@@ -12,19 +12,25 @@ PACKAGES := cmake g++ make pkg-config \
   libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri \
   libassimp-dev libpng-dev libfreetype-dev fonts-dejavu-core \
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libreadline-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev libxml2-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libxml2-dev nlohmann-json3-dev chromium
 
-.PHONY: all deps configure build demo docs-images test asan bench clean format
+# What `make fuzz` adds: clang with libFuzzer (docs/reliability.md).
+FUZZ_PACKAGES := clang libclang-rt-14-dev
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS := codes table script repl
+DEPS ?= $(PACKAGES)
+
+.PHONY: all deps configure build demo docs-images docs-report test asan bench fuzz clean format
 
 all: build
 
 # Installs what is missing, with apt; idempotent, runs apt-get update only when needed.
 deps:
 	@missing=""; \
-	for p in $(PACKAGES); do \
+	for p in $(DEPS); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'install ok installed' || missing="$$missing $$p"; \
 	done; \
-	if [ -z "$$missing" ]; then echo "knotbench: all $(words $(PACKAGES)) build packages are installed"; exit 0; fi; \
+	if [ -z "$$missing" ]; then echo "knotbench: all $(words $(DEPS)) packages are installed"; exit 0; fi; \
 	echo "knotbench: installing missing packages:$$missing"; \
 	SUDO=""; if [ "$$(id -u)" -ne 0 ]; then \
 	  if command -v sudo >/dev/null 2>&1; then SUDO=sudo; else \
@@ -83,6 +89,26 @@ docs-images: build
 	@cp $(OUT)/weaving/*.png docs/images/weaving/
 	@echo "knotbench: docs/images/ rendered afresh from assets/scripts/"
 
+# Headless Chromium as this project starts it (the report test and docs-report): no sandbox,
+# GPU, QUIC, first-run or background networking, and a fresh profile.
+CHROMIUM = chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+  --disable-background-networking --disable-component-update --disable-sync
+
+# The screenshot of knotbench test's HTML report in docs/cli.md: tests/scripts/overhand_views.kb
+# with its camera turned by 5 degrees, so that two of its goldens fail, beside a passing script.
+docs-report: build
+	@rm -rf $(OUT)/report-demo && mkdir -p $(OUT)/report-demo/scripts
+	@cp -r tests/scripts/include tests/scripts/figure_eight_style.kb $(OUT)/report-demo/scripts/
+	@sed 's/camera orbit=-55/camera orbit=-50/' tests/scripts/overhand_views.kb > $(OUT)/report-demo/scripts/overhand_views.kb
+	@$(KNOTBENCH) test $(OUT)/report-demo/scripts/overhand_views.kb $(OUT)/report-demo/scripts/figure_eight_style.kb \
+	  --golden-dir tests/golden --out $(OUT)/report-demo/out --report $(OUT)/report-demo/report.html; test $$? -eq 1
+	@profile=$$(mktemp -d) && $(CHROMIUM) --user-data-dir=$$profile --window-size=1280,1500 \
+	  --screenshot=$(CURDIR)/docs/images/test_report.png file://$(CURDIR)/$(OUT)/report-demo/report.html 2>/dev/null; \
+	  rc=$$?; rm -rf $$profile; exit $$rc
+	@echo "knotbench: docs/images/test_report.png shot from $(OUT)/report-demo/report.html"
+
+# The whole suite, including tests/scripts run through `knotbench test` (ctest's golden_scripts,
+# with its JUnit and HTML reports in $(BUILD)/tests/).
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
@@ -91,6 +117,19 @@ test: build
 asan:
 	@$(MAKE) test BUILD=build-asan CMAKE_FLAGS="-DKNOT_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKNOT_BUILD_BENCH=OFF"
 
+# Fuzzes each target of tests/fuzz for FUZZ_SECONDS with libFuzzer, ASan and UBSan, in
+# build-fuzz/ (clang). New inputs go to build-fuzz/corpus/NAME; the seed corpus in
+# tests/fuzz/corpus/NAME is read, never written.
+fuzz:
+	@$(MAKE) --no-print-directory deps DEPS="$(PACKAGES) $(FUZZ_PACKAGES)"
+	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKNOT_FUZZ=ON \
+	  -DKNOT_BUILD_TESTS=OFF -DKNOT_BUILD_BENCH=OFF >/dev/null
+	@cmake --build build-fuzz -j $(JOBS) --target $(addprefix fuzz_,$(FUZZ_TARGETS))
+	@for t in $(FUZZ_TARGETS); do mkdir -p build-fuzz/corpus/$$t; \
+	  echo "knotbench: fuzzing $$t for $(FUZZ_SECONDS) s"; \
+	  build-fuzz/tests/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 \
+	    -rss_limit_mb=2048 -print_final_stats=1 build-fuzz/corpus/$$t tests/fuzz/corpus/$$t || exit 1; done
+
 bench: build
 	@for b in $(BUILD)/tests/bench/*_bench; do [ -x "$$b" ] && $$b; done; true
 
@@ -98,4 +137,4 @@ format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	@rm -rf $(BUILD) build-asan $(OUT)
+	@rm -rf $(BUILD) build-asan build-fuzz $(OUT)

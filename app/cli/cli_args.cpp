@@ -1,13 +1,10 @@
 #include "app/cli/cli_args.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "app/exec/values.hpp"
+#include "core/base/file.hpp"
 
 namespace knot::app {
 
@@ -29,20 +26,16 @@ std::optional<std::string> readKnotPositional(ArgList& args, KnotArgs& knot, con
   if (pos.size() != 1) return "takes one KNOT (see 'knotbench " + command + " --help')";
   knot.spec.text = pos[0];
   if (pos[0] == "-" || (pos[0].size() > 1 && pos[0][0] == '@')) {
-    std::ostringstream text;
-    if (pos[0] == "-") {
-      text << std::cin.rdbuf();
-      knot.source = "standard input";
-    } else {
-      const std::string path = pos[0].substr(1);
-      std::ifstream in(path, std::ios::binary);
-      if (!in) return "cannot read the knot file '" + path + "': " + std::strerror(errno);
-      text << in.rdbuf();
-      knot.source = path;
-    }
+    // Read whole with the scripts' bound (kMaxScriptBytes): a folder, an unreadable file or
+    // one past the limit is an input error naming it.
+    const bool stdinText = pos[0] == "-";
+    const std::string path = stdinText ? "/dev/stdin" : pos[0].substr(1);
+    auto text = core::readBoundedFile(path, kMaxScriptBytes);
+    if (!text) return (stdinText ? "standard input: " : "the knot file: ") + text.error().message;
+    knot.source = stdinText ? "standard input" : path;
     // Trailing blanks and newlines are dropped; leading ones are kept, so that the offsets
     // of errors count from the file's first byte.
-    const std::string raw = text.str();
+    const std::string& raw = text.value();
     const std::size_t last = raw.find_last_not_of(" \t\r\n");
     if (last == std::string::npos) return "the knot in " + *knot.source + " is empty";
     knot.spec.text = raw.substr(0, last + 1);
@@ -55,7 +48,7 @@ std::optional<std::string> readInvariantOptions(ArgList& args, core::InvariantOp
                             std::pair<const char*, core::InvariantMode*>{"--invariants", &options.exact}}) {
     if (auto v = args.value(name)) {
       auto m = core::invariantModeFromName(*v);
-      if (!m) return std::string(name) + " takes auto, force or skip, not '" + *v + "'";
+      if (!m) return std::string(name) + " takes auto, force or skip, not '" + shown(*v) + "'";
       *mode = *m;
     }
   }
@@ -66,24 +59,21 @@ int reportKnotError(const core::Error& e, const KnotArgs& knot) {
   const std::string& text = knot.spec.text;
   const bool aboutText = e.offset && *e.offset <= text.size() &&
                          (e.subject == core::ErrorSubject::Code || e.subject == core::ErrorSubject::UnknownToken);
-  if (!aboutText || (!knot.source && text.size() <= 200)) return reportError(e, text);
-  // Line and column of the offset, and the line around it.
+  // On the command line: its column, and an excerpt around it (core::describe).
+  if (!aboutText || !knot.source) return reportError(e, text);
+  // From a file or standard input: SOURCE:LINE:COLUMN, and the line around it.
   const std::size_t at = *e.offset;
   std::size_t lineStart = at == 0 ? std::string::npos : text.rfind('\n', at - 1);
   lineStart = lineStart == std::string::npos ? 0 : lineStart + 1;
   std::size_t lineEnd = text.find('\n', at);
   if (lineEnd == std::string::npos) lineEnd = text.size();
+  if (lineEnd > at && text[lineEnd - 1] == '\r') --lineEnd;  // a CRLF line end
   const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + lineStart, '\n'));
   const std::size_t column = at - lineStart + 1;
-  const std::size_t from = at - lineStart > 60 ? at - 60 : lineStart;
-  const std::size_t to = std::min(lineEnd, at + std::max<std::size_t>(e.length, 1) + 60);
-  const std::string before = from > lineStart ? "..." : "", after = to < lineEnd ? "..." : "";
-  // From a file: FILE:LINE:COLUMN; a long code on the command line: its column, as describe() says.
-  const std::string where = knot.source ? *knot.source + ":" + std::to_string(line) + ":" + std::to_string(column)
-                                        : "column " + std::to_string(at + 1);
-  std::cerr << "knotbench: error: " << where << ": " << e.message << "\n  " << before << text.substr(from, to - from) << after << "\n  "
-            << std::string(before.size() + (at - from), ' ') << '^'
-            << (e.length > 1 ? std::string(e.length - 1, '~') : std::string()) << '\n';
+  std::cerr << "knotbench: error: " << core::printable(*knot.source) << ':' << line << ':' << column << ": "
+            << core::printable(e.message) << '\n'
+            << core::caretExcerpt(std::string_view(text).substr(lineStart, lineEnd - lineStart), at - lineStart, e.length)
+            << '\n';
   return exitCodeFor(e);
 }
 
@@ -150,7 +140,9 @@ std::optional<std::string> readSceneOptions(ArgList& args, render::SceneSpec& sc
   }
   if (auto l = args.value("--label-size")) {
     auto v = parseNumber(*l);
-    if (!v || *v <= 0) return "--label-size takes a positive glyph height in pixels, not '" + *l + "'";
+    if (!v || !checkLabelSize(*v))
+      return "--label-size takes a glyph height in pixels, 0 < PX <= " + std::to_string(int(kMaxLabelPixels)) + ", not '" +
+             shown(*l) + "'";
     scene.style.labelSize = *v;
   }
   return std::nullopt;

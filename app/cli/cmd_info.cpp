@@ -104,7 +104,7 @@ int cmdList(ArgList& args) {
     const auto n = parseInteger(*c, 0, 1000);
     if (!n)
       return reportUsage("list: --crossings takes a crossing number (3 to 10 in the built-in table), not '" +
-                         *c + "'");
+                         shown(*c) + "'");
     crossings = static_cast<int>(*n);
   }
   KnotArgs knotArgs;  // only --table and --column apply

@@ -1,5 +1,6 @@
 #include "app/lang/interpreter.hpp"
 
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 
@@ -8,6 +9,16 @@ namespace knot::app {
 namespace fs = std::filesystem;
 
 namespace {
+
+// What a golden check found, into its test case.
+void recordGolden(CheckResult& c, const GoldenResult& r) {
+  c.message = r.message;
+  c.measured = r.measured;
+  c.actual = r.actualPath;
+  c.expected = r.expectedPath;
+  c.diff = r.diffPath;
+  c.candidate = r.candidatePath;
+}
 
 SessionOptions sessionOptions(const InterpreterOptions& o) {
   SessionOptions s;
@@ -39,20 +50,7 @@ void Interpreter::needKnot(const ParamDict& p) const {
 }
 
 void Interpreter::fail(const core::Error& e, const SourceLoc& loc) const {
-  const bool input = e.kind == core::ErrorKind::Input;
-  SourceLoc at = loc;
-  if (input && e.subject == core::ErrorSubject::Layout && layoutLoc_.valid()) at = layoutLoc_;
-  if (input && e.subject == core::ErrorSubject::Lift && liftLoc_.valid()) at = liftLoc_;
-  const bool built = e.subject == core::ErrorSubject::Layout || e.subject == core::ErrorSubject::Lift ||
-                     e.kind == core::ErrorKind::Internal || e.kind == core::ErrorKind::Refused;
-  Diagnostic d{e.userSide() ? DiagnosticKind::Script : DiagnosticKind::Runtime, at, e.message, {}};
-  if (built && session_.hasKnot()) {
-    d.notes.emplace_back(knotLoc_, "the knot was chosen here");
-    if (layoutLoc_.valid()) d.notes.emplace_back(layoutLoc_, "the " + layoutName(session_.layout()) + " layout was chosen here");
-    if (liftLoc_.valid())
-      d.notes.emplace_back(liftLoc_, std::string("the ") + core::liftKindName(session_.lift().kind) + " lift was chosen here");
-  }
-  throw ScriptError(d);
+  throwSessionError(e, loc, {knotLoc_, layoutLoc_, liftLoc_}, session_);
 }
 
 void Interpreter::knot(ParamDict& p) {
@@ -111,11 +109,7 @@ void Interpreter::exportScene(ParamDict& p) {
   take(session_.exportFile(e.args), e.loc);
 }
 
-std::string Interpreter::query(Query q, const SourceLoc& loc) {
-  if (queryNeedsKnot(q) && !session_.hasKnot())
-    throw ScriptError(loc, "'print " + queryNames()[static_cast<std::size_t>(q)] + "' needs a knot first (e.g. knot overhand)");
-  return take(session_.query(q), loc);
-}
+std::string Interpreter::query(Query q, const SourceLoc& loc) { return take(session_.query(q), loc); }
 
 void Interpreter::print(ParamDict& p) {
   std::string line;
@@ -127,22 +121,58 @@ void Interpreter::print(ParamDict& p) {
 
 void Interpreter::expect(ParamDict& p) {
   ExpectArgs e = decodeExpect(p);
-  if (!e.values.empty()) {
-    std::string failed;
-    for (const auto& v : e.values) {
-      const std::string got = query(v.query, v.loc);
-      if (got != v.expected) failed += (failed.empty() ? "" : "; ") + v.name + " is '" + got + "', not '" + v.expected + "'";
+  const auto started = std::chrono::steady_clock::now();
+  CheckResult check;
+  check.kind = e.golden.empty() ? CheckKind::Value : CheckKind::Golden;
+  check.name = expectName(e);
+  check.location = e.loc.str();
+  check.line = e.loc.line;
+  auto record = [&](CheckStatus status) {
+    check.status = status;
+    check.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    checks_.push_back(check);
+    awaitingDiagnostic_.reset();
+    if (status == CheckStatus::Failed || status == CheckStatus::Error) awaitingDiagnostic_ = checks_.size() - 1;
+  };
+  try {
+    if (check.kind == CheckKind::Golden) {
+      needKnot(p);
+      expectGolden(e, check);
+    } else {
+      std::string failed, found;
+      for (const auto& v : e.values) {
+        const std::string got = query(v.query, v.loc);
+        if (got != v.expected) failed += (failed.empty() ? "" : "; ") + v.name + " is '" + got + "', not '" + v.expected + "'";
+        found += (found.empty() ? "" : ", ") + v.name + " is '" + got + "'";
+      }
+      if (!failed.empty()) throw ScriptError(e.loc, "expectation failed: " + failed, DiagnosticKind::Mismatch);
+      check.message = found;
     }
-    if (!failed.empty()) throw ScriptError(e.loc, "expectation failed: " + failed, DiagnosticKind::Mismatch);
-    return;
+  } catch (const ScriptError& err) {
+    check.message = err.diagnostic().message;
+    for (const auto& n : err.diagnostic().notes) check.notes.push_back(n.second);
+    record(err.diagnostic().kind == DiagnosticKind::Mismatch ? CheckStatus::Failed : CheckStatus::Error);
+    throw;
   }
-  needKnot(p);
+  record(CheckStatus::Passed);
+}
+
+void Interpreter::expectGolden(const ExpectArgs& e, CheckResult& check) {
   GoldenRequest rq;
   rq.goldenPath = goldenPath(e.golden, e.loc);
   rq.outStem = session_.outputPath(fs::path(e.golden).replace_extension().string());
   rq.tolerance = e.tolerance;
   rq.update = opt_.update;
-  const GoldenResult r = take(session_.checkGolden(rq), e.loc);
+  check.golden = rq.goldenPath;
+  check.allowed = describeAllowed(rq.tolerance);
+  GoldenResult r = take(session_.checkGolden(rq), e.loc);
+  recordGolden(check, r);
+  if (r.write) {
+    GoldenRequest again = rq;
+    again.update = UpdateGoldens::None;
+    // The check is recorded after this returns, at index checks_.size().
+    pending_.push_back({std::move(*r.write), again, checks_.size()});
+  }
   if (r.passed()) {
     out() << r.message << '\n';
     return;
@@ -150,6 +180,51 @@ void Interpreter::expect(ParamDict& p) {
   Diagnostic d{DiagnosticKind::Mismatch, e.loc, r.message, {}};
   for (const std::string& n : r.notes) d.notes.emplace_back(SourceLoc{}, n);
   throw ScriptError(d);
+}
+
+void Interpreter::noteDiagnostic(const Diagnostic& d) {
+  if (awaitingDiagnostic_) {
+    CheckResult& c = checks_[*awaitingDiagnostic_];
+    c.detail = formatDiagnostic(d);
+    c.notes.clear();
+    for (const auto& n : d.notes) c.notes.push_back(n.first.valid() ? n.first.str() + ": " + n.second : n.second);
+    awaitingDiagnostic_.reset();
+    return;
+  }
+  CheckResult c;
+  c.kind = CheckKind::Script;
+  c.name = d.loc.file ? fs::path(d.loc.file->name).filename().string() : "script";
+  c.status = d.kind == DiagnosticKind::Mismatch ? CheckStatus::Failed : CheckStatus::Error;
+  c.location = d.loc.valid() ? d.loc.str() : "";
+  c.line = d.loc.line;
+  c.message = d.message;
+  c.detail = formatDiagnostic(d);
+  for (const auto& n : d.notes) c.notes.push_back(n.first.valid() ? n.first.str() + ": " + n.second : n.second);
+  checks_.push_back(c);
+}
+
+core::Result<std::vector<std::string>> Interpreter::finishGoldens(bool commit) {
+  std::vector<std::string> lines;
+  std::vector<PendingGolden> pending;
+  pending.swap(pending_);
+  for (PendingGolden& p : pending) {
+    CheckResult& c = checks_[p.check];
+    if (commit) {
+      if (auto w = commitGolden(p.write); !w) return w.error();
+      c.written = p.write.path;
+      lines.push_back("wrote golden '" + p.write.path + "' and its sidecar");
+      continue;
+    }
+    auto r = checkGolden(p.write.image, p.request);
+    if (!r) return r.error();
+    const std::string why = "not updated: the script failed";
+    c.status = r->passed() ? CheckStatus::Passed : CheckStatus::Failed;
+    recordGolden(c, *r);
+    c.message += " (" + why + ")";
+    c.notes = r->notes;
+    lines.push_back("golden '" + p.write.path + "' " + why + ", so it was not written");
+  }
+  return lines;
 }
 
 // ---- animation (docs/animation.md) ----

@@ -205,7 +205,7 @@ Result<ResolvedKnot> resolveConnectedSum(std::string_view text, std::size_t cut)
     auto factor = n.empty() ? std::nullopt : resolveSingleName(n, 0);
     if (!factor) {
       const std::string near = nearestName(n);
-      return Error::input("unknown knot '" + n + "' in the connected sum '" + std::string(text) +
+      return Error::input("unknown knot '" + shown(n, 40) + "' in the connected sum '" + shown(text, 60) +
                           "': not a catalog name (see 'knotbench list')" +
                           (near.empty() || n.empty() ? std::string() : "; did you mean '" + near + "'?"));
     }
@@ -213,6 +213,9 @@ Result<ResolvedKnot> resolveConnectedSum(std::string_view text, std::size_t cut)
     const ResolvedKnot& f = factor->value();
     auto code = f.diagram ? signedCodeOfPD(*f.diagram) : signedCodeOfOpen(f.code.open);
     if (!code) return code.error().prefixed("'" + n + "': ");
+    if (static_cast<std::size_t>(sum.crossingCount() + code->crossingCount()) > kMaxCrossings)
+      return Error::input("the connected sum '" + shown(text, 60) + "' has more than the limit of " +
+                          std::to_string(kMaxCrossings) + " crossings");
     signsKnown = signsKnown && f.diagram.has_value();
     sum = connectedSum(sum, code.value());
     name += (name.empty() ? "" : "#") + f.name;
@@ -267,7 +270,7 @@ Result<ResolvedKnot> resolveKnot(std::string_view nameOrCode, std::size_t cut) {
                 parsed.error().subject == ErrorSubject::UnknownToken;
     if (word) {
       const std::string near = nearestName(nameOrCode);
-      return Error::input("unknown knot '" + std::string(nameOrCode) +
+      return Error::input("unknown knot '" + shown(nameOrCode, 60) +
                           "': not a catalog name (see 'knotbench list') nor a code" +
                           (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
     }

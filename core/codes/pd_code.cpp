@@ -1,5 +1,7 @@
 #include "core/codes/pd_code.hpp"
 
+#include "core/codes/gauss_parser.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <cctype>
@@ -182,6 +184,8 @@ Result<PlanarDiagram> parsePDCode(std::string_view text) {
           return Error::at(f.offset, i + 1 - f.offset,
                            "a crossing lists 4 edge labels, this one has " + std::to_string(f.ints.size()));
         crossings.push_back({f.ints[0], f.ints[1], f.ints[2], f.ints[3]});
+        if (crossings.size() > kMaxCrossings)
+          return Error::at(0, 0, "the PD code has more than the limit of " + std::to_string(kMaxCrossings) + " crossings");
         crossingOffset.push_back(f.offset);
         crossingLength.push_back(i + 1 - f.offset);
       }
@@ -200,8 +204,8 @@ Result<PlanarDiagram> parsePDCode(std::string_view text) {
     if (!digits || tok.size() > 6) {
       bool negative = tok.size() > 1 && tok[0] == '-';
       return Error::at(b, tok.size(),
-                       negative ? "edge labels must be positive, not '" + std::string(tok) + "'"
-                                : "unknown token '" + std::string(tok) + "' in a PD code such as [[1,5,2,4],...]");
+                       negative ? "edge labels must be positive, not '" + shown(tok, 40) + "'"
+                                : "unknown token '" + shown(tok, 40) + "' in a PD code such as [[1,5,2,4],...]");
     }
     if (stack.empty() || stack.back().hasGroups)
       return Error::at(b, tok.size(), "edge label outside a crossing: a PD code is a list of crossings [a,b,c,d]");

@@ -125,8 +125,16 @@ TEST(IdentifyCli, KnotsFromFilesAndStandardInput) {
   EXPECT_TRUE(has(r.err, "\n  1- 2x 3-\n     ^~\n")) << r.err;
   r = runKnotbench("info @" + dir + "/absent.txt");
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_TRUE(has(r.err, "knotbench: error: info: cannot read the knot file '" + dir + "/absent.txt'"))
+  EXPECT_TRUE(has(r.err, "knotbench: error: info: the knot file: cannot read '" + dir + "/absent.txt'"))
       << r.err;
+  // The files are read with the scripts' bound (docs/reliability.md): not a folder, not
+  // past 16 MiB, whatever the file.
+  r = runKnotbench("identify @" + dir);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(has(r.err, "the knot file: '" + dir + "' is a folder, not a file")) << r.err;
+  r = runKnotbench("info @/dev/zero");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(has(r.err, "the knot file: '/dev/zero' is larger than the limit of 16 MiB")) << r.err;
   std::ofstream(dir + "/empty.txt") << "\n \n";
   r = runKnotbench("info @" + dir + "/empty.txt");
   EXPECT_EQ(r.exitCode, 2);

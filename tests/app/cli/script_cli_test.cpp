@@ -86,7 +86,8 @@ TEST(RunCli, UsageErrors) {
   EXPECT_EQ(runKnotbench("run a.kb b.kb").exitCode, 2);
   auto missing = runKnotbench("run /nonexistent/x.kb");
   EXPECT_EQ(missing.exitCode, 2);
-  EXPECT_NE(missing.err.find("knotbench: error: cannot read script '/nonexistent/x.kb'"), std::string::npos);
+  EXPECT_NE(missing.err.find("knotbench: error: cannot read the script: cannot read '/nonexistent/x.kb'"), std::string::npos)
+      << missing.err;
   auto upd = runKnotbench("run - --update-goldens=sometimes", "print 1\n");
   EXPECT_EQ(upd.exitCode, 2);
   EXPECT_NE(upd.err.find("--update-goldens takes none, missing or all"), std::string::npos) << upd.err;
@@ -109,7 +110,7 @@ TEST(CheckCli, ReportsEveryErrorWithoutRunning) {
                         "print \"fine\"\n");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_EQ(r.out, "");  // check never prints the script's output
-  EXPECT_NE(r.err.find("<stdin>:1:1: error: 'print' needs a knot first"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("<stdin>:1:7: error: 'print crossings' needs a knot first"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("<stdin>:3:6: error: a part to show must be one of"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("(did you mean 'rope'?)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("<stdin>:4:1: error: 'camera fit' frames the scene itself"), std::string::npos) << r.err;
