@@ -77,6 +77,24 @@ int reportKnotError(const core::Error& e, const KnotArgs& knot) {
   return exitCodeFor(e);
 }
 
+std::optional<NamedKnot> readNamedKnot(ArgList& args, const std::string& command, KnotArgs& knot, int& exitCode) {
+  core::InvariantOptions invariants;
+  std::optional<std::string> err = readKnotOptions(args, knot);
+  if (!err) err = readInvariantOptions(args, invariants);
+  if (!err) err = readKnotPositional(args, knot, command);
+  if (err) {
+    exitCode = reportUsage(command + ": " + *err);
+    return std::nullopt;
+  }
+  invariants.jonesProgress = terminalJonesProgress();
+  auto named = nameKnotArgs(knot, invariants);
+  if (!named) {
+    exitCode = reportKnotError(named.error(), knot);
+    return std::nullopt;
+  }
+  return std::move(named).value();
+}
+
 std::optional<std::string> readLayoutOption(ArgList& args, LayoutArgs& layout) {
   if (auto l = args.value("--layout")) {
     auto m = core::layoutMethodFromName(*l);

@@ -8,6 +8,7 @@
 
 #include "app/cli/cli.hpp"
 #include "app/exec/args.hpp"
+#include "app/exec/identify_report.hpp"
 #include "core/codes/invariants.hpp"
 #include "render/scene_spec.hpp"
 
@@ -27,6 +28,11 @@ std::optional<std::string> readInvariantOptions(ArgList& args, core::InvariantOp
 // Prints an error about the knot, pointing into its text (from a file or standard input:
 // SOURCE:LINE:COLUMN, and an excerpt of a long line), and returns its exit code.
 int reportKnotError(const core::Error& e, const KnotArgs& knot);
+// The knot of a naming command (`info`, `identify`): its knot options, --jones and
+// --invariants and its KNOT read into `knot`, then resolved and named (nameKnotArgs, with
+// progress on a terminal). On an error: printed, its exit code in `exitCode`, nothing
+// returned.
+std::optional<NamedKnot> readNamedKnot(ArgList& args, const std::string& command, KnotArgs& knot, int& exitCode);
 // --layout balanced|paper.
 std::optional<std::string> readLayoutOption(ArgList& args, LayoutArgs& layout);
 // --smooth: the smooth lift.

@@ -13,14 +13,9 @@ namespace knot::app {
 int cmdIdentify(ArgList& args) {
   const bool json = args.flag("--json");
   KnotArgs knotArgs;
-  core::InvariantOptions invariants;
-  std::optional<std::string> err = readKnotOptions(args, knotArgs);
-  if (!err) err = readInvariantOptions(args, invariants);
-  if (!err) err = readKnotPositional(args, knotArgs, "identify");
-  if (err) return reportUsage("identify: " + *err);
-  invariants.jonesProgress = terminalJonesProgress();
-  auto named = nameKnotArgs(knotArgs, invariants);
-  if (!named) return reportKnotError(named.error(), knotArgs);
+  int exitCode = kExitOk;
+  const std::optional<NamedKnot> named = readNamedKnot(args, "identify", knotArgs, exitCode);
+  if (!named) return exitCode;
   if (named->error) return reportKnotError(*named->error, knotArgs);
   const core::Identification& id = *named->identification;
   if (json) {

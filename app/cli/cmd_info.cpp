@@ -35,14 +35,9 @@ const char* formatName(core::CodeFormat f) {
 int cmdInfo(ArgList& args) {
   const bool json = args.flag("--json");
   KnotArgs knotArgs;
-  core::InvariantOptions invariants;
-  std::optional<std::string> err = readKnotOptions(args, knotArgs);
-  if (!err) err = readInvariantOptions(args, invariants);
-  if (!err) err = readKnotPositional(args, knotArgs, "info");
-  if (err) return reportUsage("info: " + *err);
-  invariants.jonesProgress = terminalJonesProgress();
-  auto named = nameKnotArgs(knotArgs, invariants);
-  if (!named) return reportKnotError(named.error(), knotArgs);
+  int exitCode = kExitOk;
+  const std::optional<NamedKnot> named = readNamedKnot(args, "info", knotArgs, exitCode);
+  if (!named) return exitCode;
   const core::ResolvedKnot& knot = named->knot;
   const core::GaussCode& code = knot.code.open;
   const auto units = code.knotUnits();

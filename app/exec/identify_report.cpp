@@ -29,7 +29,7 @@ constexpr int kPrintedCrossings = 40;
 std::string movesText(const core::Simplification& s) {
   return std::to_string(s.moves()) + " Reidemeister move" + (s.moves() == 1 ? "" : "s") + " (I " +
          std::to_string(s.moveI) + ", II " + std::to_string(s.moveII) + ", III " + std::to_string(s.moveIII) +
-         ")" + (s.budgetReached ? "; the search for III moves stopped at its budget" : "");
+         ")" + (s.budgetReached ? "; the simplification stopped at its budget" : "");
 }
 
 std::string matchText(const core::FactorIdentification& f) {

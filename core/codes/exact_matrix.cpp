@@ -1,5 +1,6 @@
 #include "core/codes/exact_matrix.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <mutex>
@@ -200,6 +201,13 @@ int primesNeeded(const BigInt& bound) {
   BigInt product = 1;
   int k = 0;
   while (product <= 2 * bound) product *= prime(k++);
+  return k;
+}
+
+int primesNeededForBits(double log2Bound) {
+  double bits = 0;
+  int k = 0;
+  while (bits <= log2Bound + 1) bits += std::log2(static_cast<double>(prime(k++)));
   return k;
 }
 

@@ -37,6 +37,11 @@ std::vector<BigInt> characteristicPolynomial(const IntMatrix& a, const BigInt& b
 // `bound` takes (their product exceeds twice the bound).
 int primesNeeded(const BigInt& bound);
 
+// primesNeeded for a bound given by its base-2 logarithm, for estimates of large
+// matrices whose bound is not worth computing exactly (the rounding of the logarithms
+// may make it one more or one less).
+int primesNeededForBits(double log2Bound);
+
 // The word operations (multiplications modulo a prime) of pencilDeterminant or
 // characteristicPolynomial on an N×N matrix with `primes` primes, for budgets.
 double exactMatrixCost(int n, int primes);

@@ -270,7 +270,7 @@ Result<Identification> identifyWith(const SignedCode& code, bool signsKnown, con
     named = named && !n.empty();
     if (n != "unknot") names.push_back(n);
   }
-  id.invariants = summands.size() == 1 ? summands.front() : connectedSumInvariants(summands);
+  id.invariants = summands.size() == 1 ? summands.front() : connectedSumInvariants(summands, options.invariants);
   if (named) id.name = names.empty() ? "unknot" : joinNames(names);
   return id;
 }

@@ -15,11 +15,15 @@ std::string scientific(double x) {
   return buf;
 }
 
-// "" if an invariant of this cost is to be computed, else why it is skipped.
-std::string skipReason(InvariantMode mode, double cost, double budget, const char* option) {
+// "" if an invariant of the cost `cost()` estimates is to be computed, else why it is
+// skipped. The cost is estimated only for InvariantMode::Auto.
+template <class Cost>
+std::string skipReason(InvariantMode mode, Cost cost, double budget, const char* option) {
   if (mode == InvariantMode::Skip) return std::string("skipped (") + option + "=skip)";
-  if (mode == InvariantMode::Force || cost <= budget) return "";
-  return "skipped: its estimated work (" + scientific(cost) + " operations) exceeds the budget (" +
+  if (mode == InvariantMode::Force) return "";
+  const double work = cost();
+  if (work <= budget) return "";
+  return "skipped: its estimated work (" + scientific(work) + " operations) exceeds the budget (" +
          scientific(budget) + "); " + option + "=force computes it";
 }
 
@@ -53,8 +57,9 @@ KnotInvariants computeInvariants(const SignedCode& code, const InvariantOptions&
     return out;
   }
   const PlanarDiagram pd = planarDiagramOf(code);
-  const JonesCost jc = estimateJonesCost(pd);
-  out.jonesNote = skipReason(options.jones, jc.work, options.jonesBudget, "--jones");
+  // Estimated when forced too: a long computation shows progress.
+  const JonesCost jc = options.jones == InvariantMode::Skip ? JonesCost{} : estimateJonesCost(pd);
+  out.jonesNote = skipReason(options.jones, [&] { return jc.work; }, options.jonesBudget, "--jones");
   if (out.jonesNote.empty()) {
     // Progress only for a computation long enough to watch (about a tenth of a second).
     auto v = jonesPolynomial(pd, jc.work > 3e7 ? options.jonesProgress : BracketProgress());
@@ -65,7 +70,8 @@ KnotInvariants computeInvariants(const SignedCode& code, const InvariantOptions&
   } else if (options.jones != InvariantMode::Skip) {
     out.jonesNote += " (contraction width " + std::to_string(jc.width) + ")";
   }
-  out.alexanderNote = skipReason(options.exact, alexanderCost(code), options.exactBudget, "--invariants");
+  out.alexanderNote = skipReason(
+      options.exact, [&] { return alexanderCost(code); }, options.exactBudget, "--invariants");
   if (out.alexanderNote.empty()) {
     auto a = alexanderPolynomial(code);
     if (a) {
@@ -75,7 +81,8 @@ KnotInvariants computeInvariants(const SignedCode& code, const InvariantOptions&
       out.alexanderNote = a.error().message;
     }
   }
-  out.signatureNote = skipReason(options.exact, signatureCost(code), options.exactBudget, "--invariants");
+  out.signatureNote = skipReason(
+      options.exact, [&] { return signatureCost(code); }, options.exactBudget, "--invariants");
   if (out.signatureNote.empty()) {
     auto s = knotSignature(code);
     if (s)
@@ -86,8 +93,47 @@ KnotInvariants computeInvariants(const SignedCode& code, const InvariantOptions&
   return out;
 }
 
-KnotInvariants connectedSumInvariants(const std::vector<KnotInvariants>& summands) {
+KnotInvariants connectedSumInvariants(const std::vector<KnotInvariants>& summands, const InvariantOptions& options) {
   KnotInvariants sum = computeInvariants(SignedCode{});
+  // The coefficient operations of multiplying the summands' polynomials out one after
+  // another, each weighted by the words of the coefficients (which grow by the bits of
+  // each summand's coefficient sum).
+  auto productCost = [&](bool jones) {
+    double terms = 1, bits = 0, work = 0;
+    for (const KnotInvariants& f : summands) {
+      double t = 1, b = 1;
+      if (jones && f.jones) {
+        t = static_cast<double>(f.jones->terms().size());
+      } else if (!jones && f.alexander) {
+        t = static_cast<double>(f.alexander->coefficients.size());
+        BigInt norm = 0;
+        for (const BigInt& c : f.alexander->coefficients) norm += boost::multiprecision::abs(c);
+        b = norm == 0 ? 1.0 : static_cast<double>(boost::multiprecision::msb(norm) + 1);
+      }
+      bits += b;
+      work += terms * t * (jones ? 1.0 : 1.0 + bits / 64);
+      terms += t - 1;
+    }
+    return work;
+  };
+  // Forced or skipped invariants were decided for the summands already.
+  const std::string jonesSkip =
+      options.jones != InvariantMode::Auto
+          ? ""
+          : skipReason(options.jones, [&] { return productCost(true); }, options.jonesBudget, "--jones");
+  const std::string alexanderSkip =
+      options.exact != InvariantMode::Auto
+          ? ""
+          : skipReason(options.exact, [&] { return productCost(false); }, options.exactBudget, "--invariants");
+  if (!jonesSkip.empty()) {
+    sum.jones.reset();
+    sum.jonesNote = jonesSkip + " (the product of the factors' polynomials)";
+  }
+  if (!alexanderSkip.empty()) {
+    sum.alexander.reset();
+    sum.determinant.reset();
+    sum.alexanderNote = alexanderSkip + " (the product of the factors' polynomials)";
+  }
   for (std::size_t i = 0; i < summands.size(); ++i) {
     const KnotInvariants& f = summands[i];
     const std::string which = "not computed for factor " + std::to_string(i + 1);

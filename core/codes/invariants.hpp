@@ -56,7 +56,10 @@ KnotInvariants computeInvariants(const SignedCode& code, const InvariantOptions&
 
 // The invariants of a connected sum from its summands': the Jones and Alexander
 // polynomials and the determinant multiply, the signatures add. One that a summand lacks
-// (or a Jones coefficient past 64 bits) is missing, with a note saying why.
-KnotInvariants connectedSumInvariants(const std::vector<KnotInvariants>& summands);
+// (or a Jones coefficient past 64 bits) is missing, with a note saying why. Multiplying
+// out many summands is work too: its estimate is held to the same budgets (the Jones
+// polynomial's to jonesBudget, the Alexander polynomial's to exactBudget).
+KnotInvariants connectedSumInvariants(const std::vector<KnotInvariants>& summands,
+                                      const InvariantOptions& options = {});
 
 }  // namespace knot::core

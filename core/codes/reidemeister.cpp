@@ -1,6 +1,7 @@
 #include "core/codes/reidemeister.hpp"
 
 #include <algorithm>
+#include <deque>
 
 namespace knot::core {
 
@@ -61,6 +62,30 @@ int findKink(const SignedCode& code) {
   return -1;
 }
 
+SignedCode removeKinks(const SignedCode& code, int& removed) {
+  // A stack of the passes kept so far: a pass of the label on top cancels it (a kink,
+  // perhaps one that earlier removals made); then the two ends, which meet around the
+  // circle.
+  std::deque<Pass> kept;
+  removed = 0;
+  for (const Pass& p : code.passes) {
+    if (!kept.empty() && kept.back().label == p.label) {
+      kept.pop_back();
+      ++removed;
+    } else {
+      kept.push_back(p);
+    }
+  }
+  while (kept.size() >= 2 && kept.front().label == kept.back().label) {
+    kept.pop_front();
+    kept.pop_back();
+    ++removed;
+  }
+  std::vector<int> signByLabel(code.signs.size() + 1, 1);
+  for (std::size_t l = 0; l < code.signs.size(); ++l) signByLabel[l + 1] = code.signs[l];
+  return normalizedSignedCode(std::vector<Pass>(kept.begin(), kept.end()), signByLabel);
+}
+
 std::vector<int> findBigon(const SignedCode& code, const DiagramFaces& faces) {
   const int m = static_cast<int>(code.passes.size());
   for (const std::vector<int>& face : faces.faces) {
@@ -89,11 +114,16 @@ Simplification simplify(const SignedCode& code, const SimplifyOptions& options) 
   s.code = code;
   double work = 0;
   while (!s.code.empty()) {
+    if (work > options.budget) {
+      s.budgetReached = true;
+      break;
+    }
     const int m = static_cast<int>(s.code.passes.size());
     work += m;
-    if (const int k = findKink(s.code); k >= 0) {
-      s.code = removePasses(s.code, {k, (k + 1) % m});
-      ++s.moveI;
+    if (findKink(s.code) >= 0) {
+      int removed = 0;
+      s.code = removeKinks(s.code, removed);
+      s.moveI += removed;
       continue;
     }
     auto faces = diagramFaces(s.code);
@@ -113,6 +143,7 @@ Simplification simplify(const SignedCode& code, const SimplifyOptions& options) 
     bool moved = false;
     const std::vector<Triangle> first = triangles(s.code, faces.value());
     for (const Triangle& t : first) {
+      if (work > options.budget) break;
       SignedCode next = moveIII(s.code, t);
       if (reducible(next, work)) {
         s.code = std::move(next);
@@ -139,7 +170,10 @@ Simplification simplify(const SignedCode& code, const SimplifyOptions& options) 
         if (work > options.budget) break;
       }
     }
-    if (!moved) break;
+    if (!moved) {
+      s.budgetReached = work > options.budget;
+      break;
+    }
   }
   // Relabel by first appearance (III moves keep labels).
   s.code = removePasses(s.code, {});

@@ -14,8 +14,8 @@ namespace knot::core {
 // Limits of the simplification.
 struct SimplifyOptions {
   bool moveIII = true;  // search Reidemeister III moves that enable a I or II move
-  // Work (passes visited) after which the search for III moves stops; the I and II moves
-  // found up to then are kept.
+  // Work (passes visited) after which the simplification stops; the moves made up to
+  // then are kept. Small codes never reach it; it keeps a large one's naming polite.
   double budget = 4e7;
 };
 
@@ -25,7 +25,7 @@ struct Simplification {
   int moveI = 0;               // kinks removed
   int moveII = 0;              // bigons removed
   int moveIII = 0;             // strands moved across a crossing
-  bool budgetReached = false;  // the III search stopped at SimplifyOptions::budget
+  bool budgetReached = false;  // the simplification stopped at SimplifyOptions::budget
 
   int moves() const { return moveI + moveII + moveIII; }
 };
@@ -37,6 +37,11 @@ Simplification simplify(const SignedCode& code, const SimplifyOptions& options =
 
 // One kink: the index i of two consecutive passes i, i+1 (mod 2n) of one crossing, or -1.
 int findKink(const SignedCode& code);
+
+// Every kink removed, and those the removals make, in one sweep; `removed` counts them.
+// The same code as removing them one by one: the crossings that go are the same whatever
+// the order. Relabelled 1..n by first appearance.
+SignedCode removeKinks(const SignedCode& code, int& removed);
 
 // One bigon of a Reidemeister II move: the two edges bounding it (edge e runs from pass e
 // to pass e+1), the first edge passing over both crossings; empty if there is none.

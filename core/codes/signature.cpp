@@ -1,17 +1,31 @@
 #include "core/codes/signature.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <map>
 #include <string>
+#include <utility>
 
 namespace knot::core {
 
-GoeritzForm goeritzForm(const SignedCode& code, const DiagramFaces& faces, int white) {
+namespace {
+
+// The Goeritz form of the faces of colour `white`, before the first row and column are
+// dropped, as its crossings' contributions: each adds η to two diagonal entries and −η to
+// the two entries between its white faces (given by their indices among the white faces).
+struct GoeritzTerms {
+  int size = 0;  // white faces
+  std::vector<std::array<int, 3>> terms;  // i, j (i ≠ j), η
+  int correction = 0;
+};
+
+GoeritzTerms goeritzTerms(const SignedCode& code, const DiagramFaces& faces, int white) {
   std::vector<int> index(faces.faces.size(), -1);
-  int count = 0;
+  GoeritzTerms out;
   for (std::size_t f = 0; f < faces.faces.size(); ++f)
-    if (faces.colour[f] == white) index[f] = count++;
-  GoeritzForm out;
-  // The full form over every white face; the first row and column are dropped below.
-  IntMatrix g(count, std::vector<long long>(count, 0));
+    if (faces.colour[f] == white) index[f] = out.size++;
   for (int c = 0; c < code.crossingCount(); ++c) {
     const bool whiteAB = faces.colour[faces.face(c, 0)] == white;  // white corners a–b and c–d
     const int eta = whiteAB ? 1 : -1;
@@ -21,7 +35,20 @@ GoeritzForm goeritzForm(const SignedCode& code, const DiagramFaces& faces, int w
     // leaves at b) and incoming–incoming for a negative one; b–c the other way round.
     const bool mixed = (code.signs[c] > 0) == whiteAB;
     if (mixed) out.correction += eta;
-    if (i == j) continue;
+    if (i != j) out.terms.push_back({i, j, eta});
+  }
+  return out;
+}
+
+}  // namespace
+
+GoeritzForm goeritzForm(const SignedCode& code, const DiagramFaces& faces, int white) {
+  const GoeritzTerms t = goeritzTerms(code, faces, white);
+  GoeritzForm out;
+  out.correction = t.correction;
+  // The full form over every white face; the first row and column are dropped below.
+  IntMatrix g(t.size, std::vector<long long>(t.size, 0));
+  for (const auto& [i, j, eta] : t.terms) {
     g[i][j] -= eta;
     g[j][i] -= eta;
     g[i][i] += eta;
@@ -78,8 +105,22 @@ double signatureCost(const SignedCode& code) {
   if (!faces) return 1;
   double cost = 0;
   for (int white = 0; white < 2; ++white) {
-    const IntMatrix g = goeritzForm(code, faces.value(), white).matrix;
-    cost += exactMatrixCost(static_cast<int>(g.size()), primesNeeded(characteristicPolynomialBound(g)));
+    // characteristicPolynomialBound, (1 + R)^N, from the form's terms: no matrix is built,
+    // so the estimate of a large code is cheap.
+    const GoeritzTerms t = goeritzTerms(code, faces.value(), white);
+    std::map<std::pair<int, int>, long long> entries;
+    for (const auto& [i, j, eta] : t.terms) {
+      entries[{i, j}] -= eta;
+      entries[{j, i}] -= eta;
+      entries[{i, i}] += eta;
+      entries[{j, j}] += eta;
+    }
+    std::vector<long long> rowSum(t.size, 0);
+    for (const auto& [at, value] : entries)
+      if (at.first > 0 && at.second > 0) rowSum[at.first] += std::llabs(value);
+    const long long r = rowSum.empty() ? 0 : *std::max_element(rowSum.begin(), rowSum.end());
+    const int n = std::max(0, t.size - 1);
+    cost += exactMatrixCost(n, primesNeededForBits(n * std::log2(1.0 + static_cast<double>(r))));
   }
   return cost;
 }

@@ -1,7 +1,8 @@
 #include "core/codes/signed_code.hpp"
 
 #include <algorithm>
-#include <map>
+#include <cstdint>
+#include <utility>
 
 #include "core/diagram/planar_embedding.hpp"
 
@@ -15,15 +16,15 @@ std::string SignedCode::toString(Notation n) const {
 
 SignedCode normalizedSignedCode(const std::vector<Pass>& passes, const std::vector<int>& signByLabel) {
   SignedCode out;
-  std::map<int, int> relabel;
+  std::vector<int> relabel(signByLabel.size(), 0);
   out.passes.reserve(passes.size());
   for (const Pass& p : passes) {
-    auto it = relabel.find(p.label);
-    if (it == relabel.end()) {
-      it = relabel.emplace(p.label, static_cast<int>(relabel.size()) + 1).first;
+    int& l = relabel.at(static_cast<std::size_t>(p.label));
+    if (l == 0) {
+      l = out.crossingCount() + 1;
       out.signs.push_back(signByLabel[p.label] >= 0 ? 1 : -1);
     }
-    out.passes.push_back({it->second, p.over});
+    out.passes.push_back({l, p.over});
   }
   return out;
 }
@@ -154,26 +155,122 @@ std::string canonicalKey(const SignedCode& code, bool signs) {
   return (signs ? "s:" : "c:") + s;
 }
 
+namespace {
+
+// The cut points of a closed code are the places before each pass (cut point i before
+// pass i). Two are equivalent when the stretch between them holds both passes of each of
+// its labels (a closed stretch; its complement is closed too). The classes are a
+// non-crossing partition of the circle: stretches of two classes never interleave, or
+// both would be one class.
+
+// Class ids of the cut points, hashed: X(i), the XOR of a hash of the label of each pass
+// before i, is equal at equivalent points, and almost surely only there (diagramRegions
+// checks its answer).
+std::vector<int> hashedCutClasses(const SignedCode& code, std::uint64_t seed) {
+  const std::size_t m = code.passes.size();
+  auto hash = [seed](std::uint64_t x) {  // SplitMix64's finaliser
+    x += seed + 0x9E3779B97F4A7C15ull;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+    return x ^ (x >> 31);
+  };
+  std::vector<std::pair<std::uint64_t, std::size_t>> x(m);
+  std::uint64_t prefix = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    x[i] = {prefix, i};
+    prefix ^= hash(static_cast<std::uint64_t>(code.passes[i].label));
+  }
+  std::sort(x.begin(), x.end());
+  std::vector<int> out(m);
+  int id = -1;
+  for (std::size_t k = 0; k < m; ++k) {
+    if (k == 0 || x[k].first != x[k - 1].first) ++id;
+    out[x[k].second] = id;
+  }
+  return out;
+}
+
+// The same, exactly, in O(m²): from each point, the points a closed stretch reaches.
+std::vector<int> exactCutClasses(const SignedCode& code) {
+  const std::size_t m = code.passes.size();
+  std::vector<int> out(m, -1);
+  std::vector<char> open(code.signs.size() + 1, 0);
+  int id = 0;
+  for (std::size_t b = 0; b < m; ++b) {
+    if (out[b] >= 0) continue;
+    out[b] = id;
+    std::fill(open.begin(), open.end(), 0);
+    int unmatched = 0;
+    for (std::size_t len = 1; b + len < m; ++len) {
+      const int l = code.passes[b + len - 1].label;
+      open[l] ^= 1;
+      unmatched += open[l] ? 1 : -1;
+      if (unmatched == 0) out[b + len] = id;
+    }
+    ++id;
+  }
+  return out;
+}
+
+// The region of each pass: the passes no closed stretch separates, found by sweeping the
+// cut points with a stack of the classes whose stretches enclose the sweep. Empty if the
+// classes are not those of the code (they cross, or a region is not closed).
+std::vector<int> diagramRegions(const SignedCode& code, const std::vector<int>& cls) {
+  const std::size_t m = code.passes.size();
+  std::vector<int> size(m, 0), seen(m, 0);
+  for (int c : cls) ++size[c];
+  std::vector<std::pair<int, int>> stack = {{-1, 0}};  // (class, region); the outer region
+  std::vector<int> region(m);
+  int regions = 1;
+  for (std::size_t k = 0; k < m; ++k) {
+    const int c = cls[k];
+    if (size[c] >= 2) {
+      const int n = ++seen[c];
+      if (n > 1 && stack.back().first != c) return {};  // crossing classes
+      if (n == 1)
+        stack.push_back({c, regions++});  // the first of its stretches
+      else if (n < size[c])
+        stack.back().second = regions++;  // the next one
+      else
+        stack.pop_back();  // the last one ends here
+    }
+    region[k] = stack.back().second;
+  }
+  // Each region holds both passes of each of its labels.
+  std::vector<int> regionOfLabel(code.signs.size() + 1, -1);
+  for (std::size_t k = 0; k < m; ++k) {
+    int& r = regionOfLabel[code.passes[k].label];
+    if (r < 0)
+      r = region[k];
+    else if (r != region[k])
+      return {};
+  }
+  return region;
+}
+
+}  // namespace
+
 std::vector<SignedCode> diagramFactors(const SignedCode& code) {
   const std::size_t m = code.passes.size();
   if (m == 0) return {};
-  std::vector<char> open(code.signs.size() + 1, 0);
-  for (std::size_t begin = 0; begin < m; ++begin) {
-    std::fill(open.begin(), open.end(), 0);
-    int unmatched = 0;
-    for (std::size_t len = 1; len + 2 <= m; ++len) {
-      const int l = code.passes[(begin + len - 1) % m].label;
-      open[l] ^= 1;
-      unmatched += open[l] ? 1 : -1;
-      if (unmatched == 0) {
-        std::vector<SignedCode> out = diagramFactors(subCode(code, begin, begin + len));
-        std::vector<SignedCode> rest = diagramFactors(subCode(code, begin + len, begin + m));
-        out.insert(out.end(), rest.begin(), rest.end());
-        return out;
-      }
-    }
-  }
-  return {code};
+  std::vector<int> region;
+  for (std::uint64_t seed = 0; seed < 3 && region.empty(); ++seed)
+    region = diagramRegions(code, hashedCutClasses(code, seed));
+  if (region.empty()) region = diagramRegions(code, exactCutClasses(code));
+  if (region.empty()) return {code};  // not a closed code's classes: cannot happen
+  // The factors in the order of their first passes, each read from there.
+  std::vector<int> order(m, -1);
+  int factors = 0;
+  for (int r : region)
+    if (order[r] < 0) order[r] = factors++;
+  if (factors == 1) return {code};
+  std::vector<std::vector<Pass>> passes(factors);
+  for (std::size_t k = 0; k < m; ++k) passes[order[region[k]]].push_back(code.passes[k]);
+  std::vector<int> signByLabel(code.signs.size() + 1, 1);
+  for (std::size_t l = 0; l < code.signs.size(); ++l) signByLabel[l + 1] = code.signs[l];
+  std::vector<SignedCode> out;
+  for (const std::vector<Pass>& p : passes) out.push_back(normalizedSignedCode(p, signByLabel));
+  return out;
 }
 
 }  // namespace knot::core

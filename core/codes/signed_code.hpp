@@ -88,8 +88,10 @@ std::string canonicalKey(const SignedCode& code, bool signs);
 
 // The finest split of a closed code into diagram factors: stretches of the closed code
 // (read cyclically) that hold both passes of each of their labels, the connected sum of
-// which is the knot (a diagram of a connected sum). A code with no such split is one
-// factor; no crossings, none.
+// which is the knot (a diagram of a connected sum). A factor is what no such stretch
+// separates: a stretch less the factors nested in it. The factors come in the order of
+// their first passes in `code`, each read from there; a code with no split is one factor
+// (itself); no crossings, none. O(m log m) for m passes.
 std::vector<SignedCode> diagramFactors(const SignedCode& code);
 
 }  // namespace knot::core

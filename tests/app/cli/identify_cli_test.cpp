@@ -173,6 +173,34 @@ TEST(IdentifyCli, LargeCodesAnswerQuickly) {
   EXPECT_EQ(runKnotbench("info overhand --jones=sometimes").exitCode, 2);
 }
 
+// Up to the readers' limit of crossings, naming stays polite: T(2, 20001) and a sum of
+// 2 000 table knots (20 000 crossings) are answered in seconds, with what is past a
+// budget skipped and said so; a sum of names past the limit is refused before it is built.
+TEST(IdentifyCli, CodesNearTheCrossingLimitAnswerInSeconds) {
+  const std::string dir = knot::test::tempDir("identify-limit");
+  {
+    std::ofstream torus(dir + "/torus.txt");
+    const int n = 20001;
+    for (int i = 0; i < 2 * n; ++i) torus << (i % n + 1) << (i % 2 == 0 ? "+ " : "- ");
+    std::ofstream sum(dir + "/sum.txt"), over(dir + "/over.txt");
+    for (int i = 0; i < 2000; ++i) sum << (i ? "#" : "") << "10_165";
+    for (int i = 0; i < 5001; ++i) over << (i ? "#" : "") << "10_165";
+  }
+  knot::test::RunResult r;
+  EXPECT_LT(timed("info @" + dir + "/torus.txt", r), 20.0);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "crossings:    20001\n")) << r.out.substr(0, 300);
+  EXPECT_TRUE(has(r.out, "alexander:    skipped: its estimated work")) << r.out.substr(0, 300);
+  EXPECT_LT(timed("identify @" + dir + "/sum.txt", r), 20.0);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "knot:         10_165#10_165#")) << r.out.substr(0, 300);
+  EXPECT_TRUE(has(r.out, "(the product of the factors' polynomials)")) << r.out.substr(0, 300);
+  EXPECT_TRUE(has(r.out, "signature:    4000")) << r.out.substr(0, 300);
+  r = runKnotbench("info @" + dir + "/over.txt");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(has(r.err, "has more than the limit of 50000 crossings")) << r.err.substr(0, 300);
+}
+
 TEST(IdentifyCli, MotionsNameTheKnotTheirFinalFrameTies) {
   auto r = runKnotbench("motion overhand --json");
   ASSERT_EQ(r.exitCode, 0) << r.err;

@@ -124,3 +124,35 @@ TEST(Reidemeister, LargeCodesStopAtTheBudget) {
   EXPECT_LE(s.code.crossingCount(), 600);
   EXPECT_TRUE(diagramFaces(s.code).ok());
 }
+
+// All kinks at once are the kinks one at a time: the same crossings go, in any order.
+TEST(Reidemeister, RemovingEveryKinkInOneSweepIsRemovingThemOneByOne) {
+  const SignedCode t = knot::test::signedCodeOfPD(kTrefoilPD);
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    knot::test::SplitMix64 rng(seed);
+    SignedCode c = seed % 3 == 0 ? SignedCode{} : t;
+    for (int k = 0; k < 12; ++k) c = knot::test::addRandomKink(c, rng);
+    SignedCode one = c;
+    int count = 0;
+    for (int k; (k = findKink(one)) >= 0; ++count)
+      one = removePasses(one, {k, (k + 1) % static_cast<int>(one.passes.size())});
+    int removed = -1;
+    const SignedCode all = removeKinks(c, removed);
+    EXPECT_EQ(removed, count) << seed;
+    EXPECT_EQ(all.passes, one.passes) << seed;
+    EXPECT_EQ(all.signs, one.signs) << seed;
+  }
+}
+
+// The budget bounds the I and II moves too, not the III search alone.
+TEST(Reidemeister, TheBudgetBoundsEveryMove) {
+  const SignedCode big = knot::test::addRandomMoves(knot::test::signedCodeOfPD(kTrefoilPD), 0, 150, 5);
+  SimplifyOptions small;
+  small.budget = 2e4;
+  const Simplification cut = simplify(big, small), whole = simplify(big);
+  EXPECT_TRUE(cut.budgetReached);
+  EXPECT_FALSE(whole.budgetReached);
+  EXPECT_LT(cut.moves(), whole.moves());
+  EXPECT_GT(cut.code.crossingCount(), whole.code.crossingCount());
+  EXPECT_TRUE(diagramFaces(cut.code).ok());
+}

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <set>
 
 #include "core/codes/catalog.hpp"
@@ -107,6 +108,45 @@ TEST(SignedCode, DiagramFactorsOfConnectedSums) {
     for (const SignedCode& p : parts) keys.insert(canonicalKey(p, true));
     EXPECT_EQ(keys, expected) << r;
   }
+}
+
+// A factor nested in a stretch of another: the figure-eight's code inserted between two
+// passes of the trefoil's. The factors come in the order of their first passes.
+TEST(SignedCode, NestedFactorsComeInTheOrderOfTheirFirstPasses) {
+  const SignedCode t = knot::test::signedCodeOfPD(kTrefoilPD);
+  const SignedCode e = knot::test::signedCodeOfPD("[[4,2,5,1],[8,6,1,5],[6,3,7,4],[2,7,3,8]]");
+  SignedCode nested;
+  nested.signs = t.signs;
+  nested.signs.insert(nested.signs.end(), e.signs.begin(), e.signs.end());
+  for (std::size_t i = 0; i < t.passes.size(); ++i) {
+    nested.passes.push_back(t.passes[i]);
+    if (i == 1)
+      for (const Pass& p : e.passes) nested.passes.push_back({p.label + t.crossingCount(), p.over});
+  }
+  ASSERT_TRUE(diagramFaces(nested).ok());
+  const std::vector<SignedCode> parts = diagramFactors(nested);
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(canonicalKey(parts[0], true), canonicalKey(t, true));
+  EXPECT_EQ(canonicalKey(parts[1], true), canonicalKey(e, true));
+}
+
+// Large codes split in O(m log m): a prime one of 40 000 crossings stays whole, a sum of
+// 5 000 trefoils splits into them.
+TEST(SignedCode, LargeCodesSplitQuickly) {
+  SignedCode torus;  // T(2, 40001)
+  const int n = 40001;
+  for (int i = 0; i < 2 * n; ++i) torus.passes.push_back({i % n + 1, i % 2 == 0});
+  torus.signs.assign(n, 1);
+  SignedCode sum;
+  const SignedCode t = knot::test::signedCodeOfPD(kTrefoilPD);
+  for (int i = 0; i < 5000; ++i) sum = connectedSum(sum, t);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(diagramFactors(torus).size(), 1u);
+  const std::vector<SignedCode> parts = diagramFactors(sum);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(parts.size(), 5000u);
+  for (const SignedCode& p : parts) EXPECT_EQ(canonicalKey(p, true), canonicalKey(t, true));
+  EXPECT_LT(seconds, 2.0);
 }
 
 TEST(SignedCode, OpenCodesTakeTheirEmbeddingsSigns) {
