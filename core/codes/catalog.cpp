@@ -119,6 +119,10 @@ std::string nearestName(std::string_view name) {
   std::string best;
   std::size_t bestDistance = 3;
   auto consider = [&](const std::string& x) {
+    // The distance is at least the difference of the lengths: a name that cannot be nearer
+    // is skipped without the comparison, so a long word costs no more than its length.
+    const std::size_t gap = n.size() > x.size() ? n.size() - x.size() : x.size() - n.size();
+    if (gap >= bestDistance) return;
     const std::size_t d = editDistance(n, lower(x));
     if (d < bestDistance) best = x, bestDistance = d;
   };

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <string>
 
 #include "core/codes/jones.hpp"
 #include "core/diagram/planar_embedding.hpp"
@@ -69,6 +70,17 @@ TEST(Catalog, UnknownNamesGiveAClearError) {
   EXPECT_EQ(r.error().message,
             "unknown knot 'trefoill': not a catalog name (see 'knotbench list') nor a code; did you mean "
             "'trefoil'?");
+  // Names whose lengths differ by more than two are never suggested; a long word (the
+  // fuzzer's slow input) gets none, and one letter too many or too few still does.
+  r = resolveKnot(std::string(3000, 'x'));
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message.find("did you mean"), std::string::npos) << r.error().message;
+  r = resolveKnot("overhandd");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("did you mean 'overhand'?"), std::string::npos) << r.error().message;
+  r = resolveKnot("ovrhnd");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("did you mean 'overhand'?"), std::string::npos) << r.error().message;
   // A code with a mistake keeps the code's own error.
   r = resolveKnot("1+ 2- 1+ 2+");
   ASSERT_FALSE(r.ok());
