@@ -10,16 +10,20 @@ std::string describe(const Error& e, const std::string& input) {
   std::ostringstream os;
   if (e.offset) os << "column " << (*e.offset + 1) << ": ";
   os << e.message;
-  if (e.offset && !input.empty() && input.find('\n') == std::string::npos && *e.offset <= input.size()) {
-    // At most 40 bytes before the position and 60 from it, so the caret stays in view.
-    const std::size_t from = *e.offset > 40 ? *e.offset - 40 : 0;
-    const std::size_t to = std::min(input.size(), *e.offset + 60);
-    const std::string head = from > 0 ? "…" : "", tail = to < input.size() ? "…" : "";
-    const std::string window = printable(input.substr(from, to - from));
-    os << "\n  " << head << window << tail << "\n  " << std::string(*e.offset - from + (from > 0 ? 1 : 0), ' ') << '^';
-    if (e.length > 1) os << std::string(std::min<std::size_t>(e.length, to - *e.offset) - 1, '~');
-  }
+  if (e.offset && !input.empty() && input.find('\n') == std::string::npos && *e.offset <= input.size())
+    os << '\n' << caretExcerpt(input, *e.offset, e.length);
   return os.str();
+}
+
+std::string caretExcerpt(std::string_view line, std::size_t offset, std::size_t length) {
+  // At most 40 bytes before the position and 60 from it, so the caret stays in view.
+  const std::size_t from = offset > 40 ? offset - 40 : 0;
+  const std::size_t to = std::min(line.size(), offset + 60);
+  const std::string head = from > 0 ? "…" : "", tail = to < line.size() ? "…" : "";
+  std::string out = "  " + head + printable(line.substr(from, to - from)) + tail + "\n  " +
+                    std::string(offset - from + (from > 0 ? 1 : 0), ' ') + '^';
+  if (length > 1 && to > offset) out += std::string(std::min<std::size_t>(length, to - offset) - 1, '~');
+  return out;
 }
 
 std::string shown(std::string_view text, std::size_t max) {
