@@ -116,43 +116,4 @@ std::string formatDiagnostic(const Diagnostic& d) {
   return out;
 }
 
-std::size_t editDistance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      std::size_t sub = prev[j - 1] + (std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                                               std::tolower(static_cast<unsigned char>(b[j - 1]))
-                                           ? 0
-                                           : 1);
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
-
-std::string closestMatch(std::string_view word, const std::vector<std::string>& candidates) {
-  std::string best;
-  std::size_t bestDist = std::string::npos;
-  for (const std::string& c : candidates) {
-    std::size_t d = editDistance(word, c);
-    // A prefix of a longer name ("elev" for "elevation") is a plausible slip too.
-    if (word.size() >= 3 && c.size() > word.size() && c.compare(0, word.size(), word) == 0) d = 1;
-    if (d < bestDist) {
-      bestDist = d;
-      best = c;
-    }
-  }
-  // Allow about one edit per three letters, at least one and at most three.
-  std::size_t allowed = std::clamp<std::size_t>(word.size() / 3, 1, 3);
-  return bestDist <= allowed ? best : std::string();
-}
-
-std::string didYouMean(std::string_view word, const std::vector<std::string>& candidates) {
-  std::string m = closestMatch(word, candidates);
-  return m.empty() ? std::string() : " (did you mean '" + m + "'?)";
-}
-
 }  // namespace knot::app

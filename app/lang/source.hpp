@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/base/result.hpp"
+#include "core/base/suggest.hpp"
 
 namespace knot::app {
 
@@ -84,13 +85,9 @@ class ScriptError : public std::runtime_error {
   Diagnostic diag_;
 };
 
-// Edit distance between two words (for "did you mean").
-std::size_t editDistance(std::string_view a, std::string_view b);
-
-// The candidate closest to `word`, if close enough to be a plausible typo; else "".
-std::string closestMatch(std::string_view word, const std::vector<std::string>& candidates);
-
-// " (did you mean 'x'?)" or "" when nothing is close.
-std::string didYouMean(std::string_view word, const std::vector<std::string>& candidates);
+// "Did you mean" (core/base/suggest.hpp), shared with the CLI and the catalog.
+using core::closestMatch;
+using core::didYouMean;
+using core::editDistance;
 
 }  // namespace knot::app

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/suggest.hpp"
 #include "core/codes/builtin_knots.hpp"
 #include "core/codes/signature.hpp"
 #include "core/codes/signed_code.hpp"
@@ -97,42 +98,16 @@ std::string lower(std::string_view s) {
   std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
   return out;
 }
-// Levenshtein distance, for suggesting a name.
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
 // The catalog name or alias nearest to `name` (at most 2 edits away), or "".
 std::string nearestName(std::string_view name) {
-  const std::string n = lower(name);
-  std::string best;
-  std::size_t bestDistance = 3;
-  auto consider = [&](const std::string& x) {
-    // The distance is at least the difference of the lengths: a name that cannot be nearer
-    // is skipped without the comparison, so a long word costs no more than its length.
-    const std::size_t gap = n.size() > x.size() ? n.size() - x.size() : x.size() - n.size();
-    if (gap >= bestDistance) return;
-    const std::size_t d = editDistance(n, lower(x));
-    if (d < bestDistance) best = x, bestDistance = d;
-  };
+  NearestName nearest(name, 2);
   for (const CatalogEntry& e : builtinCatalog()) {
-    consider(e.name);
-    for (const std::string& x : e.aliases) consider(x);
+    nearest.consider(e.name);
+    for (const std::string& x : e.aliases) nearest.consider(x);
   }
   if (builtinKnots())
-    for (const TableKnot& k : *builtinKnots()) consider(k.name);
-  return best;
+    for (const TableKnot& k : *builtinKnots()) nearest.consider(k.name);
+  return nearest.best();
 }
 
 std::string trimmed(std::string_view s) {

@@ -55,17 +55,5 @@ TEST(Diagnostics, SourceLines) {
   EXPECT_EQ(f->line(0), "");
 }
 
-TEST(DidYouMean, SuggestsCloseNamesOnly) {
-  std::vector<std::string> names = {"render", "rope", "radius", "elevation", "orbit"};
-  EXPECT_EQ(closestMatch("rendr", names), "render");
-  EXPECT_EQ(closestMatch("radus", names), "radius");
-  EXPECT_EQ(closestMatch("elev", names), "elevation");
-  EXPECT_EQ(closestMatch("ORBIT", names), "orbit");
-  EXPECT_EQ(closestMatch("zzzzzz", names), "");
-  EXPECT_EQ(didYouMean("rop", names), " (did you mean 'rope'?)");
-  EXPECT_EQ(didYouMean("banana", names), "");
-  EXPECT_EQ(editDistance("kitten", "sitting"), 3u);
-}
-
 }  // namespace
 }  // namespace knot::app
