@@ -4,6 +4,7 @@ BUILD    ?= build
 JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 OUT      ?= out
+PREFIX   ?= /usr/local
 KNOTBENCH = $(BUILD)/knotbench
 
 # Every Debian package the build, the demo and the tests use.
@@ -20,7 +21,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := codes table script repl
 DEPS ?= $(PACKAGES)
 
-.PHONY: all deps configure build demo docs-images docs-report test asan bench fuzz clean format
+.PHONY: all deps configure build install demo docs-images docs-report test asan bench fuzz clean format
 
 all: build
 
@@ -43,6 +44,11 @@ configure: deps
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
+
+# Installs the binary, its man page, the bash and zsh completions and the docs under
+# $(PREFIX) (cmake --install; DESTDIR is honoured for packaging).
+install: build
+	@cmake --install $(BUILD) --prefix $(PREFIX)
 
 # Renders the bundled demo into $(OUT)/, including the paper's figures (assets/scripts/*.kb).
 demo: build

@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
@@ -55,8 +56,13 @@ const char* kindOf(mode_t m) {
 
 }  // namespace
 
+bool isStandardOutput(const std::string& path) { return path == "-"; }
+
+std::string outputName(const std::string& path) { return isStandardOutput(path) ? "standard output" : path; }
+
 Result<void> checkOutputTarget(const std::string& path) {
   if (path.empty()) return Error::input("the output file name is empty");
+  if (isStandardOutput(path)) return core::success();
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return core::success();  // absent: it will be created
   if (!S_ISREG(st.st_mode))
@@ -68,9 +74,10 @@ Result<void> checkOutputTarget(const std::string& path) {
 
 Result<std::string> makeTempPathBeside(const std::string& path) {
   if (auto ok = checkOutputTarget(path); !ok) return ok.error();
-  const fs::path p(path);
-  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
   std::error_code ec;
+  const bool toStdout = isStandardOutput(path);
+  const fs::path p(toStdout ? "knotbench-stdout" : path);
+  const fs::path dir = toStdout ? fs::temp_directory_path(ec) : p.has_parent_path() ? p.parent_path() : fs::path(".");
   if (!fs::is_directory(dir, ec))
     return Error::runtime("cannot write '" + path + "': folder '" + dir.string() + "' does not exist");
   // ".NAME.part-XXXXXX", NAME cut so that the whole fits NAME_MAX.
@@ -87,7 +94,9 @@ Result<std::string> makeTempPathBeside(const std::string& path) {
   // replaces, or gets the usual 0666 & ~umask.
   struct stat st {};
   mode_t mode = 0;
-  if (::stat(path.c_str(), &st) == 0) {
+  if (toStdout) {
+    mode = 0600;
+  } else if (::stat(path.c_str(), &st) == 0) {
     mode = st.st_mode & 07777;
   } else {
     const mode_t mask = ::umask(0);
@@ -101,7 +110,34 @@ Result<std::string> makeTempPathBeside(const std::string& path) {
   return temp;
 }
 
+namespace {
+
+// Copies a finished temporary file to standard output, then removes it.
+Result<void> copyToStandardOutput(const std::string& temp) {
+  std::FILE* in = std::fopen(temp.c_str(), "rb");
+  bool ok = in != nullptr;
+  std::vector<char> buf(1 << 16);
+  std::fflush(stdout);
+  while (ok) {
+    const std::size_t n = std::fread(buf.data(), 1, buf.size(), in);
+    if (n == 0) {
+      ok = !std::ferror(in);
+      break;
+    }
+    ok = std::fwrite(buf.data(), 1, n, stdout) == n;
+  }
+  if (in) std::fclose(in);
+  ok = std::fflush(stdout) == 0 && ok;
+  const std::string why = std::strerror(errno);
+  discardTempFile(temp);
+  if (!ok) return Error::runtime("cannot write to standard output: " + why);
+  return core::success();
+}
+
+}  // namespace
+
 Result<void> commitTempFile(const std::string& temp, const std::string& path) {
+  if (isStandardOutput(path)) return copyToStandardOutput(temp);
   std::error_code ec;
   fs::rename(temp, path, ec);
   if (ec) {

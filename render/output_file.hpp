@@ -4,13 +4,20 @@
 // and never a read-only file; the bytes go to a temporary file beside it (a hidden name
 // that fits the file system's name limit), renamed into place only when complete, with
 // the replaced file's mode kept. Temporary files are registered so that a signal handler
-// can remove them (removeTemporaryFilesNow).
+// can remove them (removeTemporaryFilesNow). The name "-" is standard output: the bytes go
+// to a temporary file in the temporary folder, copied to standard output when complete, so
+// that a pipe never receives half a file.
 
 #include <string>
 
 #include "core/base/result.hpp"
 
 namespace knot::render {
+
+// The output name "-": standard output.
+bool isStandardOutput(const std::string& path);
+// How messages name an output: its path, or "standard output" for "-".
+std::string outputName(const std::string& path);
 
 // Whether `path` may be written: Error::input naming why not (a device, a FIFO, a
 // socket, a folder, a read-only file).

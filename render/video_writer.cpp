@@ -77,6 +77,7 @@ TemplateScan scanTemplate(const std::string& p) {
 }  // namespace
 
 Result<VideoKind> videoKindForPath(const std::string& path) {
+  if (isStandardOutput(path)) return VideoKind::Mp4;  // or VideoOptions::standardOutputKind
   const TemplateScan scan = scanTemplate(path);
   if (scan.bad)
     return Error::input("output '" + path + "': only %d-style frame numbers (%d, %04d) are allowed in a template");
@@ -276,7 +277,8 @@ class YuvVideoWriter : public VideoWriter {
       av_dict_set(&opts, "crf", std::to_string(o_.h264Crf).c_str(), 0);
       av_dict_set(&opts, "profile", "high", 0);
       av_dict_set(&opts, "x264-params", "sync-lookahead=0:sliced-threads=0:lookahead-threads=1:mbtree=0", 0);
-      av_dict_set(&mux, "movflags", "+faststart", 0);
+      // To standard output: fragmented MP4, which a pipe can play as it arrives.
+      av_dict_set(&mux, "movflags", isStandardOutput(path_) ? "+frag_keyframe+empty_moov+default_base_moof" : "+faststart", 0);
       out_.encoder()->gop_size = static_cast<int>(std::lround(std::max(1.0, o_.fps * 2)));
     } else {
       av_dict_set(&opts, "crf", std::to_string(o_.vp9Crf).c_str(), 0);
@@ -510,8 +512,10 @@ class GifVideoWriter : public VideoWriter {
 }  // namespace
 
 Result<std::unique_ptr<VideoWriter>> VideoWriter::open(const std::string& path, const VideoOptions& options) {
-  auto kind = videoKindForPath(path);
+  auto kind = isStandardOutput(path) ? Result<VideoKind>(options.standardOutputKind) : videoKindForPath(path);
   if (!kind) return kind.error();
+  if (*kind == VideoKind::PngSequence && isStandardOutput(path))
+    return Error::input("output '-': PNG frames are files; standard output takes one video (mp4, gif or webm)");
   if (options.width < 1 || options.height < 1 || options.width > 16384 || options.height > 16384)
     return Error::input("output '" + path + "': size " + std::to_string(options.width) + "x" +
                         std::to_string(options.height) + " is not a usable image size");

@@ -48,6 +48,9 @@ struct VideoOptions {
   int vp9Crf = 32;                     // libvpx-vp9 constant quality (0..63)
   int gifColors = 256;                 // palette entries (one is kept for transparency)
   GifDither gifDither = GifDither::Bayer;
+  // The kind written to the output "-" (standard output), which has no suffix to tell it:
+  // MP4 is then fragmented (streamable, no index at the end to seek back to).
+  VideoKind standardOutputKind = VideoKind::Mp4;
 };
 
 // One frame of pixels: tightly packed 8-bit RGBA, rows top to bottom (alpha is ignored by

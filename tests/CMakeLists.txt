@@ -71,6 +71,16 @@ set_tests_properties(golden_scripts PROPERTIES LABELS gl PROCESSORS 2)
 add_test(NAME app_pipeline_boundary
          COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/app -P ${CMAKE_CURRENT_SOURCE_DIR}/check_app_pipeline.cmake)
 
+# docs/cli.md's table of every command and option is the generator's (the source of --help).
+add_test(NAME cli_doc_table
+         COMMAND ${CMAKE_COMMAND} -DDOCGEN=$<TARGET_FILE:knotbench-docgen> -DDOC=${PROJECT_SOURCE_DIR}/docs/cli.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_table.cmake)
+
+# cmake --install into a temporary prefix, then the installed binary runs.
+add_test(NAME install_prefix
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-test
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
+
 # core/ must know nothing of GL, assimp, render/ or app/.
 add_test(NAME core_include_boundary
          COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/core -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_includes.cmake)

@@ -30,6 +30,10 @@ int reportUsage(const std::string& message);
 class ArgList {
  public:
   ArgList(std::vector<std::string> args) : args_(std::move(args)) {}
+  // `declared`: every option name the command's help lists; reading another is a bug
+  // (std::logic_error: the help and the parsing must agree).
+  ArgList(std::vector<std::string> args, std::vector<std::string> declared)
+      : args_(std::move(args)), declared_(std::move(declared)) {}
   // True (and consumed) if --name is present; sets error() if it is given twice.
   bool flag(const std::string& name);
   // The value of --name (consumed), if present; sets error() if the value is missing or
@@ -43,24 +47,66 @@ class ArgList {
   // Remaining positional arguments; an unknown --option left over is an error.
   std::vector<std::string> positionals();
   const std::string& error() const { return error_; }
+  // Every option name the command asked for, in the order first asked.
+  const std::vector<std::string>& queried() const { return queried_; }
 
  private:
+  void note(const std::string& name);
   std::optional<std::string> take(const std::string& name);
   std::vector<std::string> args_;
+  std::vector<std::string> declared_;
+  std::vector<std::string> queried_;
   std::string error_;
 };
 
+// One option in a command's help: its names ("--cut", or "-o, --output"), its value
+// ("N", "FILE"; "" for a flag; "[=M]" for a value that may be left out) and its text
+// (lines joined by '\n').
+struct OptionHelp {
+  std::string names;
+  std::string arg;
+  std::string text;
+  // The names one by one: {"-o", "--output"}.
+  std::vector<std::string> nameList() const;
+  bool takesValue() const { return !arg.empty() && arg[0] != '['; }
+};
 
-// One subcommand: name, one-line summary, full help text and its entry point.
+// One subcommand: name, one-line summary, usage (after "usage: knotbench "), description,
+// options, a closing paragraph and its entry point. Its help text, the man page, the shell
+// completions and docs/cli.md's table are all made from these (app/cli/help_docs.cpp).
 struct Subcommand {
   std::string name;
   std::string summary;
-  std::string help;
+  std::string usage;
+  std::string description;
+  std::vector<OptionHelp> options;
+  std::string footer;
   std::function<int(ArgList&)> run;
+  // The option names of this command, then the common ones (commonOptions).
+  std::vector<std::string> optionNames() const;
 };
+
+// The options every command takes (--quiet, --verbose, --help), read by runCli.
+const std::vector<OptionHelp>& commonOptions();
+
+// `knotbench CMD --help` and `knotbench help CMD`.
+std::string helpText(const Subcommand& s);
+
+// The subcommand named `name`, or nullptr.
+const Subcommand* findSubcommand(const std::string& name);
+
+// The first argument of `args` that is not an option of `s` (nor the value of one), as a
+// usage message naming the closest option; "" if every option is known.
+std::string unknownOptionMessage(const Subcommand& s, const std::vector<std::string>& args);
 
 // Registry of subcommands, in listing order.
 const std::vector<Subcommand>& subcommands();
+
+// "knotbench VERSION (commit HASH)\n" (app/cli/version.cpp).
+std::string versionText();
+
+// The general help: the commands, the common options, the exit codes.
+void printTopHelp(std::ostream& os);
 
 // Entry point used by main().
 int runCli(int argc, char** argv);

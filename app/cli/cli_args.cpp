@@ -13,6 +13,7 @@ std::optional<std::string> readKnotOptions(ArgList& args, KnotArgs& knot) {
     auto cut = parseInteger(*c, 0, 1000000);
     if (!cut) return "--cut takes a pass index (0, 1, ...), not '" + *c + "'";
     knot.spec.cut = static_cast<std::size_t>(*cut);
+    knot.cutGiven = true;
   }
   knot.table = args.value("--table");
   knot.column = args.value("--column");

@@ -1,5 +1,6 @@
 // knotbench animate: a camera motion around a knot's certified lift, or a certified tying
 // motion of the knot, rendered off screen and encoded in process (docs/animation.md).
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -7,6 +8,7 @@
 #include "app/cli/cli_args.hpp"
 #include "app/exec/session.hpp"
 #include "app/exec/values.hpp"
+#include "app/exec/verbosity.hpp"
 
 namespace knot::app {
 
@@ -104,7 +106,18 @@ std::string readAnimateOptions(ArgList& args, AnimateArgs& a) {
     if (!toNumber(*c, v) || v < 0 || v > 51 || v != std::floor(v)) return "--crf takes 0 … 51";
     a.crf = static_cast<int>(v);
   }
-  if (a.outputs.empty()) return "needs an output: -o out.mp4 (or .gif, .webm, 'frames/%04d.png')";
+  const auto format = args.value("--format");
+  if (a.outputs.empty()) return "needs an output: -o out.mp4 (or .gif, .webm, 'frames/%04d.png', or - for standard output)";
+  const auto toStdout = std::count(a.outputs.begin(), a.outputs.end(), std::string("-"));
+  if (toStdout > 1) return "standard output takes one video: give -o - once";
+  if (format && !toStdout) return "--format applies to -o - only; a file's name tells its format";
+  if (format) {
+    if (*format == "mp4") a.standardOutputKind = render::VideoKind::Mp4;
+    else if (*format == "gif") a.standardOutputKind = render::VideoKind::Gif;
+    else if (*format == "webm") a.standardOutputKind = render::VideoKind::WebM;
+    else return "--format takes mp4, gif or webm, not '" + shown(*format) + "'";
+  }
+  if (toStdout && a.motionJson && *a.motionJson == "-") return "-o - and --motion-json - both write to standard output";
   return {};
 }
 
@@ -131,7 +144,7 @@ int cmdAnimate(ArgList& args) {
   if (auto ok = s.setKnot(knot); !ok) return reportKnotError(ok.error(), knot);
   auto lines = s.animate(a, std::cerr);
   if (!lines) return reportKnotError(lines.error(), knot);
-  for (const std::string& line : *lines) std::cout << line << '\n';
+  for (const std::string& line : *lines) noteStream() << line << '\n';
   return kExitOk;
 }
 

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/cli/cli.hpp"
+#include "app/exec/verbosity.hpp"
 #include "app/exec/golden.hpp"
 
 namespace knot::app {
@@ -36,10 +37,11 @@ int cmdCompare(ArgList& args) {
   auto pos = args.positionals();
   if (!args.error().empty()) return reportUsage(args.error());
   if (pos.size() != 2) return reportUsage("compare takes ACTUAL.png EXPECTED.png (see 'knotbench compare --help')");
+  // readPng's message names the file and says why ("cannot read 'a.png': ...").
   auto actual = render::readPng(pos[0]);
-  if (!actual) return reportUsage("cannot read '" + pos[0] + "': " + actual.error().message);
+  if (!actual) return reportUsage("compare: " + actual.error().message);
   auto expected = render::readPng(pos[1]);
-  if (!expected) return reportUsage("cannot read '" + pos[1] + "': " + expected.error().message);
+  if (!expected) return reportUsage("compare: " + expected.error().message);
   const render::GoldenComparison c = render::compareImages(actual.value(), expected.value(), renderTolerance(tol));
   if (diff) {
     auto w = render::writePng(render::diffImage(actual.value(), expected.value(), tol.channelDelta), *diff);
@@ -47,7 +49,7 @@ int cmdCompare(ArgList& args) {
   }
   const bool match = c.withinTolerance;
   std::cout << (match ? "match: " : "mismatch: ") << describeComparison(c, tol) << '\n';
-  if (diff) std::cout << "wrote " << *diff << '\n';
+  if (diff) noteStream() << "wrote " << *diff << '\n';
   return match ? kExitOk : kExitGoldenMismatch;
 }
 

@@ -2,8 +2,11 @@
 #include <iostream>
 
 #include "app/cli/cli.hpp"
+#include "app/exec/verbosity.hpp"
 #include "app/exec/values.hpp"
 #include "render/frame_sequence.hpp"
+#include "core/base/plural.hpp"
+#include "render/output_file.hpp"
 
 namespace knot::app {
 
@@ -30,7 +33,7 @@ int cmdEncode(ArgList& args) {
   }
   auto n = render::encodeSequence(pos[0], range, *out, options);
   if (!n) return reportError(n.error());
-  std::cout << "wrote " << *out << " (" << *n << " frames, " << options.fps << " fps)\n";
+  noteStream() << "wrote " << render::outputName(*out) << " (" << core::counted(*n, "frame") << ", " << options.fps << " fps)\n";
   return kExitOk;
 }
 

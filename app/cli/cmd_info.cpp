@@ -65,7 +65,7 @@ int cmdInfo(ArgList& args) {
     j.set("identified", id ? identificationJson(*id) : core::Json());
     if (!id) j.set("identified_error", named->error->message);
     std::cout << j.dump() << '\n';
-    return kExitOk;
+    return id ? kExitOk : reportError(*named->error);
   }
   auto print = [](const std::string& label, const std::string& value) {
     std::cout << label << ':' << std::string(label.size() < 13 ? 13 - label.size() : 1, ' ') << value << '\n';
@@ -89,7 +89,9 @@ int cmdInfo(ArgList& args) {
     print("identified", "none (no invariant without a diagram)");
   }
   if (knot.entry && !knot.entry->note.empty()) print("note", knot.entry->note);
-  return kExitOk;
+  // A code with no diagram is described as far as it can be, and is still an input error.
+  std::cout << std::flush;
+  return id ? kExitOk : reportError(*named->error);
 }
 
 int cmdList(ArgList& args) {
@@ -102,9 +104,10 @@ int cmdList(ArgList& args) {
                          shown(*c) + "'");
     crossings = static_cast<int>(*n);
   }
-  KnotArgs knotArgs;  // only --table and --column apply
-  if (auto err = readKnotOptions(args, knotArgs)) return reportUsage("list: " + *err);
-  if (knotArgs.spec.cut != 0) return reportUsage("list: --cut applies to a knot; list takes none");
+  KnotArgs knotArgs;
+  knotArgs.table = args.value("--table");
+  knotArgs.column = args.value("--column");
+  if (knotArgs.column && !knotArgs.table) return reportUsage("list: --column needs --table FILE");
   if (!args.positionals().empty()) return reportUsage("list takes no KNOT");
   if (!args.error().empty()) return reportUsage(args.error());
   std::shared_ptr<const core::KnotTable> table;

@@ -2,7 +2,10 @@
 #include <iostream>
 
 #include "app/cli/cli.hpp"
+#include "app/exec/verbosity.hpp"
 #include "render/video_join.hpp"
+#include "core/base/plural.hpp"
+#include "render/output_file.hpp"
 
 namespace knot::app {
 
@@ -15,7 +18,8 @@ int cmdJoin(ArgList& args) {
   if (parts.empty()) return reportUsage("join needs the parts to join, in order");
   auto n = render::joinVideos(parts, *out);
   if (!n) return reportError(n.error());
-  std::cout << "wrote " << *out << " (" << *n << " frames from " << parts.size() << " parts)\n";
+  noteStream() << "wrote " << render::outputName(*out) << " (" << core::counted(*n, "frame") << " from "
+               << core::counted(static_cast<long long>(parts.size()), "part") << ")\n";
   return kExitOk;
 }
 

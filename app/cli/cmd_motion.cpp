@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "app/cli/cli.hpp"
+#include "app/exec/verbosity.hpp"
 #include "app/cli/cli_args.hpp"
 #include "app/exec/identify_report.hpp"
 #include "app/exec/session.hpp"
@@ -60,6 +61,8 @@ int cmdMotion(ArgList& args) {
   }
   if (!err) err = readKnotPositional(args, knot, "motion");
   if (!err && outputs.size() > 1) err = "writes one file: give -o once";
+  const bool toStdout = !outputs.empty() && outputs.front() == "-";
+  if (!err && toStdout && json) err = "-o - and --json both write to standard output; give one";
   if (err) return reportUsage("motion: " + *err);
   auto kind = core::parseMotionKind(kindName);
   if (!kind) return reportError(kind.error());
@@ -122,9 +125,11 @@ int cmdMotion(ArgList& args) {
     std::cout << j.dump() << '\n';
     return kExitOk;
   }
+  // With -o -, standard output holds the motion, and the report goes to standard error.
+  std::ostream& os = toStdout ? noteStream() : std::cout;
   std::size_t failed = 0;
   for (const core::Attempt& a : report->built.attempts) failed += !a.succeeded;
-  std::cout << "motion:          " << core::motionKindName(m.kind) << " (certified: " << planned.statesChecked
+  os << "motion:          " << core::motionKindName(m.kind) << " (certified: " << planned.statesChecked
             << " states checked)\n"
             << "layout:          " << layoutUsed << (report->layoutNote.empty() ? "" : " (" + report->layoutNote + ")")
             << '\n'
@@ -137,13 +142,13 @@ int cmdMotion(ArgList& args) {
             << "; fixed, Theorem 12: " << 6 * k - 2 << ")\n"
             << "re-grasps shown: " << m.regrasps << '\n';
   if (!planned.alignMethod.empty())
-    std::cout << "aligned by:      " << planned.alignMethod << (planned.relaxedAlign ? ", readable" : "")
+    os << "aligned by:      " << planned.alignMethod << (planned.relaxedAlign ? ", readable" : "")
               << (planned.ropeThinned ? " (rope 0.6 as thick as it carries)" : "") << '\n';
-  if (!planned.untangleMethod.empty()) std::cout << "untangled by:    " << planned.untangleMethod << '\n';
-  std::cout << "tries:           " << report->built.attempts.size() << " (" << failed << " did not certify";
-  if (failed > 0) std::cout << "; --json lists them";
-  std::cout << ")\n";
-  if (wrote) std::cout << wrote->summary << '\n';
+  if (!planned.untangleMethod.empty()) os << "untangled by:    " << planned.untangleMethod << '\n';
+  os << "tries:           " << report->built.attempts.size() << " (" << failed << " did not certify";
+  if (failed > 0) os << "; --json lists them";
+  os << ")\n";
+  if (wrote) noteStream() << wrote->summary << '\n';
   return kExitOk;
 }
 

@@ -6,6 +6,8 @@
 #include "app/cli/cli.hpp"
 #include "app/cli/cli_args.hpp"
 #include "app/exec/session.hpp"
+#include "app/exec/values.hpp"
+#include "app/exec/verbosity.hpp"
 
 namespace knot::app {
 
@@ -41,22 +43,33 @@ int cmdRender(ArgList& args) {
   if (int rc = readShared(args, s, output, true, "render"); rc >= 0) return rc;
   auto wrote = s.writeImage(output);
   if (!wrote) return reportKnotError(wrote.error(), s.knotArgs());
-  std::cout << wrote->summary << '\n';
+  noteStream() << wrote->summary << '\n';
   return kExitOk;
 }
 
 int cmdExport(ArgList& args) {
   Session s;
   std::string output;
+  const std::optional<std::string> formatName = args.value("--format");
   if (int rc = readShared(args, s, output, false, "export"); rc >= 0) return rc;
   ExportArgs e;
   e.path = output;
-  const auto format = exportFormatOfPath(output);
-  if (!format) return reportUsage("export: '" + output + "': unknown format (use .svg, .obj, .glb, .stl, .ply or .json)");
+  // The format: the file name's suffix, or --format for standard output (-o -).
+  std::optional<ExportFormat> format;
+  if (output == "-") {
+    if (!formatName) return reportUsage("export: -o - needs --format svg|obj|glb|stl|ply|json");
+    format = exportFormatFromName(*formatName);
+    if (!format || *format == ExportFormat::Motion)
+      return reportUsage("export: --format takes svg, obj, glb, stl, ply or json, not '" + shown(*formatName) + "'");
+  } else {
+    if (formatName) return reportUsage("export: --format applies to -o - only; the name '" + shown(output) + "' tells the format");
+    format = exportFormatOfPath(output);
+    if (!format) return reportUsage("export: '" + output + "': unknown format (use .svg, .obj, .glb, .stl, .ply or .json)");
+  }
   e.format = *format;
   auto wrote = s.exportFile(e);
   if (!wrote) return reportKnotError(wrote.error(), s.knotArgs());
-  std::cout << wrote->summary << '\n';
+  noteStream() << wrote->summary << '\n';
   return kExitOk;
 }
 

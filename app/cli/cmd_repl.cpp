@@ -3,11 +3,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
 #include "app/cli/cli.hpp"
+#include "app/exec/verbosity.hpp"
 #include "app/lang/interpreter.hpp"
 #include "app/lang/parser.hpp"
 #include "app/cli/script_cli.hpp"
@@ -97,11 +99,17 @@ int cmdRepl(ArgList& args) {
   if (int rc = readScriptArgs(args, ev, "repl", false, none)) return rc;
   const std::string previewPath = (std::filesystem::path(opt.outDir) / preview).lexically_normal().string();
 
+  // On a terminal, a banner and the preview's path on standard output; from a pipe or a
+  // file, no banner, and the path as a note on standard error.
   const bool interactive = isatty(0) != 0;
-  std::cout << "knotbench repl: type 'help' for commands, 'quit' to leave.\n";
+  if (interactive && verbosity() != Verbosity::Quiet)
+    std::cout << "knotbench repl: type 'help' for commands, 'quit' to leave.\n";
   if (!noPreview)
-    std::cout << "preview image: " << previewPath << " (re-rendered after each command that changes the scene)\n";
+    (interactive ? std::cout : noteStream())
+        << "preview image: " << previewPath << " (re-rendered after each command that changes the scene)\n";
   std::cout << std::flush;
+  // The exit code of a session read from a pipe: the worst of its commands'.
+  int worst = kExitOk;
 
   bool dirty = false;
   ev.setDiagnosticHandler(printDiagnostic);
@@ -125,18 +133,20 @@ int cmdRepl(ArgList& args) {
     }
     ev.clearDiagnostics();
     ev.runSource(makeSource("<repl>", entry, "."));
+    worst = std::max(worst, ev.exitCode());
     if (dirty && target.hasKnot() && !noPreview) {
       dirty = false;
       try {
         target.renderTo(preview, {});
       } catch (const ScriptError& e) {
         printDiagnostic(e.diagnostic());
+        worst = std::max(worst, e.diagnostic().exitCode());
       }
     }
     std::cout << std::flush;
   }
   if (interactive) std::cout << '\n';
-  return kExitOk;
+  return interactive ? kExitOk : worst;
 }
 
 }  // namespace knot::app

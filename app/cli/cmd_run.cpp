@@ -14,6 +14,8 @@
 #include "app/lang/interpreter.hpp"
 #include "app/cli/script_cli.hpp"
 #include "app/exec/values.hpp"
+#include "app/exec/verbosity.hpp"
+#include "core/base/plural.hpp"
 #include "core/base/file.hpp"
 #include "app/testing/junit.hpp"
 
@@ -130,14 +132,15 @@ int cmdRun(ArgList& args) {
     const bool completed = code != kExitUsage && code != kExitRuntime && !valueFailed;
     auto lines = target.finishGoldens(completed);
     if (!lines) return reportError(lines.error());
-    for (const std::string& l : *lines) (completed ? std::cout : std::cerr) << (completed ? "" : "note: ") << l << '\n';
+    // Notes on standard error: "wrote golden ...", or why nothing was written.
+    for (const std::string& l : *lines) (completed ? noteStream() : std::cerr) << (completed ? "" : "note: ") << l << '\n';
   }
   std::size_t failed = 0;
   for (const CheckResult& c : target.checks()) failed += c.status == CheckStatus::Failed;
   if (code == kExitOk && failed) code = kExitGoldenMismatch;
   if (code == kExitGoldenMismatch)
-    std::cerr << "knotbench: " << failed << " expectation" << (failed == 1 ? "" : "s") << " failed in " << src->name
-              << '\n';
+    std::cerr << "knotbench: " << core::counted(static_cast<long long>(failed), "expectation") << " failed in "
+              << src->name << '\n';
   if (junit) {
     ScriptResult r;
     r.script = src->name;

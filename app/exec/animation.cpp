@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/exec/interrupt.hpp"
+#include "render/output_file.hpp"
 
 namespace knot::app {
 
@@ -90,7 +91,7 @@ Result<AnimationReport> runAnimation(const AnimationJob& job, const FrameSource&
     if (writers[i]->kind() == render::VideoKind::PngSequence && files->size() > 1)
       line += files->front() + " .. " + files->back();
     else
-      line += files->front();
+      line += render::outputName(files->front());
     line += " (" + std::to_string(range->count()) + frameWord + dims + ", " + fpsText(video.fps) + " fps)";
     report.summary.push_back(line);
   }

@@ -11,6 +11,7 @@
 #include "app/exec/progress.hpp"
 #include "core/pipeline/build_spec.hpp"
 #include "render/construction_scene.hpp"
+#include "render/video_writer.hpp"
 
 namespace knot::app {
 
@@ -22,6 +23,9 @@ struct KnotArgs {
   // Where spec.text was read from, when not from the command line itself: a file's name
   // (KNOT given as @FILE) or "standard input" (KNOT given as -).
   std::optional<std::string> source;
+  // The cut was given (--cut, cut=): then it must apply, so the knot may not be an open
+  // code typed as one (paper or O/U notation), which is cut already.
+  bool cutGiven = false;
 };
 
 // layout balanced|paper|compact|minimal|aligned [...]: how the diagram is laid out.
@@ -69,6 +73,8 @@ struct AnimateArgs {
   bool captions = true;                   // draw the active keyframe's caption
   ProgressMode progress = ProgressMode::Auto;
   int crf = 18;                           // H.264 quality
+  // What the output "-" (standard output) holds: MP4 (fragmented), GIF or WebM.
+  render::VideoKind standardOutputKind = render::VideoKind::Mp4;
 };
 
 }  // namespace knot::app

@@ -6,6 +6,7 @@
 
 #include "app/exec/progress.hpp"
 #include "app/exec/session.hpp"
+#include "core/base/plural.hpp"
 
 namespace knot::app {
 
@@ -192,7 +193,7 @@ std::vector<std::pair<std::string, std::string>> identificationLines(const core:
   lines.emplace_back("simplified", (c.crossingCount() <= kPrintedCrossings
                                         ? (c.empty() ? std::string("(no crossings)") : c.toString()) + ", "
                                         : std::string()) +
-                                       std::to_string(c.crossingCount()) + " crossings after " +
+                                       core::counted(c.crossingCount(), "crossing") + " after " +
                                        movesText(id.simplified));
   return lines;
 }

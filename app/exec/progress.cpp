@@ -1,5 +1,7 @@
 #include "app/exec/progress.hpp"
 
+#include "app/exec/verbosity.hpp"
+
 #include <unistd.h>
 
 #include <chrono>
@@ -47,8 +49,10 @@ Progress::Progress(ProgressMode mode, std::ostream& out, int total, std::string 
     };
   }
   if (mode_ == ProgressMode::Auto) {
+    // A bar when stderr is a terminal, unless --quiet; --progress=bar or json is always
+    // honoured.
     const bool tty = isTty >= 0 ? isTty != 0 : ::isatty(STDERR_FILENO) != 0;
-    mode_ = tty ? ProgressMode::Bar : ProgressMode::None;
+    mode_ = tty && verbosity() != Verbosity::Quiet ? ProgressMode::Bar : ProgressMode::None;
   }
   start_ = clock_();
   if (mode_ == ProgressMode::Json) {

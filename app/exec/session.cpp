@@ -15,10 +15,12 @@
 #include "render/output_file.hpp"
 #include "render/svg_export.hpp"
 #include "render/video_writer.hpp"
+#include "core/base/plural.hpp"
 
 namespace knot::app {
 
 namespace fs = std::filesystem;
+using render::outputName;
 using core::Error;
 using core::Result;
 
@@ -89,6 +91,10 @@ Result<core::ResolvedKnot> resolveKnotArgs(const KnotArgs& args, bool realizable
   }
   auto knot = core::resolveKnot(spec.knot);
   if (!knot) return knot.error();
+  if (args.cutGiven && knot->name.empty() && !knot->code.closed && !args.spec.code)
+    return Error::input("the cut applies to closed codes (DT, signed integers, PD codes) and names; '" +
+                        shown(args.spec.text) + "' is an open code, cut already")
+        .about(core::ErrorSubject::Cut);
   if (realizable)
     if (auto ok = core::checkRealizable(knot->code.open); !ok) return ok.error();
   return knot;
@@ -208,6 +214,7 @@ std::string Session::outputPath(const std::string& path) const {
 
 Result<std::string> Session::prepareOutput(const std::string& path) const {
   if (path.empty()) return Error::input("the output file name is empty");
+  if (render::isStandardOutput(path)) return path;  // "-": standard output, whatever the folder
   const std::string out = outputPath(path);
   if (auto ok = render::checkOutputTarget(out); !ok) return ok.error();
   if (auto ok = render::createParentFolders(out); !ok) return ok.error();
@@ -227,7 +234,7 @@ std::string extensionOf(const std::string& path) {
 }  // namespace
 
 Result<Written> Session::writeImage(const std::string& path) {
-  if (extensionOf(path) != "png")
+  if (extensionOf(path) != "png" && !render::isStandardOutput(path))
     return Error::input("'" + shown(path) + "': images are written as PNG; the name must end in .png (SVG and meshes: export)");
   auto img = image();
   if (!img) return img.error();
@@ -236,9 +243,9 @@ Result<Written> Session::writeImage(const std::string& path) {
   if (auto ok = render::writePng(*img, *out); !ok) return ok.error();
   written_.push_back(*out);
   const core::BuildResult& b = *built_;
-  return Written{*out, "wrote " + *out + " (" + std::to_string(img->width) + "x" + std::to_string(img->height) +
+  return Written{*out, "wrote " + outputName(*out) + " (" + std::to_string(img->width) + "x" + std::to_string(img->height) +
                            ", view " + render::viewName(scene_.view) + ", " + b.diagram.method + " layout, " +
-                           std::to_string(b.diagram.code.crossingCount()) + " crossings)"};
+                           core::counted(b.diagram.code.crossingCount(), "crossing") + ")"};
 }
 
 Result<std::string> Session::analysisJson() {
@@ -266,15 +273,18 @@ Result<Written> Session::exportFile(const ExportArgs& e) {
     so.height = o.height;
     so.background = o.background;
     if (auto ok = render::writeDiagramSvg((*b)->diagram, o.diagramStyle, *out, so); !ok) return ok.error();
-    detail = "SVG diagram, " + std::to_string(k) + " crossings";
+    detail = "SVG diagram, " + core::counted(k, "crossing");
   } else if (e.format == ExportFormat::Json) {
     auto json = analysisJson();
     if (!json) return json.error();
     if (auto ok = render::writeFileAtomic(*out, *json); !ok) return ok.error();
     detail = "the analysis as JSON";
   } else {
-    auto format = render::meshFormatFromPath(*out);
-    if (!format) return format.error();
+    // The format is the one asked for (a name's suffix, or --format for standard output).
+    const render::MeshFormat format = e.format == ExportFormat::Obj   ? render::MeshFormat::Obj
+                                      : e.format == ExportFormat::Glb ? render::MeshFormat::Glb
+                                      : e.format == ExportFormat::Stl ? render::MeshFormat::Stl
+                                                                      : render::MeshFormat::Ply;
     // Meshes are the rope and its fingers, at true heights unless a height scale is set.
     render::SceneSpec spec = scene_;
     spec.view = render::View::Lift;
@@ -282,13 +292,13 @@ Result<Written> Session::exportFile(const ExportArgs& e) {
     spec.parts[render::ScenePart::Axes] = false;
     if (!spec.style.heightScale) spec.style.heightScale = 1;
     auto stats = render::exportMeshes(render::buildScene({**b, std::nullopt}, spec, render::View::Lift), *out,
-                                      format.value());
+                                      format);
     if (!stats) return stats.error();
     detail = std::to_string(stats->meshes) + " mesh" + (stats->meshes == 1 ? "" : "es") + ", " +
              std::to_string(stats->vertices) + " vertices, " + std::to_string(stats->faces) + " triangles";
   }
   written_.push_back(*out);
-  return Written{*out, "wrote " + *out + " (" + detail + ")"};
+  return Written{*out, "wrote " + outputName(*out) + " (" + detail + ")"};
 }
 
 namespace {
@@ -408,14 +418,14 @@ Result<MotionReport> Session::planMotion(const core::MotionSpec& spec) {
 }
 
 Result<Written> Session::writeMotion(const std::string& path, const MotionReport& report) {
-  if (extensionOf(path) != "json")
+  if (extensionOf(path) != "json" && !render::isStandardOutput(path))
     return Error::input("'" + shown(path) + "': a motion is written as JSON; the name must end in .json");
   auto out = prepareOutput(path);
   if (!out) return out.error();
   if (auto ok = render::writeFileAtomic(*out, core::motionJson(report.built.planned).dump() + "\n"); !ok)
     return ok.error();
   written_.push_back(*out);
-  return Written{*out, "wrote " + *out};
+  return Written{*out, "wrote " + outputName(*out) + " (the certified motion)"};
 }
 
 core::CameraPose Session::startPose() const {
@@ -492,6 +502,7 @@ Result<std::vector<std::string>> Session::animate(AnimateArgs a, std::ostream& p
   job.video.width = view.width;
   job.video.height = view.height;
   job.video.h264Crf = a.crf;
+  job.video.standardOutputKind = a.standardOutputKind;
   job.progress = a.progress;
   auto r = renderer();
   if (!r) return r.error();
@@ -510,7 +521,7 @@ Result<std::vector<std::string>> Session::animate(AnimateArgs a, std::ostream& p
     written_.push_back(*motionJson);
   }
   lines.insert(lines.end(), report->summary.begin(), report->summary.end());
-  if (setup && motionJson) lines.push_back("wrote " + *motionJson + " (the certified motion)");
+  if (setup && motionJson) lines.push_back("wrote " + outputName(*motionJson) + " (the certified motion)");
   return lines;
 }
 

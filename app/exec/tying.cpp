@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "render/camera.hpp"
+#include "core/base/plural.hpp"
 
 namespace knot::app {
 
@@ -115,8 +116,9 @@ TyingSetup prepareTying(core::PlannedMotion planned, const render::ViewOptions& 
   std::ostringstream line;
   line.precision(3);
   line << core::motionKindName(s.motion->kind) << ": certified (" << s.planned.statesChecked
-       << " states checked, minimum clearance " << s.planned.minClearance << " rope diameters; " << s.motion->links
-       << " links, " << s.motion->fingersUsed << " fingers, " << s.motion->regrasps << " re-grasps)";
+       << " states checked, minimum clearance " << s.planned.minClearance << " rope diameters; "
+       << core::counted(s.motion->links, "link") << ", " << core::counted(s.motion->fingersUsed, "finger") << ", "
+       << core::counted(s.motion->regrasps, "re-grasp") << ")";
   s.summary = line.str();
   return s;
 }

@@ -1,4 +1,5 @@
 #include "app/exec/weave_report.hpp"
+#include "core/base/plural.hpp"
 
 #include <algorithm>
 #include <iomanip>
@@ -107,7 +108,8 @@ core::Json weaveResultJson(const core::WeaveResult& r) {
     o.set("label", s.label);
     o.set("pass", core::formatPass({s.label, s.over}, core::Notation::Paper));
     o.set("role", s.role == core::CrossingRole::Weft ? "weft" : "warp");
-    o.set("sequence", s.sequence);
+    // Numbered from 1, as the text and the scripts' sequence= number them; null for warp.
+    o.set("sequence", s.sequence >= 0 ? core::Json(s.sequence + 1) : core::Json());
     o.set("last", s.last);
     steps.push(o);
   }
@@ -147,7 +149,7 @@ core::Json alignedJson(const core::Result<core::AlignedDiagram>& aligned) {
   }
   const core::AlignedDiagram& a = aligned.value();
   j.set("method", a.method);
-  j.set("sequence", a.sequence);
+  j.set("sequence", a.sequence + 1);  // from 1, as in the text
   j.set("labels", labelsJson(a.aligned));
   j.set("unaligned", labelsJson(a.unaligned));
   core::Json v = core::Json::array();
@@ -174,8 +176,7 @@ std::string alignedSummary(const core::Result<core::AlignedDiagram>& aligned) {
   const core::AlignedDiagram& a = aligned.value();
   std::string s = a.method;
   if (a.method == "algorithm5")
-    s += " (" + std::to_string(a.extremeSegments) + " extreme segment" + (a.extremeSegments == 1 ? "" : "s") + ", " +
-         std::to_string(a.joints) + " joint" + (a.joints == 1 ? "" : "s") + " turned)";
+    s += " (" + core::counted(a.extremeSegments, "extreme segment") + ", " + core::counted(a.joints, "joint") + " turned)";
   s += ", sequence " + std::to_string(a.sequence + 1) + " (" + labelsText(a.aligned) + ") on one line";
   if (!a.unaligned.empty()) s += ", " + labelsText(a.unaligned) + " left off (self-crossing stretch)";
   s += ", " + std::to_string(a.segments) + " segments (Lemma 18: 2k-1 = " + std::to_string(a.segmentBound) + "), " +
@@ -218,7 +219,7 @@ void printWeaveReport(std::ostream& os, const WeaveReport& report) {
   }
   os << "\nwarp left:   " << passesText(best.warpCheck.code) << "   (laid from the "
      << (best.warpCheck.fromStart ? "start" : "end") << ")\n";
-  os << "m:           " << best.regrasps() << " re-grasp" << (best.regrasps() == 1 ? "" : "s") << '\n';
+  os << "m:           " << core::counted(best.regrasps(), "re-grasp") << '\n';
   os << "counts:      Lemma 18: aligned layout <= 2k-1 = " << best.alignedSegmentBound() << " segments\n"
      << "             Theorem 19: 2k-1+2m = " << best.segmentBound() << " segments, " << best.fingerCount()
      << " fingers (< 6k-2 = " << best.fingerBound() << ")\n";

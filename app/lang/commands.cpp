@@ -50,6 +50,7 @@ KnotCommand decodeKnot(ParamDict& p) {
   k.cutLoc = k.tableLoc = k.spec.loc;
   if (const Value* c = p.find("cut")) k.cutLoc = c->loc;
   k.args.spec.cut = static_cast<std::size_t>(p.getInt("cut", 0, 0, 1000000));
+  k.args.cutGiven = p.find("cut") != nullptr;
   if (const Value* t = p.find("table")) {
     k.tableLoc = t->loc;
     k.args.table = ParamDict::asText(*t, "the table of 'knot'");

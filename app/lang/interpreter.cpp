@@ -1,5 +1,7 @@
 #include "app/lang/interpreter.hpp"
 
+#include "app/exec/verbosity.hpp"
+
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -100,13 +102,14 @@ void Interpreter::renderTo(const std::string& path, const SourceLoc& loc) { take
 void Interpreter::render(ParamDict& p) {
   OutputArgs o = decodeRender(p);
   needKnot(p);
-  take(session_.writeImage(o.path), o.loc);
+  // What was written is said on standard error, as the CLI's commands say it.
+  noteStream() << take(session_.writeImage(o.path), o.loc).summary << '\n';
 }
 
 void Interpreter::exportScene(ParamDict& p) {
   ExportCommand e = decodeExport(p);
   needKnot(p);
-  take(session_.exportFile(e.args), e.loc);
+  noteStream() << take(session_.exportFile(e.args), e.loc).summary << '\n';
 }
 
 std::string Interpreter::query(Query q, const SourceLoc& loc) { return take(session_.query(q), loc); }
@@ -238,7 +241,7 @@ void Interpreter::animate(ParamDict& p) {
   a.args.options.keyframes.insert(a.args.options.keyframes.end(), keyframes_.begin(), keyframes_.end());
   camkeys_.clear();
   keyframes_.clear();
-  for (const std::string& line : take(session_.animate(a.args, std::cerr), a.loc)) out() << line << '\n';
+  for (const std::string& line : take(session_.animate(a.args, std::cerr), a.loc)) noteStream() << line << '\n';
 }
 
 void Interpreter::camkey(ParamDict& p) {

@@ -75,7 +75,7 @@ std::vector<std::string> runCommand(const SuiteScript& script, const RunnerOptio
                                     const std::string& junitPath) {
   std::vector<std::string> argv = {
       o.executable, "run",    script.path, "--out", (fs::path(o.outDir) / script.outName).string(),
-      "--junit",    junitPath};
+      "--junit",    junitPath, "--quiet"};  // each script's notes ("wrote FILE") would only repeat the report
   if (o.goldenDir) argv.insert(argv.end(), {"--golden-dir", *o.goldenDir});
   if (o.update != UpdateGoldens::None)
     argv.push_back(std::string("--update-goldens=") + updateName(o.update));

@@ -1,5 +1,7 @@
 #include "core/diagram/planar_embedding.hpp"
 
+#include "core/base/plural.hpp"
+
 #include <algorithm>
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/graph_traits.hpp>
@@ -64,8 +66,8 @@ std::optional<Error> parityViolation(const GaussCode& g) {
     const std::size_t between = i - f - 1;
     if (between % 2 == 1)
       return Error::input("no planar diagram: the loop closed at crossing " + std::to_string(g[i].label) +
-                          " is crossed an odd number of times (" + std::to_string(between) +
-                          " passes lie between its two passes), so one end of the string would be "
+                          " is crossed an odd number of times (" + counted(static_cast<long long>(between), "pass lies", "passes lie") +
+                          " between its two passes), so one end of the string would be "
                           "trapped inside it (Gauss's parity condition)");
   }
   return std::nullopt;

@@ -55,11 +55,13 @@ knot::test::RunResult AnimateCli::result_;
 
 TEST_F(AnimateCli, OrbitToPngMp4AndGif) {
   ASSERT_EQ(result_.exitCode, 0) << result_.err;
-  EXPECT_EQ(result_.out, "wrote " + whole_ + "/orbit.mp4 (12 frames, 160x120, 30 fps)\n"
+  // What was written is said on standard error (not a terminal: no progress bar);
+  // standard output stays empty.
+  EXPECT_EQ(result_.out, "");
+  EXPECT_EQ(result_.err, "wrote " + whole_ + "/orbit.mp4 (12 frames, 160x120, 30 fps)\n"
                          "wrote " + whole_ + "/orbit.gif (12 frames, 160x120, 30 fps)\n"
                          "wrote " + whole_ + "/frames/0000.png .. " + whole_ +
                              "/frames/0011.png (12 frames, 160x120, 30 fps)\n");
-  EXPECT_EQ(result_.err, "");  // stderr is not a terminal: no progress bar
   std::vector<std::string> names;
   for (int n = 0; n < kFrames; ++n) names.push_back(frameName(n));
   EXPECT_EQ(listDir(whole_ + "/frames"), names);
@@ -195,7 +197,7 @@ TEST_F(AnimateCli, TwoHalvesEqualTheWhole) {
   auto b = animate(parts, "--frames 6-11 -o " + quoted(parts + "/part-0006.mp4"));
   ASSERT_EQ(a.exitCode, 0) << a.err;
   ASSERT_EQ(b.exitCode, 0) << b.err;
-  EXPECT_EQ(a.out, "wrote " + parts + "/part-0000.mp4 (6 frames, 160x120, 30 fps)\nwrote " + parts +
+  EXPECT_EQ(a.err, "wrote " + parts + "/part-0000.mp4 (6 frames, 160x120, 30 fps)\nwrote " + parts +
                       "/frames/0000.png .. " + parts + "/frames/0005.png (6 frames, 160x120, 30 fps)\n");
   // PNG parts: the same files as the whole, frame for frame.
   for (int n = 0; n < kFrames; ++n)
@@ -203,13 +205,13 @@ TEST_F(AnimateCli, TwoHalvesEqualTheWhole) {
   // PNG parts encoded once give exactly the whole MP4.
   auto enc = runKnotbench("encode " + quoted(parts + "/frames/%04d.png") + " -o " + quoted(parts + "/encoded.mp4") + " --fps 30");
   ASSERT_EQ(enc.exitCode, 0) << enc.err;
-  EXPECT_EQ(enc.out, "wrote " + parts + "/encoded.mp4 (12 frames, 30 fps)\n");
+  EXPECT_EQ(enc.err, "wrote " + parts + "/encoded.mp4 (12 frames, 30 fps)\n");
   EXPECT_TRUE(readFile(parts + "/encoded.mp4") == readFile(whole_ + "/orbit.mp4")) << "encoded MP4 differs";
   // MP4 parts joined without re-encoding: every frame, in order.
   auto join = runKnotbench("join " + quoted(parts + "/part-0000.mp4") + " " + quoted(parts + "/part-0006.mp4") + " -o " +
                            quoted(parts + "/joined.mp4"));
   ASSERT_EQ(join.exitCode, 0) << join.err;
-  EXPECT_EQ(join.out, "wrote " + parts + "/joined.mp4 (12 frames from 2 parts)\n");
+  EXPECT_EQ(join.err, "wrote " + parts + "/joined.mp4 (12 frames from 2 parts)\n");
   auto probe = render::probeVideo(parts + "/joined.mp4");
   ASSERT_TRUE(probe.ok());
   EXPECT_EQ(probe->frames, kFrames);
@@ -231,7 +233,7 @@ TEST(AnimateCliKeys, KeysWithoutADistanceAreFitted) {
   auto r = runKnotbench("animate overhand --layout paper --motion keys --key 0:-60:30 --key 0.2:30:60 --size 64x48 "
                         "--progress=none -o " + quoted(dir + "/f/%04d.png"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_EQ(r.out, "wrote " + dir + "/f/0000.png .. " + dir + "/f/0005.png (6 frames, 64x48, 30 fps)\n");
+  EXPECT_EQ(r.err, "wrote " + dir + "/f/0000.png .. " + dir + "/f/0005.png (6 frames, 64x48, 30 fps)\n");
   EXPECT_NE(readFile(dir + "/f/0000.png"), readFile(dir + "/f/0005.png"));
 }
 
@@ -327,6 +329,38 @@ TEST_F(AnimateCli, ScriptAnimateMatchesTheCli) {
             std::string::npos)
       << bad.err;
   EXPECT_FALSE(fs::exists(dir + "/bad.mp4"));
+}
+
+}  // namespace
+}  // namespace knot::app
+
+namespace knot::app {
+namespace {
+
+// -o - writes the video to standard output: fragmented MP4 by default (streamable: a
+// 'moof' box per fragment, the index up front), GIF or WebM by --format.
+TEST(AnimateCliStdout, DashWritesAStreamableVideo) {
+  const std::string base =
+      "animate overhand --layout paper --motion orbit --duration 0.1 --fps 30 --size 64x48 --progress=none -o -";
+  const auto mp4 = knot::test::runKnotbench(base);
+  ASSERT_EQ(mp4.exitCode, 0) << mp4.err;
+  ASSERT_GT(mp4.out.size(), 16u);
+  EXPECT_EQ(mp4.out.substr(4, 4), "ftyp");
+  EXPECT_NE(mp4.out.find("moof"), std::string::npos) << "not fragmented";
+  EXPECT_NE(mp4.err.find("wrote standard output (3 frames, 64x48, 30 fps)"), std::string::npos) << mp4.err;
+  const auto gif = knot::test::runKnotbench(base + " --format gif");
+  ASSERT_EQ(gif.exitCode, 0) << gif.err;
+  EXPECT_EQ(gif.out.rfind("GIF89a", 0), 0u);
+  const auto webm = knot::test::runKnotbench(base + " --format webm");
+  ASSERT_EQ(webm.exitCode, 0) << webm.err;
+  EXPECT_EQ(webm.out.rfind("\x1a\x45\xdf\xa3", 0), 0u);  // the EBML header of Matroska/WebM
+  // Errors: a second -o -, --format without -o -, an unknown format.
+  EXPECT_EQ(knot::test::runKnotbench(base + " -o -").exitCode, 2);
+  const auto noDash = knot::test::runKnotbench(
+      "animate overhand --motion orbit --duration 0.1 --size 64x48 -o x.gif --format gif");
+  EXPECT_EQ(noDash.exitCode, 2);
+  EXPECT_NE(noDash.err.find("--format applies to -o - only"), std::string::npos) << noDash.err;
+  EXPECT_EQ(knot::test::runKnotbench(base + " --format avi").exitCode, 2);
 }
 
 }  // namespace

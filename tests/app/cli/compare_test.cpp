@@ -296,6 +296,8 @@ TEST_F(CompareCli, ExitCodesAndDiff) {
   EXPECT_TRUE(exists("d.png"));
   auto missing = knot::test::runKnotbench("compare '" + dir_ + "/nope.png' '" + dir_ + "/a.png'");
   EXPECT_EQ(missing.exitCode, 2);
+  // The file is named once, with why it cannot be read.
+  EXPECT_EQ(missing.err, "knotbench: error: compare: cannot read '" + dir_ + "/nope.png': No such file or directory\n");
   auto bad = knot::test::runKnotbench("compare a.png b.png --tolerance lenient");
   EXPECT_EQ(bad.exitCode, 2);
   auto help = knot::test::runKnotbench("compare --help");

@@ -76,13 +76,20 @@ TEST(InfoCli, PaperCodes) {
   EXPECT_TRUE(has(r.out, "\"jones\": \"t^(-4)-4*t^(-3)+ 6*t^(-2)-7*t^(-1)+ 9-7*t+ 6*t^2-4*t^3+ t^4\"")) << r.out;
 }
 
-TEST(InfoCli, UnrealizableCodesHaveNoJonesPolynomial) {
+TEST(InfoCli, UnrealizableCodesAreDescribedAndExit2) {
+  // What can be said without a diagram is printed; the code is still an input error.
   auto r = runKnotbench("info '1+ 2- 1- 2+' --json");
-  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_TRUE(has(r.err, "knotbench: error: no planar diagram")) << r.err;
+  // One pass between the two passes of crossing 1: the singular.
+  EXPECT_TRUE(has(r.err, "(1 pass lies between its two passes)")) << r.err;
+  EXPECT_TRUE(has(r.out, "\"crossings\": 2")) << r.out;
   EXPECT_TRUE(has(r.out, "\"jones\": null")) << r.out;
   EXPECT_TRUE(has(r.out, "\"jones_error\": \"no planar diagram")) << r.out;
   EXPECT_TRUE(has(r.out, "\"identified\": null")) << r.out;
   r = runKnotbench("info '1+ 2- 1- 2+'");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_TRUE(has(r.out, "crossings:    2\n")) << r.out;
   EXPECT_TRUE(has(r.out, "jones:        none: no planar diagram")) << r.out;
   EXPECT_TRUE(has(r.out, "identified:   none (no invariant without a diagram)\n")) << r.out;
 }

@@ -118,3 +118,27 @@ TEST(MotionCli, TenOneTwentyOneWeavesOnTheBalancedLayoutButNotOnThePapers) {
   ASSERT_EQ(through.exitCode, 0) << through.err;
   EXPECT_NE(through.out.find("\"untangle_method\": \"pull-through\""), std::string::npos) << through.out;
 }
+
+TEST(MotionCli, DashWritesTheMotionToStandardOutput) {
+  auto r = runKnotbench("motion overhand --fps 12 -o -");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  // Standard output holds the motion's JSON alone; the report goes to standard error.
+  EXPECT_EQ(r.out.rfind("{", 0), 0u) << r.out.substr(0, 200);
+  EXPECT_NE(r.out.find("\"frames\""), std::string::npos);
+  EXPECT_EQ(r.out.find("motion:          "), std::string::npos);
+  EXPECT_NE(r.err.find("motion:          fold-sliding (certified"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("wrote standard output (the certified motion)"), std::string::npos) << r.err;
+  // The same bytes as the file.
+  const std::string dir = knot::test::tempDir("motion-stdout");
+  ASSERT_EQ(runKnotbench("motion overhand --fps 12 -o " + dir + "/m.json").exitCode, 0);
+  EXPECT_EQ(r.out, knot::test::readFile(dir + "/m.json"));
+  // Both to standard output: an error.
+  const auto both = runKnotbench("motion overhand -o - --json");
+  EXPECT_EQ(both.exitCode, 2);
+  EXPECT_NE(both.err.find("-o - and --json both write to standard output"), std::string::npos) << both.err;
+  // --quiet keeps the data, drops the report and the note.
+  const auto quiet = runKnotbench("motion overhand --fps 12 -o - --quiet");
+  EXPECT_EQ(quiet.exitCode, 0);
+  EXPECT_EQ(quiet.out, r.out);
+  EXPECT_EQ(quiet.err, "");
+}

@@ -56,7 +56,8 @@ TEST(RenderCliGLTest, RenderWritesAPngOfTheRequestedSize) {
     const auto r = test::runKnotbench(std::string("render overhand --layout paper --view ") + view + " --size 320x200 -o '" + out + "'");
     SKIP_WITHOUT_LAYOUT(r);
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_NE(r.out.find("wrote " + out), std::string::npos);
+    EXPECT_NE(r.err.find("wrote " + out), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");
     auto img = render::readPng(out);
     ASSERT_TRUE(img.ok()) << img.error().message;
     EXPECT_EQ(img->width, 320);
@@ -92,6 +93,38 @@ TEST(RenderCliGLTest, ExportWritesEveryFormat) {
   xmlDoc* doc = xmlReadMemory(svg.data(), int(svg.size()), "k.svg", nullptr, XML_PARSE_NONET | XML_PARSE_NOERROR);
   EXPECT_NE(doc, nullptr);
   if (doc) xmlFreeDoc(doc);
+}
+
+}  // namespace
+}  // namespace knot::app
+
+namespace knot::app {
+namespace {
+
+TEST(RenderCliGLTest, DashWritesThePngToStandardOutput) {
+  const std::string dir = test::tempDir("cli-render-stdout");
+  const auto piped = test::runKnotbench("render overhand --size 64x48 -o -");
+  ASSERT_EQ(piped.exitCode, 0) << piped.err;
+  EXPECT_EQ(piped.out.rfind("\x89PNG\r\n", 0), 0u);
+  EXPECT_NE(piped.err.find("wrote standard output (64x48, view lift"), std::string::npos) << piped.err;
+  const auto file = test::runKnotbench("render overhand --size 64x48 -o '" + dir + "/k.png'");
+  ASSERT_EQ(file.exitCode, 0) << file.err;
+  EXPECT_TRUE(piped.out == test::readFile(dir + "/k.png"));
+  EXPECT_FALSE(std::filesystem::exists("-"));
+}
+
+// Missing output folders are created, as scripts create them (docs/cli.md).
+TEST(RenderCliGLTest, CreatesMissingOutputFolders) {
+  const std::string out = test::tempDir("cli-render-folders") + "/new/sub/k.png";
+  const auto r = test::runKnotbench("render overhand --size 64x48 -o '" + out + "'");
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(out));
+  const std::string animated = test::tempDir("cli-animate-folders");
+  const std::string frames = animated + "/new/frames/%04d.png";
+  const auto a = test::runKnotbench("animate overhand --motion orbit --duration 0.1 --size 64x48 --progress=none -o '" +
+                                    frames + "'");
+  EXPECT_EQ(a.exitCode, 0) << a.err;
+  EXPECT_TRUE(std::filesystem::exists(animated + "/new/frames/0000.png"));
 }
 
 }  // namespace

@@ -142,7 +142,9 @@ TEST(ReplCli, AnErrorNeverEndsTheSession) {
                         "print \"still here\"\n"
                         "quit\n"
                         "print \"not reached\"\n");
-  EXPECT_EQ(r.exitCode, 0) << r.err;
+  // From a pipe: no banner, and the exit code of the worst command (2: script errors).
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_EQ(r.out.find("knotbench repl:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("3\n1\n2\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("camera [orbit=DEG]"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("still here\n"), std::string::npos) << r.out;
@@ -154,7 +156,17 @@ TEST(ReplCli, AnErrorNeverEndsTheSession) {
 TEST(ReplCli, PrintsThePreviewPathAtStart) {
   auto r = runKnotbench("repl --preview p.png --out /tmp/kbout", "");
   EXPECT_EQ(r.exitCode, 0);
-  EXPECT_NE(r.out.find("preview image: /tmp/kbout/p.png"), std::string::npos) << r.out;
+  // Not a terminal: a note on standard error, nothing on standard output.
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("preview image: /tmp/kbout/p.png"), std::string::npos) << r.err;
+  EXPECT_EQ(runKnotbench("repl --quiet --preview p.png --out /tmp/kbout", "").err, "");
+}
+
+TEST(ReplCli, APipedSessionExitsWithItsWorstStatus) {
+  EXPECT_EQ(runKnotbench("repl --no-preview", "knot overhand\nprint crossings\n").exitCode, 0);
+  const auto bad = runKnotbench("repl --no-preview", "knot nosuch\nknot overhand\nprint crossings\n");
+  EXPECT_EQ(bad.exitCode, 2) << bad.err;
+  EXPECT_EQ(bad.out, "3\n");  // the session went on after the error
 }
 
 TEST(ScriptCli, EverySubcommandHasHelp) {

@@ -50,13 +50,13 @@ TEST_F(TableCli, Weave) {
 TEST_F(TableCli, Render) {
   auto r = run("render my-trefoil -o " + test::quoted(dir_ + "/r.png"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find("3 crossings"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("3 crossings"), std::string::npos) << r.err;  // "wrote ...", on standard error
 }
 
 TEST_F(TableCli, Export) {
   auto r = run("export my-eight -o " + test::quoted(dir_ + "/e.svg"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find("SVG diagram, 4 crossings"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("SVG diagram, 4 crossings"), std::string::npos) << r.err;
 }
 
 TEST_F(TableCli, Motion) {
@@ -68,7 +68,7 @@ TEST_F(TableCli, Motion) {
 TEST_F(TableCli, Animate) {
   auto r = run("animate my-eight --frames 2 --size 64x48 --progress none -o " + test::quoted(dir_ + "/a/%04d.png"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find("(2 frames, 64x48, 30 fps)"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("(2 frames, 64x48, 30 fps)"), std::string::npos) << r.err;
 }
 
 TEST_F(TableCli, ScriptsNameTheTableOnTheKnotCommand) {

@@ -297,7 +297,7 @@ TEST_F(TestCli, UsageErrors) {
            {"test scripts --shard 3/2", "--shard takes i/n with 1 <= i <= n (got '3/2')"},
            {"test scripts -j 0", "-j takes a number of scripts to run at a time, 1 to 1024 (got '0')"},
            {"test nowhere", "no such script or folder: 'nowhere'"},
-           {"test scripts --frobnicate", "unknown option '--frobnicate' (see 'knotbench test --help')"},
+           {"test scripts --frobnicate", "test: unknown option '--frobnicate' (see 'knotbench test --help')"},
            {"test --merge-reports", "--merge-reports takes the JUnit reports to merge (files or folders)"},
            {"test scripts --set 9=1", "--set takes NAME=VALUE"},
        }) {

@@ -46,10 +46,10 @@ TEST_F(TyingCli, CertifiesThenWritesEveryFrame) {
   ASSERT_EQ(result_.exitCode, 0) << result_.err;
   // The certificate's line comes with the figures of the motion (paper layout: the
   // overhand's 5 links and 6 sliding fingers, Theorem 15).
-  EXPECT_NE(result_.out.find("fold-sliding: certified ("), std::string::npos) << result_.out;
-  EXPECT_NE(result_.out.find("5 links, 6 fingers, 0 re-grasps)"), std::string::npos) << result_.out;
-  EXPECT_NE(result_.out.find("wrote " + whole_ + "/tie.mp4 (24 frames, 160x120, 30 fps)"), std::string::npos)
-      << result_.out;
+  EXPECT_NE(result_.err.find("fold-sliding: certified ("), std::string::npos) << result_.err;
+  EXPECT_NE(result_.err.find("5 links, 6 fingers, 0 re-grasps)"), std::string::npos) << result_.err;
+  EXPECT_NE(result_.err.find("wrote " + whole_ + "/tie.mp4 (24 frames, 160x120, 30 fps)"), std::string::npos)
+      << result_.err;
   EXPECT_EQ(listDir(whole_ + "/frames").size(), std::size_t(kFrames));
   auto probe = render::probeVideo(whole_ + "/tie.mp4");
   ASSERT_TRUE(probe.ok()) << probe.error().message;
@@ -101,7 +101,7 @@ TEST_F(TyingCli, ScriptAnimateMatchesTheCli) {
                                     "animate fold-sliding \"f/%04d.png\" duration=0.8 frames=20-23\n";
   auto r = runKnotbench("run " + quoted(dir + "/tie.kb") + " --out " + quoted(dir));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find("fold-sliding: certified ("), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("fold-sliding: certified ("), std::string::npos) << r.err;
   EXPECT_EQ(listDir(dir + "/f"), (std::vector<std::string>{"0020.png", "0021.png", "0022.png", "0023.png"}));
   for (int n = 20; n <= 23; ++n)
     EXPECT_EQ(readFile(dir + "/f/" + frameName(n)), readFile(whole_ + "/frames/" + frameName(n))) << n;
@@ -126,7 +126,7 @@ TEST_P(TyingMotionGoldens, Keyframes) {
                           " --duration 0.4 --size 160x120 --progress=none";
   auto r = runKnotbench(cmd + " -o " + quoted(dir + "/f/%04d.png"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find(std::string(c.motion) + ": certified ("), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find(std::string(c.motion) + ": certified ("), std::string::npos) << r.err;
   EXPECT_EQ(listDir(dir + "/f").size(), 12u);
   for (int n : {0, 6, 11}) {
     auto img = render::readPng(dir + "/f/" + frameName(n));
@@ -152,7 +152,7 @@ TEST(TyingCliJson, TheCertifiedMotionAsJson) {
   auto r = runKnotbench("animate overhand --layout paper --motion fold-sliding --frames 2 --size 64x48 -o " +
                         quoted(dir + "/f/%04d.png") + " --motion-json " + quoted(dir + "/m.json"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find("wrote " + dir + "/m.json (the certified motion)"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("wrote " + dir + "/m.json (the certified motion)"), std::string::npos) << r.err;
   const std::string cli = readFile(dir + "/m.json");
   for (const char* key : {"\"fps\"", "\"target_code\": \"1+ 2- 3+ 1- 2+ 3-\"", "\"links\": 5", "\"fingers_used\": 6",
                           "\"regrasps\": 0", "\"frames\"", "\"chain\"", "\"holding\""})

@@ -86,3 +86,41 @@ TEST(WeaveCli, CatalogAlignsCertified) {
   }
   EXPECT_GE(aligned, 20) << "layout:" << layout;
 }
+
+// An option that does not apply is an error: a cut of a code typed as an open string.
+TEST(WeaveCli, ACutOfAnOpenCodeIsAnError) {
+  const auto r = runKnotbench("weave '1+ 2- 3+ 1- 2+ 3-' --cut 2");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("knotbench: error: the cut applies to closed codes (DT, signed integers, PD codes) and names; "
+                       "'1+ 2- 3+ 1- 2+ 3-' is an open code, cut already"),
+            std::string::npos)
+      << r.err;
+  // A name, or a closed code, takes it; and an open code without --cut is fine.
+  EXPECT_EQ(runKnotbench("weave overhand --cut 2").exitCode, 0);
+  EXPECT_EQ(runKnotbench("weave '4 6 8 2' --cut 3").exitCode, 0);
+  EXPECT_EQ(runKnotbench("weave '1+ 2- 3+ 1- 2+ 3-'").exitCode, 0);
+  // The same rule for every command (info, analyze, ...) and for scripts' cut=.
+  EXPECT_EQ(runKnotbench("info '1+ 2- 3+ 1- 2+ 3-' --cut 1").exitCode, 2);
+  const auto script = runKnotbench("check -", "knot \"1+ 2- 3+ 1- 2+ 3-\" cut=1\n");
+  EXPECT_EQ(script.exitCode, 2);
+  EXPECT_NE(script.err.find("is an open code, cut already"), std::string::npos) << script.err;
+}
+
+// Sequences are numbered from 1 in the text and in the JSON (docs/json.md, "Numbering").
+TEST(WeaveCli, TextAndJsonNumberSequencesAlike) {
+  const std::string code = "'1+ 2- 3+ 4- 2+ 1- 4+ 3-'";
+  const auto text = runKnotbench("weave " + code);
+  const auto json = runKnotbench("weave " + code + " --json");
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  ASSERT_EQ(json.exitCode, 0) << json.err;
+  // One weaving sequence (3 4 1): "1" in the step table and the aligned line of the text...
+  EXPECT_NE(text.out.find("weft  1"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("sequence 1 (3 4 1)"), std::string::npos) << text.out;
+  // ... and 1 in the JSON's steps and aligned object; warp steps have none.
+  EXPECT_NE(json.out.find("\"role\": \"weft\",\n        \"sequence\": 1,"), std::string::npos) << json.out;
+  EXPECT_NE(json.out.find("\"role\": \"warp\",\n        \"sequence\": null,"), std::string::npos) << json.out;
+  EXPECT_NE(json.out.find("\"method\": \"algorithm5\",\n      \"sequence\": 1,"), std::string::npos) << json.out;
+  EXPECT_EQ(json.out.find("\"sequence\": 0"), std::string::npos) << json.out;
+  EXPECT_EQ(json.out.find("\"sequence\": -1"), std::string::npos) << json.out;
+}
