@@ -144,7 +144,10 @@ int cmdAnimate(ArgList& args) {
   if (auto ok = s.setKnot(knot); !ok) return reportKnotError(ok.error(), knot);
   auto lines = s.animate(a, std::cerr);
   if (!lines) return reportKnotError(lines.error(), knot);
-  for (const std::string& line : *lines) noteStream() << line << '\n';
+  // With --progress=json standard error holds JSON lines only (their "written" events name
+  // the files); else the notes say what was certified and written.
+  if (a.progress != ProgressMode::Json)
+    for (const std::string& line : *lines) noteStream() << line << '\n';
   return kExitOk;
 }
 

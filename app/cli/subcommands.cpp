@@ -205,8 +205,8 @@ const std::vector<Subcommand>& subcommands() {
                {"--caption", "T:TEXT", "a named keyframe at T seconds, drawn as a caption (repeat)"},
                {"--no-captions", "", "do not draw captions"},
                {"--crf", "N", "H.264 quality, 0 to 51 (default 18)"},
-               {"--progress", "MODE", "auto (default): a bar if stderr is a terminal; bar; json: one JSON\n"
-                                      "line per frame; none"},
+               {"--progress", "MODE", "auto (default): a bar if stderr is a terminal and not --quiet; bar;\n"
+                                      "json: one JSON line per event on stderr, and no other note; none"},
                layoutOption(kLayoutText), cutOption(), tableOption(), columnOption(), smoothOption()},
               sceneOptions(false)),
        "Ctrl-C stops between frames and leaves no partial video. See docs/animation.md.",

@@ -241,7 +241,10 @@ void Interpreter::animate(ParamDict& p) {
   a.args.options.keyframes.insert(a.args.options.keyframes.end(), keyframes_.begin(), keyframes_.end());
   camkeys_.clear();
   keyframes_.clear();
-  for (const std::string& line : take(session_.animate(a.args, std::cerr), a.loc)) noteStream() << line << '\n';
+  const std::vector<std::string> lines = take(session_.animate(a.args, std::cerr), a.loc);
+  // As the CLI: with progress=json, standard error holds JSON lines only.
+  if (a.args.progress != ProgressMode::Json)
+    for (const std::string& line : lines) noteStream() << line << '\n';
 }
 
 void Interpreter::camkey(ParamDict& p) {

@@ -116,7 +116,7 @@ TEST(OnePath, ATyingAnimationFromTheCommandLineAndFromAScriptDrawTheSameFrames) 
                               test::quoted(dir + "/cli/%04d.png"),
                           {}, env + test::quoted(dir + "/cli.jsonl"));
   ASSERT_EQ(cli.exitCode, 0) << cli.err;
-  EXPECT_NE(cli.out.find("fold-sliding: certified"), std::string::npos) << cli.out;
+  EXPECT_NE(cli.err.find("fold-sliding: certified"), std::string::npos) << cli.err;  // a note, on stderr
   auto script = runKnotbench("run - --out " + test::quoted(dir),
                              "size 160x90\nknot overhand\nanimate fold-sliding \"script/%04d.png\" frames=0-2 progress=none\n",
                              env + test::quoted(dir + "/script.jsonl"));
