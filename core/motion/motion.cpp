@@ -38,6 +38,15 @@ std::string Motion::captionAt(double t) const {
   return phases[locate(*this, std::clamp(t, 0.0, duration())).first].caption;
 }
 
+std::string ordinal(int n) {
+  static const char* words[] = {"zeroth", "first", "second", "third", "fourth", "fifth", "sixth",
+                                "seventh", "eighth", "ninth", "tenth", "eleventh", "twelfth"};
+  if (n >= 0 && n <= 12) return words[n];
+  const int tens = (n / 10) % 10, units = n % 10;
+  const char* suffix = tens == 1 ? "th" : units == 1 ? "st" : units == 2 ? "nd" : units == 3 ? "rd" : "th";
+  return std::to_string(n) + suffix;
+}
+
 const char* motionKindName(MotionKind k) {
   switch (k) {
     case MotionKind::FoldSliding: return "fold-sliding";

@@ -37,7 +37,8 @@ struct MotionState {
 
 // A stretch of the motion: state(s) for s in [0, 1], continuous in s.
 struct MotionPhase {
-  std::string caption;  // named keyframe at the start of the phase ("thread link 4")
+  std::string caption;  // named keyframe at the start of the phase ("thread link 4"), as in the JSON
+  std::string says;     // the same step in words a student follows ("The third finger grips the string")
   double duration = 1;  // seconds
   std::function<MotionState(double s)> state;
 };
@@ -67,6 +68,9 @@ struct Motion {
 };
 
 const char* motionKindName(MotionKind k);
+
+// "first", "second", … "twelfth", then "13th", "21st", …: for the plain captions.
+std::string ordinal(int n);
 
 // Options of the motion certificate.
 struct MotionCheckOptions {

@@ -125,6 +125,8 @@ Result<Motion> foldSliding(const Lift& target, const FoldOptions& opt) {
     const double a = (*cum)[j], b = (*cum)[j + 1];
     MotionPhase ph;
     ph.caption = "feed link " + std::to_string(j + 1) + " to finger " + std::to_string(j + 1);
+    // Finger j + 1 (counting from 0) is the (j + 2)-th; it closes as the string reaches it.
+    ph.says = "The " + ordinal(static_cast<int>(j) + 2) + " finger grips the string as it slides through";
     ph.duration = (b - a) / opt.speed;
     ph.state = [stateAt, a, b](double s) { return stateAt(a + s * (b - a)); };
     m.phases.push_back(ph);

@@ -698,19 +698,24 @@ Result<Motion> foldFixed(const FixedFoldPlan& plan, const FoldOptions& opt) {
         const V3 d = F[st.joint + 1] - F[st.joint];
         const double sweep = std::abs(st.side * kPi / 2 - std::atan2(d.z(), flat(d).norm()));
         ph.caption = "place link " + std::to_string(j) + " of " + std::to_string(links);
+        ph.says = "The next piece of the string swings into place (" + std::to_string(j) + " of " +
+                  std::to_string(links) + ")";
         ph.duration = 0.25 + d.norm() * sweep / speed;
         break;
       }
       case Step::Kind::Rotate:
         ph.caption = std::string("turn the tail ") + to + " at joint " + std::to_string(j);
+        ph.says = std::string("The loose end swings round to pass ") + (st.side > 0 ? "under" : "over") + " the string";
         ph.duration = 0.5 + kPi * tail / (4 * speed);
         break;
       case Step::Kind::Thread:
         ph.caption = std::string("thread the tail ") + to + " at joint " + std::to_string(j);
+        ph.says = std::string("The loose end is threaded ") + (st.side > 0 ? "under" : "over") + " the string";
         ph.duration = 0.5 + tail / (2 * speed);
         break;
       case Step::Kind::Close:
         ph.caption = "close the thread at joint " + std::to_string(j);
+        ph.says = "The threaded end is drawn into place";
         ph.duration = 0.25 + (st.flip.width - flat(F[st.joint + 1] - F[st.joint]).norm()) / speed;
         break;
     }

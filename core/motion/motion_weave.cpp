@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <tuple>
 
 #include "core/motion/motion_spread.hpp"
 #include "core/diagram/polyline_geometry.hpp"
@@ -388,6 +389,7 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
     const double a = warpCum[j], b = warpCum[j + 1];
     MotionPhase ph;
     ph.caption = "warp: lay link " + std::to_string(j + 1) + " of " + std::to_string(segs);
+    ph.says = "The string is laid out around the posts";
     ph.duration = (b - a) / opt.speed;
     ph.state = [feedState, a, b](double s) { return feedState(a + s * (b - a)); };
     m.phases.push_back(ph);
@@ -396,6 +398,7 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
     const double a = warpLen, b = L;
     MotionPhase ph;
     ph.caption = "warp: hold the weft as a loop";
+    ph.says = "The rest of the string is held up as a loop";
     ph.duration = (b - a) / opt.speed;
     ph.state = [feedState, a, b](double s) { return feedState(a + s * (b - a)); };
     m.phases.push_back(ph);
@@ -430,6 +433,7 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
     ph.caption = mSeq == 1 ? std::string("re-grasp 1: release the end, take the loop, grasp the end again")
                            : "re-grasp 1 of " + std::to_string(mSeq) + ": release the end, take the loop, grasp the end for " +
                                  sequenceName(0);
+    ph.says = "The hand lets go of the end, two fingers hold the loop, and the hand takes the end again";
     ph.duration = 1.5;
     ph.state = [=](double s) {
       MotionState st;
@@ -468,19 +472,20 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
   };
   // Tip travel [a, b] along the weft path, one phase per link it runs along.
   const auto& wc = *weftCum;
-  auto travel = [&](double a, double b, const std::string& prefix) {
+  auto travel = [&](double a, double b, const std::string& prefix, const std::string& says) {
     for (std::size_t j = 0; j + 1 < weftPath->size(); ++j) {
       const double lo = std::max(a, wc[j]), hi = std::min(b, wc[j + 1]);
       if (hi - lo <= 1e-12) continue;
       MotionPhase ph;
       ph.caption = prefix + " along link " + std::to_string(j + 1);
+      ph.says = says;
       ph.duration = (hi - lo) / opt.speed;
       ph.state = [weftState, lo, hi](double s) { return weftState(lo + s * (hi - lo)); };
       m.phases.push_back(ph);
     }
   };
   if (mSeq == 1) {
-    travel(0, D, "weft: drag the end");
+    travel(0, D, "weft: drag the end", "The end is pulled through the crossings along the line");
   } else {
     // Sequence q is dragged from starts[q] to ends[q] (tip travel); the warp between two
     // sequences is laid by the arm leading the end; before each later sequence the arm
@@ -499,13 +504,14 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
     for (int q = 0; q < mSeq; ++q) {
       const std::string seq = "weft " + std::to_string(q + 1) + " of " + std::to_string(mSeq) + " (" + sequenceName(q) + ")";
       if (q > 0) {
-        travel(ends[q - 1], starts[q], "warp: lay the end");
+        travel(ends[q - 1], starts[q], "warp: lay the end", "The end is laid along its path to the next crossings");
         const MotionState held = weftState(starts[q]);
         const Eigen::Vector3d tip = held.fingers[0].pos;
         const Eigen::Vector3d away = regraspDirection(held, rev, r, reach);
         MotionPhase ph;
         ph.caption = "re-grasp " + std::to_string(q + 1) + " of " + std::to_string(mSeq) +
                      ": release the end, grasp it again for " + sequenceName(q);
+        ph.says = "The hand lets go of the end and takes it again for the " + ordinal(q + 1) + " pass";
         ph.duration = 1.0;
         ph.state = [=](double s) {
           MotionState st = held;
@@ -515,7 +521,9 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
         };
         m.phases.push_back(ph);
       }
-      travel(starts[q], ends[q], seq + ": drag the end");
+      travel(starts[q], ends[q], seq + ": drag the end",
+             "The end is pulled through the crossings (pass " + std::to_string(q + 1) + " of " + std::to_string(mSeq) +
+                 ")");
     }
   }
   // The loop is gone: the two loop fingers let go and rise; the string is the aligned lift.
@@ -523,6 +531,7 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
     const std::vector<Eigen::Vector3d> exact = aligned.lift.vertices;
     MotionPhase ph;
     ph.caption = "weft: release the loop fingers";
+    ph.says = "The loop fingers let go: the knot is woven";
     ph.duration = 1.0;
     ph.state = [=](double s) {
       MotionState st;
@@ -544,10 +553,10 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
 
 namespace {
 
-// The caption of a weave phase played backwards, as a step of untangling with m pulls:
-// the weave's sequence q of m is pulled out (m + 1 − q)-th, and its re-grasp q comes
-// (m + 1 − q)-th, after that pull.
-std::string untangleCaption(const std::string& weave, int m) {
+// The caption of a weave phase played backwards, as a step of untangling with m pulls
+// (first), and the same in plain words (second): the weave's sequence q of m is pulled
+// out (m + 1 − q)-th, and its re-grasp q comes (m + 1 − q)-th, after that pull.
+std::pair<std::string, std::string> untangleCaption(const std::string& weave, int m) {
   auto starts = [&](const std::string& p) { return weave.rfind(p, 0) == 0; };
   auto after = [&](const std::string& p) { return weave.substr(p.size()); };
   const std::string of = " of " + std::to_string(m);
@@ -557,26 +566,35 @@ std::string untangleCaption(const std::string& weave, int m) {
     while (i < weave.size() && std::isdigit(static_cast<unsigned char>(weave[i]))) q = 10 * q + (weave[i++] - '0');
     return weave.compare(i, of.size(), of) == 0 ? static_cast<int>(q) : 0;
   };
-  if (starts("weft: release the loop fingers")) return "take the loop: two fingers close on the string at the drag line";
-  if (starts("weft: drag the end")) return "pull the end back" + after("weft: drag the end");
+  const std::string pullBack = "The end is pulled back through the crossings";
+  if (starts("weft: release the loop fingers"))
+    return {"take the loop: two fingers close on the string at the drag line",
+            "Two fingers take the string at the line of crossings"};
+  if (starts("weft: drag the end")) return {"pull the end back" + after("weft: drag the end"), pullBack};
   if (starts("weft ")) {
     const int q = number("weft ");
     const std::size_t open = weave.find(" ("), drag = weave.find("): drag the end");
     if (q > 0 && open != std::string::npos && drag != std::string::npos)
-      return "pull " + std::to_string(m + 1 - q) + of + weave.substr(open, drag + 1 - open) + ": the end back" +
-             weave.substr(drag + std::string("): drag the end").size());
+      return {"pull " + std::to_string(m + 1 - q) + of + weave.substr(open, drag + 1 - open) + ": the end back" +
+                  weave.substr(drag + std::string("): drag the end").size()),
+              pullBack + " (pull " + std::to_string(m + 1 - q) + of + ")"};
   }
-  if (starts("re-grasp 1: ")) return "re-grasp 1: release the end, let go of the loop, grasp the end again";
+  if (starts("re-grasp 1: "))
+    return {"re-grasp 1: release the end, let go of the loop, grasp the end again",
+            "The hand lets go of the end, the loop is let go, and the hand takes the end again"};
   if (starts("re-grasp ")) {
     const int q = number("re-grasp ");
     if (q > 0)
-      return "re-grasp " + std::to_string(m + 1 - q) + of + ": release the end" +
-             (q == 1 ? ", let go of the loop," : "") + " and grasp it again";
+      return {"re-grasp " + std::to_string(m + 1 - q) + of + ": release the end" +
+                  (q == 1 ? ", let go of the loop," : "") + " and grasp it again",
+              "The hand lets go of the end and takes it again"};
   }
-  if (starts("warp: lay the end")) return "warp: draw the end back" + after("warp: lay the end");
-  if (starts("warp: hold the weft as a loop")) return "warp: pay the loop out";
-  if (starts("warp: lay link")) return "warp: take up link" + after("warp: lay link");
-  return weave;
+  if (starts("warp: lay the end"))
+    return {"warp: draw the end back" + after("warp: lay the end"), "The end is drawn back along the string"};
+  if (starts("warp: hold the weft as a loop")) return {"warp: pay the loop out", "The loop is let out"};
+  if (starts("warp: lay link"))
+    return {"warp: take up link" + after("warp: lay link"), "The string is taken up from around the posts"};
+  return {weave, ""};
 }
 
 // Least distance from a rod (capsule a..b) to a state's string and fingers, less what
@@ -650,7 +668,7 @@ Result<Motion> untangleMotion(const AlignedDiagram& aligned, const WeaveResult& 
   std::vector<MotionPhase> back;
   for (auto it = woven->phases.rbegin(); it != woven->phases.rend(); ++it) {
     MotionPhase ph;
-    ph.caption = untangleCaption(it->caption, woven->regrasps);
+    std::tie(ph.caption, ph.says) = untangleCaption(it->caption, woven->regrasps);
     ph.duration = it->duration;
     ph.state = [f = it->state](double s) { return f(1 - s); };
     back.push_back(ph);
@@ -685,6 +703,7 @@ Result<Motion> untangleMotion(const AlignedDiagram& aligned, const WeaveResult& 
   {
     MotionPhase ph;
     ph.caption = "lay the rod along the weft crossings";
+    ph.says = "A rod is laid beside the line of crossings";
     ph.duration = 1.5;
     ph.state = [first, rodAt](double s) {
       MotionState st = first;
@@ -697,6 +716,7 @@ Result<Motion> untangleMotion(const AlignedDiagram& aligned, const WeaveResult& 
     if (i == firstPullEnd) {
       MotionPhase ph;
       ph.caption = "withdraw the rod";
+      ph.says = "The rod is taken away";
       ph.duration = 1.5;
       ph.state = [last, rodAt](double s) {
         MotionState st = last;
@@ -759,6 +779,7 @@ Result<Motion> untanglePullThrough(const AlignedDiagram& aligned, const WeaveRes
   {
     MotionPhase ph;
     ph.caption = "lay the rod along the weft crossings";
+    ph.says = "A rod is laid beside the line of crossings, and the hand takes the end";
     ph.duration = 1.5;
     ph.state = [=](double s) {
       MotionState st;
@@ -775,6 +796,7 @@ Result<Motion> untanglePullThrough(const AlignedDiagram& aligned, const WeaveRes
   {
     MotionPhase ph;
     ph.caption = "pull the end along the rod";
+    ph.says = "The end is pulled out along the rod, through every crossing";
     ph.duration = L / opt.speed;
     ph.state = [=](double s) {
       MotionState st;
@@ -788,6 +810,7 @@ Result<Motion> untanglePullThrough(const AlignedDiagram& aligned, const WeaveRes
   {
     MotionPhase ph;
     ph.caption = "withdraw the rod";
+    ph.says = "The rod is taken away";
     ph.duration = 1.5;
     ph.state = [=](double s) {
       MotionState st;

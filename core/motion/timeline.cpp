@@ -130,10 +130,10 @@ Result<FrameRange> Timeline::resolve(const std::optional<FrameRange>& range) con
   return *range;
 }
 
-const Keyframe* Timeline::activeKeyframe(double t) const {
+const Keyframe* Timeline::activeKeyframe(double t, int track) const {
   const Keyframe* best = nullptr;
   for (const Keyframe& k : keyframes) {
-    if (k.time > t + kTimeEps) continue;
+    if (k.time > t + kTimeEps || (track >= 0 && k.track != track)) continue;
     // The latest keyframe not after t wins; ties keep the first listed.
     if (!best || k.time > best->time) best = &k;
   }
@@ -141,8 +141,8 @@ const Keyframe* Timeline::activeKeyframe(double t) const {
   return best;
 }
 
-std::string Timeline::captionAt(double t) const {
-  const Keyframe* k = activeKeyframe(t);
+std::string Timeline::captionAt(double t, int track) const {
+  const Keyframe* k = activeKeyframe(t, track);
   if (!k) return {};
   return k->caption.empty() ? k->name : k->caption;
 }

@@ -72,7 +72,14 @@ struct Keyframe {
   double time = 0;      // seconds
   std::string caption;  // text to draw; empty means the name
   double hold = 0;      // seconds the caption stays; 0 = until the next keyframe
+  // Keyframes of different tracks do not end one another's captions: a tying motion's
+  // own steps (kMotionTrack) and the user's keyframes (kUserTrack) are shown together.
+  int track = 0;
 };
+
+// The tracks of Keyframe::track.
+constexpr int kMotionTrack = 0;
+constexpr int kUserTrack = 1;
 
 // The clock of an animation: fps, frame count, whether it loops, and its keyframes.
 // Time is a function of the frame number only.
@@ -96,10 +103,10 @@ struct Timeline {
   FrameRange all() const { return {0, frameCount - 1}; }
   // Checks fps > 0, frameCount >= 1 and that `range` (if any) lies inside the animation.
   Result<FrameRange> resolve(const std::optional<FrameRange>& range) const;
-  // The keyframe whose caption is shown at time t, if any.
-  const Keyframe* activeKeyframe(double t) const;
-  // The caption shown at time t ("" if none).
-  std::string captionAt(double t) const;
+  // The keyframe whose caption is shown at time t, if any: of every track, or of `track`.
+  const Keyframe* activeKeyframe(double t, int track = -1) const;
+  // The caption shown at time t ("" if none), of every track or of `track`.
+  std::string captionAt(double t, int track = -1) const;
   // The keyframe called `name`, if any.
   const Keyframe* keyframe(std::string_view name) const;
   // The frame at or after a keyframe's time: ceil(time * fps - 1e-9), clamped.
