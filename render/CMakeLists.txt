@@ -10,7 +10,7 @@ find_package(assimp REQUIRED)
 
 # GLSL files in shaders/ are embedded into the binary at build time.
 file(GLOB KNOT_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
-     ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.geom)
+     ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.geom ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
 set(KNOT_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
 # File lists travel to the script joined by "|" (a ";" would split the command line).
 string(REPLACE ";" "|" KNOT_SHADER_LIST "${KNOT_SHADER_FILES}")

@@ -56,6 +56,14 @@ FrameCamera frameCamera(const Scene& scene, const Camera& camera, int W, int H) 
   return fc;
 }
 
+// The world bounds of meshes.
+Eigen::AlignedBox3d meshBounds(const std::vector<DrawMesh>& meshes) {
+  Eigen::AlignedBox3d box;
+  for (const DrawMesh& dm : meshes)
+    for (const Eigen::Vector3f& p : dm.mesh->positions) box.extend(dm.model * p.cast<double>());
+  return box;
+}
+
 void setColor(float* dst, const Color& c) { dst[0] = c.r, dst[1] = c.g, dst[2] = c.b, dst[3] = c.a; }
 
 // A label waiting to be laid out, with its world anchor.
@@ -63,6 +71,7 @@ struct PendingLabel {
   Label label;
   Vector3d anchor;
   Vector3d offsetDirection;  // world
+  bool screen = false;       // anchor.x(), anchor.y() are pixels of the image
 };
 
 // The bytes of what a mesh is made from: equal keys give equal meshes.
@@ -183,13 +192,16 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
     idx.insert(idx.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
   };
   auto addMesh = [&](std::vector<DrawMesh>& list, Result<std::shared_ptr<const TriMesh>> m, const Eigen::Affine3d& xf,
-                     const Material& material, const std::string& node) {
+                     const Material& material, const std::string& node, bool outline = false) {
     if (!m) {
       status = m.error();
       return;
     }
-    list.push_back({std::move(m).value(), xf, material, node});
+    list.push_back({std::move(m).value(), xf, material, node, outline});
   };
+  // For the shadows: the ground (the first visible grid's plane) and the thinnest rope.
+  std::optional<GroundPlane> grid;
+  double thinnestRope = 0;
 
   forEachVisible(scene.root, Eigen::Affine3d::Identity(), [&](const Node& node, const Eigen::Affine3d& xf) {
     if (!status) return;
@@ -274,7 +286,9 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
       key.add(rn->points).add(o.radius).add(o.sides).add(o.smooth).add(o.angleTolerance).add(o.gradient);
       if (o.gradient) key.add(o.startColor).add(o.endColor);
       addMesh(fg.lit, mesh(key.take(), [&]() -> Result<TriMesh> { return tubeMesh(rn->points, o); }), xf, node.material,
-              node.name);
+              node.name, scene.effects.outline);
+      const double worldRadius = o.radius * scale;
+      if (worldRadius > 0 && (thinnestRope == 0 || worldRadius < thinnestRope)) thinnestRope = worldRadius;
     } else if (const auto* fn = std::get_if<FingersNode>(&node.kind)) {
       const double size = fingerSize(*fn);
       Key key('f');
@@ -290,6 +304,10 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
       addMesh(fg.lit, mesh(key.take(), [&]() -> Result<TriMesh> { return fixturesMesh(*fx); }), xf, node.material,
               node.name);
     } else if (const auto* g = std::get_if<GridNode>(&node.kind)) {
+      if (!grid) {
+        const Vector3d c = xf * Vector3d::Zero();
+        grid = GroundPlane{c.z(), c.head<2>(), g->halfExtent * scale};
+      }
       const int n = std::max(1, int(std::floor(g->halfExtent / std::max(g->spacing, 1e-12) + 1e-9)));
       for (int pass = 0; pass < 2; ++pass) {
         const std::size_t first = beginLines();
@@ -326,8 +344,9 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
       for (const Label& l : ln->labels) {
         PendingLabel pl;
         pl.label = l;
-        pl.anchor = xf * l.position;
-        pl.offsetDirection = xf.linear() * l.offsetDirection;
+        pl.screen = ln->screen;
+        pl.anchor = ln->screen ? l.position : Vector3d(xf * l.position);
+        pl.offsetDirection = ln->screen ? Vector3d(Vector3d::Zero()) : Vector3d(xf.linear() * l.offsetDirection);
         labels.push_back(pl);
       }
     } else if (const auto* mn = std::get_if<MarkersNode>(&node.kind)) {
@@ -337,6 +356,25 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
     }
   });
   if (!status) return status.error();
+  fg.effects = scene.effects;
+  if (scene.effects.shadows && !fg.lit.empty()) {
+    // Without a grid the ground lies just under the lowest lit mesh.
+    GroundPlane ground;
+    if (grid) {
+      ground = *grid;
+      ground.halfExtent *= 1.6;  // shadows may fall past the grid's last line
+    } else {
+      const Eigen::AlignedBox3d box = meshBounds(fg.lit);
+      const double size = std::max(box.diagonal().norm(), 1e-9);
+      ground = GroundPlane{box.min().z() - 0.02 * size, box.center().head<2>(), size};
+    }
+    const double contact = thinnestRope > 0 ? 6 * thinnestRope : 0.03 * 2 * ground.halfExtent;
+    fg.shadow = shadowSetup(fg.lit, scene.lights, camera, ground, contact, W, H);
+    if (fg.shadow) {
+      fg.shadow->strength = scene.effects.shadowStrength;
+      fg.ground = ground;
+    }
+  }
 
   // Every label laid out in pixels; badges are markers drawn before the text.
   std::map<int, TextBatch> textBySize;
@@ -345,7 +383,7 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
     auto f = font(size);
     if (!f) return f.error();
     const FontAtlas& atlas = *f.value();
-    const Vector3d a = projectToPixels(fc.viewProj, pl.anchor, W, H);
+    const Vector3d a = pl.screen ? Vector3d(pl.anchor.x(), pl.anchor.y(), 0) : projectToPixels(fc.viewProj, pl.anchor, W, H);
     if (a.z() < -1 || a.z() > 1) continue;
     Vector2d pos(a.x(), a.y());
     if (pl.offsetDirection.norm() > 0 && pl.label.offsetPixels != 0) {
@@ -357,7 +395,7 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
     const int tw = atlas.textWidth(pl.label.text);
     const int x = int(std::lround(pos.x() - tw / 2.0));
     const int baseline = int(std::lround(pos.y() + atlas.capHeight() / 2.0));
-    if (pl.label.badge) {
+    if (pl.label.badge && !pl.screen) {
       const float r = float(std::max(tw, atlas.capHeight())) * 0.5f + 0.45f * size;
       addMarker(fg.badges, fg.badgeIdx, pl.anchor, r, 0, pl.label.badgeColor, pos - Vector2d(a.x(), a.y()));
     }
@@ -379,6 +417,63 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
   }
   for (auto& [size, batch] : textBySize) fg.text.push_back(std::move(batch));
   return fg;
+}
+
+std::optional<ShadowSetup> shadowSetup(const std::vector<DrawMesh>& lit, const Lights& lights, const Camera& camera,
+                                       const GroundPlane& ground, double contactRange, int W, int H) {
+  const Eigen::AlignedBox3d casters = meshBounds(lit);
+  if (casters.isEmpty()) return std::nullopt;
+  // The key light in world coordinates (it is fixed to the camera), raised to at least
+  // 55 degrees above the ground.
+  const Eigen::Matrix3d viewRot = camera.viewMatrix().topLeftCorner<3, 3>();
+  Vector3d l = viewRot.transpose() * lights.key.direction.normalized();
+  const double flat = l.head<2>().norm();
+  const double minRise = std::tan(55.0 * 3.14159265358979323846 / 180);
+  if (!(l.z() >= minRise * flat)) l.z() = std::max(minRise * flat, 1e-9);
+  if (flat < 1e-9) l = Vector3d::UnitZ();
+  l.normalize();
+  // The light's basis: back = toward the light, right and up across it.
+  const Vector3d back = l;
+  const Vector3d helper = std::abs(back.z()) < 0.99 ? Vector3d(Vector3d::UnitZ()) : Vector3d(Vector3d::UnitX());
+  const Vector3d right = helper.cross(back).normalized();
+  const Vector3d up = back.cross(right);
+  // Extents in light space: every caster, and for the depth range the ground's corners.
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300, z0 = 1e300, z1 = -1e300;
+  auto extend = [&](const Vector3d& p, bool across) {
+    if (across) {
+      x0 = std::min(x0, p.dot(right)), x1 = std::max(x1, p.dot(right));
+      y0 = std::min(y0, p.dot(up)), y1 = std::max(y1, p.dot(up));
+    }
+    z0 = std::min(z0, p.dot(back)), z1 = std::max(z1, p.dot(back));
+  };
+  for (int i = 0; i < 8; ++i) extend(casters.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)), true);
+  for (double sx : {-1.0, 1.0})
+    for (double sy : {-1.0, 1.0})
+      extend(Vector3d(ground.center.x() + sx * ground.halfExtent, ground.center.y() + sy * ground.halfExtent, ground.z),
+             false);
+  // A square map with a margin of a few texels, so the PCF taps near its edge stay inside.
+  const int size = std::clamp(1 << int(std::ceil(std::log2(1.6 * std::max(W, H)))), 512, 4096);
+  const double half = 0.5 * std::max({x1 - x0, y1 - y0, 1e-9}) * (1 + 16.0 / size);
+  const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
+  const double pad = 0.01 * std::max(z1 - z0, 1e-9);
+  const double zNear = z1 + pad, zFar = z0 - pad;  // along `back`: larger is nearer the light
+  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
+  view.block<1, 3>(0, 0) = right.transpose();
+  view.block<1, 3>(1, 0) = up.transpose();
+  view.block<1, 3>(2, 0) = back.transpose();
+  Eigen::Matrix4d proj = Eigen::Matrix4d::Identity();
+  proj(0, 0) = 1 / half, proj(0, 3) = -cx / half;
+  proj(1, 1) = 1 / half, proj(1, 3) = -cy / half;
+  // Light-space depth z maps to NDC −1 at zNear and +1 at zFar.
+  proj(2, 2) = -2 / (zNear - zFar), proj(2, 3) = (zNear + zFar) / (zNear - zFar);
+  ShadowSetup s;
+  s.lightViewProj = proj * view;
+  s.toLight = back;
+  s.depthSpan = zNear - zFar;
+  s.texelWorld = 2 * half / size;
+  s.contactRange = std::max(contactRange, 2 * s.texelWorld);
+  s.size = size;
+  return s;
 }
 
 Result<std::vector<NamedMesh>> frameMeshes(const Scene& scene, const Camera& camera, int width, int height) {

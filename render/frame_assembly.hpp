@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,7 +45,29 @@ struct DrawMesh {
   std::shared_ptr<const TriMesh> mesh;
   Eigen::Affine3d model = Eigen::Affine3d::Identity();
   Material material;
-  std::string node;  // the scene node it came from
+  std::string node;      // the scene node it came from
+  bool outline = false;  // a rope whose silhouette gets the outline (Effects::outline)
+};
+
+// The shadow map of a frame (Effects::shadows): an orthographic view along the key
+// light that holds every lit mesh and the ground beneath them.
+struct ShadowSetup {
+  Eigen::Matrix4d lightViewProj = Eigen::Matrix4d::Identity();  // world -> light clip space
+  Eigen::Vector3d toLight = Eigen::Vector3d::UnitZ();           // world, unit, toward the light
+  double depthSpan = 1;     // world units the light's depth range [0, 1] spans
+  double texelWorld = 0.01; // world size of one texel of the map
+  // Occluders closer than this (world units) above a point darken it more and with a
+  // sharper edge (contact darkening): a few rope radii.
+  double contactRange = 0.1;
+  int size = 2048;          // texels per side
+  float strength = 0.42f;   // Effects::shadowStrength
+};
+
+// The ground that receives shadows: a square at height z, centred on `center` (x, y).
+struct GroundPlane {
+  double z = 0;
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  double halfExtent = 1;
 };
 
 // The text of one glyph size, laid out in pixels.
@@ -73,11 +96,14 @@ struct FrameCamera {
   Camera source;  // the camera the frame was assembled for
 };
 
-// Everything a frame draws, in drawing order: lines, flat meshes, lit meshes, markers,
-// badges, then text.
+// Everything a frame draws, in drawing order: lines, the shadows on the ground, flat
+// meshes, lit meshes (their outline first), markers, badges, then text.
 struct Frame {
   FrameCamera camera;
   Lights lights;
+  Effects effects;
+  std::optional<ShadowSetup> shadow;  // set when the scene asks for shadows and has lit meshes
+  std::optional<GroundPlane> ground;  // where shadows fall (with `shadow`)
   std::vector<DrawMesh> flat, lit;
   std::vector<LineVertex> lines;
   std::vector<std::uint32_t> lineIdx;
@@ -111,6 +137,14 @@ class FrameAssembler {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// Where the key light's shadow map looks from and what it holds (GL-free, so tests can
+// check it): the lit meshes seen along the key light (Lights::key is in view space; it is
+// raised to at least 55 degrees above the ground so shadows stay short), with the ground
+// in its depth range. Its resolution follows the image size. Empty without lit meshes.
+std::optional<ShadowSetup> shadowSetup(const std::vector<DrawMesh>& lit, const Lights& lights, const Camera& camera,
+                                       const GroundPlane& ground, double contactRange, int imageWidth,
+                                       int imageHeight);
 
 // The triangle meshes (diagram strokes, then lit meshes) a w×h frame of the scene draws, in
 // world coordinates, tessellated exactly as a frame is (no GL needed). For the

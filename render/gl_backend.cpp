@@ -1,6 +1,8 @@
 // The GL back end: uploads an assembled frame and draws it with the shaders of shaders/
 // into a multisampled framebuffer, then resolves and reads the pixels (docs/rendering.md).
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 #include <map>
 
@@ -17,15 +19,33 @@ using Eigen::Matrix4d;
 using Eigen::Vector3d;
 
 const std::vector<std::string>& shaderProgramNames() {
-  static const std::vector<std::string> names = {"mesh", "line", "marker", "text"};
+  static const std::vector<std::string> names = {"mesh", "line", "marker", "text", "shadow", "ground", "outline"};
   return names;
 }
 
 namespace {
 
-Result<GLuint> compileShader(const GlFunctions& gl, GLenum type, const std::string& file) {
-  const std::string src = embeddedShader(file);
+// The text of a shader with each `#include "FILE"` line replaced by that embedded file.
+Result<std::string> shaderSource(const std::string& file) {
+  std::string src = embeddedShader(file);
   if (src.empty()) return Error::internal("shader " + file + ": not embedded (missing from shaders/?)");
+  const std::string directive = "#include \"";
+  for (std::size_t at = src.find(directive); at != std::string::npos; at = src.find(directive, at)) {
+    const std::size_t close = src.find('"', at + directive.size());
+    if (close == std::string::npos) return Error::internal("shader " + file + ": unterminated #include");
+    const std::string name = src.substr(at + directive.size(), close - at - directive.size());
+    const std::string text = embeddedShader(name);
+    if (text.empty()) return Error::internal("shader " + file + ": #include \"" + name + "\" is not embedded");
+    src.replace(at, close + 1 - at, text);
+    at += text.size();  // no nested includes
+  }
+  return src;
+}
+
+Result<GLuint> compileShader(const GlFunctions& gl, GLenum type, const std::string& file) {
+  auto source = shaderSource(file);
+  if (!source) return source.error();
+  const std::string& src = *source;
   const GLuint s = gl.CreateShader(type);
   const char* p = src.c_str();
   gl.ShaderSource(s, 1, &p, nullptr);
@@ -80,6 +100,7 @@ class GlRenderBackend final : public RenderBackend {
     for (auto& [n, p] : programs) g.DeleteProgram(p);
     for (auto& [s, t] : textures) g.DeleteTextures(1, &t);
     releaseFramebuffer();
+    releaseShadowMap();
   }
 
   static Result<std::unique_ptr<RenderBackend>> create(GlBackend backend) {
@@ -115,7 +136,15 @@ class GlRenderBackend final : public RenderBackend {
   std::map<std::string, GLuint> programs;
   GLuint fbo = 0, colorRb = 0, depthRb = 0;
   int fbW = 0, fbH = 0, fbSamples = 0;
+  GLuint shadowFbo = 0, shadowTex = 0;  // the key light's depth map (Effects::shadows)
+  int shadowSize = 0;
   std::map<int, GLuint> textures;  // the glyph atlas of each pixel size
+
+  // A mesh uploaded for one frame (drawn by the shadow, outline and lit passes).
+  struct GpuMesh {
+    GLuint vao = 0, vbo = 0, ebo = 0;
+    GLsizei count = 0;
+  };
 
   const GlFunctions& gl() const { return ctx->gl(); }
   GLint loc(GLuint prog, const char* name) const { return gl().GetUniformLocation(prog, name); }
@@ -126,6 +155,97 @@ class GlRenderBackend final : public RenderBackend {
     if (colorRb) g.DeleteRenderbuffers(1, &colorRb);
     if (depthRb) g.DeleteRenderbuffers(1, &depthRb);
     fbo = colorRb = depthRb = 0;
+  }
+
+  void releaseShadowMap() {
+    const GlFunctions& g = gl();
+    if (shadowFbo) g.DeleteFramebuffers(1, &shadowFbo);
+    if (shadowTex) g.DeleteTextures(1, &shadowTex);
+    shadowFbo = shadowTex = 0;
+    shadowSize = 0;
+  }
+
+  // The depth texture and framebuffer of a size×size shadow map.
+  Result<void> ensureShadowMap(int size) {
+    if (shadowFbo && size == shadowSize) return core::success();
+    releaseShadowMap();
+    const GlFunctions& g = gl();
+    g.GenTextures(1, &shadowTex);
+    g.BindTexture(GL_TEXTURE_2D, shadowTex);
+    g.TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, size, size, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+    g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    g.GenFramebuffers(1, &shadowFbo);
+    g.BindFramebuffer(GL_FRAMEBUFFER, shadowFbo);
+    g.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadowTex, 0);
+    g.DrawBuffer(GL_NONE);
+    g.ReadBuffer(GL_NONE);
+    if (g.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      releaseShadowMap();
+      return Error::runtime("Renderer::render(): the " + std::to_string(size) + "² shadow map framebuffer is incomplete");
+    }
+    shadowSize = size;
+    return core::success();
+  }
+
+  // Uploads a mesh (position, normal, colour: 10 floats a vertex) for this frame.
+  GpuMesh upload(const TriMesh& m, const Color& color) {
+    const GlFunctions& g = gl();
+    std::vector<float> data;
+    data.reserve(m.positions.size() * 10);
+    for (std::size_t i = 0; i < m.positions.size(); ++i) {
+      const Color c = m.colors.empty() ? color : m.colors[i];
+      data.insert(data.end(), {m.positions[i].x(), m.positions[i].y(), m.positions[i].z(), m.normals[i].x(),
+                               m.normals[i].y(), m.normals[i].z(), c.r, c.g, c.b, c.a});
+    }
+    GpuMesh gm;
+    gm.count = GLsizei(m.indices.size());
+    g.GenVertexArrays(1, &gm.vao);
+    g.BindVertexArray(gm.vao);
+    g.GenBuffers(1, &gm.vbo);
+    g.BindBuffer(GL_ARRAY_BUFFER, gm.vbo);
+    g.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STREAM_DRAW);
+    for (const auto& a : std::vector<std::array<int, 3>>{{{0, 3, 0}}, {{1, 3, 3}}, {{2, 4, 6}}}) {
+      g.EnableVertexAttribArray(GLuint(a[0]));
+      g.VertexAttribPointer(GLuint(a[0]), a[1], GL_FLOAT, GL_FALSE, GLsizei(10 * sizeof(float)),
+                            reinterpret_cast<const void*>(std::uintptr_t(a[2]) * sizeof(float)));
+    }
+    g.GenBuffers(1, &gm.ebo);
+    g.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, gm.ebo);
+    g.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.indices.size() * sizeof(std::uint32_t)), m.indices.data(),
+                 GL_STREAM_DRAW);
+    g.BindVertexArray(0);
+    return gm;
+  }
+
+  void drawUploaded(const GpuMesh& gm) {
+    if (gm.count == 0) return;
+    const GlFunctions& g = gl();
+    g.BindVertexArray(gm.vao);
+    g.DrawElements(GL_TRIANGLES, gm.count, GL_UNSIGNED_INT, nullptr);
+    g.BindVertexArray(0);
+  }
+
+  void release(GpuMesh& gm) {
+    const GlFunctions& g = gl();
+    if (gm.ebo) g.DeleteBuffers(1, &gm.ebo);
+    if (gm.vbo) g.DeleteBuffers(1, &gm.vbo);
+    if (gm.vao) g.DeleteVertexArrays(1, &gm.vao);
+    gm = {};
+  }
+
+  // The uniforms of shadow_lib.glsl, with the map on texture unit 1.
+  void setShadowUniforms(GLuint prog, const ShadowSetup& sh) {
+    const GlFunctions& g = gl();
+    const Eigen::Matrix4f lvp = sh.lightViewProj.cast<float>();
+    g.UniformMatrix4fv(loc(prog, "u_lightViewProjection"), 1, GL_FALSE, lvp.data());
+    g.Uniform1i(loc(prog, "u_shadowMap"), 1);
+    g.Uniform1f(loc(prog, "u_shadowTexel"), 1.0f / float(sh.size));
+    g.Uniform1f(loc(prog, "u_uvPerWorld"), float(1.0 / (sh.texelWorld * sh.size)));
+    g.Uniform1f(loc(prog, "u_depthSpan"), float(sh.depthSpan));
+    g.Uniform1f(loc(prog, "u_contactRange"), float(sh.contactRange));
   }
 
   Result<void> ensureFramebuffer(int w, int h, int samples) {
@@ -214,6 +334,44 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
   const FrameCamera& fc = frame.camera;
   const Eigen::Matrix4f viewF = fc.view.cast<float>(), projF = fc.proj.cast<float>(), vpF = fc.viewProj.cast<float>();
 
+  // Every lit mesh once, for the shadow, outline and lit passes.
+  std::vector<GpuMesh> litGpu;
+  litGpu.reserve(frame.lit.size());
+  for (const DrawMesh& dm : frame.lit) litGpu.push_back(upload(*dm.mesh, dm.material.color));
+  struct Release {
+    GlRenderBackend& b;
+    std::vector<GpuMesh>& meshes;
+    ~Release() {
+      for (GpuMesh& m : meshes) b.release(m);
+    }
+  } releaseLit{*this, litGpu};
+
+  // The shadow pass: depth of the lit meshes along the key light.
+  const ShadowSetup* shadow = frame.shadow ? &*frame.shadow : nullptr;
+  if (shadow) {
+    if (auto ok = ensureShadowMap(shadow->size); !ok) return ok.error();
+    g.BindFramebuffer(GL_FRAMEBUFFER, shadowFbo);
+    g.Viewport(0, 0, shadow->size, shadow->size);
+    g.Clear(GL_DEPTH_BUFFER_BIT);
+    g.Enable(GL_DEPTH_TEST);
+    g.DepthFunc(GL_LESS);
+    g.Enable(GL_POLYGON_OFFSET_FILL);
+    g.PolygonOffset(1.5f, 2.0f);
+    const GLuint prog = programs.at("shadow");
+    g.UseProgram(prog);
+    const Eigen::Matrix4f lvp = shadow->lightViewProj.cast<float>();
+    g.UniformMatrix4fv(loc(prog, "u_lightViewProjection"), 1, GL_FALSE, lvp.data());
+    for (std::size_t i = 0; i < frame.lit.size(); ++i) {
+      const Eigen::Matrix4f model = frame.lit[i].model.matrix().cast<float>();
+      g.UniformMatrix4fv(loc(prog, "u_model"), 1, GL_FALSE, model.data());
+      drawUploaded(litGpu[i]);
+    }
+    g.Disable(GL_POLYGON_OFFSET_FILL);
+    g.ActiveTexture(GL_TEXTURE1);
+    g.BindTexture(GL_TEXTURE_2D, shadowTex);
+    g.ActiveTexture(GL_TEXTURE0);
+  }
+
   g.BindFramebuffer(GL_FRAMEBUFFER, fbo);
   g.Viewport(0, 0, W, H);
   const Color& bg = settings.background;
@@ -240,61 +398,122 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
     g.DepthMask(GL_TRUE);
   }
 
-  // Meshes: flat diagram strokes, then lit meshes.
-  {
-    const GLuint prog = programs.at("mesh");
+  // Shadows on the ground, blended over the background and the grid.
+  if (shadow && frame.ground) {
+    const GroundPlane& gp = *frame.ground;
+    const GLuint prog = programs.at("ground");
     g.UseProgram(prog);
-    g.UniformMatrix4fv(loc(prog, "u_view"), 1, GL_FALSE, viewF.data());
-    g.UniformMatrix4fv(loc(prog, "u_projection"), 1, GL_FALSE, projF.data());
-    g.Uniform1i(loc(prog, "u_orthographic"), fc.orthographic ? 1 : 0);
+    g.UniformMatrix4fv(loc(prog, "u_viewProjection"), 1, GL_FALSE, vpF.data());
+    setShadowUniforms(prog, *shadow);
+    g.Uniform2f(loc(prog, "u_groundCenter"), float(gp.center.x()), float(gp.center.y()));
+    g.Uniform1f(loc(prog, "u_halfExtent"), float(gp.halfExtent));
+    g.Uniform1f(loc(prog, "u_strength"), shadow->strength);
+    std::vector<float> quad;
+    for (auto [sx, sy] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}})
+      quad.insert(quad.end(), {float(gp.center.x() + sx * gp.halfExtent), float(gp.center.y() + sy * gp.halfExtent),
+                               float(gp.z)});
+    const std::uint32_t idx[6] = {0, 1, 2, 0, 2, 3};
+    g.DepthMask(GL_FALSE);
+    drawTriangles(quad.data(), quad.size(), 3, {{{0, 3, 0}}}, idx, 6);
+    g.DepthMask(GL_TRUE);
+  }
+
+  // Meshes: flat diagram strokes, then the outline of the ropes, then lit meshes.
+  {
     const Lights& lights = frame.lights;
     const Vector3d key = lights.key.direction.normalized(), rim = lights.rim.direction.normalized();
     auto lightColor = [](const Light& l) {
       return Eigen::Vector3f(l.color.r * l.intensity, l.color.g * l.intensity, l.color.b * l.intensity);
     };
     const Eigen::Vector3f kc = lightColor(lights.key), rc = lightColor(lights.rim);
-    g.Uniform3f(loc(prog, "u_keyDirection"), float(key.x()), float(key.y()), float(key.z()));
-    g.Uniform3f(loc(prog, "u_keyColor"), kc.x(), kc.y(), kc.z());
-    g.Uniform3f(loc(prog, "u_rimDirection"), float(rim.x()), float(rim.y()), float(rim.z()));
-    g.Uniform3f(loc(prog, "u_rimColor"), rc.x(), rc.y(), rc.z());
-    auto drawMesh = [&](const DrawMesh& dm) {
-      const TriMesh& m = *dm.mesh;
-      if (m.indices.empty()) return;
-      const Material& mat = dm.material;
+    auto setCamera = [&](GLuint prog) {
+      g.UniformMatrix4fv(loc(prog, "u_view"), 1, GL_FALSE, viewF.data());
+      g.UniformMatrix4fv(loc(prog, "u_projection"), 1, GL_FALSE, projF.data());
+      g.Uniform1i(loc(prog, "u_orthographic"), fc.orthographic ? 1 : 0);
+    };
+    auto setModel = [&](GLuint prog, const DrawMesh& dm) {
       const Eigen::Matrix4f model = dm.model.matrix().cast<float>();
       const Eigen::Matrix3f nm = (fc.view.topLeftCorner<3, 3>() * dm.model.linear().inverse().transpose()).cast<float>();
       g.UniformMatrix4fv(loc(prog, "u_model"), 1, GL_FALSE, model.data());
       g.UniformMatrix3fv(loc(prog, "u_normalMatrix"), 1, GL_FALSE, nm.data());
+    };
+    const GLuint prog = programs.at("mesh");
+    auto useMesh = [&] {
+      g.UseProgram(prog);
+      setCamera(prog);
+      g.Uniform3f(loc(prog, "u_keyDirection"), float(key.x()), float(key.y()), float(key.z()));
+      g.Uniform3f(loc(prog, "u_keyColor"), kc.x(), kc.y(), kc.z());
+      g.Uniform3f(loc(prog, "u_rimDirection"), float(rim.x()), float(rim.y()), float(rim.z()));
+      g.Uniform3f(loc(prog, "u_rimColor"), rc.x(), rc.y(), rc.z());
+      g.Uniform1i(loc(prog, "u_shadows"), 0);
+    };
+    auto drawMesh = [&](const DrawMesh& dm, const GpuMesh* uploaded) {
+      const TriMesh& m = *dm.mesh;
+      if (m.indices.empty()) return;
+      const Material& mat = dm.material;
+      setModel(prog, dm);
       g.Uniform1i(loc(prog, "u_lit"), mat.lit ? 1 : 0);
       g.Uniform1f(loc(prog, "u_ambient"), mat.ambient * lights.ambient);
       g.Uniform1f(loc(prog, "u_diffuse"), mat.diffuse);
       g.Uniform1f(loc(prog, "u_specular"), mat.specular);
       g.Uniform1f(loc(prog, "u_shininess"), mat.shininess);
       g.Uniform1f(loc(prog, "u_rim"), mat.rim);
-      std::vector<float> data;
-      data.reserve(m.positions.size() * 10);
-      for (std::size_t i = 0; i < m.positions.size(); ++i) {
-        const Color c = m.colors.empty() ? mat.color : m.colors[i];
-        data.insert(data.end(), {m.positions[i].x(), m.positions[i].y(), m.positions[i].z(), m.normals[i].x(),
-                                 m.normals[i].y(), m.normals[i].z(), c.r, c.g, c.b, c.a});
+      if (uploaded) {
+        drawUploaded(*uploaded);
+        return;
       }
-      drawTriangles(data.data(), data.size(), 10, {{{0, 3, 0}}, {{1, 3, 3}}, {{2, 4, 6}}}, m.indices.data(),
-                    m.indices.size());
+      GpuMesh once = upload(m, mat.color);
+      drawUploaded(once);
+      release(once);
     };
     // Opaque meshes skip blending (with 4x MSAA its read-modify-write is a large share of
     // the frame); a material with alpha < 1 blends.
-    auto drawAll = [&](const std::vector<DrawMesh>& list) {
-      for (const DrawMesh& dm : list) {
-        const bool blend = dm.material.color.a < 1 ||
-                           std::any_of(dm.mesh->colors.begin(), dm.mesh->colors.end(), [](const Color& c) { return c.a < 1; });
-        if (blend) g.Enable(GL_BLEND);
-        else g.Disable(GL_BLEND);
-        drawMesh(dm);
-      }
-      g.Enable(GL_BLEND);
+    auto setBlend = [&](const DrawMesh& dm) {
+      const bool blend = dm.material.color.a < 1 ||
+                         std::any_of(dm.mesh->colors.begin(), dm.mesh->colors.end(), [](const Color& c) { return c.a < 1; });
+      if (blend) g.Enable(GL_BLEND);
+      else g.Disable(GL_BLEND);
     };
-    drawAll(frame.flat);
-    drawAll(frame.lit);
+    useMesh();
+    for (const DrawMesh& dm : frame.flat) {
+      setBlend(dm);
+      drawMesh(dm, nullptr);
+    }
+    g.Enable(GL_BLEND);
+    if (frame.effects.outline &&
+        std::any_of(frame.lit.begin(), frame.lit.end(), [](const DrawMesh& dm) { return dm.outline; })) {
+      // The ropes widened and pushed back a little, in the outline colour; the ropes
+      // drawn next cover all but the rim.
+      const GLuint op = programs.at("outline");
+      g.UseProgram(op);
+      setCamera(op);
+      const double perPixel = fc.orthographic ? fc.source.orthoHeight / H
+                                              : 2 * std::tan(fc.source.fovYDeg * 3.14159265358979323846 / 360) / H;
+      g.Uniform1f(loc(op, "u_pixelWorld"), float(perPixel));
+      g.Uniform1f(loc(op, "u_outlinePixels"), frame.effects.outlinePixels);
+      const Color& oc = frame.effects.outlineColor;
+      g.Uniform4f(loc(op, "u_color"), oc.r, oc.g, oc.b, 1.0f);
+      g.Disable(GL_BLEND);
+      g.Enable(GL_POLYGON_OFFSET_FILL);
+      g.PolygonOffset(2.0f, 8.0f);
+      for (std::size_t i = 0; i < frame.lit.size(); ++i) {
+        if (!frame.lit[i].outline) continue;
+        setModel(op, frame.lit[i]);
+        drawUploaded(litGpu[i]);
+      }
+      g.Disable(GL_POLYGON_OFFSET_FILL);
+      g.Enable(GL_BLEND);
+      useMesh();
+    }
+    if (shadow) {
+      setShadowUniforms(prog, *shadow);
+      g.Uniform1i(loc(prog, "u_shadows"), 1);
+    }
+    for (std::size_t i = 0; i < frame.lit.size(); ++i) {
+      setBlend(frame.lit[i]);
+      drawMesh(frame.lit[i], &litGpu[i]);
+    }
+    g.Enable(GL_BLEND);
   }
 
   // Overlays: markers, badges and labels, on top of everything.

@@ -62,6 +62,7 @@ using TexParameteri = void(APIENTRYP)(GLenum, GLenum, GLint);
   X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)          \
   X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)                \
   X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer) \
+  X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)      \
   X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)  \
   X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)                \
   X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers)              \

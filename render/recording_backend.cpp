@@ -47,6 +47,9 @@ class RecordingBackend : public RenderBackend {
     r.lineSegments = frame.lines.size() / 4;
     r.markers = frame.markers.size() / 4 + frame.badges.size() / 4;
     r.labels = frame.labels;
+    r.shadows = frame.shadow.has_value();
+    r.outline = frame.effects.outline &&
+                std::any_of(frame.lit.begin(), frame.lit.end(), [](const DrawMesh& m) { return m.outline; });
     if (recorder_) recorder_->add(std::move(r));
     Image img(settings.width, settings.height);
     const Color& bg = settings.background;
@@ -77,7 +80,13 @@ Json frameRecordJson(const FrameRecord& r) {
   cam.set("azimuth", r.camera.azimuthDeg);
   cam.set("elevation", r.camera.elevationDeg);
   cam.set("distance", r.camera.distance);
+  Json target = Json::array();
+  for (int k = 0; k < 3; ++k) target.push(r.camera.target[k]);
+  cam.set("target", target);
+  cam.set("fov", r.camera.fovYDeg);
   j.set("camera", cam);
+  j.set("shadows", r.shadows);
+  j.set("outline", r.outline);
   Json meshes = Json::array();
   for (const FrameRecord::Mesh& m : r.meshes) {
     Json o = Json::object();

@@ -32,6 +32,8 @@ struct FrameRecord {
   std::size_t lineSegments = 0;
   std::size_t markers = 0;
   std::vector<FrameLabel> labels;
+  bool shadows = false;  // a shadow map was drawn (Effects::shadows, with lit meshes)
+  bool outline = false;  // the ropes' outline was drawn
 
   // The meshes of node `name`.
   std::vector<Mesh> meshesOf(const std::string& name) const;

@@ -146,6 +146,9 @@ struct AxesNode {
 // Free text labels.
 struct LabelsNode {
   std::vector<Label> labels;
+  // True: each label's position.x() and position.y() are its centre in pixels of the
+  // image (x right, y down), not a point of the scene: captions and titles.
+  bool screen = false;
 };
 
 // Screen-space discs (or rings) at points, e.g. grasp vertices in a diagram.
@@ -204,10 +207,25 @@ struct Lights {
   float ambient = 1.0f;  // scales every material's ambient term
 };
 
+// Depth cues of a lit scene, drawn by the GL back end (docs/rendering.md, "Depth cues").
+struct Effects {
+  // Shadows of the lit meshes (rope, fingers, posts, rods) on the ground and on one
+  // another, from a shadow map of the key light; darker and sharper where the caster is
+  // close (contact darkening: the rope near the ground, or passing close over itself).
+  bool shadows = false;
+  float shadowStrength = 0.42f;  // how dark a full shadow makes the ground (0 … 1)
+  // A dark line along the silhouette of every rope, also where one strand passes over
+  // another, so crossings read in print.
+  bool outline = false;
+  float outlinePixels = 1.5f;    // its width
+  Color outlineColor = Color::hex(0x1b1b1b);
+};
+
 // A scene: a node tree and its lights.
 struct Scene {
   Node root;
   Lights lights;
+  Effects effects;
 };
 
 // Visits every visible node with its world transform (depth first, parents first).

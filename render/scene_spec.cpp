@@ -45,13 +45,16 @@ void SceneStyle::apply(const SceneStyle& s) {
   take(heightScale, s.heightScale);
   take(fingerShape, s.fingerShape);
   take(gradient, s.gradient);
+  take(shadows, s.shadows);
+  take(outline, s.outline);
   // A plain rope colour means no gradient, unless gradient was asked for in the same breath.
   if (s.rope && !s.gradient) gradient = false;
 }
 
 bool SceneStyle::empty() const {
   return !background && !rope && !start && !end && !diagram && !exterior && !labels && !fingers && !radius &&
-         !stroke && !labelSize && !fingerSize && !gap && !heightScale && !fingerShape && !gradient;
+         !stroke && !labelSize && !fingerSize && !gap && !heightScale && !fingerShape && !gradient && !shadows &&
+         !outline;
 }
 
 bool SceneSpec::shown(ScenePart part, bool def) const {
@@ -94,6 +97,8 @@ ViewOptions SceneSpec::viewOptions(bool smoothRope) const {
   if (camera.azimuth) o.azimuthDeg = *camera.azimuth;
   if (camera.elevation) o.elevationDeg = *camera.elevation;
   if (camera.projection) o.projection = *camera.projection;
+  o.shadows = style.shadows.value_or(false);
+  o.outline = style.outline.value_or(false);
   return o;
 }
 
@@ -172,6 +177,21 @@ Camera sceneCamera(const Scene& scene, const SceneSpec& spec, View view, double 
 
 int liftViewWidth(const SceneSpec& spec) { return spec.view == View::Both ? spec.width - spec.width / 2 : spec.width; }
 
+Result<TitleBand> titleBand(const std::optional<std::string>& title, int width, int height) {
+  TitleBand band;
+  if (!title || title->empty()) return band;
+  auto wrapped = wrapText(*title, titlePixels(height), int(0.94 * width), 2);
+  if (!wrapped) return wrapped.error();
+  for (const std::string& l : wrapped->lines) band.lines.push_back({l, wrapped->pixelSize, Color::hex(0x1b1b1b)});
+  band.height = std::min(height / 2, bandHeight(int(band.lines.size()), wrapped->pixelSize));
+  return band;
+}
+
+int pictureHeight(const SceneSpec& spec) {
+  auto band = titleBand(spec.title, spec.width, spec.height);
+  return std::max(1, spec.height - (band ? band->height : 0));
+}
+
 Result<void> checkSceneStep(const SceneSpec& spec, std::optional<ConstructionStep> step) {
   if (step && spec.view != View::Diagram)
     return Error::input("a construction step (layout paper step=…) is drawn by the diagram view only; say 'view "
@@ -194,17 +214,26 @@ Result<Image> renderScene(Renderer& r, const SceneContent& content, const SceneS
                                         : (liftCamera ? *liftCamera : sceneCamera(s, spec, v, aspect));
     return r.render(s, c, rs);
   };
-  if (spec.view != View::Both) return one(spec.view, spec.width, spec.height);
-  if (spec.width < 2) return Error::input("the both view needs an image at least 2 pixels wide");
-  const int wl = spec.width / 2;
-  auto left = one(View::Diagram, wl, spec.height);
-  if (!left) return left.error();
-  auto right = one(View::Lift, spec.width - wl, spec.height);
-  if (!right) return right.error();
-  Image img(spec.width, spec.height);
-  blitImage(img, left.value(), 0, 0);
-  blitImage(img, right.value(), wl, 0);
-  return img;
+  auto band = titleBand(spec.title, spec.width, spec.height);
+  if (!band) return band.error();
+  const int h = spec.height - band->height;
+  auto picture = [&]() -> Result<Image> {
+    if (spec.view != View::Both) return one(spec.view, spec.width, h);
+    if (spec.width < 2) return Error::input("the both view needs an image at least 2 pixels wide");
+    const int wl = spec.width / 2;
+    auto left = one(View::Diagram, wl, h);
+    if (!left) return left.error();
+    auto right = one(View::Lift, spec.width - wl, h);
+    if (!right) return right.error();
+    Image img(spec.width, h);
+    blitImage(img, left.value(), 0, 0);
+    blitImage(img, right.value(), wl, 0);
+    return img;
+  }();
+  if (!picture || band->height == 0) return picture;
+  auto top = renderBand(r, spec.width, band->height, band->lines, o.background, o.samples);
+  if (!top) return top.error();
+  return stackImages({&top.value(), &picture.value()});
 }
 
 }  // namespace knot::render

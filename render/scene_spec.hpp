@@ -14,6 +14,7 @@
 #include "core/pipeline/pipeline.hpp"
 #include "render/camera.hpp"
 #include "render/construction_scene.hpp"
+#include "render/frame_layout.hpp"
 #include "render/image.hpp"
 #include "render/scene.hpp"
 #include "render/views.hpp"
@@ -41,6 +42,9 @@ struct SceneStyle {
                                      // images, true heights for meshes)
   std::optional<FingerShape> fingerShape;
   std::optional<bool> gradient;      // colour along the string (the rope's default: on)
+  std::optional<bool> shadows;       // shadows and contact darkening (default: on in tying
+                                     // animations, off elsewhere)
+  std::optional<bool> outline;       // a dark outline along the rope's silhouette (off)
 
   // Takes every field `more` sets. A plain rope colour turns the gradient off, unless
   // `more` asks for it too.
@@ -66,7 +70,10 @@ struct SceneSpec {
   SceneCamera camera;
   int width = 1280;
   int height = 720;
+  bool sizeGiven = false;  // the size was set (size WxH, --size): GIF-only animations keep it
   int samples = 4;  // MSAA samples per pixel (1: none)
+  // A title drawn in a band of its own at the top of every image and animation frame.
+  std::optional<std::string> title;
 
   // Whether a part is shown, given the default when nothing was said.
   bool shown(ScenePart part, bool def) const;
@@ -95,7 +102,8 @@ Camera sceneCamera(const Scene& scene, const SceneSpec& spec, View view, double 
 // only (Error::input otherwise).
 core::Result<void> checkSceneStep(const SceneSpec& spec, std::optional<ConstructionStep> step);
 
-// Renders the spec's view (Both: the diagram left, the lift right). `liftCamera`, if
+// Renders the spec's view (Both: the diagram left, the lift right), under the spec's
+// title in a band of its own (render/frame_layout.hpp) when it has one. `liftCamera`, if
 // given, replaces the lift camera (animation frames). Error::input for a construction
 // step with a view other than the diagram.
 core::Result<Image> renderScene(Renderer& renderer, const SceneContent& content, const SceneSpec& spec,
@@ -103,5 +111,15 @@ core::Result<Image> renderScene(Renderer& renderer, const SceneContent& content,
 
 // The width of the lift part of an image of the spec (the right half for Both).
 int liftViewWidth(const SceneSpec& spec);
+// The height of the picture of an image of the spec: its height less the title band.
+int pictureHeight(const SceneSpec& spec);
+
+// The title band of a width × height image, laid out (wrapped onto at most two lines):
+// its lines and height (none and 0 without a title).
+struct TitleBand {
+  std::vector<BandLine> lines;
+  int height = 0;
+};
+core::Result<TitleBand> titleBand(const std::optional<std::string>& title, int width, int height);
 
 }  // namespace knot::render

@@ -185,9 +185,17 @@ Camera diagramCamera(const Scene& scene, const ViewOptions&, double aspect) {
   return fitToScene(c, scene, aspect, 1.16);
 }
 
+Effects viewEffects(const ViewOptions& o) {
+  Effects e;
+  e.shadows = o.shadows;
+  e.outline = o.outline;
+  return e;
+}
+
 Scene liftScene(const core::Lift& lift, const ViewOptions& o) {
   Scene s;
   s.root.name = "lift-view";
+  s.effects = viewEffects(o);
   s.root.add(ropeNode(lift, o));
   if (o.fingers)
     if (auto f = fingersNode(lift, o)) s.root.add(std::move(*f));
@@ -224,6 +232,7 @@ Node topDiagramNode(const core::Diagram& diagram, const core::Lift& lift, const 
 Scene topScene(const core::Diagram& diagram, const core::Lift& lift, const ViewOptions& o) {
   Scene s;
   s.root.name = "top-view";
+  s.effects = viewEffects(o);
   s.root.add(ropeNode(lift, o));
   s.root.add(topDiagramNode(diagram, lift, o));
   return s;

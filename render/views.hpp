@@ -57,7 +57,14 @@ struct ViewOptions {
   // rope radii).
   std::optional<Color> fingerColor;
   double fingerSize = 0;
+  // Depth cues of the lit views (Effects: shadows with contact darkening, the rope's
+  // outline); off by default, on by default in tying animations.
+  bool shadows = false;
+  bool outline = false;
 };
+
+// The Effects a scene drawn with `options` asks for.
+Effects viewEffects(const ViewOptions& options);
 
 // The grasp vertices of a lift: every interior vertex of the chain (paper §3 grasps the
 // polygon at its vertices), plus the two ends; of a smooth lift, the points at the

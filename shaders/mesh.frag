@@ -1,9 +1,15 @@
 #version 330 core
 // Shading: ambient + a fixed key light (Lambert and Blinn-Phong highlight) + a rim light
 // that brightens silhouettes, so the tube reads as round. u_lit = 0 gives flat colour.
+// With u_shadows = 1 the key light is shadowed by the shadow map (shadow_lib.glsl) and
+// the ambient term darkens where another part passes close above (contact darkening).
+#include "shadow_lib.glsl"
+
 in vec3 v_viewPosition;
 in vec3 v_normal;
 in vec4 v_color;
+in vec3 v_world;
+in vec3 v_worldNormal;
 
 uniform int u_lit;
 uniform int u_orthographic;
@@ -16,6 +22,7 @@ uniform float u_diffuse;
 uniform float u_specular;
 uniform float u_shininess;
 uniform float u_rim;
+uniform int u_shadows;
 
 out vec4 o_color;
 
@@ -28,13 +35,21 @@ void main() {
   if (!gl_FrontFacing) n = -n;
   vec3 v = u_orthographic == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-v_viewPosition);
   vec3 base = v_color.rgb;
+  float keyShare = 1.0, ambientShare = 1.0;
+  if (u_shadows == 1) {
+    vec3 wn = normalize(v_worldNormal) * (gl_FrontFacing ? 1.0 : -1.0);
+    vec2 sc = shadowAt(v_world, wn);
+    keyShare = 1.0 - 0.85 * sc.x;
+    ambientShare = 1.0 - 0.45 * sc.x * sc.y;
+  }
   float hemi = 0.8 + 0.2 * n.y;
   float lambert = max(dot(n, u_keyDirection), 0.0);
   vec3 h = normalize(u_keyDirection + v);
   float highlight = lambert > 0.0 ? pow(max(dot(n, h), 0.0), u_shininess) : 0.0;
   float fresnel = pow(1.0 - max(dot(n, v), 0.0), 3.0);
   float rim = fresnel * (0.35 + 0.65 * max(dot(n, u_rimDirection) + 0.3, 0.0));
-  vec3 c = base * (u_ambient * hemi + u_diffuse * lambert * u_keyColor) + u_specular * highlight * u_keyColor +
+  vec3 c = base * (u_ambient * hemi * ambientShare + u_diffuse * lambert * keyShare * u_keyColor) +
+           u_specular * highlight * keyShare * u_keyColor +
            u_rim * rim * u_rimColor * mix(vec3(1.0), base, 0.35);
   o_color = vec4(min(c, vec3(1.0)), v_color.a);
 }

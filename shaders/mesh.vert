@@ -13,9 +13,14 @@ uniform mat3 u_normalMatrix;  // node → view, for normals
 out vec3 v_viewPosition;
 out vec3 v_normal;
 out vec4 v_color;
+out vec3 v_world;        // for the shadow map
+out vec3 v_worldNormal;
 
 void main() {
-  vec4 viewPos = u_view * u_model * vec4(a_position, 1.0);
+  vec4 world = u_model * vec4(a_position, 1.0);
+  vec4 viewPos = u_view * world;
+  v_world = world.xyz;
+  v_worldNormal = mat3(u_model) * a_normal;
   v_viewPosition = viewPos.xyz;
   v_normal = u_normalMatrix * a_normal;
   v_color = a_color;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "render/views.hpp"
 #include "test_scenes.hpp"
 
@@ -82,6 +84,90 @@ TEST(FrameAssembly, ADiagramsLabelsAreLaidOutInPixels) {
   }
   ASSERT_EQ(f->text.size(), 1u);  // one glyph size
   EXPECT_EQ(f->text[0].pixelSize, 18);
+}
+
+TEST(FrameAssembly, ScreenLabelsStayAtTheirPixels) {
+  Scene s;
+  LabelsNode labels;
+  labels.screen = true;
+  Label l;
+  l.text = "a caption";
+  l.position = Eigen::Vector3d(120, 30, 0);
+  labels.labels.push_back(l);
+  s.root.add(makeNode("band", labels));
+  FrameAssembler a;
+  // Whatever the camera looks at, a screen label is where it was put.
+  for (double az : {-60.0, 10.0}) {
+    Camera cam;
+    cam.azimuthDeg = az;
+    auto f = a.assemble(s, cam, 240, 60);
+    ASSERT_TRUE(f.ok()) << f.error().message;
+    ASSERT_EQ(f->labels.size(), 1u);
+    EXPECT_DOUBLE_EQ(f->labels[0].pixel.x(), 120);
+    EXPECT_DOUBLE_EQ(f->labels[0].pixel.y(), 30);
+  }
+}
+
+// A lift scene with the depth cues asked for.
+Scene liftWith(bool shadows, bool outline) {
+  ViewOptions o;
+  o.shadows = shadows;
+  o.outline = outline;
+  return liftScene(test::simpleLift(test::overhandDiagram(), 0.5), o);
+}
+
+TEST(FrameAssembly, TheShadowMapHoldsEveryLitMeshAndTheGround) {
+  const Scene s = liftWith(true, false);
+  const Camera cam = liftCamera(s, ViewOptions{}, 16.0 / 9);
+  FrameAssembler a;
+  auto f = a.assemble(s, cam, 640, 360);
+  ASSERT_TRUE(f.ok()) << f.error().message;
+  ASSERT_TRUE(f->shadow.has_value());
+  ASSERT_TRUE(f->ground.has_value());
+  const ShadowSetup& sh = *f->shadow;
+  // The light comes from at least 55 degrees above the ground.
+  EXPECT_GE(sh.toLight.z(), std::sin(55.0 * M_PI / 180) - 1e-9);
+  EXPECT_NEAR(sh.toLight.norm(), 1, 1e-12);
+  // Every vertex of every lit mesh is inside the light's view, away from its edge.
+  for (const DrawMesh& dm : f->lit)
+    for (const Eigen::Vector3f& p : dm.mesh->positions) {
+      const Eigen::Vector4d c = sh.lightViewProj * (dm.model * p.cast<double>()).homogeneous();
+      EXPECT_LT(std::abs(c.x()), 1.0);
+      EXPECT_LT(std::abs(c.y()), 1.0);
+      EXPECT_LT(std::abs(c.z()), 1.0);
+    }
+  // The ground (the grid's plane) lies inside the depth range, behind the meshes.
+  const GroundPlane& g = *f->ground;
+  const Eigen::Vector4d c = sh.lightViewProj * Eigen::Vector3d(g.center.x(), g.center.y(), g.z).homogeneous();
+  EXPECT_LT(std::abs(c.z()), 1.0);
+  EXPECT_EQ(sh.size, 1024);  // 1.6 × 640, to a power of two
+  EXPECT_GT(sh.contactRange, 0);
+  // The map is square: its texel covers the same distance across and along.
+  EXPECT_NEAR(sh.texelWorld * sh.size, (2 / sh.lightViewProj.block<1, 3>(0, 0).norm()), 1e-9);
+}
+
+TEST(FrameAssembly, DepthCuesOnlyWhenAsked) {
+  const Camera cam = liftCamera(liftWith(false, false), ViewOptions{}, 16.0 / 9);
+  FrameAssembler a;
+  auto plain = a.assemble(liftWith(false, false), cam, 320, 180);
+  ASSERT_TRUE(plain.ok());
+  EXPECT_FALSE(plain->shadow.has_value());
+  EXPECT_FALSE(plain->effects.outline);
+  for (const DrawMesh& dm : plain->lit) EXPECT_FALSE(dm.outline);
+  auto cued = a.assemble(liftWith(true, true), cam, 320, 180);
+  ASSERT_TRUE(cued.ok());
+  EXPECT_TRUE(cued->shadow.has_value());
+  // The outline goes round the rope, not the fingers.
+  ASSERT_EQ(cued->lit.size(), 2u);
+  EXPECT_TRUE(cued->lit[0].outline);
+  EXPECT_FALSE(cued->lit[1].outline);
+  // A diagram alone has nothing lit, so no shadow map.
+  ViewOptions o;
+  Scene d = diagramScene(test::overhandDiagram(), o);
+  d.effects.shadows = true;
+  auto flat = a.assemble(d, diagramCamera(d, o, 2.0), 320, 160);
+  ASSERT_TRUE(flat.ok());
+  EXPECT_FALSE(flat->shadow.has_value());
 }
 
 TEST(FrameAssembly, ASizeOfZeroIsAnInputError) {
