@@ -63,6 +63,12 @@ Material fixtureMaterial() {
   return m;
 }
 
+// Half the side of the square the grid covers around the stage's bounds (before its
+// rounding to whole cells).
+double gridExtent(const Eigen::AlignedBox3d& box, double r) {
+  return 0.6 * std::max(box.sizes().x(), box.sizes().y()) + 4 * r;
+}
+
 void addGrid(Node& root, const MotionStage& stage, const ViewOptions& o) {
   const Eigen::AlignedBox3d& box = stage.bounds;
   if (box.isEmpty()) return;
@@ -70,7 +76,7 @@ void addGrid(Node& root, const MotionStage& stage, const ViewOptions& o) {
   const double floor = std::min(box.min().z(), stage.floorZ) - 3 * r;
   if (o.grid) {
     GridNode g;
-    const double extent = 0.6 * std::max(box.sizes().x(), box.sizes().y()) + 4 * r;
+    const double extent = gridExtent(box, r);
     const double raw = 2 * extent / 16;
     const double p = std::pow(10.0, std::floor(std::log10(raw)));
     g.spacing = raw <= p ? p : raw <= 2 * p ? 2 * p : raw <= 5 * p ? 5 * p : 10 * p;
@@ -143,6 +149,75 @@ Scene FollowFraming::scene(double t, const MotionStage& stage, const ViewOptions
   return s;
 }
 
+Scene FollowFraming::workScene(double t, const MotionStage& stage) const {
+  if (!motion_) return Scene{};
+  std::vector<Vector3d> points;
+  for (double u : times(t)) {
+    const std::vector<Vector3d> p = workPoints(motion_->at(u), stage);
+    points.insert(points.end(), p.begin(), p.end());
+  }
+  if (points.empty()) return boxScene(stage.bounds, stage.ropeRadius);
+  return pointsScene(std::move(points), stage.ropeRadius);
+}
+
+Scene pointsScene(std::vector<Vector3d> points, double r) {
+  Scene s;
+  s.root.name = "points";
+  if (points.empty()) return s;
+  RopeNode rope;
+  rope.points = std::move(points);
+  rope.radius = r;
+  s.root.add(makeNode("points", rope));
+  return s;
+}
+
+namespace {
+
+// The part of segment ab inside `box` (Liang–Barsky), if any.
+bool clipSegment(const Eigen::AlignedBox3d& box, const Vector3d& a, const Vector3d& b, Vector3d& pa, Vector3d& pb) {
+  double t0 = 0, t1 = 1;
+  const Vector3d d = b - a;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(d[k]) < 1e-300) {
+      if (a[k] < box.min()[k] || a[k] > box.max()[k]) return false;
+      continue;
+    }
+    double ta = (box.min()[k] - a[k]) / d[k], tb = (box.max()[k] - a[k]) / d[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  pa = a + t0 * d;
+  pb = a + t1 * d;
+  return true;
+}
+
+}  // namespace
+
+std::vector<Vector3d> workPoints(const core::MotionState& s, const MotionStage& stage) {
+  std::vector<Vector3d> out;
+  const Eigen::AlignedBox3d& box = stage.work;
+  if (box.isEmpty()) return out;
+  for (std::size_t i = 0; i + 1 < s.chain.size(); ++i) {
+    Vector3d a, b;
+    if (!clipSegment(box, s.chain[i], s.chain[i + 1], a, b)) continue;
+    out.push_back(a);
+    out.push_back(b);
+  }
+  const double r = stage.ropeRadius;
+  for (const core::FingerState& f : s.fingers)
+    if (box.contains(f.pos)) {
+      out.push_back(f.pos);
+      out.push_back(f.pos + Vector3d(0, 0, 6 * r));
+    }
+  for (const core::Fixture& x : s.fixtures) {
+    out.push_back(x.a);
+    out.push_back(x.b);
+  }
+  return out;
+}
+
 Scene boxScene(const Eigen::AlignedBox3d& b, double r) {
   Scene s;
   s.root.name = "box";
@@ -181,18 +256,12 @@ MotionStage motionStage(const core::Motion& motion, int samples) {
   near.min() -= grow;
   near.max() += grow;
   stage.bounds = focus;
-  // The floor: the lowest point over the sampled instants and 32 instants a second (the
-  // grid lies 3 rope radii lower, which covers what moves between two of them).
-  stage.floorZ = focus.min().z();
-  auto lower = [&stage](const core::MotionState& s) {
-    for (const Vector3d& p : s.chain) stage.floorZ = std::min(stage.floorZ, p.z());
-    for (const core::FingerState& f : s.fingers) stage.floorZ = std::min(stage.floorZ, f.pos.z());
-    for (const core::Fixture& x : s.fixtures) stage.floorZ = std::min({stage.floorZ, x.a.z(), x.b.z()});
-  };
-  for (int n = 0; n / 32.0 < motion.duration(); ++n) lower(motion.at(n / 32.0));
+  stage.work = focus;
+  const Vector3d room = focus.sizes() / 8 + Vector3d::Constant(4 * r);
+  stage.work.min() -= room;
+  stage.work.max() += room;
   for (double t : times) {
     const core::MotionState s = motion.at(t);
-    lower(s);
     for (const Vector3d& p : s.chain)
       if (near.contains(p)) stage.bounds.extend(p);
     for (const core::FingerState& f : s.fingers)
@@ -201,12 +270,35 @@ MotionStage motionStage(const core::Motion& motion, int samples) {
         stage.bounds.extend(f.pos + Vector3d(0, 0, 6 * r));
       }
   }
+  // The floor: the lowest point, over the sampled instants and 32 instants a second, of
+  // what lies over the ground where shadows fall (the grid's square, widened as the frame
+  // assembly widens it for shadows), so that nothing passes through the ground that is
+  // drawn (the grid lies 3 rope radii lower, which covers what moves between two
+  // instants). The long straight string of the start may run below it further out: the
+  // ground then stays under the knot, where its shadows tell the depth.
+  const double half = 1.6 * gridExtent(stage.bounds, r) + 2 * r;
+  Eigen::AlignedBox3d ground(Vector3d(stage.bounds.center().x() - half, stage.bounds.center().y() - half, -1e300),
+                             Vector3d(stage.bounds.center().x() + half, stage.bounds.center().y() + half, 1e300));
+  stage.floorZ = focus.min().z();
+  auto lower = [&](const core::MotionState& s) {
+    for (std::size_t i = 0; i + 1 < s.chain.size(); ++i) {
+      Vector3d a, b;
+      if (clipSegment(ground, s.chain[i], s.chain[i + 1], a, b)) stage.floorZ = std::min({stage.floorZ, a.z(), b.z()});
+    }
+    if (s.chain.size() == 1 && ground.contains(s.chain[0])) stage.floorZ = std::min(stage.floorZ, s.chain[0].z());
+    for (const core::FingerState& f : s.fingers)
+      if (ground.contains(f.pos)) stage.floorZ = std::min(stage.floorZ, f.pos.z());
+    for (const core::Fixture& x : s.fixtures) stage.floorZ = std::min({stage.floorZ, x.a.z(), x.b.z()});
+  };
+  for (int n = 0; n / 32.0 < motion.duration(); ++n) lower(motion.at(n / 32.0));
+  for (double t : times) lower(motion.at(t));
   return stage;
 }
 
 Scene motionScene(const core::MotionState& state, const MotionStage& stage, const ViewOptions& o) {
   Scene s;
   s.root.name = "motion-view";
+  s.effects = viewEffects(o);
   const double r = stage.ropeRadius;
   if (state.chain.size() >= 2) {
     RopeNode rope;

@@ -37,6 +37,9 @@ class FollowFraming {
   // The scene of their states (motionScene with `view`, without grid or axes), for
   // fitting a camera.
   Scene scene(double t, const struct MotionStage& stage, const ViewOptions& view) const;
+  // The work of their states (workPoints), as a scene for fitting a camera: the part
+  // being tied, large, while the free straight string runs out of the picture.
+  Scene workScene(double t, const struct MotionStage& stage) const;
 
  private:
   std::shared_ptr<const core::Motion> motion_;
@@ -46,6 +49,8 @@ class FollowFraming {
 // A scene whose bounds are `box` (a rope of radius `r` along its edges), for fitting a
 // camera to the box.
 Scene boxScene(const Eigen::AlignedBox3d& box, double r);
+// A scene whose bounding balls are `points` grown by `r`, for fitting a camera to them.
+Scene pointsScene(std::vector<Eigen::Vector3d> points, double r);
 
 // What stays fixed over a whole motion: the region shown and its rope radius.
 struct MotionStage {
@@ -58,8 +63,16 @@ struct MotionStage {
   // as under the bounds, so nothing passes through the ground.
   double floorZ = 0;
   double ropeRadius = 0.05;    // the motion's own (certified) rope radius
-  FollowFraming follow;        // the framing for framing=follow
+  // Where the tying happens: the knotted string and the fixtures, grown by an eighth of
+  // their size and four rope radii on each side (the framing framing=work keeps in view).
+  Eigen::AlignedBox3d work;
+  FollowFraming follow;        // the framings framing=follow and framing=work
 };
+
+// What a state shows of the work (framing=work): the string clipped to stage.work (the
+// held links and the link moving in, not the free straight string), the fingers inside
+// it with room for their markers above them, and the fixtures.
+std::vector<Eigen::Vector3d> workPoints(const core::MotionState& state, const MotionStage& stage);
 
 // The stage of `motion`, from `samples` evenly spaced instants plus every phase boundary.
 MotionStage motionStage(const core::Motion& motion, int samples = 96);

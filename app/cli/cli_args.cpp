@@ -50,6 +50,7 @@ std::optional<std::string> readSceneOptions(ArgList& args, render::SceneSpec& sc
     if (!size) return "--size: " + size.error().message;
     scene.width = size->width;
     scene.height = size->height;
+    scene.sizeGiven = true;
   }
   if (auto s = args.value("--samples")) {
     const auto n = parseInteger(*s, 0, 16);
@@ -69,6 +70,19 @@ std::optional<std::string> readSceneOptions(ArgList& args, render::SceneSpec& sc
   if (args.flag("--exterior")) scene.parts[ScenePart::Exterior] = true;
   if (args.flag("--gradient")) scene.style.gradient = true;
   if (args.flag("--no-labels")) scene.parts[ScenePart::Labels] = false;
+  if (args.flag("--shadows")) scene.style.shadows = true;
+  if (args.flag("--no-shadows")) scene.style.shadows = false;
+  if (args.flag("--outline")) scene.style.outline = true;
+  if (args.flag("--no-outline")) scene.style.outline = false;
+  if (auto t = args.value("--title")) {
+    if (auto ok = checkTitle(*t); !ok) return "--title: " + ok.error().message;
+    scene.title = *t;
+  }
+  if (auto w = args.value("--stroke-width")) {
+    auto v = parseNumber(*w);
+    if (!v || !(*v > 0)) return "--stroke-width takes a positive width in diagram units, not '" + shown(*w) + "'";
+    scene.style.stroke = *v;
+  }
   if (args.flag("--ortho")) scene.camera.projection = render::Projection::Orthographic;
   if (auto a = args.value("--azimuth")) {
     auto v = parseNumber(*a);

@@ -26,7 +26,8 @@ void readLiftOption(ArgList& args, core::LiftSpec& lift);
 // What an image shows and how: --view V (if `withView`), --size WxH, --samples N,
 // --background C, --spheres, --no-fingers, --no-grid, --axes, --cells, --exterior,
 // --gradient, --no-labels, --ortho, --azimuth D, --elevation D, --height-scale S,
-// --label-size PX.
+// --label-size PX, --stroke-width W, --title TEXT, --shadows/--no-shadows,
+// --outline/--no-outline.
 std::optional<std::string> readSceneOptions(ArgList& args, render::SceneSpec& scene, bool withView);
 // -o FILE (also --output FILE): every one given.
 std::vector<std::string> readOutputs(ArgList& args);

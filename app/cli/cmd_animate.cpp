@@ -43,6 +43,7 @@ std::string readAnimateOptions(ArgList& args, AnimateArgs& a) {
   if (auto f = args.value("--fps")) {
     if (!toNumber(*f, v) || !checkFps(v)) return "--fps takes frames per second (0 < F <= 1000)";
     a.options.fps = v;
+    a.options.fpsGiven = true;
   }
   if (auto d = args.value("--duration")) {
     if (!toNumber(*d, v) || v <= 0) return "--duration takes seconds (> 0)";
@@ -59,15 +60,19 @@ std::string readAnimateOptions(ArgList& args, AnimateArgs& a) {
   // Motion parameters: flag name -> parameter name.
   for (const auto& [flag, param] : std::vector<std::pair<std::string, std::string>>{
            {"--angle", "angle"}, {"--elevation-to", "elevation_to"}, {"--zoom", "zoom"},
-           {"--from", "from"}, {"--to", "to"}, {"--factor", "factor"}, {"--hold", "hold"}}) {
+           {"--from", "from"}, {"--to", "to"}, {"--factor", "factor"}, {"--hold", "hold"}, {"--closing", "closing"}}) {
     if (auto p = args.value(flag)) {
       if (!toNumber(*p, v)) return flag + " takes a number";
       a.options.params[param] = v;
     }
   }
+  if (args.flag("--no-closing")) {
+    if (a.options.params.count("closing")) return "give either --closing S or --no-closing, not both";
+    a.options.params["closing"] = 0;
+  }
   if (auto f = args.value("--framing")) {
     a.options.framing = framingFromName(*f);
-    if (!a.options.framing) return "--framing takes follow or stage";
+    if (!a.options.framing) return "--framing takes work, follow or stage";
   }
   if (auto i = args.value("--interpolation")) {
     if (*i != "smooth" && *i != "linear") return "--interpolation takes smooth or linear";

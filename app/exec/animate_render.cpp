@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "render/camera_pose.hpp"
 #include "render/views.hpp"
@@ -59,71 +60,101 @@ render::Camera frameCamera(const AnimationPlan& plan, const core::FrameTime& ft,
   return render::cameraFromPose(plan.camera.poseAt(plan.timeline, ft), look.projection, look.orthoHeight);
 }
 
-namespace {
-
-// Words of `text` greedily joined into lines of at most `width` characters (a longer
-// word keeps a line of its own).
-std::vector<std::string> wrapWords(const std::string& text, std::size_t width) {
-  std::vector<std::string> lines;
-  std::string line, word;
-  auto flush = [&] {
-    if (word.empty()) return;
-    if (!line.empty() && line.size() + 1 + word.size() > width) {
-      lines.push_back(line);
-      line.clear();
+Result<FrameBands> frameBands(const core::Timeline& timeline, const AnimationLook& look) {
+  FrameBands b;
+  const int W = look.settings.width, H = look.settings.height;
+  auto title = render::titleBand(look.title, W, H);
+  if (!title) return title.error();
+  b.title = *title;
+  b.captionPixels = std::min(float(kMaxLabelPixels), look.captionPixels > 0 ? look.captionPixels : render::captionPixels(H));
+  if (look.captions && !timeline.keyframes.empty()) {
+    // Lines each track needs at most: its longest caption, wrapped.
+    int lines = 0;
+    for (int track : {core::kUserTrack, core::kMotionTrack}) {
+      int most = 0;
+      for (const core::Keyframe& k : timeline.keyframes) {
+        if (k.track != track) continue;
+        auto w = render::wrapText(k.caption.empty() ? k.name : k.caption, b.captionPixels, int(0.94 * W), 2);
+        if (!w) return w.error();
+        most = std::max(most, int(w->lines.size()));
+      }
+      lines += most;
     }
-    line += (line.empty() ? "" : " ") + word;
-    word.clear();
-  };
-  for (char c : text) {
-    if (c == ' ') flush();
-    else word += c;
+    b.captionHeight = render::bandHeight(lines, b.captionPixels);
   }
-  flush();
-  if (!line.empty()) lines.push_back(line);
-  return lines;
+  // The bands never take more than half the frame.
+  const int bands = b.title.height + b.captionHeight;
+  if (bands > H / 2) {
+    const double shrink = double(H / 2) / bands;
+    b.title.height = int(b.title.height * shrink);
+    b.captionHeight = H / 2 - b.title.height;
+  }
+  b.pictureHeight = std::max(1, H - b.title.height - b.captionHeight);
+  return b;
 }
 
-}  // namespace
-
-render::Scene frameScene(const render::Scene& scene, const AnimationPlan& plan, const core::FrameTime& ft,
-                         const render::Camera& camera, const AnimationLook& look) {
-  render::Scene s = scene;
-  if (!look.captions) return s;
-  const std::string caption = plan.timeline.captionAt(ft.t);
-  if (caption.empty()) return s;
-  const int w = look.settings.width, h = look.settings.height;
-  float px = std::min(float(kMaxLabelPixels), look.captionPixels > 0 ? look.captionPixels : std::max(12.0f, h / 20.0f));
-  // A long caption (a long code after "tied: ") is wrapped at spaces onto up to three
-  // lines, then shrunk until it fits the width; glyphs of the caption font average
-  // about 0.52 of their height across.
-  std::vector<std::string> lines;
-  for (;;) {
-    const std::size_t perLine = std::max<std::size_t>(1, static_cast<std::size_t>(0.94f * w / (0.52f * px)));
-    lines = wrapWords(caption, perLine);
-    bool fits = lines.size() <= 3;
-    for (const std::string& l : lines) fits = fits && l.size() <= perLine;
-    if (fits || px <= 6.0f) break;
-    px = std::max(6.0f, px * 0.9f);
-  }
-  render::LabelsNode labels;
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const double y = h - 1.6 * px - 1.25 * px * double(lines.size() - 1 - i);
-    labels.labels.push_back(render::screenLabel(camera, w, h, w / 2.0, y, lines[i], px));
-  }
-  s.root.add(render::makeNode("caption", labels));
+render::RenderSettings pictureSettings(const AnimationLook& look, const FrameBands& bands) {
+  render::RenderSettings s = look.settings;
+  s.height = bands.pictureHeight;
   return s;
+}
+
+FrameComposer::FrameComposer(render::Renderer& renderer, const core::Timeline& timeline, const AnimationLook& look,
+                             const FrameBands& bands)
+    : renderer_(&renderer), timeline_(timeline), look_(look), bands_(bands) {}
+
+Result<const render::Image*> FrameComposer::band(const std::vector<render::BandLine>& lines, int height) {
+  for (const auto& [key, image] : cache_)
+    if (key == lines && image.height == height) return &image;
+  auto img = render::renderBand(*renderer_, look_.settings.width, height, lines, look_.settings.background,
+                                look_.settings.samples);
+  if (!img) return img.error();
+  if (cache_.size() >= 4) cache_.erase(cache_.begin());
+  cache_.emplace_back(lines, std::move(img).value());
+  return &cache_.back().second;
+}
+
+Result<std::vector<std::uint8_t>> FrameComposer::compose(const render::Image& picture, double t) {
+  if (bands_.title.height == 0 && bands_.captionHeight == 0) return picture.rgba;
+  std::vector<const render::Image*> parts;
+  if (bands_.title.height > 0) {
+    auto top = band(bands_.title.lines, bands_.title.height);
+    if (!top) return top.error();
+    parts.push_back(*top);
+  }
+  parts.push_back(&picture);
+  if (bands_.captionHeight > 0) {
+    // The user's caption first, then the motion's own, each wrapped onto two lines.
+    std::vector<render::BandLine> lines;
+    const bool both = !timeline_.captionAt(t, core::kUserTrack).empty();
+    for (int track : {core::kUserTrack, core::kMotionTrack}) {
+      const std::string text = timeline_.captionAt(t, track);
+      if (text.empty()) continue;
+      auto w = render::wrapText(text, bands_.captionPixels, int(0.94 * look_.settings.width), 2);
+      if (!w) return w.error();
+      const render::Color colour =
+          both && track == core::kMotionTrack ? render::Color::hex(0x4a5059) : render::Color::hex(0x1b1b1b);
+      for (const std::string& l : w->lines) lines.push_back({l, w->pixelSize, colour});
+    }
+    auto bottom = band(lines, bands_.captionHeight);
+    if (!bottom) return bottom.error();
+    parts.push_back(*bottom);
+  }
+  return render::stackImages(parts).rgba;
 }
 
 FrameSource renderedFrames(render::Renderer& renderer, const render::Scene& scene, const AnimationPlan& plan,
                            const AnimationLook& look) {
-  return [&renderer, &scene, plan, look](const core::FrameTime& ft) -> Result<std::vector<std::uint8_t>> {
+  auto bands = frameBands(plan.timeline, look);
+  auto composer = std::make_shared<FrameComposer>(renderer, plan.timeline, look, bands ? *bands : FrameBands{});
+  return [&renderer, &scene, plan, look, bands, composer](const core::FrameTime& ft) -> Result<std::vector<std::uint8_t>> {
     if (plan.motion)
       return Error::internal("renderedFrames(): a tying motion is drawn by tyingFrames (app/exec/tying.hpp)");
+    if (!bands) return bands.error();
     const render::Camera camera = frameCamera(plan, ft, look);
-    auto image = renderer.render(frameScene(scene, plan, ft, camera, look), camera, look.settings);
+    auto image = renderer.render(scene, camera, pictureSettings(look, *bands));
     if (!image) return image.error();
-    return std::move(image).value().rgba;
+    return composer->compose(*image, ft.t);
   };
 }
 

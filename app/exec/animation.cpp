@@ -1,5 +1,7 @@
 #include "app/exec/animation.hpp"
 
+#include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <ostream>
 #include <sstream>
@@ -17,6 +19,23 @@ std::string fpsText(double fps) {
   std::ostringstream s;
   s << fps;
   return s.str();
+}
+
+// The bytes of the files together, for the user: "850 B", "12 kB", "1.9 MB" (decimal).
+std::string sizeText(const std::vector<std::string>& files) {
+  std::uintmax_t bytes = 0;
+  for (const std::string& f : files) {
+    std::error_code ec;
+    const std::uintmax_t n = std::filesystem::file_size(f, ec);
+    if (!ec) bytes += n;
+  }
+  char buf[32];
+  const double b = double(bytes);
+  if (bytes < 1000) std::snprintf(buf, sizeof buf, "%ju B", bytes);
+  else if (b < 1e6) std::snprintf(buf, sizeof buf, "%.0f kB", b / 1e3);
+  else if (b < 1e9) std::snprintf(buf, sizeof buf, b < 1e7 ? "%.1f MB" : "%.0f MB", b / 1e6);
+  else std::snprintf(buf, sizeof buf, "%.1f GB", b / 1e9);
+  return buf;
 }
 
 }  // namespace
@@ -91,7 +110,8 @@ Result<AnimationReport> runAnimation(const AnimationJob& job, const FrameSource&
       line += files->front() + " .. " + files->back();
     else
       line += files->front();
-    line += " (" + std::to_string(range->count()) + frameWord + dims + ", " + fpsText(video.fps) + " fps)";
+    line += " (" + std::to_string(range->count()) + frameWord + dims + ", " + fpsText(video.fps) + " fps, " +
+            sizeText(*files) + ")";
     report.summary.push_back(line);
   }
   progress.finished(report.files);

@@ -96,9 +96,17 @@ std::vector<MotionInfo>& registry() {
 
 }  // namespace
 
-const char* framingName(Framing f) { return f == Framing::Stage ? "stage" : "follow"; }
+const char* framingName(Framing f) {
+  switch (f) {
+    case Framing::Work: return "work";
+    case Framing::Follow: return "follow";
+    case Framing::Stage: return "stage";
+  }
+  return "";
+}
 
 std::optional<Framing> framingFromName(const std::string& name) {
+  if (name == "work") return Framing::Work;
   if (name == "follow") return Framing::Follow;
   if (name == "stage") return Framing::Stage;
   return std::nullopt;
@@ -170,13 +178,18 @@ Result<AnimationPlan> planAnimation(const AnimateOptions& o, const core::CameraP
   out.timeline.keyframes = plan.keyframes;
   out.motion = std::move(plan.motion);
   out.motionShare = plan.motionShare;
-  out.followCamera = plan.followCamera;
+  out.framing = plan.framing;
+  const double whole = plan.duration.value_or(0);
+  out.closingShare = whole > 0 ? std::clamp(plan.closing / whole, 0.0, 1.0) : 0.0;
   out.easing = o.easing;
   for (core::Keyframe k : plan.motionKeyframes) {
     k.time = timelineTimeOf(out, k.time);
     out.timeline.keyframes.push_back(k);
   }
-  out.timeline.keyframes.insert(out.timeline.keyframes.end(), o.keyframes.begin(), o.keyframes.end());
+  for (core::Keyframe k : o.keyframes) {
+    k.track = core::kUserTrack;
+    out.timeline.keyframes.push_back(k);
+  }
   auto range = out.timeline.resolve(o.range);
   if (!range) return range.error();
   out.range = o.range;

@@ -18,10 +18,13 @@ namespace knot::app {
 
 // How a tying motion's camera frames it.
 enum class Framing {
-  Follow,  // each frame fitted to what the motion shows around that instant
+  Work,    // each frame fitted to the work around that instant: the held links, the link
+           // moving in and the fingers on them; the free straight string may leave the frame
+  Follow,  // each frame fitted to everything the motion shows around that instant, the
+           // whole straight string included
   Stage,   // one camera for every frame, fitted to the knot and its fixtures
 };
-// "follow" or "stage"; the framing called `name`, if any.
+// "work", "follow" or "stage"; the framing called `name`, if any.
 const char* framingName(Framing f);
 std::optional<Framing> framingFromName(const std::string& name);
 
@@ -32,6 +35,7 @@ struct AnimateOptions {
   std::optional<core::FrameRange> range;  // render only these frames
   std::optional<double> duration;         // seconds (frame count = round(duration × fps))
   double fps = 30;
+  bool fpsGiven = false;                  // fps was set (fps=, --fps): a GIF alone keeps it
   core::Easing easing = core::Easing::Linear;
   std::optional<bool> loop;                    // default: the motion's choice
   std::map<std::string, double> params;        // numeric motion parameters: angle, from, to, factor, ...
@@ -42,6 +46,9 @@ struct AnimateOptions {
   // The certified tying motion of the current knot, for the tying motions (fold-sliding,
   // fold-fixed, weave, untangle: app/exec/tying.hpp plans it); null for camera motions.
   std::shared_ptr<const core::Motion> tying;
+  // How captions name the knot ("the overhand knot"); the tying motions' last captions
+  // say it is tied ("The overhand knot is tied").
+  std::string subject = "the knot";
 };
 
 // What a motion contributes to an animation.
@@ -53,7 +60,10 @@ struct MotionPlan {
   std::optional<core::Motion> motion;   // a tying motion (string, fingers, fixtures over time)
   double motionShare = 1;               // share of the animation the motion takes; then it holds
   std::vector<core::Keyframe> motionKeyframes;  // captions at times of the motion's own clock
-  bool followCamera = false;            // a tying motion's camera follows what it shows
+  // A tying motion's framing; Stage (one planned camera) for every other motion.
+  Framing framing = Framing::Stage;
+  double hold = 0;                      // tying: seconds the final state is held
+  double closing = 0;                   // tying: seconds of the closing shot after the hold
 };
 
 // One registered motion.
@@ -84,9 +94,13 @@ struct AnimationPlan {
   // by `easing`; its final state is held after that.
   double motionShare = 1;
   core::Easing easing = core::Easing::Linear;
-  // A tying motion framed as it goes (framing=follow): each frame's camera keeps the
-  // plan's direction and is fitted to render::MotionStage::follow at that instant.
-  bool followCamera = false;
+  // A tying motion framed as it goes (Work, Follow): each frame's camera keeps the
+  // plan's direction and is fitted at that instant (render::MotionStage::follow); Stage:
+  // the planned camera.
+  Framing framing = Framing::Stage;
+  // The share of the timeline (up to its last frame) the closing shot takes at its end:
+  // the tied knot beside its labelled diagram (app/exec/tying.hpp). 0: none.
+  double closingShare = 0;
 };
 
 // Plans an animation from options and the current camera pose. Frame count: `frames`,

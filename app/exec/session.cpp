@@ -1,5 +1,6 @@
 #include "app/exec/session.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
@@ -191,7 +192,7 @@ Result<render::Camera> Session::liftCamera() {
   if (!b) return b.error();
   const render::Scene s = render::buildScene({**b, layout_.step}, scene_, render::View::Lift);
   return render::sceneCamera(s, scene_, render::View::Lift,
-                             double(render::liftViewWidth(scene_)) / std::max(1, scene_.height));
+                             double(render::liftViewWidth(scene_)) / render::pictureHeight(scene_));
 }
 
 std::string Session::outputPath(const std::string& path) const {
@@ -439,16 +440,49 @@ Result<void> Session::checkAnimate(const AnimateArgs& a) const {
   return checkBuild();
 }
 
+namespace {
+
+// The web size of a GIF written alone (a 640-pixel-wide frame of the spec's shape, 15
+// fps) when neither size nor fps was given: the default 1280x720 at 30 fps makes a GIF of
+// many megabytes. Returns the note to print, or nothing.
+std::optional<std::string> webGifSize(const AnimateArgs& a, render::SceneSpec& scene, AnimateOptions& options) {
+  if (a.outputs.empty()) return std::nullopt;
+  for (const std::string& o : a.outputs) {
+    auto kind = render::videoKindForPath(o);
+    if (!kind || *kind != render::VideoKind::Gif) return std::nullopt;
+  }
+  if (scene.sizeGiven && options.fpsGiven) return std::nullopt;
+  std::string what;
+  if (!scene.sizeGiven && scene.width > kWebGifWidth) {
+    const int h = std::max(2, int(std::lround(double(kWebGifWidth) * scene.height / scene.width / 2)) * 2);
+    scene.height = h;
+    scene.width = kWebGifWidth;
+    what = std::to_string(scene.width) + "x" + std::to_string(scene.height);
+  }
+  if (!options.fpsGiven && options.fps > kWebGifFps) {
+    options.fps = kWebGifFps;
+    what += (what.empty() ? "" : ", ") + std::string("15 fps");
+  }
+  if (what.empty()) return std::nullopt;
+  return "note: a GIF alone is written at web size (" + what + "); --size and --fps (size, fps= in scripts) choose others";
+}
+
+}  // namespace
+
 Result<std::vector<std::string>> Session::animate(AnimateArgs a, std::ostream& progressOut) {
   if (auto ok = checkAnimate(a); !ok) return ok.error();
   const bool tying = isTyingMotion(a.options.motion);
   auto built = build();
   if (!built) return built.error();
-  const render::ViewOptions view = scene_.viewOptions(lift_.kind == core::LiftKind::Smooth);
-  const render::Scene scene = render::buildScene({**built, layout_.step}, scene_, render::View::Lift);
+  std::vector<std::string> lines;
+  // The spec this animation draws: a GIF alone at web size, depth cues on for tying.
+  render::SceneSpec spec = scene_;
+  if (auto note = webGifSize(a, spec, a.options)) lines.push_back(*note);
+  if (tying && !spec.style.shadows) spec.style.shadows = true;
+  render::ViewOptions view = spec.viewOptions(lift_.kind == core::LiftKind::Smooth);
+  const render::Scene scene = render::buildScene({**built, layout_.step}, spec, render::View::Lift);
   core::CameraPose start = startPose();
   start.distance = core::CameraPose{}.distance;
-  const double aspect = double(view.width) / view.height;
   // A tying motion is planned and certified before any frame is drawn.
   std::optional<TyingSetup> setup;
   if (tying) {
@@ -456,12 +490,11 @@ Result<std::vector<std::string>> Session::animate(AnimateArgs a, std::ostream& p
     if (!kind) return kind.error();
     auto planned = planMotion({*kind, a.options.fps});
     if (!planned) return planned.error();
-    setup = prepareTying(std::move(planned->built.planned), view);
+    a.options.subject = knotSubject(planned->built.build.knot);
+    setup = prepareTying(std::move(planned->built.planned), view, planned->built.build.diagram);
     a.options.tying = setup->motion;
-    if (!scene_.camera.azimuth) start.azimuth = tyingAzimuth(*setup->motion, start.azimuth);
+    if (!spec.camera.azimuth) start.azimuth = tyingAzimuth(*setup->motion, start.azimuth);
   }
-  auto plan = planForScene(a.options, setup ? setup->bounds : scene, start, aspect);
-  if (!plan) return plan.error();
   AnimationLook look;
   look.settings.width = view.width;
   look.settings.height = view.height;
@@ -469,6 +502,20 @@ Result<std::vector<std::string>> Session::animate(AnimateArgs a, std::ostream& p
   look.settings.samples = view.samples;
   look.projection = view.projection;
   look.captions = a.captions;
+  look.title = spec.title;
+  // The bands take their share of the frame first: the camera is fitted to the picture.
+  // Only the keyframes count here, so camera keys whose distance waits for the fitting
+  // get a stand-in.
+  AnimateOptions captionsOnly = a.options;
+  for (core::CameraKey& k : captionsOnly.cameraKeys)
+    if (!(k.pose.distance > 0)) k.pose.distance = 1;
+  auto early = planAnimation(captionsOnly, start);
+  if (!early) return early.error();
+  auto bands = frameBands(early->timeline, look);
+  if (!bands) return bands.error();
+  const double aspect = double(view.width) / bands->pictureHeight;
+  auto plan = planForScene(a.options, setup ? setup->bounds : scene, start, aspect);
+  if (!plan) return plan.error();
   AnimationJob job;
   job.timeline = plan->timeline;
   job.range = plan->range;
@@ -490,11 +537,9 @@ Result<std::vector<std::string>> Session::animate(AnimateArgs a, std::ostream& p
   auto r = renderer();
   if (!r) return r.error();
   InterruptGuard guard;
-  const FrameSource frames = setup ? tyingFrames(**r, *plan, setup->stage, view, look)
-                                   : renderedFrames(**r, scene, *plan, look);
+  const FrameSource frames = setup ? tyingFrames(**r, *plan, *setup, view, look) : renderedFrames(**r, scene, *plan, look);
   auto report = runAnimation(job, frames, progressOut);
   if (!report) return report.error();
-  std::vector<std::string> lines;
   if (setup) lines.push_back(setup->summary);
   written_.insert(written_.end(), report->files.begin(), report->files.end());
   if (setup && motionJson) {

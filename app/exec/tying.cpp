@@ -1,6 +1,7 @@
 #include "app/exec/tying.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
@@ -21,34 +22,84 @@ bool isTyingMotion(const std::string& name) {
   return std::find(n.begin(), n.end(), name) != n.end();
 }
 
-std::vector<std::string> tyingMotionParams() { return {"angle", "hold", "framing"}; }
+std::vector<std::string> tyingMotionParams() { return {"angle", "hold", "closing", "framing"}; }
+
+std::string knotSubject(const std::string& name) {
+  if (name.empty()) return "the knot";
+  std::string n = name;
+  const std::string paper = "-paper";
+  if (n.size() > paper.size() && n.compare(n.size() - paper.size(), paper.size(), paper) == 0)
+    n.erase(n.size() - paper.size());
+  // Table names such as 6_3 or 10_165 read as "the knot 6_3".
+  if (std::any_of(n.begin(), n.end(), [](unsigned char c) { return std::isdigit(c); })) return "the knot " + n;
+  if (n != "figure-eight")
+    for (char& c : n)
+      if (c == '-') c = ' ';
+  return "the " + n + " knot";
+}
+
+std::string knotSubject(const core::ResolvedKnot& knot) {
+  // A catalog entry's first alias is its everyday name (3_1: overhand).
+  return knotSubject(knot.entry && !knot.entry->aliases.empty() ? knot.entry->aliases.front() : knot.name);
+}
+
+namespace {
+
+// `s` with its first letter upper case.
+std::string sentence(std::string s) {
+  if (!s.empty()) s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
+  return s;
+}
+
+// A seconds parameter of a tying motion.
+Result<double> secondsParam(const AnimateOptions& o, const std::string& name, double def) {
+  auto it = o.params.find(name);
+  const double v = it == o.params.end() ? def : it->second;
+  if (!(v >= 0 && v <= 3600)) return Error::input(name + " must be between 0 and 3600 seconds");
+  return v;
+}
+
+}  // namespace
 
 Result<void> planTyingMotion(const AnimateOptions& o, MotionPlan& plan) {
   if (!o.tying)
     return Error::internal("motion '" + o.motion + "' ties the current knot, but no motion was planned for it");
   const core::Motion& m = *o.tying;
-  auto it = o.params.find("hold");
-  const double hold = it == o.params.end() ? 1.0 : it->second;
-  if (hold < 0 || hold > 3600) return Error::input("hold must be between 0 and 3600 seconds");
+  auto hold = secondsParam(o, "hold", 1.0);
+  if (!hold) return hold.error();
+  auto closing = secondsParam(o, "closing", kClosingSeconds);
+  if (!closing) return closing.error();
   const double d = m.duration();
   if (!(d > 0)) return Error::internal("motion '" + o.motion + "' has no duration");
   plan.motion = m;
-  plan.duration = d + hold;
-  plan.motionShare = d / (d + hold);
+  plan.hold = *hold;
+  plan.closing = *closing;
+  plan.duration = d + *hold + *closing;
+  plan.motionShare = d / (d + *hold + *closing);
   plan.loop = false;
-  // Each phase's caption is a named keyframe, in the motion's own time (planAnimation
-  // moves them onto the timeline once the frame count is known).
+  // Each phase is a named keyframe with its technical name (as in the motion JSON) and
+  // its plain sentence as the caption, in the motion's own time (planAnimation moves them
+  // onto the timeline once the frame count is known).
   double start = 0;
   for (const core::MotionPhase& p : m.phases) {
-    if (!p.caption.empty()) plan.motionKeyframes.push_back({p.caption, start, "", 0});
+    if (!p.caption.empty()) plan.motionKeyframes.push_back({p.caption, start, p.says, 0, core::kMotionTrack});
     start += p.duration;
   }
-  // The held final state says what it shows.
-  if (hold > 0)
+  // The held final state says what it shows; the closing shot shows the knot beside its
+  // diagram.
+  const std::string subject = sentence(o.subject);
+  if (*hold > 0)
+    plan.motionKeyframes.push_back({m.finalIsUnknot ? "untangled" : "tied: " + m.target.toString(), d,
+                                    m.finalIsUnknot ? subject + " is untangled: the string is straight again"
+                                                    : subject + " is tied",
+                                    0, core::kMotionTrack});
+  if (*closing > 0)
     plan.motionKeyframes.push_back(
-        {m.finalIsUnknot ? "untangled" : "tied: " + m.target.toString(), d, "", 0});
-  // framing=follow (the default, 1) unless camera keys place the camera themselves.
-  plan.followCamera = o.framing.value_or(Framing::Follow) == Framing::Follow && o.cameraKeys.empty();
+        {"closing shot", d + *hold,
+         m.finalIsUnknot ? subject + " as it was, beside its diagram" : subject + " beside its diagram",
+         0, core::kMotionTrack});
+  // framing=work (the default) unless camera keys place the camera themselves.
+  plan.framing = o.cameraKeys.empty() ? o.framing.value_or(Framing::Work) : Framing::Stage;
   auto angle = o.params.find("angle");
   if (angle != o.params.end() && angle->second != 0) {
     core::PathWindow w;
@@ -96,6 +147,13 @@ double timelineTimeOf(const AnimationPlan& plan, double motionTime) {
   if (!plan.motion) return 0;
   const double d = plan.motion->duration();
   const double end = motionEnd(plan);
+  if (motionTime > d && plan.motionShare > 0 && plan.motionShare < 1) {
+    // After the motion (the hold, the closing shot): the rest of the natural length maps
+    // linearly onto the rest of the timeline.
+    const double last = std::max(0, plan.timeline.frameCount - 1) / plan.timeline.fps;
+    const double rest = d * (1 - plan.motionShare) / plan.motionShare;
+    return std::min(last, end + (motionTime - d) * (last - end) / rest);
+  }
   const double s = d > 0 ? std::clamp(motionTime / d, 0.0, 1.0) : 0;
   // The easings are monotone: bisection finds u with ease(u) = s.
   double lo = 0, hi = 1;
@@ -106,12 +164,14 @@ double timelineTimeOf(const AnimationPlan& plan, double motionTime) {
   return end * 0.5 * (lo + hi);
 }
 
-TyingSetup prepareTying(core::PlannedMotion planned, const render::ViewOptions& view) {
+TyingSetup prepareTying(core::PlannedMotion planned, const render::ViewOptions& view,
+                        std::optional<core::Diagram> diagram) {
   TyingSetup s;
   s.planned = std::move(planned);
   s.motion = std::make_shared<const core::Motion>(s.planned.motion);
   s.stage = render::motionStage(*s.motion);
   s.bounds = render::motionBoundsScene(*s.motion, s.stage, view);
+  s.diagram = std::move(diagram);
   std::ostringstream line;
   line.precision(3);
   line << core::motionKindName(s.motion->kind) << ": certified (" << s.planned.statesChecked
@@ -135,22 +195,84 @@ double tyingAzimuth(const core::Motion& m, double preferred) {
   return preferred + std::remainder(best - preferred, 360.0);
 }
 
-FrameSource tyingFrames(render::Renderer& renderer, const AnimationPlan& plan, const render::MotionStage& stage,
+bool inClosingShot(const AnimationPlan& plan, double t) {
+  if (!(plan.closingShare > 0)) return false;
+  const double last = std::max(0, plan.timeline.frameCount - 1) / plan.timeline.fps;
+  return t >= last * (1 - plan.closingShare) - 1e-9;
+}
+
+namespace {
+
+// The camera of a tying frame: the plan's direction, fitted as its framing says.
+render::Camera tyingCamera(const AnimationPlan& plan, const core::FrameTime& ft, const TyingSetup& setup,
+                           const render::ViewOptions& view, const AnimationLook& look, double aspect) {
+  render::Camera camera = frameCamera(plan, ft, look);
+  const render::MotionStage& stage = setup.stage;
+  if (stage.follow.empty() || plan.framing == Framing::Stage) return camera;
+  const double motionTime = motionTimeAt(plan, ft.t);
+  if (plan.framing == Framing::Follow) return render::fitToScene(camera, stage.follow.scene(motionTime, stage, view), aspect);
+  return render::fitToScene(camera, stage.follow.workScene(motionTime, stage), aspect, 1.08);
+}
+
+// The closing shot: the diagram with its crossings numbered on the left, the knot as tied
+// (untangling: as it was) on the right, seen from the tying's last direction.
+Result<render::Image> closingPicture(render::Renderer& renderer, const AnimationPlan& plan, const core::FrameTime& ft,
+                                     const TyingSetup& setup, const render::ViewOptions& view,
+                                     const AnimationLook& look, const render::RenderSettings& picture) {
+  const core::Motion& m = *setup.motion;
+  const double knotTime = m.finalIsUnknot ? 0.0 : m.duration();
+  const core::MotionState state = m.at(knotTime);
+  const int W = picture.width, H = picture.height;
+  const int wl = setup.diagram && W >= 2 ? W / 2 : 0;
+  render::RenderSettings rs = picture;
+  rs.width = W - wl;
+  const render::Scene knot = render::motionScene(state, setup.stage, view);
+  render::Camera camera = frameCamera(plan, ft, look);
+  if (plan.framing != Framing::Stage)
+    camera = render::fitToScene(camera, render::pointsScene(render::workPoints(state, setup.stage), setup.stage.ropeRadius),
+                                double(rs.width) / std::max(1, H), 1.1);
+  auto right = renderer.render(knot, camera, rs);
+  if (!right || wl == 0) return right;
+  render::ViewOptions flat = view;
+  flat.width = wl;
+  flat.height = H;
+  // Labels keep their size in a picture at least 320 pixels tall and shrink with a smaller
+  // one (to 8 px at the least), so that they stay inside the diagram's half.
+  flat.diagramStyle.labelPixelSize =
+      std::max(8.0f, flat.diagramStyle.labelPixelSize * std::min(1.0f, float(H) / 320.0f));
+  const render::Scene diagram = render::diagramScene(*setup.diagram, flat);
+  rs.width = wl;
+  auto left = renderer.render(diagram, render::diagramCamera(diagram, flat, double(wl) / std::max(1, H)), rs);
+  if (!left) return left.error();
+  render::Image both(W, H);
+  render::blitImage(both, *left, 0, 0);
+  render::blitImage(both, *right, wl, 0);
+  return both;
+}
+
+}  // namespace
+
+FrameSource tyingFrames(render::Renderer& renderer, const AnimationPlan& plan, const TyingSetup& setup,
                         const render::ViewOptions& view, const AnimationLook& look) {
-  return [&renderer, plan, stage, view, look](const core::FrameTime& ft) -> Result<std::vector<std::uint8_t>> {
+  auto bands = frameBands(plan.timeline, look);
+  auto composer = std::make_shared<FrameComposer>(renderer, plan.timeline, look, bands ? *bands : FrameBands{});
+  return [&renderer, plan, setup, view, look, bands, composer](const core::FrameTime& ft) -> Result<std::vector<std::uint8_t>> {
     if (!plan.motion) return Error::internal("tyingFrames(): the plan has no motion");
+    if (!bands) return bands.error();
+    const render::RenderSettings picture = pictureSettings(look, *bands);
+    if (inClosingShot(plan, ft.t)) {
+      auto image = closingPicture(renderer, plan, ft, setup, view, look, picture);
+      if (!image) return image.error();
+      return composer->compose(*image, ft.t);
+    }
     const double motionTime = motionTimeAt(plan, ft.t);
     const core::MotionState state = plan.motion->at(motionTime);
-    const render::Scene scene = render::motionScene(state, stage, view);
-    render::Camera camera = frameCamera(plan, ft, look);
-    if (plan.followCamera && !stage.follow.empty()) {
-      // The plan's direction of view, fitted to what the motion shows around this instant.
-      const double aspect = double(look.settings.width) / std::max(1, look.settings.height);
-      camera = render::fitToScene(camera, stage.follow.scene(motionTime, stage, view), aspect);
-    }
-    auto image = renderer.render(frameScene(scene, plan, ft, camera, look), camera, look.settings);
+    const render::Scene scene = render::motionScene(state, setup.stage, view);
+    const double aspect = double(picture.width) / std::max(1, picture.height);
+    const render::Camera camera = tyingCamera(plan, ft, setup, view, look, aspect);
+    auto image = renderer.render(scene, camera, picture);
     if (!image) return image.error();
-    return std::move(image).value().rgba;
+    return composer->compose(*image, ft.t);
   };
 }
 

@@ -5,6 +5,7 @@
 // fingers and fixtures of the motion at that frame's time.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,12 +23,21 @@ const std::vector<std::string>& tyingMotionNames();
 bool isTyingMotion(const std::string& name);
 
 // The parameters a tying motion takes: `angle` (degrees the camera turns while it
-// plays, default 0), `hold` (seconds the final state stays, default 1) and `framing`
-// (1 = follow, the default: each frame is framed on what the motion shows around that
-// instant, so the whole string stays in view, from the long straight string to the knot;
-// 0 = stage: one camera for every frame, fitted to the knot and its fixtures, the
-// straight string running out of the picture).
+// plays, default 0), `hold` (seconds the final state stays, default 1), `closing`
+// (seconds of the closing shot after the hold: the tied knot beside its labelled
+// diagram, default kClosingSeconds, 0 = none) and `framing` (Framing: work, the default,
+// follow or stage).
 std::vector<std::string> tyingMotionParams();
+
+// The closing shot's default length in seconds.
+constexpr double kClosingSeconds = 2.5;
+
+// How captions name a knot of the catalog or a table: "the overhand knot", "the
+// figure-eight knot", "the knot 6_3"; "the knot" for a code without a name.
+std::string knotSubject(const std::string& name);
+// The same for a resolved knot, by its everyday name (a catalog entry's first alias:
+// "overhand" for 3_1) when it has one.
+std::string knotSubject(const core::ResolvedKnot& knot);
 
 // MotionInfo::plan for the tying motions: the motion (options.tying), its natural
 // duration plus the hold, its phases as captions, an optional camera turn.
@@ -52,11 +62,14 @@ struct TyingSetup {
   render::MotionStage stage;                    // fixed over the frames
   render::Scene bounds;                         // the whole motion, for fitting the camera
   std::string summary;                          // "fold-sliding: certified (… states checked, …)"
+  std::optional<core::Diagram> diagram;         // the knot's diagram, for the closing shot
 };
 
 // A certified motion (core/pipeline: planMotionFor) made ready to animate: its stage,
-// the bounds a fixed camera is fitted to, and the summary line.
-TyingSetup prepareTying(core::PlannedMotion planned, const render::ViewOptions& view);
+// the bounds a fixed camera is fitted to, the summary line and the diagram the closing
+// shot shows.
+TyingSetup prepareTying(core::PlannedMotion planned, const render::ViewOptions& view,
+                        std::optional<core::Diagram> diagram = std::nullopt);
 
 // The camera azimuth (degrees) for a tying motion when the user gave none: across its
 // straight string (the start's; untangling: the end's), so that the string runs over the
@@ -64,8 +77,14 @@ TyingSetup prepareTying(core::PlannedMotion planned, const render::ViewOptions& 
 // `preferred`. `preferred` itself when the string is mostly vertical.
 double tyingAzimuth(const core::Motion& motion, double preferred);
 
-// A frame source drawing the motion of `plan` (plan.motion) at each frame.
-FrameSource tyingFrames(render::Renderer& renderer, const AnimationPlan& plan, const render::MotionStage& stage,
+// Whether timeline time `t` lies in the closing shot (the last plan.closingShare of the
+// timeline up to its last frame).
+bool inClosingShot(const AnimationPlan& plan, double t);
+
+// A frame source drawing the motion of `plan` (plan.motion) at each frame, framed as
+// plan.framing says, between the bands of `look`; in the closing shot the tied knot
+// (untangling: the knot it started from) beside its labelled diagram.
+FrameSource tyingFrames(render::Renderer& renderer, const AnimationPlan& plan, const TyingSetup& setup,
                         const render::ViewOptions& view, const AnimationLook& look);
 
 }  // namespace knot::app

@@ -135,6 +135,13 @@ Result<double> checkLabelSize(double pixels) {
   return pixels;
 }
 
+Result<void> checkTitle(const std::string& title) {
+  if (title.size() > kMaxTitleBytes)
+    return Error::input("the title is " + std::to_string(title.size()) + " bytes long; at most " +
+                        std::to_string(kMaxTitleBytes) + " fit");
+  return core::success();
+}
+
 Result<double> checkFps(double fps) {
   if (!(fps > 0) || fps > kMaxFps || !std::isfinite(fps))
     return Error::input("fps must be between 0 and " + std::to_string(static_cast<int>(kMaxFps)));

@@ -32,6 +32,15 @@ constexpr std::size_t kMaxStringBytes = 1 << 20;
 constexpr std::size_t kMaxScriptBytes = 16 << 20;
 // Bytes of a knot table read (core/codes/knot_table.hpp: kMaxTableBytes).
 
+// The defaults a GIF written alone gets when neither its size nor its frame rate was
+// given (app/exec/session.cpp): a web size, 640 pixels wide at 15 frames a second.
+constexpr int kWebGifWidth = 640;
+constexpr double kWebGifFps = 15;
+// The longest title, in bytes (title "TEXT", --title).
+constexpr std::size_t kMaxTitleBytes = 512;
+// Checks a title: at most kMaxTitleBytes.
+core::Result<void> checkTitle(const std::string& title);
+
 // Parses #rgb, #rrggbb, #rrggbbaa, bare rrggbb or rrggbbaa, or a colour name (black,
 // white, red, …).
 std::optional<render::Color> parseColour(std::string_view text);

@@ -70,6 +70,7 @@ AnimateCommand decodeAnimate(ParamDict& p) {
     auto checked = checkFps(*fps);
     if (!checked) throw ScriptError(p.find("fps")->loc, checked.error().message);
     a.options.fps = *fps;
+    a.options.fpsGiven = true;
   }
   if (auto d = p.findNumber("duration")) {
     if (!(*d > 0)) throw ScriptError(p.find("duration")->loc, "duration must be a positive number of seconds");
@@ -95,7 +96,7 @@ AnimateCommand decodeAnimate(ParamDict& p) {
       continue;
     }
     if (name == "framing") {
-      if (auto f = p.findEnum("framing", {"follow", "stage"})) a.options.framing = framingFromName(*f);
+      if (auto f = p.findEnum("framing", {"work", "follow", "stage"})) a.options.framing = framingFromName(*f);
       continue;
     }
     if (auto v = p.findNumber(name)) a.options.params[name] = *v;

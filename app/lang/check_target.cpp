@@ -77,9 +77,12 @@ void CheckTarget::style(ParamDict& p) {
 
 void CheckTarget::size(ParamDict& p) {
   ++commands_;
-  const ImageSize s = decodeSize(p);
-  session_.scene().width = s.width;
-  session_.scene().height = s.height;
+  applySize(session_.scene(), decodeSize(p));
+}
+
+void CheckTarget::title(ParamDict& p) {
+  ++commands_;
+  session_.scene().title = decodeTitle(p);
 }
 
 void CheckTarget::msaa(ParamDict& p) {

@@ -210,9 +210,31 @@ render::SceneStyle decodeStyle(ParamDict& p) {
   if (auto shape = p.findEnum("finger_shape", {"fingertip", "sphere"}))
     s.fingerShape = *shape == "sphere" ? render::FingerShape::Sphere : render::FingerShape::Fingertip;
   s.gradient = p.findBool("gradient");
+  s.shadows = p.findBool("shadows");
+  s.outline = p.findBool("outline");
   p.finish();
   if (s.empty()) throw ScriptError(p.loc(), "'style' needs at least one option, e.g. style rope=#c8553d radius=0.03");
   return s;
+}
+
+void applySize(render::SceneSpec& spec, const ImageSize& size) {
+  spec.width = size.width;
+  spec.height = size.height;
+  spec.sizeGiven = true;
+}
+
+std::optional<std::string> decodeTitle(ParamDict& p) {
+  const Value& v = p.requirePositional("a title: title \"The overhand knot\", or title off");
+  std::optional<std::string> title;
+  if (v.type == Value::Type::Word && v.literal && v.text == "off") {
+    title.reset();
+  } else {
+    title = ParamDict::asText(v, "the title");
+    if (auto ok = checkTitle(*title); !ok) throw ScriptError(v.loc, ok.error().message);
+    if (title->empty()) title.reset();
+  }
+  p.finish();
+  return title;
 }
 
 ImageSize decodeSize(ParamDict& p) {

@@ -71,6 +71,11 @@ render::SceneStyle decodeStyle(ParamDict& p);
 
 // size WxH | size W H
 ImageSize decodeSize(ParamDict& p);
+// Sets the spec's size (and that it was given).
+void applySize(render::SceneSpec& spec, const ImageSize& size);
+
+// title "TEXT" | title off: the title of every image and animation frame (none: off, or "").
+std::optional<std::string> decodeTitle(ParamDict& p);
 
 // msaa 0|1|2|4|8|16|off|on: samples per pixel (1 and 0 and off mean none).
 int decodeMsaa(ParamDict& p);

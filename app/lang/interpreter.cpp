@@ -87,11 +87,9 @@ void Interpreter::camera(ParamDict& p) { applyCamera(session_.scene().camera, de
 
 void Interpreter::style(ParamDict& p) { session_.scene().style.apply(decodeStyle(p)); }
 
-void Interpreter::size(ParamDict& p) {
-  const ImageSize s = decodeSize(p);
-  session_.scene().width = s.width;
-  session_.scene().height = s.height;
-}
+void Interpreter::size(ParamDict& p) { applySize(session_.scene(), decodeSize(p)); }
+
+void Interpreter::title(ParamDict& p) { session_.scene().title = decodeTitle(p); }
 
 void Interpreter::msaa(ParamDict& p) { session_.scene().samples = decodeMsaa(p); }
 

@@ -43,6 +43,7 @@ class Interpreter : public ScriptTarget {
   void camera(ParamDict& p) override;
   void style(ParamDict& p) override;
   void size(ParamDict& p) override;
+  void title(ParamDict& p) override;
   void msaa(ParamDict& p) override;
   void render(ParamDict& p) override;
   void exportScene(ParamDict& p) override;

@@ -20,6 +20,8 @@ const std::vector<CommandInfo>& scriptCommands() {
        "style [rope=COLOUR] [radius=R] [background=COLOUR] [diagram=COLOUR] [gradient=on|off] ...",
        "set colours, widths and the rope radius", true},
       {"size", &ScriptTarget::size, "size WxH | size W H", "set the image size in pixels", true},
+      {"title", &ScriptTarget::title, "title \"TEXT\" | title off",
+       "set a title drawn in a band at the top of images and animation frames", true},
       {"msaa", &ScriptTarget::msaa, "msaa 0|2|4|off", "set multisample anti-aliasing", true},
       {"render", &ScriptTarget::render, "render \"FILE.png\"", "render the scene to a PNG", false},
       {"export", &ScriptTarget::exportScene, "export [svg|obj|glb|stl|ply|json] \"FILE\"",

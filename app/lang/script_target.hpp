@@ -35,6 +35,8 @@ class ScriptTarget {
   virtual void style(ParamDict& p) = 0;
   // size WxH: the image size.
   virtual void size(ParamDict& p) = 0;
+  // title "TEXT" | title off: a title in a band at the top of images and animations.
+  virtual void title(ParamDict& p) = 0;
   // msaa N|off: multisample anti-aliasing.
   virtual void msaa(ParamDict& p) = 0;
   // render "file.png": renders the scene to a PNG.

@@ -34,6 +34,24 @@ const char* kAnim =
     "animate double-coin --layout paper --motion orbit --duration 0.4 --fps 30 --size 160x120 "
     "--caption '0.1:The double coin' --progress=none";
 
+// `out` with the file size at the end of each "wrote" line ("…, 24 kB)") replaced by "_".
+std::string withoutSizes(const std::string& out) {
+  std::string r;
+  std::size_t at = 0;
+  while (at < out.size()) {
+    std::size_t end = out.find('\n', at);
+    if (end == std::string::npos) end = out.size();
+    std::string line = out.substr(at, end - at);
+    const std::size_t comma = line.rfind(", ");
+    if (line.rfind("wrote ", 0) == 0 && comma != std::string::npos && line.size() > 2 &&
+        line.compare(line.size() - 2, 2, "B)") == 0)
+      line = line.substr(0, comma) + ", _)";
+    r += line + (end < out.size() ? "\n" : "");
+    at = end + 1;
+  }
+  return r;
+}
+
 // Runs the animation into `dir` with extra arguments; returns the run's result.
 knot::test::RunResult animate(const std::string& dir, const std::string& extra) {
   fs::create_directories(dir + "/frames");
@@ -55,10 +73,12 @@ knot::test::RunResult AnimateCli::result_;
 
 TEST_F(AnimateCli, OrbitToPngMp4AndGif) {
   ASSERT_EQ(result_.exitCode, 0) << result_.err;
-  EXPECT_EQ(result_.out, "wrote " + whole_ + "/orbit.mp4 (12 frames, 160x120, 30 fps)\n"
-                         "wrote " + whole_ + "/orbit.gif (12 frames, 160x120, 30 fps)\n"
-                         "wrote " + whole_ + "/frames/0000.png .. " + whole_ +
-                             "/frames/0011.png (12 frames, 160x120, 30 fps)\n");
+  // Each line ends with the size of what it wrote (the frames together).
+  EXPECT_EQ(withoutSizes(result_.out), "wrote " + whole_ + "/orbit.mp4 (12 frames, 160x120, 30 fps, _)\n"
+                                       "wrote " + whole_ + "/orbit.gif (12 frames, 160x120, 30 fps, _)\n"
+                                       "wrote " + whole_ + "/frames/0000.png .. " + whole_ +
+                                           "/frames/0011.png (12 frames, 160x120, 30 fps, _)\n");
+  EXPECT_NE(result_.out.find("/orbit.gif (12 frames, 160x120, 30 fps, "), std::string::npos);
   EXPECT_EQ(result_.err, "");  // stderr is not a terminal: no progress bar
   std::vector<std::string> names;
   for (int n = 0; n < kFrames; ++n) names.push_back(frameName(n));
@@ -108,31 +128,58 @@ TEST_F(AnimateCli, FrameZeroEqualsTheStillRenderOfTheSameCamera) {
   const render::Scene scene = render::buildScene({*built, std::nullopt}, sceneSpec, render::View::Lift);
   AnimateOptions opt;
   opt.duration = 0.4;
+  opt.keyframes.push_back({"The double coin", 0.1, "", 0, core::kUserTrack});
   core::CameraPose start;
   start.azimuth = view.azimuthDeg;
   start.elevation = view.elevationDeg;
-  auto plan = planForScene(opt, scene, start, double(kW) / kH);
-  ASSERT_TRUE(plan.ok());
   AnimationLook look;
   look.settings.width = kW;
   look.settings.height = kH;
+  // The caption band takes the bottom of every frame; the picture above it is drawn for
+  // the rest, and the camera fitted to that shape.
+  auto early = planAnimation(opt, start);
+  ASSERT_TRUE(early.ok());
+  auto bands = frameBands(early->timeline, look);
+  ASSERT_TRUE(bands.ok()) << bands.error().message;
+  EXPECT_EQ(bands->title.height, 0);
+  EXPECT_GT(bands->captionHeight, 0);
+  EXPECT_EQ(bands->pictureHeight + bands->captionHeight, kH);
+  auto plan = planForScene(opt, scene, start, double(kW) / bands->pictureHeight);
+  ASSERT_TRUE(plan.ok());
   const render::Camera camera = frameCamera(*plan, plan->timeline.at(0), look);
   EXPECT_DOUBLE_EQ(camera.azimuthDeg, -60);
   EXPECT_DOUBLE_EQ(camera.elevationDeg, 35);
   auto renderer = render::Renderer::create(render::GlBackend::OSMesa);
   ASSERT_TRUE(renderer.ok()) << renderer.error().message;
-  auto still = (*renderer)->render(scene, camera, look.settings);
+  const render::RenderSettings picture = pictureSettings(look, *bands);
+  // The top of a frame (its picture) as an image of its own.
+  auto top = [&](const render::Image& frame) {
+    render::Image img(kW, bands->pictureHeight);
+    std::copy(frame.rgba.begin(), frame.rgba.begin() + std::ptrdiff_t(img.rgba.size()), img.rgba.begin());
+    return img;
+  };
+  auto still = (*renderer)->render(scene, camera, picture);
   ASSERT_TRUE(still.ok()) << still.error().message;
   auto frame0 = render::readPng(whole_ + "/frames/0000.png");
   ASSERT_TRUE(frame0.ok());
-  const render::GoldenComparison c = render::compareImages(*frame0, *still, render::GoldenTolerance{0, 0, 0});
+  const render::GoldenComparison c = render::compareImages(top(*frame0), *still, render::GoldenTolerance{0, 0, 0});
   EXPECT_TRUE(c.exact) << c.summary;
-  // Frame 3 shows the caption, so it differs from a still without it.
+  // Before the caption's time its band is empty: one colour, a shade darker than the
+  // background.
+  const render::Color band = render::bandColor(look.settings.background);
+  for (int y = bands->pictureHeight; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) ASSERT_EQ(frame0->at(x, y)[0], std::uint8_t(std::lround(band.r * 255))) << x << "," << y;
+  // Frame 3 shows the caption in the band, and its picture is the still of its camera.
   const render::Camera cam3 = frameCamera(*plan, plan->timeline.at(3), look);
-  auto still3 = (*renderer)->render(scene, cam3, look.settings);
+  auto still3 = (*renderer)->render(scene, cam3, picture);
   auto frame3 = render::readPng(whole_ + "/frames/0003.png");
   ASSERT_TRUE(still3.ok() && frame3.ok());
-  EXPECT_FALSE(render::compareImages(*frame3, *still3).withinTolerance);
+  EXPECT_TRUE(render::compareImages(top(*frame3), *still3, render::GoldenTolerance{0, 0, 0}).exact);
+  EXPECT_FALSE(render::compareImages(*frame3, *frame0).withinTolerance);
+  int dark = 0;
+  for (int y = bands->pictureHeight; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) dark += frame3->at(x, y)[0] < 128;
+  EXPECT_GT(dark, 20);
 }
 
 // Golden keyframes, compared with the layered tolerance of render/golden.hpp. A missing
@@ -195,8 +242,8 @@ TEST_F(AnimateCli, TwoHalvesEqualTheWhole) {
   auto b = animate(parts, "--frames 6-11 -o " + quoted(parts + "/part-0006.mp4"));
   ASSERT_EQ(a.exitCode, 0) << a.err;
   ASSERT_EQ(b.exitCode, 0) << b.err;
-  EXPECT_EQ(a.out, "wrote " + parts + "/part-0000.mp4 (6 frames, 160x120, 30 fps)\nwrote " + parts +
-                      "/frames/0000.png .. " + parts + "/frames/0005.png (6 frames, 160x120, 30 fps)\n");
+  EXPECT_EQ(withoutSizes(a.out), "wrote " + parts + "/part-0000.mp4 (6 frames, 160x120, 30 fps, _)\nwrote " + parts +
+                                    "/frames/0000.png .. " + parts + "/frames/0005.png (6 frames, 160x120, 30 fps, _)\n");
   // PNG parts: the same files as the whole, frame for frame.
   for (int n = 0; n < kFrames; ++n)
     EXPECT_EQ(readFile(parts + "/frames/" + frameName(n)), readFile(whole_ + "/frames/" + frameName(n))) << n;
@@ -231,7 +278,7 @@ TEST(AnimateCliKeys, KeysWithoutADistanceAreFitted) {
   auto r = runKnotbench("animate overhand --layout paper --motion keys --key 0:-60:30 --key 0.2:30:60 --size 64x48 "
                         "--progress=none -o " + quoted(dir + "/f/%04d.png"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_EQ(r.out, "wrote " + dir + "/f/0000.png .. " + dir + "/f/0005.png (6 frames, 64x48, 30 fps)\n");
+  EXPECT_EQ(withoutSizes(r.out), "wrote " + dir + "/f/0000.png .. " + dir + "/f/0005.png (6 frames, 64x48, 30 fps, _)\n");
   EXPECT_NE(readFile(dir + "/f/0000.png"), readFile(dir + "/f/0005.png"));
 }
 

@@ -68,7 +68,7 @@ TEST_F(TableCli, Motion) {
 TEST_F(TableCli, Animate) {
   auto r = run("animate my-eight --frames 2 --size 64x48 --progress none -o " + test::quoted(dir_ + "/a/%04d.png"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find("(2 frames, 64x48, 30 fps)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(2 frames, 64x48, 30 fps, "), std::string::npos) << r.out;
 }
 
 TEST_F(TableCli, ScriptsNameTheTableOnTheKnotCommand) {

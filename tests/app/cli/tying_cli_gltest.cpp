@@ -48,7 +48,7 @@ TEST_F(TyingCli, CertifiesThenWritesEveryFrame) {
   // overhand's 5 links and 6 sliding fingers, Theorem 15).
   EXPECT_NE(result_.out.find("fold-sliding: certified ("), std::string::npos) << result_.out;
   EXPECT_NE(result_.out.find("5 links, 6 fingers, 0 re-grasps)"), std::string::npos) << result_.out;
-  EXPECT_NE(result_.out.find("wrote " + whole_ + "/tie.mp4 (24 frames, 160x120, 30 fps)"), std::string::npos)
+  EXPECT_NE(result_.out.find("wrote " + whole_ + "/tie.mp4 (24 frames, 160x120, 30 fps, "), std::string::npos)
       << result_.out;
   EXPECT_EQ(listDir(whole_ + "/frames").size(), std::size_t(kFrames));
   auto probe = render::probeVideo(whole_ + "/tie.mp4");
@@ -58,13 +58,17 @@ TEST_F(TyingCli, CertifiesThenWritesEveryFrame) {
   EXPECT_EQ(probe->height, 120);
 }
 
-TEST_F(TyingCli, TheStringMovesThenHoldsItsFinalState) {
+TEST_F(TyingCli, TheStringMovesThenHoldsItsFinalStateThenTheClosingShot) {
   ASSERT_EQ(result_.exitCode, 0) << result_.err;
-  // The motion takes 14.5 s and holds for 1 s, so of 24 frames the last two show the
-  // final state; every frame before differs from the next (the string keeps moving).
+  // The motion takes 14.5 s, holds for 1 s and closes for 2.5 s: of 24 frames (timeline
+  // 0 to 23/30 s) the motion ends at 14.5/18 of it (frame 18.5), the hold at 15.5/18
+  // (frame 19.8). Every frame of the motion differs from the next (the string keeps
+  // moving), frame 19 holds the final state, and frames 20 to 23 are the closing shot,
+  // the knot beside its diagram, still.
   const std::string f = whole_ + "/frames/";
-  EXPECT_EQ(readFile(f + frameName(22)), readFile(f + frameName(23)));
-  for (int n = 0; n + 1 < 22; ++n) EXPECT_NE(readFile(f + frameName(n)), readFile(f + frameName(n + 1))) << n;
+  for (int n = 0; n + 1 < 20; ++n) EXPECT_NE(readFile(f + frameName(n)), readFile(f + frameName(n + 1))) << n;
+  EXPECT_NE(readFile(f + frameName(19)), readFile(f + frameName(20)));
+  for (int n = 20; n + 1 < 24; ++n) EXPECT_EQ(readFile(f + frameName(n)), readFile(f + frameName(n + 1))) << n;
 }
 
 TEST_F(TyingCli, GoldenKeyframes) {
@@ -188,12 +192,12 @@ TEST(TyingCliErrors, ErrorsComeBeforeAnyFile) {
   EXPECT_NE(hold.err.find("hold must be between 0 and 3600 seconds"), std::string::npos) << hold.err;
   auto orbitParam = runKnotbench("animate overhand --motion fold-sliding --factor 2 -o " + quoted(dir + "/f.mp4"));
   EXPECT_EQ(orbitParam.exitCode, 2) << orbitParam.err;
-  EXPECT_NE(orbitParam.err.find("motion 'fold-sliding' has no parameter 'factor' (it takes angle, hold, framing)"),
+  EXPECT_NE(orbitParam.err.find("motion 'fold-sliding' has no parameter 'factor' (it takes angle, hold, closing, framing)"),
             std::string::npos)
       << orbitParam.err;
   auto framing = runKnotbench("animate overhand --motion fold-sliding --framing wide -o " + quoted(dir + "/w.mp4"));
   EXPECT_EQ(framing.exitCode, 2) << framing.err;
-  EXPECT_NE(framing.err.find("--framing takes follow or stage"), std::string::npos) << framing.err;
+  EXPECT_NE(framing.err.find("--framing takes work, follow or stage"), std::string::npos) << framing.err;
   EXPECT_TRUE(listDir(dir).empty());
 }
 

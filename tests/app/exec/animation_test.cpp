@@ -52,8 +52,13 @@ TEST(Animation, RendersTheRangeIntoEveryOutput) {
   EXPECT_EQ(r->files.size(), 12u);
   EXPECT_EQ(r->files[1], dir + "/frames/010.png");
   ASSERT_EQ(r->summary.size(), 3u);
-  EXPECT_EQ(r->summary[0], "wrote " + dir + "/a.mp4 (10 frames, 32x24, 10 fps)");
-  EXPECT_EQ(r->summary[1], "wrote " + dir + "/frames/010.png .. " + dir + "/frames/019.png (10 frames, 32x24, 10 fps)");
+  // Each line ends with the bytes written, in kB here (the ten PNGs together).
+  auto says = [](const std::string& line, const std::string& start) {
+    return line.rfind(start, 0) == 0 && line.size() > start.size() + 4 && line.substr(line.size() - 4) == " kB)";
+  };
+  EXPECT_TRUE(says(r->summary[0], "wrote " + dir + "/a.mp4 (10 frames, 32x24, 10 fps, ")) << r->summary[0];
+  EXPECT_TRUE(says(r->summary[1], "wrote " + dir + "/frames/010.png .. " + dir + "/frames/019.png (10 frames, 32x24, 10 fps, "))
+      << r->summary[1];
   auto mp4 = render::probeVideo(dir + "/a.mp4");
   ASSERT_TRUE(mp4.ok());
   EXPECT_EQ(mp4->frames, 10);

@@ -122,11 +122,16 @@ TEST(OnePath, ATyingAnimationFromTheCommandLineAndFromAScriptDrawTheSameFrames) 
                              env + test::quoted(dir + "/script.jsonl"));
   ASSERT_EQ(script.exitCode, 0) << script.err;
   const std::string a = test::readFile(dir + "/cli.jsonl"), b = test::readFile(dir + "/script.jsonl");
-  EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 3);
+  // Three pictures and the caption band of the first step (drawn once, then kept).
+  EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 4);
   EXPECT_EQ(a, b);
-  // Each frame draws the string and its fingers, and the first caption.
-  EXPECT_NE(a.find("\"node\":\"rope\""), std::string::npos);
+  // Each picture draws the string and its fingers; the band says the first step.
+  std::size_t ropes = 0;
+  for (std::size_t at = a.find("\"node\":\"rope\""); at != std::string::npos; at = a.find("\"node\":\"rope\"", at + 1))
+    ++ropes;
+  EXPECT_EQ(ropes, 3u);
   EXPECT_NE(a.find("\"node\":\"fingers\""), std::string::npos);
+  EXPECT_NE(a.find("\"text\":\"The second finger grips the\""), std::string::npos) << a;
 }
 
 }  // namespace

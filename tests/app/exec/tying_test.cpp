@@ -32,25 +32,45 @@ AnimateOptions tyingOptions() {
   return o;
 }
 
-TEST(Tying, NaturalLengthIsTheMotionPlusTheHold) {
-  auto plan = planAnimation(tyingOptions(), core::CameraPose{});
+TEST(Tying, NaturalLengthIsTheMotionPlusTheHoldPlusTheClosingShot) {
+  AnimateOptions o = tyingOptions();
+  o.params["closing"] = 0;
+  auto plan = planAnimation(o, core::CameraPose{});
   ASSERT_TRUE(plan.ok()) << plan.error().message;
   // 4 s of motion and 1 s of hold at 10 fps.
   EXPECT_EQ(plan->timeline.frameCount, 50);
   EXPECT_FALSE(plan->timeline.loop);
   ASSERT_TRUE(plan->motion.has_value());
   EXPECT_DOUBLE_EQ(plan->motionShare, 4.0 / 5.0);
+  EXPECT_DOUBLE_EQ(plan->closingShare, 0);
   // Frame 0 is the start, and the motion ends at 4/5 of the last frame's time.
   EXPECT_DOUBLE_EQ(motionTimeAt(*plan, 0), 0);
   const double last = 49 / 10.0;
   EXPECT_NEAR(motionTimeAt(*plan, last * 0.8), 4.0, 1e-12);
   EXPECT_NEAR(motionTimeAt(*plan, last * 0.4), 2.0, 1e-12);
   EXPECT_DOUBLE_EQ(motionTimeAt(*plan, last), 4.0);
+  EXPECT_FALSE(inClosingShot(*plan, last));
+  // By default the closing shot adds kClosingSeconds after the hold: 4 + 1 + 2.5 s.
+  auto closing = planAnimation(tyingOptions(), core::CameraPose{});
+  ASSERT_TRUE(closing.ok());
+  EXPECT_EQ(closing->timeline.frameCount, 75);
+  EXPECT_DOUBLE_EQ(closing->motionShare, 4.0 / 7.5);
+  EXPECT_DOUBLE_EQ(closing->closingShare, 2.5 / 7.5);
+  const double end = 74 / 10.0;
+  EXPECT_NEAR(motionTimeAt(*closing, end * 4.0 / 7.5), 4.0, 1e-12);
+  EXPECT_FALSE(inClosingShot(*closing, end * 5.0 / 7.5 - 0.01));
+  EXPECT_TRUE(inClosingShot(*closing, end * 5.0 / 7.5 + 0.01));
+  EXPECT_TRUE(inClosingShot(*closing, end));
+  o.params["closing"] = -1;
+  auto bad = planAnimation(o, core::CameraPose{});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message, "closing must be between 0 and 3600 seconds");
 }
 
 TEST(Tying, HoldAndFrameCountAreTheUsers) {
   AnimateOptions o = tyingOptions();
   o.params["hold"] = 0;
+  o.params["closing"] = 0;
   o.frames = 11;
   auto plan = planAnimation(o, core::CameraPose{});
   ASSERT_TRUE(plan.ok()) << plan.error().message;
@@ -77,12 +97,46 @@ TEST(Tying, PhaseCaptionsLandWhereTheirPhasesStart) {
     EXPECT_EQ(plan->timeline.captionAt(second->time + 1e-6), "second");
     EXPECT_EQ(plan->timeline.captionAt(second->time - 0.05), "first");
     EXPECT_NEAR(timelineTimeOf(*plan, motionTimeAt(*plan, 1.234)), 1.234, 1e-9);
-    // The hold shows what was tied (here the empty code of the test motion).
+    // The hold keeps its technical name (here with the empty code of the test motion)
+    // and says in words what it shows.
     const core::Keyframe* tied = plan->timeline.keyframe("tied: ");
     ASSERT_NE(tied, nullptr);
     EXPECT_NEAR(motionTimeAt(*plan, tied->time), 4.0, 1e-9);
-    EXPECT_EQ(plan->timeline.captionAt(4.8), "tied: ");
+    EXPECT_EQ(plan->timeline.captionAt(tied->time + 0.1), "The knot is tied");
+    // Then the closing shot, at the start of its share of the timeline.
+    const core::Keyframe* closing = plan->timeline.keyframe("closing shot");
+    ASSERT_NE(closing, nullptr);
+    EXPECT_TRUE(inClosingShot(*plan, closing->time + 1e-6));
+    EXPECT_FALSE(inClosingShot(*plan, closing->time - 0.05));
+    EXPECT_EQ(plan->timeline.captionAt(7.3), "The knot beside its diagram");
   }
+}
+
+TEST(Tying, PlainCaptionsAndTheKnotsName) {
+  EXPECT_EQ(knotSubject("overhand"), "the overhand knot");
+  EXPECT_EQ(knotSubject("figure-eight"), "the figure-eight knot");
+  EXPECT_EQ(knotSubject("double-coin"), "the double coin knot");
+  EXPECT_EQ(knotSubject("6_3"), "the knot 6_3");
+  EXPECT_EQ(knotSubject("overhand-paper"), "the overhand knot");
+  EXPECT_EQ(knotSubject(""), "the knot");
+  EXPECT_EQ(core::ordinal(3), "third");
+  EXPECT_EQ(core::ordinal(12), "twelfth");
+  EXPECT_EQ(core::ordinal(13), "13th");
+  EXPECT_EQ(core::ordinal(22), "22nd");
+  EXPECT_EQ(core::ordinal(101), "101st");
+  // A user's keyframes are a track of their own: a tying motion's steps do not end them.
+  AnimateOptions o = tyingOptions();
+  o.subject = "the overhand knot";
+  o.keyframes.push_back({"title", 0, "Tying the overhand knot", 0});
+  auto plan = planAnimation(o, core::CameraPose{});
+  ASSERT_TRUE(plan.ok());
+  const core::Keyframe* second = plan->timeline.keyframe("second");
+  ASSERT_NE(second, nullptr);
+  EXPECT_EQ(plan->timeline.captionAt(second->time + 0.01, core::kUserTrack), "Tying the overhand knot");
+  EXPECT_EQ(plan->timeline.captionAt(second->time + 0.01, core::kMotionTrack), "second");
+  const core::Keyframe* tied = plan->timeline.keyframe("tied: ");
+  ASSERT_NE(tied, nullptr);
+  EXPECT_EQ(tied->caption, "The overhand knot is tied");
 }
 
 TEST(Tying, CameraTurnsOnlyWhenAsked) {
@@ -106,7 +160,7 @@ TEST(Tying, EarlyCheckNeedsNoMotion) {
   o.params["zoom"] = 2;
   auto wrong = planAnimation(optionsForEarlyCheck(o), core::CameraPose{});
   ASSERT_FALSE(wrong.ok());
-  EXPECT_EQ(wrong.error().message, "motion 'weave' has no parameter 'zoom' (it takes angle, hold, framing)");
+  EXPECT_EQ(wrong.error().message, "motion 'weave' has no parameter 'zoom' (it takes angle, hold, closing, framing)");
   // Planning a tying motion without its motion is a bug, not a user error.
   AnimateOptions none;
   none.motion = "untangle";
@@ -117,18 +171,20 @@ TEST(Tying, EarlyCheckNeedsNoMotion) {
   EXPECT_FALSE(isTyingMotion("orbit"));
 }
 
-TEST(Tying, TheCameraFollowsUnlessToldOrKeyed) {
+TEST(Tying, TheCameraFramesTheWorkUnlessToldOrKeyed) {
   auto plan = planAnimation(tyingOptions(), core::CameraPose{});
   ASSERT_TRUE(plan.ok()) << plan.error().message;
-  EXPECT_TRUE(plan->followCamera);
-  AnimateOptions stage = tyingOptions();
-  stage.framing = Framing::Stage;
-  EXPECT_FALSE(planAnimation(stage, core::CameraPose{})->followCamera);
+  EXPECT_EQ(plan->framing, Framing::Work);
+  for (Framing f : {Framing::Follow, Framing::Stage}) {
+    AnimateOptions told = tyingOptions();
+    told.framing = f;
+    EXPECT_EQ(planAnimation(told, core::CameraPose{})->framing, f);
+  }
   AnimateOptions keyed = tyingOptions();
   core::CameraKey key;
   key.pose.distance = 5;
   keyed.cameraKeys = {key};
-  EXPECT_FALSE(planAnimation(keyed, core::CameraPose{})->followCamera);
+  EXPECT_EQ(planAnimation(keyed, core::CameraPose{})->framing, Framing::Stage);
 }
 
 // A motion whose only state is a straight string from the origin to `end`.

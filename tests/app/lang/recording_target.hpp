@@ -27,6 +27,7 @@ class RecordingTarget : public app::ScriptTarget {
   void camera(app::ParamDict& p) override { record(p); }
   void style(app::ParamDict& p) override { record(p); }
   void size(app::ParamDict& p) override { record(p); }
+  void title(app::ParamDict& p) override { record(p); }
   void msaa(app::ParamDict& p) override { record(p); }
   void render(app::ParamDict& p) override { record(p); }
   void exportScene(app::ParamDict& p) override { record(p); }
