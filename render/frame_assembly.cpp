@@ -372,6 +372,22 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
     fg.shadow = shadowSetup(fg.lit, scene.lights, camera, ground, contact, W, H);
     if (fg.shadow) {
       fg.shadow->strength = scene.effects.shadowStrength;
+      // Where shadows can fall: the casters' bounds, and their corners cast along the
+      // light onto the ground, grown by the widest penumbra and the blocker search.
+      const Eigen::AlignedBox3d casters = meshBounds(fg.lit);
+      const Vector3d l = fg.shadow->toLight;
+      Eigen::AlignedBox2d area;
+      for (int i = 0; i < 8; ++i) {
+        const Vector3d c = casters.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i));
+        area.extend(Eigen::Vector2d(c.head<2>()));
+        area.extend(Eigen::Vector2d((c - l * (c.z() - ground.z) / std::max(l.z(), 1e-9)).head<2>()));
+      }
+      const double grow = 0.5 * fg.shadow->contactRange + 4 * fg.shadow->texelWorld;
+      area.min() -= Eigen::Vector2d::Constant(grow);
+      area.max() += Eigen::Vector2d::Constant(grow);
+      const Eigen::AlignedBox2d square(ground.center - Eigen::Vector2d::Constant(ground.halfExtent),
+                                       ground.center + Eigen::Vector2d::Constant(ground.halfExtent));
+      ground.area = area.intersection(square);
       fg.ground = ground;
     }
   }

@@ -63,11 +63,14 @@ struct ShadowSetup {
   float strength = 0.42f;   // Effects::shadowStrength
 };
 
-// The ground that receives shadows: a square at height z, centred on `center` (x, y).
+// The ground that receives shadows: a square at height z, centred on `center` (x, y),
+// and within it the part shadows can fall on (`area`, x and y: where the lit meshes'
+// bounds cast along the key light, with room for the penumbra), the only part drawn.
 struct GroundPlane {
   double z = 0;
   Eigen::Vector2d center = Eigen::Vector2d::Zero();
   double halfExtent = 1;
+  Eigen::AlignedBox2d area;  // empty: the whole square
 };
 
 // The text of one glyph size, laid out in pixels.

@@ -408,9 +408,14 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
     g.Uniform2f(loc(prog, "u_groundCenter"), float(gp.center.x()), float(gp.center.y()));
     g.Uniform1f(loc(prog, "u_halfExtent"), float(gp.halfExtent));
     g.Uniform1f(loc(prog, "u_strength"), shadow->strength);
+    // Only where shadows can fall (GroundPlane::area), else the whole square.
+    const Eigen::AlignedBox2d area =
+        gp.area.isEmpty() ? Eigen::AlignedBox2d(gp.center - Eigen::Vector2d::Constant(gp.halfExtent),
+                                                gp.center + Eigen::Vector2d::Constant(gp.halfExtent))
+                          : gp.area;
     std::vector<float> quad;
-    for (auto [sx, sy] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}})
-      quad.insert(quad.end(), {float(gp.center.x() + sx * gp.halfExtent), float(gp.center.y() + sy * gp.halfExtent),
+    for (auto [sx, sy] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}})
+      quad.insert(quad.end(), {float(sx ? area.max().x() : area.min().x()), float(sy ? area.max().y() : area.min().y()),
                                float(gp.z)});
     const std::uint32_t idx[6] = {0, 1, 2, 0, 2, 3};
     g.DepthMask(GL_FALSE);

@@ -1,17 +1,22 @@
 // Frame time of the off-screen renderer at 1280×720 with 4× MSAA: the double-coin lift
 // (8_18, the paper's §3.2 example) as a shaded rope with a fingertip at every grasp vertex,
 // against a floor: a minimal OSMesa program that draws the very same triangles with the
-// same shaders and MSAA, from buffers uploaded once, and reads the pixels back.
+// same shaders and MSAA, from buffers uploaded once, and reads the pixels back. And the
+// cost of the depth cues: a frame of the double coin's weave with and without shadows
+// (and the outline), as a ratio.
 // Run: build/tests/bench/render_bench  (figures in docs/performance.md)
 
 #include <GL/osmesa.h>
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <iostream>
 
 #include "core/pipeline/pipeline.hpp"
+#include "render/camera.hpp"
 #include "render/embedded_shaders.hpp"
 #include "render/gl_functions.hpp"
+#include "render/motion_view.hpp"
 #include "render/renderer.hpp"
 #include "render/views.hpp"
 
@@ -197,7 +202,63 @@ void BM_FloorMinimalOsmesa(benchmark::State& state) {
   OSMesaDestroyContext(ctx);
 }
 
+// The depth cues' cost: the middle frame of the double coin's weave (the paper's code, as
+// `make demo` weaves it: rope, fingers, posts and the grid) drawn plain, with shadows (the
+// default of tying animations), and with shadows and the outline, each timed on its own
+// within every iteration; the counters give each frame's time and the ratios.
+void BM_DepthCuesWeaveFrame(benchmark::State& state) {
+  auto r = render::Renderer::create();
+  if (!r) {
+    state.SkipWithError(r.error().message.c_str());
+    return;
+  }
+  core::BuildSpec spec;
+  spec.knot.text = "double-coin-paper";
+  auto planned = core::planMotionFor(spec, core::MotionSpec{core::MotionKind::Weave, 30});
+  if (!planned) {
+    state.SkipWithError(planned.error().message.c_str());
+    return;
+  }
+  const core::Motion& motion = planned->planned.motion;
+  const render::MotionStage stage = render::motionStage(motion);
+  const core::MotionState st = motion.at(motion.duration() / 2);
+  render::RenderSettings rs;
+  rs.width = kWidth;
+  rs.height = kHeight;
+  rs.samples = 4;
+  std::vector<render::Scene> scenes;
+  for (int cue = 0; cue < 3; ++cue) {
+    render::ViewOptions o;
+    o.width = kWidth;
+    o.height = kHeight;
+    o.shadows = cue >= 1;
+    o.outline = cue == 2;
+    scenes.push_back(render::motionScene(st, stage, o));
+  }
+  render::Camera cam;
+  cam.elevationDeg = 30;
+  cam = render::fitToScene(cam, scenes[0], double(kWidth) / kHeight);
+  for (const render::Scene& sc : scenes) (void)(*r)->render(sc, cam, rs);  // warm-up
+  double ms[3] = {0, 0, 0};
+  for (auto _ : state) {
+    for (int cue = 0; cue < 3; ++cue) {
+      const auto t0 = std::chrono::steady_clock::now();
+      auto img = (*r)->render(scenes[std::size_t(cue)], cam, rs);
+      benchmark::DoNotOptimize(img);
+      ms[cue] += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    }
+  }
+  const double n = double(state.iterations());
+  state.counters["plain_ms"] = ms[0] / n;
+  state.counters["shadows_ms"] = ms[1] / n;
+  state.counters["outline_ms"] = ms[2] / n;
+  state.counters["shadows_ratio"] = ms[1] / ms[0];
+  state.counters["shadows_outline_ratio"] = ms[2] / ms[0];
+  state.SetLabel("double-coin-paper weave, middle frame, " + (*r)->info().glRenderer);
+}
+
 BENCHMARK(BM_RendererDoubleCoinLift)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_DepthCuesWeaveFrame)->Unit(benchmark::kMillisecond)->MinTime(5.0);
 BENCHMARK(BM_FloorMinimalOsmesa)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 }  // namespace

@@ -140,6 +140,20 @@ TEST(FrameAssembly, TheShadowMapHoldsEveryLitMeshAndTheGround) {
   const GroundPlane& g = *f->ground;
   const Eigen::Vector4d c = sh.lightViewProj * Eigen::Vector3d(g.center.x(), g.center.y(), g.z).homogeneous();
   EXPECT_LT(std::abs(c.z()), 1.0);
+  // The ground is drawn only where shadows can fall: inside its square, over the
+  // casters' own footprint and where the light casts them.
+  ASSERT_FALSE(g.area.isEmpty());
+  const Eigen::AlignedBox2d square(g.center - Eigen::Vector2d::Constant(g.halfExtent),
+                                   g.center + Eigen::Vector2d::Constant(g.halfExtent));
+  EXPECT_TRUE(square.contains(g.area));
+  EXPECT_LT(g.area.volume(), square.volume());
+  for (const DrawMesh& dm : f->lit)
+    for (const Eigen::Vector3f& p : dm.mesh->positions) {
+      const Eigen::Vector3d w = dm.model * p.cast<double>();
+      const Eigen::Vector3d cast = w - sh.toLight * (w.z() - g.z) / sh.toLight.z();
+      EXPECT_TRUE(g.area.contains(Eigen::Vector2d(w.head<2>())));
+      EXPECT_TRUE(g.area.contains(Eigen::Vector2d(cast.head<2>())) || !square.contains(Eigen::Vector2d(cast.head<2>())));
+    }
   EXPECT_EQ(sh.size, 1024);  // 1.6 × 640, to a power of two
   EXPECT_GT(sh.contactRange, 0);
   // The map is square: its texel covers the same distance across and along.
