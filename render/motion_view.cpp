@@ -149,15 +149,75 @@ Scene FollowFraming::scene(double t, const MotionStage& stage, const ViewOptions
   return s;
 }
 
-Scene FollowFraming::workScene(double t, const MotionStage& stage) const {
-  if (!motion_) return Scene{};
-  std::vector<Vector3d> points;
-  for (double u : times(t)) {
-    const std::vector<Vector3d> p = workPoints(motion_->at(u), stage);
-    points.insert(points.end(), p.begin(), p.end());
+namespace {
+
+// framing=work comes no closer than this share of the distance that shows the work so far,
+// nor closer than kLeastOfWhole of the distance that shows the whole work.
+constexpr double kLeastShare = 0.6;
+constexpr double kLeastOfWhole = 0.25;
+// framing=work averages its fits over this many seconds either side of an instant.
+constexpr double kWorkWindow = 1.5;
+
+}  // namespace
+
+Camera FollowFraming::workCamera(double t, const MotionStage& stage, const Camera& direction, double aspect,
+                                 double margin) const {
+  if (!motion_) return direction;
+  const double d = motion_->duration();
+  t = std::clamp(t, 0.0, d);
+  const double w = kWorkWindow;
+  // The instants: the grid of step_ within the window, and the motion's two ends when
+  // they are inside it.
+  std::vector<double> us;
+  for (double k = std::ceil((t - w) / step_); k * step_ <= t + w; k += 1)
+    if (k * step_ >= 0 && k * step_ <= d) us.push_back(k * step_);
+  for (double end : {0.0, d})
+    if (std::abs(end - t) < w && (us.empty() || std::abs(us.front() - end) > 1e-12) &&
+        std::abs(us.back() - end) > 1e-12)
+      us.push_back(end);
+  // Never closer than kLeastOfWhole of the distance that shows the whole work.
+  const Eigen::AlignedBox3d& work = stage.work.isEmpty() ? stage.bounds : stage.work;
+  auto boxCamera = [&](const Eigen::AlignedBox3d& box) {
+    std::vector<Vector3d> corners;
+    for (int i = 0; i < 8; ++i) corners.push_back(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)));
+    return fitToScene(direction, pointsScene(std::move(corners), stage.ropeRadius), aspect, margin);
+  };
+  const Camera whole = boxCamera(work);
+  const bool ortho = direction.projection == Projection::Orthographic;
+  Vector3d target = Vector3d::Zero();
+  double distance = 0, height = 0, total = 0;
+  for (double u : us) {
+    const double weight = 1 - std::abs(t - u) / w;
+    if (!(weight > 0)) continue;
+    std::vector<Vector3d> points = workFocus(*motion_, u, stage);
+    if (points.empty()) points = {stage.bounds.min(), stage.bounds.max()};
+    const Camera c = fitToScene(direction, pointsScene(std::move(points), stage.ropeRadius), aspect, margin);
+    // The work so far (what the state shows of it), and the camera that shows it all: no
+    // closer than kLeastShare of that, so that what moves is seen with what it joins.
+    Eigen::AlignedBox3d sofar;
+    for (const Vector3d& p : workPoints(motion_->at(u), stage)) sofar.extend(p);
+    if (sofar.isEmpty()) sofar = work;
+    const Camera all = boxCamera(sofar);
+    const double dist = std::max({c.distance, kLeastShare * all.distance, kLeastOfWhole * whole.distance});
+    const double high = std::max({c.orthoHeight, kLeastShare * all.orthoHeight, kLeastOfWhole * whole.orthoHeight});
+    // The closer the camera, the further its target may stray from the centre of the work
+    // so far: not at all when it shows all of it, and never so far that it looks past its
+    // edge.
+    const double share = ortho ? std::max(0.0, 1 - high / std::max(all.orthoHeight, 1e-12))
+                               : std::max(0.0, 1 - dist / std::max(all.distance, 1e-12));
+    const Vector3d half = share * sofar.sizes() / 2;
+    const Vector3d aim = c.target.cwiseMax(all.target - half).cwiseMin(all.target + half);
+    target += weight * aim;
+    distance += weight * dist;
+    height += weight * high;
+    total += weight;
   }
-  if (points.empty()) return boxScene(stage.bounds, stage.ropeRadius);
-  return pointsScene(std::move(points), stage.ropeRadius);
+  if (!(total > 0)) return direction;
+  Camera c = direction;
+  c.target = target / total;
+  c.distance = distance / total;
+  c.orthoHeight = height / total;
+  return c;
 }
 
 Scene pointsScene(std::vector<Vector3d> points, double r) {
@@ -207,7 +267,7 @@ std::vector<Vector3d> workPoints(const core::MotionState& s, const MotionStage& 
   }
   const double r = stage.ropeRadius;
   for (const core::FingerState& f : s.fingers)
-    if (box.contains(f.pos)) {
+    if (f.holding && box.contains(f.pos)) {
       out.push_back(f.pos);
       out.push_back(f.pos + Vector3d(0, 0, 6 * r));
     }
@@ -215,6 +275,57 @@ std::vector<Vector3d> workPoints(const core::MotionState& s, const MotionStage& 
     out.push_back(x.a);
     out.push_back(x.b);
   }
+  return out;
+}
+
+namespace {
+
+// The fingers of `s` over the work that moved or gripped or let go since (or until)
+// state `o`: their positions and marker tops, into `moved`.
+void movedFingers(const core::MotionState& s, const core::MotionState& o, double eps, double r,
+                  const Eigen::AlignedBox3d& box, std::vector<Vector3d>& moved) {
+  for (const core::FingerState& f : s.fingers) {
+    if (!box.contains(f.pos)) continue;
+    const auto other = std::find_if(o.fingers.begin(), o.fingers.end(), [&](const core::FingerState& g) { return g.id == f.id; });
+    const bool same = other != o.fingers.end() && other->holding == f.holding && (other->pos - f.pos).norm() <= eps;
+    if (same || !(f.holding || (other != o.fingers.end() && other->holding))) continue;
+    moved.push_back(f.pos);
+    moved.push_back(f.pos + Vector3d(0, 0, 6 * r));
+  }
+}
+
+}  // namespace
+
+std::vector<Vector3d> workFocus(const core::Motion& motion, double u, const MotionStage& stage) {
+  const core::MotionState s = motion.at(u);
+  const Eigen::AlignedBox3d& box = stage.work;
+  if (box.isEmpty()) return workPoints(s, stage);
+  const double d = motion.duration(), r = stage.ropeRadius;
+  const double dt = 0.3, eps = r;
+  const core::MotionState before = motion.at(std::max(0.0, u - dt)), after = motion.at(std::min(d, u + dt));
+  // The string where it moves: points along it (inside the work box) that are more than a
+  // rope radius from the string a moment before or after. The string sliding along its own
+  // line does not count: what is seen does not change there.
+  Eigen::AlignedBox3d moving;
+  const double spacing = std::max(2 * r, box.sizes().head<2>().maxCoeff() / 200);
+  for (std::size_t i = 0; i + 1 < s.chain.size(); ++i) {
+    Vector3d a, b;
+    if (!clipSegment(box, s.chain[i], s.chain[i + 1], a, b)) continue;
+    const int n = std::max(1, int(std::ceil((b - a).norm() / spacing)));
+    for (int k = 0; k <= n; ++k) {
+      const Vector3d p = a + (b - a) * (double(k) / n);
+      const bool moves = (before.chain.size() >= 2 && (nearestOnPolyline(before.chain, p) - p).norm() > eps) ||
+                         (after.chain.size() >= 2 && (nearestOnPolyline(after.chain, p) - p).norm() > eps);
+      if (moves) moving.extend(p);
+    }
+  }
+  std::vector<Vector3d> fingers;
+  movedFingers(s, before, eps, r, box, fingers);
+  movedFingers(s, after, eps, r, box, fingers);
+  for (const Vector3d& p : fingers) moving.extend(p);
+  if (moving.isEmpty()) return workPoints(s, stage);
+  std::vector<Vector3d> out;
+  for (int i = 0; i < 8; ++i) out.push_back(moving.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)));
   return out;
 }
 
@@ -256,8 +367,16 @@ MotionStage motionStage(const core::Motion& motion, int samples) {
   near.min() -= grow;
   near.max() += grow;
   stage.bounds = focus;
-  stage.work = focus;
-  const Vector3d room = focus.sizes() / 8 + Vector3d::Constant(4 * r);
+  // The work: the knotted string and the posts it is laid around (not the rods, which
+  // reach past the knot), grown a little.
+  for (const Vector3d& p : motion.at(knotted).chain) stage.work.extend(p);
+  for (double t : times)
+    for (const core::Fixture& x : motion.at(t).fixtures)
+      if (x.kind == core::Fixture::Kind::Post) {
+        stage.work.extend(x.a);
+        stage.work.extend(x.b);
+      }
+  const Vector3d room = stage.work.sizes() / 8 + Vector3d::Constant(4 * r);
   stage.work.min() -= room;
   stage.work.max() += room;
   for (double t : times) {

@@ -37,9 +37,19 @@ class FollowFraming {
   // The scene of their states (motionScene with `view`, without grid or axes), for
   // fitting a camera.
   Scene scene(double t, const struct MotionStage& stage, const ViewOptions& view) const;
-  // The work of their states (workPoints), as a scene for fitting a camera: the part
-  // being tied, large, while the free straight string runs out of the picture.
-  Scene workScene(double t, const struct MotionStage& stage) const;
+  // The camera of framing=work at motion time `t`: `direction` (its azimuth, elevation,
+  // projection and field of view) fitted to where the work is (workFocus) at each instant
+  // of the grid (perSecond a second) within the window around t, each fit no closer than
+  // 0.45 of the distance that shows the whole work (stage.work) and aimed no further from
+  // the whole work's centre than its zoom allows (at share s = 1 − distance / whole
+  // distance of the zoom, within s times the work's half size on each axis, so that it
+  // does not look past the work's edge), and the fits averaged with weights falling
+  // linearly from 1 at t to 0 at the window's edges. The
+  // part being tied stays large while the free straight string runs out of the picture,
+  // and the camera glides: the weights are continuous in t, so a finger that grips, or a
+  // post that appears, moves the camera over a second, never at once.
+  Camera workCamera(double t, const struct MotionStage& stage, const Camera& direction, double aspect,
+                    double margin = 1.04) const;
 
  private:
   std::shared_ptr<const core::Motion> motion_;
@@ -63,16 +73,23 @@ struct MotionStage {
   // as under the bounds, so nothing passes through the ground.
   double floorZ = 0;
   double ropeRadius = 0.05;    // the motion's own (certified) rope radius
-  // Where the tying happens: the knotted string and the fixtures, grown by an eighth of
-  // their size and four rope radii on each side (the framing framing=work keeps in view).
+  // Where the tying happens: the knotted string and the posts, grown by an eighth of
+  // their size and four rope radii on each side (what framing=work keeps in view).
   Eigen::AlignedBox3d work;
   FollowFraming follow;        // the framings framing=follow and framing=work
 };
 
 // What a state shows of the work (framing=work): the string clipped to stage.work (the
-// held links and the link moving in, not the free straight string), the fingers inside
-// it with room for their markers above them, and the fixtures.
+// held links and the link moving in, not the free straight string), the fingers holding
+// it there with room for their markers above them, and the fixtures, as pairs of points
+// (the ends of a piece of string, a finger and its marker's top, a fixture's ends).
 std::vector<Eigen::Vector3d> workPoints(const core::MotionState& state, const MotionStage& stage);
+
+// Where the work is at motion time `u` (framing=work): what moves around then (the
+// string where it changes shape within 0.3 s either side, by more than a rope radius, and
+// the fingers that move or grip or let go), as the corners of their box; workPoints when
+// nothing moves.
+std::vector<Eigen::Vector3d> workFocus(const core::Motion& motion, double u, const MotionStage& stage);
 
 // The stage of `motion`, from `samples` evenly spaced instants plus every phase boundary.
 MotionStage motionStage(const core::Motion& motion, int samples = 96);

@@ -45,6 +45,9 @@ find_package(LibXml2 REQUIRED)
 knot_add_test_dir(render "knot_render;assimp::assimp;LibXml2::LibXml2")
 knot_add_test_dir(app "knot_app;LibXml2::LibXml2")
 target_sources(knot_app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/random_knots.cpp)
+# The rope measure (coverage and width from a frame's pixels) of the framing tests.
+target_sources(knot_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/rope_measure.cpp)
+target_sources(knot_app_gltests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/rope_measure.cpp)
 
 # Every script in tests/scripts/ is checked, and the scripts run as one suite through
 # `knotbench test` against the goldens in tests/golden/ (knotbench.conf at the root; docs/cli.md):

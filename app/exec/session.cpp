@@ -491,7 +491,7 @@ Result<std::vector<std::string>> Session::animate(AnimateArgs a, std::ostream& p
     auto planned = planMotion({*kind, a.options.fps});
     if (!planned) return planned.error();
     a.options.subject = knotSubject(planned->built.build.knot);
-    setup = prepareTying(std::move(planned->built.planned), view, planned->built.build.diagram);
+    setup = prepareTying(std::move(planned->built.planned), view);
     a.options.tying = setup->motion;
     if (!spec.camera.azimuth) start.azimuth = tyingAzimuth(*setup->motion, start.azimuth);
   }

@@ -164,14 +164,24 @@ double timelineTimeOf(const AnimationPlan& plan, double motionTime) {
   return end * 0.5 * (lo + hi);
 }
 
-TyingSetup prepareTying(core::PlannedMotion planned, const render::ViewOptions& view,
-                        std::optional<core::Diagram> diagram) {
+TyingSetup prepareTying(core::PlannedMotion planned, const render::ViewOptions& view) {
   TyingSetup s;
   s.planned = std::move(planned);
   s.motion = std::make_shared<const core::Motion>(s.planned.motion);
   s.stage = render::motionStage(*s.motion);
   s.bounds = render::motionBoundsScene(*s.motion, s.stage, view);
-  s.diagram = std::move(diagram);
+  // The diagram of the motion's own target: the lift's projection (for a weave or an
+  // untangle, the aligned diagram), so that it matches the knot beside it crossing for
+  // crossing.
+  const core::Lift& target = s.planned.target;
+  if (target.vertices.size() >= 2) {
+    core::Diagram d;
+    d.code = target.code;
+    for (const Eigen::Vector3d& v : target.vertices) d.vertices.push_back(v.head<2>());
+    d.passes = target.passes;
+    d.method = "target";
+    s.diagram = std::move(d);
+  }
   std::ostringstream line;
   line.precision(3);
   line << core::motionKindName(s.motion->kind) << ": certified (" << s.planned.statesChecked
@@ -211,35 +221,44 @@ render::Camera tyingCamera(const AnimationPlan& plan, const core::FrameTime& ft,
   if (stage.follow.empty() || plan.framing == Framing::Stage) return camera;
   const double motionTime = motionTimeAt(plan, ft.t);
   if (plan.framing == Framing::Follow) return render::fitToScene(camera, stage.follow.scene(motionTime, stage, view), aspect);
-  return render::fitToScene(camera, stage.follow.workScene(motionTime, stage), aspect, 1.08);
+  return stage.follow.workCamera(motionTime, stage, camera, aspect);
 }
 
 // The closing shot: the diagram with its crossings numbered on the left, the knot as tied
-// (untangling: as it was) on the right, seen from the tying's last direction.
+// (untangling: as it was) on the right, without fixtures or released fingers, seen from
+// the diagram's bottom edge and from high up.
 Result<render::Image> closingPicture(render::Renderer& renderer, const AnimationPlan& plan, const core::FrameTime& ft,
                                      const TyingSetup& setup, const render::ViewOptions& view,
                                      const AnimationLook& look, const render::RenderSettings& picture) {
   const core::Motion& m = *setup.motion;
   const double knotTime = m.finalIsUnknot ? 0.0 : m.duration();
-  const core::MotionState state = m.at(knotTime);
+  // The knot alone: no posts or rods, no released fingers.
+  core::MotionState state = m.at(knotTime);
+  state.fixtures.clear();
+  state.fingers.erase(std::remove_if(state.fingers.begin(), state.fingers.end(),
+                                     [](const core::FingerState& f) { return !f.holding; }),
+                      state.fingers.end());
   const int W = picture.width, H = picture.height;
   const int wl = setup.diagram && W >= 2 ? W / 2 : 0;
   render::RenderSettings rs = picture;
   rs.width = W - wl;
   const render::Scene knot = render::motionScene(state, setup.stage, view);
+  // Seen from the diagram's bottom edge and from high up, so that its left and right are
+  // the diagram's and the crossings can be matched one by one.
   render::Camera camera = frameCamera(plan, ft, look);
-  if (plan.framing != Framing::Stage)
-    camera = render::fitToScene(camera, render::pointsScene(render::workPoints(state, setup.stage), setup.stage.ropeRadius),
-                                double(rs.width) / std::max(1, H), 1.1);
+  camera.azimuthDeg = kClosingAzimuth;
+  camera.elevationDeg = kClosingElevation;
+  camera = render::fitToScene(camera, render::pointsScene(render::workPoints(state, setup.stage), setup.stage.ropeRadius),
+                              double(rs.width) / std::max(1, H), 1.1);
   auto right = renderer.render(knot, camera, rs);
   if (!right || wl == 0) return right;
   render::ViewOptions flat = view;
   flat.width = wl;
   flat.height = H;
-  // Labels keep their size in a picture at least 320 pixels tall and shrink with a smaller
-  // one (to 8 px at the least), so that they stay inside the diagram's half.
-  flat.diagramStyle.labelPixelSize =
-      std::max(8.0f, flat.diagramStyle.labelPixelSize * std::min(1.0f, float(H) / 320.0f));
+  // Labels keep their size in a picture 320 pixels tall and grow or shrink with it (to
+  // twice the size at most, 8 px at the least), so that they read beside the captions.
+  const float label = flat.diagramStyle.labelPixelSize;
+  flat.diagramStyle.labelPixelSize = std::clamp(label * float(H) / 320.0f, std::min(8.0f, label), 2 * label);
   const render::Scene diagram = render::diagramScene(*setup.diagram, flat);
   rs.width = wl;
   auto left = renderer.render(diagram, render::diagramCamera(diagram, flat, double(wl) / std::max(1, H)), rs);

@@ -29,8 +29,11 @@ bool isTyingMotion(const std::string& name);
 // follow or stage).
 std::vector<std::string> tyingMotionParams();
 
-// The closing shot's default length in seconds.
+// The closing shot's default length in seconds, and the direction it shows the knot from
+// (degrees): from the diagram's bottom edge (its x to the right) and from high up.
 constexpr double kClosingSeconds = 2.5;
+constexpr double kClosingAzimuth = -90;
+constexpr double kClosingElevation = 50;
 
 // How captions name a knot of the catalog or a table: "the overhand knot", "the
 // figure-eight knot", "the knot 6_3"; "the knot" for a code without a name.
@@ -62,14 +65,13 @@ struct TyingSetup {
   render::MotionStage stage;                    // fixed over the frames
   render::Scene bounds;                         // the whole motion, for fitting the camera
   std::string summary;                          // "fold-sliding: certified (… states checked, …)"
-  std::optional<core::Diagram> diagram;         // the knot's diagram, for the closing shot
+  std::optional<core::Diagram> diagram;         // the target's diagram, for the closing shot
 };
 
 // A certified motion (core/pipeline: planMotionFor) made ready to animate: its stage,
 // the bounds a fixed camera is fitted to, the summary line and the diagram the closing
-// shot shows.
-TyingSetup prepareTying(core::PlannedMotion planned, const render::ViewOptions& view,
-                        std::optional<core::Diagram> diagram = std::nullopt);
+// shot shows (the projection of the motion's target).
+TyingSetup prepareTying(core::PlannedMotion planned, const render::ViewOptions& view);
 
 // The camera azimuth (degrees) for a tying motion when the user gave none: across its
 // straight string (the start's; untangling: the end's), so that the string runs over the

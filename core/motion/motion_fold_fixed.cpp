@@ -698,7 +698,7 @@ Result<Motion> foldFixed(const FixedFoldPlan& plan, const FoldOptions& opt) {
         const V3 d = F[st.joint + 1] - F[st.joint];
         const double sweep = std::abs(st.side * kPi / 2 - std::atan2(d.z(), flat(d).norm()));
         ph.caption = "place link " + std::to_string(j) + " of " + std::to_string(links);
-        ph.says = "The next piece of the string swings into place (" + std::to_string(j) + " of " +
+        ph.says = "The next piece of string swings into place (" + std::to_string(j) + " of " +
                   std::to_string(links) + ")";
         ph.duration = 0.25 + d.norm() * sweep / speed;
         break;

@@ -433,7 +433,7 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
     ph.caption = mSeq == 1 ? std::string("re-grasp 1: release the end, take the loop, grasp the end again")
                            : "re-grasp 1 of " + std::to_string(mSeq) + ": release the end, take the loop, grasp the end for " +
                                  sequenceName(0);
-    ph.says = "The hand lets go of the end, two fingers hold the loop, and the hand takes the end again";
+    ph.says = "Two fingers take the loop; the hand re-grasps the end";
     ph.duration = 1.5;
     ph.state = [=](double s) {
       MotionState st;
@@ -511,7 +511,7 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
         MotionPhase ph;
         ph.caption = "re-grasp " + std::to_string(q + 1) + " of " + std::to_string(mSeq) +
                      ": release the end, grasp it again for " + sequenceName(q);
-        ph.says = "The hand lets go of the end and takes it again for the " + ordinal(q + 1) + " pass";
+        ph.says = "The hand grasps the end again for the " + ordinal(q + 1) + " pass";
         ph.duration = 1.0;
         ph.state = [=](double s) {
           MotionState st = held;
@@ -577,11 +577,11 @@ std::pair<std::string, std::string> untangleCaption(const std::string& weave, in
     if (q > 0 && open != std::string::npos && drag != std::string::npos)
       return {"pull " + std::to_string(m + 1 - q) + of + weave.substr(open, drag + 1 - open) + ": the end back" +
                   weave.substr(drag + std::string("): drag the end").size()),
-              pullBack + " (pull " + std::to_string(m + 1 - q) + of + ")"};
+              "The end is pulled back through (pull " + std::to_string(m + 1 - q) + of + ")"};
   }
   if (starts("re-grasp 1: "))
     return {"re-grasp 1: release the end, let go of the loop, grasp the end again",
-            "The hand lets go of the end, the loop is let go, and the hand takes the end again"};
+            "The loop is let go and the hand re-grasps the end"};
   if (starts("re-grasp ")) {
     const int q = number("re-grasp ");
     if (q > 0)
@@ -779,7 +779,7 @@ Result<Motion> untanglePullThrough(const AlignedDiagram& aligned, const WeaveRes
   {
     MotionPhase ph;
     ph.caption = "lay the rod along the weft crossings";
-    ph.says = "A rod is laid beside the line of crossings, and the hand takes the end";
+    ph.says = "A rod is laid by the crossings; the hand takes the end";
     ph.duration = 1.5;
     ph.state = [=](double s) {
       MotionState st;
@@ -796,7 +796,7 @@ Result<Motion> untanglePullThrough(const AlignedDiagram& aligned, const WeaveRes
   {
     MotionPhase ph;
     ph.caption = "pull the end along the rod";
-    ph.says = "The end is pulled out along the rod, through every crossing";
+    ph.says = "The end is pulled out along the rod, through the crossings";
     ph.duration = L / opt.speed;
     ph.state = [=](double s) {
       MotionState st;
