@@ -80,7 +80,9 @@ std::optional<std::string> readSceneOptions(ArgList& args, render::SceneSpec& sc
   }
   if (auto w = args.value("--stroke-width")) {
     auto v = parseNumber(*w);
-    if (!v || !(*v > 0)) return "--stroke-width takes a positive width in diagram units, not '" + shown(*w) + "'";
+    if (!v) return "--stroke-width takes a positive width in diagram units, not '" + shown(*w) + "'";
+    auto ok = checkStrokeWidth(*v);
+    if (!ok) return "--stroke-width: " + ok.error().message;
     scene.style.stroke = *v;
   }
   if (args.flag("--ortho")) scene.camera.projection = render::Projection::Orthographic;

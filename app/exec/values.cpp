@@ -135,6 +135,13 @@ Result<double> checkLabelSize(double pixels) {
   return pixels;
 }
 
+Result<double> checkStrokeWidth(double width) {
+  if (!(width > 0) || !std::isfinite(width))
+    return Error::input("the stroke width must be a positive width in diagram units, not " +
+                        shown(std::to_string(width)));
+  return width;
+}
+
 Result<void> checkTitle(const std::string& title) {
   if (title.size() > kMaxTitleBytes)
     return Error::input("the title is " + std::to_string(title.size()) + " bytes long; at most " +

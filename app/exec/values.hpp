@@ -73,6 +73,8 @@ core::Result<void> checkImageBudget(int width, int height, int samples);
 
 // Checks a label size: 0 < pixels <= kMaxLabelPixels.
 core::Result<double> checkLabelSize(double pixels);
+// Checks a diagram stroke width (style stroke=W, --stroke-width W): positive, finite.
+core::Result<double> checkStrokeWidth(double width);
 
 // Quoting user text in messages: core::shown (core/base/result.hpp).
 using core::shown;

@@ -204,6 +204,8 @@ render::SceneStyle decodeStyle(ParamDict& p) {
       if (*d <= 0) throw ScriptError(p.find(name)->loc, "option '" + name + "' of 'style' must be positive");
       if (name == "label_size")
         if (auto ok = checkLabelSize(*d); !ok) throw ScriptError(p.find(name)->loc, ok.error().message);
+      if (name == "stroke")
+        if (auto ok = checkStrokeWidth(*d); !ok) throw ScriptError(p.find(name)->loc, ok.error().message);
       *numbers[i] = *d;
     }
   }
