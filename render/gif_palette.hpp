@@ -1,7 +1,8 @@
 #pragma once
 // The two passes of GIF colour reduction, deterministic: a histogram over every frame, one
 // median-cut palette from it, then each frame mapped to the palette (exact colours kept,
-// others ordered-dithered so still areas do not shimmer from frame to frame).
+// others to their nearest entry, or ordered-dithered so still areas do not shimmer from
+// frame to frame).
 
 #include <array>
 #include <cstddef>

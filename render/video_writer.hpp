@@ -34,7 +34,8 @@ core::Result<std::string> expandFrameTemplate(const std::string& pattern, int n)
 
 // How GIF colours are matched to the palette.
 enum class GifDither {
-  None,   // nearest palette colour
+  None,   // nearest palette colour (the default: the smallest file at the best quality,
+          // measured against FFmpeg's palettegen/paletteuse in docs/animation.md)
   Bayer,  // 8x8 ordered dither: stable from frame to frame (no crawling noise)
 };
 
@@ -47,7 +48,7 @@ struct VideoOptions {
   std::string h264Preset = "medium";   // x264 preset
   int vp9Crf = 32;                     // libvpx-vp9 constant quality (0..63)
   int gifColors = 256;                 // palette entries (one is kept for transparency)
-  GifDither gifDither = GifDither::Bayer;
+  GifDither gifDither = GifDither::None;
 };
 
 // One frame of pixels: tightly packed 8-bit RGBA, rows top to bottom (alpha is ignored by

@@ -34,10 +34,12 @@ std::vector<std::uint8_t> syntheticFrame(int w, int h, int n) {
 }
 
 // Writes `count` synthetic frames to `path`; returns the files written.
-std::vector<std::string> writeFrames(const std::string& path, int w, int h, int count, int first = 0) {
+std::vector<std::string> writeFrames(const std::string& path, int w, int h, int count, int first = 0,
+                                     GifDither dither = VideoOptions{}.gifDither) {
   VideoOptions o;
   o.width = w;
   o.height = h;
+  o.gifDither = dither;
   o.fps = 24;
   auto writer = VideoWriter::open(path, o);
   EXPECT_TRUE(writer.ok()) << (writer.ok() ? "" : writer.error().message);
@@ -166,6 +168,26 @@ TEST(VideoWriter, GifTwoPassPaletteDecodesCloseToTheSource) {
     EXPECT_EQ((*decoded)[std::size_t(n)][2], 255);
   }
   EXPECT_EQ(knot::test::listDir(dir), std::vector<std::string>{"slide.gif"});
+}
+
+TEST(VideoWriter, GifNearestColoursAreTheDefaultSmallerAndCloserThanTheDither) {
+  // On shaded frames the nearest palette entry gives a smaller file that decodes closer
+  // to the source than the ordered dither (as FFmpeg's paletteuse without dither does
+  // against its own dithers; docs/animation.md).
+  EXPECT_EQ(VideoOptions{}.gifDither, GifDither::None);
+  const std::string dir = knot::test::tempDir("gif-dither");
+  double err[2] = {0, 0};
+  std::uintmax_t bytes[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    const std::string path = dir + (k == 0 ? "/nearest.gif" : "/bayer.gif");
+    writeFrames(path, 160, 120, 12, 0, k == 0 ? GifDither::None : GifDither::Bayer);
+    bytes[k] = fs::file_size(path);
+    auto decoded = decodeVideoFrames(path);
+    ASSERT_TRUE(decoded.ok()) << decoded.error().message;
+    for (int n = 0; n < 12; ++n) err[k] += meanAbsDiff((*decoded)[std::size_t(n)], syntheticFrame(160, 120, n)) / 12;
+  }
+  EXPECT_LT(bytes[0], bytes[1]);
+  EXPECT_LT(err[0], err[1]);
 }
 
 TEST(VideoWriter, WebMVp9) {
