@@ -1,6 +1,7 @@
 // `knotbench motion`: plans and certifies a tying motion through the Session (the script's
 // `export motion` makes the same call) and reports it beside the paper's bounds.
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <optional>
 
@@ -30,6 +31,17 @@ core::Json attemptJson(const core::Attempt& a) {
   j.set("certified", a.succeeded);
   if (!a.succeeded) j.set("failure", a.failure);
   return j;
+}
+
+// "2.4 % of the knot's size (diameter)", and why it is thin when it is under
+// core::kReadableRopeShare.
+std::string ropeText(double share) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.2f %% of the knot's size (diameter)", 100 * share);
+  std::string out = buf;
+  if (share < core::kReadableRopeShare)
+    out += "; thin: the target's strands come this close (the rope is 0.3 of the least clearance)";
+  return out;
 }
 
 }  // namespace
@@ -81,6 +93,8 @@ int cmdMotion(ArgList& args) {
     j.set("duration", m.duration());
     j.set("states_checked", static_cast<long long>(planned.statesChecked));
     j.set("min_clearance", planned.minClearance);
+    j.set("rope_radius", m.ropeRadius);
+    j.set("rope_share", core::ropeDiameterShare(m));
     if (!planned.alignMethod.empty()) {
       j.set("align_method", planned.alignMethod);
       j.set("align_readable", planned.relaxedAlign);
@@ -115,7 +129,8 @@ int cmdMotion(ArgList& args) {
             << "; its proof on this " << targetLinks << "-link target: " << 3 * targetLinks << ")\n"
             << "fingers:         " << m.fingersUsed << "   (sliding, Theorem 15: " << 2 * k
             << "; fixed, Theorem 12: " << 6 * k - 2 << ")\n"
-            << "re-grasps shown: " << m.regrasps << '\n';
+            << "re-grasps shown: " << m.regrasps << '\n'
+            << "rope:            " << ropeText(core::ropeDiameterShare(m)) << '\n';
   if (!planned.alignMethod.empty())
     std::cout << "aligned by:      " << planned.alignMethod << (planned.relaxedAlign ? ", readable" : "")
               << (planned.ropeThinned ? " (rope 0.6 as thick as it carries)" : "") << '\n';

@@ -170,18 +170,10 @@ TyingSetup prepareTying(core::PlannedMotion planned, const render::ViewOptions& 
   s.motion = std::make_shared<const core::Motion>(s.planned.motion);
   s.stage = render::motionStage(*s.motion);
   s.bounds = render::motionBoundsScene(*s.motion, s.stage, view);
-  // The diagram of the motion's own target: the lift's projection (for a weave or an
-  // untangle, the aligned diagram), so that it matches the knot beside it crossing for
-  // crossing.
-  const core::Lift& target = s.planned.target;
-  if (target.vertices.size() >= 2) {
-    core::Diagram d;
-    d.code = target.code;
-    for (const Eigen::Vector3d& v : target.vertices) d.vertices.push_back(v.head<2>());
-    d.passes = target.passes;
-    d.method = "target";
-    s.diagram = std::move(d);
-  }
+  // The diagram of the knotted state itself (for a weave or an untangle the aligned
+  // diagram, for fold-fixed the spread one), so that it matches the knot beside it
+  // crossing for crossing.
+  s.diagram = s.planned.knotted;
   std::ostringstream line;
   line.precision(3);
   line << core::motionKindName(s.motion->kind) << ": certified (" << s.planned.statesChecked

@@ -65,12 +65,12 @@ struct TyingSetup {
   render::MotionStage stage;                    // fixed over the frames
   render::Scene bounds;                         // the whole motion, for fitting the camera
   std::string summary;                          // "fold-sliding: certified (… states checked, …)"
-  std::optional<core::Diagram> diagram;         // the target's diagram, for the closing shot
+  std::optional<core::Diagram> diagram;         // the knotted state's diagram, for the closing shot
 };
 
 // A certified motion (core/pipeline: planMotionFor) made ready to animate: its stage,
 // the bounds a fixed camera is fitted to, the summary line and the diagram the closing
-// shot shows (the projection of the motion's target).
+// shot shows (core::PlannedMotion::knotted: the projection of the knotted state).
 TyingSetup prepareTying(core::PlannedMotion planned, const render::ViewOptions& view);
 
 // The camera azimuth (degrees) for a tying motion when the user gave none: across its

@@ -1,5 +1,6 @@
 #include "core/motion/motion.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 
 namespace knot::core {
@@ -45,6 +46,15 @@ std::string ordinal(int n) {
   const int tens = (n / 10) % 10, units = n % 10;
   const char* suffix = tens == 1 ? "th" : units == 1 ? "st" : units == 2 ? "nd" : units == 3 ? "rd" : "th";
   return std::to_string(n) + suffix;
+}
+
+double ropeDiameterShare(const Motion& m) {
+  if (!(m.duration() > 0)) return 0;
+  Eigen::AlignedBox2d box;
+  for (const Eigen::Vector3d& p : m.at(m.finalIsUnknot ? 0.0 : m.duration()).chain) box.extend(p.head<2>());
+  if (box.isEmpty()) return 0;
+  const double size = box.sizes().maxCoeff();
+  return size > 0 ? 2 * m.ropeRadius / size : 0;
 }
 
 const char* motionKindName(MotionKind k) {

@@ -69,6 +69,14 @@ struct Motion {
 
 const char* motionKindName(MotionKind k);
 
+// The rope's diameter as a share of the knot's size: 2 × ropeRadius over the larger side of
+// the knotted state's bounding box in the plane (the final state; untangling: the first).
+// 0 for a motion without a knotted string.
+double ropeDiameterShare(const Motion& motion);
+
+// The least rope share a motion is drawn with before its report calls the rope thin.
+constexpr double kReadableRopeShare = 0.015;
+
 // "first", "second", … "twelfth", then "13th", "21st", …: for the plain captions.
 std::string ordinal(int n);
 

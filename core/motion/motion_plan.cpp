@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/weave/align.hpp"
+#include "core/diagram/certificate.hpp"
 #include "core/diagram/lift.hpp"
 #include "core/motion/motion_fold.hpp"
 #include "core/motion/motion_weave.hpp"
@@ -180,6 +181,13 @@ Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double
         PlannedMotion out;
         out.motion = std::move(motion).value();
         out.target = lift;
+        {
+          const Motion& m = out.motion;
+          const MotionState knotted = m.at(m.finalIsUnknot ? 0.0 : m.duration());
+          std::vector<Eigen::Vector2d> xy;
+          for (const Eigen::Vector3d& v : knotted.chain) xy.push_back(v.head<2>());
+          if (auto d = certifyDiagram(m.target, std::move(xy), "motion")) out.knotted = std::move(d).value();
+        }
         out.fps = fps;
         out.statesChecked = report.statesChecked;
         out.minClearance = report.minClearance;

@@ -2,6 +2,7 @@
 // Planning a tying motion for a code: the certified target, the motion and its
 // certificate (paper §4–§6), and the motion's stable JSON form.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,11 @@ struct PlannedMotion {
   // certify, "pull-through" (untanglePullThrough).
   std::string untangleMethod;
   std::vector<MotionAttempt> attempts;  // every try, in order; the last one succeeded
+  // The diagram of the knotted state (the final one; untangling: the first): the
+  // projection of its string, certified as a diagram of the motion's code. It can differ
+  // from `target`'s, e.g. where fold-fixed spread the diagram or added joints. Empty if
+  // that projection does not certify (it is drawn beside the knot, nothing rests on it).
+  std::optional<Diagram> knotted;
 };
 
 // Plans a motion of `kind` for the certified diagram and certifies it with certifyMotion

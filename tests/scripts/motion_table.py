@@ -8,7 +8,8 @@ MOTION,... defaults to fold-sliding,fold-fixed,weave,untangle.
 
 Each motion is planned on the paper layout, or on the balanced one where the paper's
 fails (or does not exist), as tests/core/motion/motion_catalog_test.cpp does. The time is the CPU
-time of the knotbench runs (user + system), the failed paper attempt included.
+time of the knotbench runs (user + system), the failed paper attempt included. The rope is its
+diameter as a share of the knotted state's size (`rope_share`).
 """
 import json
 import resource
@@ -57,8 +58,8 @@ def main():
     names = [e["name"] for e in json.loads(subprocess.run([binary, "list", "--json"], check=True,
                                                            capture_output=True, text=True).stdout)]
     print("| knot | motion | layout | links | fingers | re-grasps | paper's figure | states checked | "
-          "min clearance | CPU s |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+          "min clearance | rope | CPU s |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for name in names:
         for kind in motions:
             start = cpu()
@@ -74,9 +75,9 @@ def main():
                     layout += f" ({result['align_method']}{', readable' if result['align_readable'] else ''})"
                 print(f"| {name} | {kind} | {layout} | {result['links']} | {result['fingers_used']} | "
                       f"{result['regrasps']} | {paper_figure(kind, result)} | {result['states_checked']} | "
-                      f"{result['min_clearance']:.2f} | {took:.2f} |")
+                      f"{result['min_clearance']:.2f} | {100 * result['rope_share']:.2f} % | {took:.2f} |")
             else:
-                print(f"| {name} | {kind} | fails: {short(errors)} | | | | | | | {took:.2f} |")
+                print(f"| {name} | {kind} | fails: {short(errors)} | | | | | | | | {took:.2f} |")
 
 
 if __name__ == "__main__":

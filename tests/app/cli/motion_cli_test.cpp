@@ -34,6 +34,24 @@ TEST(MotionCli, WeaveShowsOneRegrasp) {
   EXPECT_NE(r.out.find("\"regrasps\": 1"), std::string::npos) << r.out;
 }
 
+// The report gives the rope as a share of the knot's size, and calls it thin under 1.5 %.
+TEST(MotionCli, TheReportSaysHowThickTheRopeIs) {
+  auto thick = runKnotbench("motion overhand --motion fold-sliding");
+  ASSERT_EQ(thick.exitCode, 0) << thick.err;
+  EXPECT_NE(thick.out.find("rope:            7.72 % of the knot's size (diameter)\n"), std::string::npos) << thick.out;
+  // 8_5's weave on the paper layout: ALIGN squeezes strands near the drag line.
+  auto thin = runKnotbench("motion 8_5 --motion weave --layout paper");
+  ASSERT_EQ(thin.exitCode, 0) << thin.err;
+  EXPECT_NE(thin.out.find("rope:            0.27 % of the knot's size (diameter); thin: the target's strands come "
+                          "this close (the rope is 0.3 of the least clearance)\n"),
+            std::string::npos)
+      << thin.out;
+  auto json = runKnotbench("motion 8_5 --motion weave --json");
+  ASSERT_EQ(json.exitCode, 0) << json.err;
+  EXPECT_NE(json.out.find("\"rope_share\": 0.0177"), std::string::npos) << json.out;
+  EXPECT_NE(json.out.find("\"rope_radius\": "), std::string::npos) << json.out;
+}
+
 // The granny has two weaving sequences, and no paper layout: without --layout the motion
 // is planned on the default (balanced) layout; with --layout paper the construction
 // declines the code (exit 2). --json lists the tries.

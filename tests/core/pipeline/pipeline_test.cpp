@@ -169,6 +169,23 @@ TEST(Pipeline, MotionsAreCertifiedWithEveryTryRecorded) {
   EXPECT_FALSE(paper->attempts.back().motion->align.empty());
 }
 
+TEST(Pipeline, AMotionCarriesTheCertifiedDiagramOfItsKnottedState) {
+  for (MotionKind kind : {MotionKind::FoldSliding, MotionKind::FoldFixed, MotionKind::Weave, MotionKind::Untangle}) {
+    auto m = planMotionFor(specOf("overhand"), MotionSpec{kind, 30});
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    const Motion& motion = m->planned.motion;
+    ASSERT_TRUE(m->planned.knotted.has_value()) << motionKindName(kind);
+    const Diagram& d = *m->planned.knotted;
+    EXPECT_TRUE(d.certified);
+    EXPECT_EQ(d.code, motion.target);
+    // Its polyline is the knotted state's string seen from above (untangling: the first).
+    const MotionState knotted = motion.at(motion.finalIsUnknot ? 0.0 : motion.duration());
+    ASSERT_EQ(d.vertices.size(), knotted.chain.size()) << motionKindName(kind);
+    for (std::size_t i = 0; i < d.vertices.size(); ++i)
+      EXPECT_EQ(d.vertices[i], Eigen::Vector2d(knotted.chain[i].head<2>())) << motionKindName(kind) << " " << i;
+  }
+}
+
 TEST(Pipeline, AMotionOnALayoutThatDeclinesTheCodeIsThatRefusal) {
   auto m = planMotionFor(specOf("granny", LayoutMethod::Paper), MotionSpec{MotionKind::Weave, 30});
   ASSERT_FALSE(m.ok());
