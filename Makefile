@@ -63,7 +63,9 @@ demo: build
 # The README's gallery and the figures of docs/weaving.md, rendered by assets/scripts/ into
 # $(OUT)/ and copied into docs/images/ (OUT/path:docs/images name); everything that
 # assets/scripts/fig13_16_weaving.kb and weaving_catalog.kb write to $(OUT)/weaving/ goes to
-# docs/images/weaving/. Rendering is deterministic: an unchanged figure is copied byte for byte.
+# docs/images/weaving/, and the tying keyframes of assets/scripts/gallery.kb ($(OUT)/gallery/)
+# to docs/images/gallery/ (docs/gallery.md). Rendering is deterministic: an unchanged figure
+# is copied byte for byte.
 DOCS_IMAGES := fig1/fig1b_double_coin.png:fig1b_double_coin.png fig1/fig1c_overhand.png:fig1c_overhand.png \
   fig2/fig2a_shoelace.png:fig2a_shoelace.png fig2/overhand_cells.png:overhand_cells.png \
   fig1/double_coin_diagram_and_lift.png:double_coin_diagram_and_lift.png \
@@ -71,22 +73,17 @@ DOCS_IMAGES := fig1/fig1b_double_coin.png:fig1b_double_coin.png fig1/fig1c_overh
   construction/fig3_exterior_crossings.png:fig3_exterior_crossings.png \
   construction/fig5_interior_crossings.png:fig5_interior_crossings.png \
   construction/fig6_final_diagram.png:fig6_final_diagram.png \
-  construction/fig6_lift_from_above.png:fig6_lift_from_above.png \
-  tying/overhand-fold-sliding-0000.png:tying_overhand_fold_sliding_start.png \
-  tying/overhand-fold-sliding-0240.png:tying_overhand_fold_sliding_middle.png \
-  tying/overhand-fold-sliding-0479.png:tying_overhand_fold_sliding_end.png \
-  tying/double-coin-weave-0360.png:tying_double_coin_weave_middle.png \
-  tying/7_1-untangle-0070.png:tying_7_1_untangle_pull.png \
-  tying/6_3-weave-0602.png:tying_6_3_weave_regrasp.png
+  construction/fig6_lift_from_above.png:fig6_lift_from_above.png
 
 # Regenerates docs/images/ (the README gallery and docs/weaving.md) from assets/scripts/.
 docs-images: build
-	@rm -rf $(OUT)/weaving
-	@mkdir -p $(OUT) docs/images/weaving
-	@for s in assets/scripts/fig*.kb assets/scripts/weaving_catalog.kb assets/scripts/tying_motions.kb; do \
+	@rm -rf $(OUT)/weaving $(OUT)/gallery
+	@mkdir -p $(OUT) docs/images/weaving docs/images/gallery
+	@for s in assets/scripts/fig*.kb assets/scripts/weaving_catalog.kb assets/scripts/gallery.kb; do \
 	  $(KNOTBENCH) run $$s --out $(OUT) >/dev/null || exit 1; done
 	@for p in $(DOCS_IMAGES); do cp $(OUT)/$${p%%:*} docs/images/$${p##*:} || exit 1; done
 	@cp $(OUT)/weaving/*.png docs/images/weaving/
+	@cp $(OUT)/gallery/*.png docs/images/gallery/
 	@echo "knotbench: docs/images/ rendered afresh from assets/scripts/"
 
 # Headless Chromium as this project starts it (the report test and docs-report): no sandbox,
