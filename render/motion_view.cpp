@@ -172,8 +172,8 @@ Camera FollowFraming::workCamera(double t, const MotionStage& stage, const Camer
   for (double k = std::ceil((t - w) / step_); k * step_ <= t + w; k += 1)
     if (k * step_ >= 0 && k * step_ <= d) us.push_back(k * step_);
   for (double end : {0.0, d})
-    if (std::abs(end - t) < w && (us.empty() || std::abs(us.front() - end) > 1e-12) &&
-        std::abs(us.back() - end) > 1e-12)
+    if (std::abs(end - t) < w &&
+        std::none_of(us.begin(), us.end(), [end](double u) { return std::abs(u - end) <= 1e-12; }))
       us.push_back(end);
   // Never closer than kLeastOfWhole of the distance that shows the whole work.
   const Eigen::AlignedBox3d& work = stage.work.isEmpty() ? stage.bounds : stage.work;

@@ -39,15 +39,16 @@ class FollowFraming {
   Scene scene(double t, const struct MotionStage& stage, const ViewOptions& view) const;
   // The camera of framing=work at motion time `t`: `direction` (its azimuth, elevation,
   // projection and field of view) fitted to where the work is (workFocus) at each instant
-  // of the grid (perSecond a second) within the window around t, each fit no closer than
-  // 0.45 of the distance that shows the whole work (stage.work) and aimed no further from
-  // the whole work's centre than its zoom allows (at share s = 1 − distance / whole
-  // distance of the zoom, within s times the work's half size on each axis, so that it
-  // does not look past the work's edge), and the fits averaged with weights falling
-  // linearly from 1 at t to 0 at the window's edges. The
-  // part being tied stays large while the free straight string runs out of the picture,
-  // and the camera glides: the weights are continuous in t, so a finger that grips, or a
-  // post that appears, moves the camera over a second, never at once.
+  // of the grid (perSecond a second) within 1.5 s either side of t. Each fit comes no
+  // closer than 0.6 of the distance that shows the work so far (workPoints of that
+  // instant), nor than 0.25 of the distance that shows the whole work (stage.work), and
+  // is aimed no further from the centre of the work so far than its zoom allows (at
+  // s = 1 − distance / the distance that shows all of it, within s times its half size on
+  // each axis, so that it does not look past its edge). The fits are averaged with weights
+  // falling linearly from 1 at t to 0 at the window's edges. The part being tied stays
+  // large while the free straight string runs out of the picture, and the camera glides:
+  // the weights are continuous in t, so a finger that grips, or a post that appears,
+  // moves the camera over a second or more, never at once.
   Camera workCamera(double t, const struct MotionStage& stage, const Camera& direction, double aspect,
                     double margin = 1.04) const;
 

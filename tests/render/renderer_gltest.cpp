@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iostream>
+
+#include "render/camera.hpp"
 #include "render/diagram_geometry.hpp"
 #include "render/scene_spec.hpp"
 #include "render/views.hpp"
@@ -151,6 +155,91 @@ TEST(RendererGLTest, SameSceneGivesIdenticalBytes) {
   auto b = renderScene(test::sharedRenderer(), {built, std::nullopt}, o);
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_EQ(a->rgba, b->rgba);
+}
+
+// A straight rope `height` above a grid at z = 0, with shadows, seen from above.
+Scene ropeOverGround(double height, bool shadows, bool outline = false) {
+  Scene s;
+  RopeNode rope;
+  rope.points = {Eigen::Vector3d(-1, 0, height), Eigen::Vector3d(1, 0, height)};
+  rope.radius = 0.05;
+  rope.gradient = false;
+  s.root.add(makeNode("rope", rope, Material{}));
+  GridNode g;
+  g.halfExtent = 2;
+  g.spacing = 0.5;
+  s.root.add(makeNode("grid", g));
+  s.effects.shadows = shadows;
+  s.effects.outline = outline;
+  return s;
+}
+
+// How much darker the ground gets with shadows: the largest drop in grey level from
+// `plain` to `shadowed` over the pixels that are ground or grid in `plain` (grey, light).
+int shadowDepth(const Image& plain, const Image& shadowed) {
+  int most = 0;
+  for (int y = 0; y < plain.height; ++y)
+    for (int x = 0; x < plain.width; ++x) {
+      const std::uint8_t* p = plain.at(x, y);
+      if (std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]}) > 12 || p[0] < 150) continue;
+      most = std::max(most, int(p[0]) - int(shadowed.at(x, y)[0]));
+    }
+  return most;
+}
+
+TEST(RendererGLTest, ShadowsFallOnTheGroundDarkerWhereTheRopeIsCloseAndTheSameEveryTime) {
+  Camera cam;
+  cam.elevationDeg = 60;
+  cam.azimuthDeg = -90;
+  cam.target = Eigen::Vector3d::Zero();
+  RenderSettings rs;
+  rs.width = 320;
+  rs.height = 200;
+  Renderer& r = test::sharedRenderer();
+  const Camera c = fitToScene(cam, ropeOverGround(0.1, false), 1.6);
+  auto plain = r.render(ropeOverGround(0.1, false), c, rs);
+  auto low = r.render(ropeOverGround(0.1, true), c, rs);
+  auto lowAgain = r.render(ropeOverGround(0.1, true), c, rs);
+  auto high = r.render(ropeOverGround(0.6, true), c, rs);
+  ASSERT_TRUE(plain.ok() && low.ok() && lowAgain.ok() && high.ok());
+  // The ground darkens under a shadow, more where the rope is near it (contact
+  // darkening) than where the same rope is high above it.
+  auto plainHigh = r.render(ropeOverGround(0.6, false), c, rs);
+  ASSERT_TRUE(plainHigh.ok());
+  const int nearGround = shadowDepth(*plain, *low), above = shadowDepth(*plainHigh, *high);
+  std::cout << "shadow depth: " << nearGround << " grey levels with the rope near the ground, " << above
+            << " high above it\n";
+  EXPECT_GT(nearGround, 60);
+  EXPECT_GT(above, 20);
+  EXPECT_GT(nearGround, above + 10);
+  // Deterministic: fixed taps, no noise.
+  EXPECT_EQ(low->rgba, lowAgain->rgba);
+  // Where the rope is not, and far from its shadow, the ground is the same with and
+  // without shadows (the corners).
+  for (auto [x, y] : {std::pair{2, 2}, {317, 2}})
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(low->at(x, y)[k], plain->at(x, y)[k]) << x << "," << y;
+}
+
+TEST(RendererGLTest, TheOutlineDarkensTheRopesSilhouette) {
+  Camera cam;
+  cam.elevationDeg = 60;
+  cam.azimuthDeg = -90;
+  RenderSettings rs;
+  rs.width = 320;
+  rs.height = 200;
+  Renderer& r = test::sharedRenderer();
+  const Camera c = fitToScene(cam, ropeOverGround(0.3, false), 1.6);
+  auto plain = r.render(ropeOverGround(0.3, false), c, rs);
+  auto outlined = r.render(ropeOverGround(0.3, false, true), c, rs);
+  ASSERT_TRUE(plain.ok() && outlined.ok());
+  auto nearBlack = [](const Image& img) {
+    int n = 0;
+    for (std::size_t i = 0; i < img.rgba.size(); i += 4)
+      n += std::max({img.rgba[i], img.rgba[i + 1], img.rgba[i + 2]}) < 60;
+    return n;
+  };
+  // A 2 m rope across most of the width: its two silhouette edges, a pixel and more each.
+  EXPECT_GT(nearBlack(*outlined), nearBlack(*plain) + 300);
 }
 
 TEST(RendererGLTest, EglBackendMatchesOSMesa) {
