@@ -8,6 +8,8 @@
 
 #include "app/cli/cli.hpp"
 #include "app/exec/args.hpp"
+#include "app/exec/identify_report.hpp"
+#include "core/codes/invariants.hpp"
 #include "render/scene_spec.hpp"
 
 namespace knot::app {
@@ -18,8 +20,20 @@ namespace knot::app {
 // --cut N --table FILE --column NAME.
 std::optional<std::string> readKnotOptions(ArgList& args, KnotArgs& knot);
 // The one KNOT positional (after every option was read): "takes one KNOT" otherwise.
+// "@FILE" reads the knot (a name or a code, over any number of lines) from FILE and "-"
+// from standard input, for codes too long for a command line; KnotArgs::source says so.
 std::optional<std::string> readKnotPositional(ArgList& args, KnotArgs& knot, const std::string& command);
-// --layout balanced|paper.
+// --jones auto|force|skip and --invariants auto|force|skip (core/codes/invariants.hpp).
+std::optional<std::string> readInvariantOptions(ArgList& args, core::InvariantOptions& options);
+// Prints an error about the knot, pointing into its text (from a file or standard input:
+// SOURCE:LINE:COLUMN, and an excerpt of a long line), and returns its exit code.
+int reportKnotError(const core::Error& e, const KnotArgs& knot);
+// The knot of a naming command (`info`, `identify`): its knot options, --jones and
+// --invariants and its KNOT read into `knot`, then resolved and named (nameKnotArgs, with
+// progress on a terminal). On an error: printed, its exit code in `exitCode`, nothing
+// returned.
+std::optional<NamedKnot> readNamedKnot(ArgList& args, const std::string& command, KnotArgs& knot, int& exitCode);
+// --layout balanced|paper|compact|minimal.
 std::optional<std::string> readLayoutOption(ArgList& args, LayoutArgs& layout);
 // --smooth: the smooth lift.
 void readLiftOption(ArgList& args, core::LiftSpec& lift);

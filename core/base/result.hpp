@@ -71,6 +71,11 @@ struct Error {
 // when `input` is given (a long input is shown around the position only).
 std::string describe(const Error& e, const std::string& input = {});
 
+// Two lines, each indented by two blanks: `line` (one line of input) around byte `offset`,
+// at most 40 bytes before it and 60 from it ("…" where it is cut), and a caret under the
+// `length` bytes there.
+std::string caretExcerpt(std::string_view line, std::size_t offset, std::size_t length);
+
 // `text` as a message may quote it: control bytes as \xNN, at most `max` bytes of it (the
 // rest replaced by "…").
 std::string shown(std::string_view text, std::size_t max = 80);
