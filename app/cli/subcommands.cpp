@@ -53,6 +53,12 @@ std::vector<OptionHelp> sceneOptions(bool withView) {
       {"--height-scale", "S", "scale the lift's heights for display (default: shrink so the lift\n"
                               "is at most 35 % as tall as it is wide; 1 = true heights)"},
       {"--label-size", "PX", "crossing label height in pixels (default 18)"},
+      {"--stroke-width", "W", "diagram stroke width in diagram units (default 1.4 % of its size)"},
+      {"--title", "TEXT", "a title in a band at the top of the image"},
+      {"--shadows", "", "shadows on the ground and contact darkening (default: on for tying\n"
+                        "motions, off otherwise)"},
+      {"--no-shadows", "", "no shadows or contact darkening"},
+      {"--outline", "", "a dark line along the rope's silhouette, for print"},
   });
   return o;
 }
@@ -178,6 +184,7 @@ const std::vector<Subcommand>& subcommands() {
        "even sizes), .gif, .webm (VP9) or a PNG template such as 'frames/%04d.png';\n"
        "written atomically, missing folders created. -o - writes the video to standard output\n"
        "(MP4 as fragmented MP4; --format names the container when the name has no suffix).\n"
+       "A GIF alone is 640 wide at 15 fps unless --size or --fps is given.\n"
        "KNOT is a name, a code, @FILE or - (standard input).",
        joined({{"-o, --output", "FILE", "an output: .mp4, .gif, .webm, a PNG template, or - (repeat)"},
                {"--format", "F", "the container of -o -: mp4 (default), gif or webm"},
@@ -200,8 +207,12 @@ const std::vector<Subcommand>& subcommands() {
                {"--interpolation", "I", "keys: smooth (default) or linear"},
                {"--hold", "S", "tying: seconds the final state stays (default 1)"},
                {"--motion-json", "FILE", "tying: write the certified motion (docs/json.md)"},
-               {"--framing", "F", "tying: follow (default: each frame shows the whole string) or\n"
-                                  "stage (one camera on the knot; the straight string runs out)"},
+               {"--framing", "F", "tying: work (default: each frame keeps the part being tied large),\n"
+                                  "follow (each frame shows the whole string) or stage (one camera on\n"
+                                  "the knot; the straight string runs out)"},
+               {"--closing", "S", "tying: seconds of the closing shot, the knot beside its labelled\n"
+                                  "diagram (default 2.5)"},
+               {"--no-closing", "", "tying: no closing shot"},
                {"--caption", "T:TEXT", "a named keyframe at T seconds, drawn as a caption (repeat)"},
                {"--no-captions", "", "do not draw captions"},
                {"--crf", "N", "H.264 quality, 0 to 51 (default 18)"},
