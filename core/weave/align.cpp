@@ -23,6 +23,11 @@ namespace knot::core {
 
 namespace {
 
+// The most crossings ALIGN puts on one line (docs/cli.md's limits): a longer straight
+// stretch is declined before any work (Error::refused), since the joints' turns and the
+// straightening grow quadratically with it (T(2,1001)'s 1 000 take about 15 s).
+constexpr std::size_t kAlignMaxCrossings = 1000;
+
 using K = CGAL::Exact_predicates_exact_constructions_kernel;
 using KPoint = K::Point_2;
 // A base (vertex or face) with a time stamp: CGAL then orders handles by creation rather
@@ -59,28 +64,28 @@ struct Stretch {
   std::vector<int> aligned, unaligned;
 };
 
-// The pass of `label` that WEAVE removed: its second pass from the right end, its first
-// from the left.
-std::size_t removalPass(const GaussCode& code, int label, WeaveEnd end) {
-  const auto pos = code.positionsOf(label);
-  return end == WeaveEnd::Right ? pos[1] : pos[0];
-}
-
 // The longest start of the sequence (in removal order) whose stretch of string does not
-// cross itself (stretchIsSimple): a straight line cannot.
+// cross itself (stretchIsSimple): a straight line cannot. The stretch grows one removal
+// pass at a time, each tested in O(log k) on the code's PassIndex.
 Stretch sequenceStretch(const WeaveResult& w, int seq) {
   Stretch s;
   const auto& labels = w.sequences[static_cast<std::size_t>(seq)];
-  std::size_t j = 1;
-  while (j < labels.size() && stretchIsSimple(w.code, std::vector<int>(labels.begin(), labels.begin() + static_cast<long>(j) + 1), w.end)) ++j;
+  const PassIndex index(w.code.passes());
+  std::size_t j = labels.empty() ? 0 : 1;
+  std::size_t lo = w.code.size(), hi = 0;
+  if (!labels.empty()) lo = hi = index.removalPass(labels[0], w.end);
+  while (j < labels.size()) {
+    const std::size_t p = index.removalPass(labels[j], w.end);
+    const std::size_t nlo = std::min(lo, p), nhi = std::max(hi, p);
+    if (!index.simple(nlo, nhi)) break;
+    lo = nlo;
+    hi = nhi;
+    ++j;
+  }
   s.aligned.assign(labels.begin(), labels.begin() + static_cast<long>(j));
   s.unaligned.assign(labels.begin() + static_cast<long>(j), labels.end());
-  s.lo = w.code.size();
-  for (int l : s.aligned) {
-    const std::size_t p = removalPass(w.code, l, w.end);
-    s.lo = std::min(s.lo, p);
-    s.hi = std::max(s.hi, p);
-  }
+  s.lo = lo;
+  s.hi = hi;
   return s;
 }
 
@@ -161,8 +166,10 @@ std::vector<Eigen::Vector2d> crossingPoints(const Diagram& d) {
 // The quality may fall to half of what it was, but not below 10⁻³ of clearance and 5°;
 // readable, not below 0.02 and 20°, and no crossing may move by more than 0.02 of the
 // diameter (a deleted bend at a crossing slides it along the other strand: crossings on
-// the drag line then bunch up).
-Diagram simplify(const GaussCode& code, Candidate& c, const Stretch& s, Diagram d, bool readable) {
+// the drag line then bunch up). Sweeps from the string's end to its start until nothing
+// goes; each deletion is decided by the certificate's tests on what it changes
+// (VertexDeletion), which decide as certifyCandidate on the whole polyline would.
+Result<Diagram> simplify(const GaussCode& code, Candidate& c, const Stretch& s, Diagram d, bool readable) {
   const Quality least =
       readable ? Quality{std::min(0.02, 0.5 * d.quality.minClearance), std::min(20.0, 0.5 * d.quality.minCrossingAngleDeg)}
                : Quality{std::min(1e-3, 0.5 * d.quality.minClearance), std::min(5.0, 0.5 * d.quality.minCrossingAngleDeg)};
@@ -176,24 +183,59 @@ Diagram simplify(const GaussCode& code, Candidate& c, const Stretch& s, Diagram 
       if ((now[i] - where[i]).norm() > slack) return false;
     return true;
   };
-  bool changed = true;
+  if (c.vertices.size() < 3) return d;
+  VertexDeletion del(d);
+  const PassIndex passIndex(code.passes());
+  // The stretch's ends, by their names in `d` (never deleted).
+  const std::size_t begin = c.begin, end = c.end;
+  auto onStretch = [&](std::size_t vertex, bool atVertex) {
+    return atVertex ? vertex >= begin && vertex <= end : vertex >= begin && vertex < end;
+  };
+  bool any = false, changed = true;
   while (changed) {
     changed = false;
-    for (std::size_t i = c.vertices.size() - 2; i >= 1; --i) {
-      if (i == c.begin || i == c.end) continue;
-      Candidate t = c;
-      t.vertices.erase(t.vertices.begin() + static_cast<long>(i));
-      if (i < t.begin) --t.begin;
-      if (i < t.end) --t.end;
-      auto r = certifyCandidate(code, t, s, least);
-      if (r && (!readable || keepsCrossings(r.value()))) {
-        c = std::move(t);
-        d = std::move(r.value());
-        changed = true;
+    for (std::size_t i = del.before(del.last()); i != del.first();) {
+      const std::size_t prev = del.before(i);
+      if (i != begin && i != end) {
+        const auto t = del.tryDelete(i, least.clearance);
+        bool ok = t.certified;
+        if (ok && t.whole) {
+          // Decided on the whole polyline: certifyCandidate's checks, on its indices.
+          Candidate cand{del.vertices(), del.indexOf(begin), del.indexOf(end)};
+          if (i < begin) --cand.begin;
+          if (i < end) --cand.end;
+          const Diagram& r = *t.whole;
+          ok = !(r.quality.minClearance < least.clearance || r.quality.minCrossingAngleDeg < least.angleDeg) &&
+               passesOnStretch(r, s, cand.begin, cand.end) && (!readable || keepsCrossings(r));
+        } else if (ok) {
+          ok = !(t.minDistance / t.diameter < least.clearance) && !(t.minCrossingAngleDeg < least.angleDeg);
+          for (const auto& m : t.moved) {
+            if (m.index >= s.lo && m.index <= s.hi && !onStretch(m.vertex, m.t == 0.0)) ok = false;
+          }
+          if (ok && readable) {
+            // A crossing's point is at its later pass (crossingPoints).
+            for (const auto& m : t.moved) {
+              const int label = code[m.index].label;
+              const auto pos = passIndex.positions(label);
+              if (m.index == pos[1] && (m.point - where[static_cast<std::size_t>(label - 1)]).norm() > slack) ok = false;
+            }
+          }
+        }
+        if (ok) {
+          del.commit();
+          changed = any = true;
+        }
       }
+      i = prev;
     }
   }
-  return d;
+  if (!any) return d;
+  c.vertices = del.vertices();
+  c.begin = del.indexOf(begin);
+  c.end = del.indexOf(end);
+  auto r = certifyCandidate(code, c, s, least);
+  if (!r) return Error::internal("align: the simplified diagram failed its certificate: " + r.error().message);
+  return r;
 }
 
 // The embedding-preserving straightening: a constrained triangulation of the diagram, a
@@ -585,6 +627,9 @@ Result<AlignedDiagram> alignDiagram(const Diagram& diagram, const WeaveResult& w
     return Error::input("align: no weaving sequence " + std::to_string(options.sequence) + " (m = " +
                         std::to_string(weave.regrasps()) + ")");
   const Stretch s = sequenceStretch(weave, options.sequence);
+  if (s.aligned.size() > kAlignMaxCrossings)
+    return Error::refused("align: the weaving sequence puts " + std::to_string(s.aligned.size()) +
+                          " crossings on the line; ALIGN aligns at most " + std::to_string(kAlignMaxCrossings));
 
   AlignedDiagram out;
   out.sequence = options.sequence;
@@ -656,7 +701,11 @@ Result<AlignedDiagram> alignDiagram(const Diagram& diagram, const WeaveResult& w
       }
     }
   }
-  if (options.simplify) result = simplify(weave.code, cand, s, std::move(*result), options.readable);
+  if (options.simplify) {
+    auto simplified = simplify(weave.code, cand, s, std::move(*result), options.readable);
+    if (!simplified) return simplified.error();
+    result = std::move(simplified).value();
+  }
 
   // The stretch is straight: every vertex of it on the line through its two ends (for a
   // single crossing at a vertex, the line runs along the string's next segment).

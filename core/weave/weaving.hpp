@@ -3,6 +3,7 @@
 // of Lemma 20, the Lemma 16 verification and the counts of Theorem 19. Pure functions of a
 // Gauss code; docs/weaving.md explains how the algorithm's wording is read.
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -91,10 +92,30 @@ struct WeaveResult {
   int alignedSegmentBound() const { return 2 * code.crossingCount() - 1; }
 };
 
+// Where each label's passes are in a sequence of passes, and Lemma 17's test on its spans:
+// O(n log n) to build, then O(log k) per label and O(1) per span.
+class PassIndex {
+ public:
+  explicit PassIndex(const std::vector<Pass>& passes);
+  // Indices of the two passes of `label` (first < second). Requires a present label.
+  std::array<std::size_t, 2> positions(int label) const;
+  // The pass of `label` that WEAVE from `end` removes: its second from the right end, its
+  // first from the left.
+  std::size_t removalPass(int label, WeaveEnd end) const;
+  // No label has both passes among passes lo..hi (lo ≤ hi < n).
+  bool simple(std::size_t lo, std::size_t hi) const { return closeAfter_[lo] > hi; }
+
+ private:
+  std::vector<std::pair<int, std::array<std::size_t, 2>>> labels_;  // by label
+  std::vector<std::size_t> closeAfter_;  // [i]: least second pass of a label first met at i or later
+};
+
 // Lemma 17 at the level of passes: the stretch of the code from the first to the last of
 // the passes removed for `labels` (WEAVE from `end`) holds no label twice. Lemma 17 says a
 // label appears once in a sequence; this stretch can still cross itself (6_1's code).
 bool stretchIsSimple(const GaussCode& code, const std::vector<int>& labels, WeaveEnd end);
+// The same on an index of the code's passes (O(|labels| log k)).
+bool stretchIsSimple(const PassIndex& index, const std::vector<int>& labels, WeaveEnd end);
 
 // Algorithm 4 (paper §5.3): WEAVE from one end. The code is normalised first.
 WeaveResult weave(const GaussCode& code, WeaveEnd end);

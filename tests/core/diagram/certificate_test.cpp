@@ -348,3 +348,70 @@ TEST(Certificate, CrossingSignsOfALift) {
 }
 
 }  // namespace knot::core
+
+namespace knot::core {
+namespace {
+
+Poly without(const Poly& p, std::size_t i) {
+  Poly q = p;
+  q.erase(q.begin() + static_cast<long>(i));
+  return q;
+}
+
+// Every trial deletion decides as certifying the polyline without the vertex does, and a
+// local decision reports the passes that moved as that certificate places them.
+void checkDeletions(const GaussCode& c, const Poly& start, int commits) {
+  auto d = certifyDiagram(c, start, "test");
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  VertexDeletion del(*d);
+  std::vector<std::size_t> names(start.size());
+  for (std::size_t i = 0; i < names.size(); ++i) names[i] = i;
+  Poly cur = start;
+  int done = 0;
+  for (std::size_t i = del.before(del.last()); i != del.first();) {
+    const std::size_t prev = del.before(i);
+    const std::size_t at = del.indexOf(i);
+    ASSERT_EQ(names[at], i);
+    auto full = certifyDiagram(c, without(cur, at), "test");
+    const auto t = del.tryDelete(i, 1e-3);
+    ASSERT_EQ(t.certified, full.ok()) << "vertex " << i << ": " << (full.ok() ? "" : full.error().message);
+    if (t.certified && !t.whole) {
+      for (const auto& m : t.moved) {
+        const PassSite& s = full->passes[m.index];
+        const std::size_t vertex = names[s.segment < at ? s.segment : s.segment + 1];
+        EXPECT_EQ(m.vertex, vertex);
+        EXPECT_EQ(m.t, s.t);
+        EXPECT_EQ(m.point, full->passPoint(m.index));
+      }
+      EXPECT_GE(t.minCrossingAngleDeg, full->quality.minCrossingAngleDeg);
+      if (t.minDistance < 1e300) {
+        EXPECT_GE(t.minDistance / t.diameter, full->quality.minClearance);
+      }
+    }
+    if (t.certified && done < commits) {
+      del.commit();
+      ++done;
+      cur = without(cur, at);
+      names.erase(names.begin() + static_cast<long>(at));
+      EXPECT_EQ(del.vertices(), cur);
+    }
+    i = prev;
+  }
+  EXPECT_TRUE(certifyDiagram(c, del.vertices(), "test").ok());
+}
+
+TEST(VertexDeletion, DecidesAsTheWholeCertificate) {
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    for (auto family : {knot::test::RandomFamily::Walk, knot::test::RandomFamily::LongSegments}) {
+      knot::test::RandomKnotOptions o;
+      o.family = family;
+      const auto k = knot::test::randomKnot(4 + static_cast<int>(seed % 9), seed, o);
+      checkDeletions(k.code, k.crossingsAtVertices(), 1000);  // crossings at shared vertices
+      checkDeletions(k.code, k.projection(), 1000);           // crossings inside segments
+    }
+  }
+  checkDeletions(code("1+ 2- 3+ 1- 2+ 3-"), overhand(), 0);
+}
+
+}  // namespace
+}  // namespace knot::core

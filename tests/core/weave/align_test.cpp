@@ -352,3 +352,29 @@ TEST(Align, ReadableBendDeletionKeepsTheCrossingsWhereTheRelaxationPutThem) {
     }
   }
 }
+
+// The limit on the line (docs/cli.md): T(2,1003)'s one weaving sequence puts 1 002
+// crossings on it, which ALIGN declines before any work; T(2,1001)'s 1 000 are allowed
+// (its ALIGN runs, so it is not run here). The limit is read before the geometry, so the
+// diagram below is only marked certified.
+TEST(Align, DeclinesMoreCrossingsOnTheLineThanTheLimit) {
+  auto torus = [](int n) {
+    std::string dt;
+    for (int i = n + 1; i <= 2 * n; i += 2) dt += std::to_string(i) + " ";
+    for (int i = 2; i < n; i += 2) dt += std::to_string(i) + " ";
+    return parseKnotCode(dt).value().open;
+  };
+  const WeaveResult small = weaveBest(torus(1001));
+  ASSERT_EQ(small.regrasps(), 1);
+  EXPECT_EQ(small.sequences[0].size(), 1000u);
+  const WeaveResult w = weaveBest(torus(1003));
+  ASSERT_EQ(w.regrasps(), 1);
+  ASSERT_GT(w.sequences[0].size(), 1000u);
+  Diagram d;
+  d.code = w.code;
+  d.certified = true;
+  auto r = alignDiagram(d, w);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().kind, ErrorKind::Refused);
+  EXPECT_NE(r.error().message.find("ALIGN aligns at most 1000"), std::string::npos) << r.error().message;
+}

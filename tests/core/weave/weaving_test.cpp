@@ -357,3 +357,98 @@ TEST(WeaveProperty, Lemma16OnSingleSequences) {
   EXPECT_GT(holds, 0);
   EXPECT_LT(holds, single);  // the check is not vacuous: some single sequences fail it
 }
+
+namespace {
+
+// The best cut by brute force: weaveBest at every cut, the first strictly better kept.
+CutWeave referenceBestCut(const ClosedGaussCode& closed) {
+  CutWeave best{0, weaveBest(closed.cut(0))};
+  for (std::size_t c = 1; c < closed.size(); ++c) {
+    WeaveResult r = weaveBest(closed.cut(c));
+    if (betterWeave(r, best.result)) best = {c, std::move(r)};
+  }
+  return best;
+}
+
+// Lemma 20's check read directly off its definition, with sets.
+WarpCheck referenceWarpCheck(const std::vector<Pass>& sub, bool fromStart) {
+  WarpCheck out;
+  std::vector<Pass> read = sub;
+  if (!fromStart) std::reverse(read.begin(), read.end());
+  std::set<int> seen, violations, kinks, met;
+  for (const Pass& p : read)
+    if (seen.insert(p.label).second && p.over) violations.insert(p.label);
+  std::vector<int> stack;
+  for (const Pass& p : read) {
+    if (!stack.empty() && stack.back() == p.label) {
+      kinks.insert(p.label);
+      stack.pop_back();
+    } else {
+      stack.push_back(p.label);
+    }
+  }
+  out.violations.assign(violations.begin(), violations.end());
+  for (int v : out.violations)
+    if (kinks.count(v)) out.kinks.push_back(v);
+  for (const Pass& p : read) {
+    if (!met.insert(p.label).second) {
+      out.twist = p.label;
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+// The best-cut search decides on WEAVE's counts without building every cut's result; it
+// must pick the very cut (and end) the brute force over all cuts picks, ties included.
+TEST(WeaveProperty, BestCutIsTheBruteForceOne) {
+  for (std::uint32_t seed = 1; seed <= 120; ++seed) {
+    const GaussCode g = knot::test::randomKnot(1 + static_cast<int>(seed % 24), seed).code;
+    const ClosedGaussCode closed = g.closure();
+    const CutWeave fast = weaveBestCut(closed), slow = referenceBestCut(closed);
+    EXPECT_EQ(fast.cut, slow.cut) << g.toString();
+    EXPECT_EQ(fast.result.code, slow.result.code) << g.toString();
+    EXPECT_EQ(fast.result.end, slow.result.end) << g.toString();
+    EXPECT_EQ(fast.result.sequences, slow.result.sequences) << g.toString();
+  }
+  // Kinks only: m = 0 at some cut stops the search there.
+  const CutWeave kinks = weaveBestCut(code("1+ 1- 2- 2+ 3+ 3-").closure());
+  EXPECT_EQ(kinks.result.regrasps(), 0);
+  EXPECT_EQ(kinks.cut, referenceBestCut(code("1+ 1- 2- 2+ 3+ 3-").closure()).cut);
+}
+
+TEST(WeaveProperty, WarpCheckMatchesItsDefinition) {
+  for (std::uint32_t seed = 1; seed <= 200; ++seed) {
+    const GaussCode g = randomRealizableCode(seed);
+    for (WeaveEnd end : {WeaveEnd::Left, WeaveEnd::Right}) {
+      const WeaveResult r = weave(g, end);
+      std::vector<Pass> all = r.code.passes();
+      for (const std::vector<Pass>& sub : {r.warpCheck.code, all}) {
+        for (bool fromStart : {true, false}) {
+          const WarpCheck a = checkWarp(sub, fromStart), b = referenceWarpCheck(sub, fromStart);
+          EXPECT_EQ(a.violations, b.violations) << g.toString();
+          EXPECT_EQ(a.kinks, b.kinks) << g.toString();
+          EXPECT_EQ(a.twist, b.twist) << g.toString();
+        }
+      }
+    }
+  }
+}
+
+TEST(WeaveProperty, SpanTestMatchesCountingLabels) {
+  for (std::uint32_t seed = 1; seed <= 60; ++seed) {
+    const GaussCode g = randomRealizableCode(seed);
+    const PassIndex index(g.passes());
+    for (std::size_t lo = 0; lo < g.size(); ++lo) {
+      std::set<int> seen;
+      bool simple = true;
+      for (std::size_t hi = lo; hi < g.size(); ++hi) {
+        simple = simple && seen.insert(g[hi].label).second;
+        EXPECT_EQ(index.simple(lo, hi), simple) << g.toString() << " " << lo << ".." << hi;
+      }
+    }
+    for (int label = 1; label <= g.crossingCount(); ++label) EXPECT_EQ(index.positions(label), g.positionsOf(label));
+  }
+}
