@@ -37,6 +37,20 @@ class FollowFraming {
   // The scene of their states (motionScene with `view`, without grid or axes), for
   // fitting a camera.
   Scene scene(double t, const struct MotionStage& stage, const ViewOptions& view) const;
+  // The camera of framing=work at motion time `t`: `direction` (its azimuth, elevation,
+  // projection and field of view) fitted to where the work is (workFocus) at each instant
+  // of the grid (perSecond a second) within 1.5 s either side of t. Each fit comes no
+  // closer than 0.6 of the distance that shows the work so far (workPoints of that
+  // instant), nor than 0.25 of the distance that shows the whole work (stage.work), and
+  // is aimed no further from the centre of the work so far than its zoom allows (at
+  // s = 1 − distance / the distance that shows all of it, within s times its half size on
+  // each axis, so that it does not look past its edge). The fits are averaged with weights
+  // falling linearly from 1 at t to 0 at the window's edges. The part being tied stays
+  // large while the free straight string runs out of the picture, and the camera glides:
+  // the weights are continuous in t, so a finger that grips, or a post that appears,
+  // moves the camera over a second or more, never at once.
+  Camera workCamera(double t, const struct MotionStage& stage, const Camera& direction, double aspect,
+                    double margin = 1.04) const;
 
  private:
   std::shared_ptr<const core::Motion> motion_;
@@ -46,6 +60,8 @@ class FollowFraming {
 // A scene whose bounds are `box` (a rope of radius `r` along its edges), for fitting a
 // camera to the box.
 Scene boxScene(const Eigen::AlignedBox3d& box, double r);
+// A scene whose bounding balls are `points` grown by `r`, for fitting a camera to them.
+Scene pointsScene(std::vector<Eigen::Vector3d> points, double r);
 
 // What stays fixed over a whole motion: the region shown and its rope radius.
 struct MotionStage {
@@ -58,8 +74,23 @@ struct MotionStage {
   // as under the bounds, so nothing passes through the ground.
   double floorZ = 0;
   double ropeRadius = 0.05;    // the motion's own (certified) rope radius
-  FollowFraming follow;        // the framing for framing=follow
+  // Where the tying happens: the knotted string and the posts, grown by an eighth of
+  // their size and four rope radii on each side (what framing=work keeps in view).
+  Eigen::AlignedBox3d work;
+  FollowFraming follow;        // the framings framing=follow and framing=work
 };
+
+// What a state shows of the work (framing=work): the string clipped to stage.work (the
+// held links and the link moving in, not the free straight string), the fingers holding
+// it there with room for their markers above them, and the fixtures, as pairs of points
+// (the ends of a piece of string, a finger and its marker's top, a fixture's ends).
+std::vector<Eigen::Vector3d> workPoints(const core::MotionState& state, const MotionStage& stage);
+
+// Where the work is at motion time `u` (framing=work): what moves around then (the
+// string where it changes shape within 0.3 s either side, by more than a rope radius, and
+// the fingers that move or grip or let go), as the corners of their box; workPoints when
+// nothing moves.
+std::vector<Eigen::Vector3d> workFocus(const core::Motion& motion, double u, const MotionStage& stage);
 
 // The stage of `motion`, from `samples` evenly spaced instants plus every phase boundary.
 MotionStage motionStage(const core::Motion& motion, int samples = 96);
