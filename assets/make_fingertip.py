@@ -5,6 +5,11 @@ A fingertip of radius 1 whose pad touches the origin, the finger running along +
 a rounded tip, a slightly widening shaft of elliptical section (wider than thick) closed
 at the top, and a fingernail on the back (+y) as a flattened ellipsoid. Every part is a
 closed surface, so the exports can be 3D printed. Run: python3 make_fingertip.py
+
+Also writes the same fingertip at two coarser levels of detail, fingertip-lod1.obj and
+fingertip-lod2.obj, which frames draw where a fingertip covers few pixels
+(render/tessellate.hpp, fingertipLevel). The shaft is a cone, so one ring along it gives
+the same surface as six.
 """
 import math
 
@@ -15,7 +20,7 @@ LENGTH = 4.5      # from the tip to the top cap
 THICK = 0.88      # section: y radius relative to x radius
 
 
-def finger():
+def finger(SEG=SEG, TIP_RINGS=TIP_RINGS, SHAFT_RINGS=SHAFT_RINGS):
     verts, norms, faces = [], [], []
     # Profile (z, r, dr/dz-derived normal) from the tip up.
     prof = []
@@ -55,11 +60,10 @@ def finger():
     return verts, norms, faces
 
 
-def nail():
+def nail(rings=8, seg=16):
     verts, norms, faces = [], [], []
     cx, cy, cz = 0.0, 0.80, 1.55
     rx, ry, rz = 0.55, 0.20, 0.80
-    rings, seg = 8, 16
     verts.append((cx, cy, cz - rz)); norms.append((0.0, 0.0, -1.0))
     for i in range(1, rings):
         th = math.pi * i / rings
@@ -86,21 +90,34 @@ def nail():
     return verts, norms, faces
 
 
-def main():
+# The levels of detail: file, finger (around, tip rings, shaft rings), nail (rings, around).
+LEVELS = [
+    ("fingertip.obj", (SEG, TIP_RINGS, SHAFT_RINGS), (8, 16), ""),
+    ("fingertip-lod1.obj", (16, 5, 1), (6, 10), " Level of detail 1 (of 0 … 2)."),
+    ("fingertip-lod2.obj", (10, 3, 1), (4, 6), " Level of detail 2 (of 0 … 2)."),
+]
+
+
+def write(path, finger_args, nail_args, note):
     out = ["# knotbench fingertip marker, written by make_fingertip.py (do not edit by hand).",
-           "# Radius 1, pad at the origin, finger along +z. Units: one fingertip radius."]
+           "# Radius 1, pad at the origin, finger along +z. Units: one fingertip radius." + note]
     offset = 0
-    for name, (v, n, f) in (("finger", finger()), ("nail", nail())):
+    for name, (v, n, f) in (("finger", finger(*finger_args)), ("nail", nail(*nail_args))):
         out.append("o " + name)
         out += ["v %.6f %.6f %.6f" % p for p in v]
         out += ["vn %.6f %.6f %.6f" % p for p in n]
         out += ["f %d//%d %d//%d %d//%d" % (a + 1 + offset, a + 1 + offset, b + 1 + offset, b + 1 + offset,
                                             c + 1 + offset, c + 1 + offset) for a, b, c in f]
         offset += len(v)
-    with open("fingertip.obj.tmp", "w") as fh:
+    with open(path + ".tmp", "w") as fh:
         fh.write("\n".join(out) + "\n")
     import os
-    os.replace("fingertip.obj.tmp", "fingertip.obj")
+    os.replace(path + ".tmp", path)
+
+
+def main():
+    for path, finger_args, nail_args, note in LEVELS:
+        write(path, finger_args, nail_args, note)
 
 
 if __name__ == "__main__":

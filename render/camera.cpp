@@ -74,7 +74,10 @@ Matrix4d Camera::projectionMatrix(double aspect, double depthRadius) const {
 }
 
 Camera fitToScene(const Camera& camera, const Scene& scene, double aspect, double margin) {
-  const std::vector<BoundingBall> balls = sceneBalls(scene);
+  return fitToBalls(camera, sceneBalls(scene), aspect, margin);
+}
+
+Camera fitToBalls(const Camera& camera, const std::vector<BoundingBall>& balls, double aspect, double margin) {
   if (balls.empty()) return camera;
   Camera c = camera;
   Vector3d r, u, b;

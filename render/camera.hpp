@@ -4,10 +4,12 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
 namespace knot::render {
 
 struct Scene;
+struct BoundingBall;
 
 // Perspective or orthographic projection.
 enum class Projection { Perspective, Orthographic };
@@ -34,6 +36,9 @@ struct Camera {
 // The camera moved (target, distance or orthoHeight) so the whole scene fits the image
 // with a margin (1.1 = 10 % spare), keeping the direction of view.
 Camera fitToScene(const Camera& camera, const Scene& scene, double aspect, double margin = 1.1);
+// The same for balls (what fitToScene fits: sceneBalls of the scene), so that a framing
+// can fit points without building a scene.
+Camera fitToBalls(const Camera& camera, const std::vector<BoundingBall>& balls, double aspect, double margin = 1.1);
 
 // Projects a world point with view and projection matrices to pixel coordinates
 // (x right, y down) in a w×h image; z is the NDC depth.

@@ -291,9 +291,12 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
       if (worldRadius > 0 && (thinnestRope == 0 || worldRadius < thinnestRope)) thinnestRope = worldRadius;
     } else if (const auto* fn = std::get_if<FingersNode>(&node.kind)) {
       const double size = fingerSize(*fn);
+      // A fingertip that covers few pixels is drawn with fewer triangles (its radius in
+      // pixels at the camera's target; a sphere has one level).
+      const int level = fn->shape == FingerShape::Fingertip ? fingertipLevel(size * scale * ppu) : 0;
       Key key('f');
-      key.add(fn->tips).add(fn->directions).add(static_cast<int>(fn->shape)).add(size);
-      addMesh(fg.lit, mesh(key.take(), [&] { return fingersMesh(*fn, size); }), xf, node.material, node.name);
+      key.add(fn->tips).add(fn->directions).add(static_cast<int>(fn->shape)).add(size).add(level);
+      addMesh(fg.lit, mesh(key.take(), [&] { return fingersMesh(*fn, size, level); }), xf, node.material, node.name);
     } else if (const auto* fx = std::get_if<FixturesNode>(&node.kind)) {
       Key key('x');
       key.add(fx->posts.size());

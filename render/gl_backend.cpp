@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <cmath>
 #include <map>
+#include <memory>
+#include <utility>
 
 #include "render/embedded_shaders.hpp"
 #include "render/gl_functions.hpp"
@@ -99,6 +101,7 @@ class GlRenderBackend final : public RenderBackend {
     const GlFunctions& g = gl();
     for (auto& [n, p] : programs) g.DeleteProgram(p);
     for (auto& [s, t] : textures) g.DeleteTextures(1, &t);
+    for (auto& [m, c] : meshCache) release(c.gpu);
     releaseFramebuffer();
     releaseShadowMap();
   }
@@ -145,6 +148,40 @@ class GlRenderBackend final : public RenderBackend {
     GLuint vao = 0, vbo = 0, ebo = 0;
     GLsizei count = 0;
   };
+  // Lit meshes stay uploaded while frames keep drawing them: the frame assembler hands
+  // out the same mesh for a node that did not change (a fixed rope of an orbit, the
+  // fingers and posts of a weave), and the buffers hold the mesh's bytes and colour.
+  struct CachedMesh {
+    std::shared_ptr<const TriMesh> mesh;  // kept alive, so its address is not reused
+    GpuMesh gpu;
+    bool used = false;
+  };
+  // By mesh and the colour baked in (none when the mesh has its own colours).
+  using MeshKey = std::pair<const TriMesh*, std::array<float, 4>>;
+  std::map<MeshKey, CachedMesh> meshCache;
+
+  // The uploaded buffers of a lit mesh, from the cache or uploaded now.
+  GpuMesh cachedUpload(const DrawMesh& dm) {
+    const Color& c = dm.material.color;
+    const MeshKey key{dm.mesh.get(), dm.mesh->colors.empty() ? std::array<float, 4>{c.r, c.g, c.b, c.a}
+                                                             : std::array<float, 4>{0, 0, 0, 0}};
+    auto it = meshCache.find(key);
+    if (it == meshCache.end()) it = meshCache.emplace(key, CachedMesh{dm.mesh, upload(*dm.mesh, c), false}).first;
+    it->second.used = true;
+    return it->second.gpu;
+  }
+  // Frees the meshes the last frame did not draw, and marks the rest unused.
+  void sweepMeshCache() {
+    for (auto it = meshCache.begin(); it != meshCache.end();) {
+      if (!it->second.used) {
+        release(it->second.gpu);
+        it = meshCache.erase(it);
+      } else {
+        it->second.used = false;
+        ++it;
+      }
+    }
+  }
 
   const GlFunctions& gl() const { return ctx->gl(); }
   GLint loc(GLuint prog, const char* name) const { return gl().GetUniformLocation(prog, name); }
@@ -334,17 +371,14 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
   const FrameCamera& fc = frame.camera;
   const Eigen::Matrix4f viewF = fc.view.cast<float>(), projF = fc.proj.cast<float>(), vpF = fc.viewProj.cast<float>();
 
-  // Every lit mesh once, for the shadow, outline and lit passes.
+  // Every lit mesh once, for the shadow, outline and lit passes (kept for the next frame).
   std::vector<GpuMesh> litGpu;
   litGpu.reserve(frame.lit.size());
-  for (const DrawMesh& dm : frame.lit) litGpu.push_back(upload(*dm.mesh, dm.material.color));
-  struct Release {
+  for (const DrawMesh& dm : frame.lit) litGpu.push_back(cachedUpload(dm));
+  struct Sweep {
     GlRenderBackend& b;
-    std::vector<GpuMesh>& meshes;
-    ~Release() {
-      for (GpuMesh& m : meshes) b.release(m);
-    }
-  } releaseLit{*this, litGpu};
+    ~Sweep() { b.sweepMeshCache(); }
+  } sweep{*this};
 
   // The shadow pass: depth of the lit meshes along the key light.
   const ShadowSetup* shadow = frame.shadow ? &*frame.shadow : nullptr;

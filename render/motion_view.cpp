@@ -139,6 +139,31 @@ Eigen::AlignedBox3d FollowFraming::box(double t) const {
   return out;
 }
 
+FollowFraming::Instant& FollowFraming::instant(double u) const {
+  if (memo_->instants.size() > 1024) memo_->instants.clear();
+  return memo_->instants[u];
+}
+
+void FollowFraming::forget() const {
+  std::lock_guard<std::mutex> lock(memo_->mutex);
+  memo_->instants.clear();
+}
+
+Camera FollowFraming::followCamera(double t, const MotionStage& stage, const ViewOptions& view, const Camera& direction,
+                                   double aspect) const {
+  if (!motion_) return direction;
+  ViewOptions o = view;
+  o.grid = o.axes = false;
+  std::vector<BoundingBall> balls;
+  std::lock_guard<std::mutex> lock(memo_->mutex);
+  for (double u : times(t)) {
+    std::optional<std::vector<BoundingBall>>& b = instant(u).balls[o.fingers ? 1 : 0];
+    if (!b) b = sceneBalls(motionScene(motion_->at(u), stage, o));
+    balls.insert(balls.end(), b->begin(), b->end());
+  }
+  return fitToBalls(direction, balls, aspect);
+}
+
 Scene FollowFraming::scene(double t, const MotionStage& stage, const ViewOptions& view) const {
   ViewOptions o = view;
   o.grid = o.axes = false;
@@ -186,16 +211,23 @@ Camera FollowFraming::workCamera(double t, const MotionStage& stage, const Camer
   const bool ortho = direction.projection == Projection::Orthographic;
   Vector3d target = Vector3d::Zero();
   double distance = 0, height = 0, total = 0;
+  std::lock_guard<std::mutex> lock(memo_->mutex);
   for (double u : us) {
     const double weight = 1 - std::abs(t - u) / w;
     if (!(weight > 0)) continue;
-    std::vector<Vector3d> points = workFocus(*motion_, u, stage);
+    Instant& at = instant(u);
+    if (!at.focus) at.focus = workFocus(*motion_, u, stage);
+    std::vector<Vector3d> points = *at.focus;
     if (points.empty()) points = {stage.bounds.min(), stage.bounds.max()};
     const Camera c = fitToScene(direction, pointsScene(std::move(points), stage.ropeRadius), aspect, margin);
     // The work so far (what the state shows of it), and the camera that shows it all: no
     // closer than kLeastShare of that, so that what moves is seen with what it joins.
-    Eigen::AlignedBox3d sofar;
-    for (const Vector3d& p : workPoints(motion_->at(u), stage)) sofar.extend(p);
+    if (!at.sofar) {
+      Eigen::AlignedBox3d box;
+      for (const Vector3d& p : workPoints(motion_->at(u), stage)) box.extend(p);
+      at.sofar = box;
+    }
+    Eigen::AlignedBox3d sofar = *at.sofar;
     if (sofar.isEmpty()) sofar = work;
     const Camera all = boxCamera(sofar);
     const double dist = std::max({c.distance, kLeastShare * all.distance, kLeastOfWhole * whole.distance});

@@ -5,7 +5,10 @@
 // nothing but the motion moves between frames.
 
 #include <Eigen/Geometry>
+#include <map>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <vector>
 
 #include "core/motion/motion.hpp"
@@ -37,6 +40,11 @@ class FollowFraming {
   // The scene of their states (motionScene with `view`, without grid or axes), for
   // fitting a camera.
   Scene scene(double t, const struct MotionStage& stage, const ViewOptions& view) const;
+  // The camera of framing=follow: `direction` fitted to scene(t, stage, view), from the
+  // bounding balls of each instant's state (kept for the instants of the grid, which
+  // the windows of many frames share), without building the scene.
+  Camera followCamera(double t, const struct MotionStage& stage, const ViewOptions& view, const Camera& direction,
+                      double aspect) const;
   // The camera of framing=work at motion time `t`: `direction` (its azimuth, elevation,
   // projection and field of view) fitted to where the work is (workFocus) at each instant
   // of the grid (perSecond a second) within 1.5 s either side of t. Each fit comes no
@@ -49,12 +57,30 @@ class FollowFraming {
   // large while the free straight string runs out of the picture, and the camera glides:
   // the weights are continuous in t, so a finger that grips, or a post that appears,
   // moves the camera over a second or more, never at once.
+  // What it computes of an instant is kept (for the instants of the grid, which the
+  // windows of many frames share), so a frame computes only the instants new to it.
   Camera workCamera(double t, const struct MotionStage& stage, const Camera& direction, double aspect,
                     double margin = 1.04) const;
+  // Forgets the instants kept (the benchmark's way to time a framing that keeps none).
+  void forget() const;
 
  private:
+  // What the framings need of one instant, computed once: pure functions of the motion,
+  // the stage and the instant, so keeping them changes no camera.
+  struct Instant {
+    std::optional<std::vector<BoundingBall>> balls[2];  // scene balls without and with fingers
+    std::optional<std::vector<Eigen::Vector3d>> focus;  // workFocus
+    std::optional<Eigen::AlignedBox3d> sofar;           // the box of workPoints
+  };
+  struct Memo {
+    std::mutex mutex;
+    std::map<double, Instant> instants;
+  };
+  // The entry of instant u (the memo is bounded: it is cleared when it grows large).
+  Instant& instant(double u) const;
   std::shared_ptr<const core::Motion> motion_;
   double window_ = 1, step_ = 1;
+  std::shared_ptr<Memo> memo_ = std::make_shared<Memo>();
 };
 
 // A scene whose bounds are `box` (a rope of radius `r` along its edges), for fitting a

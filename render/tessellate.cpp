@@ -269,34 +269,49 @@ TriMesh cylinderMesh(const Vector3d& a, const Vector3d& b, double radius, int si
   return tubeMesh({a, b}, o);
 }
 
-core::Result<TriMesh> fingertipMesh() {
-  static const core::Result<TriMesh> cached = []() -> core::Result<TriMesh> {
-    const std::string text = embeddedAsset("fingertip.obj");
-    if (text.empty()) return core::Error::internal("fingertipMesh(): assets/fingertip.obj is not embedded");
-    Assimp::Importer importer;
-    const aiScene* s = importer.ReadFileFromMemory(
-        text.data(), text.size(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals,
-        "obj");
-    if (!s || s->mNumMeshes == 0)
-      return core::Error::internal(std::string("fingertipMesh(): assimp cannot read the fingertip: ") +
-                                   importer.GetErrorString());
-    TriMesh out;
-    for (unsigned mi = 0; mi < s->mNumMeshes; ++mi) {
-      const aiMesh* am = s->mMeshes[mi];
-      TriMesh m;
-      for (unsigned v = 0; v < am->mNumVertices; ++v) {
-        m.positions.emplace_back(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z);
-        m.normals.emplace_back(am->mNormals[v].x, am->mNormals[v].y, am->mNormals[v].z);
-      }
-      for (unsigned f = 0; f < am->mNumFaces; ++f) {
-        if (am->mFaces[f].mNumIndices != 3) continue;
-        for (int k = 0; k < 3; ++k) m.indices.push_back(am->mFaces[f].mIndices[k]);
-      }
-      out.append(m);
+namespace {
+
+core::Result<TriMesh> readFingertip(const std::string& file) {
+  const std::string text = embeddedAsset(file);
+  if (text.empty()) return core::Error::internal("fingertipMesh(): assets/" + file + " is not embedded");
+  Assimp::Importer importer;
+  const aiScene* s = importer.ReadFileFromMemory(
+      text.data(), text.size(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals,
+      "obj");
+  if (!s || s->mNumMeshes == 0)
+    return core::Error::internal("fingertipMesh(): assimp cannot read " + file + ": " + importer.GetErrorString());
+  TriMesh out;
+  for (unsigned mi = 0; mi < s->mNumMeshes; ++mi) {
+    const aiMesh* am = s->mMeshes[mi];
+    TriMesh m;
+    for (unsigned v = 0; v < am->mNumVertices; ++v) {
+      m.positions.emplace_back(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z);
+      m.normals.emplace_back(am->mNormals[v].x, am->mNormals[v].y, am->mNormals[v].z);
     }
-    return out;
-  }();
-  return cached;
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+      if (am->mFaces[f].mNumIndices != 3) continue;
+      for (int k = 0; k < 3; ++k) m.indices.push_back(am->mFaces[f].mIndices[k]);
+    }
+    out.append(m);
+  }
+  return out;
+}
+
+}  // namespace
+
+core::Result<TriMesh> fingertipMesh(int level) {
+  static const core::Result<TriMesh> cached[kFingertipLevels] = {
+      readFingertip("fingertip.obj"), readFingertip("fingertip-lod1.obj"), readFingertip("fingertip-lod2.obj")};
+  return cached[std::clamp(level, 0, kFingertipLevels - 1)];
+}
+
+int fingertipLevel(double radiusPixels) {
+  // Vertices around each level (assets/make_fingertip.py), finest first.
+  constexpr int around[kFingertipLevels] = {24, 16, 10};
+  const double wanted = 2 * kPi * std::max(0.0, radiusPixels) / 3.0;
+  int level = 0;
+  while (level + 1 < kFingertipLevels && around[level + 1] >= wanted) ++level;
+  return level;
 }
 
 double fingerSize(const FingersNode& f) {
@@ -307,11 +322,11 @@ double fingerSize(const FingersNode& f) {
   return 0.022 * (d > 0 ? d : 1.0);
 }
 
-core::Result<TriMesh> fingersMesh(const FingersNode& f, double size) {
+core::Result<TriMesh> fingersMesh(const FingersNode& f, double size, int level) {
   TriMesh out;
   TriMesh unit;
   if (f.shape == FingerShape::Fingertip) {
-    auto tip = fingertipMesh();
+    auto tip = fingertipMesh(level);
     if (!tip) return tip.error();
     unit = tip.value();
   } else {

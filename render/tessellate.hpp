@@ -72,15 +72,23 @@ TriMesh sphereMesh(const Eigen::Vector3d& center, double radius, int rings = 12,
 TriMesh cylinderMesh(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, int sides = 20);
 
 // The fingertip asset (assets/fingertip.obj, embedded at build time, read with assimp):
-// tip at the origin, the finger along +z, radius 1.
-core::Result<TriMesh> fingertipMesh();
+// tip at the origin, the finger along +z, radius 1. Levels of detail 1 and 2 are the same
+// fingertip with fewer triangles (assets/fingertip-lod1.obj, -lod2.obj: 24, 16 and 10
+// vertices around, 896, 292 and 116 triangles).
+core::Result<TriMesh> fingertipMesh(int level = 0);
+constexpr int kFingertipLevels = 3;
+
+// The level of detail of a fingertip whose radius covers `radiusPixels` on screen: the
+// coarsest whose vertices around it are about 3 px apart or closer, as for the rope
+// (adaptiveSides).
+int fingertipLevel(double radiusPixels);
 
 // The fingertip radius a fingers node uses (its own, or 2.2 % of its tips' diameter).
 double fingerSize(const FingersNode& fingers);
 
 // The world-space mesh of a fingers node: each marker scaled by `size`, its tip at the
-// contact point, pointing back along its direction.
-core::Result<TriMesh> fingersMesh(const FingersNode& fingers, double size);
+// contact point, pointing back along its direction; fingertips at level of detail `level`.
+core::Result<TriMesh> fingersMesh(const FingersNode& fingers, double size, int level = 0);
 
 // The mesh of a fixtures node.
 TriMesh fixturesMesh(const FixturesNode& fixtures, int sides = 20);

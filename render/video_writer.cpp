@@ -106,6 +106,12 @@ const char* videoKindName(VideoKind kind) {
   return "png";
 }
 
+const std::vector<std::string>& h264Presets() {
+  static const std::vector<std::string> presets = {"ultrafast", "superfast", "veryfast", "faster", "fast",
+                                                   "medium",    "slow",      "slower",   "veryslow", "placebo"};
+  return presets;
+}
+
 Result<std::string> expandFrameTemplate(const std::string& pattern, int n) {
   const TemplateScan scan = scanTemplate(pattern);
   if (scan.bad || scan.conversions != 1)
@@ -517,6 +523,14 @@ Result<std::unique_ptr<VideoWriter>> VideoWriter::open(const std::string& path, 
                         std::to_string(options.height) + " is not a usable image size");
   if (!(options.fps > 0) || !std::isfinite(options.fps) || options.fps > 1000)
     return Error::input("output '" + path + "': fps must be between 0 and 1000");
+  if (*kind == VideoKind::Mp4) {
+    const auto& presets = h264Presets();
+    if (std::find(presets.begin(), presets.end(), options.h264Preset) == presets.end()) {
+      std::string list;
+      for (const std::string& p : presets) list += (list.empty() ? "" : ", ") + p;
+      return Error::input("output '" + path + "': unknown x264 preset '" + options.h264Preset + "' (use one of " + list + ")");
+    }
+  }
   av_log_set_level(AV_LOG_ERROR);
   switch (*kind) {
     case VideoKind::PngSequence:

@@ -32,6 +32,10 @@ const char* videoKindName(VideoKind kind);
 // literal percent) for frame n, e.g. ("frames/%04d.png", 7) -> "frames/0007.png".
 core::Result<std::string> expandFrameTemplate(const std::string& pattern, int n);
 
+// The x264 presets, fastest first ("ultrafast" … "placebo"); VideoOptions::h264Preset is
+// one of them.
+const std::vector<std::string>& h264Presets();
+
 // How GIF colours are matched to the palette.
 enum class GifDither {
   None,   // nearest palette colour (the default: the smallest file at the best quality,
@@ -45,7 +49,7 @@ struct VideoOptions {
   int height = 0;
   double fps = 30;  // frames per second (the time base is 1/fps, rational approximation)
   int h264Crf = 18;                    // x264 constant rate factor (0 = lossless .. 51)
-  std::string h264Preset = "medium";   // x264 preset
+  std::string h264Preset = "veryfast"; // x264 preset (docs/animation.md: the size, quality and speed of each)
   int vp9Crf = 32;                     // libvpx-vp9 constant quality (0..63)
   int gifColors = 256;                 // palette entries (one is kept for transparency)
   GifDither gifDither = GifDither::None;

@@ -109,6 +109,7 @@ std::string readAnimateOptions(ArgList& args, AnimateArgs& a) {
     if (!toNumber(*c, v) || v < 0 || v > 51 || v != std::floor(v)) return "--crf takes 0 … 51";
     a.crf = static_cast<int>(v);
   }
+  if (auto p = args.value("--preset")) a.preset = *p;  // checked when the MP4 is opened
   if (a.outputs.empty()) return "needs an output: -o out.mp4 (or .gif, .webm, 'frames/%04d.png')";
   return {};
 }

@@ -12,6 +12,7 @@ int cmdEncode(ArgList& args) {
   if (!out) out = args.value("--output");
   auto fpsText = args.value("--fps");
   auto framesText = args.value("--frames");
+  auto preset = args.value("--preset");
   std::vector<std::string> pos = args.positionals();
   if (!args.error().empty()) return reportUsage(args.error());
   if (!out) return reportUsage("encode needs -o OUT.mp4|.gif|.webm (see 'knotbench encode --help')");
@@ -22,6 +23,7 @@ int cmdEncode(ArgList& args) {
     if (!fps || !checkFps(*fps)) return reportUsage("encode: --fps takes frames per second (0 < F <= 1000), not '" + shown(*fpsText) + "'");
     options.fps = *fps;
   }
+  if (preset) options.h264Preset = *preset;  // checked when the MP4 is opened
   std::optional<core::FrameRange> range;
   if (framesText) {
     auto r = core::parseFrameRange(*framesText);

@@ -111,6 +111,7 @@ const std::vector<Subcommand>& subcommands() {
        "  --layout balanced|paper (default balanced)   --cut N   --table FILE   --smooth\n"
        "  --spheres   --no-fingers   --no-grid   --axes   --ortho   --height-scale S\n"
        "  --crf N           H.264 quality (default 18)\n"
+       "  --preset NAME     x264 preset: ultrafast … placebo (default veryfast; docs/animation.md)\n"
        "  --progress MODE   auto: a bar if stderr is a terminal; json: one JSON line per frame\n"
        "Ctrl-C stops between frames and leaves no partial video. Exit 0 ok, 2 usage, 3 runtime.\n"
        "See docs/animation.md.\n",
@@ -169,7 +170,8 @@ const std::vector<Subcommand>& subcommands() {
        "Reads the frames of the template in order (all present frames, or A..B; a missing\n"
        "frame is an error) and encodes them in process, as 'animate' would (docs/animation.md).\n"
        "  --fps F        frames per second (default 30)\n"
-       "  --frames A-B   only these frames\n",
+       "  --frames A-B   only these frames\n"
+       "  --preset NAME  x264 preset of an MP4 (as animate's --preset)\n",
        cmdEncode},
       {"run", "run a .kb script: render, export, print and check golden frames",
        "usage: knotbench run SCRIPT|- [--out DIR] [--set NAME=VALUE]... [--update-goldens[=none|missing|all]]\n"

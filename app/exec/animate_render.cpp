@@ -143,16 +143,16 @@ Result<std::vector<std::uint8_t>> FrameComposer::compose(const render::Image& pi
   return render::stackImages(parts).rgba;
 }
 
-FrameSource renderedFrames(render::Renderer& renderer, const render::Scene& scene, const AnimationPlan& plan,
-                           const AnimationLook& look) {
+FrameSource renderedFrames(render::Renderer& renderer, std::shared_ptr<const render::Scene> scene,
+                           const AnimationPlan& plan, const AnimationLook& look) {
   auto bands = frameBands(plan.timeline, look);
   auto composer = std::make_shared<FrameComposer>(renderer, plan.timeline, look, bands ? *bands : FrameBands{});
-  return [&renderer, &scene, plan, look, bands, composer](const core::FrameTime& ft) -> Result<std::vector<std::uint8_t>> {
+  return [&renderer, scene, plan, look, bands, composer](const core::FrameTime& ft) -> Result<std::vector<std::uint8_t>> {
     if (plan.motion)
       return Error::internal("renderedFrames(): a tying motion is drawn by tyingFrames (app/exec/tying.hpp)");
     if (!bands) return bands.error();
     const render::Camera camera = frameCamera(plan, ft, look);
-    auto image = renderer.render(scene, camera, pictureSettings(look, *bands));
+    auto image = renderer.render(*scene, camera, pictureSettings(look, *bands));
     if (!image) return image.error();
     return composer->compose(*image, ft.t);
   };

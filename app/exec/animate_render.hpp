@@ -3,6 +3,7 @@
 // drawing the scene through the planned camera at each sample, a title band above and the
 // captions in a band below. Shared by `knotbench animate` and the `animate` script command.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -83,7 +84,7 @@ render::Camera frameCamera(const AnimationPlan& plan, const core::FrameTime& ft,
 // A frame source that renders `scene` through frameCamera, between the bands. Plans with a
 // tying motion (plan.motion) draw through app/exec/tying.hpp's tyingFrames instead;
 // Error::internal here.
-FrameSource renderedFrames(render::Renderer& renderer, const render::Scene& scene, const AnimationPlan& plan,
-                           const AnimationLook& look);
+FrameSource renderedFrames(render::Renderer& renderer, std::shared_ptr<const render::Scene> scene,
+                           const AnimationPlan& plan, const AnimationLook& look);
 
 }  // namespace knot::app

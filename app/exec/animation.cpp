@@ -8,6 +8,13 @@
 
 #include "app/exec/interrupt.hpp"
 
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <utility>
+
 namespace knot::app {
 
 using core::Error;
@@ -38,6 +45,59 @@ std::string sizeText(const std::vector<std::string>& files) {
   return buf;
 }
 
+// The bounded queue between the rendering thread and the encoder thread: push waits while
+// it is full, pop while it is empty; close ends the frames, fail stops both sides.
+class EncoderQueue {
+ public:
+  explicit EncoderQueue(int capacity) : capacity_(std::size_t(capacity)) {}
+  // False when the encoder has failed (the frame is dropped).
+  bool push(int n, std::vector<std::uint8_t> px) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return items_.size() < capacity_ || error_; });
+    if (error_) return false;
+    items_.emplace_back(n, std::move(px));
+    changed_.notify_all();
+    return true;
+  }
+  // The next frame, or nothing once the queue is closed and empty.
+  std::optional<std::pair<int, std::vector<std::uint8_t>>> pop() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return !items_.empty() || closed_; });
+    if (items_.empty()) return std::nullopt;
+    auto item = std::move(items_.front());
+    items_.pop_front();
+    changed_.notify_all();
+    return item;
+  }
+  void close() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closed_ = true;
+    changed_.notify_all();
+  }
+  void fail(Error e) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    error_ = std::move(e);
+    items_.clear();
+    changed_.notify_all();
+  }
+  bool failed() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return error_.has_value();
+  }
+  std::optional<Error> error() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return error_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<std::pair<int, std::vector<std::uint8_t>>> items_;
+  std::size_t capacity_;
+  bool closed_ = false;
+  std::optional<Error> error_;
+};
+
 }  // namespace
 
 Result<AnimationReport> runAnimation(const AnimationJob& job, const FrameSource& frames, std::ostream& progressOut) {
@@ -63,34 +123,76 @@ Result<AnimationReport> runAnimation(const AnimationJob& job, const FrameSource&
   for (std::size_t i = 1; i < job.outputs.size(); ++i) what += ", " + job.outputs[i];
   Progress progress(job.progress, progressOut, range->count(), what);
 
-  for (int n = range->first; n <= range->last; ++n) {
-    if (interruptRequested()) {
-      abortAll();
-      progress.stopped("interrupted");
-      return Error::runtime("animate: interrupted at frame " + std::to_string(n) +
-                            "; no partial video was left under its final name");
-    }
-    auto px = frames(job.timeline.at(n));
-    if (!px) {
-      abortAll();
-      progress.stopped("error");
-      return px.error();
-    }
-    if (px->size() != std::size_t(video.width) * video.height * 4) {
-      abortAll();
-      progress.stopped("error");
-      return Error::internal("runAnimation(): frame " + std::to_string(n) + " has the wrong size");
-    }
-    const render::FrameView view{px->data(), video.width, video.height};
-    for (auto& w : writers) {
-      auto ok = w->write(n, view);
-      if (!ok) {
-        abortAll();
-        progress.stopped("error");
-        return ok.error();
-      }
-    }
+  // Writes frame n to every output; the first failure is returned.
+  auto writeAll = [&](int n, const std::vector<std::uint8_t>& px) -> Result<void> {
+    const render::FrameView view{px.data(), video.width, video.height};
+    for (auto& w : writers)
+      if (auto ok = w->write(n, view); !ok) return ok;
     progress.frameDone(n);
+    return core::success();
+  };
+  // Renders frame n (in the calling thread) and checks its size.
+  auto renderFrame = [&](int n) -> Result<std::vector<std::uint8_t>> {
+    auto px = frames(job.timeline.at(n));
+    if (!px) return px.error();
+    if (px->size() != std::size_t(video.width) * video.height * 4)
+      return Error::internal("runAnimation(): frame " + std::to_string(n) + " has the wrong size");
+    return px;
+  };
+  auto interrupted = [](int n) {
+    return Error::runtime("animate: interrupted at frame " + std::to_string(n) +
+                          "; no partial video was left under its final name");
+  };
+
+  std::optional<Error> failed;
+  bool wasInterrupted = false;
+  if (!job.overlapEncoding) {
+    for (int n = range->first; n <= range->last && !failed; ++n) {
+      if (interruptRequested()) {
+        failed = interrupted(n);
+        wasInterrupted = true;
+        break;
+      }
+      auto px = renderFrame(n);
+      if (!px) failed = px.error();
+      else if (auto ok = writeAll(n, *px); !ok) failed = ok.error();
+    }
+  } else {
+    EncoderQueue queue(std::max(1, job.queueFrames));
+    std::thread encoder([&] {
+      while (auto item = queue.pop()) {
+        if (auto ok = writeAll(item->first, item->second); !ok) {
+          queue.fail(ok.error());
+          return;
+        }
+      }
+    });
+    for (int n = range->first; n <= range->last; ++n) {
+      if (queue.failed()) break;
+      if (interruptRequested()) {
+        failed = interrupted(n);
+        wasInterrupted = true;
+        break;
+      }
+      auto px = renderFrame(n);
+      if (!px) {
+        failed = px.error();
+        break;
+      }
+      if (!queue.push(n, std::move(px).value())) break;  // the encoder failed
+    }
+    queue.close();
+    encoder.join();
+    // A writer's failure comes first: it happened to an earlier frame.
+    if (auto e = queue.error()) {
+      failed = *e;
+      wasInterrupted = false;
+    }
+  }
+  if (failed) {
+    abortAll();
+    progress.stopped(wasInterrupted ? "interrupted" : "error");
+    return *failed;
   }
 
   AnimationReport report;

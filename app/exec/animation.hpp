@@ -24,6 +24,13 @@ struct AnimationJob {
   std::vector<std::string> outputs;       // .mp4, .gif, .webm or frames/%04d.png, one or more
   render::VideoOptions video;             // size and encoder settings (fps is the timeline's)
   ProgressMode progress = ProgressMode::Auto;
+  // Encoding overlaps rendering: the frame source runs in the calling thread (the GL
+  // thread) and the writers in one encoder thread, fed through a queue of at most
+  // `queueFrames` frames. The writers see the same frames in the same order as without
+  // it, so the files are byte-identical (tested); false encodes each frame in the calling
+  // thread before the next is rendered.
+  bool overlapEncoding = true;
+  int queueFrames = 3;
 };
 
 // The pixels of one frame at a sample: tightly packed RGBA of the job's size.
@@ -41,7 +48,8 @@ struct AnimationReport {
 // renders frames range.first..range.last in order. On any error, and when an interrupt
 // is requested (app/exec/interrupt.hpp) between frames, every output is aborted: nothing
 // appears under a video's final name, and PNG sequences keep only whole frames.
-// Progress goes to `progressOut` (stderr in the CLI).
+// Progress goes to `progressOut` (stderr in the CLI); with overlapEncoding it is
+// reported from the encoder thread as each frame is written.
 core::Result<AnimationReport> runAnimation(const AnimationJob& job, const FrameSource& frames,
                                            std::ostream& progressOut);
 

@@ -65,6 +65,8 @@ struct AnimateArgs {
   bool captions = true;                   // draw the active keyframe's caption
   ProgressMode progress = ProgressMode::Auto;
   int crf = 18;                           // H.264 quality
+  std::string preset;                     // x264 preset (empty: render::VideoOptions' default)
+  bool overlapEncoding = true;            // AnimationJob::overlapEncoding (false: the sequential path)
 };
 
 }  // namespace knot::app

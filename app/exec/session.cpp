@@ -469,29 +469,30 @@ std::optional<std::string> webGifSize(const AnimateArgs& a, render::SceneSpec& s
 
 }  // namespace
 
-Result<std::vector<std::string>> Session::animate(AnimateArgs a, std::ostream& progressOut) {
+Result<Session::PreparedAnimation> Session::prepareAnimation(AnimateArgs a) {
   if (auto ok = checkAnimate(a); !ok) return ok.error();
   const bool tying = isTyingMotion(a.options.motion);
   auto built = build();
   if (!built) return built.error();
-  std::vector<std::string> lines;
+  PreparedAnimation prepared;
+  std::vector<std::string>& lines = prepared.lines;
   // The spec this animation draws: a GIF alone at web size, depth cues on for tying.
   render::SceneSpec spec = scene_;
   if (auto note = webGifSize(a, spec, a.options)) lines.push_back(*note);
   if (tying && !spec.style.shadows) spec.style.shadows = true;
   render::ViewOptions view = spec.viewOptions(lift_.kind == core::LiftKind::Smooth);
-  const render::Scene scene = render::buildScene({**built, layout_.step}, spec, render::View::Lift);
+  render::Scene scene = render::buildScene({**built, layout_.step}, spec, render::View::Lift);
   core::CameraPose start = startPose();
   start.distance = core::CameraPose{}.distance;
   // A tying motion is planned and certified before any frame is drawn.
-  std::optional<TyingSetup> setup;
+  std::shared_ptr<TyingSetup> setup;
   if (tying) {
     auto kind = core::parseMotionKind(a.options.motion);
     if (!kind) return kind.error();
     auto planned = planMotion({*kind, a.options.fps});
     if (!planned) return planned.error();
     a.options.subject = knotSubject(planned->built.build.knot);
-    setup = prepareTying(std::move(planned->built.planned), view);
+    setup = std::make_shared<TyingSetup>(prepareTying(std::move(planned->built.planned), view));
     a.options.tying = setup->motion;
     if (!spec.camera.azimuth) start.azimuth = tyingAzimuth(*setup->motion, start.azimuth);
   }
@@ -516,7 +517,7 @@ Result<std::vector<std::string>> Session::animate(AnimateArgs a, std::ostream& p
   const double aspect = double(view.width) / bands->pictureHeight;
   auto plan = planForScene(a.options, setup ? setup->bounds : scene, start, aspect);
   if (!plan) return plan.error();
-  AnimationJob job;
+  AnimationJob& job = prepared.job;
   job.timeline = plan->timeline;
   job.range = plan->range;
   for (const std::string& o : a.outputs) {
@@ -524,21 +525,33 @@ Result<std::vector<std::string>> Session::animate(AnimateArgs a, std::ostream& p
     if (!out) return out.error();
     job.outputs.push_back(*out);
   }
-  std::optional<std::string> motionJson;
   if (a.motionJson) {
     auto out = prepareOutput(*a.motionJson);
     if (!out) return out.error();
-    motionJson = *out;
+    prepared.motionJson = *out;
   }
   job.video.width = view.width;
   job.video.height = view.height;
   job.video.h264Crf = a.crf;
+  if (!a.preset.empty()) job.video.h264Preset = a.preset;
   job.progress = a.progress;
+  job.overlapEncoding = a.overlapEncoding;
   auto r = renderer();
   if (!r) return r.error();
+  prepared.frames = setup ? tyingFrames(**r, *plan, *setup, view, look)
+                          : renderedFrames(**r, std::make_shared<const render::Scene>(std::move(scene)), *plan, look);
+  prepared.setup = setup;
+  return prepared;
+}
+
+Result<std::vector<std::string>> Session::animate(AnimateArgs a, std::ostream& progressOut) {
+  auto prepared = prepareAnimation(std::move(a));
+  if (!prepared) return prepared.error();
+  std::vector<std::string> lines = std::move(prepared->lines);
+  const std::shared_ptr<const TyingSetup>& setup = prepared->setup;
+  const std::optional<std::string>& motionJson = prepared->motionJson;
   InterruptGuard guard;
-  const FrameSource frames = setup ? tyingFrames(**r, *plan, *setup, view, look) : renderedFrames(**r, scene, *plan, look);
-  auto report = runAnimation(job, frames, progressOut);
+  auto report = runAnimation(prepared->job, prepared->frames, progressOut);
   if (!report) return report.error();
   if (setup) lines.push_back(setup->summary);
   written_.insert(written_.end(), report->files.begin(), report->files.end());

@@ -14,8 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "app/exec/animation.hpp"
 #include "app/exec/args.hpp"
 #include "app/exec/golden.hpp"
+#include "app/exec/tying.hpp"
 #include "core/base/result.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "render/camera.hpp"
@@ -119,6 +121,18 @@ class Session {
   // The camera an animation starts from: the spec's direction and field of view, and its
   // distance (0: fitted).
   core::CameraPose startPose() const;
+  // An animation ready to render: its motion planned and certified, its camera fitted, its
+  // outputs resolved, and the frame source that draws it with this session's renderer.
+  struct PreparedAnimation {
+    AnimationJob job;
+    FrameSource frames;                      // valid while the session lives
+    std::vector<std::string> lines;          // printed before the files (the web-size note)
+    std::shared_ptr<const TyingSetup> setup;  // a tying motion's
+    std::optional<std::string> motionJson;   // where its certified motion goes
+  };
+  // Everything `animate` does before the first frame (tests/bench/animate_bench.cpp times
+  // the parts apart).
+  core::Result<PreparedAnimation> prepareAnimation(AnimateArgs args);
   // Renders an animation; returns the lines to print (the motion's certificate, one line
   // per file written). Progress goes to `progress`.
   core::Result<std::vector<std::string>> animate(AnimateArgs args, std::ostream& progress);

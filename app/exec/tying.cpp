@@ -212,7 +212,7 @@ render::Camera tyingCamera(const AnimationPlan& plan, const core::FrameTime& ft,
   const render::MotionStage& stage = setup.stage;
   if (stage.follow.empty() || plan.framing == Framing::Stage) return camera;
   const double motionTime = motionTimeAt(plan, ft.t);
-  if (plan.framing == Framing::Follow) return render::fitToScene(camera, stage.follow.scene(motionTime, stage, view), aspect);
+  if (plan.framing == Framing::Follow) return stage.follow.followCamera(motionTime, stage, view, camera, aspect);
   return stage.follow.workCamera(motionTime, stage, camera, aspect);
 }
 

@@ -3,6 +3,8 @@
 #include <cctype>
 #include <cmath>
 
+#include "render/video_writer.hpp"
+
 #include "app/exec/tying.hpp"
 #include "app/exec/values.hpp"
 #include "render/video_writer.hpp"
@@ -84,6 +86,7 @@ AnimateCommand decodeAnimate(ParamDict& p) {
   a.captions = p.getBool("captions", true);
   if (auto m = p.findEnum("progress", {"auto", "bar", "json", "none"})) a.progress = *parseProgressMode(*m);
   if (auto crf = p.findInt("crf", 0, 51)) a.crf = static_cast<int>(*crf);
+  if (auto preset = p.findEnum("preset", render::h264Presets())) a.preset = *preset;
   if (auto json = p.findString("motion_json")) {
     if (!isTyingMotion(a.options.motion))
       throw ScriptError(p.find("motion_json")->loc, "motion_json needs a tying motion (fold-sliding, fold-fixed, weave, untangle)");

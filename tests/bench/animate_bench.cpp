@@ -39,6 +39,7 @@ struct Setup {
   std::unique_ptr<render::Renderer> renderer;
   std::vector<std::vector<std::uint8_t>> frames;  // pre-rendered, for the encoder-only runs
   std::string dir = benchDir();
+  std::shared_ptr<const render::Scene> sceneShared() const { return std::make_shared<const render::Scene>(scene); }
 };
 
 Setup& setup() {
@@ -66,7 +67,7 @@ Setup& setup() {
     auto r = render::Renderer::create(render::GlBackend::OSMesa);
     if (!r) throw std::runtime_error(r.error().message);
     s.renderer = std::move(r).value();
-    auto source = app::renderedFrames(*s.renderer, s.scene, s.plan, s.look);
+    auto source = app::renderedFrames(*s.renderer, s.sceneShared(), s.plan, s.look);
     for (int n = 0; n < kFrames; ++n) s.frames.push_back(*source(s.plan.timeline.at(n)));  // also warms up
     return s;
   }();
@@ -91,7 +92,7 @@ void report(benchmark::State& state) {
 
 void BM_RenderOnly(benchmark::State& state) {
   Setup& s = setup();
-  auto source = app::renderedFrames(*s.renderer, s.scene, s.plan, s.look);
+  auto source = app::renderedFrames(*s.renderer, s.sceneShared(), s.plan, s.look);
   for (auto _ : state)
     for (int n = 0; n < kFrames; ++n) benchmark::DoNotOptimize(source(s.plan.timeline.at(n)));
   report(state);
@@ -102,7 +103,7 @@ void renderAndEncode(benchmark::State& state, const std::string& ext) {
   Setup& s = setup();
   std::ostringstream progress;
   for (auto _ : state) {
-    auto r = app::runAnimation(job(s.dir + "/bench." + ext), app::renderedFrames(*s.renderer, s.scene, s.plan, s.look),
+    auto r = app::runAnimation(job(s.dir + "/bench." + ext), app::renderedFrames(*s.renderer, s.sceneShared(), s.plan, s.look),
                                progress);
     if (!r) state.SkipWithError(r.error().message.c_str());
   }

@@ -94,9 +94,17 @@ void BM_FloorMinimalOsmesa(benchmark::State& state) {
   const Setup& s = setup();
   const auto meshes = render::frameMeshes(s.scene, s.camera, kWidth, kHeight).value();
 
-  // Program.
+  // Program. The mesh shaders #include shadow_lib.glsl, which is spliced in as the
+  // renderer does (without it the program does not link and nothing would be drawn).
   auto shader = [&](GLenum type, const std::string& file) {
-    const std::string src = render::embeddedShader(file);
+    std::string src = render::embeddedShader(file);
+    const std::string directive = "#include \"";
+    for (std::size_t at = src.find(directive); at != std::string::npos; at = src.find(directive, at)) {
+      const std::size_t close = src.find('"', at + directive.size());
+      const std::string text = render::embeddedShader(src.substr(at + directive.size(), close - at - directive.size()));
+      src.replace(at, close + 1 - at, text);
+      at += text.size();
+    }
     const char* p = src.c_str();
     GLuint sh = gl.CreateShader(type);
     gl.ShaderSource(sh, 1, &p, nullptr);
@@ -107,6 +115,12 @@ void BM_FloorMinimalOsmesa(benchmark::State& state) {
   gl.AttachShader(prog, shader(GL_VERTEX_SHADER, "mesh.vert"));
   gl.AttachShader(prog, shader(GL_FRAGMENT_SHADER, "mesh.frag"));
   gl.LinkProgram(prog);
+  GLint linked = 0;
+  gl.GetProgramiv(prog, GL_LINK_STATUS, &linked);
+  if (!linked) {
+    state.SkipWithError("the floor's mesh program does not link");
+    return;
+  }
   gl.UseProgram(prog);
   const Eigen::Matrix4d view = s.camera.viewMatrix();
   // Same depth range as the renderer: it does not change the work.
@@ -121,6 +135,7 @@ void BM_FloorMinimalOsmesa(benchmark::State& state) {
   gl.UniformMatrix3fv(loc("u_normalMatrix"), 1, GL_FALSE, nm.data());
   gl.Uniform1i(loc("u_lit"), 1);
   gl.Uniform1i(loc("u_orthographic"), 0);
+  gl.Uniform1i(loc("u_shadows"), 0);
   const Eigen::Vector3d key = s.scene.lights.key.direction.normalized(), rim = s.scene.lights.rim.direction.normalized();
   gl.Uniform3f(loc("u_keyDirection"), float(key.x()), float(key.y()), float(key.z()));
   gl.Uniform3f(loc("u_keyColor"), 1, 1, 1);

@@ -66,6 +66,27 @@ TEST(FrameAssembly, AnUnchangedNodeIsNotTessellatedAgain) {
   EXPECT_EQ(f->lit[0].mesh->indices, third->lit[0].mesh->indices);
 }
 
+TEST(FrameAssembly, FingertipsGetFewerTrianglesWhenSmallOnScreen) {
+  // The same lift in a large and a small image: its fingertips cover fewer pixels in the
+  // small one and are drawn at a coarser level of detail (render/tessellate.hpp); the
+  // rope's sides follow its size too.
+  const core::Diagram d = test::overhandDiagram();
+  const Scene s = liftOf(test::simpleLift(d, 0.5));
+  const Camera cam = liftCamera(s, ViewOptions{}, 16.0 / 9);
+  FrameAssembler a;
+  auto fingers = [&](int w, int h) {
+    auto f = a.assemble(s, cam, w, h);
+    EXPECT_TRUE(f.ok());
+    return f->lit.at(1).mesh->triangleCount();
+  };
+  const std::size_t tips = std::get<FingersNode>(s.root.children.at(1).kind).tips.size();
+  ASSERT_EQ(s.root.children.at(1).name, "fingers");
+  ASSERT_GT(tips, 0u);
+  EXPECT_EQ(fingers(3840, 2160), 896 * tips);
+  EXPECT_EQ(fingers(160, 90), 116 * tips);
+  EXPECT_LT(fingers(640, 360), 896 * tips + 1);
+}
+
 TEST(FrameAssembly, ADiagramsLabelsAreLaidOutInPixels) {
   const core::Diagram d = test::overhandDiagram();
   ViewOptions o;

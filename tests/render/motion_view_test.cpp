@@ -186,6 +186,38 @@ TEST(MotionView, FollowFramingKeepsAWindowOfTheMotionInView) {
   EXPECT_TRUE(FollowFraming(core::Motion{}).empty());
 }
 
+// Cameras compared field by field, exactly.
+void expectSameCamera(const Camera& a, const Camera& b, double t) {
+  EXPECT_EQ(a.target, b.target) << t;
+  EXPECT_EQ(a.distance, b.distance) << t;
+  EXPECT_EQ(a.orthoHeight, b.orthoHeight) << t;
+  EXPECT_EQ(a.azimuthDeg, b.azimuthDeg) << t;
+  EXPECT_EQ(a.elevationDeg, b.elevationDeg) << t;
+}
+
+TEST(MotionView, KeptInstantsChangeNoCamera) {
+  // The framings keep what they computed of each instant of their grid. A camera computed
+  // after many frames (its instants kept) is the one a fresh framing computes, and the
+  // follow camera is the fit to the follow scene.
+  const core::Motion m = feed();
+  const MotionStage warm = motionStage(m);
+  Camera direction;
+  direction.azimuthDeg = -75;
+  direction.elevationDeg = 40;
+  ViewOptions view;
+  for (int i = 0; i <= 60; ++i) {
+    const double t = 2.0 * i / 60;
+    const Camera kept = warm.follow.workCamera(t, warm, direction, 16.0 / 9);
+    const MotionStage fresh = motionStage(m);
+    expectSameCamera(kept, fresh.follow.workCamera(t, fresh, direction, 16.0 / 9), t);
+    const Camera follow = warm.follow.followCamera(t, warm, view, direction, 16.0 / 9);
+    expectSameCamera(follow, fitToScene(direction, warm.follow.scene(t, warm, view), 16.0 / 9), t);
+  }
+  // The work camera moves with the work (the test would pass on a constant camera otherwise).
+  EXPECT_NE(warm.follow.workCamera(0, warm, direction, 16.0 / 9).target,
+            warm.follow.workCamera(2, warm, direction, 16.0 / 9).target);
+}
+
 TEST(MotionView, StateBoundsCoverStringFingersAndFixtures) {
   const core::Motion m = feed();
   const Eigen::AlignedBox3d b = stateBounds(m.at(2), 0.02);

@@ -157,6 +157,47 @@ TEST(RendererGLTest, SameSceneGivesIdenticalBytes) {
   EXPECT_EQ(a->rgba, b->rgba);
 }
 
+TEST(RendererGLTest, MeshesKeptUploadedChangeNoPixel) {
+  // The overhand's lift with fingertips, a post and a rod, shadows on, from afar and from
+  // close up: the same bytes whether the meshes were uploaded for this frame (a fresh
+  // renderer) or kept uploaded from the frames before (the same meshes drawn again, and
+  // after a frame of other meshes).
+  SceneSpec o;
+  o.width = 480;
+  o.height = 270;
+  o.style.shadows = true;
+  const core::Diagram d = test::overhandDiagram();
+  const core::Lift l = test::simpleLift(d, 0.5);
+  const core::BuildResult built = test::built(d, l);
+  Scene s = buildScene({built, std::nullopt}, o, View::Lift);
+  FixturesNode fx;
+  fx.posts.push_back({Eigen::Vector3d(0.2, 0.1, 0), 0.6, 0.05});
+  fx.rods.push_back({Eigen::Vector3d(-0.5, -0.4, 0.3), Eigen::Vector3d(0.6, 0.5, 0.4), 0.03});
+  s.root.add(makeNode("fixtures", fx));
+  const Camera far = sceneCamera(s, o, View::Lift, 480.0 / 270);
+  Camera close = far;
+  close.distance *= 0.35;
+  RenderSettings rs;
+  rs.width = 480;
+  rs.height = 270;
+  Scene other = s;
+  other.root.children.pop_back();  // without the fixtures: their mesh leaves the cache
+  for (const Camera& cam : {far, close}) {
+    Renderer& r = test::sharedRenderer();
+    auto a = r.render(s, cam, rs);
+    auto b = r.render(s, cam, rs);  // the meshes of `a`, kept uploaded
+    ASSERT_TRUE(r.render(other, cam, rs).ok());
+    auto c = r.render(s, cam, rs);  // the fixtures uploaded again, the rest kept
+    auto fresh = Renderer::create(GlBackend::OSMesa);
+    ASSERT_TRUE(fresh.ok()) << fresh.error().message;
+    auto d = (*fresh)->render(s, cam, rs);  // uploaded for this frame
+    ASSERT_TRUE(a.ok() && b.ok() && c.ok() && d.ok());
+    EXPECT_EQ(a->rgba, d->rgba) << "camera distance " << cam.distance;
+    EXPECT_EQ(b->rgba, d->rgba);
+    EXPECT_EQ(c->rgba, d->rgba);
+  }
+}
+
 // A straight rope `height` above a grid at z = 0, with shadows, seen from above.
 Scene ropeOverGround(double height, bool shadows, bool outline = false) {
   Scene s;

@@ -131,6 +131,36 @@ TEST(TessellateTest, FingertipAssetLoadsAndIsClosed) {
   EXPECT_NEAR(xmax, 1.08f, 0.02);
 }
 
+TEST(TessellateTest, FingertipLevelsAreTheSameShapeWithFewerTriangles) {
+  const std::size_t triangles[kFingertipLevels] = {896, 292, 116};
+  for (int level = 0; level < kFingertipLevels; ++level) {
+    auto m = fingertipMesh(level);
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    EXPECT_EQ(m->triangleCount(), triangles[level]) << level;
+    EXPECT_TRUE(watertight(m.value())) << level;
+    // The same extent: pad at the origin, top at 4.5, widest at 1.08.
+    float zmin = 1e9f, zmax = -1e9f, xmax = 0;
+    for (const auto& p : m->positions)
+      zmin = std::min(zmin, p.z()), zmax = std::max(zmax, p.z()), xmax = std::max(xmax, p.x());
+    EXPECT_NEAR(zmin, 0.0f, 1e-5) << level;
+    EXPECT_NEAR(zmax, 4.5f, 1e-5) << level;
+    EXPECT_NEAR(xmax, 1.08f, 1e-5) << level;
+  }
+  // The level follows the radius on screen, one vertex around per 3 px at least; large
+  // fingertips keep the full mesh.
+  EXPECT_EQ(fingertipLevel(40), 0);
+  EXPECT_EQ(fingertipLevel(7.7), 0);
+  EXPECT_EQ(fingertipLevel(7.6), 1);
+  EXPECT_EQ(fingertipLevel(4.8), 1);
+  EXPECT_EQ(fingertipLevel(4.7), 2);
+  EXPECT_EQ(fingertipLevel(0), 2);
+  FingersNode f;
+  f.tips = {{0, 0, 0}, {1, 0, 0}};
+  auto coarse = fingersMesh(f, 0.1, 2);
+  ASSERT_TRUE(coarse.ok());
+  EXPECT_EQ(coarse->triangleCount(), 2 * 116u);
+}
+
 TEST(TessellateTest, FingersAreOrientedAlongTheirDirections) {
   FingersNode f;
   f.tips = {{1, 2, 3}};

@@ -119,3 +119,59 @@ TEST(Animation, BadOutputFailsBeforeRendering) {
   auto none = runAnimation(job({}, 5), greyFrames(32, 24, &seen), progress);
   ASSERT_FALSE(none.ok());
 }
+
+TEST(Animation, OverlappedEncodingWritesTheSameBytesAsSequential) {
+  // Frames with detail that moves (a diagonal ramp sliding with the frame number), so that
+  // the encoders' rate control and motion search have work to do.
+  const int w = 96, h = 64;
+  auto source = [](const core::FrameTime& ft) -> core::Result<std::vector<std::uint8_t>> {
+    std::vector<std::uint8_t> px(std::size_t(w) * h * 4, 255);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        std::uint8_t* p = &px[(std::size_t(y) * w + x) * 4];
+        p[0] = static_cast<std::uint8_t>((x + y + 3 * ft.frame) * 4);
+        p[1] = static_cast<std::uint8_t>((x * y + ft.frame * 7) & 0xff);
+        p[2] = static_cast<std::uint8_t>(((x - ft.frame) / 8 + y / 8) % 2 ? 30 : 220);
+      }
+    return px;
+  };
+  std::vector<std::string> bytes[2];
+  for (int overlap = 0; overlap < 2; ++overlap) {
+    const std::string dir = knot::test::tempDir(overlap ? "animoverlap" : "animseq");
+    fs::create_directory(dir + "/f");
+    AnimationJob j = job({dir + "/a.mp4", dir + "/a.gif", dir + "/a.webm", dir + "/f/%02d.png"}, 24);
+    j.video.width = w;
+    j.video.height = h;
+    j.overlapEncoding = overlap == 1;
+    j.queueFrames = 2;
+    std::ostringstream progress;
+    auto r = runAnimation(j, source, progress);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_EQ(r->files.size(), 3u + 24u);
+    for (const std::string& f : r->files) bytes[overlap].push_back(knot::test::readFile(f));
+  }
+  ASSERT_EQ(bytes[0].size(), bytes[1].size());
+  for (std::size_t i = 0; i < bytes[0].size(); ++i) {
+    EXPECT_GT(bytes[0][i].size(), 100u) << "file " << i;
+    EXPECT_TRUE(bytes[0][i] == bytes[1][i]) << "file " << i << " differs between the sequential and overlapped paths";
+  }
+}
+
+TEST(Animation, AFailingEncoderStopsTheOverlappedRender) {
+  // A PNG sequence into a folder removed after the outputs were opened: the encoder thread's
+  // first write fails, rendering stops soon after, and the error is the writer's.
+  const std::string dir = knot::test::tempDir("animencfail");
+  fs::create_directory(dir + "/f");
+  AnimationJob j = job({dir + "/a.mp4", dir + "/f/%03d.png"}, 200);
+  int rendered = 0;
+  auto source = [&](const core::FrameTime&) -> core::Result<std::vector<std::uint8_t>> {
+    if (rendered++ == 0) fs::remove_all(dir + "/f");
+    return std::vector<std::uint8_t>(32 * 24 * 4, 128);
+  };
+  std::ostringstream progress;
+  auto r = runAnimation(j, source, progress);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().kind, core::ErrorKind::Runtime) << r.error().message;
+  EXPECT_LT(rendered, 200);
+  EXPECT_TRUE(knot::test::listDir(dir).empty());
+}
