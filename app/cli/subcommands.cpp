@@ -216,6 +216,7 @@ const std::vector<Subcommand>& subcommands() {
                {"--caption", "T:TEXT", "a named keyframe at T seconds, drawn as a caption (repeat)"},
                {"--no-captions", "", "do not draw captions"},
                {"--crf", "N", "H.264 quality, 0 to 51 (default 18)"},
+               {"--preset", "NAME", "x264 preset: ultrafast ... placebo (default veryfast; docs/animation.md)"},
                {"--progress", "MODE", "auto (default): a bar if stderr is a terminal and not --quiet; bar;\n"
                                       "json: one JSON line per event on stderr, and no other note; none"},
                layoutOption(kLayoutText), cutOption(), tableOption(), columnOption(), smoothOption()},
@@ -266,7 +267,8 @@ const std::vector<Subcommand>& subcommands() {
        "frame is an error) and encodes them in process, as 'animate' would (docs/animation.md).",
        {{"-o, --output", "FILE", "the video to write: .mp4, .gif or .webm"},
         {"--fps", "F", "frames per second (default 30)"},
-        {"--frames", "A-B", "only these frames"}},
+        {"--frames", "A-B", "only these frames"},
+        {"--preset", "NAME", "x264 preset of an MP4 (as animate's --preset)"}},
        "",
        cmdEncode},
       {"run", "run a .kb script: render, export, print and check golden frames",

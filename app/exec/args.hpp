@@ -75,6 +75,8 @@ struct AnimateArgs {
   int crf = 18;                           // H.264 quality
   // What the output "-" (standard output) holds: MP4 (fragmented), GIF or WebM.
   render::VideoKind standardOutputKind = render::VideoKind::Mp4;
+  std::string preset;                     // x264 preset (empty: render::VideoOptions' default)
+  bool overlapEncoding = true;            // AnimationJob::overlapEncoding (false: the sequential path)
 };
 
 }  // namespace knot::app
