@@ -59,6 +59,7 @@ std::vector<OptionHelp> sceneOptions(bool withView) {
                         "motions, off otherwise)"},
       {"--no-shadows", "", "no shadows or contact darkening"},
       {"--outline", "", "a dark line along the rope's silhouette, for print"},
+      {"--no-outline", "", "no outline"},
   });
   return o;
 }
