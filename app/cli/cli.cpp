@@ -105,6 +105,12 @@ std::vector<std::string> ArgList::values(const std::string& name) {
   return out;
 }
 
+bool ArgList::given(const std::string& name) const {
+  for (const std::string& a : given_)
+    if (a == name || a.rfind(name + "=", 0) == 0) return true;
+  return false;
+}
+
 std::vector<std::string> ArgList::positionals() {
   std::vector<std::string> out;
   for (const std::string& a : args_) {

@@ -29,11 +29,11 @@ int reportUsage(const std::string& message);
 // Simple option scanner for subcommands: flags and `--name value` / `--name=value`.
 class ArgList {
  public:
-  ArgList(std::vector<std::string> args) : args_(std::move(args)) {}
+  ArgList(std::vector<std::string> args) : args_(std::move(args)), given_(args_) {}
   // `declared`: every option name the command's help lists; reading another is a bug
   // (std::logic_error: the help and the parsing must agree).
   ArgList(std::vector<std::string> args, std::vector<std::string> declared)
-      : args_(std::move(args)), declared_(std::move(declared)) {}
+      : args_(std::move(args)), given_(args_), declared_(std::move(declared)) {}
   // True (and consumed) if --name is present; sets error() if it is given twice.
   bool flag(const std::string& name);
   // The value of --name (consumed), if present; sets error() if the value is missing or
@@ -47,6 +47,8 @@ class ArgList {
   // Remaining positional arguments; an unknown --option left over is an error.
   std::vector<std::string> positionals();
   const std::string& error() const { return error_; }
+  // Whether --name was on the command line (as --name or --name=V), read or not.
+  bool given(const std::string& name) const;
   // Every option name the command asked for, in the order first asked.
   const std::vector<std::string>& queried() const { return queried_; }
 
@@ -54,6 +56,7 @@ class ArgList {
   void note(const std::string& name);
   std::optional<std::string> take(const std::string& name);
   std::vector<std::string> args_;
+  std::vector<std::string> given_;  // the arguments as given
   std::vector<std::string> declared_;
   std::vector<std::string> queried_;
   std::string error_;

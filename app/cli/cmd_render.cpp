@@ -35,6 +35,28 @@ int readShared(ArgList& args, Session& s, std::string& output, bool withView, co
   return -1;
 }
 
+// The scene options that a format of `export` does not use: giving one is an error,
+// not ignored. No export has a camera or pixels; an SVG is the diagram alone; a mesh or
+// the JSON analysis has no diagram drawing.
+std::optional<std::string> unusedByExport(const ArgList& args, ExportFormat format) {
+  static const std::vector<std::string> camera = {"--samples", "--shadows", "--no-shadows", "--outline", "--no-outline",
+                                                  "--azimuth", "--elevation", "--ortho", "--no-grid", "--axes", "--title"};
+  static const std::vector<std::string> drawing = {"--size", "--cells", "--exterior", "--gradient", "--no-labels",
+                                                   "--label-size", "--background", "--stroke-width"};
+  static const std::vector<std::string> rope = {"--spheres", "--no-fingers", "--height-scale"};
+  const bool svg = format == ExportFormat::Svg, json = format == ExportFormat::Json;
+  std::vector<const std::vector<std::string>*> unused = {&camera};
+  if (svg) unused.push_back(&rope);
+  else unused.push_back(&drawing);
+  if (json) unused.push_back(&rope);
+  const std::string what = svg ? "an SVG (the diagram)" : json ? "the JSON analysis" : "a mesh";
+  for (const auto* list : unused)
+    for (const std::string& o : *list)
+      if (args.given(o)) return "export: " + o + " does not apply to " + what;
+  if (svg && args.given("--smooth")) return "export: --smooth does not apply to an SVG (the diagram)";
+  return std::nullopt;
+}
+
 }  // namespace
 
 int cmdRender(ArgList& args) {
@@ -66,6 +88,7 @@ int cmdExport(ArgList& args) {
     format = exportFormatOfPath(output);
     if (!format) return reportUsage("export: '" + output + "': unknown format (use .svg, .obj, .glb, .stl, .ply or .json)");
   }
+  if (auto unused = unusedByExport(args, *format)) return reportUsage(*unused);
   e.format = *format;
   auto wrote = s.exportFile(e);
   if (!wrote) return reportKnotError(wrote.error(), s.knotArgs());

@@ -44,6 +44,37 @@ TEST(ExportCli, FormatIsForStandardOutputOnly) {
   EXPECT_FALSE(std::filesystem::exists("-"));
 }
 
+// An option the chosen format does not use is an error, not ignored, and nothing is
+// written.
+TEST(ExportCli, AnOptionTheFormatDoesNotUseIsAnError) {
+  const std::string dir = knot::test::tempDir("export-unused");
+  struct Case {
+    std::string file, option, message;
+  };
+  const std::vector<Case> cases = {
+      {"a.svg", "--samples 8", "export: --samples does not apply to an SVG (the diagram)"},
+      {"a.svg", "--spheres", "export: --spheres does not apply to an SVG (the diagram)"},
+      {"a.svg", "--smooth", "export: --smooth does not apply to an SVG (the diagram)"},
+      {"a.obj", "--size 64x48", "export: --size does not apply to a mesh"},
+      {"a.stl", "--cells", "export: --cells does not apply to a mesh"},
+      {"a.ply", "--azimuth 10", "export: --azimuth does not apply to a mesh"},
+      {"a.json", "--height-scale 2", "export: --height-scale does not apply to the JSON analysis"},
+      {"a.json", "--title=T", "export: --title does not apply to the JSON analysis"},
+  };
+  for (const Case& c : cases) {
+    auto r = runKnotbench("export overhand " + c.option + " -o " + quoted(dir + "/" + c.file));
+    EXPECT_EQ(r.exitCode, 2) << c.option << " " << c.file;
+    EXPECT_EQ(r.err, "knotbench: error: " + c.message + "\n") << c.option << " " << c.file;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/" + c.file)) << c.file;
+  }
+  // What each format does use is still accepted.
+  for (const std::string& ok : {std::string("--size 64x48 --cells -o ") + quoted(dir + "/b.svg"),
+                                std::string("--spheres --height-scale 2 -o ") + quoted(dir + "/b.obj")}) {
+    auto r = runKnotbench("export overhand " + ok);
+    EXPECT_EQ(r.exitCode, 0) << ok << ": " << r.err;
+  }
+}
+
 TEST(ExportCli, QuietAndVerbose) {
   const std::string dir = knot::test::tempDir("export-quiet");
   auto r = runKnotbench("export overhand --quiet -o " + quoted(dir + "/q.svg"));
