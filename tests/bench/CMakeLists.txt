@@ -7,3 +7,8 @@ foreach(b ${benches})
   target_link_libraries(${name} PRIVATE knot_app benchmark::benchmark knot_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endforeach()
+
+# The long sweep of tying motions over random codes (docs/motions.md); a plain program.
+add_executable(motion_sweep ${CMAKE_CURRENT_SOURCE_DIR}/motion_sweep.cpp ${PROJECT_SOURCE_DIR}/tests/support/random_knots.cpp)
+target_link_libraries(motion_sweep PRIVATE knot_core knot_warnings)
+target_include_directories(motion_sweep PRIVATE ${PROJECT_SOURCE_DIR}/tests)

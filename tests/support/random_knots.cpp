@@ -164,10 +164,10 @@ RandomKnot randomKnot(int crossings, std::uint64_t seed, const RandomKnotOptions
       Eigen::Vector2d w;
       do {
         const double r = options.step * std::sqrt(rng.uniform()), a = rng.uniform(0, 2 * kPi);
-        w = (poly.size() == 1 || options.family == RandomFamily::LongSegments
+        w = (poly.size() == 1 || options.family != RandomFamily::Walk
                  ? Eigen::Vector2d(rng.uniform(-1, 1), rng.uniform(-1, 1))
                  : Eigen::Vector2d(last.x() + r * std::cos(a), last.y() + r * std::sin(a)));
-      } while (w.norm() >= 1.0);
+      } while (options.family != RandomFamily::Box && w.norm() >= 1.0);
       const P2 pw(w.x(), w.y());
       const std::size_t lastSeg = pts.size() - 2;  // segment ending at `last` (none if size 1)
       if (pts.size() >= 2 && CGAL::orientation(pts[pts.size() - 2], pts.back(), pw) == CGAL::COLLINEAR) {
@@ -202,6 +202,38 @@ RandomKnot randomKnot(int crossings, std::uint64_t seed, const RandomKnotOptions
     if (k.code.crossingCount() != crossings) throw std::logic_error("randomKnot: crossing count mismatch");
     return k;
   }
+}
+
+const char* randomFamilyName(RandomFamily f) {
+  switch (f) {
+    case RandomFamily::Walk: return "walk";
+    case RandomFamily::LongSegments: return "long";
+    case RandomFamily::Box: return "box";
+  }
+  return "";
+}
+
+const std::vector<RandomFamily>& randomFamilies() {
+  static const std::vector<RandomFamily> all = {RandomFamily::Walk, RandomFamily::LongSegments, RandomFamily::Box};
+  return all;
+}
+
+std::string SweepCase::label() const {
+  return std::string(randomFamilyName(family)) + " k=" + std::to_string(crossings) + " seed " + std::to_string(seed);
+}
+
+std::vector<SweepCase> sweepCases(const std::vector<int>& sizes, int perFamily) {
+  std::vector<SweepCase> out;
+  for (int k : sizes)
+    for (RandomFamily f : randomFamilies())
+      for (int s = 1; s <= perFamily; ++s) out.push_back({f, k, static_cast<std::uint64_t>(s)});
+  return out;
+}
+
+RandomKnot randomKnot(const SweepCase& c) {
+  RandomKnotOptions o;
+  o.family = c.family;
+  return randomKnot(c.crossings, c.seed, o);
 }
 
 }  // namespace knot::test

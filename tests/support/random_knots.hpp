@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/diagram/diagram.hpp"
@@ -31,7 +32,14 @@ struct RandomKnot {
 enum class RandomFamily {
   Walk,          // a random walk of short steps (at most `step`) inside the unit disk
   LongSegments,  // every vertex uniform in the unit disk: long segments across the knot
+  Box,           // a random 3D chain: every vertex uniform in the cube [-1, 1]³
 };
+
+// "walk", "long" or "box".
+const char* randomFamilyName(RandomFamily f);
+
+// Every family, in the order above.
+const std::vector<RandomFamily>& randomFamilies();
 
 // Parameters of the random polygon.
 struct RandomKnotOptions {
@@ -40,8 +48,25 @@ struct RandomKnotOptions {
 };
 
 // A random knot with exactly `crossings` crossings, determined by `seed` alone. The walk
-// starts at (-3, 0), wanders in the unit disk with heights in [-1, 1], and leaves to a
-// point at radius 3; crossings are decided with exact predicates.
+// starts at (-3, 0), wanders in the unit disk (the box family: the cube [-1, 1]³) with
+// heights in [-1, 1], and leaves to a point at radius 3; both ends are carried into the
+// exterior cell that way (they lie on the convex hull). Crossings are decided with exact
+// predicates.
 RandomKnot randomKnot(int crossings, std::uint64_t seed, const RandomKnotOptions& options = {});
+
+// One code of a sweep over random realizable codes: its family, size and seed.
+struct SweepCase {
+  RandomFamily family = RandomFamily::Walk;
+  int crossings = 0;
+  std::uint64_t seed = 0;
+  std::string label() const;  // "walk k=12 seed 3"
+};
+
+// The sweep's cases: for every size, `perFamily` seeds of each family (seeds 1, 2, …),
+// families in the order walk, long, box.
+std::vector<SweepCase> sweepCases(const std::vector<int>& sizes, int perFamily);
+
+// The sweep case's code.
+RandomKnot randomKnot(const SweepCase& c);
 
 }  // namespace knot::test

@@ -245,25 +245,31 @@ TEST(CertificateLift, RejectsAnUncertifiedDiagram) {
 // The generator's own projection is a diagram of its code, and its polygon a lift: a
 // strong test on big inputs, since the generator reads the code by brute force.
 TEST(CertificateRandom, AcceptsTheGeneratorsProjectionsAndLifts) {
-  for (int k : {0, 1, 2, 5, 20, 60, 120, 250}) {
-    for (std::uint64_t seed : {1u, 2u, 3u}) {
-      const test::RandomKnot knot = test::randomKnot(k, seed);
-      ASSERT_EQ(knot.code.crossingCount(), k);
-      auto d = certifyDiagram(knot.code, knot.projection(), "random");
-      ASSERT_TRUE(d.ok()) << "k=" << k << " seed=" << seed << ": " << d.error().message;
-      EXPECT_EQ(d->passes.size(), 2u * k);
-      auto l = certifyLift(*d, knot.polygon, "random");
-      ASSERT_TRUE(l.ok()) << "k=" << k << " seed=" << seed << ": " << l.error().message;
-      if (k == 0) continue;
-      // Mirrored heights lift the mirrored code, not this one.
-      auto flipped = knot.polygon;
-      for (auto& v : flipped) v.z() = -v.z();
-      auto bad = certifyLift(*d, flipped, "random");
-      ASSERT_FALSE(bad.ok());
-      EXPECT_NE(bad.error().message.find("is not above the under"), std::string::npos) << bad.error().message;
-      auto dm = certifyDiagram(knot.code.mirrored(), knot.projection(), "random");
-      ASSERT_TRUE(dm.ok());
-      EXPECT_TRUE(certifyLift(*dm, flipped, "random").ok());
+  for (test::RandomFamily family : test::randomFamilies()) {
+    test::RandomKnotOptions o;
+    o.family = family;
+    for (int k : {0, 1, 2, 5, 20, 60, 120, 250}) {
+      for (std::uint64_t seed : {1u, 2u, 3u}) {
+        const test::RandomKnot knot = test::randomKnot(k, seed, o);
+        ASSERT_EQ(knot.code.crossingCount(), k);
+        auto d = certifyDiagram(knot.code, knot.projection(), "random");
+        ASSERT_TRUE(d.ok()) << test::randomFamilyName(family) << " k=" << k << " seed=" << seed << ": "
+                            << d.error().message;
+        EXPECT_EQ(d->passes.size(), 2u * k);
+        auto l = certifyLift(*d, knot.polygon, "random");
+        ASSERT_TRUE(l.ok()) << "k=" << k << " seed=" << seed << ": " << l.error().message;
+        if (k == 0) continue;
+        // Mirrored heights lift the mirrored code, not this one.
+        auto flipped = knot.polygon;
+        for (auto& v : flipped) v.z() = -v.z();
+        auto bad = certifyLift(*d, flipped, "random");
+        ASSERT_FALSE(bad.ok());
+        EXPECT_NE(bad.error().message.find("is not above the under"), std::string::npos)
+            << bad.error().message;
+        auto dm = certifyDiagram(knot.code.mirrored(), knot.projection(), "random");
+        ASSERT_TRUE(dm.ok());
+        EXPECT_TRUE(certifyLift(*dm, flipped, "random").ok());
+      }
     }
   }
 }
@@ -289,6 +295,50 @@ TEST(CertificateRandom, RejectsTheGeneratorsProjectionWithOneVertexMoved) {
   auto d = certifyDiagram(knot.code, p, "random");
   ASSERT_FALSE(d.ok());
   EXPECT_EQ(d.error().message.rfind("certificate: ", 0), 0u);
+}
+
+// The families differ where they say: the walk and the long segments stay in the unit
+// disk, the box family fills the square (corners outside the disk); every family starts
+// at (-3, 0) and leaves to radius 3, outside everything else, so both ends lie in the
+// exterior cell.
+TEST(CertificateRandom, FamiliesKeepTheirRegionAndBothEndsOutside) {
+  for (test::RandomFamily family : test::randomFamilies()) {
+    test::RandomKnotOptions o;
+    o.family = family;
+    bool outsideDisk = false;
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      const test::RandomKnot knot = test::randomKnot(60, seed, o);
+      const auto& p = knot.polygon;
+      ASSERT_GE(p.size(), 3u);
+      EXPECT_EQ(p.front(), Eigen::Vector3d(-3, 0, 0));
+      EXPECT_NEAR(p.back().head<2>().norm(), 3.0, 1e-12);
+      for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+        EXPECT_LE(p[i].cwiseAbs().maxCoeff(), 1.0) << test::randomFamilyName(family) << " vertex " << i;
+        if (family != test::RandomFamily::Box) {
+          EXPECT_LT(p[i].head<2>().norm(), 1.0) << test::randomFamilyName(family) << " vertex " << i;
+        }
+        outsideDisk = outsideDisk || p[i].head<2>().norm() >= 1.0;
+      }
+    }
+    EXPECT_EQ(outsideDisk, family == test::RandomFamily::Box) << test::randomFamilyName(family);
+  }
+  // Same size and seed, another family: another code.
+  test::RandomKnotOptions box;
+  box.family = test::RandomFamily::Box;
+  test::RandomKnotOptions longSegments;
+  longSegments.family = test::RandomFamily::LongSegments;
+  EXPECT_NE(test::randomKnot(30, 5, box).code, test::randomKnot(30, 5, longSegments).code);
+  EXPECT_NE(test::randomKnot(30, 5, box).code, test::randomKnot(30, 5).code);
+}
+
+// The sweep's cases: every size, every family, seeds 1 … perFamily, in that order.
+TEST(CertificateRandom, SweepCasesCoverEverySizeAndFamily) {
+  const auto cases = test::sweepCases({5, 40}, 2);
+  ASSERT_EQ(cases.size(), 2u * 3u * 2u);
+  EXPECT_EQ(cases.front().label(), "walk k=5 seed 1");
+  EXPECT_EQ(cases[3].label(), "long k=5 seed 2");
+  EXPECT_EQ(cases.back().label(), "box k=40 seed 2");
+  EXPECT_EQ(test::randomKnot(cases.back()).code.crossingCount(), 40);
 }
 
 TEST(CertificateRandom, GeneratorIsDeterministic) {

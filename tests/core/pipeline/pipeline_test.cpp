@@ -232,10 +232,10 @@ TEST(Pipeline, AWeaveOfACodeWithoutWeavingSequenceFailsOnEveryLayoutAlike) {
   EXPECT_NE(m.error().message.find("no weaving sequence"), std::string::npos) << m.error().message;
 }
 
-// Random realizable codes of both families through the whole build, on both layouts: every
+// Random realizable codes of every family through the whole build, on both layouts: every
 // result certified, or the paper construction's refusal.
-TEST(PipelineRandom, BuildsRandomCodesOfBothFamilies) {
-  for (test::RandomFamily family : {test::RandomFamily::Walk, test::RandomFamily::LongSegments}) {
+TEST(PipelineRandom, BuildsRandomCodesOfEveryFamily) {
+  for (test::RandomFamily family : test::randomFamilies()) {
     test::RandomKnotOptions o;
     o.family = family;
     for (int k : {4, 9, 25, 60}) {
@@ -256,8 +256,8 @@ TEST(PipelineRandom, BuildsRandomCodesOfBothFamilies) {
   }
 }
 
-TEST(PipelineRandom, FoldsRandomCodesOfBothFamilies) {
-  for (test::RandomFamily family : {test::RandomFamily::Walk, test::RandomFamily::LongSegments}) {
+TEST(PipelineRandom, FoldsRandomCodesOfEveryFamily) {
+  for (test::RandomFamily family : test::randomFamilies()) {
     test::RandomKnotOptions o;
     o.family = family;
     for (int k : {3, 6}) {
