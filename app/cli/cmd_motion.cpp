@@ -1,6 +1,7 @@
 // `knotbench motion`: plans and certifies a tying motion through the Session (the script's
 // `export motion` makes the same call) and reports it beside the paper's bounds.
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <optional>
 
@@ -23,13 +24,23 @@ core::Json attemptJson(const core::Attempt& a) {
       j.set("align", a.motion->align);
       j.set("align_method", a.motion->alignMethod);
     }
+    j.set("change", a.motion->change);
+    j.set("flattened", a.motion->flattened);
     j.set("spread", a.motion->spread);
+    j.set("local_spreads", a.motion->localSpreads);
     j.set("rope_scale", a.motion->ropeScale);
     if (!a.motion->method.empty()) j.set("method", a.motion->method);
   }
   j.set("certified", a.succeeded);
   if (!a.succeeded) j.set("failure", a.failure);
   return j;
+}
+
+// "0.8", "0.64": a share of the rope.
+std::string fmtShare(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
 }
 
 }  // namespace
@@ -85,8 +96,8 @@ int cmdMotion(ArgList& args) {
       j.set("align_method", planned.alignMethod);
       j.set("align_readable", planned.relaxedAlign);
       j.set("rope_thinned", planned.ropeThinned);
-      if (!planned.untangleMethod.empty()) j.set("untangle_method", planned.untangleMethod);
     }
+    if (!planned.untangleMethod.empty()) j.set("untangle_method", planned.untangleMethod);
     core::Json b = core::Json::object();
     b.set("fold_fixed_links", 6 * k - 3);
     // The proof of Theorem 12 adds at most two links per link of the arc it folds: for a
@@ -118,7 +129,8 @@ int cmdMotion(ArgList& args) {
             << "re-grasps shown: " << m.regrasps << '\n';
   if (!planned.alignMethod.empty())
     std::cout << "aligned by:      " << planned.alignMethod << (planned.relaxedAlign ? ", readable" : "")
-              << (planned.ropeThinned ? " (rope 0.6 as thick as it carries)" : "") << '\n';
+              << (planned.ropeThinned ? " (rope " + fmtShare(planned.ropeScale) + " as thick as it carries)" : "")
+              << '\n';
   if (!planned.untangleMethod.empty()) std::cout << "untangled by:    " << planned.untangleMethod << '\n';
   std::cout << "tries:           " << report->built.attempts.size() << " (" << failed << " did not certify";
   if (failed > 0) std::cout << "; --json lists them";

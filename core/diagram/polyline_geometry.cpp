@@ -46,6 +46,34 @@ double segmentSegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& 
   return best;
 }
 
+Eigen::Vector3d closestPointOnSegment(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double l2 = ab.squaredNorm();
+  return a + std::clamp(l2 > 0 ? (x - a).dot(ab) / l2 : 0.0, 0.0, 1.0) * ab;
+}
+
+std::pair<Eigen::Vector3d, Eigen::Vector3d> segmentSegmentClosestPoints(const Eigen::Vector3d& p0,
+                                                                        const Eigen::Vector3d& p1,
+                                                                        const Eigen::Vector3d& q0,
+                                                                        const Eigen::Vector3d& q1) {
+  // The four endpoint projections and the interior solution of the two lines; the closest.
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> tries = {
+      {p0, closestPointOnSegment(p0, q0, q1)},
+      {p1, closestPointOnSegment(p1, q0, q1)},
+      {closestPointOnSegment(q0, p0, p1), q0},
+      {closestPointOnSegment(q1, p0, p1), q1}};
+  const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), b = d1.dot(d2), c = d1.dot(r), f = d2.dot(r);
+  const double denom = a * e - b * b;
+  if (a > 1e-300 && e > 1e-300 && denom > 1e-300 * a * e) {
+    const double s = (b * f - c * e) / denom, t = (a * f - b * c) / denom;
+    if (s >= 0 && s <= 1 && t >= 0 && t <= 1) tries.push_back({p0 + s * d1, q0 + t * d2});
+  }
+  return *std::min_element(tries.begin(), tries.end(), [](const auto& x, const auto& y) {
+    return (x.first - x.second).squaredNorm() < (y.first - y.second).squaredNorm();
+  });
+}
+
 double polylineLength(const std::vector<Eigen::Vector3d>& chain) {
   double l = 0;
   for (std::size_t i = 1; i < chain.size(); ++i) l += (chain[i] - chain[i - 1]).norm();

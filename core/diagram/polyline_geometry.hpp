@@ -3,6 +3,7 @@
 // never decided here: that is the exact certificate's job.
 
 #include <Eigen/Core>
+#include <utility>
 #include <vector>
 
 namespace knot::core {
@@ -10,6 +11,15 @@ namespace knot::core {
 // Smallest distance between segments [p0, p1] and [q0, q1].
 double segmentSegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
                               const Eigen::Vector3d& q1);
+
+// A closest pair of points of segments [p0, p1] and [q0, q1] (first on the first segment).
+std::pair<Eigen::Vector3d, Eigen::Vector3d> segmentSegmentClosestPoints(const Eigen::Vector3d& p0,
+                                                                        const Eigen::Vector3d& p1,
+                                                                        const Eigen::Vector3d& q0,
+                                                                        const Eigen::Vector3d& q1);
+
+// The point of segment [a, b] closest to x.
+Eigen::Vector3d closestPointOnSegment(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 
 // Distance from point x to segment [a, b].
 double pointSegmentDistance(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b);

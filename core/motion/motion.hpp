@@ -89,12 +89,35 @@ struct MotionCheckReport {
   std::size_t distanceTests = 0;
 };
 
+// Where and how a certificate failed, for a planner that changes its target there.
+struct MotionCheckFailure {
+  enum class Kind {
+    None,         // no failure recorded
+    SelfContact,  // two non-adjacent parts of the string (segmentA, segmentB)
+    Finger,       // the string through a finger, or a finger holding nothing (segmentA, finger)
+    Fixture,      // the string through a post or rod (segmentA)
+    Other,        // length, continuity, the final knot: no place to name
+  };
+  Kind kind = Kind::None;
+  double t = 0;              // the time of the failing state
+  std::size_t segmentA = 0;  // segments of that state's string
+  std::size_t segmentB = 0;
+  int finger = -1;           // the finger's id (Kind::Finger)
+  // Points of the failing state where it happened: the closest points of the two parts,
+  // or the finger (or fixture) and the closest point of the string to it.
+  std::vector<Eigen::Vector3d> points;
+  double ropeRadius = 0;     // the motion's rope radius
+  std::string message;       // the certificate's message
+};
+
 // Certifies a motion (issue: every motion is certified before a frame is written):
 // continuous collision check at sub-steps fine enough that no point moves more than half
 // the rope radius per sub-step — non-adjacent parts of the string stay at least one rope
 // diameter apart and clear of fingers and fixtures; constant length (and link lengths
 // with fixed fingers); the final state's projection reproduces the target code exactly.
-// Error::internal naming the time, frame and segments on failure.
-Result<MotionCheckReport> certifyMotion(const Motion& m, double fps, const MotionCheckOptions& opt = {});
+// Error::internal naming the time, frame and segments on failure; `failure`, when given,
+// receives where it happened.
+Result<MotionCheckReport> certifyMotion(const Motion& m, double fps, const MotionCheckOptions& opt = {},
+                                        MotionCheckFailure* failure = nullptr);
 
 }  // namespace knot::core

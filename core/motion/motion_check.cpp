@@ -172,6 +172,23 @@ struct Checker {
   double minSoFar = std::numeric_limits<double>::infinity();
   std::vector<std::size_t> all;  // 0, 1, 2, …: every segment
 
+  MotionCheckFailure* failure = nullptr;  // where the failure is recorded, if anywhere
+
+  // A failure at a place of the state: records it (kind, segments, finger, points).
+  std::optional<Error> failAt(double t, long frame, const std::string& what, MotionCheckFailure::Kind kind,
+                              std::size_t a, std::size_t b, int finger, std::vector<Eigen::Vector3d> points) const {
+    auto e = fail(t, frame, what);
+    if (failure) {
+      failure->kind = kind;
+      failure->t = t;
+      failure->segmentA = a;
+      failure->segmentB = b;
+      failure->finger = finger;
+      failure->points = std::move(points);
+    }
+    return e;
+  }
+
   std::optional<Error> fail(double t, long frame, const std::string& what) const {
     std::ostringstream os;
     os << "motion certificate (" << motionKindName(motion.kind) << "): at t = " << fmt(t) << " s";
@@ -228,10 +245,13 @@ struct Checker {
       const double d = nonAdjacentDistance(c, cum, i, j, minGap);
       if (!std::isfinite(d)) return std::nullopt;
       minClear = std::min(minClear, d);
-      if (d < diameter * (1 - 1e-9))
-        return fail(t, frame,
-                    "segments " + std::to_string(i) + " and " + std::to_string(j) +
-                        " of the string come within " + fmt(d) + " (rope diameter " + fmt(diameter) + ")");
+      if (d < diameter * (1 - 1e-9)) {
+        const auto [p, q] = segmentSegmentClosestPoints(c[i], c[i + 1], c[j], c[j + 1]);
+        return failAt(t, frame,
+                      "segments " + std::to_string(i) + " and " + std::to_string(j) + " of the string come within " +
+                          fmt(d) + " (rope diameter " + fmt(diameter) + ")",
+                      MotionCheckFailure::Kind::SelfContact, i, j, -1, {p, q});
+      }
       return std::nullopt;
     };
     if (cull) {
@@ -285,9 +305,9 @@ struct Checker {
       double nearest = f.holding ? nearestOf(near, gripAt) : 0.0;
       if (f.holding && nearest > (r + rf) * 1.02) {
         if (cull) nearest = nearestOf(every, gripAt);  // the message names the true distance
-        return fail(
-            t, frame,
-            "finger " + std::to_string(f.id) + " holds nothing: the string is " + fmt(nearest) + " away");
+        return failAt(t, frame,
+                      "finger " + std::to_string(f.id) + " holds nothing: the string is " + fmt(nearest) + " away",
+                      MotionCheckFailure::Kind::Finger, 0, 0, f.id, {f.pos});
       }
       const double window = minGap + rf;
       for (std::size_t i : near) {
@@ -304,10 +324,14 @@ struct Checker {
             const Eigen::Vector3d q1 = c[i] + (c[i + 1] - c[i]) * ((hi - s0) / len);
             const double d =
                 std::min(pointSegmentDistance(f.pos, p0, q0), pointSegmentDistance(f.pos, q1, p1));
-            if (d < (r + rf) * (1 - 1e-9))
-              return fail(t, frame,
-                          "segment " + std::to_string(i) + " passes through finger " + std::to_string(f.id) +
-                              " (distance " + fmt(d) + ")");
+            if (d < (r + rf) * (1 - 1e-9)) {
+              const Eigen::Vector3d a = closestPointOnSegment(f.pos, p0, q0), b = closestPointOnSegment(f.pos, q1, p1);
+              return failAt(t, frame,
+                            "segment " + std::to_string(i) + " passes through finger " + std::to_string(f.id) +
+                                " (distance " + fmt(d) + ")",
+                            MotionCheckFailure::Kind::Finger, i, i, f.id,
+                            {f.pos, (a - f.pos).norm() < (b - f.pos).norm() ? a : b});
+            }
             continue;
           }
           if (len > 0 && s1 > lo && s0 < lo) p1 = c[i] + (c[i + 1] - c[i]) * ((lo - s0) / len);
@@ -315,9 +339,10 @@ struct Checker {
         }
         const double d = pointSegmentDistance(f.pos, p0, p1);
         if (d < (r + rf) * (1 - 1e-9))
-          return fail(t, frame,
-                      "segment " + std::to_string(i) + " passes through finger " + std::to_string(f.id) +
-                          " (distance " + fmt(d) + ")");
+          return failAt(t, frame,
+                        "segment " + std::to_string(i) + " passes through finger " + std::to_string(f.id) +
+                            " (distance " + fmt(d) + ")",
+                        MotionCheckFailure::Kind::Finger, i, i, f.id, {f.pos, closestPointOnSegment(f.pos, p0, p1)});
       }
     }
     // Fixtures: the string may rest against a post or rod but never pass through it.
@@ -326,11 +351,14 @@ struct Checker {
       for (std::size_t i : nearQuery(st.fingers.size() + fi)) {
         ++report.distanceTests;
         const double d = segmentSegmentDistance(fx.a, fx.b, c[i], c[i + 1]);
-        if (d < (r + fx.radius) * (1 - 1e-6))
-          return fail(t, frame,
-                      "segment " + std::to_string(i) + " passes through " +
-                          (fx.kind == Fixture::Kind::Post ? "post " : "rod ") + std::to_string(fi) +
-                          " (distance " + fmt(d) + ")");
+        if (d < (r + fx.radius) * (1 - 1e-6)) {
+          const auto [p, q] = segmentSegmentClosestPoints(c[i], c[i + 1], fx.a, fx.b);
+          return failAt(t, frame,
+                        "segment " + std::to_string(i) + " passes through " +
+                            (fx.kind == Fixture::Kind::Post ? "post " : "rod ") + std::to_string(fi) +
+                            " (distance " + fmt(d) + ")",
+                        MotionCheckFailure::Kind::Fixture, i, i, -1, {q, p});
+        }
       }
     }
     return std::nullopt;
@@ -359,10 +387,14 @@ bool projectionIsSimple(const std::vector<Eigen::Vector3d>& c, std::string& why)
 
 }  // namespace
 
-Result<MotionCheckReport> certifyMotion(const Motion& m, double fps, const MotionCheckOptions& opt) {
+namespace {
+
+Result<MotionCheckReport> certify(const Motion& m, double fps, const MotionCheckOptions& opt,
+                                  MotionCheckFailure* failure) {
   if (m.phases.empty()) return Error::internal("motion certificate: the motion has no phases");
   if (!(fps > 0)) return Error::input("motion certificate: fps must be positive");
   Checker ck(m, opt);
+  ck.failure = failure;
   const double T = m.duration();
   const long frames = static_cast<long>(std::floor(T * fps + 1e-9)) + 1;
   const double maxStep = opt.maxStepFraction * m.ropeRadius;
@@ -416,6 +448,21 @@ Result<MotionCheckReport> certifyMotion(const Motion& m, double fps, const Motio
   if (!l)
     return Error::internal("motion certificate: the final frame's heights are wrong: " + l.error().message);
   return ck.report;
+}
+
+}  // namespace
+
+Result<MotionCheckReport> certifyMotion(const Motion& m, double fps, const MotionCheckOptions& opt,
+                                        MotionCheckFailure* failure) {
+  MotionCheckFailure found;
+  auto r = certify(m, fps, opt, &found);
+  if (!r) {
+    found.message = r.error().message;
+    found.ropeRadius = m.ropeRadius;
+    if (found.kind == MotionCheckFailure::Kind::None) found.kind = MotionCheckFailure::Kind::Other;
+    if (failure) *failure = std::move(found);
+  }
+  return r;
 }
 
 }  // namespace knot::core

@@ -118,11 +118,12 @@ Result<Motion> foldFixed(const FixedFoldPlan& plan, const FoldOptions& opt = {})
 // certificate would take many seconds).
 constexpr double kFixedFoldStates = 1e5;
 
-// Plans from both ends, as laid out and spread, each with its rope and with one half as
-// thick, tries the plans within kFixedFoldStates in order of links and returns the first
-// motion that passes certifyMotion at `fps` (its certificate in `report`); the last error
-// if none does.
+// Plans from both ends, each with its rope and with one half as thick, tries the plans
+// within kFixedFoldStates in order of links and returns the first motion that passes
+// certifyMotion at `fps` (its certificate in `report`); where none of the diagram as laid
+// out does, the same with the diagram spread in the plane. The last error if none does
+// (and in `failure` where the last certificate failed, if one ran).
 Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt = {},
-                                  MotionCheckReport* report = nullptr);
+                                  MotionCheckReport* report = nullptr, MotionCheckFailure* failure = nullptr);
 
 }  // namespace knot::core

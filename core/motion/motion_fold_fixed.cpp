@@ -720,10 +720,14 @@ Result<Motion> foldFixed(const FixedFoldPlan& plan, const FoldOptions& opt) {
   return m;
 }
 
-Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt, MotionCheckReport* report) {
-  std::vector<FixedFoldPlan> plans;
+Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt, MotionCheckReport* report,
+                                  MotionCheckFailure* failure) {
   Error last = Error::internal("fold-fixed: no plan");
-  for (bool spread : {false, true})
+  auto states = [](const FixedFoldPlan& p) { return p.travel / (0.5 * p.ropeRadius); };
+  // The diagram as laid out first, spread in the plane only if no plan of it certifies
+  // (spreading costs many certified moves).
+  for (bool spread : {false, true}) {
+    std::vector<FixedFoldPlan> plans;
     for (bool fromEnd : {false, true}) {
       auto p = planFixedFold(target, fromEnd, spread, opt);
       if (!p) {
@@ -739,31 +743,33 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
       auto q = planFixedFold(target, fromEnd, spread, thinner);
       if (q && q->links() < p->links()) plans.push_back(q.value());
     }
-  auto states = [](const FixedFoldPlan& p) { return p.travel / (0.5 * p.ropeRadius); };
-  const auto slow = std::stable_partition(plans.begin(), plans.end(),
-                                          [&](const FixedFoldPlan& p) { return states(p) <= kFixedFoldStates; });
-  if (slow != plans.end() && slow == plans.begin()) {
-    const auto quickest = std::min_element(plans.begin(), plans.end(), [&](const FixedFoldPlan& a, const FixedFoldPlan& b) {
-      return states(a) < states(b);
-    });
-    std::ostringstream os;
-    os.precision(3);
-    os << "fold-fixed: the rope the diagram allows (radius " << quickest->ropeRadius << ") would need about "
-       << states(*quickest) << " certified states (more than " << kFixedFoldStates << "): too thin for its motion";
-    last = Error::internal(os.str());
-  }
-  plans.erase(slow, plans.end());
-  std::stable_sort(plans.begin(), plans.end(),
-                   [](const FixedFoldPlan& a, const FixedFoldPlan& b) { return a.links() < b.links(); });
-  for (const FixedFoldPlan& p : plans) {
-    auto m = foldFixed(p, opt);
-    if (!m) return m.error();
-    auto cert = certifyMotion(m.value(), fps);
-    if (cert) {
-      if (report) *report = cert.value();
-      return m;
+    const auto slow = std::stable_partition(plans.begin(), plans.end(),
+                                            [&](const FixedFoldPlan& p) { return states(p) <= kFixedFoldStates; });
+    if (slow != plans.end() && slow == plans.begin()) {
+      const auto quickest = std::min_element(plans.begin(), plans.end(), [&](const FixedFoldPlan& a, const FixedFoldPlan& b) {
+        return states(a) < states(b);
+      });
+      std::ostringstream os;
+      os.precision(3);
+      os << "fold-fixed: the rope the diagram allows (radius " << quickest->ropeRadius << ") would need about "
+         << states(*quickest) << " certified states (more than " << kFixedFoldStates << "): too thin for its motion";
+      last = Error::internal(os.str());
     }
-    last = cert.error();
+    plans.erase(slow, plans.end());
+    std::stable_sort(plans.begin(), plans.end(),
+                     [](const FixedFoldPlan& a, const FixedFoldPlan& b) { return a.links() < b.links(); });
+    for (const FixedFoldPlan& p : plans) {
+      auto m = foldFixed(p, opt);
+      if (!m) return m.error();
+      MotionCheckFailure found;
+      auto cert = certifyMotion(m.value(), fps, {}, &found);
+      if (cert) {
+        if (report) *report = cert.value();
+        return m;
+      }
+      last = cert.error();
+      if (failure) *failure = found;
+    }
   }
   return last;
 }

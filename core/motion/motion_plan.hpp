@@ -23,10 +23,15 @@ struct MotionAttempt {
   std::string align;
   std::string alignMethod;
   bool spread = false;     // the target spread for the rope first (spreadLift)
+  bool flattened = false;  // the target's heights scaled down (flattenLift)
+  int localSpreads = 0;    // local spreads around failing places behind this target
   double ropeScale = 1;    // share of the rope the target carries that the motion uses
   // Untangle: "reverse-weave" (§6's pulls, untangleMotion) or "pull-through"
   // (untanglePullThrough); empty for the other motions.
   std::string method;
+  // What this try changed after the one before it failed: "as laid out", "flattened",
+  // "spread", "spread around target segments 12 and 40", "rope 0.8 as thick".
+  std::string change;
   bool succeeded = false;
   std::string failure;     // why it failed: the certificate's message, naming frame and segments
 };
@@ -46,26 +51,46 @@ struct PlannedMotion {
   SpreadReport spreading;   // its clearance and sharpest corner before and after
   bool relaxedAlign = false;  // weave/untangle: planned on the readable ALIGN result
   std::string alignMethod;    // weave/untangle: ALIGN's method ("algorithm5" or "straightened")
-  bool ropeThinned = false;   // weave/untangle: planned with a rope 0.6 as thick as the target carries
+  bool ropeThinned = false;   // planned with a rope thinner than the target carries
+  double ropeScale = 1;       // that share of the rope the target carries
+  bool flattened = false;     // the target's heights were scaled down (flattenLift)
+  int localSpreads = 0;       // local spreads around the places earlier tries failed
   // untangle: "reverse-weave" (§6's pulls, untangleMotion) or, where that does not
   // certify, "pull-through" (untanglePullThrough).
   std::string untangleMethod;
   std::vector<MotionAttempt> attempts;  // every try, in order; the last one succeeded
 };
 
+// The thinnest rope a planner thins to, relative to the configuration's size (radius
+// over diameter): thinner, the picture is no longer readable. A rope the target carries
+// that is thinner already is not thinned at all.
+constexpr double kReadableRopeShare = 0.015;
+
+// Tries a planner makes on one target before it gives up on it.
+constexpr int kMaxTriesPerTarget = 12;
+
 // Plans a motion of `kind` for the certified diagram and certifies it with certifyMotion
-// at `fps`, trying targets and ropes in a fixed order until one certifies; every try is
-// recorded (PlannedMotion::attempts, and `attempts` when given, also on failure):
+// at `fps`. Every try is recorded (PlannedMotion::attempts, and `attempts` when given,
+// also on failure). The planner starts from a target and, each time the certificate
+// fails, changes the target where it failed, until a motion certifies:
 //  - Targets. Folds: the Theorem 11 lift. Weave and untangle: ALIGN's plain result and
 //    its readable one (AlignOptions::readable: relaxed, with room for the rope); the
 //    readable one first when it carries a rope 1.5 times as thick relative to its size.
-//  - Each target as laid out, then spread (spreadLift); spread first when it is too
-//    tight for a rope of a thousandth of its size.
-//  - Ropes (weave and untangle): the rope each target carries, then 0.6 of it.
+//    A code whose weft is empty (m = 0) weaves by laying the warp alone and untangles by
+//    taking it up (layWarpMotion, takeUpWarpMotion), on the Theorem 11 lift.
+//  - Each target as laid out; flattened first (flattenLift) when a link is steeper than
+//    about 86°, spread first (spreadLift) when it is too tight for a rope of a thousandth
+//    of its size.
+//  - On a failed certificate, in this order, the first change that is possible: flatten
+//    the target (not for fixed fingers, which choose their own heights); spread it
+//    locally around the place that failed (SpreadOptions::movable: the target's vertices
+//    near the failing pair); spread it as a whole, once; thin the rope by 0.8, never
+//    below kReadableRopeShare of the size. At most kMaxTriesPerTarget tries a target.
 //  - Untangle: §6's pulls first; where no target certifies them, the string pulled out
-//    through its own path (untanglePullThrough) with the whole rope.
-// Error::input for a weave or untangle of a code without weaving sequence; a failed
-// certificate on every try is Error::internal listing each try and its failure.
+//    through its own path (untanglePullThrough) as laid out and flattened.
+// Error::refused when no try certifies, with the reason the last target was given up and
+// the last try's failure (the failing pair, frame and phase): a motion the planners
+// cannot find for this input, exit 2.
 Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double fps,
                                  std::vector<MotionAttempt>* attempts = nullptr);
 

@@ -45,9 +45,24 @@ struct Figures {
   std::size_t v = 0;                                           // the sharpest corner
   double score = 0;    // min(clearance / target, corner / minCorner, 1)
   double deficit = 0;  // how far all pairs and corners are below target, summed
+  // The clearance and corner figures alone, each at most 1 (the local spread compares both).
+  double clearanceScore = 0, cornerScore = 0;
 };
 
-Figures figuresOf(const Chain& chain, const SpreadOptions& o) {
+// Which segments and corners a local spread measures (SpreadOptions::movable), and the
+// segments near enough to them to matter.
+struct Local {
+  std::vector<char> touched;       // per segment: it has a movable vertex
+  std::vector<std::size_t> seg;    // the touched segments
+  std::vector<char> corner;        // per vertex: its corner moves with a movable vertex
+  std::vector<std::size_t> near;   // segments that can come within the target of a touched one
+};
+
+bool isMovable(const SpreadOptions& o, std::size_t v) {
+  return o.movable.empty() || std::find(o.movable.begin(), o.movable.end(), v) != o.movable.end();
+}
+
+Figures figuresOf(const Chain& chain, const SpreadOptions& o, const Local* local = nullptr) {
   Figures f;
   Chain flat;
   if (o.planar)
@@ -55,23 +70,45 @@ Figures figuresOf(const Chain& chain, const SpreadOptions& o) {
   const Chain& c = o.planar ? flat : chain;
   const double size = diameterOf(c), want = o.targetClearance * size;
   const std::size_t n = c.size() - 1;
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 2; j < n; ++j) {
-      const double d = segmentSegmentDistance(c[i], c[i + 1], c[j], c[j + 1]);
-      if (o.planar && d <= 1e-12 * size) continue;  // they cross in projection
-      if (d / size < f.clearance) f.clearance = d / size, f.a = i, f.b = j;
-      if (d < want) f.deficit += (want - d) / want;
-    }
+  auto pair = [&](std::size_t i, std::size_t j) {
+    const double d = segmentSegmentDistance(c[i], c[i + 1], c[j], c[j + 1]);
+    if (o.planar && d <= 1e-12 * size) return;  // they cross in projection
+    if (d / size < f.clearance) f.clearance = d / size, f.a = std::min(i, j), f.b = std::max(i, j);
+    if (d < want) f.deficit += (want - d) / want;
+  };
+  if (local) {
+    // Pairs with a touched segment, each once.
+    for (std::size_t i : local->seg)
+      for (std::size_t j : local->near) {
+        if ((j > i ? j - i : i - j) < 2 || (local->touched[j] && j < i)) continue;
+        pair(i, j);
+      }
+  } else {
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 2; j < n; ++j) pair(i, j);
+  }
   for (std::size_t v = 1; v < n; ++v) {
+    if (local && !local->corner[v]) continue;
     const double th = cornerAt(c, v);
     if (th < f.corner) f.corner = th, f.v = v;
     if (th < o.minCornerDeg) f.deficit += (o.minCornerDeg - th) / o.minCornerDeg;
   }
-  f.score = std::min({f.clearance / o.targetClearance, f.corner / o.minCornerDeg, 1.0});
+  f.clearanceScore = std::min(f.clearance / o.targetClearance, 1.0);
+  f.cornerScore = std::min(f.corner / o.minCornerDeg, 1.0);
+  f.score = std::min(f.clearanceScore, f.cornerScore);
   return f;
 }
 
-bool better(const Figures& x, const Figures& y) {
+// The global spread improves the worst figure; the local one never makes either figure
+// worse and improves one of them (or, both equal, the deficit).
+bool better(const Figures& x, const Figures& y, bool local) {
+  if (local) {
+    if (x.clearanceScore < y.clearanceScore * (1 - 1e-9) || x.cornerScore < y.cornerScore * (1 - 1e-9))
+      return false;
+    if (x.clearanceScore > y.clearanceScore * (1 + 1e-9) || x.cornerScore > y.cornerScore * (1 + 1e-9))
+      return true;
+    return x.deficit < y.deficit * (1 - 1e-9);
+  }
   if (x.score > y.score * (1 + 1e-9)) return true;
   return x.score >= y.score && x.deficit < y.deficit * (1 - 1e-9);
 }
@@ -88,15 +125,23 @@ Result<std::pair<Diagram, Lift>> certifyChain(const GaussCode& code, const Chain
   return std::make_pair(d.value(), l.value());
 }
 
-// Moves that may improve the worst figure: (vertex, unit direction).
-std::vector<std::pair<std::size_t, Eigen::Vector3d>> movesFor(const Chain& c, const Figures& f,
-                                                              const SpreadOptions& o) {
-  std::vector<std::pair<std::size_t, Eigen::Vector3d>> out;
+// A move that may improve a figure: the vertex, a unit direction, and whether it serves
+// the closest pair (steps on the pair's scale) or a corner (steps on its links' scale).
+struct Move {
+  std::size_t v;
+  Eigen::Vector3d dir;
+  bool forPair;
+};
+
+// Moves that may improve the worst figure (both figures, for a local spread).
+std::vector<Move> movesFor(const Chain& c, const Figures& f, const SpreadOptions& o, bool local) {
+  std::vector<Move> out;
+  bool forPair = true;
   auto add = [&](std::size_t v, Eigen::Vector3d d) {
-    if (std::find(o.pinned.begin(), o.pinned.end(), v) != o.pinned.end()) return;
+    if (std::find(o.pinned.begin(), o.pinned.end(), v) != o.pinned.end() || !isMovable(o, v)) return;
     if (o.planar) d.z() = 0;
     if (d.norm() < 1e-300) return;
-    out.emplace_back(v, d.normalized());
+    out.push_back({v, d.normalized(), forPair});
   };
   // Away from the other segment; across it in the plane when the two nearly meet.
   auto away = [&](std::size_t v, std::size_t s) {
@@ -109,10 +154,12 @@ std::vector<std::pair<std::size_t, Eigen::Vector3d>> movesFor(const Chain& c, co
     add(v, -perp);
   };
   const bool pairWorst = f.clearance / o.targetClearance <= f.corner / o.minCornerDeg;
-  if (pairWorst) {
+  if (local ? f.clearanceScore < 1 && std::isfinite(f.clearance) : pairWorst) {
     for (std::size_t v : {f.a, f.a + 1}) away(v, f.b);
     for (std::size_t v : {f.b, f.b + 1}) away(v, f.a);
-  } else {
+  }
+  if (local ? f.cornerScore < 1 : !pairWorst) {
+    forPair = false;
     const std::size_t v = f.v;
     const Eigen::Vector3d ua = (c[v - 1] - c[v]).normalized(), ub = (c[v + 1] - c[v]).normalized();
     add(v, -(ua + ub));               // the corner moves out of its wedge
@@ -122,19 +169,20 @@ std::vector<std::pair<std::size_t, Eigen::Vector3d>> movesFor(const Chain& c, co
   return out;
 }
 
-// The fallback moves: every vertex of the worst pair or corner along the axes.
-std::vector<std::pair<std::size_t, Eigen::Vector3d>> axisMoves(const Figures& f, const SpreadOptions& o,
-                                                               std::size_t n) {
-  std::vector<std::size_t> vs;
-  if (f.clearance / o.targetClearance <= f.corner / o.minCornerDeg)
-    vs = {f.a, f.a + 1, f.b, f.b + 1};
-  else
-    vs = {f.v - 1, f.v, f.v + 1};
-  std::vector<std::pair<std::size_t, Eigen::Vector3d>> out;
-  for (std::size_t v : vs) {
-    if (v > n || std::find(o.pinned.begin(), o.pinned.end(), v) != o.pinned.end()) continue;
+// The fallback moves: every vertex of the worst pair or corner (both, for a local
+// spread) along the axes.
+std::vector<Move> axisMoves(const Figures& f, const SpreadOptions& o, std::size_t n, bool local) {
+  std::vector<std::pair<std::size_t, bool>> vs;
+  const bool pairWorst = f.clearance / o.targetClearance <= f.corner / o.minCornerDeg;
+  if (local ? f.clearanceScore < 1 && std::isfinite(f.clearance) : pairWorst)
+    for (std::size_t v : {f.a, f.a + 1, f.b, f.b + 1}) vs.push_back({v, true});
+  if (local ? f.cornerScore < 1 : !pairWorst)
+    for (std::size_t v : {f.v - 1, f.v, f.v + 1}) vs.push_back({v, false});
+  std::vector<Move> out;
+  for (const auto& [v, forPair] : vs) {
+    if (v > n || std::find(o.pinned.begin(), o.pinned.end(), v) != o.pinned.end() || !isMovable(o, v)) continue;
     for (int k = 0; k < (o.planar ? 2 : 3); ++k)
-      for (double sign : {1.0, -1.0}) out.emplace_back(v, sign * Eigen::Vector3d::Unit(k));
+      for (double sign : {1.0, -1.0}) out.push_back({v, sign * Eigen::Vector3d::Unit(k), forPair});
   }
   return out;
 }
@@ -143,6 +191,41 @@ double stepBase(const Chain& c, std::size_t v) {
   double l = std::numeric_limits<double>::infinity();
   if (v > 0) l = std::min(l, (c[v] - c[v - 1]).norm());
   if (v + 1 < c.size()) l = std::min(l, (c[v + 1] - c[v]).norm());
+  return l;
+}
+
+// What a local spread measures on chain c: the touched segments and corners, and the
+// segments whose boxes come within the target clearance plus the largest step of them.
+Local localOf(const Chain& c, const SpreadOptions& o) {
+  const std::size_t n = c.size() - 1;
+  Local l;
+  l.touched.assign(n, 0);
+  l.corner.assign(n + 1, 0);
+  double step = 0;
+  for (std::size_t v : o.movable) {
+    if (v > n) continue;
+    if (v < n) l.touched[v] = 1;
+    if (v > 0) l.touched[v - 1] = 1;
+    for (std::size_t w : {v - 1, v, v + 1})
+      if (w >= 1 && w < n) l.corner[w] = 1;
+    step = std::max(step, 0.3 * stepBase(c, v));
+  }
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (std::size_t s = 0; s < n; ++s)
+    if (l.touched[s]) {
+      l.seg.push_back(s);
+      lo = lo.cwiseMin(c[s].cwiseMin(c[s + 1]));
+      hi = hi.cwiseMax(c[s].cwiseMax(c[s + 1]));
+    }
+  Chain flat;
+  if (o.planar)
+    for (const auto& p : c) flat.emplace_back(p.x(), p.y(), 0.0);
+  const double reach = o.targetClearance * diameterOf(o.planar ? flat : c) * (1 + 1e-6) + 2 * step;
+  for (std::size_t s = 0; s < n; ++s) {
+    Eigen::Vector3d a = c[s].cwiseMin(c[s + 1]), b = c[s].cwiseMax(c[s + 1]);
+    if (o.planar) a.z() = lo.z(), b.z() = hi.z();
+    if ((a.array() <= hi.array() + reach).all() && (b.array() >= lo.array() - reach).all()) l.near.push_back(s);
+  }
   return l;
 }
 
@@ -158,33 +241,40 @@ Result<Spread> spread(const Lift& lift, const SpreadOptions& o) {
   auto start = certifyChain(lift.code, c, lift.method);
   if (!start) return Error::internal("spread: the configuration is not certified: " + start.error().message);
   Spread out{start->first, start->second, {}};
-  Figures f = figuresOf(c, o);
+  const bool local = !o.movable.empty();
+  Local region;
+  if (local) region = localOf(c, o);
+  Figures f = figuresOf(c, o, local ? &region : nullptr);
   out.report.clearanceBefore = f.clearance;
   out.report.cornerBefore = f.corner;
   while (out.report.moves < o.maxMoves && f.score < 1) {
     bool moved = false;
-    auto moves = movesFor(c, f, o);
-    for (const auto& m : axisMoves(f, o, c.size() - 1)) moves.push_back(m);
+    auto moves = movesFor(c, f, o, local);
+    for (const auto& m : axisMoves(f, o, c.size() - 1, local)) moves.push_back(m);
     for (std::size_t mi = 0; mi < moves.size() && !moved; ++mi) {
-      const auto& [v, dir] = moves[mi];
+      const Move& mv = moves[mi];
       // Steps scale with the local feature: a squeezed pair needs small moves; a corner
       // opens by moves on the scale of its links.
-      const bool pairWorst = f.clearance / o.targetClearance <= f.corner / o.minCornerDeg;
       const double base =
-          pairWorst ? std::min(stepBase(c, v), 30 * f.clearance * diameterOf(c)) : stepBase(c, v);
+          mv.forPair ? std::min(stepBase(c, mv.v), 30 * f.clearance * diameterOf(c)) : stepBase(c, mv.v);
       for (double frac : {0.3, 0.1, 0.03, 0.01, 0.003, 0.001}) {
         Chain trial = c;
-        trial[v] += frac * base * dir;
-        const Figures g = figuresOf(trial, o);
-        if (!better(g, f)) continue;
+        trial[mv.v] += frac * base * mv.dir;
+        const Figures g = figuresOf(trial, o, local ? &region : nullptr);
+        if (!better(g, f, local)) continue;
         auto cert = certifyChain(lift.code, trial, lift.method);
         if (!cert) continue;
         c = std::move(trial);
-        f = g;
         out.diagram = cert->first;
         out.lift = cert->second;
         ++out.report.moves;
         moved = true;
+        if (local) {
+          region = localOf(c, o);
+          f = figuresOf(c, o, &region);
+        } else {
+          f = g;
+        }
         break;
       }
     }
@@ -239,6 +329,35 @@ Result<AlignedDiagram> spreadAligned(const AlignedDiagram& aligned, SpreadOption
   out.stretchBegin = b;
   out.stretchEnd = e;
   out.segments = out.diagram.vertices.size() - 1;
+  return out;
+}
+
+double flatteningScale(const std::vector<Eigen::Vector3d>& chain, double maxSlopeDeg) {
+  const double slope = std::tan(maxSlopeDeg * M_PI / 180);
+  double s = 1;
+  for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
+    const double dz = std::abs(chain[i + 1].z() - chain[i].z());
+    if (dz > 0) s = std::min(s, slope * (chain[i + 1] - chain[i]).head<2>().norm() / dz);
+  }
+  return s;
+}
+
+Result<Lift> flattenLift(const Lift& lift, double maxSlopeDeg) {
+  const double s = flatteningScale(lift.vertices, maxSlopeDeg);
+  if (s >= 1) return lift;
+  if (!(s > 0)) return Error::internal("flatten: a link of the lift is vertical");
+  Chain c = lift.vertices;
+  for (auto& p : c) p.z() *= s;
+  auto cert = certifyChain(lift.code, c, lift.method);
+  if (!cert) return Error::internal("flatten: the flattened lift fails its certificate: " + cert.error().message);
+  return cert->second;
+}
+
+Result<AlignedDiagram> flattenAligned(const AlignedDiagram& aligned, double maxSlopeDeg) {
+  auto flat = flattenLift(aligned.lift, maxSlopeDeg);
+  if (!flat) return flat.error();
+  AlignedDiagram out = aligned;
+  out.lift = flat.value();
   return out;
 }
 

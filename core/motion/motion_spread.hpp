@@ -26,6 +26,12 @@ struct SpreadOptions {
   // Spread the projection: distances and corners measured in the plane, pairs of segments
   // that cross in projection left out (their heights keep them apart), moves in the plane.
   bool planar = false;
+  // A local spread (around the place a motion certificate failed): when non-empty, only
+  // these vertices move, only the pairs of segments and the corners they touch count,
+  // and a move is kept only if it makes neither the closest of those pairs nor the
+  // sharpest of those corners worse (the rest of the chain does not change, so nothing
+  // elsewhere gets worse either).
+  std::vector<std::size_t> movable;
 };
 
 // How a configuration carries a rope: its figures before and after spreading.
@@ -45,6 +51,19 @@ SpreadReport spreadFigures(const std::vector<Eigen::Vector3d>& chain);
 // lift (exact arithmetic), so the knot never changes. The vertex count never changes.
 Result<Lift> spreadLift(const Lift& lift, const SpreadOptions& options = {}, SpreadReport* report = nullptr);
 
+// The steepest link a flattened target keeps (flattenLift).
+constexpr double kFlatSlopeDeg = 30;
+
+// The lift with its heights scaled down so that no link is steeper than maxSlopeDeg (the
+// scale is at most 1: a flat lift is returned as it is), certified again: the same
+// projection, every over pass still above its under pass. Theorem 11 lifts at ±1 over
+// diagrams much smaller than that zigzag up and down, with corners far too sharp for a
+// rope; flattened, the corners are those of the projection.
+Result<Lift> flattenLift(const Lift& lift, double maxSlopeDeg = kFlatSlopeDeg);
+
+// The scale flattenLift applies (1 where no link is steeper than maxSlopeDeg).
+double flatteningScale(const std::vector<Eigen::Vector3d>& chain, double maxSlopeDeg = kFlatSlopeDeg);
+
 // For each vertex of the aligned diagram, the index of the lift vertex over it (the lift
 // may subdivide the diagram; a crossing at a shared vertex puts two lift vertices over one
 // point).
@@ -54,5 +73,8 @@ std::vector<std::size_t> alignedLiftIndices(const AlignedDiagram& aligned);
 // crossings stay on the drag line; the diagram becomes the projection of the spread lift.
 Result<AlignedDiagram> spreadAligned(const AlignedDiagram& aligned, SpreadOptions options = {},
                                      SpreadReport* report = nullptr);
+
+// flattenLift on an aligned configuration: the straight stretch stays at z = 0.
+Result<AlignedDiagram> flattenAligned(const AlignedDiagram& aligned, double maxSlopeDeg = kFlatSlopeDeg);
 
 }  // namespace knot::core

@@ -46,8 +46,10 @@ MotionState flipped(MotionState st, bool reversed) {
 }
 
 // Posts beside the warp's bends, on the outside of each corner, touching the rope; a post
-// that would come near any other part of the finished string is left out.
-std::vector<Fixture> warpPosts(const std::vector<Eigen::Vector3d>& c, std::size_t warpEnd, double r) {
+// that would come near any other part of the finished string, or any of the segments
+// `alsoClear` (where the string passes during the motion: the slack loop), is left out.
+std::vector<Fixture> warpPosts(const std::vector<Eigen::Vector3d>& c, std::size_t warpEnd, double r,
+                               const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& alsoClear = {}) {
   std::vector<Fixture> posts;
   const double rp = r;
   for (std::size_t i = 1; i < warpEnd && i + 1 < c.size(); ++i) {
@@ -67,9 +69,17 @@ std::vector<Fixture> warpPosts(const std::vector<Eigen::Vector3d>& c, std::size_
     bool clear = true;
     for (std::size_t j = 0; j + 1 < c.size() && clear; ++j)
       clear = segmentSegmentDistance(f.a, f.b, c[j], c[j + 1]) >= (r + rp) * 1.02;
+    for (std::size_t j = 0; j < alsoClear.size() && clear; ++j)
+      clear = segmentSegmentDistance(f.a, f.b, alsoClear[j].first, alsoClear[j].second) >= (r + rp) * 1.02;
     if (clear) posts.push_back(f);
   }
   return posts;
+}
+
+// Offset of a finger that lets go of the string for good: it opens over [0, 0.4] (still
+// holding) and rises to 4 reaches over [0.4, 1].
+double releaseOffset(double s, double reach) {
+  return s < 0.4 ? 1.01 * reach * (s / 0.4) : 1.01 * reach + 3 * reach * ((s - 0.4) / 0.6);
 }
 
 Eigen::Vector3d upPerpendicular(const Eigen::Vector3d& d) {
@@ -273,6 +283,59 @@ Eigen::Vector3d regraspDirection(const MotionState& st, bool reversed, double r,
   return best;
 }
 
+// The warp stage (§5): `warpPath` fed follow-the-leader from a feed line behind its first
+// vertex, the string's end leading and held by the arm (finger 0), with `posts` beside
+// the warp's bends; one phase per link of the warp (its first `warpLinks` links: "warp: lay
+// link j of N"), then one phase `restCaption` for the rest of the path, if any. The
+// string is as long as the path.
+void appendWarpFeed(Motion& m, const std::vector<Eigen::Vector3d>& warpPath, std::size_t warpLinks,
+                    const std::vector<Fixture>& posts, bool rev, double r, double speed, const std::string& restCaption) {
+  const double L = polylineLength(warpPath);
+  const Eigen::Vector3d A0 = warpPath[0];
+  auto feedPath = std::make_shared<std::vector<Eigen::Vector3d>>();
+  // Feed line behind the first vertex, pointing away from the first link and upwards;
+  // where that line comes within 1.2 rope diameters of the warp and loop it feeds, the
+  // clearest direction instead (feedDirection).
+  Eigen::Vector3d behind = (warpPath[0] - warpPath[1]).normalized();
+  behind = (behind + Eigen::Vector3d(0, 0, 0.5)).normalized();
+  {
+    double clear = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 1; j + 1 < warpPath.size(); ++j)
+      clear = std::min(clear, segmentSegmentDistance(A0 + 1e-9 * behind, A0 + L * behind, warpPath[j], warpPath[j + 1]));
+    if (clear < 2.4 * r) behind = feedDirection(warpPath, L);
+  }
+  feedPath->push_back(A0 + L * behind);
+  feedPath->insert(feedPath->end(), warpPath.begin(), warpPath.end());
+  auto feedCum = std::make_shared<std::vector<double>>(cumulativeLengths(*feedPath));
+  const std::vector<double> warpCum =
+      cumulativeLengths(std::vector<Eigen::Vector3d>(warpPath.begin(), warpPath.begin() + warpLinks + 1));
+  const double warpLen = warpCum.back();
+  auto feedState = [=](double sigma) {
+    MotionState st;
+    st.chain = pathWindow(*feedPath, *feedCum, sigma, L);
+    st.fingers.push_back({0, st.chain.back(), true});  // the arm holds the leading end
+    st.fixtures = posts;
+    return flipped(st, rev);
+  };
+  const int segs = static_cast<int>(warpLinks);
+  for (int j = 0; j < segs; ++j) {
+    const double a = warpCum[j], b = warpCum[j + 1];
+    MotionPhase ph;
+    ph.caption = "warp: lay link " + std::to_string(j + 1) + " of " + std::to_string(segs);
+    ph.duration = (b - a) / speed;
+    ph.state = [feedState, a, b](double s) { return feedState(a + s * (b - a)); };
+    m.phases.push_back(ph);
+  }
+  if (L - warpLen > 1e-12 * L) {
+    const double a = warpLen, b = L;
+    MotionPhase ph;
+    ph.caption = restCaption;
+    ph.duration = (b - a) / speed;
+    ph.state = [feedState, a, b](double s) { return feedState(a + s * (b - a)); };
+    m.phases.push_back(ph);
+  }
+}
+
 }  // namespace
 
 Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, const FoldOptions& opt) {
@@ -350,7 +413,10 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
   // unless it would come near the rest of the string there (chooseLoopUp, with the anchor).
   const Eigen::Vector3d up = an.up;
   const Eigen::Vector3d g1 = a0 + up * H0, g2 = h + up * H0;
-  const std::vector<Fixture> posts = warpPosts(A, k, r);
+  // The loop's legs, and its top at the heights it sinks through, stay clear of the posts.
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> loopSweep = {{a0, g1}, {h, g2}};
+  for (int q = 0; q <= 10; ++q) loopSweep.emplace_back(a0 + up * (0.1 * q * H0), h + up * (0.1 * q * H0));
+  const std::vector<Fixture> posts = warpPosts(A, k, r, loopSweep);
   const bool rev = o.reversed;
 
   // Warp stage: follow-the-leader feed along warp + loop, the string's end leading.
@@ -358,48 +424,7 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
   warpPath.push_back(g1);
   warpPath.push_back(g2);
   warpPath.push_back(h);
-  const double L = polylineLength(warpPath);
-  auto feedPath = std::make_shared<std::vector<Eigen::Vector3d>>();
-  // Feed line behind the first vertex, pointing away from the first link and upwards;
-  // where that line comes within 1.2 rope diameters of the warp and loop it feeds, the
-  // clearest direction instead (feedDirection).
-  Eigen::Vector3d behind = (A[0] - A[1]).normalized();
-  behind = (behind + Eigen::Vector3d(0, 0, 0.5)).normalized();
-  {
-    double clear = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 1; j + 1 < warpPath.size(); ++j)
-      clear = std::min(clear, segmentSegmentDistance(A[0] + 1e-9 * behind, A[0] + L * behind, warpPath[j], warpPath[j + 1]));
-    if (clear < 2.4 * r) behind = feedDirection(warpPath, L);
-  }
-  feedPath->push_back(A[0] + L * behind);
-  feedPath->insert(feedPath->end(), warpPath.begin(), warpPath.end());
-  auto feedCum = std::make_shared<std::vector<double>>(cumulativeLengths(*feedPath));
-  const auto warpCum = cumulativeLengths(*warp);
-  const double warpLen = warpCum.back();
-  auto feedState = [=](double sigma) {
-    MotionState st;
-    st.chain = pathWindow(*feedPath, *feedCum, sigma, L);
-    st.fingers.push_back({0, st.chain.back(), true});  // the arm holds the leading end
-    st.fixtures = posts;
-    return flipped(st, rev);
-  };
-  const int segs = static_cast<int>(warp->size()) - 1;
-  for (int j = 0; j < segs; ++j) {
-    const double a = warpCum[j], b = warpCum[j + 1];
-    MotionPhase ph;
-    ph.caption = "warp: lay link " + std::to_string(j + 1) + " of " + std::to_string(segs);
-    ph.duration = (b - a) / opt.speed;
-    ph.state = [feedState, a, b](double s) { return feedState(a + s * (b - a)); };
-    m.phases.push_back(ph);
-  }
-  {
-    const double a = warpLen, b = L;
-    MotionPhase ph;
-    ph.caption = "warp: hold the weft as a loop";
-    ph.duration = (b - a) / opt.speed;
-    ph.state = [feedState, a, b](double s) { return feedState(a + s * (b - a)); };
-    m.phases.push_back(ph);
-  }
+  appendWarpFeed(m, warpPath, warp->size() - 1, posts, rev, r, opt.speed, "warp: hold the weft as a loop");
   // Offset of a finger that lets go in [0, 0.3] (holding), backs off in [0.3, 0.5], and
   // comes back in [0.5, 1] to close again (one re-grasp).
   auto regraspOffset = [reach](double s) {
@@ -527,7 +552,7 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& w, 
     ph.state = [=](double s) {
       MotionState st;
       st.chain = exact;
-      const double off = s < 0.4 ? 1.01 * reach * (s / 0.4) : 1.01 * reach + 3 * reach * ((s - 0.4) / 0.6);
+      const double off = releaseOffset(s, reach);
       st.fingers.push_back({0, rev ? exact.front() : exact.back(), true});
       st.fingers.push_back({1, a0 + up * off, s < 0.4});
       st.fingers.push_back({2, h + up * off, s < 0.4});
@@ -576,7 +601,31 @@ std::string untangleCaption(const std::string& weave, int m) {
   if (starts("warp: lay the end")) return "warp: draw the end back" + after("warp: lay the end");
   if (starts("warp: hold the weft as a loop")) return "warp: pay the loop out";
   if (starts("warp: lay link")) return "warp: take up link" + after("warp: lay link");
+  if (starts("warp: let go of the end")) return "warp: grasp the end";
   return weave;
+}
+
+// A weave played backwards as an untangle (§6): its phases in reverse order, each run
+// from its end to its start, captioned as steps of untangling; ends where the weave
+// starts, with a straight string.
+Motion playedBackwards(const Motion& woven) {
+  Motion m;
+  m.kind = MotionKind::Untangle;
+  m.target = woven.target;
+  m.finalIsUnknot = true;
+  m.ropeRadius = woven.ropeRadius;
+  m.fingerRadius = woven.fingerRadius;
+  m.links = woven.links;
+  m.fingersUsed = woven.fingersUsed;
+  m.regrasps = woven.regrasps;
+  for (auto it = woven.phases.rbegin(); it != woven.phases.rend(); ++it) {
+    MotionPhase ph;
+    ph.caption = untangleCaption(it->caption, woven.regrasps);
+    ph.duration = it->duration;
+    ph.state = [f = it->state](double s) { return f(1 - s); };
+    m.phases.push_back(ph);
+  }
+  return m;
 }
 
 // Least distance from a rod (capsule a..b) to a state's string and fingers, less what
@@ -640,21 +689,10 @@ Result<Motion> untangleMotion(const AlignedDiagram& aligned, const WeaveResult& 
   Oriented o = orient(aligned, w);
   const auto& A = o.chain;
   const std::size_t sb = o.stretchBegin, n = A.size() - 1;
-  Motion m;
-  m.kind = MotionKind::Untangle;
-  m.target = aligned.lift.code;
-  m.finalIsUnknot = true;
-  m.ropeRadius = woven->ropeRadius;
-  m.fingerRadius = woven->fingerRadius;
+  Motion m = playedBackwards(woven.value());
   const double r = m.ropeRadius, rf = m.fingerRadius;
-  std::vector<MotionPhase> back;
-  for (auto it = woven->phases.rbegin(); it != woven->phases.rend(); ++it) {
-    MotionPhase ph;
-    ph.caption = untangleCaption(it->caption, woven->regrasps);
-    ph.duration = it->duration;
-    ph.state = [f = it->state](double s) { return f(1 - s); };
-    back.push_back(ph);
-  }
+  std::vector<MotionPhase> back = std::move(m.phases);
+  m.phases.clear();
   // The first pull (the aligned sequence) runs until the first re-grasp.
   std::size_t firstPullEnd = 0;
   while (firstPullEnd < back.size() && back[firstPullEnd].caption.rfind("re-grasp", 0) != 0) ++firstPullEnd;
@@ -715,10 +753,47 @@ Result<Motion> untangleMotion(const AlignedDiagram& aligned, const WeaveResult& 
     m.phases.push_back(ph);
   }
   if (firstPullEnd == back.size()) return Error::internal("untangle: the weave it reverses has no re-grasp");
-  m.links = woven->links;
-  m.fingersUsed = woven->fingersUsed;
-  m.regrasps = woven->regrasps;
   return m;
+}
+
+Result<Motion> layWarpMotion(const Lift& target, const FoldOptions& opt) {
+  const std::vector<Eigen::Vector3d>& A = target.vertices;
+  if (A.size() < 2) return Error::input("weave: the target chain is empty");
+  Motion m;
+  m.kind = MotionKind::Weave;
+  m.target = target.code;
+  auto radius = ropeRadiusFor(A, opt, "weave");
+  if (!radius) return radius.error();
+  m.ropeRadius = radius.value();
+  m.fingerRadius = 0.5 * m.ropeRadius;  // fingertips are thinner than the rope
+  const double r = m.ropeRadius, reach = r + m.fingerRadius;
+  const std::size_t n = A.size() - 1;
+  const std::vector<Fixture> posts = warpPosts(A, n, r);
+  // Every crossing is a warp crossing: the warp stage lays the whole string.
+  appendWarpFeed(m, A, n, posts, false, r, opt.speed, "");
+  // The arm lets go of the end and rises; the string lies as the target exactly.
+  const Eigen::Vector3d up = upPerpendicular((A[n] - A[n - 1]).normalized());
+  MotionPhase ph;
+  ph.caption = "warp: let go of the end";
+  ph.duration = 1.0;
+  ph.state = [=](double s) {
+    MotionState st;
+    st.chain = A;
+    st.fingers.push_back({0, A[n] + up * releaseOffset(s, reach), s < 0.4});
+    st.fixtures = posts;
+    return st;
+  };
+  m.phases.push_back(ph);
+  m.links = static_cast<int>(n);
+  m.fingersUsed = 1;
+  m.regrasps = 0;
+  return m;
+}
+
+Result<Motion> takeUpWarpMotion(const Lift& target, const FoldOptions& opt) {
+  auto laid = layWarpMotion(target, opt);
+  if (!laid) return Error::internal("untangle: " + laid.error().message);
+  return playedBackwards(laid.value());
 }
 
 Result<Motion> untanglePullThrough(const AlignedDiagram& aligned, const WeaveResult& w, const FoldOptions& opt) {

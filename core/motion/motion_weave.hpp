@@ -27,6 +27,17 @@ Result<Motion> weaveMotion(const AlignedDiagram& aligned, const WeaveResult& wea
 // warp is taken up. Ends with a straight string; Motion::regrasps is m. Not certified here.
 Result<Motion> untangleMotion(const AlignedDiagram& aligned, const WeaveResult& weave, const FoldOptions& opt = {});
 
+// §5 with an empty weft (m = 0: every crossing is a warp crossing, and by the proof of
+// Lemma 16 the string is an unknot): the warp stage alone lays the whole string, fed
+// follow-the-leader along `target` from a feed line behind its start, the arm leading the
+// end, posts beside its bends; then the arm lets go. 0 re-grasps; ends at the target
+// exactly. Not certified here.
+Result<Motion> layWarpMotion(const Lift& target, const FoldOptions& opt = {});
+
+// §6 with nothing to pull (m = 0): the warp is taken up, layWarpMotion played backwards;
+// 0 re-grasps, ends with a straight string. Not certified here.
+Result<Motion> takeUpWarpMotion(const Lift& target, const FoldOptions& opt = {});
+
 // The fallback where untangleMotion does not certify: the rod is laid beside the line of
 // the aligned weft crossings and the end is pulled out along it, the whole string sliding
 // along its own path until it has slid out of every crossing (so every crossing goes in

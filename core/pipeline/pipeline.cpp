@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/codes/gauss_parser.hpp"
+#include "core/diagram/certificate.hpp"
 #include "core/diagram/layout_balanced.hpp"
 #include "core/diagram/lift.hpp"
 #include "core/diagram/planar_embedding.hpp"
@@ -85,6 +86,7 @@ Result<ResolvedKnot> resolveKnot(const KnotSpec& spec) {
 }
 
 Result<void> checkRealizable(const GaussCode& code) {
+  if (code.crossingCount() == 0) return success();  // the straight string
   auto embedding = embedDiagram(code);
   if (!embedding) return embedding.error().about(ErrorSubject::Code);
   return success();
@@ -92,9 +94,15 @@ Result<void> checkRealizable(const GaussCode& code) {
 
 namespace {
 
-// The layout of `code` by `method`, certified by the layout itself.
+// The layout of `code` by `method`, certified by the layout itself. A code without
+// crossings is the straight string, one segment, on every layout.
 Result<Diagram> layOut(const GaussCode& code, const LayoutSpec& spec, LayoutMethod method,
                        std::optional<PaperLayoutTrace>* trace) {
+  if (code.crossingCount() == 0) {
+    auto d = certifyDiagram(code, {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0)}, layoutMethodName(method));
+    if (d) d->method = layoutMethodName(method);
+    return d;
+  }
   if (method == LayoutMethod::Paper) {
     PaperLayoutTrace steps;
     auto d = layoutPaper(code, spec.paper, spec.keepTrace ? &steps : nullptr);

@@ -6,6 +6,8 @@
 //
 // usage: build/tests/bench/motion_sweep [--sizes 5,10,20,40,60,80,100] [--per-family 2]
 //                                       [--motions fold-sliding,fold-fixed,weave,untangle]
+//                                       [--family walk|long|box] [--seed N] [--codes]
+// --family and --seed keep only those cases; --codes prints each case's code.
 #include <time.h>
 
 #include <algorithm>
@@ -49,9 +51,19 @@ int main(int argc, char** argv) {
   std::vector<int> sizes = {5, 10, 20, 40, 60, 80, 100};
   int perFamily = 2;
   std::vector<std::string> motions = {"fold-sliding", "fold-fixed", "weave", "untangle"};
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string opt = argv[i], val = argv[i + 1];
-    if (opt == "--sizes") {
+  std::string family;
+  long seed = -1;
+  bool codes = false;
+  for (int i = 1; i < argc; i += 2) {
+    const std::string opt = argv[i], val = i + 1 < argc ? argv[i + 1] : "";
+    if (opt == "--codes") {
+      codes = true;
+      --i;
+    } else if (opt == "--family") {
+      family = val;
+    } else if (opt == "--seed") {
+      seed = std::atol(val.c_str());
+    } else if (opt == "--sizes") {
       sizes.clear();
       for (const std::string& s : split(val)) sizes.push_back(std::atoi(s.c_str()));
     } else if (opt == "--per-family") {
@@ -63,9 +75,13 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (seed > perFamily) perFamily = static_cast<int>(seed);
   std::map<std::pair<int, std::string>, Tally> tally;
   for (const test::SweepCase& c : test::sweepCases(sizes, perFamily)) {
+    if (!family.empty() && family != test::randomFamilyName(c.family)) continue;
+    if (seed >= 0 && static_cast<std::uint64_t>(seed) != c.seed) continue;
     const test::RandomKnot knot = test::randomKnot(c);
+    if (codes) std::printf("%s: %s\n", c.label().c_str(), knot.code.toString().c_str());
     core::BuildSpec spec;
     spec.knot.code = knot.code;
     spec.knot.text = knot.code.toString();

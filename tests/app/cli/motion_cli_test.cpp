@@ -74,25 +74,36 @@ TEST(MotionCli, FoldFixedReportsTheProofsCountForItsTarget) {
       << text.out;
 }
 
+// A kink has an empty weft: its weave lays the warp alone (exit 0, no re-grasp), and its
+// untangle takes it up.
+TEST(MotionCli, AKinkWeavesWithoutReGrasp) {
+  for (const char* motion : {"weave", "untangle"}) {
+    auto r = runKnotbench(std::string("motion '1+ 1-' --motion ") + motion + " --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("\"regrasps\": 0"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"weave_regrasps\": 0"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"fingers_used\": 1"), std::string::npos) << r.out;
+  }
+}
+
 // 10_121 of the shared table (cut 0): its weave certifies on the default (balanced)
-// layout; on the paper's it does not (exit 3, naming each try, the frame and the phase),
-// and its untangle there can only be pulled through.
-TEST(MotionCli, TenOneTwentyOneWeavesOnTheBalancedLayoutButNotOnThePapers) {
+// layout, and on the paper's after changes of the target where the certificate failed:
+// --json lists each try with the change it made and the failure of the one before.
+TEST(MotionCli, TenOneTwentyOneWeavesOnBothLayoutsAndListsItsTries) {
   const std::string code = knot::test::sharedOpenCode("10_121");
   if (code.empty()) GTEST_SKIP() << "no shared knot table";
   auto r = runKnotbench("motion '" + code + "' --motion weave");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("layout:          balanced\n"), std::string::npos) << r.out;
-  auto paper = runKnotbench("motion '" + code + "' --motion weave --layout paper");
-  EXPECT_EQ(paper.exitCode, 3);
-  EXPECT_NE(paper.err.find("weave: no try certifies: [readable ALIGN, as laid out] "), std::string::npos) << paper.err;
-  EXPECT_NE(paper.err.find("motion certificate (weave): at t = "), std::string::npos) << paper.err;
-  EXPECT_NE(paper.err.find("(during \""), std::string::npos) << paper.err;
-  EXPECT_NE(paper.err.find("[plain ALIGN, spread, rope 0.6 as thick] "), std::string::npos) << paper.err;
-  auto untangle = runKnotbench("motion '" + code + "' --motion untangle");
+  auto paper = runKnotbench("motion '" + code + "' --motion weave --layout paper --json");
+  ASSERT_EQ(paper.exitCode, 0) << paper.err;
+  EXPECT_NE(paper.out.find("\"layout\": \"paper\""), std::string::npos) << paper.out;
+  EXPECT_NE(paper.out.find("\"change\": \"as laid out\""), std::string::npos) << paper.out;
+  EXPECT_NE(paper.out.find("\"change\": \"spread around target segment"), std::string::npos) << paper.out;
+  EXPECT_NE(paper.out.find("\"certified\": false"), std::string::npos) << paper.out;
+  EXPECT_NE(paper.out.find("\"failure\": \"motion certificate (weave): at t = "), std::string::npos) << paper.out;
+  EXPECT_NE(paper.out.find("(during \\\""), std::string::npos) << paper.out;
+  auto untangle = runKnotbench("motion '" + code + "' --motion untangle --layout paper");
   ASSERT_EQ(untangle.exitCode, 0) << untangle.err;
   EXPECT_NE(untangle.out.find("untangled by:    reverse-weave"), std::string::npos) << untangle.out;
-  auto through = runKnotbench("motion '" + code + "' --motion untangle --layout paper --json");
-  ASSERT_EQ(through.exitCode, 0) << through.err;
-  EXPECT_NE(through.out.find("\"untangle_method\": \"pull-through\""), std::string::npos) << through.out;
 }

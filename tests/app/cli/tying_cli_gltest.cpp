@@ -178,10 +178,11 @@ TEST(TyingCliJson, TheCertifiedMotionAsJson) {
 
 TEST(TyingCliErrors, ErrorsComeBeforeAnyFile) {
   const std::string dir = knot::test::tempDir("tying-errors");
-  // A kink has no weaving sequence: an input error, and no file.
-  auto weave = runKnotbench("animate '1+ 1-' --motion weave --frames 4 --size 64x48 -o " + quoted(dir + "/w.mp4"));
+  // A code no diagram realizes (one end trapped in a loop): an input error, and no file.
+  auto weave =
+      runKnotbench("animate '1+ 2- 1- 2+' --motion weave --frames 4 --size 64x48 -o " + quoted(dir + "/w.mp4"));
   EXPECT_EQ(weave.exitCode, 2) << weave.err;
-  EXPECT_NE(weave.err.find("no weaving sequence"), std::string::npos) << weave.err;
+  EXPECT_NE(weave.err.find("no planar diagram"), std::string::npos) << weave.err;
   // A bad motion parameter is caught before the knot is laid out.
   auto hold = runKnotbench("animate overhand --motion fold-sliding --hold -1 --size 64x48 -o " + quoted(dir + "/h.mp4"));
   EXPECT_EQ(hold.exitCode, 2) << hold.err;

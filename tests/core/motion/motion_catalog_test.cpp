@@ -18,6 +18,8 @@
 #include "core/diagram/layout_paper.hpp"
 #include "core/motion/motion_fold.hpp"
 #include "core/motion/motion_plan.hpp"
+#include "core/motion/motion_weave.hpp"
+#include "core/weave/weaving.hpp"
 #include "test_support.hpp"
 
 using namespace knot::core;
@@ -156,56 +158,63 @@ TEST(MotionCatalog, WeavesOnTheAlignResultWithTheThickerRope) {
   }
 }
 
-// Where §6's pulls (the weave played backwards) do not certify, the untangle pulls the
-// whole string out through its own path instead, and says so. 10_121 of the shared table
-// (cut 0) is such a code: its weave fails the certificate (the arm meets the warp while
-// laying it), so its untangle is pulled through. The overhand untangles by §6's pulls.
-TEST(MotionCatalog, UntanglesByPullingThroughWhereThePullsDoNotCertify) {
+// 10_121 of the shared table (cut 0) on the paper's layout: its weave as laid out fails
+// the certificate (the arm meets the warp while laying it). The planner does not give up:
+// it changes the target where the certificate failed (flattened, then spread around the
+// failing pair), every try recorded with what it changed and why the one before failed,
+// until the weave certifies; the untangle, §6's pulls, likewise.
+TEST(MotionCatalog, ChangesTheTargetWhereTheCertificateFailedUntilTheMotionCertifies) {
   const std::string code = knot::test::sharedOpenCode("10_121");
   if (code.empty()) GTEST_SKIP() << "no shared knot table";
   auto knot = resolveKnot(code);
   ASSERT_TRUE(knot.ok()) << knot.error().message;
   auto d = layoutPaper(knot->code.open);
   ASSERT_TRUE(d.ok()) << d.error().message;
-  auto weave = planMotion(MotionKind::Weave, d.value(), 30);
-  ASSERT_FALSE(weave.ok()) << "10_121 now weaves: the untangle below may take §6's pulls";
-  EXPECT_NE(weave.error().message.find("motion certificate (weave)"), std::string::npos) << weave.error().message;
-  auto untangle = planMotion(MotionKind::Untangle, d.value(), 30);
-  ASSERT_TRUE(untangle.ok()) << untangle.error().message;
-  EXPECT_EQ(untangle->untangleMethod, "pull-through");
-  EXPECT_EQ(untangle->motion.regrasps, 1);
-  EXPECT_TRUE(untangle->motion.finalIsUnknot);
-  EXPECT_GE(untangle->minClearance, 1.0 - 1e-9);
-
-  auto overhand = resolveKnot("overhand");
-  ASSERT_TRUE(overhand.ok());
-  auto od = layoutPaper(overhand->code.open);
-  ASSERT_TRUE(od.ok());
-  auto ou = planMotion(MotionKind::Untangle, od.value(), 30);
-  ASSERT_TRUE(ou.ok()) << ou.error().message;
-  EXPECT_EQ(ou->untangleMethod, "reverse-weave");
-}
-
-// A weave that misses by a fraction of a rope diameter with the rope its target carries is
-// planned once more with a rope 0.6 as thick: 9_47 of the shared table (cut 0) certifies so.
-TEST(MotionCatalog, WeavesWithAThinnerRopeWhereTheWholeRopeMissesByAFraction) {
-  const std::string code = knot::test::sharedOpenCode("9_47");
-  if (code.empty()) GTEST_SKIP() << "no shared knot table";
-  auto knot = resolveKnot(code);
-  ASSERT_TRUE(knot.ok()) << knot.error().message;
-  auto d = layoutPaper(knot->code.open);
-  ASSERT_TRUE(d.ok()) << d.error().message;
-  auto p = planMotion(MotionKind::Weave, d.value(), 30);
-  ASSERT_TRUE(p.ok()) << p.error().message;
-  EXPECT_TRUE(p->ropeThinned);
-  EXPECT_NEAR(p->motion.ropeRadius, 0.6 * suggestedRopeRadius(p->target.vertices), 1e-12);
-  EXPECT_GE(p->minClearance, 1.0 - 1e-9);
-  // The catalog's weaves need no thinning.
-  auto overhand = resolveKnot("overhand");
-  ASSERT_TRUE(overhand.ok());
-  auto o = planMotion(MotionKind::Weave, layoutPaper(overhand->code.open).value(), 30);
-  ASSERT_TRUE(o.ok());
-  EXPECT_FALSE(o->ropeThinned);
+  for (MotionKind kind : {MotionKind::Weave, MotionKind::Untangle}) {
+    std::vector<MotionAttempt> log;
+    auto p = planMotion(kind, d.value(), 30, &log);
+    ASSERT_TRUE(p.ok()) << motionKindName(kind) << ": " << p.error().message;
+    ASSERT_GE(log.size(), 2u) << motionKindName(kind);
+    EXPECT_EQ(p->attempts.size(), log.size());
+    EXPECT_FALSE(log.front().succeeded);
+    EXPECT_EQ(log.front().change, "as laid out");
+    EXPECT_NE(log.front().failure.find("motion certificate (" + std::string(motionKindName(kind)) + "): at t = "),
+              std::string::npos)
+        << log.front().failure;
+    for (std::size_t i = 0; i + 1 < log.size(); ++i) {
+      EXPECT_FALSE(log[i].succeeded);
+      EXPECT_FALSE(log[i].failure.empty());
+      EXPECT_NE(log[i + 1].change, "as laid out") << i;  // every later try changed something
+    }
+    EXPECT_TRUE(log.back().succeeded);
+    EXPECT_TRUE(log.back().failure.empty());
+    // The certified try was spread around the place an earlier one failed.
+    EXPECT_GT(p->localSpreads, 0) << motionKindName(kind);
+    EXPECT_EQ(p->localSpreads, log.back().localSpreads);
+    bool spreadAround = false;
+    for (const MotionAttempt& a : log) spreadAround = spreadAround || a.change.rfind("spread around target segment", 0) == 0;
+    EXPECT_TRUE(spreadAround);
+    EXPECT_GE(p->minClearance, 1.0 - 1e-9);
+    EXPECT_EQ(p->motion.regrasps, p->weaveRegrasps);
+    if (kind == MotionKind::Untangle) {
+      EXPECT_EQ(p->untangleMethod, "reverse-weave");
+    }
+  }
+  // The pull-through (the string pulled out along its own path) certifies on its own on
+  // the same code's readable ALIGN configuration: the planner's last resort for an
+  // untangle whose pulls fail.
+  const WeaveResult w = weaveBest(d->code);
+  AlignOptions readable;
+  readable.readable = true;
+  auto a = alignDiagram(d.value(), w, readable);
+  ASSERT_TRUE(a.ok()) << a.error().message;
+  auto through = untanglePullThrough(a.value(), w);
+  ASSERT_TRUE(through.ok()) << through.error().message;
+  EXPECT_TRUE(through->finalIsUnknot);
+  EXPECT_EQ(through->regrasps, 1);
+  auto cert = certifyMotion(through.value(), 30);
+  ASSERT_TRUE(cert.ok()) << cert.error().message;
+  EXPECT_GE(cert->minClearance, 1.0 - 1e-9);
 }
 
 // The weave's default feed line (behind the first link, rising) passes within a rope

@@ -7,6 +7,7 @@
 #include "core/codes/gauss_parser.hpp"
 #include "core/motion/motion.hpp"
 #include "core/motion/motion_fold.hpp"
+#include "core/diagram/polyline_geometry.hpp"
 
 using namespace knot::core;
 
@@ -57,18 +58,36 @@ TEST(MotionCheck, CatchesASegmentPassingThroughAnother) {
   m.stringLengthFixed = false;
   MotionCheckOptions opt;
   opt.lengthTolerance = 1e9;  // only the collision check is under test
-  auto r = certifyMotion(m, 24, opt);
+  MotionCheckFailure where;
+  auto r = certifyMotion(m, 24, opt, &where);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("segments 0 and 3"), std::string::npos) << r.error().message;
   EXPECT_NE(r.error().message.find("come within"), std::string::npos);
+  // Where it failed, for a planner: the pair, the time, and the two closest points, one
+  // on each segment of the failing state, as far apart as the message says.
+  EXPECT_EQ(where.kind, MotionCheckFailure::Kind::SelfContact);
+  EXPECT_EQ(where.segmentA, 0u);
+  EXPECT_EQ(where.segmentB, 3u);
+  EXPECT_EQ(where.message, r.error().message);
+  EXPECT_EQ(where.ropeRadius, m.ropeRadius);
+  ASSERT_EQ(where.points.size(), 2u);
+  const MotionState st = m.at(where.t);
+  EXPECT_NEAR(pointSegmentDistance(where.points[0], st.chain[0], st.chain[1]), 0.0, 1e-12);
+  EXPECT_NEAR(pointSegmentDistance(where.points[1], st.chain[3], st.chain[4]), 0.0, 1e-12);
+  const double d = (where.points[0] - where.points[1]).norm();
+  EXPECT_LT(d, 2 * m.ropeRadius);
+  EXPECT_NEAR(d, segmentSegmentDistance(st.chain[0], st.chain[1], st.chain[3], st.chain[4]), 1e-12);
 }
 
 TEST(MotionCheck, CatchesAStretchedString) {
   std::vector<Eigen::Vector3d> a{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
   std::vector<Eigen::Vector3d> b{{0, 0, 0}, {1, 0, 0}, {2.001, 0, 0}};
-  auto r = certifyMotion(straightLine(a, b), 24);
+  MotionCheckFailure where;
+  auto r = certifyMotion(straightLine(a, b), 24, {}, &where);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("string length changed"), std::string::npos) << r.error().message;
+  EXPECT_EQ(where.kind, MotionCheckFailure::Kind::Other);  // no place to name
+  EXPECT_TRUE(where.points.empty());
 }
 
 TEST(MotionCheck, CatchesALinkStretchedWithFixedFingers) {
@@ -93,9 +112,15 @@ TEST(MotionCheck, CatchesAStringThroughAFinger) {
     st.fingers.push_back({7, Eigen::Vector3d(1, 1, 0), false});
     return st;
   };
-  auto r = certifyMotion(m, 24);
+  MotionCheckFailure where;
+  auto r = certifyMotion(m, 24, {}, &where);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("finger 7"), std::string::npos) << r.error().message;
+  EXPECT_EQ(where.kind, MotionCheckFailure::Kind::Finger);
+  EXPECT_EQ(where.finger, 7);
+  ASSERT_EQ(where.points.size(), 2u);
+  EXPECT_EQ(where.points[0], Eigen::Vector3d(1, 1, 0));  // the finger, then the string's nearest point
+  EXPECT_LT((where.points[1] - where.points[0]).norm(), m.ropeRadius + m.fingerRadius);
 }
 
 TEST(MotionCheck, FinalFrameMustShowTheTarget) {

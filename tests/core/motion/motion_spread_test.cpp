@@ -2,14 +2,18 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "core/codes/catalog.hpp"
 #include "core/diagram/certificate.hpp"
+#include "core/diagram/layout_balanced.hpp"
 #include "core/diagram/layout_paper.hpp"
 #include "core/diagram/lift.hpp"
 #include "core/diagram/polyline_geometry.hpp"
 #include "core/weave/weaving.hpp"
+#include "support/random_knots.hpp"
 
 using namespace knot::core;
 
@@ -123,5 +127,93 @@ TEST(MotionSpread, PlanarSpreadingWidensTheProjectionAndKeepsTheHeights) {
   EXPECT_GT(planarClearance(s->vertices), 10 * planarClearance(flat.vertices));
   ASSERT_EQ(s->vertices.size(), flat.vertices.size());
   for (std::size_t i = 0; i < flat.vertices.size(); ++i) EXPECT_EQ(s->vertices[i].z(), flat.vertices[i].z()) << i;
+  expectCertified(s.value());
+}
+
+namespace {
+// Interior angle at vertex v, degrees.
+double cornerDeg(const std::vector<Eigen::Vector3d>& c, std::size_t v) {
+  const Eigen::Vector3d a = c[v - 1] - c[v], b = c[v + 1] - c[v];
+  return std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0)) * 180 / M_PI;
+}
+}  // namespace
+
+TEST(MotionSpread, FlatteningScalesTheHeightsToTheSlopeAndKeepsTheLift) {
+  // A random 40-crossing code on the balanced layout: Theorem 11's ±1 over a drawing about
+  // two units wide zigzags almost vertically.
+  const auto knot = knot::test::randomKnot(40, 1);
+  auto d = layoutBalanced(knot.code);
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  auto lift = liftPolygonal(d.value());
+  ASSERT_TRUE(lift.ok());
+  const double scale = flatteningScale(lift->vertices);
+  EXPECT_LT(scale, 0.05);
+  auto flat = flattenLift(lift.value());
+  ASSERT_TRUE(flat.ok()) << flat.error().message;
+  ASSERT_EQ(flat->vertices.size(), lift->vertices.size());
+  double steepest = 0;
+  for (std::size_t i = 0; i < flat->vertices.size(); ++i) {
+    const Eigen::Vector3d &p = flat->vertices[i], &q = lift->vertices[i];
+    EXPECT_EQ(p.head<2>(), q.head<2>()) << i;  // the same projection
+    EXPECT_NEAR(p.z(), scale * q.z(), 1e-15) << i;
+    if (i > 0) {
+      const Eigen::Vector3d e = p - flat->vertices[i - 1];
+      steepest = std::max(steepest, std::atan2(std::abs(e.z()), e.head<2>().norm()) * 180 / M_PI);
+    }
+  }
+  EXPECT_NEAR(steepest, kFlatSlopeDeg, 1e-9);
+  expectCertified(flat.value());
+  // Its sharpest corner is now about the projection's, a rope can follow it.
+  EXPECT_LT(spreadFigures(lift->vertices).cornerBefore, 10.0);
+  EXPECT_GT(spreadFigures(flat->vertices).cornerBefore, 2 * spreadFigures(lift->vertices).cornerBefore);
+  // A lift no steeper than the slope is left as it is.
+  auto again = flattenLift(flat.value());
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->vertices, flat->vertices);
+}
+
+TEST(MotionSpread, ALocalSpreadMovesOnlyItsVerticesAndMakesNothingThereWorse) {
+  // 7_4's lift on the paper layout: open its sharpest corner, moving only the corner and
+  // its two neighbours.
+  auto lift = liftPolygonal(paperDiagram("7_4"));
+  ASSERT_TRUE(lift.ok());
+  const auto& c = lift->vertices;
+  std::size_t v = 1;
+  for (std::size_t w = 1; w + 1 < c.size(); ++w)
+    if (cornerDeg(c, w) < cornerDeg(c, v)) v = w;
+  const double before = cornerDeg(c, v);
+  EXPECT_LT(before, 29.0);
+  SpreadOptions o;
+  o.movable = {v - 1, v, v + 1};
+  SpreadReport r;
+  auto s = spreadLift(lift.value(), o, &r);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  EXPECT_GT(r.moves, 0);
+  ASSERT_EQ(s->vertices.size(), c.size());
+  for (std::size_t w = 0; w < c.size(); ++w) {
+    if (w + 1 < v || w > v + 1) {
+      EXPECT_EQ(s->vertices[w], c[w]) << w;
+    }
+  }
+  // The corners it measures (those its vertices move) are no sharper than before, and
+  // the sharpest of them is opened.
+  double sharpestBefore = 180, sharpestAfter = 180;
+  for (std::size_t w = v - 2; w <= v + 2; ++w) {
+    if (w < 1 || w + 1 >= c.size()) continue;
+    sharpestBefore = std::min(sharpestBefore, cornerDeg(c, w));
+    sharpestAfter = std::min(sharpestAfter, cornerDeg(s->vertices, w));
+  }
+  EXPECT_EQ(sharpestBefore, before);
+  EXPECT_GT(sharpestAfter, before + 1);
+  EXPECT_GT(cornerDeg(s->vertices, v), before);
+  // Its least distance to the rest of the string is no smaller.
+  auto nearest = [](const std::vector<Eigen::Vector3d>& ch, std::size_t lo, std::size_t hi) {
+    double m = std::numeric_limits<double>::infinity();
+    for (std::size_t i = lo; i <= hi && i + 1 < ch.size(); ++i)
+      for (std::size_t j = 0; j + 1 < ch.size(); ++j)
+        if (j + 1 < i || j > i + 1) m = std::min(m, segmentSegmentDistance(ch[i], ch[i + 1], ch[j], ch[j + 1]));
+    return m;
+  };
+  EXPECT_GE(nearest(s->vertices, v - 2, v + 1), nearest(c, v - 2, v + 1) * (1 - 1e-9));
   expectCertified(s.value());
 }

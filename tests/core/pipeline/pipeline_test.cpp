@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <iostream>
 
 #include "core/codes/gauss_parser.hpp"
@@ -195,41 +197,64 @@ TEST(Pipeline, AMotionFallsBackToTheNextLayoutWhereTheFirstDeclinesTheCode) {
   EXPECT_EQ(m->attempts.back().layout, LayoutMethod::Balanced);
 }
 
-// 10_121 of the shared table (cut 0): on the paper's layout its weave does not certify
-// and its untangle can only be pulled through; with the paper's layout first, both go on
-// to the balanced layout, where §6's pulls certify.
-TEST(Pipeline, AMotionThatDoesNotCertifyOrIsOnlyPulledThroughTriesTheNextLayout) {
+// 10_121 of the shared table (cut 0) with the paper's layout first: its weave as laid
+// out there fails the certificate, and the planner changes the target until it certifies
+// on that layout, each try recorded in the pipeline's list under the layout it was made on.
+TEST(Pipeline, RecordsEveryTryOfThePlannerUnderItsLayout) {
   const std::string code = knot::test::sharedOpenCode("10_121");
   if (code.empty()) GTEST_SKIP() << "no shared knot table";
   BuildSpec s = specOf(code);
   s.layout.motionOrder = {LayoutMethod::Paper, LayoutMethod::Balanced};
   auto weave = planMotionFor(s, MotionSpec{MotionKind::Weave, 30});
   ASSERT_TRUE(weave.ok()) << weave.error().message;
-  EXPECT_EQ(weave->build.layout, LayoutMethod::Balanced);
-  bool paperTried = false;
-  for (const Attempt& a : weave->attempts) paperTried = paperTried || (a.layout == LayoutMethod::Paper && a.motion);
-  EXPECT_TRUE(paperTried);
-  auto untangle = planMotionFor(s, MotionSpec{MotionKind::Untangle, 30});
-  ASSERT_TRUE(untangle.ok()) << untangle.error().message;
-  EXPECT_EQ(untangle->build.layout, LayoutMethod::Balanced);
-  EXPECT_EQ(untangle->planned.untangleMethod, "reverse-weave");
-  // The paper's layout alone: the weave fails on every try, each named.
-  BuildSpec paper = specOf(code, LayoutMethod::Paper);
-  auto none = planMotionFor(paper, MotionSpec{MotionKind::Weave, 30});
-  ASSERT_FALSE(none.ok());
-  EXPECT_EQ(none.error().kind, ErrorKind::Internal);
-  EXPECT_NE(none.error().message.find("[readable ALIGN, spread, rope 0.6 as thick]"), std::string::npos)
-      << none.error().message;
-  auto through = planMotionFor(paper, MotionSpec{MotionKind::Untangle, 30});
-  ASSERT_TRUE(through.ok()) << through.error().message;
-  EXPECT_EQ(through->planned.untangleMethod, "pull-through");
+  EXPECT_EQ(weave->build.layout, LayoutMethod::Paper);
+  ASSERT_EQ(weave->attempts.size(), weave->planned.attempts.size());
+  ASSERT_GE(weave->attempts.size(), 2u);
+  for (std::size_t i = 0; i < weave->attempts.size(); ++i) {
+    const Attempt& a = weave->attempts[i];
+    EXPECT_EQ(a.layout, LayoutMethod::Paper);
+    ASSERT_TRUE(a.motion);
+    EXPECT_EQ(a.motion->change, weave->planned.attempts[i].change);
+    EXPECT_EQ(a.succeeded, i + 1 == weave->attempts.size());
+    EXPECT_EQ(a.failure, a.motion->failure);
+  }
+  EXPECT_NE(describeAttempt(weave->attempts.front()).find("paper layout, "), std::string::npos);
 }
 
-TEST(Pipeline, AWeaveOfACodeWithoutWeavingSequenceFailsOnEveryLayoutAlike) {
-  auto m = planMotionFor(specOf("1+ 2+ 2- 1-"), MotionSpec{MotionKind::Weave, 30});
-  ASSERT_FALSE(m.ok());
-  EXPECT_EQ(m.error().kind, ErrorKind::Input);
-  EXPECT_NE(m.error().message.find("no weaving sequence"), std::string::npos) << m.error().message;
+// A code whose weft is empty (every crossing a warp crossing; by the proof of Lemma 16
+// an unknot) weaves by laying the warp alone, with no re-grasp, and untangles by taking
+// it up, with nothing to pull; the code without crossings too, and it folds both ways.
+TEST(Pipeline, AnEmptyWeftWeavesByLayingTheWarpAlone) {
+  for (const GaussCode& code : {parseGaussCode("1+ 2+ 2- 1-").value(), parseGaussCode("1+ 1-").value(), GaussCode()}) {
+    BuildSpec spec = specOf(code);
+    for (MotionKind kind : {MotionKind::FoldSliding, MotionKind::FoldFixed, MotionKind::Weave, MotionKind::Untangle}) {
+      auto m = planMotionFor(spec, MotionSpec{kind, 30});
+      ASSERT_TRUE(m.ok()) << "'" << code.toString() << "' " << motionKindName(kind) << ": " << m.error().message;
+      const Motion& mo = m->planned.motion;
+      EXPECT_EQ(mo.target, code);
+      EXPECT_EQ(mo.regrasps, 0);
+      EXPECT_EQ(m->planned.weaveRegrasps, 0);
+      // (A straight string of one link has no parts far enough apart to count.)
+      if (code.crossingCount() > 0) {
+        EXPECT_GE(m->planned.minClearance, 1.0 - 1e-9);
+      }
+      if (kind != MotionKind::Weave && kind != MotionKind::Untangle) continue;
+      EXPECT_EQ(mo.fingersUsed, 1);  // the arm alone
+      EXPECT_TRUE(m->planned.alignMethod.empty());  // nothing to align
+      for (const MotionPhase& ph : mo.phases) EXPECT_EQ(ph.caption.rfind("warp: ", 0), 0u) << ph.caption;
+      // The weave ends as the target, the untangle starts there; the other end is a
+      // straight string.
+      const bool weave = kind == MotionKind::Weave;
+      EXPECT_EQ((weave ? mo.at(mo.duration()) : mo.at(0)).chain, m->planned.target.vertices);
+      const auto straight = (weave ? mo.at(0) : mo.at(mo.duration())).chain;
+      const Eigen::Vector3d d = (straight.back() - straight.front()).normalized();
+      for (const auto& p : straight) EXPECT_LT((p - straight.front()).cross(d).norm(), 1e-9);
+      EXPECT_EQ(mo.finalIsUnknot, !weave);
+      if (!weave) {
+        EXPECT_EQ(m->planned.untangleMethod, "reverse-weave");
+      }
+    }
+  }
 }
 
 // Random realizable codes of every family through the whole build, on both layouts: every
