@@ -25,12 +25,25 @@ std::string fmt(double x) {
 
 // Largest displacement of string material between two states, compared at equal arc
 // length (the vertex count may change, as in follow-the-leader feeding).
+// pointAtLength for increasing s, in linear time: `j` is where the last call ended.
+Eigen::Vector3d pointAtLengthFrom(const std::vector<Eigen::Vector3d>& chain, const std::vector<double>& cum, double s,
+                                  std::size_t& j) {
+  if (s <= 0) return chain.front();
+  if (s >= cum.back()) return chain.back();
+  while (j < cum.size() && cum[j] <= s) ++j;  // the first arc length above s, as upper_bound finds it
+  const double seg = cum[j] - cum[j - 1];
+  const double u = seg > 0 ? (s - cum[j - 1]) / seg : 0.0;
+  return (1 - u) * chain[j - 1] + u * chain[j];
+}
+
 double maxDisplacement(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
   const auto ca = cumulativeLengths(a), cb = cumulativeLengths(b);
-  std::vector<double> params(ca.begin(), ca.end());
-  params.insert(params.end(), cb.begin(), cb.end());
+  std::vector<double> params(ca.size() + cb.size());
+  std::merge(ca.begin(), ca.end(), cb.begin(), cb.end(), params.begin());
   double m = 0;
-  for (double s : params) m = std::max(m, (pointAtLength(a, ca, s) - pointAtLength(b, cb, s)).norm());
+  std::size_t ja = 0, jb = 0;
+  for (double s : params)
+    m = std::max(m, (pointAtLengthFrom(a, ca, s, ja) - pointAtLengthFrom(b, cb, s, jb)).norm());
   return m;
 }
 
@@ -116,8 +129,18 @@ void sweepAndPrune(std::vector<Box>& boxes, Report&& report) {
   }
 }
 
-Candidates candidates(const MotionState& st, double segReach, const std::vector<double>& fingerReach,
-                      const std::vector<double>& fixtureReach) {
+// The boxes the broad phase sorts: one per segment (info = its index), finger (−1 − f)
+// and fixture (−1 − F − x), each inflated to what it must test. Segment boxes carry half of
+// the clearance that matters, so a query box needs only the rest of its reach.
+struct BoxSet {
+  std::vector<Box> boxes;
+  std::size_t fingers = 0, fixtures = 0;
+};
+
+// The boxes of one state; with `into` holding the boxes of an earlier state of the same
+// shape (segments, fingers and fixtures alike), their union: the boxes swept over both.
+void addBoxes(const MotionState& st, double segReach, double fingerReach, const std::vector<double>& fixtureReach,
+              BoxSet& into) {
   const Chain& c = st.chain;
   const std::size_t n = c.size() - 1;
   double scale = 0;
@@ -125,23 +148,33 @@ Candidates candidates(const MotionState& st, double segReach, const std::vector<
   const double slack = 1e-10 * scale;
   auto margin = [&](double reach) { return reach * (1 + 1e-6) + slack; };
   const std::size_t F = st.fingers.size();
+  const double hs = margin(segReach);
   std::vector<Box> boxes;
   boxes.reserve(n + F + st.fixtures.size());
-  const double hs = margin(segReach);
   for (std::size_t i = 0; i < n; ++i) boxes.push_back(inflatedBox(c[i], c[i + 1], hs, static_cast<long>(i)));
-  // Queries: fingers (info −1 − f) and fixtures (info −1 − F − x); segment boxes are
-  // already inflated by hs, so a query needs only the rest of its reach.
   for (std::size_t f = 0; f < F; ++f)
-    boxes.push_back(inflatedBox(st.fingers[f].pos, st.fingers[f].pos,
-                                std::max(0.0, margin(fingerReach[f]) - hs) + slack,
+    boxes.push_back(inflatedBox(st.fingers[f].pos, st.fingers[f].pos, std::max(0.0, margin(fingerReach) - hs) + slack,
                                 -1 - static_cast<long>(f)));
   for (std::size_t x = 0; x < st.fixtures.size(); ++x)
     boxes.push_back(inflatedBox(st.fixtures[x].a, st.fixtures[x].b,
-                                std::max(0.0, margin(fixtureReach[x]) - hs) + slack,
-                                -1 - static_cast<long>(F + x)));
+                                std::max(0.0, margin(fixtureReach[x]) - hs) + slack, -1 - static_cast<long>(F + x)));
+  if (into.boxes.empty()) {
+    into.boxes = std::move(boxes);
+    into.fingers = F;
+    into.fixtures = st.fixtures.size();
+    return;
+  }
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    into.boxes[k].lo = into.boxes[k].lo.cwiseMin(boxes[k].lo);
+    into.boxes[k].hi = into.boxes[k].hi.cwiseMax(boxes[k].hi);
+  }
+}
+
+// The pairs the boxes' overlaps give (Candidates), sorted.
+Candidates candidatesOf(BoxSet set) {
   Candidates out;
   std::vector<std::pair<std::size_t, std::size_t>> hits;  // (query, segment)
-  sweepAndPrune(boxes, [&](const Box& a, const Box& b) {
+  sweepAndPrune(set.boxes, [&](const Box& a, const Box& b) {
     if (a.info >= 0 && b.info >= 0) {
       out.segmentPairs.emplace_back(std::min(a.info, b.info), std::max(a.info, b.info));
       return;
@@ -151,7 +184,7 @@ Candidates candidates(const MotionState& st, double segReach, const std::vector<
   });
   std::sort(out.segmentPairs.begin(), out.segmentPairs.end());
   std::sort(hits.begin(), hits.end());
-  const std::size_t queries = F + st.fixtures.size();
+  const std::size_t queries = set.fingers + set.fixtures;
   out.start.assign(queries + 1, 0);
   for (const auto& h : hits) {
     ++out.start[h.first + 1];
@@ -159,6 +192,17 @@ Candidates candidates(const MotionState& st, double segReach, const std::vector<
   }
   for (std::size_t q = 0; q < queries; ++q) out.start[q + 1] += out.start[q];
   return out;
+}
+
+// Whether two states have the same shape: as many segments, the same fingers in order,
+// as many fixtures (so that boxes of one index bound the same thing in both).
+bool sameShape(const MotionState& a, const MotionState& b) {
+  if (a.chain.size() != b.chain.size() || a.fingers.size() != b.fingers.size() ||
+      a.fixtures.size() != b.fixtures.size())
+    return false;
+  for (std::size_t f = 0; f < a.fingers.size(); ++f)
+    if (a.fingers[f].id != b.fingers[f].id) return false;
+  return true;
 }
 
 struct Checker {
@@ -171,6 +215,10 @@ struct Checker {
   // Smallest non-adjacent distance so far (absolute); +inf until one is seen.
   double minSoFar = std::numeric_limits<double>::infinity();
   std::vector<std::size_t> all;  // 0, 1, 2, …: every segment
+  // The last state checked (it passed), for the parts that have not moved since.
+  MotionState prev;
+  std::vector<double> prevCum;
+  bool hasPrev = false;
 
   MotionCheckFailure* failure = nullptr;  // where the failure is recorded, if anywhere
 
@@ -199,9 +247,26 @@ struct Checker {
     return Error::internal(os.str());
   }
 
+  // The reaches of the broad phase: half the clearance that matters for segments (until
+  // a first minimum is known, none: every pair counts), rope and finger radius (with the
+  // grip's 2 %) for fingers, rope and fixture radius for fixtures.
+  double segmentReach() const { return 0.5 * std::max(2 * motion.ropeRadius, minSoFar); }
+  double fingerReach() const { return (motion.ropeRadius + motion.fingerRadius) * 1.02; }
+  std::vector<double> fixtureReach(const MotionState& st) const {
+    std::vector<double> out;
+    for (const Fixture& fx : st.fixtures) out.push_back(motion.ropeRadius + fx.radius);
+    return out;
+  }
+  bool culls() const { return opt.cull && std::isfinite(minSoFar); }
+
   // Checks one state; `frame` is -1 for sub-steps between frames. Culled and brute force
   // run the same tests in the same order on the pairs that can fail or lower the minimum.
-  std::optional<Error> check(const MotionState& st, double t, long frame) {
+  // `shared`: candidates computed for boxes swept over this state and others (a superset
+  // of this state's own); else the state's own are computed. Culled, the tests whose
+  // inputs are bit for bit those of the last state checked (segments with the same
+  // vertices at the same arc lengths, a finger or fixture where it was with only such
+  // segments near) are not repeated: they passed there and give the same numbers here.
+  std::optional<Error> check(const MotionState& st, double t, long frame, const Candidates* shared = nullptr) {
     ++report.statesChecked;
     const auto& c = st.chain;
     if (c.size() < 2) return fail(t, frame, "the string has fewer than two vertices");
@@ -228,12 +293,27 @@ struct Checker {
     const double rf = motion.fingerRadius;
     // Reaches: a pair farther apart than its reach can neither fail nor lower the minimum.
     // Until a first minimum is known every pair counts (brute force for that state).
-    const bool cull = opt.cull && std::isfinite(minSoFar);
-    std::vector<double> fingerReach, fixtureReach;
-    for (const FingerState& f : st.fingers) fingerReach.push_back((r + rf) * (f.holding ? 1.02 : 1.0));
-    for (const Fixture& fx : st.fixtures) fixtureReach.push_back(r + fx.radius);
-    Candidates cand;
-    if (cull) cand = candidates(st, 0.5 * std::max(diameter, minSoFar), fingerReach, fixtureReach);
+    const bool cull = culls();
+    Candidates own;
+    if (cull && !shared) {
+      // The boxes of this state and of the last one checked (where it has the same shape),
+      // so that whatever was near a finger or fixture there is among its candidates too.
+      BoxSet boxes;
+      if (hasPrev && sameShape(prev, st)) addBoxes(prev, segmentReach(), fingerReach(), fixtureReach(prev), boxes);
+      addBoxes(st, segmentReach(), fingerReach(), fixtureReach(st), boxes);
+      own = candidatesOf(std::move(boxes));
+    }
+    const Candidates& cand = shared ? *shared : own;
+    // Segments unchanged since the last state checked: the same vertices at the same arc
+    // lengths, bit for bit.
+    std::vector<char> still;
+    if (cull && hasPrev && prev.chain.size() == c.size()) {
+      still.assign(n, 0);
+      for (std::size_t i = 0; i < n; ++i)
+        still[i] = c[i] == prev.chain[i] && c[i + 1] == prev.chain[i + 1] && cum[i] == prevCum[i] &&
+                   cum[i + 1] == prevCum[i + 1];
+    }
+    auto stillSeg = [&](std::size_t i) { return !still.empty() && still[i]; };
 
     // Self-clearance: points of the string at least four rope diameters apart along it
     // stay a rope diameter apart ("non-adjacent parts"; a polygonal corner sharper than
@@ -256,7 +336,8 @@ struct Checker {
     };
     if (cull) {
       for (auto [i, j] : cand.segmentPairs)
-        if (auto e = testPair(i, j)) return e;
+        if (!(stillSeg(i) && stillSeg(j)))
+          if (auto e = testPair(i, j)) return e;
     } else {
       for (std::size_t i = 0; i < n; ++i)
         for (std::size_t j = i + 1; j < n; ++j)
@@ -284,6 +365,9 @@ struct Checker {
     for (std::size_t fi = 0; fi < st.fingers.size(); ++fi) {
       const FingerState& f = st.fingers[fi];
       const Span near = nearQuery(fi);
+      if (!still.empty() && fi < prev.fingers.size() && prev.fingers[fi].id == f.id && prev.fingers[fi].pos == f.pos &&
+          prev.fingers[fi].holding == f.holding && std::all_of(near.begin(), near.end(), stillSeg))
+        continue;  // it passed in the last state, with the same numbers
       // The nearest segment (first of equals): among the candidates whenever it is within
       // the holding reach, the only case in which it is used.
       auto nearestOf = [&](const Span& segs, double& gripAt) {
@@ -348,7 +432,11 @@ struct Checker {
     // Fixtures: the string may rest against a post or rod but never pass through it.
     for (std::size_t fi = 0; fi < st.fixtures.size(); ++fi) {
       const Fixture& fx = st.fixtures[fi];
-      for (std::size_t i : nearQuery(st.fingers.size() + fi)) {
+      const Span near = nearQuery(st.fingers.size() + fi);
+      if (!still.empty() && fi < prev.fixtures.size() && prev.fixtures[fi].a == fx.a && prev.fixtures[fi].b == fx.b &&
+          prev.fixtures[fi].radius == fx.radius && prev.fixtures[fi].kind == fx.kind && std::all_of(near.begin(), near.end(), stillSeg))
+        continue;
+      for (std::size_t i : near) {
         ++report.distanceTests;
         const double d = segmentSegmentDistance(fx.a, fx.b, c[i], c[i + 1]);
         if (d < (r + fx.radius) * (1 - 1e-6)) {
@@ -361,6 +449,9 @@ struct Checker {
         }
       }
     }
+    prev = st;
+    prevCum = cum;
+    hasPrev = true;
     return std::nullopt;
   }
 };
@@ -401,6 +492,33 @@ Result<MotionCheckReport> certify(const Motion& m, double fps, const MotionCheck
 
   MotionState prev = m.at(0);
   if (auto e = ck.check(prev, 0, 0)) return *e;
+  // The states of a frame interval are found first (bisection by displacement alone, so
+  // the same states in the same order), then checked in batches that share one broad
+  // phase: the boxes each part sweeps over the batch and the state checked before it.
+  struct Pending {
+    double t;
+    MotionState st;
+    long frame;
+  };
+  constexpr std::size_t kBatch = 64;
+  std::vector<Pending> batch;
+  auto flush = [&]() -> std::optional<Error> {
+    std::optional<Candidates> shared;
+    if (opt.cull && ck.culls() && ck.hasPrev && !batch.empty()) {
+      bool same = true;
+      for (const Pending& p : batch) same = same && sameShape(p.st, ck.prev);
+      if (same) {
+        BoxSet boxes;
+        addBoxes(ck.prev, ck.segmentReach(), ck.fingerReach(), ck.fixtureReach(ck.prev), boxes);
+        for (const Pending& p : batch) addBoxes(p.st, ck.segmentReach(), ck.fingerReach(), ck.fixtureReach(p.st), boxes);
+        shared = candidatesOf(std::move(boxes));
+      }
+    }
+    for (const Pending& p : batch)
+      if (auto e = ck.check(p.st, p.t, p.frame, shared ? &*shared : nullptr)) return e;
+    batch.clear();
+    return std::nullopt;
+  };
   for (long f = 1; f <= frames; ++f) {
     const double t1 = std::min(T, f / fps);
     const double t0 = (f - 1) / fps;
@@ -410,10 +528,12 @@ Result<MotionCheckReport> certify(const Motion& m, double fps, const MotionCheck
     double tcur = t0;
     int guard = 0;
     while (!stack.empty()) {
-      auto [tn, sn] = stack.back();
+      const double tn = stack.back().first;
+      const MotionState& sn = stack.back().second;
       const double d = std::max(maxDisplacement(prev.chain, sn.chain), fingerMaxDisplacement(prev, sn));
       if (d > maxStep) {
         if (tn - tcur <= 1e-9 || ++guard > 4000000) {
+          if (auto e = flush()) return *e;  // the states before it come first
           std::ostringstream os;
           os << "motion certificate (" << motionKindName(m.kind) << "): at t = " << fmt(tcur)
              << " s: the string jumps by " << fmt(d) << " in " << fmt(tn - tcur) << " s (not continuous)";
@@ -423,12 +543,15 @@ Result<MotionCheckReport> certify(const Motion& m, double fps, const MotionCheck
         stack.push_back({tm, m.at(tm)});
         continue;
       }
+      const bool isFrame = stack.size() == 1 && tn == t1 && t1 == f / fps;
+      prev = std::move(stack.back().second);
       stack.pop_back();
-      const bool isFrame = stack.empty() && tn == t1 && t1 == f / fps;
-      if (auto e = ck.check(sn, tn, isFrame ? f : -1)) return *e;
-      prev = std::move(sn);
+      batch.push_back({tn, prev, isFrame ? f : -1});
       tcur = tn;
+      if (batch.size() == kBatch)
+        if (auto e = flush()) return *e;
     }
+    if (auto e = flush()) return *e;
   }
   // The right knot, decided exactly.
   const MotionState last = m.at(T);

@@ -574,6 +574,8 @@ struct FoldGeometry {
   MotionState show(const Chain& J) const {
     MotionState st;
     const std::size_t n = J.size();
+    st.chain.reserve(n);
+    st.fingers.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t k = fromEnd ? n - 1 - i : i;
       st.chain.push_back(J[k]);
