@@ -1,0 +1,96 @@
+// Every motion for codes off the catalog: a fixed, seeded set of random realizable codes
+// from 5 to 40 crossings of every family of tests/support's generator (walks and long
+// segments in the disk, chains in the cube; both ends in the exterior cell), each planned
+// through the pipeline as `knotbench motion` plans it. Every one must certify (the
+// planners change the target where a certificate fails; docs/motions.md), and the final
+// frame must show the target code, checked here again in exact arithmetic. The longer
+// sweep, to 100 crossings, is tests/bench/motion_sweep (docs/motions.md).
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "core/diagram/certificate.hpp"
+#include "core/pipeline/pipeline.hpp"
+#include "support/random_knots.hpp"
+
+using namespace knot::core;
+
+namespace {
+
+std::vector<Eigen::Vector2d> projection(const std::vector<Eigen::Vector3d>& chain) {
+  std::vector<Eigen::Vector2d> xy;
+  for (const auto& p : chain) xy.emplace_back(p.x(), p.y());
+  return xy;
+}
+
+// Whether the chain shows `code`: its projection is a diagram of it and the chain a lift
+// of that diagram (exact predicates); the reason if not.
+std::string shows(const GaussCode& code, const std::vector<Eigen::Vector3d>& chain) {
+  auto d = certifyDiagram(code, projection(chain), "sweep");
+  if (!d) return d.error().message;
+  auto l = certifyLift(d.value(), chain, "sweep");
+  return l ? "" : l.error().message;
+}
+
+class MotionSweep : public testing::TestWithParam<MotionKind> {};
+
+TEST_P(MotionSweep, EveryRandomCodeUpTo40CrossingsCertifiesAndEndsAtItsCode) {
+  const MotionKind kind = GetParam();
+  // Fixed fingers cost the most: one code per family and size; the others two.
+  const int perFamily = kind == MotionKind::FoldFixed ? 1 : 2;
+  const auto cases = knot::test::sweepCases({5, 10, 20, 30, 40}, perFamily);
+  ASSERT_EQ(cases.size(), 5u * 3u * perFamily);
+  std::vector<std::string> failures;
+  for (const knot::test::SweepCase& c : cases) {
+    const knot::test::RandomKnot knot = knot::test::randomKnot(c);
+    ASSERT_EQ(knot.code.crossingCount(), c.crossings) << c.label();
+    BuildSpec spec;
+    spec.knot.code = knot.code;
+    spec.knot.text = knot.code.toString();
+    auto m = planMotionFor(spec, MotionSpec{kind, 30});
+    if (!m) {
+      failures.push_back(c.label() + (m.error().kind == ErrorKind::Internal ? " (a bug): " : ": ") +
+                         m.error().message.substr(0, 300));
+      continue;
+    }
+    const PlannedMotion& p = m->planned;
+    const Motion& mo = p.motion;
+    EXPECT_EQ(mo.kind, kind);
+    EXPECT_EQ(mo.target, knot.code) << c.label();
+    EXPECT_GE(p.minClearance, 1.0 - 1e-9) << c.label();
+    EXPECT_TRUE(m->attempts.back().succeeded) << c.label();
+    const std::vector<Eigen::Vector3d> first = mo.at(0).chain, last = mo.at(mo.duration()).chain;
+    if (kind == MotionKind::Untangle) {
+      // From the target to a string without crossings.
+      EXPECT_EQ(shows(knot.code, first), "") << c.label();
+      EXPECT_EQ(shows(GaussCode(), last), "") << c.label();
+    } else {
+      EXPECT_EQ(shows(knot.code, last), "") << c.label();
+    }
+    if (kind == MotionKind::Weave || kind == MotionKind::Untangle) {
+      EXPECT_EQ(mo.regrasps, p.weaveRegrasps) << c.label();
+    }
+    if (kind == MotionKind::FoldSliding) {
+      EXPECT_EQ(mo.fingersUsed, static_cast<int>(p.target.vertices.size())) << c.label();
+    }
+  }
+  EXPECT_TRUE(failures.empty()) << failures.size() << " of " << cases.size() << " do not certify:\n"
+                                << [&] {
+                                     std::string s;
+                                     for (const std::string& f : failures) s += "  " + f + "\n";
+                                     return s;
+                                   }();
+}
+
+INSTANTIATE_TEST_SUITE_P(Motions, MotionSweep,
+                         testing::Values(MotionKind::FoldSliding, MotionKind::FoldFixed, MotionKind::Weave,
+                                         MotionKind::Untangle),
+                         [](const testing::TestParamInfo<MotionKind>& info) {
+                           std::string name = motionKindName(info.param);
+                           for (char& ch : name)
+                             if (ch == '-') ch = '_';
+                           return name;
+                         });
+
+}  // namespace
