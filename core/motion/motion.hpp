@@ -78,6 +78,12 @@ struct MotionCheckOptions {
   // false tests every pair of segments and every segment against every finger and
   // fixture (the brute force the culled check equals: same decision, same report).
   bool cull = true;
+  // With cull: find the states of a frame interval first and give each batch of them one
+  // broad phase over the boxes they sweep, and do not repeat tests whose inputs are bit
+  // for bit those of the last state checked (unmoved segments at the same arc lengths, an
+  // unmoved finger or fixture with only such segments near). false: a broad phase per
+  // state and every candidate tested (the same decision and report, slower).
+  bool reuse = true;
 };
 
 // What the certificate checked, for reports.

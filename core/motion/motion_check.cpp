@@ -299,7 +299,8 @@ struct Checker {
       // The boxes of this state and of the last one checked (where it has the same shape),
       // so that whatever was near a finger or fixture there is among its candidates too.
       BoxSet boxes;
-      if (hasPrev && sameShape(prev, st)) addBoxes(prev, segmentReach(), fingerReach(), fixtureReach(prev), boxes);
+      if (opt.reuse && hasPrev && sameShape(prev, st))
+        addBoxes(prev, segmentReach(), fingerReach(), fixtureReach(prev), boxes);
       addBoxes(st, segmentReach(), fingerReach(), fixtureReach(st), boxes);
       own = candidatesOf(std::move(boxes));
     }
@@ -307,7 +308,7 @@ struct Checker {
     // Segments unchanged since the last state checked: the same vertices at the same arc
     // lengths, bit for bit.
     std::vector<char> still;
-    if (cull && hasPrev && prev.chain.size() == c.size()) {
+    if (cull && opt.reuse && hasPrev && prev.chain.size() == c.size()) {
       still.assign(n, 0);
       for (std::size_t i = 0; i < n; ++i)
         still[i] = c[i] == prev.chain[i] && c[i + 1] == prev.chain[i + 1] && cum[i] == prevCum[i] &&
@@ -500,11 +501,11 @@ Result<MotionCheckReport> certify(const Motion& m, double fps, const MotionCheck
     MotionState st;
     long frame;
   };
-  constexpr std::size_t kBatch = 64;
+  constexpr std::size_t kBatch = 16;
   std::vector<Pending> batch;
   auto flush = [&]() -> std::optional<Error> {
     std::optional<Candidates> shared;
-    if (opt.cull && ck.culls() && ck.hasPrev && !batch.empty()) {
+    if (opt.cull && opt.reuse && ck.culls() && ck.hasPrev && !batch.empty()) {
       bool same = true;
       for (const Pending& p : batch) same = same && sameShape(p.st, ck.prev);
       if (same) {

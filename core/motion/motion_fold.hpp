@@ -113,16 +113,19 @@ Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, bool sprea
 // (and the plan's flips before the links they precede). Not certified here.
 Result<Motion> foldFixed(const FixedFoldPlan& plan, const FoldOptions& opt = {});
 
-// The most states a fixed-finger fold's certificate may need, estimated from its travel
-// and rope radius: a plan over it has a rope too thin for its motion, and is refused (the
-// certificate would take many seconds).
+// The states a fixed-finger fold's certificate may need, estimated from its travel and
+// rope radius: plans within kFixedFoldStates are certified first, in order of links;
+// then plans within kFixedFoldStatesMost, the quickest first. A plan over that has a rope
+// too thin for its motion, and is refused (the certificate would take minutes).
 constexpr double kFixedFoldStates = 1e5;
+constexpr double kFixedFoldStatesMost = 3e5;
 
-// Plans from both ends, each with its rope and with one half as thick, tries the plans
-// within kFixedFoldStates in order of links and returns the first motion that passes
-// certifyMotion at `fps` (its certificate in `report`); where none of the diagram as laid
-// out does, the same with the diagram spread in the plane. The last error if none does
-// (and in `failure` where the last certificate failed, if one ran).
+// Plans from both ends, each with its rope and with one half as thick, and certifies the
+// plans within kFixedFoldStates in order of links until one passes certifyMotion at `fps`
+// (its certificate in `report`); where none of the diagram as laid out does, the same with
+// the diagram spread in the plane; then the plans within kFixedFoldStatesMost, the
+// quickest first. The last error if none passes (and in `failure` where the last
+// certificate failed, if one ran).
 Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt = {},
                                   MotionCheckReport* report = nullptr, MotionCheckFailure* failure = nullptr);
 

@@ -3,6 +3,7 @@
 // (follow-the-leader) and never move again once placed. See core/motion/motion_fold.hpp for the
 // construction and docs/motions.md for what it uses against the 6k − 3 bound.
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -726,9 +727,9 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
                                   MotionCheckFailure* failure) {
   Error last = Error::internal("fold-fixed: no plan");
   auto states = [](const FixedFoldPlan& p) { return p.travel / (0.5 * p.ropeRadius); };
-  // The diagram as laid out first, spread in the plane only if no plan of it certifies
-  // (spreading costs many certified moves).
-  for (bool spread : {false, true}) {
+  // Plans from both ends, each with its rope and (where that gives fewer links) one half
+  // as thick; of the diagram as laid out, or spread in the plane.
+  auto plansOf = [&](bool spread) {
     std::vector<FixedFoldPlan> plans;
     for (bool fromEnd : {false, true}) {
       auto p = planFixedFold(target, fromEnd, spread, opt);
@@ -745,33 +746,54 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
       auto q = planFixedFold(target, fromEnd, spread, thinner);
       if (q && q->links() < p->links()) plans.push_back(q.value());
     }
-    const auto slow = std::stable_partition(plans.begin(), plans.end(),
-                                            [&](const FixedFoldPlan& p) { return states(p) <= kFixedFoldStates; });
-    if (slow != plans.end() && slow == plans.begin()) {
-      const auto quickest = std::min_element(plans.begin(), plans.end(), [&](const FixedFoldPlan& a, const FixedFoldPlan& b) {
-        return states(a) < states(b);
-      });
-      std::ostringstream os;
-      os.precision(3);
-      os << "fold-fixed: the rope the diagram allows (radius " << quickest->ropeRadius << ") would need about "
-         << states(*quickest) << " certified states (more than " << kFixedFoldStates << "): too thin for its motion";
-      last = Error::internal(os.str());
-    }
-    plans.erase(slow, plans.end());
-    std::stable_sort(plans.begin(), plans.end(),
-                     [](const FixedFoldPlan& a, const FixedFoldPlan& b) { return a.links() < b.links(); });
-    for (const FixedFoldPlan& p : plans) {
-      auto m = foldFixed(p, opt);
-      if (!m) return m.error();
+    return plans;
+  };
+  // Certifies the plans whose certificate needs more than `above` and at most `most`
+  // states, in order of links (or, byStates, of states), until one passes.
+  auto certifyFirst = [&](const std::vector<FixedFoldPlan>& all, double above, double most,
+                          bool byStates) -> std::optional<Motion> {
+    std::vector<const FixedFoldPlan*> plans;
+    for (const FixedFoldPlan& p : all)
+      if (states(p) > above && states(p) <= most) plans.push_back(&p);
+    std::stable_sort(plans.begin(), plans.end(), [&](const FixedFoldPlan* a, const FixedFoldPlan* b) {
+      return byStates ? states(*a) < states(*b) : a->links() < b->links();
+    });
+    for (const FixedFoldPlan* p : plans) {
+      auto m = foldFixed(*p, opt);
+      if (!m) {
+        last = m.error();
+        continue;
+      }
       MotionCheckFailure found;
       auto cert = certifyMotion(m.value(), fps, {}, &found);
       if (cert) {
         if (report) *report = cert.value();
-        return m;
+        return std::move(m).value();
       }
       last = cert.error();
       if (failure) *failure = found;
     }
+    return std::nullopt;
+  };
+  // The diagram as laid out, then spread (spreading costs many certified moves), each
+  // within kFixedFoldStates in order of links; then the plans up to kFixedFoldStatesMost,
+  // the quickest first.
+  const std::vector<FixedFoldPlan> laidOut = plansOf(false);
+  if (auto m = certifyFirst(laidOut, -1, kFixedFoldStates, false)) return *m;
+  const std::vector<FixedFoldPlan> spread = plansOf(true);
+  if (auto m = certifyFirst(spread, -1, kFixedFoldStates, false)) return *m;
+  std::vector<FixedFoldPlan> all = laidOut;
+  all.insert(all.end(), spread.begin(), spread.end());
+  if (auto m = certifyFirst(all, kFixedFoldStates, kFixedFoldStatesMost, true)) return *m;
+  const auto quickest = std::min_element(all.begin(), all.end(), [&](const FixedFoldPlan& a, const FixedFoldPlan& b) {
+    return states(a) < states(b);
+  });
+  if (quickest != all.end() && states(*quickest) > kFixedFoldStatesMost) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "fold-fixed: the rope the diagram allows (radius " << quickest->ropeRadius << ") would need about "
+       << states(*quickest) << " certified states (more than " << kFixedFoldStatesMost << "): too thin for its motion";
+    last = Error::internal(os.str());
   }
   return last;
 }

@@ -176,6 +176,13 @@ Try runTry(MotionKind kind, const std::string& method, const Target& target, con
   return t;
 }
 
+// "1.5 %".
+std::string percent(double share) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g %%", 100 * share);
+  return buf;
+}
+
 std::string ropeScaleText(double scale) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "rope %.3g as thick", scale);
@@ -357,7 +364,10 @@ Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double
                  (t.failure.kind == MotionCheckFailure::Kind::Other
                       ? std::string("the failure names no place to make room at")
                       : "spreading where it failed makes no more room") +
-                 ", and the rope is at its readability floor";
+                 (kind == MotionKind::FoldFixed
+                      ? ""
+                      : ", and the rope is at its readability floor (" + percent(kReadableRopeShare) +
+                            " of the size) or thinner already");
         break;
       }
     }

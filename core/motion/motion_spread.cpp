@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/diagram/certificate.hpp"
 #include "core/diagram/polyline_geometry.hpp"
@@ -62,6 +63,19 @@ bool isMovable(const SpreadOptions& o, std::size_t v) {
   return o.movable.empty() || std::find(o.movable.begin(), o.movable.end(), v) != o.movable.end();
 }
 
+// A corner of `th` degrees at vertex v, counted into the figures.
+void addCorner(Figures& f, std::size_t v, double th, const SpreadOptions& o) {
+  if (th < f.corner) f.corner = th, f.v = v;
+  if (th < o.minCornerDeg) f.deficit += (o.minCornerDeg - th) / o.minCornerDeg;
+}
+
+// The scores of figures whose clearance and corner are counted.
+void scoreFigures(Figures& f, const SpreadOptions& o) {
+  f.clearanceScore = std::min(f.clearance / o.targetClearance, 1.0);
+  f.cornerScore = std::min(f.corner / o.minCornerDeg, 1.0);
+  f.score = std::min(f.clearanceScore, f.cornerScore);
+}
+
 Figures figuresOf(const Chain& chain, const SpreadOptions& o, const Local* local = nullptr) {
   Figures f;
   Chain flat;
@@ -87,15 +101,9 @@ Figures figuresOf(const Chain& chain, const SpreadOptions& o, const Local* local
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = i + 2; j < n; ++j) pair(i, j);
   }
-  for (std::size_t v = 1; v < n; ++v) {
-    if (local && !local->corner[v]) continue;
-    const double th = cornerAt(c, v);
-    if (th < f.corner) f.corner = th, f.v = v;
-    if (th < o.minCornerDeg) f.deficit += (o.minCornerDeg - th) / o.minCornerDeg;
-  }
-  f.clearanceScore = std::min(f.clearance / o.targetClearance, 1.0);
-  f.cornerScore = std::min(f.corner / o.minCornerDeg, 1.0);
-  f.score = std::min(f.clearanceScore, f.cornerScore);
+  for (std::size_t v = 1; v < n; ++v)
+    if (!local || local->corner[v]) addCorner(f, v, cornerAt(c, v), o);
+  scoreFigures(f, o);
   return f;
 }
 
@@ -229,6 +237,177 @@ Local localOf(const Chain& c, const SpreadOptions& o) {
   return l;
 }
 
+// The global spread's figures kept move by move: every pair's distance is stored, so that
+// a trial moving one vertex recomputes only the pairs of its two segments (and the three
+// corners it changes) instead of all of them. The figures are those figuresOf gives (the
+// same pairs, corners, score and deficit; of equally close pairs, the first in order).
+class Tracked {
+ public:
+  Tracked(const Chain& chain, const SpreadOptions& o) : o_(o) {
+    c_ = flatIf(chain);
+    n_ = c_.size() - 1;
+    size_ = diameterOf(c_);
+    d_.assign(n_ * n_, kInf);
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t j = i + 2; j < n_; ++j) d_[i * n_ + j] = d_[j * n_ + i] = distance(c_, i, j, size_);
+    rowMin_.assign(n_, kInf);
+    rowArg_.assign(n_, 0);
+    for (std::size_t i = 0; i < n_; ++i) rescan(i);
+    angle_.assign(n_ + 1, 180);
+    for (std::size_t v = 1; v < n_; ++v) angle_[v] = cornerAt(c_, v);
+    current_ = evaluate(n_, {}, {}, size_);
+  }
+
+  const Figures& figures() const { return current_; }
+
+  // The figures of the current chain with vertex v moved to `to` (planar: its z ignored).
+  Figures trial(std::size_t v, const Eigen::Vector3d& to) {
+    Chain t = c_;
+    t[v] = to;
+    if (o_.planar) t[v].z() = 0;
+    trialV_ = v;
+    trialPoint_ = t[v];
+    trialSize_ = diameterOf(t);
+    trialRows_.clear();
+    for (std::size_t s : segmentsOf(v)) {
+      std::vector<double> row(n_, kInf);
+      for (std::size_t j = 0; j < n_; ++j)
+        if ((j > s ? j - s : s - j) >= 2) row[j] = distance(t, s, j, trialSize_);
+      trialRows_.emplace_back(s, std::move(row));
+    }
+    trialAngles_.clear();
+    for (std::size_t w : {v - 1, v, v + 1})
+      if (w >= 1 && w < n_) trialAngles_.emplace_back(w, cornerAt(t, w));
+    trialFigures_ = evaluate(n_, trialRows_, trialAngles_, trialSize_);
+    return trialFigures_;
+  }
+
+  // Keeps the last trial.
+  void accept() {
+    const std::size_t v = trialV_;
+    c_[v] = trialPoint_;
+    size_ = trialSize_;
+    for (const auto& [s, row] : trialRows_) {
+      for (std::size_t j = 0; j < n_; ++j) {
+        const double old = d_[j * n_ + s];
+        d_[s * n_ + j] = d_[j * n_ + s] = row[j];
+        if (j == s || (j > s ? j - s : s - j) < 2) continue;
+        // Row j: the pair got closer, or its closest partner moved away.
+        if (row[j] < rowMin_[j] || (row[j] == rowMin_[j] && s < rowArg_[j])) {
+          rowMin_[j] = row[j];
+          rowArg_[j] = s;
+        } else if (rowArg_[j] == s && row[j] > old) {
+          rescan(j);
+        }
+      }
+    }
+    for (const auto& [s, row] : trialRows_) rescan(s);
+    for (const auto& [w, a] : trialAngles_) angle_[w] = a;
+    // Figures from the stored distances alone (the deficit summed afresh, no drift).
+    current_ = evaluate(n_, {}, {}, size_);
+  }
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+
+  Chain flatIf(const Chain& c) const {
+    if (!o_.planar) return c;
+    Chain f;
+    for (const auto& p : c) f.emplace_back(p.x(), p.y(), 0.0);
+    return f;
+  }
+  std::vector<std::size_t> segmentsOf(std::size_t v) const {
+    std::vector<std::size_t> out;
+    if (v >= 1) out.push_back(v - 1);
+    if (v < n_) out.push_back(v);
+    return out;
+  }
+  // A pair's distance as figuresOf counts it: +inf for pairs that cross in projection
+  // when planar (their heights keep them apart).
+  double distance(const Chain& c, std::size_t i, std::size_t j, double size) const {
+    if (i > j) std::swap(i, j);  // in the order figuresOf measures it
+    const double d = segmentSegmentDistance(c[i], c[i + 1], c[j], c[j + 1]);
+    return o_.planar && d <= 1e-12 * size ? kInf : d;
+  }
+  void rescan(std::size_t i) {
+    rowMin_[i] = kInf;
+    rowArg_[i] = 0;
+    for (std::size_t j = 0; j < n_; ++j)
+      if (d_[i * n_ + j] < rowMin_[i]) rowMin_[i] = d_[i * n_ + j], rowArg_[i] = j;
+  }
+
+  // The figures with the rows and corners given replaced (a trial), the stored ones else.
+  Figures evaluate(std::size_t n, const std::vector<std::pair<std::size_t, std::vector<double>>>& rows,
+                   const std::vector<std::pair<std::size_t, double>>& angles, double size) const {
+    Figures f;
+    const double want = o_.targetClearance * size;
+    auto replaced = [&](std::size_t i) -> const std::vector<double>* {
+      for (const auto& [s, row] : rows)
+        if (s == i) return &row;
+      return nullptr;
+    };
+    auto at = [&](std::size_t i, std::size_t j) {
+      if (const auto* r = replaced(i)) return (*r)[j];
+      if (const auto* r = replaced(j)) return (*r)[i];
+      return d_[i * n + j];
+    };
+    double best = kInf;
+    std::size_t a = 0, b = 0;
+    auto consider = [&](double d, std::size_t i, std::size_t j) {
+      const std::size_t lo = std::min(i, j), hi = std::max(i, j);
+      if (d < best || (d == best && std::make_pair(lo, hi) < std::make_pair(a, b))) best = d, a = lo, b = hi;
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      if (replaced(i)) {
+        for (std::size_t j = 0; j < n; ++j) consider(at(i, j), i, j);
+      } else if (!replaced(rowArg_[i])) {
+        consider(rowMin_[i], i, rowArg_[i]);
+      } else {
+        for (std::size_t j = 0; j < n; ++j) consider(at(i, j), i, j);
+      }
+    }
+    f.clearance = best / size;
+    f.a = a;
+    f.b = b;
+    auto below = [&](double d) { return d < want ? (want - d) / want : 0.0; };
+    if (!rows.empty() && size == size_) {
+      // Only the moved segments' pairs change (they are never paired with each other).
+      f.deficit = pairDeficit_;
+      for (const auto& [s, row] : rows)
+        for (std::size_t j = 0; j < n; ++j) f.deficit += below(row[j]) - below(d_[s * n + j]);
+    } else {
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 2; j < n; ++j) f.deficit += below(at(i, j));
+    }
+    if (rows.empty()) pairDeficit_ = f.deficit;
+    for (std::size_t v = 1; v < n; ++v) {
+      double th = angle_[v];
+      for (const auto& [w, x] : angles)
+        if (w == v) th = x;
+      addCorner(f, v, th, o_);
+    }
+    scoreFigures(f, o_);
+    return f;
+  }
+
+  const SpreadOptions& o_;
+  Chain c_;
+  std::size_t n_ = 0;
+  double size_ = 0;
+  std::vector<double> d_;  // n × n, +inf for adjacent pairs and the diagonal
+  std::vector<double> rowMin_;
+  std::vector<std::size_t> rowArg_;
+  std::vector<double> angle_;
+  mutable double pairDeficit_ = 0;  // the pairs' part of the current deficit
+  Figures current_;
+  std::size_t trialV_ = 0;
+  Eigen::Vector3d trialPoint_ = Eigen::Vector3d::Zero();
+  double trialSize_ = 0;
+  std::vector<std::pair<std::size_t, std::vector<double>>> trialRows_;
+  std::vector<std::pair<std::size_t, double>> trialAngles_;
+  Figures trialFigures_;
+};
+
 struct Spread {
   Diagram diagram;
   Lift lift;
@@ -243,8 +422,10 @@ Result<Spread> spread(const Lift& lift, const SpreadOptions& o) {
   Spread out{start->first, start->second, {}};
   const bool local = !o.movable.empty();
   Local region;
+  std::optional<Tracked> tracked;  // the global spread's figures, kept move by move
   if (local) region = localOf(c, o);
-  Figures f = figuresOf(c, o, local ? &region : nullptr);
+  else tracked.emplace(c, o);
+  Figures f = local ? figuresOf(c, o, &region) : tracked->figures();
   out.report.clearanceBefore = f.clearance;
   out.report.cornerBefore = f.corner;
   while (out.report.moves < o.maxMoves && f.score < 1) {
@@ -260,7 +441,7 @@ Result<Spread> spread(const Lift& lift, const SpreadOptions& o) {
       for (double frac : {0.3, 0.1, 0.03, 0.01, 0.003, 0.001}) {
         Chain trial = c;
         trial[mv.v] += frac * base * mv.dir;
-        const Figures g = figuresOf(trial, o, local ? &region : nullptr);
+        const Figures g = local ? figuresOf(trial, o, &region) : tracked->trial(mv.v, trial[mv.v]);
         if (!better(g, f, local)) continue;
         auto cert = certifyChain(lift.code, trial, lift.method);
         if (!cert) continue;
@@ -273,7 +454,8 @@ Result<Spread> spread(const Lift& lift, const SpreadOptions& o) {
           region = localOf(c, o);
           f = figuresOf(c, o, &region);
         } else {
-          f = g;
+          tracked->accept();
+          f = tracked->figures();
         }
         break;
       }

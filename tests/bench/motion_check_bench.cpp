@@ -5,7 +5,6 @@
 // give the CPU time of each and their ratio.
 // Run: build/tests/bench/motion_check_bench  (figures in docs/performance.md)
 #include <benchmark/benchmark.h>
-#include <time.h>
 
 #include <functional>
 #include <map>
@@ -18,6 +17,7 @@
 #include "core/diagram/lift.hpp"
 #include "core/motion/motion_fold.hpp"
 #include "core/motion/motion_weave.hpp"
+#include "bench/bench_cpu.hpp"
 #include "support/random_knots.hpp"
 #include "core/weave/weaving.hpp"
 
@@ -26,12 +26,6 @@ namespace {
 using namespace knot::core;
 
 constexpr double kFps = 30;
-
-double cpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
 
 // A named motion, planned once outside the timings.
 struct Case {
@@ -117,12 +111,12 @@ void BM_CertifyMotion(benchmark::State& state) {
   for (const auto& p : m->phases) segments = std::max(segments, p.state(1).chain.size() - 1);
   for (auto _ : state) {
     MotionCheckOptions opt;
-    const double t0 = cpuSeconds();
+    const double t0 = knot::bench::threadCpuSeconds();
     auto culled = certifyMotion(*m, kFps, opt);
-    const double t1 = cpuSeconds();
+    const double t1 = knot::bench::threadCpuSeconds();
     opt.cull = false;
     auto brute = certifyMotion(*m, kFps, opt);
-    const double t2 = cpuSeconds();
+    const double t2 = knot::bench::threadCpuSeconds();
     if (!culled || !brute || culled->statesChecked != brute->statesChecked ||
         culled->minClearance != brute->minClearance) {
       state.SkipWithError(culled ? "culled and brute force disagree" : culled.error().message.c_str());

@@ -8,7 +8,6 @@
 //                                       [--motions fold-sliding,fold-fixed,weave,untangle]
 //                                       [--family walk|long|box] [--seed N] [--codes]
 // --family and --seed keep only those cases; --codes prints each case's code.
-#include <time.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -20,17 +19,12 @@
 #include <vector>
 
 #include "core/pipeline/pipeline.hpp"
+#include "bench/bench_cpu.hpp"
 #include "support/random_knots.hpp"
 
 namespace {
 
 using namespace knot;
-
-double cpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
@@ -91,9 +85,9 @@ int main(int argc, char** argv) {
         std::cerr << kind.error().message << "\n";
         return 2;
       }
-      const double t0 = cpuSeconds();
+      const double t0 = knot::bench::processCpuSeconds();
       auto m = core::planMotionFor(spec, core::MotionSpec{*kind, 30});
-      const double cpu = cpuSeconds() - t0;
+      const double cpu = knot::bench::processCpuSeconds() - t0;
       Tally& t = tally[{c.crossings, name}];
       t.cpu += cpu;
       t.worst = std::max(t.worst, cpu);

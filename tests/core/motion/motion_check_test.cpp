@@ -163,6 +163,17 @@ std::string culledEqualsBruteForce(const Motion& m, double fps, MotionCheckOptio
                                    double* saved = nullptr) {
   opt.cull = true;
   auto culled = certifyMotion(m, fps, opt);
+  // Without reusing a batch's broad phase and the last state's tests: the same again.
+  MotionCheckOptions fresh = opt;
+  fresh.reuse = false;
+  auto perState = certifyMotion(m, fps, fresh);
+  EXPECT_EQ(culled.ok(), perState.ok());
+  if (culled.ok() && perState.ok()) {
+    EXPECT_EQ(culled->statesChecked, perState->statesChecked);
+    EXPECT_EQ(culled->minClearance, perState->minClearance);
+  } else if (!culled.ok() && !perState.ok()) {
+    EXPECT_EQ(culled.error().message, perState.error().message);
+  }
   opt.cull = false;
   auto brute = certifyMotion(m, fps, opt);
   EXPECT_EQ(culled.ok(), brute.ok());

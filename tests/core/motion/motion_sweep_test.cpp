@@ -94,3 +94,30 @@ INSTANTIATE_TEST_SUITE_P(Motions, MotionSweep,
                          });
 
 }  // namespace
+
+// A motion the planners cannot find is a refusal on the input's side (exit 2), never a
+// bug: fixed fingers on a 100-crossing code would need a rope too thin for their motion
+// (the proof's flips swing the whole unplaced tail; more certified states than
+// kFixedFoldStatesMost). The refusal names the reason and the last try's failure, and
+// every try is recorded.
+TEST(MotionSweepLimits, AFixedFoldOfAHundredCrossingsIsRefusedWithItsReason) {
+  const knot::test::RandomKnot knot = knot::test::randomKnot({knot::test::RandomFamily::Walk, 100, 1});
+  BuildSpec spec;
+  spec.knot.code = knot.code;
+  spec.knot.text = knot.code.toString();
+  spec.layout.method = LayoutMethod::Balanced;
+  auto m = planMotionFor(spec, MotionSpec{MotionKind::FoldFixed, 30});
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.error().kind, ErrorKind::Refused) << m.error().message;
+  EXPECT_EQ(m.error().message.rfind("fold-fixed: no certified motion found in 1 tries (no change of the target left "
+                                    "to try: the failure names no place to make room at); the last try, [as laid out] "
+                                    "fold-fixed: the rope the diagram allows (radius ",
+                                    0),
+            0u)
+      << m.error().message;
+  EXPECT_NE(m.error().message.find("certified states (more than 3e+05): too thin for its motion"), std::string::npos)
+      << m.error().message;
+  // The other motions of the same code certify.
+  auto weave = planMotionFor(spec, MotionSpec{MotionKind::Weave, 30});
+  EXPECT_TRUE(weave.ok()) << weave.error().message;
+}
