@@ -74,7 +74,8 @@ struct MotionCheckOptions {
   // Sub-steps are refined until no chain vertex moves more than this fraction of the
   // rope radius between consecutive checked states.
   double maxStepFraction = 0.5;
-  // Cull the distance tests by sweep and prune over boxes inflated by the clearance;
+  // Cull the distance tests by a broad phase (sweep and prune; a uniform grid beyond 64
+  // boxes) over boxes inflated by the clearance;
   // false tests every pair of segments and every segment against every finger and
   // fixture (the brute force the culled check equals: same decision, same report).
   bool cull = true;
@@ -84,6 +85,7 @@ struct MotionCheckOptions {
   // unmoved finger or fixture with only such segments near). false: a broad phase per
   // state and every candidate tested (the same decision and report, slower).
   bool reuse = true;
+  std::size_t batch = 4;  // reuse: states sharing one broad phase, at most
 };
 
 // What the certificate checked, for reports.

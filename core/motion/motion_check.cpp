@@ -3,6 +3,7 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -36,13 +37,35 @@ Eigen::Vector3d pointAtLengthFrom(const std::vector<Eigen::Vector3d>& chain, con
   return (1 - u) * chain[j - 1] + u * chain[j];
 }
 
-double maxDisplacement(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
-  const auto ca = cumulativeLengths(a), cb = cumulativeLengths(b);
-  std::vector<double> params(ca.size() + cb.size());
-  std::merge(ca.begin(), ca.end(), cb.begin(), cb.end(), params.begin());
+// Arc lengths at each vertex into `cum` (cumulativeLengths, without allocating anew).
+void arcLengths(const std::vector<Eigen::Vector3d>& chain, std::vector<double>& cum) {
+  cum.resize(chain.size());
+  if (chain.empty()) return;
+  cum[0] = 0;
+  for (std::size_t i = 1; i < chain.size(); ++i) cum[i] = cum[i - 1] + (chain[i] - chain[i - 1]).norm();
+}
+
+// Buffers maxDisplacement reuses.
+struct DisplacementScratch {
+  std::vector<double> ca, cb, params;
+};
+
+double maxDisplacement(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b,
+                       DisplacementScratch& w) {
+  arcLengths(a, w.ca);
+  arcLengths(b, w.cb);
+  const auto &ca = w.ca, &cb = w.cb;
   double m = 0;
+  if (ca == cb) {
+    // Vertices at the same arc lengths (fixed links): the material at a vertex's arc
+    // length is that vertex in both, and between vertices both are linear.
+    for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, (a[i] - b[i]).norm());
+    return m;
+  }
+  w.params.resize(ca.size() + cb.size());
+  std::merge(ca.begin(), ca.end(), cb.begin(), cb.end(), w.params.begin());
   std::size_t ja = 0, jb = 0;
-  for (double s : params)
+  for (double s : w.params)
     m = std::max(m, (pointAtLengthFrom(a, ca, s, ja) - pointAtLengthFrom(b, cb, s, jb)).norm());
   return m;
 }
@@ -170,11 +193,80 @@ void addBoxes(const MotionState& st, double segReach, double fingerReach, const 
   }
 }
 
+// The same pairs as sweepAndPrune, found through a uniform grid: a box is entered in
+// every cell it meets (cells twice the segments' boxes' median extent), a pair of boxes that meet
+// is reported in one cell only (the one holding the low corner of their intersection),
+// and boxes too large for a few cells are tested against every box. Sweeping along one
+// axis degrades where many boxes share that axis's extent (a vertical tail of links, a
+// flat diagram); the grid does not.
+template <class Report>
+void gridPairs(const std::vector<Box>& boxes, Report&& report) {
+  std::vector<double> extents;  // of the segments' boxes (fingers' are points)
+  extents.reserve(boxes.size());
+  for (const Box& b : boxes)
+    if (b.info >= 0) extents.push_back((b.hi - b.lo).maxCoeff());
+  if (extents.empty()) extents.push_back(0);
+  std::nth_element(extents.begin(), extents.begin() + extents.size() / 2, extents.end());
+  const double h = 2 * extents[extents.size() / 2];
+  Eigen::Vector3d origin = boxes.front().lo;
+  for (const Box& b : boxes) origin = origin.cwiseMin(b.lo);
+  constexpr long kSpan = 1 << 20;  // cells per axis the key holds
+  auto cellOf = [&](const Eigen::Vector3d& p) {
+    return Eigen::Vector3d(std::floor((p.x() - origin.x()) / h), std::floor((p.y() - origin.y()) / h),
+                           std::floor((p.z() - origin.z()) / h));
+  };
+  auto key = [](long x, long y, long z) {
+    return (static_cast<std::uint64_t>(x) << 42) | (static_cast<std::uint64_t>(y) << 21) | static_cast<std::uint64_t>(z);
+  };
+  auto meet = [](const Box& a, const Box& b) {
+    return a.lo.x() <= b.hi.x() && b.lo.x() <= a.hi.x() && a.lo.y() <= b.hi.y() && b.lo.y() <= a.hi.y() &&
+           a.lo.z() <= b.hi.z() && b.lo.z() <= a.hi.z();
+  };
+  std::vector<std::pair<std::uint64_t, std::size_t>> entries;
+  std::vector<std::size_t> large;
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    const Eigen::Vector3d lo = cellOf(boxes[k].lo), hi = cellOf(boxes[k].hi);
+    if (!(h > 0) || (hi - lo).maxCoeff() > 3 || hi.maxCoeff() >= kSpan) {
+      large.push_back(k);
+      continue;
+    }
+    for (long x = long(lo.x()); x <= long(hi.x()); ++x)
+      for (long y = long(lo.y()); y <= long(hi.y()); ++y)
+        for (long z = long(lo.z()); z <= long(hi.z()); ++z) entries.emplace_back(key(x, y, z), k);
+  }
+  std::sort(entries.begin(), entries.end());
+  for (std::size_t a = 0; a < entries.size();) {
+    std::size_t e = a;
+    while (e < entries.size() && entries[e].first == entries[a].first) ++e;
+    for (std::size_t i = a; i < e; ++i)
+      for (std::size_t j = i + 1; j < e; ++j) {
+        const Box &p = boxes[entries[i].second], &q = boxes[entries[j].second];
+        if ((p.info < 0 && q.info < 0) || !meet(p, q)) continue;
+        const Eigen::Vector3d c = cellOf(p.lo.cwiseMax(q.lo));
+        if (key(long(c.x()), long(c.y()), long(c.z())) == entries[a].first) report(p, q);
+      }
+    a = e;
+  }
+  std::vector<char> isLarge(boxes.size(), 0);
+  for (std::size_t k : large) isLarge[k] = 1;
+  for (std::size_t k : large)
+    for (std::size_t m = 0; m < boxes.size(); ++m) {
+      if (m == k || (isLarge[m] && m < k)) continue;  // a pair of large boxes once
+      const Box &p = boxes[k], &q = boxes[m];
+      if ((p.info < 0 && q.info < 0) || !meet(p, q)) continue;
+      report(p, q);
+    }
+}
+
 // The pairs the boxes' overlaps give (Candidates), sorted.
 Candidates candidatesOf(BoxSet set) {
   Candidates out;
   std::vector<std::pair<std::size_t, std::size_t>> hits;  // (query, segment)
-  sweepAndPrune(set.boxes, [&](const Box& a, const Box& b) {
+  auto pairs = [&](std::vector<Box>& boxes, auto&& report) {
+    if (boxes.size() > 64) gridPairs(boxes, report);
+    else sweepAndPrune(boxes, report);
+  };
+  pairs(set.boxes, [&](const Box& a, const Box& b) {
     if (a.info >= 0 && b.info >= 0) {
       out.segmentPairs.emplace_back(std::min(a.info, b.info), std::max(a.info, b.info));
       return;
@@ -217,7 +309,9 @@ struct Checker {
   std::vector<std::size_t> all;  // 0, 1, 2, …: every segment
   // The last state checked (it passed), for the parts that have not moved since.
   MotionState prev;
-  std::vector<double> prevCum;
+  std::vector<double> prevCum, cumBuf;
+  std::vector<char> stillBuf;
+  std::vector<double> nearDist;  // a holding finger's distances to its candidate segments
   bool hasPrev = false;
 
   MotionCheckFailure* failure = nullptr;  // where the failure is recorded, if anywhere
@@ -277,18 +371,18 @@ struct Checker {
     if (std::abs(len - length0) > opt.lengthTolerance * length0)
       return fail(t, frame, "string length changed from " + fmt(length0) + " to " + fmt(len));
     if (motion.linkLengthsFixed) {
-      std::vector<double> links;
-      for (std::size_t i = 1; i < c.size(); ++i) links.push_back((c[i] - c[i - 1]).norm());
-      if (links0.empty()) links0 = links;
-      if (links.size() != links0.size())
-        return fail(t, frame, "the number of links changed with fixed fingers");
-      for (std::size_t i = 0; i < links.size(); ++i)
-        if (std::abs(links[i] - links0[i]) > opt.lengthTolerance * length0)
+      if (links0.empty())
+        for (std::size_t i = 1; i < c.size(); ++i) links0.push_back((c[i] - c[i - 1]).norm());
+      if (c.size() != links0.size() + 1) return fail(t, frame, "the number of links changed with fixed fingers");
+      for (std::size_t i = 0; i < links0.size(); ++i) {
+        const double link = (c[i + 1] - c[i]).norm();
+        if (std::abs(link - links0[i]) > opt.lengthTolerance * length0)
           return fail(t, frame,
-                      "link " + std::to_string(i) + " changed length from " + fmt(links0[i]) + " to " +
-                          fmt(links[i]));
+                      "link " + std::to_string(i) + " changed length from " + fmt(links0[i]) + " to " + fmt(link));
+      }
     }
-    const auto cum = cumulativeLengths(c);
+    arcLengths(c, cumBuf);
+    const std::vector<double>& cum = cumBuf;
     const std::size_t n = c.size() - 1;
     const double rf = motion.fingerRadius;
     // Reaches: a pair farther apart than its reach can neither fail nor lower the minimum.
@@ -307,7 +401,8 @@ struct Checker {
     const Candidates& cand = shared ? *shared : own;
     // Segments unchanged since the last state checked: the same vertices at the same arc
     // lengths, bit for bit.
-    std::vector<char> still;
+    std::vector<char>& still = stillBuf;
+    still.clear();
     if (cull && opt.reuse && hasPrev && prev.chain.size() == c.size()) {
       still.assign(n, 0);
       for (std::size_t i = 0; i < n; ++i)
@@ -371,11 +466,14 @@ struct Checker {
         continue;  // it passed in the last state, with the same numbers
       // The nearest segment (first of equals): among the candidates whenever it is within
       // the holding reach, the only case in which it is used.
-      auto nearestOf = [&](const Span& segs, double& gripAt) {
+      // `keep`: the distances are kept in nearDist for the loop below.
+      auto nearestOf = [&](const Span& segs, double& gripAt, bool keep) {
         double nearest = std::numeric_limits<double>::infinity();
+        if (keep) nearDist.clear();
         for (std::size_t i : segs) {
           ++report.distanceTests;
           const double d = pointSegmentDistance(f.pos, c[i], c[i + 1]);
+          if (keep) nearDist.push_back(d);
           if (d < nearest) {
             nearest = d;
             const Eigen::Vector3d ab = c[i + 1] - c[i];
@@ -387,15 +485,16 @@ struct Checker {
         return nearest;
       };
       double gripAt = 0;
-      double nearest = f.holding ? nearestOf(near, gripAt) : 0.0;
+      double nearest = f.holding ? nearestOf(near, gripAt, true) : 0.0;
       if (f.holding && nearest > (r + rf) * 1.02) {
-        if (cull) nearest = nearestOf(every, gripAt);  // the message names the true distance
+        if (cull) nearest = nearestOf(every, gripAt, false);  // the message names the true distance
         return failAt(t, frame,
                       "finger " + std::to_string(f.id) + " holds nothing: the string is " + fmt(nearest) + " away",
                       MotionCheckFailure::Kind::Finger, 0, 0, f.id, {f.pos});
       }
       const double window = minGap + rf;
-      for (std::size_t i : near) {
+      for (std::size_t k = 0; k < static_cast<std::size_t>(near.end() - near.begin()); ++k) {
+        const std::size_t i = near.begin()[k];
         ++report.distanceTests;
         // A holding finger is exempt from the string within `window` of its grip, along it.
         Eigen::Vector3d p0 = c[i], p1 = c[i + 1];
@@ -422,7 +521,9 @@ struct Checker {
           if (len > 0 && s1 > lo && s0 < lo) p1 = c[i] + (c[i + 1] - c[i]) * ((lo - s0) / len);
           if (len > 0 && s0 < hi && s1 > hi) p0 = c[i] + (c[i + 1] - c[i]) * ((hi - s0) / len);
         }
-        const double d = pointSegmentDistance(f.pos, p0, p1);
+        // The whole segment, measured already when the nearest was sought.
+        const bool whole = f.holding && p0 == c[i] && p1 == c[i + 1];
+        const double d = whole ? nearDist[k] : pointSegmentDistance(f.pos, p0, p1);
         if (d < (r + rf) * (1 - 1e-9))
           return failAt(t, frame,
                         "segment " + std::to_string(i) + " passes through finger " + std::to_string(f.id) +
@@ -493,6 +594,7 @@ Result<MotionCheckReport> certify(const Motion& m, double fps, const MotionCheck
 
   MotionState prev = m.at(0);
   if (auto e = ck.check(prev, 0, 0)) return *e;
+  DisplacementScratch scratch;
   // The states of a frame interval are found first (bisection by displacement alone, so
   // the same states in the same order), then checked in batches that share one broad
   // phase: the boxes each part sweeps over the batch and the state checked before it.
@@ -501,7 +603,6 @@ Result<MotionCheckReport> certify(const Motion& m, double fps, const MotionCheck
     MotionState st;
     long frame;
   };
-  constexpr std::size_t kBatch = 16;
   std::vector<Pending> batch;
   auto flush = [&]() -> std::optional<Error> {
     std::optional<Candidates> shared;
@@ -531,7 +632,7 @@ Result<MotionCheckReport> certify(const Motion& m, double fps, const MotionCheck
     while (!stack.empty()) {
       const double tn = stack.back().first;
       const MotionState& sn = stack.back().second;
-      const double d = std::max(maxDisplacement(prev.chain, sn.chain), fingerMaxDisplacement(prev, sn));
+      const double d = std::max(maxDisplacement(prev.chain, sn.chain, scratch), fingerMaxDisplacement(prev, sn));
       if (d > maxStep) {
         if (tn - tcur <= 1e-9 || ++guard > 4000000) {
           if (auto e = flush()) return *e;  // the states before it come first
@@ -549,7 +650,7 @@ Result<MotionCheckReport> certify(const Motion& m, double fps, const MotionCheck
       stack.pop_back();
       batch.push_back({tn, prev, isFrame ? f : -1});
       tcur = tn;
-      if (batch.size() == kBatch)
+      if (batch.size() >= std::max<std::size_t>(1, opt.batch))
         if (auto e = flush()) return *e;
     }
     if (auto e = flush()) return *e;

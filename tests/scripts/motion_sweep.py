@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Plans and certifies motions for every knot of the shared reference table, beyond the
 catalog: each row's open-string Gauss code (cut 0) through `knotbench motion CODE
---motion M --json`, which lays it out on the paper's layout, or on the balanced one where
-the paper's fails. Prints one line per knot and motion and a summary; docs/motions.md
-quotes the summary.
+--motion M --json` (the balanced layout, or the paper's where the motion does not
+certify there), or with LAYOUT through `--layout LAYOUT`. Prints one line per knot and
+motion, with the changes of the target its planner made (tries, flattened, spread,
+spread locally, thinner rope) and a summary; docs/motions.md quotes the summary.
 
-usage: python3 tests/scripts/motion_sweep.py build/knotbench ../shared/data/knots_upto10.tsv [MOTION,...]
+usage: python3 tests/scripts/motion_sweep.py build/knotbench ../shared/data/knots_upto10.tsv [MOTION,...] [LAYOUT]
 MOTION,... defaults to weave,untangle.
 """
 import csv
@@ -19,6 +20,7 @@ def main():
         sys.exit(__doc__)
     binary, table = sys.argv[1], sys.argv[2]
     motions = sys.argv[3].split(",") if len(sys.argv) > 3 else ["weave", "untangle"]
+    layout = ["--layout", sys.argv[4]] if len(sys.argv) > 4 else []
     with open(table, newline="") as f:
         rows = list(csv.DictReader(f, delimiter="\t"))
     certified = {m: 0 for m in motions}
@@ -26,7 +28,7 @@ def main():
     fallbacks = []
     for row in rows:
         for m in motions:
-            p = subprocess.run([binary, "motion", row["open_string_gauss"], "--motion", m, "--json"],
+            p = subprocess.run([binary, "motion", row["open_string_gauss"], "--motion", m, "--json"] + layout,
                                capture_output=True, text=True)
             if p.returncode != 0:
                 failed[m].append(row["name"])
@@ -35,8 +37,17 @@ def main():
             j = json.loads(p.stdout)
             certified[m] += 1
             notes = []
-            if j.get("rope_thinned"):
-                notes.append("rope 0.6")
+            last = j["attempts"][-1]
+            if len(j["attempts"]) > 1:
+                notes.append(f"{len(j['attempts'])} tries")
+            if last.get("flattened"):
+                notes.append("flattened")
+            if last.get("spread"):
+                notes.append("spread")
+            if last.get("local_spreads", 0) > 0:
+                notes.append(f"spread locally {last['local_spreads']}x")
+            if last.get("rope_scale", 1) != 1:
+                notes.append(f"rope {last['rope_scale']:.3g}")
             if j.get("untangle_method") == "pull-through":
                 notes.append("pulled through")
             if notes:
