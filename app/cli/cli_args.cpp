@@ -1,6 +1,10 @@
 #include "app/cli/cli_args.hpp"
 
+#include <algorithm>
+#include <iostream>
+
 #include "app/exec/values.hpp"
+#include "core/base/file.hpp"
 
 namespace knot::app {
 
@@ -21,13 +25,80 @@ std::optional<std::string> readKnotPositional(ArgList& args, KnotArgs& knot, con
   if (!args.error().empty()) return args.error();
   if (pos.size() != 1) return "takes one KNOT (see 'knotbench " + command + " --help')";
   knot.spec.text = pos[0];
+  if (pos[0] == "-" || (pos[0].size() > 1 && pos[0][0] == '@')) {
+    // Read whole with the scripts' bound (kMaxScriptBytes): a folder, an unreadable file or
+    // one past the limit is an input error naming it.
+    const bool stdinText = pos[0] == "-";
+    const std::string path = stdinText ? "/dev/stdin" : pos[0].substr(1);
+    auto text = core::readBoundedFile(path, kMaxScriptBytes);
+    if (!text) return (stdinText ? "standard input: " : "the knot file: ") + text.error().message;
+    knot.source = stdinText ? "standard input" : path;
+    // Trailing blanks and newlines are dropped; leading ones are kept, so that the offsets
+    // of errors count from the file's first byte.
+    const std::string& raw = text.value();
+    const std::size_t last = raw.find_last_not_of(" \t\r\n");
+    if (last == std::string::npos) return "the knot in " + *knot.source + " is empty";
+    knot.spec.text = raw.substr(0, last + 1);
+  }
   return std::nullopt;
+}
+
+std::optional<std::string> readInvariantOptions(ArgList& args, core::InvariantOptions& options) {
+  for (auto [name, mode] : {std::pair<const char*, core::InvariantMode*>{"--jones", &options.jones},
+                            std::pair<const char*, core::InvariantMode*>{"--invariants", &options.exact}}) {
+    if (auto v = args.value(name)) {
+      auto m = core::invariantModeFromName(*v);
+      if (!m) return std::string(name) + " takes auto, force or skip, not '" + shown(*v) + "'";
+      *mode = *m;
+    }
+  }
+  return std::nullopt;
+}
+
+int reportKnotError(const core::Error& e, const KnotArgs& knot) {
+  const std::string& text = knot.spec.text;
+  const bool aboutText = e.offset && *e.offset <= text.size() &&
+                         (e.subject == core::ErrorSubject::Code || e.subject == core::ErrorSubject::UnknownToken);
+  // On the command line: its column, and an excerpt around it (core::describe).
+  if (!aboutText || !knot.source) return reportError(e, text);
+  // From a file or standard input: SOURCE:LINE:COLUMN, and the line around it.
+  const std::size_t at = *e.offset;
+  std::size_t lineStart = at == 0 ? std::string::npos : text.rfind('\n', at - 1);
+  lineStart = lineStart == std::string::npos ? 0 : lineStart + 1;
+  std::size_t lineEnd = text.find('\n', at);
+  if (lineEnd == std::string::npos) lineEnd = text.size();
+  if (lineEnd > at && text[lineEnd - 1] == '\r') --lineEnd;  // a CRLF line end
+  const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + lineStart, '\n'));
+  const std::size_t column = at - lineStart + 1;
+  std::cerr << "knotbench: error: " << core::printable(*knot.source) << ':' << line << ':' << column << ": "
+            << core::printable(e.message) << '\n'
+            << core::caretExcerpt(std::string_view(text).substr(lineStart, lineEnd - lineStart), at - lineStart, e.length)
+            << '\n';
+  return exitCodeFor(e);
+}
+
+std::optional<NamedKnot> readNamedKnot(ArgList& args, const std::string& command, KnotArgs& knot, int& exitCode) {
+  core::InvariantOptions invariants;
+  std::optional<std::string> err = readKnotOptions(args, knot);
+  if (!err) err = readInvariantOptions(args, invariants);
+  if (!err) err = readKnotPositional(args, knot, command);
+  if (err) {
+    exitCode = reportUsage(command + ": " + *err);
+    return std::nullopt;
+  }
+  invariants.jonesProgress = terminalJonesProgress();
+  auto named = nameKnotArgs(knot, invariants);
+  if (!named) {
+    exitCode = reportKnotError(named.error(), knot);
+    return std::nullopt;
+  }
+  return std::move(named).value();
 }
 
 std::optional<std::string> readLayoutOption(ArgList& args, LayoutArgs& layout) {
   if (auto l = args.value("--layout")) {
     auto m = core::layoutMethodFromName(*l);
-    if (!m) return "unknown layout '" + *l + "' (balanced or paper)";
+    if (!m) return "unknown layout '" + *l + "' (balanced, paper, compact or minimal)";
     layout.layout.method = *m;
   }
   return std::nullopt;

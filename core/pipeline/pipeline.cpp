@@ -1,10 +1,12 @@
 #include "core/pipeline/pipeline.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "core/codes/gauss_parser.hpp"
 #include "core/diagram/certificate.hpp"
 #include "core/diagram/layout_balanced.hpp"
+#include "core/diagram/layout_compact.hpp"
 #include "core/diagram/lift.hpp"
 #include "core/diagram/planar_embedding.hpp"
 #include "core/weave/weaving.hpp"
@@ -15,18 +17,20 @@ const char* layoutMethodName(LayoutMethod m) {
   switch (m) {
     case LayoutMethod::Balanced: return "balanced";
     case LayoutMethod::Paper: return "paper";
+    case LayoutMethod::Compact: return "compact";
+    case LayoutMethod::Minimal: return "minimal";
   }
   return "";
 }
 
 std::optional<LayoutMethod> layoutMethodFromName(std::string_view name) {
-  for (LayoutMethod m : {LayoutMethod::Balanced, LayoutMethod::Paper})
+  for (LayoutMethod m : {LayoutMethod::Balanced, LayoutMethod::Paper, LayoutMethod::Compact, LayoutMethod::Minimal})
     if (name == layoutMethodName(m)) return m;
   return std::nullopt;
 }
 
 const std::vector<std::string>& layoutMethodNames() {
-  static const std::vector<std::string> names = {"balanced", "paper"};
+  static const std::vector<std::string> names = {"balanced", "paper", "compact", "minimal"};
   return names;
 }
 
@@ -109,6 +113,8 @@ Result<Diagram> layOut(const GaussCode& code, const LayoutSpec& spec, LayoutMeth
     if (spec.keepTrace) *trace = std::move(steps);
     return d;
   }
+  if (method == LayoutMethod::Compact) return layoutCompact(code, spec.compact);
+  if (method == LayoutMethod::Minimal) return layoutMinimal(code, spec.compact);
   return layoutBalanced(code, spec.balanced);
 }
 
@@ -212,35 +218,91 @@ Result<AlignedDiagram> alignBuilt(const BuildResult& built, const AlignSpec& spe
   return aligned;
 }
 
+namespace {
+
+// Where a try on one layout stopped.
+enum class TryStage { Done, Build, Plan };
+
+// Builds `spec` on `layout` and plans the motion there; every try goes to `attempts`,
+// and `stage` says where a failure came from.
+Result<MotionBuild> planOn(const BuildSpec& spec, LayoutMethod layout, const MotionSpec& motion,
+                           std::vector<Attempt>& attempts, TryStage& stage) {
+  BuildSpec s = spec;
+  s.layout.method = layout;
+  auto built = build(s);
+  if (!built) {
+    attempts.push_back({layout, std::nullopt, false, built.error().message});
+    stage = TryStage::Build;
+    return built.error();
+  }
+  std::vector<MotionAttempt> tries;
+  auto planned = planMotion(motion.kind, built->diagram, motion.fps, &tries);
+  for (const MotionAttempt& t : tries) attempts.push_back({layout, t, t.succeeded, t.failure});
+  if (!planned) {
+    stage = TryStage::Plan;
+    return planned.error();
+  }
+  stage = TryStage::Done;
+  return MotionBuild{std::move(built).value(), std::move(planned).value(), {}};
+}
+
+// Fixed fingers count links, which the layout's segments bound (Theorem 12): without a
+// layout in the spec, a fixed-finger fold is planned on the layouts with the fewest
+// segments (minimal for k ≤ 10, compact) and on those of `order`, and the one with the
+// fewest links is kept (the first of them on a tie), among those within the proof's 3S
+// of their own target where there are any. Unset if none certifies; tries go
+// to `attempts`.
+std::optional<MotionBuild> fewestLinks(const BuildSpec& spec, const MotionSpec& motion,
+                                       const std::vector<LayoutMethod>& order, std::vector<Attempt>& attempts) {
+  std::optional<MotionBuild> best;
+  auto knot = resolveKnot(spec.knot);
+  if (!knot) return best;
+  std::vector<LayoutMethod> layouts = {LayoutMethod::Compact};
+  if (knot->code.open.crossingCount() <= kMinimalMaxCrossings) layouts.insert(layouts.begin(), LayoutMethod::Minimal);
+  for (LayoutMethod m : order)
+    if (std::find(layouts.begin(), layouts.end(), m) == layouts.end()) layouts.push_back(m);
+  for (LayoutMethod layout : layouts) {
+    TryStage stage = TryStage::Done;
+    auto mb = planOn(spec, layout, motion, attempts, stage);
+    if (!mb) continue;
+    // Within the proof's 3S for its own target of S segments first, then fewest links.
+    auto key = [](const MotionBuild& m) {
+      const int links = m.planned.motion.links;
+      return std::make_pair(links > 3 * static_cast<int>(m.build.diagram.segmentCount()), links);
+    };
+    if (!best || key(*mb) < key(*best)) best = std::move(mb).value();
+  }
+  return best;
+}
+
+}  // namespace
+
 Result<MotionBuild> planMotionFor(const BuildSpec& spec, const MotionSpec& motion) {
   const std::vector<LayoutMethod> layouts =
       spec.layout.method ? std::vector<LayoutMethod>{*spec.layout.method} : spec.layout.motionOrder;
   if (layouts.empty()) return Error::internal("planMotionFor(): no layout to try");
   std::vector<Attempt> attempts;
+  if (!spec.layout.method && motion.kind == MotionKind::FoldFixed) {
+    if (auto mb = fewestLinks(spec, motion, layouts, attempts)) {
+      mb->attempts = attempts;
+      return std::move(*mb);
+    }
+  }
   std::vector<std::pair<LayoutMethod, Error>> errors;
   std::optional<MotionBuild> secondBest;
   for (std::size_t i = 0; i < layouts.size(); ++i) {
-    BuildSpec s = spec;
-    s.layout.method = layouts[i];
-    auto built = build(s);
-    if (!built) {
-      attempts.push_back({layouts[i], std::nullopt, false, built.error().message});
+    TryStage stage = TryStage::Done;
+    auto tried = planOn(spec, layouts[i], motion, attempts, stage);
+    if (!tried) {
+      const Error& e = tried.error();
       // The knot itself is wrong, whatever the layout.
-      if (built.error().subject != ErrorSubject::Layout && built.error().subject != ErrorSubject::Lift)
-        return built.error();
-      errors.emplace_back(layouts[i], built.error());
-      continue;
-    }
-    std::vector<MotionAttempt> tries;
-    auto planned = planMotion(motion.kind, built->diagram, motion.fps, &tries);
-    for (const MotionAttempt& t : tries) attempts.push_back({layouts[i], t, t.succeeded, t.failure});
-    if (!planned) {
+      if (stage == TryStage::Build && e.subject != ErrorSubject::Layout && e.subject != ErrorSubject::Lift) return e;
       // A code with no weaving sequence has none on any layout.
-      if (planned.error().kind == ErrorKind::Input) return planned.error();
-      errors.emplace_back(layouts[i], planned.error());
+      if (stage == TryStage::Plan && e.kind == ErrorKind::Input) return e;
+      errors.emplace_back(layouts[i], e);
       continue;
     }
-    MotionBuild mb{std::move(built).value(), std::move(planned).value(), {}};
+    MotionBuild mb = std::move(tried).value();
     // An untangle pulled through its own path is kept only if no later layout certifies
     // §6's pulls.
     if (motion.kind == MotionKind::Untangle && mb.planned.untangleMethod == "pull-through" && layouts.size() > 1) {
@@ -255,6 +317,23 @@ Result<MotionBuild> planMotionFor(const BuildSpec& spec, const MotionSpec& motio
     return *secondBest;
   }
   return combined(errors);
+}
+
+Result<Identification> identifyFinalFrame(const PlannedMotion& planned, const IdentifyOptions& options) {
+  const Motion& m = planned.motion;
+  if (m.finalIsUnknot) return identifyCode(SignedCode{}, true, options);
+  const MotionState last = m.at(m.duration());
+  std::vector<Eigen::Vector2d> xy;
+  for (const auto& p : last.chain) xy.emplace_back(p.x(), p.y());
+  auto diagram = certifyDiagram(m.target, xy, "motion-final");
+  if (!diagram) return diagram.error();
+  auto lift = certifyLift(diagram.value(), last.chain, "motion-final");
+  if (!lift) return lift.error();
+  auto signs = crossingSigns(lift.value());
+  if (!signs) return signs.error();
+  std::vector<int> signByLabel(signs->size() + 1, 1);
+  for (std::size_t l = 0; l < signs->size(); ++l) signByLabel[l + 1] = (*signs)[l];
+  return identifyCode(normalizedSignedCode(m.target.passes(), signByLabel), true, options);
 }
 
 PaperLayoutTrace paperConstruction(const GaussCode& code, const PaperLayoutOptions& options) {
