@@ -119,13 +119,20 @@ Result<Motion> foldFixed(const FixedFoldPlan& plan, const FoldOptions& opt = {})
 // too thin for its motion, and is refused (the certificate would take minutes).
 constexpr double kFixedFoldStates = 1e5;
 constexpr double kFixedFoldStatesMost = 3e5;
+// The certificate's work grows with states times links (every state tests each link and
+// the finger at each joint): a plan whose estimated states times links exceed
+// kFixedFoldWork is not certified (about 30 s of CPU; a 10-crossing code's minimal layout
+// gave a plan of 963 links and 1.7e5 states, some minutes), so that the planner, and the
+// pipeline's other layouts, go on to plans that certify in seconds.
+constexpr double kFixedFoldWork = 5e7;
 
 // Plans from both ends, each with its rope and with one half as thick, and certifies the
 // plans within kFixedFoldStates in order of links until one passes certifyMotion at `fps`
 // (its certificate in `report`); where none of the diagram as laid out does, the same with
 // the diagram spread in the plane; then the plans within kFixedFoldStatesMost, the
-// quickest first. The last error if none passes (and in `failure` where the last
-// certificate failed, if one ran).
+// quickest first; plans over kFixedFoldWork are left out throughout. The last error if
+// none passes (and in `failure` where the last certificate failed, if one ran); if every
+// plan in reach was left out for its work, an error naming the least of it.
 Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt = {},
                                   MotionCheckReport* report = nullptr, MotionCheckFailure* failure = nullptr);
 

@@ -742,6 +742,10 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
                                   MotionCheckFailure* failure) {
   Error last = Error::internal("fold-fixed: no plan");
   auto states = [](const FixedFoldPlan& p) { return p.travel / (0.5 * p.ropeRadius); };
+  // The certificate's work: each state tests every link and every finger (one per joint).
+  auto work = [&](const FixedFoldPlan& p) { return states(p) * static_cast<double>(p.links()); };
+  const FixedFoldPlan* costliest = nullptr;  // the plan of least work left out for its work
+  bool certified = false;                    // whether a certificate ran
   // Plans from both ends, each with its rope and (where that gives fewer links) one half
   // as thick; of the diagram as laid out, or spread in the plane.
   auto plansOf = [&](bool spread) {
@@ -768,8 +772,14 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
   auto certifyFirst = [&](const std::vector<FixedFoldPlan>& all, double above, double most,
                           bool byStates) -> std::optional<Motion> {
     std::vector<const FixedFoldPlan*> plans;
-    for (const FixedFoldPlan& p : all)
-      if (states(p) > above && states(p) <= most) plans.push_back(&p);
+    for (const FixedFoldPlan& p : all) {
+      if (!(states(p) > above && states(p) <= most)) continue;
+      if (work(p) > kFixedFoldWork) {
+        if (!costliest || work(p) < work(*costliest)) costliest = &p;
+        continue;
+      }
+      plans.push_back(&p);
+    }
     std::stable_sort(plans.begin(), plans.end(), [&](const FixedFoldPlan* a, const FixedFoldPlan* b) {
       return byStates ? states(*a) < states(*b) : a->links() < b->links();
     });
@@ -780,6 +790,7 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
         continue;
       }
       MotionCheckFailure found;
+      certified = true;
       auto cert = certifyMotion(m.value(), fps, {}, &found);
       if (cert) {
         if (report) *report = cert.value();
@@ -808,6 +819,14 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
     os.precision(3);
     os << "fold-fixed: the rope the diagram allows (radius " << quickest->ropeRadius << ") would need about "
        << states(*quickest) << " certified states (more than " << kFixedFoldStatesMost << "): too thin for its motion";
+    last = Error::internal(os.str());
+  } else if (costliest && !certified) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "fold-fixed: the plan of least work (" << costliest->links() << " links, rope radius "
+       << costliest->ropeRadius << ") would need about " << states(*costliest) << " certified states of "
+       << costliest->links() << " links each (" << work(*costliest) << " link-states, more than " << kFixedFoldWork
+       << "): too many links to certify";
     last = Error::internal(os.str());
   }
   return last;

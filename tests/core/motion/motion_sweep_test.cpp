@@ -7,10 +7,12 @@
 // sweep, to 100 crossings, is tests/bench/motion_sweep (docs/motions.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
 #include "core/diagram/certificate.hpp"
+#include "core/motion/motion_fold.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "support/random_knots.hpp"
 
@@ -59,7 +61,11 @@ TEST_P(MotionSweep, EveryRandomCodeUpTo40CrossingsCertifiesAndEndsAtItsCode) {
     EXPECT_EQ(mo.kind, kind);
     EXPECT_EQ(mo.target, knot.code) << c.label();
     EXPECT_GE(p.minClearance, 1.0 - 1e-9) << c.label();
-    EXPECT_TRUE(m->attempts.back().succeeded) << c.label();
+    // The try on the layout kept succeeded (a fixed fold tries several layouts and keeps
+    // the fewest links, so it need not be the last try).
+    EXPECT_TRUE(std::any_of(m->attempts.begin(), m->attempts.end(),
+                            [&](const Attempt& a) { return a.layout == m->build.layout && a.succeeded; }))
+        << c.label();
     const std::vector<Eigen::Vector3d> first = mo.at(0).chain, last = mo.at(mo.duration()).chain;
     if (kind == MotionKind::Untangle) {
       // From the target to a string without crossings.
@@ -120,4 +126,30 @@ TEST(MotionSweepLimits, AFixedFoldOfAHundredCrossingsIsRefusedWithItsReason) {
   // The other motions of the same code certify.
   auto weave = planMotionFor(spec, MotionSpec{MotionKind::Weave, 30});
   EXPECT_TRUE(weave.ok()) << weave.error().message;
+}
+
+// A fixed fold's plan of many links is not certified (kFixedFoldWork): on this
+// 10-crossing walk the minimal layout's first plan has 963 links and about 1.7e5 states
+// (its certificate ran for minutes); the plan from the other end certifies instead, and
+// without a layout the pipeline keeps the fewest links of the layouts that certify.
+TEST(MotionSweepLimits, AFixedFoldLeavesOutAPlanOfTooManyLinksAndCertifiesAnother) {
+  const knot::test::RandomKnot knot = knot::test::randomKnot({knot::test::RandomFamily::Walk, 10, 1});
+  ASSERT_EQ(knot.code.toString(), "1- 1+ 2- 3- 4- 5- 6- 2+ 7+ 8+ 9+ 10+ 5+ 4+ 8- 7- 3+ 6+ 10- 9-");
+  BuildSpec spec;
+  spec.knot.code = knot.code;
+  spec.knot.text = knot.code.toString();
+  spec.layout.method = LayoutMethod::Minimal;
+  auto minimal = planMotionFor(spec, MotionSpec{MotionKind::FoldFixed, 30});
+  ASSERT_TRUE(minimal.ok()) << minimal.error().message;
+  const int minimalLinks = minimal->planned.motion.links;
+  EXPECT_LT(minimalLinks, 100);
+  EXPECT_LE(minimal->planned.statesChecked * static_cast<double>(minimalLinks), 2 * kFixedFoldWork);
+  spec.layout.method.reset();
+  auto any = planMotionFor(spec, MotionSpec{MotionKind::FoldFixed, 30});
+  ASSERT_TRUE(any.ok()) << any.error().message;
+  EXPECT_LE(any->planned.motion.links, minimalLinks);
+  EXPECT_EQ(shows(knot.code, any->planned.motion.at(any->planned.motion.duration()).chain), "");
+  // The minimal layout was tried and certified, with the other layouts.
+  EXPECT_TRUE(std::any_of(any->attempts.begin(), any->attempts.end(),
+                          [](const Attempt& a) { return a.layout == LayoutMethod::Minimal && a.succeeded; }));
 }
