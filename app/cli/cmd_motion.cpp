@@ -26,7 +26,10 @@ core::Json attemptJson(const core::Attempt& a) {
       j.set("align", a.motion->align);
       j.set("align_method", a.motion->alignMethod);
     }
+    j.set("change", a.motion->change);
+    j.set("flattened", a.motion->flattened);
     j.set("spread", a.motion->spread);
+    j.set("local_spreads", a.motion->localSpreads);
     j.set("rope_scale", a.motion->ropeScale);
     if (!a.motion->method.empty()) j.set("method", a.motion->method);
   }
@@ -44,6 +47,13 @@ std::string ropeText(double share) {
   if (share < core::kReadableRopeShare)
     out += "; thin: the target's strands come this close (the rope is 0.3 of the least clearance)";
   return out;
+}
+
+// "0.8", "0.64": a share of the rope.
+std::string fmtShare(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
 }
 
 // "3_1 (chirality table)" or "unknot" for the text report.
@@ -114,8 +124,8 @@ int cmdMotion(ArgList& args) {
       j.set("align_method", planned.alignMethod);
       j.set("align_readable", planned.relaxedAlign);
       j.set("rope_thinned", planned.ropeThinned);
-      if (!planned.untangleMethod.empty()) j.set("untangle_method", planned.untangleMethod);
     }
+    if (!planned.untangleMethod.empty()) j.set("untangle_method", planned.untangleMethod);
     core::Json b = core::Json::object();
     b.set("fold_fixed_links", 6 * k - 3);
     // The proof of Theorem 12 adds at most two links per link of the arc it folds: for a
@@ -158,7 +168,7 @@ int cmdMotion(ArgList& args) {
             << "rope:            " << ropeText(core::ropeDiameterShare(m)) << '\n';
   if (!planned.alignMethod.empty())
     os << "aligned by:      " << planned.alignMethod << (planned.relaxedAlign ? ", readable" : "")
-              << (planned.ropeThinned ? " (rope 0.6 as thick as it carries)" : "") << '\n';
+              << (planned.ropeThinned ? " (rope " + fmtShare(planned.ropeScale) + " as thick as it carries)" : "") << '\n';
   if (!planned.untangleMethod.empty()) os << "untangled by:    " << planned.untangleMethod << '\n';
   os << "tries:           " << report->built.attempts.size() << " (" << failed << " did not certify";
   if (failed > 0) os << "; --json lists them";

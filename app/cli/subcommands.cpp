@@ -121,9 +121,11 @@ const std::vector<Subcommand>& subcommands() {
        "(untangling, §6), certifies it (continuous collision check, constant length, the\n"
        "final knot in exact arithmetic) and reports links, fingers and re-grasps beside the\n"
        "paper's bounds. -o writes every frame (docs/json.md); --json also lists every try of the\n"
-       "planner (layout, ALIGN result, spreading, rope). A failed certificate on every try is\n"
-       "exit 3, naming the frames and the segments. --json also names the knot the final frame\n"
-       "ties (final_knot), read from that frame's projection with its crossing signs.\n"
+       "planner (layout, ALIGN result, what it changed: flattened, spread, spread around the\n"
+       "failing pair, rope). Where a try's certificate fails the planner changes the target\n"
+       "there and tries again; a motion it cannot find is exit 2, naming the reason and the\n"
+       "last try's failure (frame, segments, phase). --json also names the knot the final\n"
+       "frame ties (final_knot), read from that frame's projection with its crossing signs.\n"
        "KNOT is a name, a code, @FILE or - (standard input), as for info.",
        {{"--motion", "M", "fold-sliding (default), fold-fixed, weave or untangle (docs/motions.md)"},
         layoutOption("the target's layout: balanced (the default of every command), paper\n"

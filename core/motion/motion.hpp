@@ -86,10 +86,18 @@ struct MotionCheckOptions {
   // Sub-steps are refined until no chain vertex moves more than this fraction of the
   // rope radius between consecutive checked states.
   double maxStepFraction = 0.5;
-  // Cull the distance tests by sweep and prune over boxes inflated by the clearance;
+  // Cull the distance tests by a broad phase (sweep and prune; a uniform grid beyond 64
+  // boxes) over boxes inflated by the clearance;
   // false tests every pair of segments and every segment against every finger and
   // fixture (the brute force the culled check equals: same decision, same report).
   bool cull = true;
+  // With cull: find the states of a frame interval first and give each batch of them one
+  // broad phase over the boxes they sweep, and do not repeat tests whose inputs are bit
+  // for bit those of the last state checked (unmoved segments at the same arc lengths, an
+  // unmoved finger or fixture with only such segments near). false: a broad phase per
+  // state and every candidate tested (the same decision and report, slower).
+  bool reuse = true;
+  std::size_t batch = 4;  // reuse: states sharing one broad phase, at most
 };
 
 // What the certificate checked, for reports.
@@ -101,12 +109,35 @@ struct MotionCheckReport {
   std::size_t distanceTests = 0;
 };
 
+// Where and how a certificate failed, for a planner that changes its target there.
+struct MotionCheckFailure {
+  enum class Kind {
+    None,         // no failure recorded
+    SelfContact,  // two non-adjacent parts of the string (segmentA, segmentB)
+    Finger,       // the string through a finger, or a finger holding nothing (segmentA, finger)
+    Fixture,      // the string through a post or rod (segmentA)
+    Other,        // length, continuity, the final knot: no place to name
+  };
+  Kind kind = Kind::None;
+  double t = 0;              // the time of the failing state
+  std::size_t segmentA = 0;  // segments of that state's string
+  std::size_t segmentB = 0;
+  int finger = -1;           // the finger's id (Kind::Finger)
+  // Points of the failing state where it happened: the closest points of the two parts,
+  // or the finger (or fixture) and the closest point of the string to it.
+  std::vector<Eigen::Vector3d> points;
+  double ropeRadius = 0;     // the motion's rope radius
+  std::string message;       // the certificate's message
+};
+
 // Certifies a motion (issue: every motion is certified before a frame is written):
 // continuous collision check at sub-steps fine enough that no point moves more than half
 // the rope radius per sub-step — non-adjacent parts of the string stay at least one rope
 // diameter apart and clear of fingers and fixtures; constant length (and link lengths
 // with fixed fingers); the final state's projection reproduces the target code exactly.
-// Error::internal naming the time, frame and segments on failure.
-Result<MotionCheckReport> certifyMotion(const Motion& m, double fps, const MotionCheckOptions& opt = {});
+// Error::internal naming the time, frame and segments on failure; `failure`, when given,
+// receives where it happened.
+Result<MotionCheckReport> certifyMotion(const Motion& m, double fps, const MotionCheckOptions& opt = {},
+                                        MotionCheckFailure* failure = nullptr);
 
 }  // namespace knot::core

@@ -3,6 +3,7 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -25,12 +26,47 @@ std::string fmt(double x) {
 
 // Largest displacement of string material between two states, compared at equal arc
 // length (the vertex count may change, as in follow-the-leader feeding).
-double maxDisplacement(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
-  const auto ca = cumulativeLengths(a), cb = cumulativeLengths(b);
-  std::vector<double> params(ca.begin(), ca.end());
-  params.insert(params.end(), cb.begin(), cb.end());
+// pointAtLength for increasing s, in linear time: `j` is where the last call ended.
+Eigen::Vector3d pointAtLengthFrom(const std::vector<Eigen::Vector3d>& chain, const std::vector<double>& cum, double s,
+                                  std::size_t& j) {
+  if (s <= 0) return chain.front();
+  if (s >= cum.back()) return chain.back();
+  while (j < cum.size() && cum[j] <= s) ++j;  // the first arc length above s, as upper_bound finds it
+  const double seg = cum[j] - cum[j - 1];
+  const double u = seg > 0 ? (s - cum[j - 1]) / seg : 0.0;
+  return (1 - u) * chain[j - 1] + u * chain[j];
+}
+
+// Arc lengths at each vertex into `cum` (cumulativeLengths, without allocating anew).
+void arcLengths(const std::vector<Eigen::Vector3d>& chain, std::vector<double>& cum) {
+  cum.resize(chain.size());
+  if (chain.empty()) return;
+  cum[0] = 0;
+  for (std::size_t i = 1; i < chain.size(); ++i) cum[i] = cum[i - 1] + (chain[i] - chain[i - 1]).norm();
+}
+
+// Buffers maxDisplacement reuses.
+struct DisplacementScratch {
+  std::vector<double> ca, cb, params;
+};
+
+double maxDisplacement(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b,
+                       DisplacementScratch& w) {
+  arcLengths(a, w.ca);
+  arcLengths(b, w.cb);
+  const auto &ca = w.ca, &cb = w.cb;
   double m = 0;
-  for (double s : params) m = std::max(m, (pointAtLength(a, ca, s) - pointAtLength(b, cb, s)).norm());
+  if (ca == cb) {
+    // Vertices at the same arc lengths (fixed links): the material at a vertex's arc
+    // length is that vertex in both, and between vertices both are linear.
+    for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, (a[i] - b[i]).norm());
+    return m;
+  }
+  w.params.resize(ca.size() + cb.size());
+  std::merge(ca.begin(), ca.end(), cb.begin(), cb.end(), w.params.begin());
+  std::size_t ja = 0, jb = 0;
+  for (double s : w.params)
+    m = std::max(m, (pointAtLengthFrom(a, ca, s, ja) - pointAtLengthFrom(b, cb, s, jb)).norm());
   return m;
 }
 
@@ -116,8 +152,18 @@ void sweepAndPrune(std::vector<Box>& boxes, Report&& report) {
   }
 }
 
-Candidates candidates(const MotionState& st, double segReach, const std::vector<double>& fingerReach,
-                      const std::vector<double>& fixtureReach) {
+// The boxes the broad phase sorts: one per segment (info = its index), finger (−1 − f)
+// and fixture (−1 − F − x), each inflated to what it must test. Segment boxes carry half of
+// the clearance that matters, so a query box needs only the rest of its reach.
+struct BoxSet {
+  std::vector<Box> boxes;
+  std::size_t fingers = 0, fixtures = 0;
+};
+
+// The boxes of one state; with `into` holding the boxes of an earlier state of the same
+// shape (segments, fingers and fixtures alike), their union: the boxes swept over both.
+void addBoxes(const MotionState& st, double segReach, double fingerReach, const std::vector<double>& fixtureReach,
+              BoxSet& into) {
   const Chain& c = st.chain;
   const std::size_t n = c.size() - 1;
   double scale = 0;
@@ -125,23 +171,102 @@ Candidates candidates(const MotionState& st, double segReach, const std::vector<
   const double slack = 1e-10 * scale;
   auto margin = [&](double reach) { return reach * (1 + 1e-6) + slack; };
   const std::size_t F = st.fingers.size();
+  const double hs = margin(segReach);
   std::vector<Box> boxes;
   boxes.reserve(n + F + st.fixtures.size());
-  const double hs = margin(segReach);
   for (std::size_t i = 0; i < n; ++i) boxes.push_back(inflatedBox(c[i], c[i + 1], hs, static_cast<long>(i)));
-  // Queries: fingers (info −1 − f) and fixtures (info −1 − F − x); segment boxes are
-  // already inflated by hs, so a query needs only the rest of its reach.
   for (std::size_t f = 0; f < F; ++f)
-    boxes.push_back(inflatedBox(st.fingers[f].pos, st.fingers[f].pos,
-                                std::max(0.0, margin(fingerReach[f]) - hs) + slack,
+    boxes.push_back(inflatedBox(st.fingers[f].pos, st.fingers[f].pos, std::max(0.0, margin(fingerReach) - hs) + slack,
                                 -1 - static_cast<long>(f)));
   for (std::size_t x = 0; x < st.fixtures.size(); ++x)
     boxes.push_back(inflatedBox(st.fixtures[x].a, st.fixtures[x].b,
-                                std::max(0.0, margin(fixtureReach[x]) - hs) + slack,
-                                -1 - static_cast<long>(F + x)));
+                                std::max(0.0, margin(fixtureReach[x]) - hs) + slack, -1 - static_cast<long>(F + x)));
+  if (into.boxes.empty()) {
+    into.boxes = std::move(boxes);
+    into.fingers = F;
+    into.fixtures = st.fixtures.size();
+    return;
+  }
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    into.boxes[k].lo = into.boxes[k].lo.cwiseMin(boxes[k].lo);
+    into.boxes[k].hi = into.boxes[k].hi.cwiseMax(boxes[k].hi);
+  }
+}
+
+// The same pairs as sweepAndPrune, found through a uniform grid: a box is entered in
+// every cell it meets (cells twice the segments' boxes' median extent), a pair of boxes that meet
+// is reported in one cell only (the one holding the low corner of their intersection),
+// and boxes too large for a few cells are tested against every box. Sweeping along one
+// axis degrades where many boxes share that axis's extent (a vertical tail of links, a
+// flat diagram); the grid does not.
+template <class Report>
+void gridPairs(const std::vector<Box>& boxes, Report&& report) {
+  std::vector<double> extents;  // of the segments' boxes (fingers' are points)
+  extents.reserve(boxes.size());
+  for (const Box& b : boxes)
+    if (b.info >= 0) extents.push_back((b.hi - b.lo).maxCoeff());
+  if (extents.empty()) extents.push_back(0);
+  std::nth_element(extents.begin(), extents.begin() + extents.size() / 2, extents.end());
+  const double h = 2 * extents[extents.size() / 2];
+  Eigen::Vector3d origin = boxes.front().lo;
+  for (const Box& b : boxes) origin = origin.cwiseMin(b.lo);
+  constexpr long kSpan = 1 << 20;  // cells per axis the key holds
+  auto cellOf = [&](const Eigen::Vector3d& p) {
+    return Eigen::Vector3d(std::floor((p.x() - origin.x()) / h), std::floor((p.y() - origin.y()) / h),
+                           std::floor((p.z() - origin.z()) / h));
+  };
+  auto key = [](long x, long y, long z) {
+    return (static_cast<std::uint64_t>(x) << 42) | (static_cast<std::uint64_t>(y) << 21) | static_cast<std::uint64_t>(z);
+  };
+  auto meet = [](const Box& a, const Box& b) {
+    return a.lo.x() <= b.hi.x() && b.lo.x() <= a.hi.x() && a.lo.y() <= b.hi.y() && b.lo.y() <= a.hi.y() &&
+           a.lo.z() <= b.hi.z() && b.lo.z() <= a.hi.z();
+  };
+  std::vector<std::pair<std::uint64_t, std::size_t>> entries;
+  std::vector<std::size_t> large;
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    const Eigen::Vector3d lo = cellOf(boxes[k].lo), hi = cellOf(boxes[k].hi);
+    if (!(h > 0) || (hi - lo).maxCoeff() > 3 || hi.maxCoeff() >= kSpan) {
+      large.push_back(k);
+      continue;
+    }
+    for (long x = long(lo.x()); x <= long(hi.x()); ++x)
+      for (long y = long(lo.y()); y <= long(hi.y()); ++y)
+        for (long z = long(lo.z()); z <= long(hi.z()); ++z) entries.emplace_back(key(x, y, z), k);
+  }
+  std::sort(entries.begin(), entries.end());
+  for (std::size_t a = 0; a < entries.size();) {
+    std::size_t e = a;
+    while (e < entries.size() && entries[e].first == entries[a].first) ++e;
+    for (std::size_t i = a; i < e; ++i)
+      for (std::size_t j = i + 1; j < e; ++j) {
+        const Box &p = boxes[entries[i].second], &q = boxes[entries[j].second];
+        if ((p.info < 0 && q.info < 0) || !meet(p, q)) continue;
+        const Eigen::Vector3d c = cellOf(p.lo.cwiseMax(q.lo));
+        if (key(long(c.x()), long(c.y()), long(c.z())) == entries[a].first) report(p, q);
+      }
+    a = e;
+  }
+  std::vector<char> isLarge(boxes.size(), 0);
+  for (std::size_t k : large) isLarge[k] = 1;
+  for (std::size_t k : large)
+    for (std::size_t m = 0; m < boxes.size(); ++m) {
+      if (m == k || (isLarge[m] && m < k)) continue;  // a pair of large boxes once
+      const Box &p = boxes[k], &q = boxes[m];
+      if ((p.info < 0 && q.info < 0) || !meet(p, q)) continue;
+      report(p, q);
+    }
+}
+
+// The pairs the boxes' overlaps give (Candidates), sorted.
+Candidates candidatesOf(BoxSet set) {
   Candidates out;
   std::vector<std::pair<std::size_t, std::size_t>> hits;  // (query, segment)
-  sweepAndPrune(boxes, [&](const Box& a, const Box& b) {
+  auto pairs = [&](std::vector<Box>& boxes, auto&& report) {
+    if (boxes.size() > 64) gridPairs(boxes, report);
+    else sweepAndPrune(boxes, report);
+  };
+  pairs(set.boxes, [&](const Box& a, const Box& b) {
     if (a.info >= 0 && b.info >= 0) {
       out.segmentPairs.emplace_back(std::min(a.info, b.info), std::max(a.info, b.info));
       return;
@@ -151,7 +276,7 @@ Candidates candidates(const MotionState& st, double segReach, const std::vector<
   });
   std::sort(out.segmentPairs.begin(), out.segmentPairs.end());
   std::sort(hits.begin(), hits.end());
-  const std::size_t queries = F + st.fixtures.size();
+  const std::size_t queries = set.fingers + set.fixtures;
   out.start.assign(queries + 1, 0);
   for (const auto& h : hits) {
     ++out.start[h.first + 1];
@@ -159,6 +284,17 @@ Candidates candidates(const MotionState& st, double segReach, const std::vector<
   }
   for (std::size_t q = 0; q < queries; ++q) out.start[q + 1] += out.start[q];
   return out;
+}
+
+// Whether two states have the same shape: as many segments, the same fingers in order,
+// as many fixtures (so that boxes of one index bound the same thing in both).
+bool sameShape(const MotionState& a, const MotionState& b) {
+  if (a.chain.size() != b.chain.size() || a.fingers.size() != b.fingers.size() ||
+      a.fixtures.size() != b.fixtures.size())
+    return false;
+  for (std::size_t f = 0; f < a.fingers.size(); ++f)
+    if (a.fingers[f].id != b.fingers[f].id) return false;
+  return true;
 }
 
 struct Checker {
@@ -171,6 +307,29 @@ struct Checker {
   // Smallest non-adjacent distance so far (absolute); +inf until one is seen.
   double minSoFar = std::numeric_limits<double>::infinity();
   std::vector<std::size_t> all;  // 0, 1, 2, …: every segment
+  // The last state checked (it passed), for the parts that have not moved since.
+  MotionState prev;
+  std::vector<double> prevCum, cumBuf;
+  std::vector<char> stillBuf;
+  std::vector<double> nearDist;  // a holding finger's distances to its candidate segments
+  bool hasPrev = false;
+
+  MotionCheckFailure* failure = nullptr;  // where the failure is recorded, if anywhere
+
+  // A failure at a place of the state: records it (kind, segments, finger, points).
+  std::optional<Error> failAt(double t, long frame, const std::string& what, MotionCheckFailure::Kind kind,
+                              std::size_t a, std::size_t b, int finger, std::vector<Eigen::Vector3d> points) const {
+    auto e = fail(t, frame, what);
+    if (failure) {
+      failure->kind = kind;
+      failure->t = t;
+      failure->segmentA = a;
+      failure->segmentB = b;
+      failure->finger = finger;
+      failure->points = std::move(points);
+    }
+    return e;
+  }
 
   std::optional<Error> fail(double t, long frame, const std::string& what) const {
     std::ostringstream os;
@@ -182,9 +341,26 @@ struct Checker {
     return Error::internal(os.str());
   }
 
+  // The reaches of the broad phase: half the clearance that matters for segments (until
+  // a first minimum is known, none: every pair counts), rope and finger radius (with the
+  // grip's 2 %) for fingers, rope and fixture radius for fixtures.
+  double segmentReach() const { return 0.5 * std::max(2 * motion.ropeRadius, minSoFar); }
+  double fingerReach() const { return (motion.ropeRadius + motion.fingerRadius) * 1.02; }
+  std::vector<double> fixtureReach(const MotionState& st) const {
+    std::vector<double> out;
+    for (const Fixture& fx : st.fixtures) out.push_back(motion.ropeRadius + fx.radius);
+    return out;
+  }
+  bool culls() const { return opt.cull && std::isfinite(minSoFar); }
+
   // Checks one state; `frame` is -1 for sub-steps between frames. Culled and brute force
   // run the same tests in the same order on the pairs that can fail or lower the minimum.
-  std::optional<Error> check(const MotionState& st, double t, long frame) {
+  // `shared`: candidates computed for boxes swept over this state and others (a superset
+  // of this state's own); else the state's own are computed. Culled, the tests whose
+  // inputs are bit for bit those of the last state checked (segments with the same
+  // vertices at the same arc lengths, a finger or fixture where it was with only such
+  // segments near) are not repeated: they passed there and give the same numbers here.
+  std::optional<Error> check(const MotionState& st, double t, long frame, const Candidates* shared = nullptr) {
     ++report.statesChecked;
     const auto& c = st.chain;
     if (c.size() < 2) return fail(t, frame, "the string has fewer than two vertices");
@@ -195,28 +371,45 @@ struct Checker {
     if (std::abs(len - length0) > opt.lengthTolerance * length0)
       return fail(t, frame, "string length changed from " + fmt(length0) + " to " + fmt(len));
     if (motion.linkLengthsFixed) {
-      std::vector<double> links;
-      for (std::size_t i = 1; i < c.size(); ++i) links.push_back((c[i] - c[i - 1]).norm());
-      if (links0.empty()) links0 = links;
-      if (links.size() != links0.size())
-        return fail(t, frame, "the number of links changed with fixed fingers");
-      for (std::size_t i = 0; i < links.size(); ++i)
-        if (std::abs(links[i] - links0[i]) > opt.lengthTolerance * length0)
+      if (links0.empty())
+        for (std::size_t i = 1; i < c.size(); ++i) links0.push_back((c[i] - c[i - 1]).norm());
+      if (c.size() != links0.size() + 1) return fail(t, frame, "the number of links changed with fixed fingers");
+      for (std::size_t i = 0; i < links0.size(); ++i) {
+        const double link = (c[i + 1] - c[i]).norm();
+        if (std::abs(link - links0[i]) > opt.lengthTolerance * length0)
           return fail(t, frame,
-                      "link " + std::to_string(i) + " changed length from " + fmt(links0[i]) + " to " +
-                          fmt(links[i]));
+                      "link " + std::to_string(i) + " changed length from " + fmt(links0[i]) + " to " + fmt(link));
+      }
     }
-    const auto cum = cumulativeLengths(c);
+    arcLengths(c, cumBuf);
+    const std::vector<double>& cum = cumBuf;
     const std::size_t n = c.size() - 1;
     const double rf = motion.fingerRadius;
     // Reaches: a pair farther apart than its reach can neither fail nor lower the minimum.
     // Until a first minimum is known every pair counts (brute force for that state).
-    const bool cull = opt.cull && std::isfinite(minSoFar);
-    std::vector<double> fingerReach, fixtureReach;
-    for (const FingerState& f : st.fingers) fingerReach.push_back((r + rf) * (f.holding ? 1.02 : 1.0));
-    for (const Fixture& fx : st.fixtures) fixtureReach.push_back(r + fx.radius);
-    Candidates cand;
-    if (cull) cand = candidates(st, 0.5 * std::max(diameter, minSoFar), fingerReach, fixtureReach);
+    const bool cull = culls();
+    Candidates own;
+    if (cull && !shared) {
+      // The boxes of this state and of the last one checked (where it has the same shape),
+      // so that whatever was near a finger or fixture there is among its candidates too.
+      BoxSet boxes;
+      if (opt.reuse && hasPrev && sameShape(prev, st))
+        addBoxes(prev, segmentReach(), fingerReach(), fixtureReach(prev), boxes);
+      addBoxes(st, segmentReach(), fingerReach(), fixtureReach(st), boxes);
+      own = candidatesOf(std::move(boxes));
+    }
+    const Candidates& cand = shared ? *shared : own;
+    // Segments unchanged since the last state checked: the same vertices at the same arc
+    // lengths, bit for bit.
+    std::vector<char>& still = stillBuf;
+    still.clear();
+    if (cull && opt.reuse && hasPrev && prev.chain.size() == c.size()) {
+      still.assign(n, 0);
+      for (std::size_t i = 0; i < n; ++i)
+        still[i] = c[i] == prev.chain[i] && c[i + 1] == prev.chain[i + 1] && cum[i] == prevCum[i] &&
+                   cum[i + 1] == prevCum[i + 1];
+    }
+    auto stillSeg = [&](std::size_t i) { return !still.empty() && still[i]; };
 
     // Self-clearance: points of the string at least four rope diameters apart along it
     // stay a rope diameter apart ("non-adjacent parts"; a polygonal corner sharper than
@@ -228,15 +421,19 @@ struct Checker {
       const double d = nonAdjacentDistance(c, cum, i, j, minGap);
       if (!std::isfinite(d)) return std::nullopt;
       minClear = std::min(minClear, d);
-      if (d < diameter * (1 - 1e-9))
-        return fail(t, frame,
-                    "segments " + std::to_string(i) + " and " + std::to_string(j) +
-                        " of the string come within " + fmt(d) + " (rope diameter " + fmt(diameter) + ")");
+      if (d < diameter * (1 - 1e-9)) {
+        const auto [p, q] = segmentSegmentClosestPoints(c[i], c[i + 1], c[j], c[j + 1]);
+        return failAt(t, frame,
+                      "segments " + std::to_string(i) + " and " + std::to_string(j) + " of the string come within " +
+                          fmt(d) + " (rope diameter " + fmt(diameter) + ")",
+                      MotionCheckFailure::Kind::SelfContact, i, j, -1, {p, q});
+      }
       return std::nullopt;
     };
     if (cull) {
       for (auto [i, j] : cand.segmentPairs)
-        if (auto e = testPair(i, j)) return e;
+        if (!(stillSeg(i) && stillSeg(j)))
+          if (auto e = testPair(i, j)) return e;
     } else {
       for (std::size_t i = 0; i < n; ++i)
         for (std::size_t j = i + 1; j < n; ++j)
@@ -264,13 +461,19 @@ struct Checker {
     for (std::size_t fi = 0; fi < st.fingers.size(); ++fi) {
       const FingerState& f = st.fingers[fi];
       const Span near = nearQuery(fi);
+      if (!still.empty() && fi < prev.fingers.size() && prev.fingers[fi].id == f.id && prev.fingers[fi].pos == f.pos &&
+          prev.fingers[fi].holding == f.holding && std::all_of(near.begin(), near.end(), stillSeg))
+        continue;  // it passed in the last state, with the same numbers
       // The nearest segment (first of equals): among the candidates whenever it is within
       // the holding reach, the only case in which it is used.
-      auto nearestOf = [&](const Span& segs, double& gripAt) {
+      // `keep`: the distances are kept in nearDist for the loop below.
+      auto nearestOf = [&](const Span& segs, double& gripAt, bool keep) {
         double nearest = std::numeric_limits<double>::infinity();
+        if (keep) nearDist.clear();
         for (std::size_t i : segs) {
           ++report.distanceTests;
           const double d = pointSegmentDistance(f.pos, c[i], c[i + 1]);
+          if (keep) nearDist.push_back(d);
           if (d < nearest) {
             nearest = d;
             const Eigen::Vector3d ab = c[i + 1] - c[i];
@@ -282,15 +485,16 @@ struct Checker {
         return nearest;
       };
       double gripAt = 0;
-      double nearest = f.holding ? nearestOf(near, gripAt) : 0.0;
+      double nearest = f.holding ? nearestOf(near, gripAt, true) : 0.0;
       if (f.holding && nearest > (r + rf) * 1.02) {
-        if (cull) nearest = nearestOf(every, gripAt);  // the message names the true distance
-        return fail(
-            t, frame,
-            "finger " + std::to_string(f.id) + " holds nothing: the string is " + fmt(nearest) + " away");
+        if (cull) nearest = nearestOf(every, gripAt, false);  // the message names the true distance
+        return failAt(t, frame,
+                      "finger " + std::to_string(f.id) + " holds nothing: the string is " + fmt(nearest) + " away",
+                      MotionCheckFailure::Kind::Finger, 0, 0, f.id, {f.pos});
       }
       const double window = minGap + rf;
-      for (std::size_t i : near) {
+      for (std::size_t k = 0; k < static_cast<std::size_t>(near.end() - near.begin()); ++k) {
+        const std::size_t i = near.begin()[k];
         ++report.distanceTests;
         // A holding finger is exempt from the string within `window` of its grip, along it.
         Eigen::Vector3d p0 = c[i], p1 = c[i + 1];
@@ -304,35 +508,52 @@ struct Checker {
             const Eigen::Vector3d q1 = c[i] + (c[i + 1] - c[i]) * ((hi - s0) / len);
             const double d =
                 std::min(pointSegmentDistance(f.pos, p0, q0), pointSegmentDistance(f.pos, q1, p1));
-            if (d < (r + rf) * (1 - 1e-9))
-              return fail(t, frame,
-                          "segment " + std::to_string(i) + " passes through finger " + std::to_string(f.id) +
-                              " (distance " + fmt(d) + ")");
+            if (d < (r + rf) * (1 - 1e-9)) {
+              const Eigen::Vector3d a = closestPointOnSegment(f.pos, p0, q0), b = closestPointOnSegment(f.pos, q1, p1);
+              return failAt(t, frame,
+                            "segment " + std::to_string(i) + " passes through finger " + std::to_string(f.id) +
+                                " (distance " + fmt(d) + ")",
+                            MotionCheckFailure::Kind::Finger, i, i, f.id,
+                            {f.pos, (a - f.pos).norm() < (b - f.pos).norm() ? a : b});
+            }
             continue;
           }
           if (len > 0 && s1 > lo && s0 < lo) p1 = c[i] + (c[i + 1] - c[i]) * ((lo - s0) / len);
           if (len > 0 && s0 < hi && s1 > hi) p0 = c[i] + (c[i + 1] - c[i]) * ((hi - s0) / len);
         }
-        const double d = pointSegmentDistance(f.pos, p0, p1);
+        // The whole segment, measured already when the nearest was sought.
+        const bool whole = f.holding && p0 == c[i] && p1 == c[i + 1];
+        const double d = whole ? nearDist[k] : pointSegmentDistance(f.pos, p0, p1);
         if (d < (r + rf) * (1 - 1e-9))
-          return fail(t, frame,
-                      "segment " + std::to_string(i) + " passes through finger " + std::to_string(f.id) +
-                          " (distance " + fmt(d) + ")");
+          return failAt(t, frame,
+                        "segment " + std::to_string(i) + " passes through finger " + std::to_string(f.id) +
+                            " (distance " + fmt(d) + ")",
+                        MotionCheckFailure::Kind::Finger, i, i, f.id, {f.pos, closestPointOnSegment(f.pos, p0, p1)});
       }
     }
     // Fixtures: the string may rest against a post or rod but never pass through it.
     for (std::size_t fi = 0; fi < st.fixtures.size(); ++fi) {
       const Fixture& fx = st.fixtures[fi];
-      for (std::size_t i : nearQuery(st.fingers.size() + fi)) {
+      const Span near = nearQuery(st.fingers.size() + fi);
+      if (!still.empty() && fi < prev.fixtures.size() && prev.fixtures[fi].a == fx.a && prev.fixtures[fi].b == fx.b &&
+          prev.fixtures[fi].radius == fx.radius && prev.fixtures[fi].kind == fx.kind && std::all_of(near.begin(), near.end(), stillSeg))
+        continue;
+      for (std::size_t i : near) {
         ++report.distanceTests;
         const double d = segmentSegmentDistance(fx.a, fx.b, c[i], c[i + 1]);
-        if (d < (r + fx.radius) * (1 - 1e-6))
-          return fail(t, frame,
-                      "segment " + std::to_string(i) + " passes through " +
-                          (fx.kind == Fixture::Kind::Post ? "post " : "rod ") + std::to_string(fi) +
-                          " (distance " + fmt(d) + ")");
+        if (d < (r + fx.radius) * (1 - 1e-6)) {
+          const auto [p, q] = segmentSegmentClosestPoints(c[i], c[i + 1], fx.a, fx.b);
+          return failAt(t, frame,
+                        "segment " + std::to_string(i) + " passes through " +
+                            (fx.kind == Fixture::Kind::Post ? "post " : "rod ") + std::to_string(fi) +
+                            " (distance " + fmt(d) + ")",
+                        MotionCheckFailure::Kind::Fixture, i, i, -1, {q, p});
+        }
       }
     }
+    prev = st;
+    prevCum = cum;
+    hasPrev = true;
     return std::nullopt;
   }
 };
@@ -359,16 +580,47 @@ bool projectionIsSimple(const std::vector<Eigen::Vector3d>& c, std::string& why)
 
 }  // namespace
 
-Result<MotionCheckReport> certifyMotion(const Motion& m, double fps, const MotionCheckOptions& opt) {
+namespace {
+
+Result<MotionCheckReport> certify(const Motion& m, double fps, const MotionCheckOptions& opt,
+                                  MotionCheckFailure* failure) {
   if (m.phases.empty()) return Error::internal("motion certificate: the motion has no phases");
   if (!(fps > 0)) return Error::input("motion certificate: fps must be positive");
   Checker ck(m, opt);
+  ck.failure = failure;
   const double T = m.duration();
   const long frames = static_cast<long>(std::floor(T * fps + 1e-9)) + 1;
   const double maxStep = opt.maxStepFraction * m.ropeRadius;
 
   MotionState prev = m.at(0);
   if (auto e = ck.check(prev, 0, 0)) return *e;
+  DisplacementScratch scratch;
+  // The states of a frame interval are found first (bisection by displacement alone, so
+  // the same states in the same order), then checked in batches that share one broad
+  // phase: the boxes each part sweeps over the batch and the state checked before it.
+  struct Pending {
+    double t;
+    MotionState st;
+    long frame;
+  };
+  std::vector<Pending> batch;
+  auto flush = [&]() -> std::optional<Error> {
+    std::optional<Candidates> shared;
+    if (opt.cull && opt.reuse && ck.culls() && ck.hasPrev && !batch.empty()) {
+      bool same = true;
+      for (const Pending& p : batch) same = same && sameShape(p.st, ck.prev);
+      if (same) {
+        BoxSet boxes;
+        addBoxes(ck.prev, ck.segmentReach(), ck.fingerReach(), ck.fixtureReach(ck.prev), boxes);
+        for (const Pending& p : batch) addBoxes(p.st, ck.segmentReach(), ck.fingerReach(), ck.fixtureReach(p.st), boxes);
+        shared = candidatesOf(std::move(boxes));
+      }
+    }
+    for (const Pending& p : batch)
+      if (auto e = ck.check(p.st, p.t, p.frame, shared ? &*shared : nullptr)) return e;
+    batch.clear();
+    return std::nullopt;
+  };
   for (long f = 1; f <= frames; ++f) {
     const double t1 = std::min(T, f / fps);
     const double t0 = (f - 1) / fps;
@@ -378,10 +630,12 @@ Result<MotionCheckReport> certifyMotion(const Motion& m, double fps, const Motio
     double tcur = t0;
     int guard = 0;
     while (!stack.empty()) {
-      auto [tn, sn] = stack.back();
-      const double d = std::max(maxDisplacement(prev.chain, sn.chain), fingerMaxDisplacement(prev, sn));
+      const double tn = stack.back().first;
+      const MotionState& sn = stack.back().second;
+      const double d = std::max(maxDisplacement(prev.chain, sn.chain, scratch), fingerMaxDisplacement(prev, sn));
       if (d > maxStep) {
         if (tn - tcur <= 1e-9 || ++guard > 4000000) {
+          if (auto e = flush()) return *e;  // the states before it come first
           std::ostringstream os;
           os << "motion certificate (" << motionKindName(m.kind) << "): at t = " << fmt(tcur)
              << " s: the string jumps by " << fmt(d) << " in " << fmt(tn - tcur) << " s (not continuous)";
@@ -391,12 +645,15 @@ Result<MotionCheckReport> certifyMotion(const Motion& m, double fps, const Motio
         stack.push_back({tm, m.at(tm)});
         continue;
       }
+      const bool isFrame = stack.size() == 1 && tn == t1 && t1 == f / fps;
+      prev = std::move(stack.back().second);
       stack.pop_back();
-      const bool isFrame = stack.empty() && tn == t1 && t1 == f / fps;
-      if (auto e = ck.check(sn, tn, isFrame ? f : -1)) return *e;
-      prev = std::move(sn);
+      batch.push_back({tn, prev, isFrame ? f : -1});
       tcur = tn;
+      if (batch.size() >= std::max<std::size_t>(1, opt.batch))
+        if (auto e = flush()) return *e;
     }
+    if (auto e = flush()) return *e;
   }
   // The right knot, decided exactly.
   const MotionState last = m.at(T);
@@ -416,6 +673,21 @@ Result<MotionCheckReport> certifyMotion(const Motion& m, double fps, const Motio
   if (!l)
     return Error::internal("motion certificate: the final frame's heights are wrong: " + l.error().message);
   return ck.report;
+}
+
+}  // namespace
+
+Result<MotionCheckReport> certifyMotion(const Motion& m, double fps, const MotionCheckOptions& opt,
+                                        MotionCheckFailure* failure) {
+  MotionCheckFailure found;
+  auto r = certify(m, fps, opt, &found);
+  if (!r) {
+    found.message = r.error().message;
+    found.ropeRadius = m.ropeRadius;
+    if (found.kind == MotionCheckFailure::Kind::None) found.kind = MotionCheckFailure::Kind::Other;
+    if (failure) *failure = std::move(found);
+  }
+  return r;
 }
 
 }  // namespace knot::core

@@ -3,6 +3,7 @@
 // (follow-the-leader) and never move again once placed. See core/motion/motion_fold.hpp for the
 // construction and docs/motions.md for what it uses against the 6k − 3 bound.
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -589,6 +590,8 @@ struct FoldGeometry {
   MotionState show(const Chain& J) const {
     MotionState st;
     const std::size_t n = J.size();
+    st.chain.reserve(n);
+    st.fingers.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t k = fromEnd ? n - 1 - i : i;
       st.chain.push_back(J[k]);
@@ -740,10 +743,18 @@ Result<Motion> foldFixed(const FixedFoldPlan& plan, const FoldOptions& opt) {
   return m;
 }
 
-Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt, MotionCheckReport* report) {
-  std::vector<FixedFoldPlan> plans;
+Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt, MotionCheckReport* report,
+                                  MotionCheckFailure* failure) {
   Error last = Error::internal("fold-fixed: no plan");
-  for (bool spread : {false, true})
+  auto states = [](const FixedFoldPlan& p) { return p.travel / (0.5 * p.ropeRadius); };
+  // The certificate's work: each state tests every link and every finger (one per joint).
+  auto work = [&](const FixedFoldPlan& p) { return states(p) * static_cast<double>(p.links()); };
+  const FixedFoldPlan* costliest = nullptr;  // the plan of least work left out for its work
+  bool certified = false;                    // whether a certificate ran
+  // Plans from both ends, each with its rope and (where that gives fewer links) one half
+  // as thick; of the diagram as laid out, or spread in the plane.
+  auto plansOf = [&](bool spread) {
+    std::vector<FixedFoldPlan> plans;
     for (bool fromEnd : {false, true}) {
       auto p = planFixedFold(target, fromEnd, spread, opt);
       if (!p) {
@@ -759,31 +770,69 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
       auto q = planFixedFold(target, fromEnd, spread, thinner);
       if (q && q->links() < p->links()) plans.push_back(q.value());
     }
-  auto states = [](const FixedFoldPlan& p) { return p.travel / (0.5 * p.ropeRadius); };
-  const auto slow = std::stable_partition(plans.begin(), plans.end(),
-                                          [&](const FixedFoldPlan& p) { return states(p) <= kFixedFoldStates; });
-  if (slow != plans.end() && slow == plans.begin()) {
-    const auto quickest = std::min_element(plans.begin(), plans.end(), [&](const FixedFoldPlan& a, const FixedFoldPlan& b) {
-      return states(a) < states(b);
+    return plans;
+  };
+  // Certifies the plans whose certificate needs more than `above` and at most `most`
+  // states, in order of links (or, byStates, of states), until one passes.
+  auto certifyFirst = [&](const std::vector<FixedFoldPlan>& all, double above, double most,
+                          bool byStates) -> std::optional<Motion> {
+    std::vector<const FixedFoldPlan*> plans;
+    for (const FixedFoldPlan& p : all) {
+      if (!(states(p) > above && states(p) <= most)) continue;
+      if (work(p) > kFixedFoldWork) {
+        if (!costliest || work(p) < work(*costliest)) costliest = &p;
+        continue;
+      }
+      plans.push_back(&p);
+    }
+    std::stable_sort(plans.begin(), plans.end(), [&](const FixedFoldPlan* a, const FixedFoldPlan* b) {
+      return byStates ? states(*a) < states(*b) : a->links() < b->links();
     });
+    for (const FixedFoldPlan* p : plans) {
+      auto m = foldFixed(*p, opt);
+      if (!m) {
+        last = m.error();
+        continue;
+      }
+      MotionCheckFailure found;
+      certified = true;
+      auto cert = certifyMotion(m.value(), fps, {}, &found);
+      if (cert) {
+        if (report) *report = cert.value();
+        return std::move(m).value();
+      }
+      last = cert.error();
+      if (failure) *failure = found;
+    }
+    return std::nullopt;
+  };
+  // The diagram as laid out, then spread (spreading costs many certified moves), each
+  // within kFixedFoldStates in order of links; then the plans up to kFixedFoldStatesMost,
+  // the quickest first.
+  const std::vector<FixedFoldPlan> laidOut = plansOf(false);
+  if (auto m = certifyFirst(laidOut, -1, kFixedFoldStates, false)) return *m;
+  const std::vector<FixedFoldPlan> spread = plansOf(true);
+  if (auto m = certifyFirst(spread, -1, kFixedFoldStates, false)) return *m;
+  std::vector<FixedFoldPlan> all = laidOut;
+  all.insert(all.end(), spread.begin(), spread.end());
+  if (auto m = certifyFirst(all, kFixedFoldStates, kFixedFoldStatesMost, true)) return *m;
+  const auto quickest = std::min_element(all.begin(), all.end(), [&](const FixedFoldPlan& a, const FixedFoldPlan& b) {
+    return states(a) < states(b);
+  });
+  if (quickest != all.end() && states(*quickest) > kFixedFoldStatesMost) {
     std::ostringstream os;
     os.precision(3);
     os << "fold-fixed: the rope the diagram allows (radius " << quickest->ropeRadius << ") would need about "
-       << states(*quickest) << " certified states (more than " << kFixedFoldStates << "): too thin for its motion";
+       << states(*quickest) << " certified states (more than " << kFixedFoldStatesMost << "): too thin for its motion";
     last = Error::internal(os.str());
-  }
-  plans.erase(slow, plans.end());
-  std::stable_sort(plans.begin(), plans.end(),
-                   [](const FixedFoldPlan& a, const FixedFoldPlan& b) { return a.links() < b.links(); });
-  for (const FixedFoldPlan& p : plans) {
-    auto m = foldFixed(p, opt);
-    if (!m) return m.error();
-    auto cert = certifyMotion(m.value(), fps);
-    if (cert) {
-      if (report) *report = cert.value();
-      return m;
-    }
-    last = cert.error();
+  } else if (costliest && !certified) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "fold-fixed: the plan of least work (" << costliest->links() << " links, rope radius "
+       << costliest->ropeRadius << ") would need about " << states(*costliest) << " certified states of "
+       << costliest->links() << " links each (" << work(*costliest) << " link-states, more than " << kFixedFoldWork
+       << "): too many links to certify";
+    last = Error::internal(os.str());
   }
   return last;
 }
