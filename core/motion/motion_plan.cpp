@@ -362,7 +362,7 @@ Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double
             }
           }
         }
-        if (kind != MotionKind::FoldFixed && ropeShare(cur.chain()) * a.ropeScale * kRopeThinning >= kReadableRopeShare) {
+        if (kind != MotionKind::FoldFixed && ropeShare(cur.chain()) * a.ropeScale * kRopeThinning >= kThinnestRopeShare) {
           a.ropeScale *= kRopeThinning;
           a.change = ropeScaleText(a.ropeScale);
           continue;
@@ -374,7 +374,7 @@ Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double
                       : "spreading where it failed makes no more room") +
                  (kind == MotionKind::FoldFixed
                       ? ""
-                      : ", and the rope is at its readability floor (" + percent(kReadableRopeShare) +
+                      : ", and the rope is at its readability floor (" + percent(kThinnestRopeShare) +
                             " of the size) or thinner already");
         break;
       }

@@ -70,7 +70,7 @@ struct PlannedMotion {
 // The thinnest rope a planner thins to, relative to the configuration's size (radius
 // over diameter): thinner, the picture is no longer readable. A rope the target carries
 // that is thinner already is not thinned at all.
-constexpr double kReadableRopeShare = 0.015;
+constexpr double kThinnestRopeShare = 0.015;
 
 // Tries a planner makes on one target before it gives up on it.
 constexpr int kMaxTriesPerTarget = 12;
@@ -91,7 +91,7 @@ constexpr int kMaxTriesPerTarget = 12;
 //    the target (not for fixed fingers, which choose their own heights); spread it
 //    locally around the place that failed (SpreadOptions::movable: the target's vertices
 //    near the failing pair); spread it as a whole, once; thin the rope by 0.8, never
-//    below kReadableRopeShare of the size. At most kMaxTriesPerTarget tries a target.
+//    below kThinnestRopeShare of the size. At most kMaxTriesPerTarget tries a target.
 //  - Untangle: §6's pulls first; where no target certifies them, the string pulled out
 //    through its own path (untanglePullThrough) as laid out and flattened.
 // Error::refused when no try certifies, with the reason the last target was given up and

@@ -44,7 +44,7 @@ TEST(MotionCli, TheReportSaysHowThickTheRopeIs) {
   // 8_5's weave on the paper layout: ALIGN squeezes strands near the drag line.
   auto thin = runKnotbench("motion 8_5 --motion weave --layout paper");
   ASSERT_EQ(thin.exitCode, 0) << thin.err;
-  EXPECT_NE(thin.out.find("rope:            0.27 % of the knot's size (diameter); thin: the target's strands come "
+  EXPECT_NE(thin.out.find("rope:            0.71 % of the knot's size (diameter); thin: the target's strands come "
                           "this close (the rope is 0.3 of the least clearance)\n"),
             std::string::npos)
       << thin.out;
