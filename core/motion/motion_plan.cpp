@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "core/weave/align.hpp"
+#include "core/base/plural.hpp"
 #include "core/diagram/certificate.hpp"
 #include "core/diagram/lift.hpp"
 #include "core/diagram/polyline_geometry.hpp"
@@ -382,7 +383,7 @@ Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double
   }
   const std::string last = tried.empty() ? std::string() : "[" + describeAttempt(tried.back()) + "] " + tried.back().failure;
   return Error::refused(std::string(motionKindName(kind)) + ": no certified motion found in " +
-                        std::to_string(tried.size()) + " tries (" + reason + "); the last try, " + last);
+                        counted(static_cast<long long>(tried.size()), "try", "tries") + " (" + reason + "); the last try, " + last);
 }
 
 namespace {

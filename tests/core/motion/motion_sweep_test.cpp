@@ -115,7 +115,7 @@ TEST(MotionSweepLimits, AFixedFoldOfAHundredCrossingsIsRefusedWithItsReason) {
   auto m = planMotionFor(spec, MotionSpec{MotionKind::FoldFixed, 30});
   ASSERT_FALSE(m.ok());
   EXPECT_EQ(m.error().kind, ErrorKind::Refused) << m.error().message;
-  EXPECT_EQ(m.error().message.rfind("fold-fixed: no certified motion found in 1 tries (no change of the target left "
+  EXPECT_EQ(m.error().message.rfind("fold-fixed: no certified motion found in 1 try (no change of the target left "
                                     "to try: the failure names no place to make room at); the last try, [as laid out] "
                                     "fold-fixed: the rope the diagram allows (radius ",
                                     0),
