@@ -127,6 +127,24 @@ Camera fitToBalls(const Camera& camera, const std::vector<BoundingBall>& balls, 
   return c;
 }
 
+Camera enclose(const Camera& camera, const Scene& scene, double aspect, double margin) {
+  Camera c = camera;
+  Vector3d r, u, b;
+  basis(c, r, u, b);
+  const double ty = std::tan(c.fovYDeg * kDeg / 2), tx = ty * aspect;
+  for (const BoundingBall& s : sceneBalls(scene)) {
+    const Vector3d q = s.center - c.target;
+    const double x = std::abs(q.dot(r)) + s.radius, y = std::abs(q.dot(u)) + s.radius;
+    if (c.projection == Projection::Orthographic) {
+      c.orthoHeight = std::max({c.orthoHeight, 2 * y * margin, 2 * x * margin / aspect});
+      continue;
+    }
+    const double z = q.dot(b);
+    c.distance = std::max({c.distance, z + x * margin / tx + s.radius, z + y * margin / ty + s.radius});
+  }
+  return c;
+}
+
 Vector3d projectToPixels(const Matrix4d& viewProj, const Vector3d& p, int w, int h) {
   const Eigen::Vector4d clip = viewProj * Eigen::Vector4d(p.x(), p.y(), p.z(), 1.0);
   const double iw = std::abs(clip.w()) > 1e-300 ? 1.0 / clip.w() : 0.0;

@@ -40,6 +40,11 @@ Camera fitToScene(const Camera& camera, const Scene& scene, double aspect, doubl
 // can fit points without building a scene.
 Camera fitToBalls(const Camera& camera, const std::vector<BoundingBall>& balls, double aspect, double margin = 1.1);
 
+// The camera moved back from its target (a larger distance, or orthoHeight), never
+// closer, until every bounding ball of `scene` is inside the image with `margin`; target
+// and direction kept.
+Camera enclose(const Camera& camera, const Scene& scene, double aspect, double margin = 1.1);
+
 // Projects a world point with view and projection matrices to pixel coordinates
 // (x right, y down) in a w×h image; z is the NDC depth.
 Eigen::Vector3d projectToPixels(const Eigen::Matrix4d& viewProj, const Eigen::Vector3d& p, int w, int h);

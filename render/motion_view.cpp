@@ -182,6 +182,16 @@ constexpr double kLeastShare = 0.6;
 constexpr double kLeastOfWhole = 0.25;
 // framing=work averages its fits over this many seconds either side of an instant.
 constexpr double kWorkWindow = 1.5;
+// framing=work's distance (or orthographic height) changes by at most this share of
+// itself a second (exp(0.6 / 30) − 1 ≈ 2 % a frame at 30 fps), looking this many seconds
+// ahead and back for the room the work will need or needed.
+constexpr double kWorkZoomRate = 0.6;
+constexpr double kWorkZoomReach = 3.0;
+
+bool sameFit(const Camera& a, const Camera& b) {
+  return a.projection == b.projection && a.azimuthDeg == b.azimuthDeg && a.elevationDeg == b.elevationDeg &&
+         a.fovYDeg == b.fovYDeg;
+}
 
 }  // namespace
 
@@ -190,6 +200,36 @@ Camera FollowFraming::workCamera(double t, const MotionStage& stage, const Camer
   if (!motion_) return direction;
   const double d = motion_->duration();
   t = std::clamp(t, 0.0, d);
+  std::lock_guard<std::mutex> lock(memo_->mutex);
+  // The fit of instant t, then its distance raised to the slope-limited envelope of the
+  // fits of the grid instants within kWorkZoomReach: log D(t) = max over u of
+  // log D_u − kWorkZoomRate·|t − u|. D(t) is never under t's own fit (everything it
+  // encloses stays in the picture), and it changes by at most kWorkZoomRate of itself a
+  // second, so the camera backs off ahead of a link swinging wide instead of racing it.
+  Camera c = workFit(t, stage, direction, aspect, margin);
+  const bool ortho = c.projection == Projection::Orthographic;
+  auto size = [&](const Camera& k) { return ortho ? k.orthoHeight : k.distance; };
+  double logSize = std::log(std::max(size(c), 1e-300));
+  for (double k = std::ceil((t - kWorkZoomReach) / step_); k * step_ <= t + kWorkZoomReach; k += 1) {
+    const double u = k * step_;
+    if (u < 0 || u > d) continue;
+    Camera fu;
+    const Instant& at = instant(u);
+    if (at.fit && sameFit(at.fit->direction, direction) && at.fit->aspect == aspect && at.fit->margin == margin) {
+      fu = at.fit->camera;
+    } else {
+      fu = workFit(u, stage, direction, aspect, margin);
+      instant(u).fit = Instant::Fit{direction, aspect, margin, fu};  // workFit may have cleared the memo
+    }
+    logSize = std::max(logSize, std::log(std::max(size(fu), 1e-300)) - kWorkZoomRate * std::abs(t - u));
+  }
+  (ortho ? c.orthoHeight : c.distance) = std::exp(logSize);
+  return c;
+}
+
+Camera FollowFraming::workFit(double t, const MotionStage& stage, const Camera& direction, double aspect,
+                              double margin) const {
+  const double d = motion_->duration();
   const double w = kWorkWindow;
   // The instants: the grid of step_ within the window, and the motion's two ends when
   // they are inside it.
@@ -211,7 +251,6 @@ Camera FollowFraming::workCamera(double t, const MotionStage& stage, const Camer
   const bool ortho = direction.projection == Projection::Orthographic;
   Vector3d target = Vector3d::Zero();
   double distance = 0, height = 0, total = 0;
-  std::lock_guard<std::mutex> lock(memo_->mutex);
   for (double u : us) {
     const double weight = 1 - std::abs(t - u) / w;
     if (!(weight > 0)) continue;
@@ -249,6 +288,52 @@ Camera FollowFraming::workCamera(double t, const MotionStage& stage, const Camer
   c.target = target / total;
   c.distance = distance / total;
   c.orthoHeight = height / total;
+  // Then the work in view (workInView) is brought inside the picture: that of the grid
+  // instants within one step of t in full, that of instants further off in part (a weight
+  // falling linearly to nothing at the window's edges), so that the camera glides, never
+  // jumps, when a finger grips or the string rises over the work. Each instant whose work
+  // in view the average does not enclose draws the target towards the centre of that
+  // work (fully when the average is aimed so far off that enclosing it about the average's
+  // target would need more than twice the room the centred fit needs), and the camera
+  // moves back, never closer, by the weighted room that each instant needs beyond the
+  // average's.
+  const bool orthoView = c.projection == Projection::Orthographic;
+  const double base = orthoView ? c.orthoHeight : c.distance;
+  auto size = [&](const Camera& k) { return orthoView ? k.orthoHeight : k.distance; };
+  struct InView {
+    double weight;
+    Scene scene;
+  };
+  std::vector<InView> views;
+  for (double u : us) {
+    const double off = std::abs(t - u);
+    const double weight = off <= step_ ? 1.0 : std::max(0.0, (w - off) / (w - step_));
+    if (!(weight > 0)) continue;
+    Scene s = pointsScene(workInView(motion_->at(u), stage), stage.ropeRadius);
+    if (!s.root.children.empty()) views.push_back({weight, std::move(s)});
+  }
+  auto bare = [&](const Vector3d& aim) {
+    Camera k = c;
+    k.target = aim;
+    k.distance = 1e-6;
+    k.orthoHeight = 1e-9;
+    return k;
+  };
+  Vector3d shift = Vector3d::Zero();
+  double pull = 0;
+  for (const InView& v : views) {
+    const double around = size(enclose(bare(c.target), v.scene, aspect, margin));
+    if (!(around > base)) continue;
+    const Camera centred = fitToScene(c, v.scene, aspect, margin);
+    const double s = v.weight * std::clamp((around - base) / std::max(base, 1e-12), 0.0, 1.0);
+    shift += s * (centred.target - c.target);
+    pull += s;
+  }
+  c.target += shift / std::max(1.0, pull);
+  double need = base;
+  for (const InView& v : views)
+    need = std::max(need, base + v.weight * std::max(0.0, size(enclose(bare(c.target), v.scene, aspect, margin)) - base));
+  (orthoView ? c.orthoHeight : c.distance) = need;
   return c;
 }
 
@@ -307,6 +392,27 @@ std::vector<Vector3d> workPoints(const core::MotionState& s, const MotionStage& 
     out.push_back(x.a);
     out.push_back(x.b);
   }
+  return out;
+}
+
+std::vector<Vector3d> workInView(const core::MotionState& s, const MotionStage& stage) {
+  std::vector<Vector3d> out;
+  const Eigen::AlignedBox3d& box = stage.work;
+  if (box.isEmpty()) return out;
+  auto clipped = [&](const Vector3d& p, const Vector3d& q) {
+    Vector3d a, b;
+    if (!clipSegment(box, p, q, a, b)) return;
+    out.push_back(a);
+    out.push_back(b);
+  };
+  for (std::size_t i = 0; i + 1 < s.chain.size(); ++i) clipped(s.chain[i], s.chain[i + 1]);
+  const double r = stage.ropeRadius;
+  for (const core::FingerState& f : s.fingers)
+    if (f.holding && box.contains(f.pos)) {
+      out.push_back(f.pos);
+      out.push_back(f.pos + Vector3d(0, 0, 6 * r));
+    }
+  for (const core::Fixture& x : s.fixtures) clipped(x.a, x.b);
   return out;
 }
 

@@ -56,7 +56,15 @@ class FollowFraming {
   // falling linearly from 1 at t to 0 at the window's edges. The part being tied stays
   // large while the free straight string runs out of the picture, and the camera glides:
   // the weights are continuous in t, so a finger that grips, or a post that appears,
-  // moves the camera over a second or more, never at once.
+  // moves the camera over a second or more, never at once. Last, the camera moves back
+  // (never closer) until what the work shows (workInView) at the grid instants within
+  // one step of t is inside the picture, and in part that of instants further off (the
+  // distance it needs times a weight falling linearly to 0 at the window's edges), so
+  // that a string rising high over the work, or a finger gripping there, is never cut off
+  // and the camera still glides. That fit's distance is then raised to a slope-limited
+  // envelope of the fits around it (3 s either side, changing by at most 0.6 of itself a
+  // second, about 2 % a frame at 30 fps): the camera backs off ahead of a link swinging
+  // wide rather than racing it, and never comes closer than the fit of the instant.
   // What it computes of an instant is kept (for the instants of the grid, which the
   // windows of many frames share), so a frame computes only the instants new to it.
   Camera workCamera(double t, const struct MotionStage& stage, const Camera& direction, double aspect,
@@ -71,11 +79,21 @@ class FollowFraming {
     std::optional<std::vector<BoundingBall>> balls[2];  // scene balls without and with fingers
     std::optional<std::vector<Eigen::Vector3d>> focus;  // workFocus
     std::optional<Eigen::AlignedBox3d> sofar;           // the box of workPoints
+    // workFit of the instant, for the direction, aspect and margin it was fitted with.
+    struct Fit {
+      Camera direction;
+      double aspect = 1, margin = 1;
+      Camera camera;
+    };
+    std::optional<Fit> fit;
   };
   struct Memo {
     std::mutex mutex;
     std::map<double, Instant> instants;
   };
+  // workCamera's fit of instant t alone, before its zoom is limited (the memo's lock held).
+  Camera workFit(double t, const struct MotionStage& stage, const Camera& direction, double aspect,
+                 double margin) const;
   // The entry of instant u (the memo is bounded: it is cleared when it grows large).
   Instant& instant(double u) const;
   std::shared_ptr<const core::Motion> motion_;
@@ -111,6 +129,11 @@ struct MotionStage {
 // it there with room for their markers above them, and the fixtures, as pairs of points
 // (the ends of a piece of string, a finger and its marker's top, a fixture's ends).
 std::vector<Eigen::Vector3d> workPoints(const core::MotionState& state, const MotionStage& stage);
+
+// What framing=work keeps inside the picture of `state`: workPoints with the fixtures
+// clipped to stage.work too (a rod reaching past the knot may leave the picture, the
+// string over the work and the fingers holding it may not).
+std::vector<Eigen::Vector3d> workInView(const core::MotionState& state, const MotionStage& stage);
 
 // Where the work is at motion time `u` (framing=work): what moves around then (the
 // string where it changes shape within 0.3 s either side, by more than a rope radius, and

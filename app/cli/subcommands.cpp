@@ -49,7 +49,7 @@ std::vector<OptionHelp> sceneOptions(bool withView) {
       {"--no-labels", "", "drop the crossing numbers"},
       {"--ortho", "", "orthographic lift camera (default: perspective)"},
       {"--azimuth", "D", "the lift camera's azimuth in degrees (default -60)"},
-      {"--elevation", "D", "the lift camera's elevation in degrees, -90 to 90 (default 35)"},
+      {"--elevation", "D", "the lift camera's elevation in degrees, -90 to 90 (default 35; tying motions 20)"},
       {"--height-scale", "S", "scale the lift's heights for display (default: shrink so the lift\n"
                               "is at most 35 % as tall as it is wide; 1 = true heights)"},
       {"--label-size", "PX", "crossing label height in pixels (default 18)"},

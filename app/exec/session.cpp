@@ -511,6 +511,7 @@ Result<Session::PreparedAnimation> Session::prepareAnimation(AnimateArgs a) {
     setup = std::make_shared<TyingSetup>(prepareTying(std::move(planned->built.planned), view));
     a.options.tying = setup->motion;
     if (!spec.camera.azimuth) start.azimuth = tyingAzimuth(*setup->motion, start.azimuth);
+    if (!spec.camera.elevation) start.elevation = kTyingElevation;
   }
   AnimationLook look;
   look.settings.width = view.width;

@@ -35,6 +35,12 @@ constexpr double kClosingSeconds = 2.5;
 constexpr double kClosingAzimuth = -90;
 constexpr double kClosingElevation = 50;
 
+// The camera elevation (degrees) of a tying motion when the user gave none: lower than a
+// still's (35), so that the flat work of a fold or a weave spreads across the wide picture
+// while the fingers and the string rising over the work stay in it (framing=work keeps
+// all of that in view); the shadows on the ground give the depth.
+constexpr double kTyingElevation = 20;
+
 // How captions name a knot of the catalog or a table: "the overhand knot", "the
 // figure-eight knot", "the knot 6_3"; "the knot" for a code without a name.
 std::string knotSubject(const std::string& name);

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/pipeline/pipeline.hpp"
+#include "render/camera.hpp"
 #include "render/tessellate.hpp"
 
 namespace knot::render {
@@ -226,6 +228,39 @@ TEST(MotionView, StateBoundsCoverStringFingersAndFixtures) {
   EXPECT_TRUE(b.contains(Vector3d(0.5, 0.5, 0.3)));     // the post's top
   EXPECT_NEAR(b.min().z(), -0.2 - 0.02, 1e-12);         // the post's foot, grown by r
   EXPECT_TRUE(boxScene(Eigen::AlignedBox3d(), 0.1).root.children.empty());
+}
+
+// framing=work keeps the work inside the picture: the overhand folded with sliding
+// fingers on the default layout rises into a tall cage of links over its fingers, and at
+// 30 fps every point of the string over the work, every finger holding it there and the
+// top of its marker project inside a 16:9 picture, seen as tying animations see it by
+// default (elevation 20°). Before the last step of workCamera the fits came to 0.6 of
+// the work so far and cut the cage's top off.
+TEST(MotionView, WorkFramingKeepsTheTallCageOfAFoldInThePicture) {
+  core::BuildSpec spec;
+  spec.knot.text = "overhand";
+  auto planned = core::planMotionFor(spec, core::MotionSpec{core::MotionKind::FoldSliding, 30});
+  ASSERT_TRUE(planned.ok()) << planned.error().message;
+  const core::Motion& m = planned->planned.motion;
+  const MotionStage stage = motionStage(m);
+  Camera direction;
+  direction.elevationDeg = 20;
+  const int w = 640, h = 320;  // the picture above the caption band
+  const double aspect = double(w) / h;
+  int checked = 0;
+  double worst = 0;  // how far outside the picture a point came, in pixels
+  for (int n = 0; n / 30.0 <= m.duration(); ++n) {
+    const double t = n / 30.0;
+    const Camera c = stage.follow.workCamera(t, stage, direction, aspect);
+    const Eigen::Matrix4d vp = c.projectionMatrix(aspect, 1e3) * c.viewMatrix();
+    for (const Vector3d& p : workInView(m.at(t), stage)) {
+      const Vector3d q = projectToPixels(vp, p, w, h);
+      worst = std::max({worst, -q.x(), q.x() - w, -q.y(), q.y() - h});
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_LE(worst, 0.0) << "a point of the work came " << worst << " px outside the picture";
 }
 
 }  // namespace
