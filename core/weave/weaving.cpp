@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <limits>
+#include <map>
 
 namespace knot::core {
 
@@ -391,14 +392,45 @@ class CutKeys {
 
 }  // namespace
 
+std::size_t rotationPeriod(const ClosedGaussCode& closed) {
+  const std::vector<Pass>& passes = closed.passes();
+  const std::size_t n = passes.size();
+  if (n == 0) return 0;
+  // Each pass as what a rotation keeps: over or under, and how far on its partner is.
+  std::map<int, std::size_t> first;
+  std::vector<std::size_t> partner(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    auto [it, fresh] = first.emplace(passes[i].label, i);
+    if (!fresh) {
+      partner[it->second] = i - it->second;
+      partner[i] = n - (i - it->second);
+    }
+  }
+  auto same = [&](std::size_t i, std::size_t j) {
+    return passes[i].over == passes[j].over && partner[i] == partner[j];
+  };
+  for (std::size_t p = 1; p < n; ++p) {
+    if (n % p != 0) continue;
+    bool maps = true;
+    for (std::size_t i = 0; maps && i + p < n; ++i) maps = same(i, i + p);
+    if (maps) return p;
+  }
+  return n;
+}
+
 // The best cut: betterWeave over the cuts in order, the right end winning a tie within a
 // cut (weaveBest) and the earlier cut a tie between cuts. The keys decide; only the
-// winner's WEAVE results are built.
+// winner's WEAVE results are built. A rotation that maps the code onto itself
+// (rotationPeriod) maps cut c to cut c + p with the same open code up to its labels, so
+// the same keys: the cuts of one period are all there is to compare, and the earliest
+// best of them is the earliest best of all (T(2,k) and a closed chain of kinks: 2 cuts
+// instead of 2k).
 CutWeave weaveBestCut(const ClosedGaussCode& closed) {
   CutKeys keys(closed);
   std::size_t bestCut = 0;
   WeaveKey best;
-  for (std::size_t c = 0; c < closed.size(); ++c) {
+  const std::size_t period = rotationPeriod(closed);
+  for (std::size_t c = 0; c < period; ++c) {
     // A key with more re-grasps than the best so far loses, so a removal may stop there.
     const int bound = c == 0 ? std::numeric_limits<int>::max() : best.regrasps;
     const WeaveKey right = keys.key(c, WeaveEnd::Right, bound);

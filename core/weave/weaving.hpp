@@ -138,4 +138,9 @@ struct CutWeave {
 // The best cut of a closed code (betterWeave, ties to the smallest cut index).
 CutWeave weaveBestCut(const ClosedGaussCode& closed);
 
+// The least rotation p > 0 of a closed code's 2k passes that maps it onto itself up to its
+// labels (each pass keeps over or under, and the distance on to its partner); p divides
+// 2k, and 2k when no smaller rotation does (0 for no passes). T(2,k): 2.
+std::size_t rotationPeriod(const ClosedGaussCode& closed);
+
 }  // namespace knot::core

@@ -419,6 +419,64 @@ TEST(WeaveProperty, BestCutIsTheBruteForceOne) {
   EXPECT_EQ(kinks.cut, referenceBestCut(code("1+ 1- 2- 2+ 3+ 3-").closure()).cut);
 }
 
+// The least rotation that maps a closed code onto itself, by its definition: the least
+// cut whose open code, relabelled, is cut 0's.
+std::size_t referencePeriod(const ClosedGaussCode& closed) {
+  for (std::size_t s = 1; s < closed.size(); ++s)
+    if (closed.cut(s) == closed.cut(0)) return s;
+  return closed.size();
+}
+
+ClosedGaussCode closedCode(const std::vector<Pass>& passes) {
+  auto c = ClosedGaussCode::fromPasses(passes);
+  EXPECT_TRUE(c.ok());
+  return *c;
+}
+
+// T(2,k), k odd: 1+ 2- 3+ … k+ 1- 2+ … k-.
+ClosedGaussCode torus2(int k) {
+  std::vector<Pass> passes;
+  for (int i = 0; i < 2 * k; ++i) passes.push_back({i % k + 1, i % 2 == 0});
+  return closedCode(passes);
+}
+
+// `copies` copies of `open`, one after the other along the string, closed.
+ClosedGaussCode chainOf(const char* open, int copies) {
+  const GaussCode one = code(open);
+  std::vector<Pass> passes;
+  for (int c = 0; c < copies; ++c)
+    for (const Pass& p : one.passes()) passes.push_back({p.label + c * one.crossingCount(), p.over});
+  return closedCode(passes);
+}
+
+// A closed code that a rotation maps onto itself has the keys of one period's cuts only
+// (rotationPeriod): the best cut found from them is the brute force's over all 2k cuts,
+// and the period is the definition's.
+TEST(WeaveProperty, ARotationOntoItselfLeavesOnePeriodOfCutsToCompare) {
+  std::vector<std::pair<std::string, ClosedGaussCode>> cases;
+  for (int k = 3; k <= 21; k += 2) cases.push_back({"T(2," + std::to_string(k) + ")", torus2(k)});
+  for (int n : {2, 3, 5, 8}) cases.push_back({std::to_string(n) + " kinks", chainOf("1+ 1-", n)});
+  for (int n : {2, 3, 4}) cases.push_back({std::to_string(n) + " trefoils", chainOf("1+ 2- 3+ 1- 2+ 3-", n)});
+  for (int n : {2, 3}) cases.push_back({std::to_string(n) + " figure-eights", chainOf("1+ 2- 3+ 1- 4+ 3- 2+ 4-", n)});
+  for (int n : {2, 3}) cases.push_back({std::to_string(n) + " 5_2s", chainOf("1+ 2- 3+ 1- 4+ 5- 2+ 3- 5+ 4-", n)});
+  for (const auto& [name, closed] : cases) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(rotationPeriod(closed), referencePeriod(closed));
+    EXPECT_LT(rotationPeriod(closed), closed.size());
+    const CutWeave fast = weaveBestCut(closed), slow = referenceBestCut(closed);
+    EXPECT_EQ(fast.cut, slow.cut);
+    EXPECT_EQ(fast.result.code, slow.result.code);
+    EXPECT_EQ(fast.result.end, slow.result.end);
+    EXPECT_EQ(fast.result.sequences, slow.result.sequences);
+  }
+  EXPECT_EQ(rotationPeriod(torus2(10001)), 2u);
+  // Codes with no such rotation: the period is all 2k passes.
+  for (std::uint32_t seed = 1; seed <= 60; ++seed) {
+    const ClosedGaussCode closed = knot::test::randomKnot(1 + static_cast<int>(seed % 24), seed).code.closure();
+    EXPECT_EQ(rotationPeriod(closed), referencePeriod(closed)) << closed.toString();
+  }
+}
+
 TEST(WeaveProperty, WarpCheckMatchesItsDefinition) {
   for (std::uint32_t seed = 1; seed <= 200; ++seed) {
     const GaussCode g = randomRealizableCode(seed);
