@@ -27,10 +27,17 @@ const std::vector<std::string>& shaderProgramNames() {
 
 namespace {
 
-// The text of a shader with each `#include "FILE"` line replaced by that embedded file.
-Result<std::string> shaderSource(const std::string& file) {
+// The text of a shader with each `#include "FILE"` line replaced by that embedded file, and
+// `defines` (lines of `#define NAME VALUE`) put after its `#version` line.
+Result<std::string> shaderSource(const std::string& file, const std::string& defines) {
   std::string src = embeddedShader(file);
   if (src.empty()) return Error::internal("shader " + file + ": not embedded (missing from shaders/?)");
+  if (!defines.empty()) {
+    const std::size_t eol = src.find('\n');
+    if (src.rfind("#version", 0) != 0 || eol == std::string::npos)
+      return Error::internal("shader " + file + ": defines need a first line of #version");
+    src.insert(eol + 1, defines);
+  }
   const std::string directive = "#include \"";
   for (std::size_t at = src.find(directive); at != std::string::npos; at = src.find(directive, at)) {
     const std::size_t close = src.find('"', at + directive.size());
@@ -44,8 +51,8 @@ Result<std::string> shaderSource(const std::string& file) {
   return src;
 }
 
-Result<GLuint> compileShader(const GlFunctions& gl, GLenum type, const std::string& file) {
-  auto source = shaderSource(file);
+Result<GLuint> compileShader(const GlFunctions& gl, GLenum type, const std::string& file, const std::string& defines) {
+  auto source = shaderSource(file, defines);
   if (!source) return source.error();
   const std::string& src = *source;
   const GLuint s = gl.CreateShader(type);
@@ -65,11 +72,11 @@ Result<GLuint> compileShader(const GlFunctions& gl, GLenum type, const std::stri
 
 }  // namespace
 
-Result<unsigned> buildProgram(const GlContext& context, const std::string& name) {
+Result<unsigned> buildProgram(const GlContext& context, const std::string& name, const std::string& defines) {
   const GlFunctions& gl = context.gl();
-  auto vs = compileShader(gl, GL_VERTEX_SHADER, name + ".vert");
+  auto vs = compileShader(gl, GL_VERTEX_SHADER, name + ".vert", defines);
   if (!vs) return vs.error();
-  auto fs = compileShader(gl, GL_FRAGMENT_SHADER, name + ".frag");
+  auto fs = compileShader(gl, GL_FRAGMENT_SHADER, name + ".frag", defines);
   if (!fs) {
     gl.DeleteShader(vs.value());
     return fs.error();
@@ -100,6 +107,7 @@ class GlRenderBackend final : public RenderBackend {
     if (!ctx) return;
     const GlFunctions& g = gl();
     for (auto& [n, p] : programs) g.DeleteProgram(p);
+    if (meshShadowed) g.DeleteProgram(meshShadowed);
     for (auto& [s, t] : textures) g.DeleteTextures(1, &t);
     for (auto& [m, c] : meshCache) release(c.gpu);
     releaseFramebuffer();
@@ -120,6 +128,10 @@ class GlRenderBackend final : public RenderBackend {
       if (!prog) return prog.error();
       b->programs[name] = prog.value();
     }
+    // The lit meshes of a frame with shadows (mesh.frag with its shadow code compiled in).
+    auto shadowed = buildProgram(*b->ctx, "mesh", "#define KB_SHADOWS 1\n");
+    if (!shadowed) return shadowed.error();
+    b->meshShadowed = shadowed.value();
     return std::unique_ptr<RenderBackend>(std::move(b));
   }
 
@@ -137,6 +149,7 @@ class GlRenderBackend final : public RenderBackend {
   std::unique_ptr<GlContext> ctx;
   RendererInfo info_;
   std::map<std::string, GLuint> programs;
+  GLuint meshShadowed = 0;  // "mesh" built with KB_SHADOWS 1
   GLuint fbo = 0, colorRb = 0, depthRb = 0;
   int fbW = 0, fbH = 0, fbSamples = 0;
   GLuint shadowFbo = 0, shadowTex = 0;  // the key light's depth map (Effects::shadows)
@@ -476,15 +489,16 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
       g.UniformMatrix4fv(loc(prog, "u_model"), 1, GL_FALSE, model.data());
       g.UniformMatrix3fv(loc(prog, "u_normalMatrix"), 1, GL_FALSE, nm.data());
     };
-    const GLuint prog = programs.at("mesh");
-    auto useMesh = [&] {
+    // The plain mesh program; the lit meshes of a frame with shadows use its shadowed variant.
+    GLuint prog = programs.at("mesh");
+    auto useMesh = [&](GLuint program) {
+      prog = program;
       g.UseProgram(prog);
       setCamera(prog);
       g.Uniform3f(loc(prog, "u_keyDirection"), float(key.x()), float(key.y()), float(key.z()));
       g.Uniform3f(loc(prog, "u_keyColor"), kc.x(), kc.y(), kc.z());
       g.Uniform3f(loc(prog, "u_rimDirection"), float(rim.x()), float(rim.y()), float(rim.z()));
       g.Uniform3f(loc(prog, "u_rimColor"), rc.x(), rc.y(), rc.z());
-      g.Uniform1i(loc(prog, "u_shadows"), 0);
     };
     auto drawMesh = [&](const DrawMesh& dm, const GpuMesh* uploaded) {
       const TriMesh& m = *dm.mesh;
@@ -513,7 +527,8 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
       if (blend) g.Enable(GL_BLEND);
       else g.Disable(GL_BLEND);
     };
-    useMesh();
+    const GLuint plain = prog;
+    useMesh(plain);
     for (const DrawMesh& dm : frame.flat) {
       setBlend(dm);
       drawMesh(dm, nullptr);
@@ -542,11 +557,11 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
       }
       g.Disable(GL_POLYGON_OFFSET_FILL);
       g.Enable(GL_BLEND);
-      useMesh();
+      useMesh(plain);
     }
     if (shadow) {
+      useMesh(meshShadowed);
       setShadowUniforms(prog, *shadow);
-      g.Uniform1i(loc(prog, "u_shadows"), 1);
     }
     for (std::size_t i = 0; i < frame.lit.size(); ++i) {
       setBlend(frame.lit[i]);

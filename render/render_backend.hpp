@@ -48,7 +48,9 @@ core::Result<std::unique_ptr<RenderBackend>> createGlBackend(GlBackend backend);
 
 // Compiles and links one program from embedded shaders/<name>.vert and <name>.frag in the
 // current context; returns the GL program id. Error::runtime("shader <file>: <log>").
-core::Result<unsigned> buildProgram(const GlContext& context, const std::string& name);
+// `defines` (lines of `#define NAME VALUE`) go after each shader's `#version` line, to
+// build a variant (mesh.frag's KB_SHADOWS).
+core::Result<unsigned> buildProgram(const GlContext& context, const std::string& name, const std::string& defines = {});
 
 // Names of every shader program in shaders/ (each has a .vert and a .frag).
 const std::vector<std::string>& shaderProgramNames();

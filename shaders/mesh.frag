@@ -1,9 +1,17 @@
 #version 330 core
 // Shading: ambient + a fixed key light (Lambert and Blinn-Phong highlight) + a rim light
 // that brightens silhouettes, so the tube reads as round. u_lit = 0 gives flat colour.
-// With u_shadows = 1 the key light is shadowed by the shadow map (shadow_lib.glsl) and
-// the ambient term darkens where another part passes close above (contact darkening).
+// Built twice (render/gl_backend.cpp): with KB_SHADOWS 1 the key light is shadowed by the
+// shadow map (shadow_lib.glsl) and the ambient term darkens where another part passes close
+// above (contact darkening); with KB_SHADOWS 0 there is no shadow code at all. (A uniform
+// switch would not do: llvmpipe runs both sides of every branch under a mask, so the
+// shadow taps would be paid, on whatever texture unit 0 holds, by frames without shadows.)
+#ifndef KB_SHADOWS
+#define KB_SHADOWS 0
+#endif
+#if KB_SHADOWS
 #include "shadow_lib.glsl"
+#endif
 
 in vec3 v_viewPosition;
 in vec3 v_normal;
@@ -22,7 +30,6 @@ uniform float u_diffuse;
 uniform float u_specular;
 uniform float u_shininess;
 uniform float u_rim;
-uniform int u_shadows;
 
 out vec4 o_color;
 
@@ -36,12 +43,12 @@ void main() {
   vec3 v = u_orthographic == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-v_viewPosition);
   vec3 base = v_color.rgb;
   float keyShare = 1.0, ambientShare = 1.0;
-  if (u_shadows == 1) {
-    vec3 wn = normalize(v_worldNormal) * (gl_FrontFacing ? 1.0 : -1.0);
-    vec2 sc = shadowAt(v_world, wn);
-    keyShare = 1.0 - 0.85 * sc.x;
-    ambientShare = 1.0 - 0.45 * sc.x * sc.y;
-  }
+#if KB_SHADOWS
+  vec3 wn = normalize(v_worldNormal) * (gl_FrontFacing ? 1.0 : -1.0);
+  vec2 sc = shadowAt(v_world, wn);
+  keyShare = 1.0 - 0.85 * sc.x;
+  ambientShare = 1.0 - 0.45 * sc.x * sc.y;
+#endif
   float hemi = 0.8 + 0.2 * n.y;
   float lambert = max(dot(n, u_keyDirection), 0.0);
   vec3 h = normalize(u_keyDirection + v);

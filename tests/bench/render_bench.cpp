@@ -135,7 +135,6 @@ void BM_FloorMinimalOsmesa(benchmark::State& state) {
   gl.UniformMatrix3fv(loc("u_normalMatrix"), 1, GL_FALSE, nm.data());
   gl.Uniform1i(loc("u_lit"), 1);
   gl.Uniform1i(loc("u_orthographic"), 0);
-  gl.Uniform1i(loc("u_shadows"), 0);
   const Eigen::Vector3d key = s.scene.lights.key.direction.normalized(), rim = s.scene.lights.rim.direction.normalized();
   gl.Uniform3f(loc("u_keyDirection"), float(key.x()), float(key.y()), float(key.z()));
   gl.Uniform3f(loc("u_keyColor"), 1, 1, 1);
