@@ -8,6 +8,9 @@
 
 #include "render/camera.hpp"
 #include "render/diagram_geometry.hpp"
+#include "render/gl_context.hpp"
+#include "render/gl_functions.hpp"
+#include "render/render_backend.hpp"
 #include "render/scene_spec.hpp"
 #include "render/views.hpp"
 #include "gl_support.hpp"
@@ -36,6 +39,28 @@ TEST(RendererGLTest, EveryShaderProgramCompilesAndLinks) {
   auto missing = buildProgram(*ctx.value(), "no-such-program");
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().message.find("no-such-program.vert"), std::string::npos);
+}
+
+// The shadow lookup is compiled out of the plain mesh program, not switched off by a
+// uniform: llvmpipe runs both sides of a branch, so a switched-off lookup was still paid
+// by every frame without shadows (which were slower than frames with them).
+TEST(RendererGLTest, ThePlainMeshProgramHasNoShadowLookupAndItsShadowedVariantHasOne) {
+  auto ctx = createGlContext(GlBackend::OSMesa);
+  ASSERT_TRUE(ctx.ok()) << ctx.error().message;
+  ASSERT_TRUE(ctx.value()->prepare(8, 8).ok());
+  const GlFunctions& gl = ctx.value()->gl();
+  auto plain = buildProgram(*ctx.value(), "mesh");
+  ASSERT_TRUE(plain.ok()) << plain.error().message;
+  auto shadowed = buildProgram(*ctx.value(), "mesh", "#define KB_SHADOWS 1\n");
+  ASSERT_TRUE(shadowed.ok()) << shadowed.error().message;
+  for (const char* uniform : {"u_shadowMap", "u_lightViewProjection"}) {
+    EXPECT_EQ(gl.GetUniformLocation(plain.value(), uniform), -1) << uniform;
+    EXPECT_NE(gl.GetUniformLocation(shadowed.value(), uniform), -1) << uniform;
+  }
+  EXPECT_EQ(gl.GetUniformLocation(plain.value(), "u_shadows"), -1);  // no switch left
+  EXPECT_NE(gl.GetUniformLocation(plain.value(), "u_keyDirection"), -1);
+  gl.DeleteProgram(plain.value());
+  gl.DeleteProgram(shadowed.value());
 }
 
 TEST(RendererGLTest, LiftViewHasBackgroundCornersRopeColoursAndTheRequestedSize) {
