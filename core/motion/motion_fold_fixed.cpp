@@ -553,22 +553,45 @@ struct UTurn {
     }
     return x + w * h + (H + w * slope - (q - kPi * R)) * v;
   }
+  // The half circle as centre + R (−cos ψ e1 + sin ψ e2), ψ = (p − H) / R ∈ [0, π]: e1 along
+  // its diameter (from the up leg's top to the far leg's), e2 across it, towards +v.
+  V3 centre() const { return x + 0.5 * w * h + (H + 0.5 * w * slope) * v; }
+  V3 e1() const { return (h + slope * v) / std::sqrt(1 + slope * slope); }
+  V3 e2() const { return (v - slope * h) / std::sqrt(1 + slope * slope); }
   // The first parameter after p0 whose point is len from at(p0): follow-the-leader with
-  // rigid links, every joint on the path (continuous while len ≤ w).
+  // rigid links, every joint on the path (continuous while len ≤ w). Solved exactly on each
+  // piece in turn (the up leg, the half circle, the far leg): the distance from at(p0) is
+  // not monotone along the path (it falls down the far leg when that starts higher than
+  // the pivot), so a search by steps could step over the stretch of the half circle that
+  // reaches len and land far down the far leg: closing a threading ends with the joint at
+  // the half circle's end, where the distance has its maximum, and jumped there.
   double next(double p0, double len) const {
     if (p0 + len <= H || p0 >= arcEnd()) return p0 + len;
     const V3 a = at(p0);
-    const double step = std::min(w, len) / 64;
-    double lo = std::max(p0, H), hi = lo + step;
-    while ((at(hi) - a).norm() < len) {
-      lo = hi;
-      hi += step;
+    const double R = radius(), end = arcEnd();
+    const double reachesEnd = (at(end) - a).norm();
+    // The half circle: |c + R u(ψ) − a|² = len², i.e. ρ cos(ψ − β) = K.
+    const V3 d = centre() - a;
+    const double A = -d.dot(e1()), B = d.dot(e2());
+    const double rho = std::hypot(A, B), K = (len * len - d.squaredNorm() - R * R) / (2 * R);
+    const double from = std::max(0.0, (p0 - H) / R);
+    if (rho > 0 && (std::abs(K) <= rho || reachesEnd >= len)) {
+      // The distance at `from` is below len (a is on the path before it, less than len
+      // away), so the first root after it is where the distance reaches len. Where the
+      // half circle's end reaches len there is one (rounding aside: clamped).
+      const double g = std::acos(std::clamp(K / rho, -1.0, 1.0)), beta = std::atan2(B, A);
+      double first = kInf;
+      for (int n = -2; n <= 2; ++n)
+        for (double root : {beta - g + 2 * kPi * n, beta + g + 2 * kPi * n})
+          if (root > from && root < first) first = root;
+      if (first <= kPi) return H + R * first;
+      if (reachesEnd >= len) return end;  // the root is at the end, past it by rounding only
     }
-    for (int i = 0; i < 80; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      ((at(mid) - a).norm() < len ? lo : hi) = mid;
-    }
-    return hi;
+    // The far leg, down from the half circle's end f0: |f0 − t v − a| = len for one t > 0
+    // (at t = 0 the distance is below len).
+    const V3 f0 = at(end) - a;
+    const double gv = f0.dot(v);
+    return end + gv + std::sqrt(std::max(0.0, gv * gv + len * len - f0.squaredNorm()));
   }
 };
 

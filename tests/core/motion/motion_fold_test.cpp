@@ -8,6 +8,7 @@
 #include "core/codes/catalog.hpp"
 #include "core/diagram/certificate.hpp"
 #include "core/codes/gauss_parser.hpp"
+#include "core/diagram/layout_compact.hpp"
 #include "core/diagram/layout_paper.hpp"
 #include "core/diagram/lift.hpp"
 
@@ -47,6 +48,17 @@ Lift paperLift(const char* name) {
   auto knot = resolveKnot(name);
   EXPECT_TRUE(knot.ok()) << name;
   auto d = layoutPaper(knot->code.open);
+  EXPECT_TRUE(d.ok()) << (d.ok() ? "" : d.error().message);
+  auto l = liftPolygonal(d.value());
+  EXPECT_TRUE(l.ok()) << (l.ok() ? "" : l.error().message);
+  return l.value();
+}
+
+// Theorem 11's lift of the compact or the minimal layout of a catalog knot.
+Lift compactLift(const char* name, bool minimal) {
+  auto knot = resolveKnot(name);
+  EXPECT_TRUE(knot.ok()) << name;
+  auto d = minimal ? layoutMinimal(knot->code.open) : layoutCompact(knot->code.open);
   EXPECT_TRUE(d.ok()) << (d.ok() ? "" : d.error().message);
   auto l = liftPolygonal(d.value());
   EXPECT_TRUE(l.ok()) << (l.ok() ? "" : l.error().message);
@@ -274,5 +286,52 @@ TEST(MotionFold, FixedFingersFoldTheFigureEightAndTheDoubleCoin) {
     const int k = static_cast<int>(target.code.size() / 2);
     EXPECT_LE(m->links, 6 * k - 3) << name;
     EXPECT_EQ(m->fingersUsed, m->links + 1) << name;
+  }
+}
+
+// Closing a threading narrows its U-turn until the far end of the half circle is where the
+// chord's joint belongs: the joint ends exactly at that end, where its distance from the
+// pivot has its maximum over the U-turn (the far leg, starting higher, comes back nearer).
+// Found by steps, that joint stepped over the last stretch of the half circle near the end
+// of the closing and landed far down the far leg: 5_1 on the compact and minimal layouts
+// jumped by 0.22 (25 rope radii) within 1e-9 s, and every plan of its fold was refused as
+// not continuous. Every threading's phases of those folds now come to their end
+// continuously, and the folds certify.
+TEST(MotionFold, ClosingAThreadingEndsContinuously) {
+  for (bool minimal : {false, true}) {
+    const Lift target = compactLift("5_1", minimal);
+    const char* layout = minimal ? "minimal" : "compact";
+    int closings = 0;
+    for (bool fromEnd : {false, true}) {
+      auto plan = planFixedFold(target, fromEnd);
+      ASSERT_TRUE(plan.ok()) << layout << ": " << plan.error().message;
+      auto m = foldFixed(plan.value());
+      ASSERT_TRUE(m.ok()) << m.error().message;
+      for (const MotionPhase& ph : m->phases) {
+        if (ph.caption.rfind("thread the tail", 0) != 0 && ph.caption.rfind("close the thread", 0) != 0) continue;
+        closings += ph.caption.rfind("close", 0) == 0;
+        const MotionState end = ph.state(1);
+        // Approaching the end, every joint comes to its place: within a rope radius at
+        // 1e-8 of the phase before it, and at 1e-10.
+        for (double before : {1e-8, 1e-10}) {
+          const MotionState st = ph.state(1 - before);
+          double most = 0;
+          for (std::size_t k = 0; k < end.chain.size(); ++k) most = std::max(most, (st.chain[k] - end.chain[k]).norm());
+          EXPECT_LT(most, plan->ropeRadius) << layout << ", " << ph.caption << " at 1 - " << before;
+        }
+        // And nothing jumps within the phase: consecutive states of 2000 are close.
+        MotionState prev = ph.state(0);
+        double step = 0;
+        for (int i = 1; i <= 2000; ++i) {
+          const MotionState st = ph.state(i / 2000.0);
+          for (std::size_t k = 0; k < st.chain.size(); ++k) step = std::max(step, (st.chain[k] - prev.chain[k]).norm());
+          prev = st;
+        }
+        EXPECT_LT(step, 2 * plan->ropeRadius) << layout << ", " << ph.caption;
+      }
+      auto cert = certifyMotion(m.value(), 30);
+      EXPECT_TRUE(cert.ok()) << layout << (fromEnd ? ", from the end: " : ": ") << cert.error().message;
+    }
+    EXPECT_GE(closings, 2) << layout;  // the case the test is about
   }
 }
