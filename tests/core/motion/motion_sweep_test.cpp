@@ -1,14 +1,17 @@
 // Every motion for codes off the catalog: a fixed, seeded set of random realizable codes
 // from 5 to 40 crossings of every family of tests/support's generator (walks and long
 // segments in the disk, chains in the cube; both ends in the exterior cell), each planned
-// through the pipeline as `knotbench motion` plans it. Every one must certify (the
+// through the pipeline as `knotbench motion` plans it, without a layout and with
+// `--layout compact` and `--layout minimal` (fewer codes). Every one must certify (the
 // planners change the target where a certificate fails; docs/motions.md), and the final
 // frame must show the target code, checked here again in exact arithmetic. The longer
 // sweep, to 100 crossings, is tests/bench/motion_sweep (docs/motions.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/diagram/certificate.hpp"
@@ -35,14 +38,43 @@ std::string shows(const GaussCode& code, const std::vector<Eigen::Vector3d>& cha
   return l ? "" : l.error().message;
 }
 
-class MotionSweep : public testing::TestWithParam<MotionKind> {};
+// A motion kind, and the layout given to the pipeline (none: the pipeline's choice, as
+// `knotbench motion` without --layout).
+using SweepParam = std::tuple<MotionKind, std::optional<LayoutMethod>>;
 
-TEST_P(MotionSweep, EveryRandomCodeUpTo40CrossingsCertifiesAndEndsAtItsCode) {
-  const MotionKind kind = GetParam();
-  // Fixed fingers cost the most: one code per family and size; the others two.
-  const int perFamily = kind == MotionKind::FoldFixed ? 1 : 2;
-  const auto cases = knot::test::sweepCases({5, 10, 20, 30, 40}, perFamily);
-  ASSERT_EQ(cases.size(), 5u * 3u * perFamily);
+class MotionSweep : public testing::TestWithParam<SweepParam> {};
+
+// The plans of the compact and minimal layouts that are refused (exit 2), with a word of
+// the reason each gives: the minimal layout of the 8-crossing walk of seed 1 puts
+// crossings 3 and 6 within 3e-4 of its size of each other, nearly on one strand, which no
+// rope of real thickness passes (docs/motions.md). The test fails if one of them
+// certifies, or if any other plan fails.
+struct ExpectedRefusal {
+  const char* label;
+  LayoutMethod layout;
+  MotionKind kind;
+  const char* reason;
+};
+const std::vector<ExpectedRefusal>& expectedRefusals() {
+  static const std::vector<ExpectedRefusal> list = {
+      {"walk k=8 seed 1", LayoutMethod::Minimal, MotionKind::FoldFixed, "too close for a rope of real thickness"},
+      {"walk k=8 seed 1", LayoutMethod::Minimal, MotionKind::Weave, "too close for a rope of real thickness"},
+      {"walk k=8 seed 1", LayoutMethod::Minimal, MotionKind::Untangle, "too close for a rope of real thickness"},
+  };
+  return list;
+}
+
+TEST_P(MotionSweep, EveryRandomCodeCertifiesAndEndsAtItsCode) {
+  const auto [kind, layout] = GetParam();
+  // Without a layout, 5 to 40 crossings; on the compact layout to 20, on the minimal one
+  // (at most kMinimalMaxCrossings) 5 and 8. Fixed fingers cost the most: one code per
+  // family and size; the others two (one on the compact and minimal layouts).
+  const std::vector<int> sizes = !layout                             ? std::vector<int>{5, 10, 20, 30, 40}
+                                 : *layout == LayoutMethod::Compact ? std::vector<int>{5, 10, 20}
+                                                                    : std::vector<int>{5, 8};
+  const int perFamily = kind == MotionKind::FoldFixed || layout ? 1 : 2;
+  const auto cases = knot::test::sweepCases(sizes, perFamily);
+  ASSERT_EQ(cases.size(), sizes.size() * 3u * perFamily);
   std::vector<std::string> failures;
   for (const knot::test::SweepCase& c : cases) {
     const knot::test::RandomKnot knot = knot::test::randomKnot(c);
@@ -50,11 +82,26 @@ TEST_P(MotionSweep, EveryRandomCodeUpTo40CrossingsCertifiesAndEndsAtItsCode) {
     BuildSpec spec;
     spec.knot.code = knot.code;
     spec.knot.text = knot.code.toString();
+    spec.layout.method = layout;
     auto m = planMotionFor(spec, MotionSpec{kind, 30});
+    const auto expected = std::find_if(expectedRefusals().begin(), expectedRefusals().end(), [&](const ExpectedRefusal& e) {
+      return layout && e.layout == *layout && e.kind == kind && c.label() == e.label;
+    });
+    if (expected != expectedRefusals().end()) {
+      if (m) {
+        failures.push_back(c.label() + ": certifies, but is listed as refused");
+      } else if (m.error().kind != ErrorKind::Refused || m.error().message.find(expected->reason) == std::string::npos) {
+        failures.push_back(c.label() + ": refused for another reason: " + m.error().message.substr(0, 300));
+      }
+      continue;
+    }
     if (!m) {
       failures.push_back(c.label() + (m.error().kind == ErrorKind::Internal ? " (a bug): " : ": ") +
                          m.error().message.substr(0, 300));
       continue;
+    }
+    if (layout) {
+      EXPECT_EQ(m->build.layout, *layout) << c.label();
     }
     const PlannedMotion& p = m->planned;
     const Motion& mo = p.motion;
@@ -89,15 +136,20 @@ TEST_P(MotionSweep, EveryRandomCodeUpTo40CrossingsCertifiesAndEndsAtItsCode) {
                                    }();
 }
 
-INSTANTIATE_TEST_SUITE_P(Motions, MotionSweep,
-                         testing::Values(MotionKind::FoldSliding, MotionKind::FoldFixed, MotionKind::Weave,
-                                         MotionKind::Untangle),
-                         [](const testing::TestParamInfo<MotionKind>& info) {
-                           std::string name = motionKindName(info.param);
-                           for (char& ch : name)
-                             if (ch == '-') ch = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Motions, MotionSweep,
+    testing::Combine(testing::Values(MotionKind::FoldSliding, MotionKind::FoldFixed, MotionKind::Weave,
+                                     MotionKind::Untangle),
+                     testing::Values(std::optional<LayoutMethod>(), std::optional(LayoutMethod::Compact),
+                                     std::optional(LayoutMethod::Minimal))),
+    [](const testing::TestParamInfo<SweepParam>& info) {
+      std::string name = motionKindName(std::get<0>(info.param));
+      const auto& layout = std::get<1>(info.param);
+      name += std::string("_on_") + (layout ? layoutMethodName(*layout) : "any_layout");
+      for (char& ch : name)
+        if (ch == '-') ch = '_';
+      return name;
+    });
 
 }  // namespace
 
