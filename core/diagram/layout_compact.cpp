@@ -22,6 +22,10 @@ using Vec = Eigen::Vector2d;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kCornerTargetDeg = 50;  // interior angles at vertices below this cost in optimise()
 constexpr double kMaxStrandTurnDeg = 10;  // readable turn of a strand through a crossing at a vertex
+// Least distance of a crossing point from the segments not through it, over the diameter,
+// below which the minimal layout does not end: a crossing nearly on a third strand is no
+// picture and leaves no room for a rope (docs/diagrams.md).
+constexpr double kMinCrossingClearance = 0.005;
 
 // The polyline without the vertices `drop` (sorted indices, no end among them).
 std::vector<Vec> without(const std::vector<Vec>& v, const std::vector<std::size_t>& drop) {
@@ -42,6 +46,37 @@ std::vector<Vec> without(const std::vector<Vec>& v, const std::vector<std::size_
 double turnDeg(const std::vector<Vec>& v, std::size_t i) {
   const Vec a = v[i] - v[i - 1], b = v[i + 1] - v[i];
   return std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b)) * 180.0 / kPi;
+}
+
+// The least distance of a crossing point of `d` from a segment not through it, over the
+// diameter (floating point; 1 without crossings). The vertex–segment clearance of
+// DiagramQuality does not see a crossing inside two segments that lies near a third.
+double crossingClearance(const Diagram& d) {
+  const auto& v = d.vertices;
+  double diam = 0;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (std::size_t j = i + 1; j < v.size(); ++j) diam = std::max(diam, (v[i] - v[j]).norm());
+  if (!(diam > 0)) return 1;
+  double least = diam;
+  for (std::size_t i = 0; i < d.code.size(); ++i) {
+    const auto pos = d.code.positionsOf(d.code[i].label);
+    if (pos[0] != i) continue;
+    const Vec p = d.passPoint(i);
+    auto through = [&](std::size_t seg) {
+      for (std::size_t q : {pos[0], pos[1]}) {
+        const PassSite& s = d.passes[q];
+        if (seg == s.segment || (s.atVertex() && seg + 1 == s.segment)) return true;
+      }
+      return false;
+    };
+    for (std::size_t seg = 0; seg + 1 < v.size(); ++seg) {
+      if (through(seg)) continue;
+      const Vec a = v[seg], b = v[seg + 1];
+      const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
+      least = std::min(least, (a + t * (b - a) - p).norm());
+    }
+  }
+  return least / diam;
 }
 
 // The working drawing: a certified diagram that has a polygonal lift on its own vertices.
@@ -69,8 +104,17 @@ class Compactor {
     return std::move(d).value();
   }
 
-  void set(Diagram d) { current_ = std::move(d); }
+  void set(Diagram d) {
+    current_ = std::move(d);
+    // The drawing of fewest segments so far whose crossings keep clear of third strands.
+    if (crossingClearance(current_) >= kMinCrossingClearance &&
+        (!clear_ || current_.segmentCount() <= clear_->segmentCount()))
+      clear_ = current_;
+  }
   const Diagram& current() const { return current_; }
+  // The latest drawing of fewest segments set so far with crossing clearance at least
+  // kMinCrossingClearance, if any.
+  const std::optional<Diagram>& clearest() const { return clear_; }
 
   // Drops the vertex groups `groups` (each a sorted set of inner vertices) that can go:
   // all of them at once when the result is accepted, else each half in turn (group
@@ -344,6 +388,7 @@ class Compactor {
   const GaussCode& code_;
   const CompactOptions& o_;
   Diagram current_;
+  std::optional<Diagram> clear_;
 };
 
 // The two visits of each crossing that lies at polyline vertices of `d` on both strands,
@@ -490,7 +535,12 @@ Result<Diagram> layoutMinimal(const GaussCode& code, const CompactOptions& optio
     if (!found) break;
   }
   c.optimise(2 * options.optimiseSweeps);
+  // The search decides on segments, the certificate and a lift, not on where crossings
+  // fall: where it left a crossing nearly on a third strand (8-crossing random walks: two
+  // crossings 1e-3 of the size apart), it keeps the last drawing of fewest segments
+  // without one.
   Diagram d = c.current();
+  if (crossingClearance(d) < kMinCrossingClearance && c.clearest()) d = *c.clearest();
   d.method = "minimal";
   auto out = certifyDiagram(code, d.vertices, "minimal");
   if (!out) return out.error();

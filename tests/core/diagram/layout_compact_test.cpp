@@ -188,4 +188,49 @@ TEST(LayoutMinimal, NoMoreSegmentsThanCompactAndFewerOnSome) {
   EXPECT_GE(fewer, 1u);
 }
 
+// The least distance of a crossing point from a segment not through it, over the
+// diameter (floating point).
+double crossingClearance(const Diagram& d) {
+  const auto& v = d.vertices;
+  double diam = 0;
+  for (const auto& a : v)
+    for (const auto& b : v) diam = std::max(diam, (a - b).norm());
+  double least = diam;
+  for (std::size_t i = 0; i < d.code.size(); ++i) {
+    const auto pos = d.code.positionsOf(d.code[i].label);
+    const Eigen::Vector2d p = d.passPoint(i);
+    for (std::size_t seg = 0; seg + 1 < v.size(); ++seg) {
+      bool through = false;
+      for (std::size_t q : {pos[0], pos[1]}) {
+        const PassSite& s = d.passes[q];
+        through = through || seg == s.segment || (s.atVertex() && seg + 1 == s.segment);
+      }
+      if (through) continue;
+      const Eigen::Vector2d a = v[seg], b = v[seg + 1];
+      const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      least = std::min(least, (a + t * (b - a) - p).norm());
+    }
+  }
+  return least / diam;
+}
+
+// The minimal search decides on segments, the certificate and a lift; on the 8-crossing
+// random walks of seeds 1 and 2 it ended with two crossings about 3e-4 of the size apart,
+// a crossing nearly on a third strand, which neither reads nor leaves room for a rope
+// (every motion but fold-sliding refused it). It now ends on the last drawing of fewest
+// segments whose crossings keep 0.5 % of the diameter from third strands.
+TEST(LayoutMinimal, KeepsCrossingsClearOfThirdStrands) {
+  for (std::uint64_t seed : {1u, 2u}) {
+    const GaussCode g = knot::test::randomKnot({knot::test::RandomFamily::Walk, 8, seed}).code;
+    SCOPED_TRACE(g.toString());
+    auto m = layoutMinimal(g);
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    expectCompact(g, *m, "minimal");
+    EXPECT_GE(crossingClearance(*m), 0.005);
+    auto c = layoutCompact(g);
+    ASSERT_TRUE(c.ok()) << c.error().message;
+    EXPECT_LT(m->segmentCount(), c->segmentCount());
+  }
+}
+
 }  // namespace

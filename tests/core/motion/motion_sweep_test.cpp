@@ -45,10 +45,11 @@ using SweepParam = std::tuple<MotionKind, std::optional<LayoutMethod>>;
 class MotionSweep : public testing::TestWithParam<SweepParam> {};
 
 // The plans of the compact and minimal layouts that are refused (exit 2), with a word of
-// the reason each gives: the minimal layout of the 8-crossing walk of seed 1 puts
-// crossings 3 and 6 within 3e-4 of its size of each other, nearly on one strand, which no
-// rope of real thickness passes (docs/motions.md). The test fails if one of them
-// certifies, or if any other plan fails.
+// the reason each gives. None today: the minimal layout of the 8-crossing walk of seed 1
+// put crossings 3 and 6 within 3e-4 of its size of each other, nearly on one strand, and
+// fold-fixed, weave and untangle were refused ("too close for a rope of real thickness")
+// until the minimal layout kept crossings clear of third strands (docs/diagrams.md). The
+// test fails if a listed plan certifies, or if any other plan fails.
 struct ExpectedRefusal {
   const char* label;
   LayoutMethod layout;
@@ -56,11 +57,7 @@ struct ExpectedRefusal {
   const char* reason;
 };
 const std::vector<ExpectedRefusal>& expectedRefusals() {
-  static const std::vector<ExpectedRefusal> list = {
-      {"walk k=8 seed 1", LayoutMethod::Minimal, MotionKind::FoldFixed, "too close for a rope of real thickness"},
-      {"walk k=8 seed 1", LayoutMethod::Minimal, MotionKind::Weave, "too close for a rope of real thickness"},
-      {"walk k=8 seed 1", LayoutMethod::Minimal, MotionKind::Untangle, "too close for a rope of real thickness"},
-  };
+  static const std::vector<ExpectedRefusal> list = {};
   return list;
 }
 
