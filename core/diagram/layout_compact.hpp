@@ -46,7 +46,8 @@ constexpr int kMinimalMaxCrossings = 10;
 // paper's construction has them), or after a search of all positions (simulated
 // annealing towards the code's crossing word); then positions are optimised for
 // readability with the count fixed. Every candidate goes through the exact
-// certificate. Method "minimal". Error::refused for more than kMinimalMaxCrossings
+// certificate. Where the search ends with a crossing nearly on a third strand (within 0.5 %
+// of the diameter), it returns the last drawing of fewest segments it had without one. Method "minimal". Error::refused for more than kMinimalMaxCrossings
 // crossings; otherwise as layoutCompact.
 Result<Diagram> layoutMinimal(const GaussCode& code, const CompactOptions& options = {});
 
