@@ -411,7 +411,11 @@ Result<MotionReport> Session::planMotion(const core::MotionSpec& spec) {
       planned = planned || a.motion.has_value();
       certified = certified || a.succeeded;
     }
-    r.layoutNote = certified  ? "on the " + name + " layout the untangle could only be pulled through"
+    const std::string kept = spec.kind == core::MotionKind::FoldFixed ? "a fixed-finger fold keeps the layout with the fewest links"
+                             : spec.kind == core::MotionKind::Untangle
+                                 ? "on the " + name + " layout the untangle could only be pulled through"
+                                 : "the motion on the " + name + " layout was not kept";
+    r.layoutNote = certified  ? kept
                    : planned ? "the motion on the " + name + " layout does not certify"
                              : "the " + name + " layout fails for this code";
   }

@@ -30,6 +30,17 @@ TEST(MotionCli, ExportsACertifiedSlidingFold) {
   EXPECT_NE(j.find("\"target_code\": \"1+ 2- 3+ 1- 2+ 3-\""), std::string::npos);
 }
 
+// Why the layout kept is not the default one is said in the motion's own terms: a
+// fixed-finger fold keeps the fewest links (the overhand: 7, on the minimal layout).
+TEST(MotionCli, AFixedFoldSaysWhyItKeptAnotherLayout) {
+  auto r = runKnotbench("motion overhand --motion fold-fixed");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("layout:          minimal (a fixed-finger fold keeps the layout with the fewest links)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("untangle"), std::string::npos) << r.out;
+}
+
 TEST(MotionCli, WeaveShowsOneRegrasp) {
   auto r = runKnotbench("motion 8_18 --motion weave --json");
   ASSERT_EQ(r.exitCode, 0) << r.err;
