@@ -39,13 +39,18 @@ core::Json attemptJson(const core::Attempt& a) {
 }
 
 // "2.4 % of the knot's size (diameter)", and why it is thin when it is under
-// core::kReadableRopeShare.
-std::string ropeText(double share) {
+// core::kReadableRopeShare; `fewestLinks`: a fixed-finger fold that kept another layout
+// than the default one for its fewer links, whose rope the default layout may beat.
+std::string ropeText(double share, bool fewestLinks) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "%.2f %% of the knot's size (diameter)", 100 * share);
   std::string out = buf;
-  if (share < core::kReadableRopeShare)
+  if (share < core::kReadableRopeShare) {
     out += "; thin: the target's strands come this close (the rope is 0.3 of the least clearance)";
+    if (fewestLinks)
+      out += std::string("; the fewest links come with this rope, and --layout ") +
+             core::layoutMethodName(core::kDefaultLayout) + " may give a thicker one with more links";
+  }
   return out;
 }
 
@@ -165,7 +170,9 @@ int cmdMotion(ArgList& args) {
             << "fingers:         " << m.fingersUsed << "   (sliding, Theorem 15: " << 2 * k
             << "; fixed, Theorem 12: " << 6 * k - 2 << ")\n"
             << "re-grasps shown: " << m.regrasps << '\n'
-            << "rope:            " << ropeText(core::ropeDiameterShare(m)) << '\n';
+            << "rope:            "
+            << ropeText(core::ropeDiameterShare(m), m.kind == core::MotionKind::FoldFixed && !report->layoutNote.empty())
+            << '\n';
   if (!planned.alignMethod.empty())
     os << "aligned by:      " << planned.alignMethod << (planned.relaxedAlign ? ", readable" : "")
               << (planned.ropeThinned ? " (rope " + fmtShare(planned.ropeScale) + " as thick as it carries)" : "") << '\n';

@@ -41,6 +41,19 @@ TEST(MotionCli, AFixedFoldSaysWhyItKeptAnotherLayout) {
   EXPECT_EQ(r.out.find("untangle"), std::string::npos) << r.out;
 }
 
+// A fixed-finger fold whose fewest links come with a thin rope says that the default
+// layout may give a thicker one (4_1: 15 links at 0.07 % on the paper layout; 17 at
+// 2.62 % on the balanced one).
+TEST(MotionCli, AThinFixedFoldNamesTheLayoutThatMayGiveAThickerRope) {
+  auto r = runKnotbench("motion 4_1 --motion fold-fixed");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("thin: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--layout balanced may give a thicker one with more links"), std::string::npos) << r.out;
+  auto b = runKnotbench("motion 4_1 --motion fold-fixed --layout balanced");
+  ASSERT_EQ(b.exitCode, 0) << b.err;
+  EXPECT_EQ(b.out.find("thin: "), std::string::npos) << b.out;
+}
+
 TEST(MotionCli, WeaveShowsOneRegrasp) {
   auto r = runKnotbench("motion 8_18 --motion weave --json");
   ASSERT_EQ(r.exitCode, 0) << r.err;
