@@ -7,7 +7,8 @@
 // usage: build/tests/bench/motion_sweep [--sizes 5,10,20,40,60,80,100] [--per-family 2]
 //                                       [--motions fold-sliding,fold-fixed,weave,untangle]
 //                                       [--family walk|long|box] [--seed N] [--codes]
-// --family and --seed keep only those cases; --codes prints each case's code.
+// --family and --seed keep only those cases; --codes prints each case's code. A refusal
+// is printed whole: the reason of every layout tried.
 
 #include <algorithm>
 #include <cstdio>
@@ -100,7 +101,7 @@ int main(int argc, char** argv) {
       } else {
         const bool bug = m.error().kind == core::ErrorKind::Internal || m.error().kind == core::ErrorKind::Runtime;
         ++(bug ? t.bugs : t.refused);
-        std::printf("%s: %s\n", bug ? "BUG" : "refused", m.error().message.substr(0, 400).c_str());
+        std::printf("%s: %s\n", bug ? "BUG" : "refused", m.error().message.c_str());
       }
       std::fflush(stdout);
     }
