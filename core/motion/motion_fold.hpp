@@ -2,7 +2,10 @@
 // Follow-the-leader folding motions (paper §4): sliding fingers (Theorem 15) and fixed
 // fingers (Theorem 12).
 
+#include <limits>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "core/diagram/diagram.hpp"
 #include "core/motion/motion.hpp"
@@ -126,14 +129,33 @@ constexpr double kFixedFoldStatesMost = 3e5;
 // pipeline's other layouts, go on to plans that certify in seconds.
 constexpr double kFixedFoldWork = 5e7;
 
+// The plans of a fixed-finger fold from both ends, each with its rope and (where that gives
+// fewer links) one half as thick, of the diagram as laid out (spread: spread in the plane
+// first, only the plans that differ). Planning is cheap beside certifying (under a
+// second at 40 crossings), so a caller may plan first and certify only where it pays.
+struct FixedFoldPlans {
+  std::vector<FixedFoldPlan> plans;
+  std::optional<Error> last;  // the last planning error, if one failed
+};
+FixedFoldPlans planFixedFolds(const Lift& target, bool spread, const FoldOptions& opt = {});
+
+// The fewest links among `plans` that foldFixedCertified would certify (states within
+// kFixedFoldStatesMost, work within kFixedFoldWork); unset if none.
+std::optional<int> fewestCertifiableLinks(const FixedFoldPlans& plans);
+
 // Plans from both ends, each with its rope and with one half as thick, and certifies the
 // plans within kFixedFoldStates in order of links until one passes certifyMotion at `fps`
 // (its certificate in `report`); where none of the diagram as laid out does, the same with
 // the diagram spread in the plane; then the plans within kFixedFoldStatesMost, the
-// quickest first; plans over kFixedFoldWork are left out throughout. The last error if
-// none passes (and in `failure` where the last certificate failed, if one ran); if every
-// plan in reach was left out for its work, an error naming the least of it.
+// quickest first; plans over kFixedFoldWork are left out throughout, and so are plans of
+// `linksBelow` links or more (a caller's bound: a plan that could not beat a fold it has
+// already). `laidOut`, if given, is planFixedFolds(target, false, opt), planned already.
+// The last error if none passes (and in `failure` where the last certificate failed, if
+// one ran); if every plan in reach was left out for its work, an error naming the least
+// of it; if every one was left out for the bound, an error saying so.
 Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt = {},
-                                  MotionCheckReport* report = nullptr, MotionCheckFailure* failure = nullptr);
+                                  MotionCheckReport* report = nullptr, MotionCheckFailure* failure = nullptr,
+                                  int linksBelow = std::numeric_limits<int>::max(),
+                                  const FixedFoldPlans* laidOut = nullptr);
 
 }  // namespace knot::core

@@ -743,34 +743,56 @@ Result<Motion> foldFixed(const FixedFoldPlan& plan, const FoldOptions& opt) {
   return m;
 }
 
+namespace {
+// The states a fixed fold's certificate may need, estimated from its travel and rope.
+double fixedFoldStates(const FixedFoldPlan& p) { return p.travel / (0.5 * p.ropeRadius); }
+// The certificate's work: each state tests every link and every finger (one per joint).
+double fixedFoldWork(const FixedFoldPlan& p) { return fixedFoldStates(p) * static_cast<double>(p.links()); }
+}  // namespace
+
+FixedFoldPlans planFixedFolds(const Lift& target, bool spread, const FoldOptions& opt) {
+  FixedFoldPlans out;
+  for (bool fromEnd : {false, true}) {
+    auto p = planFixedFold(target, fromEnd, spread, opt);
+    if (!p) {
+      out.last = p.error();
+      continue;
+    }
+    if (spread && !p->spread) continue;  // the same as laid out
+    out.plans.push_back(p.value());
+    // A rope half as thick leaves wider slots, so narrower caps and fewer links may follow.
+    if (opt.ropeRadius > 0) continue;
+    FoldOptions thinner = opt;
+    thinner.ropeRadius = 0.5 * p->ropeRadius;
+    auto q = planFixedFold(target, fromEnd, spread, thinner);
+    if (q && q->links() < p->links()) out.plans.push_back(q.value());
+  }
+  return out;
+}
+
+std::optional<int> fewestCertifiableLinks(const FixedFoldPlans& plans) {
+  std::optional<int> fewest;
+  for (const FixedFoldPlan& p : plans.plans)
+    if (fixedFoldStates(p) <= kFixedFoldStatesMost && fixedFoldWork(p) <= kFixedFoldWork &&
+        (!fewest || static_cast<int>(p.links()) < *fewest))
+      fewest = static_cast<int>(p.links());
+  return fewest;
+}
+
 Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt, MotionCheckReport* report,
-                                  MotionCheckFailure* failure) {
+                                  MotionCheckFailure* failure, int linksBelow, const FixedFoldPlans* laidOutPlanned) {
   Error last = Error::internal("fold-fixed: no plan");
-  auto states = [](const FixedFoldPlan& p) { return p.travel / (0.5 * p.ropeRadius); };
-  // The certificate's work: each state tests every link and every finger (one per joint).
-  auto work = [&](const FixedFoldPlan& p) { return states(p) * static_cast<double>(p.links()); };
+  const auto& states = fixedFoldStates;
+  const auto& work = fixedFoldWork;
   const FixedFoldPlan* costliest = nullptr;  // the plan of least work left out for its work
   bool certified = false;                    // whether a certificate ran
+  bool bounded = false;                      // whether a plan was left out for linksBelow
   // Plans from both ends, each with its rope and (where that gives fewer links) one half
   // as thick; of the diagram as laid out, or spread in the plane.
   auto plansOf = [&](bool spread) {
-    std::vector<FixedFoldPlan> plans;
-    for (bool fromEnd : {false, true}) {
-      auto p = planFixedFold(target, fromEnd, spread, opt);
-      if (!p) {
-        last = p.error();
-        continue;
-      }
-      if (spread && !p->spread) continue;  // the same as laid out
-      plans.push_back(p.value());
-      // A rope half as thick leaves wider slots, so narrower caps and fewer links may follow.
-      if (opt.ropeRadius > 0) continue;
-      FoldOptions thinner = opt;
-      thinner.ropeRadius = 0.5 * p->ropeRadius;
-      auto q = planFixedFold(target, fromEnd, spread, thinner);
-      if (q && q->links() < p->links()) plans.push_back(q.value());
-    }
-    return plans;
+    FixedFoldPlans p = !spread && laidOutPlanned ? *laidOutPlanned : planFixedFolds(target, spread, opt);
+    if (p.last) last = *p.last;
+    return std::move(p.plans);
   };
   // Certifies the plans whose certificate needs more than `above` and at most `most`
   // states, in order of links (or, byStates, of states), until one passes.
@@ -779,6 +801,10 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
     std::vector<const FixedFoldPlan*> plans;
     for (const FixedFoldPlan& p : all) {
       if (!(states(p) > above && states(p) <= most)) continue;
+      if (static_cast<int>(p.links()) >= linksBelow) {
+        bounded = true;
+        continue;
+      }
       if (work(p) > kFixedFoldWork) {
         if (!costliest || work(p) < work(*costliest)) costliest = &p;
         continue;
@@ -833,6 +859,9 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
        << costliest->links() << " links each (" << work(*costliest) << " link-states, more than " << kFixedFoldWork
        << "): too many links to certify";
     last = Error::internal(os.str());
+  } else if (bounded && !certified) {
+    last = Error::internal("fold-fixed: no plan of fewer than " + std::to_string(linksBelow) +
+                           " links (the bound of a fold found already) to certify");
   }
   return last;
 }

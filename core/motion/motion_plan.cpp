@@ -149,14 +149,16 @@ struct Try {
 };
 
 Try runTry(MotionKind kind, const std::string& method, const Target& target, const WeaveResult& w, double fps,
-           double ropeScale) {
+           double ropeScale, int fixedLinksBelow, const FixedFoldPlans* fixedLaidOut) {
   Try t;
   FoldOptions options;
   if (ropeScale < 1 && kind != MotionKind::FoldFixed)
     options.ropeRadius = ropeScale * suggestedRopeRadius(target.chain());
   switch (kind) {
     case MotionKind::FoldSliding: t.motion = foldSliding(target.lift, options); break;
-    case MotionKind::FoldFixed: t.motion = foldFixedCertified(target.lift, fps, {}, &t.report, &t.failure); break;
+    case MotionKind::FoldFixed:
+      t.motion = foldFixedCertified(target.lift, fps, {}, &t.report, &t.failure, fixedLinksBelow, fixedLaidOut);
+      break;
     case MotionKind::Weave:
       t.motion = target.isAligned ? weaveMotion(target.aligned, w, options) : layWarpMotion(target.lift, options);
       break;
@@ -208,7 +210,7 @@ std::string describeAttempt(const MotionAttempt& a) {
 }
 
 Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double fps,
-                                 std::vector<MotionAttempt>* log) {
+                                 std::vector<MotionAttempt>* log, const FixedFoldBound& fixedBound) {
   const bool fold = kind == MotionKind::FoldSliding || kind == MotionKind::FoldFixed;
   std::vector<MotionAttempt> tried;
   auto record = [&](const MotionAttempt& a) {
@@ -291,7 +293,10 @@ Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double
                    "target";
           break;
         }
-        Try t = runTry(kind, method, cur, w, fps, a.ropeScale);
+        // The caller's plans are of the first target as laid out: the first try only.
+        const bool first = tried.empty() && tries == 0;
+        Try t = runTry(kind, method, cur, w, fps, a.ropeScale, fixedBound.linksBelow,
+                       first ? fixedBound.laidOut : nullptr);
         if (t.motion) {
           a.succeeded = true;
           record(a);

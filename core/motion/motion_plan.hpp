@@ -2,6 +2,7 @@
 // Planning a tying motion for a code: the certified target, the motion and its
 // certificate (paper §4–§6), and the motion's stable JSON form.
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "core/diagram/diagram.hpp"
 #include "core/base/json.hpp"
 #include "core/motion/motion.hpp"
+#include "core/motion/motion_fold.hpp"
 #include "core/motion/motion_spread.hpp"
 #include "core/base/result.hpp"
 
@@ -97,8 +99,16 @@ constexpr int kMaxTriesPerTarget = 12;
 // Error::refused when no try certifies, with the reason the last target was given up and
 // the last try's failure (the failing pair, frame and phase): a motion the planners
 // cannot find for this input, exit 2.
+//
+// `fixedBound` (fixed fingers only): certify only plans of fewer than linksBelow links
+// (foldFixedCertified), and, if laidOut is set, take it as the first try's plans
+// (planFixedFolds of liftPolygonal(diagram) as laid out, planned already by the caller).
+struct FixedFoldBound {
+  int linksBelow = std::numeric_limits<int>::max();
+  const FixedFoldPlans* laidOut = nullptr;
+};
 Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double fps,
-                                 std::vector<MotionAttempt>* attempts = nullptr);
+                                 std::vector<MotionAttempt>* attempts = nullptr, const FixedFoldBound& fixedBound = {});
 
 // The stable JSON of a certified motion (docs/json.md): fps, target_code, links,
 // fingers_used, regrasps, frames [{t, chain, fingers [{id, pos, holding}]}].

@@ -250,27 +250,102 @@ Result<MotionBuild> planOn(const BuildSpec& spec, LayoutMethod layout, const Mot
 // layout in the spec, a fixed-finger fold is planned on the layouts with the fewest
 // segments (minimal for k ≤ 10, compact) and on those of `order`, and the one with the
 // fewest links is kept (the first of them on a tie), among those within the proof's 3S
-// of their own target where there are any. Unset if none certifies; tries go
-// to `attempts`.
+// of their own target where there are any. Planning is cheap beside certifying: every
+// layout's folds (as laid out) are planned first, the layouts are certified in order of
+// their fewest links (ties: the order above), and on each only the plans that could beat
+// the best fold certified so far (FixedFoldBound: fewer links, or within 3S where the best
+// is not). Unset if none certifies; the tries go to `attempts` in the order above, each
+// layout's failure to `errors` and, where a failure holds for every layout (the knot is
+// wrong, or the code has no motion of this kind), the first of them to `stop`; nothing
+// is tried if the knot does not resolve.
 std::optional<MotionBuild> fewestLinks(const BuildSpec& spec, const MotionSpec& motion,
-                                       const std::vector<LayoutMethod>& order, std::vector<Attempt>& attempts) {
+                                       const std::vector<LayoutMethod>& order, std::vector<Attempt>& attempts,
+                                       std::vector<std::pair<LayoutMethod, Error>>& errors,
+                                       std::optional<Error>& stop) {
   std::optional<MotionBuild> best;
   auto knot = resolveKnot(spec.knot);
-  if (!knot) return best;
+  if (!knot) return best;  // planMotionFor's loop reports it as build() does
   std::vector<LayoutMethod> layouts = {LayoutMethod::Compact};
   if (knot->code.open.crossingCount() <= kMinimalMaxCrossings) layouts.insert(layouts.begin(), LayoutMethod::Minimal);
   for (LayoutMethod m : order)
     if (std::find(layouts.begin(), layouts.end(), m) == layouts.end()) layouts.push_back(m);
-  for (LayoutMethod layout : layouts) {
+  // Each layout built and its folds planned; its fewest links orders the certificates.
+  struct Layout {
+    std::optional<BuildResult> built;
+    FixedFoldPlans plans;
+    bool planned = false;  // plans are the fold's first try (the lift certified)
+    std::pair<int, int> fewest{2, 0};  // (over 3S, links) of its fewest; 2 if it has none
+    std::vector<Attempt> attempts;
+    std::optional<Error> error;
     TryStage stage = TryStage::Done;
-    auto mb = planOn(spec, layout, motion, attempts, stage);
-    if (!mb) continue;
-    // Within the proof's 3S for its own target of S segments first, then fewest links.
-    auto key = [](const MotionBuild& m) {
-      const int links = m.planned.motion.links;
-      return std::make_pair(links > 3 * static_cast<int>(m.build.diagram.segmentCount()), links);
-    };
-    if (!best || key(*mb) < key(*best)) best = std::move(mb).value();
+  };
+  std::vector<Layout> all(layouts.size());
+  for (std::size_t i = 0; i < layouts.size(); ++i) {
+    Layout& l = all[i];
+    BuildSpec s = spec;
+    s.layout.method = layouts[i];
+    auto built = build(s);
+    if (!built) {
+      l.attempts.push_back({layouts[i], std::nullopt, false, built.error().message});
+      l.error = built.error();
+      l.stage = TryStage::Build;
+      continue;
+    }
+    l.built = std::move(built).value();
+    if (auto lift = liftPolygonal(l.built->diagram)) {
+      l.plans = planFixedFolds(lift.value(), false);
+      l.planned = true;
+      if (auto n = fewestCertifiableLinks(l.plans))
+        l.fewest = {*n > 3 * static_cast<int>(l.built->diagram.segmentCount()), *n};
+    }
+  }
+  std::vector<std::size_t> byFewest(layouts.size());
+  for (std::size_t i = 0; i < byFewest.size(); ++i) byFewest[i] = i;
+  std::stable_sort(byFewest.begin(), byFewest.end(),
+                   [&](std::size_t a, std::size_t b) { return all[a].fewest < all[b].fewest; });
+  // Within the proof's 3S for its own target of S segments first, then fewest links.
+  auto key = [](const MotionBuild& m) {
+    const int links = m.planned.motion.links;
+    return std::make_pair(links > 3 * static_cast<int>(m.build.diagram.segmentCount()), links);
+  };
+  std::size_t bestAt = 0;  // the layout (index in `layouts`) of `best`
+  for (std::size_t i : byFewest) {
+    Layout& l = all[i];
+    if (!l.built) continue;
+    // The links a fold on this layout must stay below to beat the best: an earlier layout
+    // wins a tie; within 3S beats over it.
+    FixedFoldBound bound;
+    if (best) {
+      const auto [over, links] = key(*best);
+      const int below = links + (i < bestAt ? 1 : 0);
+      const int within = 3 * static_cast<int>(l.built->diagram.segmentCount()) + 1;
+      bound.linksBelow = over ? std::max(within, below) : std::min(within, below);
+    }
+    if (l.planned) bound.laidOut = &l.plans;
+    std::vector<MotionAttempt> tries;
+    auto planned = planMotion(motion.kind, l.built->diagram, motion.fps, &tries, bound);
+    for (const MotionAttempt& t : tries) l.attempts.push_back({layouts[i], t, t.succeeded, t.failure});
+    if (!planned) {
+      l.error = planned.error();
+      l.stage = TryStage::Plan;
+      continue;
+    }
+    MotionBuild mb{*l.built, std::move(planned).value(), {}};
+    if (!best || key(mb) < key(*best) || (key(mb) == key(*best) && i < bestAt)) {
+      best = std::move(mb);
+      bestAt = i;
+    }
+  }
+  for (Layout& l : all) attempts.insert(attempts.end(), l.attempts.begin(), l.attempts.end());
+  // The failures of the layouts of `order`, in its order, as planMotionFor reports them.
+  for (LayoutMethod m : order) {
+    const Layout& l = all[static_cast<std::size_t>(std::find(layouts.begin(), layouts.end(), m) - layouts.begin())];
+    if (!l.error) continue;
+    const Error& e = *l.error;
+    if (!stop && ((l.stage == TryStage::Build && e.subject != ErrorSubject::Layout && e.subject != ErrorSubject::Lift) ||
+                  (l.stage == TryStage::Plan && e.kind == ErrorKind::Input)))
+      stop = e;
+    errors.emplace_back(m, e);
   }
   return best;
 }
@@ -282,13 +357,17 @@ Result<MotionBuild> planMotionFor(const BuildSpec& spec, const MotionSpec& motio
       spec.layout.method ? std::vector<LayoutMethod>{*spec.layout.method} : spec.layout.motionOrder;
   if (layouts.empty()) return Error::internal("planMotionFor(): no layout to try");
   std::vector<Attempt> attempts;
+  std::vector<std::pair<LayoutMethod, Error>> errors;
   if (!spec.layout.method && motion.kind == MotionKind::FoldFixed) {
-    if (auto mb = fewestLinks(spec, motion, layouts, attempts)) {
+    // Every layout is tried there; where none certifies, its errors are the answer.
+    std::optional<Error> stop;
+    if (auto mb = fewestLinks(spec, motion, layouts, attempts, errors, stop)) {
       mb->attempts = attempts;
       return std::move(*mb);
     }
+    if (stop) return *stop;
+    if (!errors.empty()) return combined(errors);
   }
-  std::vector<std::pair<LayoutMethod, Error>> errors;
   std::optional<MotionBuild> secondBest;
   for (std::size_t i = 0; i < layouts.size(); ++i) {
     TryStage stage = TryStage::Done;

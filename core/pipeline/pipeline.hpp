@@ -82,8 +82,12 @@ Result<AlignedDiagram> alignBuilt(const BuildResult& built, const AlignSpec& spe
 // kept only where no later layout certifies §6's pulls. A fixed-finger fold without a
 // method is planned on the minimal (k ≤ 10) and compact layouts and on those of
 // motionOrder, and keeps the one with the fewest links (fixed fingers count links;
-// Theorem 12), within 3S of its own target of S segments where it can. With a method, that layout alone. Each layout's motion tries are planMotion's. Errors: the
-// build's, and the motion's (the first layout's when several fail alike).
+// Theorem 12), within 3S of its own target of S segments where it can: every layout's
+// folds are planned first (cheap), the layouts certified in order of their fewest links,
+// and on each only the plans that could beat the best certified so far (a layout left
+// with none records the try "no plan of fewer than N links"). With a method, that
+// layout alone. Each layout's motion tries are planMotion's. Errors: the build's, and
+// the motion's (the first layout's when several fail alike).
 Result<MotionBuild> planMotionFor(const BuildSpec& spec, const MotionSpec& motion);
 
 // Names the knot the final frame of a certified motion ties (core/codes/identify.hpp):

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <iostream>
 
 #include "core/codes/gauss_parser.hpp"
@@ -186,6 +187,36 @@ TEST(Pipeline, AMotionCarriesTheCertifiedDiagramOfItsKnottedState) {
     ASSERT_EQ(d.vertices.size(), knotted.chain.size()) << motionKindName(kind);
     for (std::size_t i = 0; i < d.vertices.size(); ++i)
       EXPECT_EQ(d.vertices[i], Eigen::Vector2d(knotted.chain[i].head<2>())) << motionKindName(kind) << " " << i;
+  }
+}
+
+// A fixed-finger fold without a layout is the fewest links of every layout's fold (the
+// first layout on a tie), as if each were certified alone, though the layouts whose
+// plans could not beat the best found are not certified (the try says so); the tries
+// stay in the layouts' order.
+TEST(Pipeline, AFixedFoldWithoutALayoutIsTheFewestLinksOfAllLayoutsCertifyingOnlyWhatCouldBeatThem) {
+  const std::vector<LayoutMethod> order = {LayoutMethod::Minimal, LayoutMethod::Compact, LayoutMethod::Balanced,
+                                           LayoutMethod::Paper};
+  for (const char* knot : {"overhand", "figure-eight"}) {
+    std::optional<std::pair<int, LayoutMethod>> expected;
+    for (LayoutMethod layout : order) {
+      auto alone = planMotionFor(specOf(knot, layout), MotionSpec{MotionKind::FoldFixed, 30});
+      ASSERT_TRUE(alone.ok()) << knot << " " << layoutMethodName(layout) << ": " << alone.error().message;
+      if (!expected || alone->planned.motion.links < expected->first) expected = {alone->planned.motion.links, layout};
+    }
+    auto m = planMotionFor(specOf(knot), MotionSpec{MotionKind::FoldFixed, 30});
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    EXPECT_EQ(m->planned.motion.links, expected->first) << knot;
+    EXPECT_EQ(m->build.layout, expected->second) << knot;
+    int bounded = 0;
+    std::size_t last = 0;
+    for (const Attempt& a : m->attempts) {
+      bounded += a.failure.rfind("fold-fixed: no plan of fewer than ", 0) == 0;
+      const auto at = static_cast<std::size_t>(std::find(order.begin(), order.end(), a.layout) - order.begin());
+      EXPECT_GE(at, last) << knot << ": the tries are out of the layouts' order";
+      last = at;
+    }
+    EXPECT_GE(bounded, 1) << knot << ": every layout was certified";
   }
 }
 
