@@ -139,20 +139,23 @@ struct FixedFoldPlans {
 };
 FixedFoldPlans planFixedFolds(const Lift& target, bool spread, const FoldOptions& opt = {});
 
-// The fewest links among `plans` that foldFixedCertified would certify (states within
-// kFixedFoldStatesMost, work within kFixedFoldWork); unset if none.
-std::optional<int> fewestCertifiableLinks(const FixedFoldPlans& plans);
+// The links of the plan foldFixedCertified certifies first, given its plans as laid out
+// (planFixedFolds(target, false)): the fewest within kFixedFoldStates and kFixedFoldWork;
+// unset if there is none (the next would be spread or of more states).
+std::optional<int> firstCertifiedLinks(const FixedFoldPlans& laidOut);
 
 // Plans from both ends, each with its rope and with one half as thick, and certifies the
 // plans within kFixedFoldStates in order of links until one passes certifyMotion at `fps`
 // (its certificate in `report`); where none of the diagram as laid out does, the same with
 // the diagram spread in the plane; then the plans within kFixedFoldStatesMost, the
-// quickest first; plans over kFixedFoldWork are left out throughout, and so are plans of
-// `linksBelow` links or more (a caller's bound: a plan that could not beat a fold it has
-// already). `laidOut`, if given, is planFixedFolds(target, false, opt), planned already.
-// The last error if none passes (and in `failure` where the last certificate failed, if
-// one ran); if every plan in reach was left out for its work, an error naming the least
-// of it; if every one was left out for the bound, an error saying so.
+// quickest first; plans over kFixedFoldWork are left out throughout. `linksBelow` is a
+// caller's bound (a plan of that many links could not beat a fold it has already): where
+// the next plan in this order has as many links or more, nothing more is certified and
+// the error says so (the plan would be the answer if it passed, and one after it is
+// reached only if it fails). `laidOut`, if given, is planFixedFolds(target, false, opt),
+// planned already. The last error if none passes (and in `failure` where the last
+// certificate failed, if one ran); if every plan in reach was left out for its work, an
+// error naming the least of it.
 Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt = {},
                                   MotionCheckReport* report = nullptr, MotionCheckFailure* failure = nullptr,
                                   int linksBelow = std::numeric_limits<int>::max(),

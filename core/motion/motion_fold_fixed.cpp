@@ -770,10 +770,10 @@ FixedFoldPlans planFixedFolds(const Lift& target, bool spread, const FoldOptions
   return out;
 }
 
-std::optional<int> fewestCertifiableLinks(const FixedFoldPlans& plans) {
+std::optional<int> firstCertifiedLinks(const FixedFoldPlans& laidOut) {
   std::optional<int> fewest;
-  for (const FixedFoldPlan& p : plans.plans)
-    if (fixedFoldStates(p) <= kFixedFoldStatesMost && fixedFoldWork(p) <= kFixedFoldWork &&
+  for (const FixedFoldPlan& p : laidOut.plans)
+    if (fixedFoldStates(p) <= kFixedFoldStates && fixedFoldWork(p) <= kFixedFoldWork &&
         (!fewest || static_cast<int>(p.links()) < *fewest))
       fewest = static_cast<int>(p.links());
   return fewest;
@@ -786,7 +786,7 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
   const auto& work = fixedFoldWork;
   const FixedFoldPlan* costliest = nullptr;  // the plan of least work left out for its work
   bool certified = false;                    // whether a certificate ran
-  bool bounded = false;                      // whether a plan was left out for linksBelow
+  bool bounded = false;                      // whether the bound stopped the certificates
   // Plans from both ends, each with its rope and (where that gives fewer links) one half
   // as thick; of the diagram as laid out, or spread in the plane.
   auto plansOf = [&](bool spread) {
@@ -801,10 +801,6 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
     std::vector<const FixedFoldPlan*> plans;
     for (const FixedFoldPlan& p : all) {
       if (!(states(p) > above && states(p) <= most)) continue;
-      if (static_cast<int>(p.links()) >= linksBelow) {
-        bounded = true;
-        continue;
-      }
       if (work(p) > kFixedFoldWork) {
         if (!costliest || work(p) < work(*costliest)) costliest = &p;
         continue;
@@ -815,6 +811,12 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
       return byStates ? states(*a) < states(*b) : a->links() < b->links();
     });
     for (const FixedFoldPlan* p : plans) {
+      // The caller's bound: the next plan could not beat its fold, and would be kept
+      // here if it passed, so nothing after it is certified either.
+      if (static_cast<int>(p->links()) >= linksBelow) {
+        bounded = true;
+        return std::nullopt;
+      }
       auto m = foldFixed(*p, opt);
       if (!m) {
         last = m.error();
@@ -837,11 +839,20 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
   // the quickest first.
   const std::vector<FixedFoldPlan> laidOut = plansOf(false);
   if (auto m = certifyFirst(laidOut, -1, kFixedFoldStates, false)) return *m;
-  const std::vector<FixedFoldPlan> spread = plansOf(true);
-  if (auto m = certifyFirst(spread, -1, kFixedFoldStates, false)) return *m;
+  std::vector<FixedFoldPlan> spread;
+  if (!bounded) spread = plansOf(true);
+  if (!bounded)
+    if (auto m = certifyFirst(spread, -1, kFixedFoldStates, false)) return *m;
   std::vector<FixedFoldPlan> all = laidOut;
   all.insert(all.end(), spread.begin(), spread.end());
-  if (auto m = certifyFirst(all, kFixedFoldStates, kFixedFoldStatesMost, true)) return *m;
+  if (!bounded)
+    if (auto m = certifyFirst(all, kFixedFoldStates, kFixedFoldStatesMost, true)) return *m;
+  if (bounded) {
+    // No place to make room at: the planner does not change the target for a bound.
+    if (failure) *failure = MotionCheckFailure{};
+    return Error::internal("fold-fixed: the next plan to certify has " + std::to_string(linksBelow) +
+                           " links or more (the bound of a fold found already): not certified");
+  }
   const auto quickest = std::min_element(all.begin(), all.end(), [&](const FixedFoldPlan& a, const FixedFoldPlan& b) {
     return states(a) < states(b);
   });
@@ -859,9 +870,6 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
        << costliest->links() << " links each (" << work(*costliest) << " link-states, more than " << kFixedFoldWork
        << "): too many links to certify";
     last = Error::internal(os.str());
-  } else if (bounded && !certified) {
-    last = Error::internal("fold-fixed: no plan of fewer than " + std::to_string(linksBelow) +
-                           " links (the bound of a fold found already) to certify");
   }
   return last;
 }

@@ -252,9 +252,11 @@ Result<MotionBuild> planOn(const BuildSpec& spec, LayoutMethod layout, const Mot
 // fewest links is kept (the first of them on a tie), among those within the proof's 3S
 // of their own target where there are any. Planning is cheap beside certifying: every
 // layout's folds (as laid out) are planned first, the layouts are certified in order of
-// their fewest links (ties: the order above), and on each only the plans that could beat
-// the best fold certified so far (FixedFoldBound: fewer links, or within 3S where the best
-// is not). Unset if none certifies; the tries go to `attempts` in the order above, each
+// the links of the plan each certifies first (ties: the order above), and on each the
+// plans in the planner's order only while they could beat the best fold certified so far
+// (FixedFoldBound: fewer links, or within 3S where the best is not). So no plan is
+// certified that today's order of every layout would not certify, and the fold kept is
+// that order's unless a plan left out would have failed and one after it beaten the best. Unset if none certifies; the tries go to `attempts` in the order above, each
 // layout's failure to `errors` and, where a failure holds for every layout (the knot is
 // wrong, or the code has no motion of this kind), the first of them to `stop`; nothing
 // is tried if the knot does not resolve.
@@ -274,7 +276,7 @@ std::optional<MotionBuild> fewestLinks(const BuildSpec& spec, const MotionSpec& 
     std::optional<BuildResult> built;
     FixedFoldPlans plans;
     bool planned = false;  // plans are the fold's first try (the lift certified)
-    std::pair<int, int> fewest{2, 0};  // (over 3S, links) of its fewest; 2 if it has none
+    std::pair<int, int> fewest{2, 0};  // (over 3S, links) of its first plan; 2 if unknown
     std::vector<Attempt> attempts;
     std::optional<Error> error;
     TryStage stage = TryStage::Done;
@@ -295,7 +297,7 @@ std::optional<MotionBuild> fewestLinks(const BuildSpec& spec, const MotionSpec& 
     if (auto lift = liftPolygonal(l.built->diagram)) {
       l.plans = planFixedFolds(lift.value(), false);
       l.planned = true;
-      if (auto n = fewestCertifiableLinks(l.plans))
+      if (auto n = firstCertifiedLinks(l.plans))
         l.fewest = {*n > 3 * static_cast<int>(l.built->diagram.segmentCount()), *n};
     }
   }

@@ -83,9 +83,10 @@ Result<AlignedDiagram> alignBuilt(const BuildResult& built, const AlignSpec& spe
 // method is planned on the minimal (k ≤ 10) and compact layouts and on those of
 // motionOrder, and keeps the one with the fewest links (fixed fingers count links;
 // Theorem 12), within 3S of its own target of S segments where it can: every layout's
-// folds are planned first (cheap), the layouts certified in order of their fewest links,
-// and on each only the plans that could beat the best certified so far (a layout left
-// with none records the try "no plan of fewer than N links"). With a method, that
+// folds are planned first (cheap), the layouts certified in order of the links of the
+// plan each certifies first, and on each the plans only while they could beat the best
+// certified so far (a layout stopped so records the try "the next plan to certify has N
+// links or more"). With a method, that
 // layout alone. Each layout's motion tries are planMotion's. Errors: the build's, and
 // the motion's (the first layout's when several fail alike).
 Result<MotionBuild> planMotionFor(const BuildSpec& spec, const MotionSpec& motion);

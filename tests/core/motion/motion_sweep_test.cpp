@@ -149,10 +149,10 @@ TEST(MotionSweepLimits, AFixedFoldLeavesOutAPlanOfTooManyLinksAndCertifiesAnothe
   ASSERT_TRUE(any.ok()) << any.error().message;
   EXPECT_LE(any->planned.motion.links, minimalLinks);
   EXPECT_EQ(shows(knot.code, any->planned.motion.at(any->planned.motion.duration()).chain), "");
-  // The minimal layout was tried with the other layouts: certified, or left out because
-  // none of its plans could beat the fold found first (planning comes before certifying).
+  // The minimal layout was tried with the other layouts: certified, or stopped because
+  // its next plan could not beat the fold found first (planning comes before certifying).
   EXPECT_TRUE(std::any_of(any->attempts.begin(), any->attempts.end(), [](const Attempt& a) {
     return a.layout == LayoutMethod::Minimal &&
-           (a.succeeded || a.failure.rfind("fold-fixed: no plan of fewer than ", 0) == 0);
+           (a.succeeded || a.failure.rfind("fold-fixed: the next plan to certify has ", 0) == 0);
   }));
 }

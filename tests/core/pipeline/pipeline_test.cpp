@@ -191,9 +191,9 @@ TEST(Pipeline, AMotionCarriesTheCertifiedDiagramOfItsKnottedState) {
 }
 
 // A fixed-finger fold without a layout is the fewest links of every layout's fold (the
-// first layout on a tie), as if each were certified alone, though the layouts whose
-// plans could not beat the best found are not certified (the try says so); the tries
-// stay in the layouts' order.
+// first layout on a tie), as if each were certified alone, though a layout whose next
+// plan could not beat the best found is certified no further (the try says so); the
+// tries stay in the layouts' order.
 TEST(Pipeline, AFixedFoldWithoutALayoutIsTheFewestLinksOfAllLayoutsCertifyingOnlyWhatCouldBeatThem) {
   const std::vector<LayoutMethod> order = {LayoutMethod::Minimal, LayoutMethod::Compact, LayoutMethod::Balanced,
                                            LayoutMethod::Paper};
@@ -211,7 +211,7 @@ TEST(Pipeline, AFixedFoldWithoutALayoutIsTheFewestLinksOfAllLayoutsCertifyingOnl
     int bounded = 0;
     std::size_t last = 0;
     for (const Attempt& a : m->attempts) {
-      bounded += a.failure.rfind("fold-fixed: no plan of fewer than ", 0) == 0;
+      bounded += a.failure.rfind("fold-fixed: the next plan to certify has ", 0) == 0;
       const auto at = static_cast<std::size_t>(std::find(order.begin(), order.end(), a.layout) - order.begin());
       EXPECT_GE(at, last) << knot << ": the tries are out of the layouts' order";
       last = at;
