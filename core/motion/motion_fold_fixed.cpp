@@ -766,34 +766,56 @@ Result<Motion> foldFixed(const FixedFoldPlan& plan, const FoldOptions& opt) {
   return m;
 }
 
+namespace {
+// The states a fixed fold's certificate may need, estimated from its travel and rope.
+double fixedFoldStates(const FixedFoldPlan& p) { return p.travel / (0.5 * p.ropeRadius); }
+// The certificate's work: each state tests every link and every finger (one per joint).
+double fixedFoldWork(const FixedFoldPlan& p) { return fixedFoldStates(p) * static_cast<double>(p.links()); }
+}  // namespace
+
+FixedFoldPlans planFixedFolds(const Lift& target, bool spread, const FoldOptions& opt) {
+  FixedFoldPlans out;
+  for (bool fromEnd : {false, true}) {
+    auto p = planFixedFold(target, fromEnd, spread, opt);
+    if (!p) {
+      out.last = p.error();
+      continue;
+    }
+    if (spread && !p->spread) continue;  // the same as laid out
+    out.plans.push_back(p.value());
+    // A rope half as thick leaves wider slots, so narrower caps and fewer links may follow.
+    if (opt.ropeRadius > 0) continue;
+    FoldOptions thinner = opt;
+    thinner.ropeRadius = 0.5 * p->ropeRadius;
+    auto q = planFixedFold(target, fromEnd, spread, thinner);
+    if (q && q->links() < p->links()) out.plans.push_back(q.value());
+  }
+  return out;
+}
+
+std::optional<int> firstCertifiedLinks(const FixedFoldPlans& laidOut) {
+  std::optional<int> fewest;
+  for (const FixedFoldPlan& p : laidOut.plans)
+    if (fixedFoldStates(p) <= kFixedFoldStates && fixedFoldWork(p) <= kFixedFoldWork &&
+        (!fewest || static_cast<int>(p.links()) < *fewest))
+      fewest = static_cast<int>(p.links());
+  return fewest;
+}
+
 Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt, MotionCheckReport* report,
-                                  MotionCheckFailure* failure) {
+                                  MotionCheckFailure* failure, int linksBelow, const FixedFoldPlans* laidOutPlanned) {
   Error last = Error::internal("fold-fixed: no plan");
-  auto states = [](const FixedFoldPlan& p) { return p.travel / (0.5 * p.ropeRadius); };
-  // The certificate's work: each state tests every link and every finger (one per joint).
-  auto work = [&](const FixedFoldPlan& p) { return states(p) * static_cast<double>(p.links()); };
+  const auto& states = fixedFoldStates;
+  const auto& work = fixedFoldWork;
   const FixedFoldPlan* costliest = nullptr;  // the plan of least work left out for its work
   bool certified = false;                    // whether a certificate ran
+  bool bounded = false;                      // whether the bound stopped the certificates
   // Plans from both ends, each with its rope and (where that gives fewer links) one half
   // as thick; of the diagram as laid out, or spread in the plane.
   auto plansOf = [&](bool spread) {
-    std::vector<FixedFoldPlan> plans;
-    for (bool fromEnd : {false, true}) {
-      auto p = planFixedFold(target, fromEnd, spread, opt);
-      if (!p) {
-        last = p.error();
-        continue;
-      }
-      if (spread && !p->spread) continue;  // the same as laid out
-      plans.push_back(p.value());
-      // A rope half as thick leaves wider slots, so narrower caps and fewer links may follow.
-      if (opt.ropeRadius > 0) continue;
-      FoldOptions thinner = opt;
-      thinner.ropeRadius = 0.5 * p->ropeRadius;
-      auto q = planFixedFold(target, fromEnd, spread, thinner);
-      if (q && q->links() < p->links()) plans.push_back(q.value());
-    }
-    return plans;
+    FixedFoldPlans p = !spread && laidOutPlanned ? *laidOutPlanned : planFixedFolds(target, spread, opt);
+    if (p.last) last = *p.last;
+    return std::move(p.plans);
   };
   // Certifies the plans whose certificate needs more than `above` and at most `most`
   // states, in order of links (or, byStates, of states), until one passes.
@@ -812,6 +834,12 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
       return byStates ? states(*a) < states(*b) : a->links() < b->links();
     });
     for (const FixedFoldPlan* p : plans) {
+      // The caller's bound: the next plan could not beat its fold, and would be kept
+      // here if it passed, so nothing after it is certified either.
+      if (static_cast<int>(p->links()) >= linksBelow) {
+        bounded = true;
+        return std::nullopt;
+      }
       auto m = foldFixed(*p, opt);
       if (!m) {
         last = m.error();
@@ -834,11 +862,20 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
   // the quickest first.
   const std::vector<FixedFoldPlan> laidOut = plansOf(false);
   if (auto m = certifyFirst(laidOut, -1, kFixedFoldStates, false)) return *m;
-  const std::vector<FixedFoldPlan> spread = plansOf(true);
-  if (auto m = certifyFirst(spread, -1, kFixedFoldStates, false)) return *m;
+  std::vector<FixedFoldPlan> spread;
+  if (!bounded) spread = plansOf(true);
+  if (!bounded)
+    if (auto m = certifyFirst(spread, -1, kFixedFoldStates, false)) return *m;
   std::vector<FixedFoldPlan> all = laidOut;
   all.insert(all.end(), spread.begin(), spread.end());
-  if (auto m = certifyFirst(all, kFixedFoldStates, kFixedFoldStatesMost, true)) return *m;
+  if (!bounded)
+    if (auto m = certifyFirst(all, kFixedFoldStates, kFixedFoldStatesMost, true)) return *m;
+  if (bounded) {
+    // No place to make room at: the planner does not change the target for a bound.
+    if (failure) *failure = MotionCheckFailure{};
+    return Error::internal("fold-fixed: the next plan to certify has " + std::to_string(linksBelow) +
+                           " links or more (the bound of a fold found already): not certified");
+  }
   const auto quickest = std::min_element(all.begin(), all.end(), [&](const FixedFoldPlan& a, const FixedFoldPlan& b) {
     return states(a) < states(b);
   });
