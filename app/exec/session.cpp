@@ -415,7 +415,10 @@ Result<MotionReport> Session::planMotion(const core::MotionSpec& spec) {
                              : spec.kind == core::MotionKind::Untangle
                                  ? "on the " + name + " layout the untangle could only be pulled through"
                                  : "the motion on the " + name + " layout was not kept";
-    r.layoutNote = certified  ? kept
+    // A fixed-finger fold stops certifying a layout once it cannot beat the fewest links
+    // found (planMotionFor), so a planned default layout lost on links.
+    const bool lost = certified || (planned && spec.kind == core::MotionKind::FoldFixed);
+    r.layoutNote = lost      ? kept
                    : planned ? "the motion on the " + name + " layout does not certify"
                              : "the " + name + " layout fails for this code";
   }
