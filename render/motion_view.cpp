@@ -309,7 +309,9 @@ Camera FollowFraming::workFit(double t, const MotionStage& stage, const Camera& 
     const double off = std::abs(t - u);
     const double weight = off <= step_ ? 1.0 : std::max(0.0, (w - off) / (w - step_));
     if (!(weight > 0)) continue;
-    Scene s = pointsScene(workInView(motion_->at(u), stage), stage.ropeRadius);
+    Instant& at = instant(u);
+    if (!at.inView) at.inView = workInView(motion_->at(u), stage);
+    Scene s = pointsScene(*at.inView, stage.ropeRadius);
     if (!s.root.children.empty()) views.push_back({weight, std::move(s)});
   }
   auto bare = [&](const Vector3d& aim) {
@@ -372,30 +374,10 @@ bool clipSegment(const Eigen::AlignedBox3d& box, const Vector3d& a, const Vector
 
 }  // namespace
 
-std::vector<Vector3d> workPoints(const core::MotionState& s, const MotionStage& stage) {
-  std::vector<Vector3d> out;
-  const Eigen::AlignedBox3d& box = stage.work;
-  if (box.isEmpty()) return out;
-  for (std::size_t i = 0; i + 1 < s.chain.size(); ++i) {
-    Vector3d a, b;
-    if (!clipSegment(box, s.chain[i], s.chain[i + 1], a, b)) continue;
-    out.push_back(a);
-    out.push_back(b);
-  }
-  const double r = stage.ropeRadius;
-  for (const core::FingerState& f : s.fingers)
-    if (f.holding && box.contains(f.pos)) {
-      out.push_back(f.pos);
-      out.push_back(f.pos + Vector3d(0, 0, 6 * r));
-    }
-  for (const core::Fixture& x : s.fixtures) {
-    out.push_back(x.a);
-    out.push_back(x.b);
-  }
-  return out;
-}
+namespace {
 
-std::vector<Vector3d> workInView(const core::MotionState& s, const MotionStage& stage) {
+// workPoints (fixtures whole) and workInView (fixtures clipped to the work box too).
+std::vector<Vector3d> workPointsOf(const core::MotionState& s, const MotionStage& stage, bool clipFixtures) {
   std::vector<Vector3d> out;
   const Eigen::AlignedBox3d& box = stage.work;
   if (box.isEmpty()) return out;
@@ -412,8 +394,25 @@ std::vector<Vector3d> workInView(const core::MotionState& s, const MotionStage& 
       out.push_back(f.pos);
       out.push_back(f.pos + Vector3d(0, 0, 6 * r));
     }
-  for (const core::Fixture& x : s.fixtures) clipped(x.a, x.b);
+  for (const core::Fixture& x : s.fixtures) {
+    if (clipFixtures) {
+      clipped(x.a, x.b);
+    } else {
+      out.push_back(x.a);
+      out.push_back(x.b);
+    }
+  }
   return out;
+}
+
+}  // namespace
+
+std::vector<Vector3d> workPoints(const core::MotionState& s, const MotionStage& stage) {
+  return workPointsOf(s, stage, false);
+}
+
+std::vector<Vector3d> workInView(const core::MotionState& s, const MotionStage& stage) {
+  return workPointsOf(s, stage, true);
 }
 
 namespace {

@@ -79,6 +79,7 @@ class FollowFraming {
     std::optional<std::vector<BoundingBall>> balls[2];  // scene balls without and with fingers
     std::optional<std::vector<Eigen::Vector3d>> focus;  // workFocus
     std::optional<Eigen::AlignedBox3d> sofar;           // the box of workPoints
+    std::optional<std::vector<Eigen::Vector3d>> inView;  // workInView
     // workFit of the instant, for the direction, aspect and margin it was fitted with.
     struct Fit {
       Camera direction;

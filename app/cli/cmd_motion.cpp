@@ -39,15 +39,16 @@ core::Json attemptJson(const core::Attempt& a) {
 }
 
 // "2.4 % of the knot's size (diameter)", and why it is thin when it is under
-// core::kReadableRopeShare; `fewestLinks`: a fixed-finger fold that kept another layout
-// than the default one for its fewer links, whose rope the default layout may beat.
-std::string ropeText(double share, bool fewestLinks) {
+// core::kReadableRopeShare; `fewerLinksKept`: a fixed-finger fold that kept another
+// layout than the default one for its fewer links (MotionReport::fewerLinksKept), whose
+// rope the default layout may beat.
+std::string ropeText(double share, bool fewerLinksKept) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "%.2f %% of the knot's size (diameter)", 100 * share);
   std::string out = buf;
   if (share < core::kReadableRopeShare) {
     out += "; thin: the target's strands come this close (the rope is 0.3 of the least clearance)";
-    if (fewestLinks)
+    if (fewerLinksKept)
       out += std::string("; the fewest links come with this rope, and --layout ") +
              core::layoutMethodName(core::kDefaultLayout) + " may give a thicker one with more links";
   }
@@ -171,7 +172,7 @@ int cmdMotion(ArgList& args) {
             << "; fixed, Theorem 12: " << 6 * k - 2 << ")\n"
             << "re-grasps shown: " << m.regrasps << '\n'
             << "rope:            "
-            << ropeText(core::ropeDiameterShare(m), m.kind == core::MotionKind::FoldFixed && !report->layoutNote.empty())
+            << ropeText(core::ropeDiameterShare(m), report->fewerLinksKept)
             << '\n';
   if (!planned.alignMethod.empty())
     os << "aligned by:      " << planned.alignMethod << (planned.relaxedAlign ? ", readable" : "")

@@ -418,6 +418,7 @@ Result<MotionReport> Session::planMotion(const core::MotionSpec& spec) {
     // A fixed-finger fold stops certifying a layout once it cannot beat the fewest links
     // found (planMotionFor), so a planned default layout lost on links.
     const bool lost = certified || (planned && spec.kind == core::MotionKind::FoldFixed);
+    r.fewerLinksKept = lost && spec.kind == core::MotionKind::FoldFixed;
     r.layoutNote = lost      ? kept
                    : planned ? "the motion on the " + name + " layout does not certify"
                              : "the " + name + " layout fails for this code";

@@ -60,6 +60,9 @@ struct Written {
 struct MotionReport {
   core::MotionBuild built;
   std::string layoutNote;  // why the layout differs from the default one, if it does
+  // A fixed-finger fold kept another layout than the default one for its fewer links
+  // (the default layout was planned, so it may carry a thicker rope).
+  bool fewerLinksKept = false;
 };
 
 class Session {

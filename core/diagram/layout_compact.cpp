@@ -104,16 +104,19 @@ class Compactor {
     return std::move(d).value();
   }
 
+  // Keep the drawing of fewest segments whose crossings keep clear of third strands
+  // (clearest(); layoutMinimal's, which does not watch where crossings fall).
+  void trackClearest() { trackClear_ = true; }
+
   void set(Diagram d) {
     current_ = std::move(d);
-    // The drawing of fewest segments so far whose crossings keep clear of third strands.
-    if (crossingClearance(current_) >= kMinCrossingClearance &&
+    if (trackClear_ && crossingClearance(current_) >= kMinCrossingClearance &&
         (!clear_ || current_.segmentCount() <= clear_->segmentCount()))
       clear_ = current_;
   }
   const Diagram& current() const { return current_; }
-  // The latest drawing of fewest segments set so far with crossing clearance at least
-  // kMinCrossingClearance, if any.
+  // With trackClearest(): the latest drawing of fewest segments set so far with crossing
+  // clearance at least kMinCrossingClearance, if any.
   const std::optional<Diagram>& clearest() const { return clear_; }
 
   // Drops the vertex groups `groups` (each a sorted set of inner vertices) that can go:
@@ -388,6 +391,7 @@ class Compactor {
   const GaussCode& code_;
   const CompactOptions& o_;
   Diagram current_;
+  bool trackClear_ = false;
   std::optional<Diagram> clear_;
 };
 
@@ -518,6 +522,7 @@ Result<Diagram> layoutMinimal(const GaussCode& code, const CompactOptions& optio
   if (!compact) return compact.error();
   const std::size_t floor = lemma4(static_cast<std::size_t>(k));
   Compactor c(code, options);
+  c.trackClearest();
   c.set(std::move(compact).value());
   // A fixed budget of certificates keeps the search to seconds.
   std::size_t budget = 6000;

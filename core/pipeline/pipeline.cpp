@@ -223,6 +223,15 @@ namespace {
 // Where a try on one layout stopped.
 enum class TryStage { Done, Build, Plan };
 
+// Whether a failure at `stage` holds for every layout, so that no other is worth trying:
+// the knot itself is wrong (a build error that is not the layout's or the lift's), or
+// the code has no motion of this kind (a planning error on the input, e.g. no weaving
+// sequence).
+bool failsOnEveryLayout(TryStage stage, const Error& e) {
+  return (stage == TryStage::Build && e.subject != ErrorSubject::Layout && e.subject != ErrorSubject::Lift) ||
+         (stage == TryStage::Plan && e.kind == ErrorKind::Input);
+}
+
 // Builds `spec` on `layout` and plans the motion there; every try goes to `attempts`,
 // and `stage` says where a failure came from.
 Result<MotionBuild> planOn(const BuildSpec& spec, LayoutMethod layout, const MotionSpec& motion,
@@ -344,9 +353,7 @@ std::optional<MotionBuild> fewestLinks(const BuildSpec& spec, const MotionSpec& 
     const Layout& l = all[static_cast<std::size_t>(std::find(layouts.begin(), layouts.end(), m) - layouts.begin())];
     if (!l.error) continue;
     const Error& e = *l.error;
-    if (!stop && ((l.stage == TryStage::Build && e.subject != ErrorSubject::Layout && e.subject != ErrorSubject::Lift) ||
-                  (l.stage == TryStage::Plan && e.kind == ErrorKind::Input)))
-      stop = e;
+    if (!stop && failsOnEveryLayout(l.stage, e)) stop = e;
     errors.emplace_back(m, e);
   }
   return best;
@@ -376,10 +383,7 @@ Result<MotionBuild> planMotionFor(const BuildSpec& spec, const MotionSpec& motio
     auto tried = planOn(spec, layouts[i], motion, attempts, stage);
     if (!tried) {
       const Error& e = tried.error();
-      // The knot itself is wrong, whatever the layout.
-      if (stage == TryStage::Build && e.subject != ErrorSubject::Layout && e.subject != ErrorSubject::Lift) return e;
-      // A code with no weaving sequence has none on any layout.
-      if (stage == TryStage::Plan && e.kind == ErrorKind::Input) return e;
+      if (failsOnEveryLayout(stage, e)) return e;
       errors.emplace_back(layouts[i], e);
       continue;
     }

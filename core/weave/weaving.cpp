@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cassert>
 #include <limits>
-#include <map>
 
 namespace knot::core {
 
@@ -393,18 +392,15 @@ class CutKeys {
 }  // namespace
 
 std::size_t rotationPeriod(const ClosedGaussCode& closed) {
-  const std::vector<Pass>& passes = closed.passes();
+  const GaussCode c0 = closed.cut(0);  // the same passes, labels 1..k
+  const std::vector<Pass>& passes = c0.passes();
   const std::size_t n = passes.size();
   if (n == 0) return 0;
   // Each pass as what a rotation keeps: over or under, and how far on its partner is.
-  std::map<int, std::size_t> first;
   std::vector<std::size_t> partner(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    auto [it, fresh] = first.emplace(passes[i].label, i);
-    if (!fresh) {
-      partner[it->second] = i - it->second;
-      partner[i] = n - (i - it->second);
-    }
+  for (const auto& p : labelPositions(passes, c0.crossingCount())) {
+    partner[p[0]] = p[1] - p[0];
+    partner[p[1]] = n - (p[1] - p[0]);
   }
   auto same = [&](std::size_t i, std::size_t j) {
     return passes[i].over == passes[j].over && partner[i] == partner[j];
