@@ -192,12 +192,12 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
     idx.insert(idx.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
   };
   auto addMesh = [&](std::vector<DrawMesh>& list, Result<std::shared_ptr<const TriMesh>> m, const Eigen::Affine3d& xf,
-                     const Material& material, const std::string& node, bool outline = false) {
+                     const Material& material, const std::string& node, bool outline = false, bool closed = false) {
     if (!m) {
       status = m.error();
       return;
     }
-    list.push_back({std::move(m).value(), xf, material, node, outline});
+    list.push_back({std::move(m).value(), xf, material, node, outline, closed});
   };
   // For the shadows: the ground (the first visible grid's plane) and the thinnest rope.
   std::optional<GroundPlane> grid;
@@ -286,7 +286,7 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
       key.add(rn->points).add(o.radius).add(o.sides).add(o.smooth).add(o.angleTolerance).add(o.gradient);
       if (o.gradient) key.add(o.startColor).add(o.endColor);
       addMesh(fg.lit, mesh(key.take(), [&]() -> Result<TriMesh> { return tubeMesh(rn->points, o); }), xf, node.material,
-              node.name, scene.effects.outline);
+              node.name, scene.effects.outline, o.caps);
       const double worldRadius = o.radius * scale;
       if (worldRadius > 0 && (thinnestRope == 0 || worldRadius < thinnestRope)) thinnestRope = worldRadius;
     } else if (const auto* fn = std::get_if<FingersNode>(&node.kind)) {
@@ -296,7 +296,8 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
       const int level = fn->shape == FingerShape::Fingertip ? fingertipLevel(size * scale * ppu) : 0;
       Key key('f');
       key.add(fn->tips).add(fn->directions).add(static_cast<int>(fn->shape)).add(size).add(level);
-      addMesh(fg.lit, mesh(key.take(), [&] { return fingersMesh(*fn, size, level); }), xf, node.material, node.name);
+      addMesh(fg.lit, mesh(key.take(), [&] { return fingersMesh(*fn, size, level); }), xf, node.material, node.name,
+              false, true);
     } else if (const auto* fx = std::get_if<FixturesNode>(&node.kind)) {
       Key key('x');
       key.add(fx->posts.size());
@@ -305,7 +306,7 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
       for (const Rod& r : fx->rods)
         key.add(r.a.x()).add(r.a.y()).add(r.a.z()).add(r.b.x()).add(r.b.y()).add(r.b.z()).add(r.radius);
       addMesh(fg.lit, mesh(key.take(), [&]() -> Result<TriMesh> { return fixturesMesh(*fx); }), xf, node.material,
-              node.name);
+              node.name, false, true);
     } else if (const auto* g = std::get_if<GridNode>(&node.kind)) {
       if (!grid) {
         const Vector3d c = xf * Vector3d::Zero();

@@ -47,6 +47,10 @@ struct DrawMesh {
   Material material;
   std::string node;      // the scene node it came from
   bool outline = false;  // a rope whose silhouette gets the outline (Effects::outline)
+  // A closed surface wound counter-clockwise seen from outside (capped tubes, fingertips,
+  // spheres, fixtures): its back faces are never seen from outside, so the renderer culls
+  // them when it draws the mesh opaque.
+  bool closed = false;
 };
 
 // The shadow map of a frame (Effects::shadows): an orthographic view along the key

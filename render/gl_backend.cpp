@@ -521,10 +521,12 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
     };
     // Opaque meshes skip blending (with 4x MSAA its read-modify-write is a large share of
     // the frame); a material with alpha < 1 blends.
+    auto blends = [](const DrawMesh& dm) {
+      return dm.material.color.a < 1 ||
+             std::any_of(dm.mesh->colors.begin(), dm.mesh->colors.end(), [](const Color& c) { return c.a < 1; });
+    };
     auto setBlend = [&](const DrawMesh& dm) {
-      const bool blend = dm.material.color.a < 1 ||
-                         std::any_of(dm.mesh->colors.begin(), dm.mesh->colors.end(), [](const Color& c) { return c.a < 1; });
-      if (blend) g.Enable(GL_BLEND);
+      if (blends(dm)) g.Enable(GL_BLEND);
       else g.Disable(GL_BLEND);
     };
     const GLuint plain = prog;
@@ -563,10 +565,24 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
       useMesh(meshShadowed);
       setShadowUniforms(prog, *shadow);
     }
+    // The back faces of an opaque closed mesh are hidden behind its front faces, so they
+    // are culled: about a third of a shadowed 720p tying frame's CPU time, which goes to
+    // shading the 4x4 blocks each triangle touches, for 3 to 8 pixels changed (where a
+    // tight fillet's inner wall folds through itself; docs/rendering.md). A model matrix
+    // that mirrors turns the winding over.
+    g.CullFace(GL_BACK);
     for (std::size_t i = 0; i < frame.lit.size(); ++i) {
-      setBlend(frame.lit[i]);
-      drawMesh(frame.lit[i], &litGpu[i]);
+      const DrawMesh& dm = frame.lit[i];
+      setBlend(dm);
+      const bool cull = dm.closed && !blends(dm);
+      if (cull) {
+        g.Enable(GL_CULL_FACE);
+        g.FrontFace(dm.model.linear().determinant() < 0 ? GL_CW : GL_CCW);
+      }
+      drawMesh(dm, &litGpu[i]);
+      if (cull) g.Disable(GL_CULL_FACE);
     }
+    g.FrontFace(GL_CCW);
     g.Enable(GL_BLEND);
   }
 

@@ -23,6 +23,7 @@ using Disable = void(APIENTRYP)(GLenum);
 using DepthFunc = void(APIENTRYP)(GLenum);
 using DepthMask = void(APIENTRYP)(GLboolean);
 using CullFace = void(APIENTRYP)(GLenum);
+using FrontFace = void(APIENTRYP)(GLenum);
 using PolygonOffset = void(APIENTRYP)(GLfloat, GLfloat);
 using Finish = void(APIENTRYP)();
 using ReadPixels = void(APIENTRYP)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*);
@@ -52,6 +53,7 @@ using TexParameteri = void(APIENTRYP)(GLenum, GLenum, GLint);
   X(gltype::DepthFunc, DepthFunc)                            \
   X(gltype::DepthMask, DepthMask)                            \
   X(gltype::CullFace, CullFace)                              \
+  X(gltype::FrontFace, FrontFace)                            \
   X(gltype::PolygonOffset, PolygonOffset)                    \
   X(gltype::Finish, Finish)                                  \
   X(gltype::ReadPixels, ReadPixels)                          \

@@ -222,9 +222,16 @@ double ropeRadius(const RopeNode& rope) {
   return 0.012 * (d > 0 ? d : 1.0);
 }
 
+int sidesForSilhouette(double radiusPixels) {
+  // A regular polygon of s sides inscribed in a circle of radius r departs from it by
+  // r (1 - cos(pi / s)), its sagitta; with 4x MSAA a quarter pixel is one sample's step.
+  const double r = std::max(0.0, radiusPixels);
+  if (r <= kSilhouettePixels) return 3;
+  return std::max(3, static_cast<int>(std::ceil(kPi / std::acos(1.0 - kSilhouettePixels / r) - 1e-9)));
+}
+
 int adaptiveSides(double radiusPixels) {
-  int s = static_cast<int>(std::ceil(2 * kPi * std::max(0.0, radiusPixels) / 3.0));
-  s = std::clamp(s, 8, 40);
+  int s = std::clamp(sidesForSilhouette(radiusPixels), 8, 40);
   return s + (s % 2);
 }
 
@@ -308,7 +315,7 @@ core::Result<TriMesh> fingertipMesh(int level) {
 int fingertipLevel(double radiusPixels) {
   // Vertices around each level (assets/make_fingertip.py), finest first.
   constexpr int around[kFingertipLevels] = {24, 16, 10};
-  const double wanted = 2 * kPi * std::max(0.0, radiusPixels) / 3.0;
+  const int wanted = sidesForSilhouette(radiusPixels);
   int level = 0;
   while (level + 1 < kFingertipLevels && around[level + 1] >= wanted) ++level;
   return level;

@@ -62,8 +62,17 @@ TriMesh tubeMesh(const std::vector<Eigen::Vector3d>& chain, const TubeOptions& o
 // The tube radius a rope node uses (its own, or 1.2 % of the chain's diameter).
 double ropeRadius(const RopeNode& rope);
 
-// Sides around a tube whose radius covers `radiusPixels` on screen: about one side per
-// 3 px of circumference, between 8 and 40.
+// How far, in pixels, a tube's or fingertip's polygon may depart from its circle on
+// screen (the silhouette and the shading are then as the true circle's to within one
+// sample of 4x MSAA).
+constexpr double kSilhouettePixels = 0.25;
+
+// The fewest vertices around a circle of `radiusPixels` on screen whose polygon departs
+// from it by at most kSilhouettePixels (3 at least): r (1 - cos(pi / s)) <= 0.25 px.
+int sidesForSilhouette(double radiusPixels);
+
+// Sides around a tube whose radius covers `radiusPixels` on screen: sidesForSilhouette,
+// rounded up to even, between 8 and 40 (18 at 15 px, 26 at 30 px).
 int adaptiveSides(double radiusPixels);
 
 // A UV sphere.
@@ -79,8 +88,8 @@ core::Result<TriMesh> fingertipMesh(int level = 0);
 constexpr int kFingertipLevels = 3;
 
 // The level of detail of a fingertip whose radius covers `radiusPixels` on screen: the
-// coarsest whose vertices around it are about 3 px apart or closer, as for the rope
-// (adaptiveSides).
+// coarsest with at least sidesForSilhouette vertices around it, as for the rope
+// (adaptiveSides): the full mesh above 13.0 px, level 1 down to 5.1 px, level 2 below.
 int fingertipLevel(double radiusPixels);
 
 // The fingertip radius a fingers node uses (its own, or 2.2 % of its tips' diameter).

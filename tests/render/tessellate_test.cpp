@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 #include "test_scenes.hpp"
@@ -9,14 +10,20 @@
 namespace knot::render {
 namespace {
 
-// Every edge (vertices welded by position) belongs to exactly two triangles.
-bool watertight(const TriMesh& m) {
+// One id per vertex, the same for vertices at the same position.
+std::vector<std::uint32_t> welded(const TriMesh& m) {
   std::map<std::array<float, 3>, std::uint32_t> weld;
   std::vector<std::uint32_t> id(m.positions.size());
   for (std::size_t i = 0; i < m.positions.size(); ++i) {
     const auto& p = m.positions[i];
     id[i] = weld.emplace(std::array<float, 3>{p.x(), p.y(), p.z()}, std::uint32_t(weld.size())).first->second;
   }
+  return id;
+}
+
+// Every edge (vertices welded by position) belongs to exactly two triangles.
+bool watertight(const TriMesh& m) {
+  const std::vector<std::uint32_t> id = welded(m);
   std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
   for (std::size_t t = 0; t < m.triangleCount(); ++t)
     for (int k = 0; k < 3; ++k) {
@@ -27,6 +34,27 @@ bool watertight(const TriMesh& m) {
   for (const auto& [e, n] : edges)
     if (n != 2) return false;
   return true;
+}
+
+// Closed and wound counter-clockwise seen from outside, as a renderer that culls back
+// faces needs: every directed edge (vertices welded by position) once, and its reverse
+// once, and a positive enclosed volume.
+bool closedOutward(const TriMesh& m) {
+  const std::vector<std::uint32_t> id = welded(m);
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+  double volume = 0;
+  for (std::size_t t = 0; t < m.triangleCount(); ++t) {
+    const Eigen::Vector3d a = m.positions[m.indices[3 * t]].cast<double>();
+    const Eigen::Vector3d b = m.positions[m.indices[3 * t + 1]].cast<double>();
+    const Eigen::Vector3d c = m.positions[m.indices[3 * t + 2]].cast<double>();
+    volume += a.dot(b.cross(c)) / 6;
+    for (int k = 0; k < 3; ++k) ++directed[{id[m.indices[3 * t + k]], id[m.indices[3 * t + (k + 1) % 3]]}];
+  }
+  for (const auto& [e, n] : directed) {
+    const auto back = directed.find({e.second, e.first});
+    if (n != 1 || back == directed.end() || back->second != 1) return false;
+  }
+  return volume > 0;
 }
 
 TEST(TessellateTest, StraightTubeHasTwoRingsAndCaps) {
@@ -110,7 +138,54 @@ TEST(TessellateTest, LiftTubeIsWatertightWithGradient) {
 TEST(TessellateTest, AdaptiveSidesFollowScreenSize) {
   EXPECT_EQ(adaptiveSides(0.5), 8);
   EXPECT_GT(adaptiveSides(10), adaptiveSides(4));
+  EXPECT_EQ(adaptiveSides(15), 18);
+  EXPECT_EQ(adaptiveSides(30), 26);
   EXPECT_EQ(adaptiveSides(1000), 40);
+  // The fewest sides whose polygon stays within a quarter pixel of the circle.
+  constexpr double kPi = 3.14159265358979323846;
+  auto sagitta = [&](double r, int s) { return r * (1 - std::cos(kPi / s)); };
+  for (double r = 0.5; r < 200; r *= 1.07) {
+    const int s = sidesForSilhouette(r);
+    EXPECT_LE(sagitta(r, s), kSilhouettePixels) << r;
+    if (s > 3) EXPECT_GT(sagitta(r, s - 1), kSilhouettePixels) << r;
+    const int a = adaptiveSides(r);
+    EXPECT_EQ(a % 2, 0) << r;
+    if (a < 40) EXPECT_LE(sagitta(r, a), kSilhouettePixels) << r;
+  }
+}
+
+TEST(TessellateTest, LitMeshesAreClosedAndWoundOutward) {
+  // The renderer culls their back faces (DrawMesh::closed): a mesh wound the other way
+  // round, or with a hole, would lose faces one can see.
+  TubeOptions o;
+  o.radius = 0.05;
+  o.sides = 14;
+  EXPECT_TRUE(closedOutward(tubeMesh({{0, 0, 0}, {1, 0, 0}}, o)));
+  // Bends, among them a hairpin whose fillet folds the inner wall through itself.
+  const std::vector<Eigen::Vector3d> bent = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0.2}, {0.2, 1.02, 0}, {1.1, 1.05, 0.3}};
+  EXPECT_TRUE(closedOutward(tubeMesh(bent, o)));
+  o.smooth = true;
+  EXPECT_TRUE(closedOutward(tubeMesh(bent, o)));
+  EXPECT_TRUE(closedOutward(sphereMesh({0, 0, 0}, 1, 12, 20)));
+  EXPECT_TRUE(closedOutward(cylinderMesh({0, 0, 0}, {0, 0, 2}, 0.3, 20)));
+  for (int level = 0; level < kFingertipLevels; ++level) {
+    auto m = fingertipMesh(level);
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    EXPECT_TRUE(closedOutward(m.value())) << level;
+  }
+  FingersNode f;
+  f.tips = {{0, 0, 0}, {1, 0, 0}};
+  f.directions = {{0, 0, 1}, {1, 1, 1}};
+  for (FingerShape shape : {FingerShape::Fingertip, FingerShape::Sphere}) {
+    f.shape = shape;
+    auto m = fingersMesh(f, 0.1, 0);
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    EXPECT_TRUE(closedOutward(m.value()));
+  }
+  FixturesNode fx;
+  fx.posts.push_back({{0, 0, 0}, 0.5, 0.05});
+  fx.rods.push_back({{0, 0, 0.3}, {1, 0, 0.3}, 0.02});
+  EXPECT_TRUE(closedOutward(fixturesMesh(fx)));
 }
 
 TEST(TessellateTest, SphereAndCylinderAreWatertight) {
@@ -146,13 +221,13 @@ TEST(TessellateTest, FingertipLevelsAreTheSameShapeWithFewerTriangles) {
     EXPECT_NEAR(zmax, 4.5f, 1e-5) << level;
     EXPECT_NEAR(xmax, 1.08f, 1e-5) << level;
   }
-  // The level follows the radius on screen, one vertex around per 3 px at least; large
-  // fingertips keep the full mesh.
+  // The level follows the radius on screen, as the rope's sides do (sidesForSilhouette:
+  // within a quarter pixel of the circle); large fingertips keep the full mesh.
   EXPECT_EQ(fingertipLevel(40), 0);
-  EXPECT_EQ(fingertipLevel(7.7), 0);
-  EXPECT_EQ(fingertipLevel(7.6), 1);
-  EXPECT_EQ(fingertipLevel(4.8), 1);
-  EXPECT_EQ(fingertipLevel(4.7), 2);
+  EXPECT_EQ(fingertipLevel(13.1), 0);
+  EXPECT_EQ(fingertipLevel(13.0), 1);
+  EXPECT_EQ(fingertipLevel(5.2), 1);
+  EXPECT_EQ(fingertipLevel(5.1), 2);
   EXPECT_EQ(fingertipLevel(0), 2);
   FingersNode f;
   f.tips = {{0, 0, 0}, {1, 0, 0}};
