@@ -70,6 +70,17 @@ Result<GLuint> compileShader(const GlFunctions& gl, GLenum type, const std::stri
   return s;
 }
 
+// Whether a lit mesh is drawn with blending: a material or a vertex colour with alpha < 1.
+bool blends(const DrawMesh& dm) {
+  return dm.material.color.a < 1 ||
+         std::any_of(dm.mesh->colors.begin(), dm.mesh->colors.end(), [](const Color& c) { return c.a < 1; });
+}
+
+// Whether a lit mesh's back faces are culled: a closed surface (DrawMesh::closed) drawn
+// opaque, whose back faces lie behind its front faces from every point of view. (A
+// translucent one shows its far side through its near side.)
+bool cullsBackFaces(const DrawMesh& dm) { return dm.closed && !blends(dm); }
+
 }  // namespace
 
 Result<unsigned> buildProgram(const GlContext& context, const std::string& name, const std::string& defines) {
@@ -408,11 +419,22 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
     g.UseProgram(prog);
     const Eigen::Matrix4f lvp = shadow->lightViewProj.cast<float>();
     g.UniformMatrix4fv(loc(prog, "u_lightViewProjection"), 1, GL_FALSE, lvp.data());
+    // A closed mesh's nearest surface along the light faces the light, so its back faces
+    // add nothing to the map but their cost (cullsBackFaces).
+    g.CullFace(GL_BACK);
     for (std::size_t i = 0; i < frame.lit.size(); ++i) {
-      const Eigen::Matrix4f model = frame.lit[i].model.matrix().cast<float>();
+      const DrawMesh& dm = frame.lit[i];
+      const Eigen::Matrix4f model = dm.model.matrix().cast<float>();
       g.UniformMatrix4fv(loc(prog, "u_model"), 1, GL_FALSE, model.data());
+      const bool cull = cullsBackFaces(dm);
+      if (cull) {
+        g.Enable(GL_CULL_FACE);
+        g.FrontFace(dm.model.linear().determinant() < 0 ? GL_CW : GL_CCW);
+      }
       drawUploaded(litGpu[i]);
+      if (cull) g.Disable(GL_CULL_FACE);
     }
+    g.FrontFace(GL_CCW);
     g.Disable(GL_POLYGON_OFFSET_FILL);
     g.ActiveTexture(GL_TEXTURE1);
     g.BindTexture(GL_TEXTURE_2D, shadowTex);
@@ -521,10 +543,6 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
     };
     // Opaque meshes skip blending (with 4x MSAA its read-modify-write is a large share of
     // the frame); a material with alpha < 1 blends.
-    auto blends = [](const DrawMesh& dm) {
-      return dm.material.color.a < 1 ||
-             std::any_of(dm.mesh->colors.begin(), dm.mesh->colors.end(), [](const Color& c) { return c.a < 1; });
-    };
     auto setBlend = [&](const DrawMesh& dm) {
       if (blends(dm)) g.Enable(GL_BLEND);
       else g.Disable(GL_BLEND);
@@ -574,7 +592,7 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
     for (std::size_t i = 0; i < frame.lit.size(); ++i) {
       const DrawMesh& dm = frame.lit[i];
       setBlend(dm);
-      const bool cull = dm.closed && !blends(dm);
+      const bool cull = cullsBackFaces(dm);
       if (cull) {
         g.Enable(GL_CULL_FACE);
         g.FrontFace(dm.model.linear().determinant() < 0 ? GL_CW : GL_CCW);
