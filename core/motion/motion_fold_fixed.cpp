@@ -303,13 +303,23 @@ Result<Measured> measure(std::vector<Joint> J) {
   return m;
 }
 
+// The figures of a certified lift's joints. jointsOf reads a pass of the lift for every
+// entry of its code, so a lift without them (one built from joints and never certified)
+// is refused here rather than read past its end.
+Result<Measured> measureLift(const Lift& lift) {
+  if (lift.passes.size() != lift.code.size())
+    return Error::internal("fold-fixed: the lift's passes do not match its code (" + std::to_string(lift.passes.size()) +
+                           " passes, " + std::to_string(lift.code.size()) + " entries)");
+  return measure(jointsOf(lift));
+}
+
 }  // namespace
 
 Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, bool spreadFirst, const FoldOptions& opt) {
   if (target.vertices.size() < 2) return Error::input("fold-fixed: the target chain is empty");
   if (target.passes.size() != target.code.size())
     return Error::input("fold-fixed: the target's passes do not match its code");
-  auto measured = measure(jointsOf(target));
+  auto measured = measureLift(target);
   if (!measured) return measured.error();
   bool spread = false;
   // A lift so flat that its figures are those of the projection (heights a millionth of
@@ -333,7 +343,7 @@ Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, bool sprea
     so.minCornerDeg = kMinCornerDeg;
     auto spreadOut = spreadLift(flatLiftOf(measured.value()), so);
     if (spreadOut) {
-      auto again = measure(jointsOf(spreadOut.value()));
+      auto again = measureLift(spreadOut.value());
       if (again && (again->planar > measured->planar || again->sharpestCorner > measured->sharpestCorner)) {
         measured = again;
         spread = true;
@@ -343,9 +353,12 @@ Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, bool sprea
   // A corner the rope cannot take flat is cut (the diagram certified again); a few rounds,
   // as a cut corner may leave corners that are still sharp.
   for (int round = 0; round < 3 && measured->sharpestCorner < kMinCornerDeg; ++round) {
-    auto cut = cutAcuteCorners(flatLiftOf(measured.value()), kMinCornerDeg);
-    if (!cut) break;
-    auto again = measure(jointsOf(cut.value()));
+    const Lift flatLift = flatLiftOf(measured.value());
+    auto cut = cutAcuteCorners(flatLift, kMinCornerDeg);
+    // Nothing cut: the corner left is at the limit to rounding (a cut's own chords turn by
+    // exactly the most they may), and the lift came back as it went in, uncertified.
+    if (!cut || cut->vertices == flatLift.vertices) break;
+    auto again = measureLift(cut.value());
     if (!again) break;
     measured = again;
   }

@@ -289,6 +289,22 @@ TEST(MotionFold, FixedFingersFoldTheFigureEightAndTheDoubleCoin) {
   }
 }
 
+// The fixed-finger planner cuts corners too sharp for a rope laid flat, a few rounds. The
+// paper layout of 10_78 leaves, after one round, a corner at the limit to rounding (the
+// cut's chords turn by exactly the most they may), which the cutter leaves as it is: it
+// handed back the
+// uncertified lift it was given, without passes, and reading its joints ran past their end
+// (a crash, exit 139, found by running every catalog knot through the four motions). The
+// rounds now stop there.
+TEST(MotionFold, AFixedFoldStopsCuttingCornersWhenNothingIsLeftToCut) {
+  const Lift target = paperLift("10_78");
+  for (bool fromEnd : {false, true}) {
+    auto plan = planFixedFold(target, fromEnd);
+    ASSERT_TRUE(plan.ok()) << plan.error().message;
+    EXPECT_GT(plan->links(), 0u);
+  }
+}
+
 // Closing a threading narrows its U-turn until the far end of the half circle is where the
 // chord's joint belongs: the joint ends exactly at that end, where its distance from the
 // pivot has its maximum over the U-turn (the far leg, starting higher, comes back nearer).
