@@ -47,27 +47,39 @@ void arcLengths(const std::vector<Eigen::Vector3d>& chain, std::vector<double>& 
 
 // Buffers maxDisplacement reuses.
 struct DisplacementScratch {
-  std::vector<double> ca, cb, params;
+  std::vector<double> params;
 };
 
-double maxDisplacement(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b,
+// One past `bound`: a squared distance above it has its root above `bound` (the factor
+// covers the rounding of the square and of the root).
+double squaredBound(double bound) {
+  return std::isfinite(bound) ? bound * bound * (1 + 1e-12) : std::numeric_limits<double>::infinity();
+}
+
+// The largest distance between string material of chains a and b (arc lengths ca, cb at
+// their vertices). The root of the largest squared distance is the largest distance, bit
+// for bit (the root is correctly rounded and never decreasing), so one root is taken.
+// Once the squared distance passes squaredBound(bound), it stops: any value above `bound`
+// (the caller only compares it with `bound`); within `bound` the exact value.
+double maxDisplacement(const std::vector<Eigen::Vector3d>& a, const std::vector<double>& ca,
+                       const std::vector<Eigen::Vector3d>& b, const std::vector<double>& cb, double bound,
                        DisplacementScratch& w) {
-  arcLengths(a, w.ca);
-  arcLengths(b, w.cb);
-  const auto &ca = w.ca, &cb = w.cb;
-  double m = 0;
+  const double stop = squaredBound(bound);
+  double m2 = 0;
   if (ca == cb) {
     // Vertices at the same arc lengths (fixed links): the material at a vertex's arc
     // length is that vertex in both, and between vertices both are linear.
-    for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, (a[i] - b[i]).norm());
-    return m;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if ((m2 = std::max(m2, (a[i] - b[i]).squaredNorm())) > stop) break;
+    return std::sqrt(m2);
   }
   w.params.resize(ca.size() + cb.size());
   std::merge(ca.begin(), ca.end(), cb.begin(), cb.end(), w.params.begin());
   std::size_t ja = 0, jb = 0;
   for (double s : w.params)
-    m = std::max(m, (pointAtLengthFrom(a, ca, s, ja) - pointAtLengthFrom(b, cb, s, jb)).norm());
-  return m;
+    if ((m2 = std::max(m2, (pointAtLengthFrom(a, ca, s, ja) - pointAtLengthFrom(b, cb, s, jb)).squaredNorm())) > stop)
+      break;
+  return std::sqrt(m2);
 }
 
 // Largest displacement of a finger between two states (fingers matched by id).
@@ -79,8 +91,8 @@ double fingerMaxDisplacement(const MotionState& a, const MotionState& b) {
   for (std::size_t i = 0; aligned && i < fa.size(); ++i)
     aligned = fa[i].id == fb[i].id && (i == 0 || fa[i - 1].id < fa[i].id);
   if (aligned) {
-    for (std::size_t i = 0; i < fa.size(); ++i) m = std::max(m, (fa[i].pos - fb[i].pos).norm());
-    return m;
+    for (std::size_t i = 0; i < fa.size(); ++i) m = std::max(m, (fa[i].pos - fb[i].pos).squaredNorm());
+    return std::sqrt(m);  // the largest distance, as in maxDisplacement
   }
   std::multimap<int, Eigen::Vector3d> byId;
   for (const FingerState& f : fb) byId.emplace(f.id, f.pos);
@@ -360,13 +372,16 @@ struct Checker {
   // inputs are bit for bit those of the last state checked (segments with the same
   // vertices at the same arc lengths, a finger or fixture where it was with only such
   // segments near) are not repeated: they passed there and give the same numbers here.
-  std::optional<Error> check(const MotionState& st, double t, long frame, const Candidates* shared = nullptr) {
+  std::optional<Error> check(const MotionState& st, double t, long frame, const Candidates* shared,
+                             const std::vector<double>* arcs) {
     ++report.statesChecked;
     const auto& c = st.chain;
     if (c.size() < 2) return fail(t, frame, "the string has fewer than two vertices");
     const double r = motion.ropeRadius, diameter = 2 * r;
-    // Length.
-    const double len = polylineLength(c);
+    if (!arcs) arcLengths(c, cumBuf);
+    const std::vector<double>& cum = arcs ? *arcs : cumBuf;
+    // Length: the arc length at the end, the sum polylineLength makes in the same order.
+    const double len = cum.back();
     if (length0 < 0) length0 = len;
     if (std::abs(len - length0) > opt.lengthTolerance * length0)
       return fail(t, frame, "string length changed from " + fmt(length0) + " to " + fmt(len));
@@ -381,8 +396,6 @@ struct Checker {
                       "link " + std::to_string(i) + " changed length from " + fmt(links0[i]) + " to " + fmt(link));
       }
     }
-    arcLengths(c, cumBuf);
-    const std::vector<double>& cum = cumBuf;
     const std::size_t n = c.size() - 1;
     const double rf = motion.fingerRadius;
     // Reaches: a pair farther apart than its reach can neither fail nor lower the minimum.
@@ -592,63 +605,81 @@ Result<MotionCheckReport> certify(const Motion& m, double fps, const MotionCheck
   const long frames = static_cast<long>(std::floor(T * fps + 1e-9)) + 1;
   const double maxStep = opt.maxStepFraction * m.ropeRadius;
 
-  MotionState prev = m.at(0);
-  if (auto e = ck.check(prev, 0, 0)) return *e;
+  // A state of the motion with its arc lengths (computed once: the bisection compares it
+  // with the state before it, maybe more than once, and the check measures along it).
+  struct Sample {
+    double t = 0;
+    MotionState st;
+    std::vector<double> cum;
+    long frame = -1;
+  };
+  auto sample = [&](double t) {
+    Sample s{t, m.at(t), {}, -1};
+    arcLengths(s.st.chain, s.cum);
+    return s;
+  };
+  Sample prev = sample(0);
+  if (auto e = ck.check(prev.st, 0, 0, nullptr, &prev.cum)) return *e;
   DisplacementScratch scratch;
   // The states of a frame interval are found first (bisection by displacement alone, so
   // the same states in the same order), then checked in batches that share one broad
   // phase: the boxes each part sweeps over the batch and the state checked before it.
-  struct Pending {
-    double t;
-    MotionState st;
-    long frame;
-  };
-  std::vector<Pending> batch;
+  // The last state found is the batch's last (or `prev` when the batch is empty).
+  std::vector<Sample> batch;
+  auto latest = [&]() -> const Sample& { return batch.empty() ? prev : batch.back(); };
   auto flush = [&]() -> std::optional<Error> {
     std::optional<Candidates> shared;
     if (opt.cull && opt.reuse && ck.culls() && ck.hasPrev && !batch.empty()) {
       bool same = true;
-      for (const Pending& p : batch) same = same && sameShape(p.st, ck.prev);
+      for (const Sample& p : batch) same = same && sameShape(p.st, ck.prev);
       if (same) {
         BoxSet boxes;
         addBoxes(ck.prev, ck.segmentReach(), ck.fingerReach(), ck.fixtureReach(ck.prev), boxes);
-        for (const Pending& p : batch) addBoxes(p.st, ck.segmentReach(), ck.fingerReach(), ck.fixtureReach(p.st), boxes);
+        for (const Sample& p : batch) addBoxes(p.st, ck.segmentReach(), ck.fingerReach(), ck.fixtureReach(p.st), boxes);
         shared = candidatesOf(std::move(boxes));
       }
     }
-    for (const Pending& p : batch)
-      if (auto e = ck.check(p.st, p.t, p.frame, shared ? &*shared : nullptr)) return e;
+    for (const Sample& p : batch)
+      if (auto e = ck.check(p.st, p.t, p.frame, shared ? &*shared : nullptr, &p.cum)) return e;
+    if (!batch.empty()) prev = std::move(batch.back());
     batch.clear();
     return std::nullopt;
   };
+  std::vector<Sample> stack;
   for (long f = 1; f <= frames; ++f) {
     const double t1 = std::min(T, f / fps);
     const double t0 = (f - 1) / fps;
     if (t0 >= T) break;
     // Refine [t0, t1] until consecutive states move at most maxStep.
-    std::vector<std::pair<double, MotionState>> stack{{t1, m.at(t1)}};
+    stack.clear();
+    stack.push_back(sample(t1));
     double tcur = t0;
     int guard = 0;
     while (!stack.empty()) {
-      const double tn = stack.back().first;
-      const MotionState& sn = stack.back().second;
-      const double d = std::max(maxDisplacement(prev.chain, sn.chain, scratch), fingerMaxDisplacement(prev, sn));
+      const Sample& sn = stack.back();
+      const double tn = sn.t;
+      const Sample& from = latest();
+      double d = maxDisplacement(from.st.chain, from.cum, sn.st.chain, sn.cum, maxStep, scratch);
+      if (!(d > maxStep)) d = std::max(d, fingerMaxDisplacement(from.st, sn.st));
       if (d > maxStep) {
         if (tn - tcur <= 1e-9 || ++guard > 4000000) {
+          // The jump, measured whole for the message.
+          d = std::max(maxDisplacement(from.st.chain, from.cum, sn.st.chain, sn.cum,
+                                       std::numeric_limits<double>::infinity(), scratch),
+                       fingerMaxDisplacement(from.st, sn.st));
           if (auto e = flush()) return *e;  // the states before it come first
           std::ostringstream os;
           os << "motion certificate (" << motionKindName(m.kind) << "): at t = " << fmt(tcur)
              << " s: the string jumps by " << fmt(d) << " in " << fmt(tn - tcur) << " s (not continuous)";
           return Error::internal(os.str());
         }
-        const double tm = 0.5 * (tcur + tn);
-        stack.push_back({tm, m.at(tm)});
+        stack.push_back(sample(0.5 * (tcur + tn)));
         continue;
       }
       const bool isFrame = stack.size() == 1 && tn == t1 && t1 == f / fps;
-      prev = std::move(stack.back().second);
+      batch.push_back(std::move(stack.back()));
       stack.pop_back();
-      batch.push_back({tn, prev, isFrame ? f : -1});
+      batch.back().frame = isFrame ? f : -1;
       tcur = tn;
       if (batch.size() >= std::max<std::size_t>(1, opt.batch))
         if (auto e = flush()) return *e;
