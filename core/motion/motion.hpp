@@ -98,6 +98,11 @@ struct MotionCheckOptions {
   // state and every candidate tested (the same decision and report, slower).
   bool reuse = true;
   std::size_t batch = 4;  // reuse: states sharing one broad phase, at most
+  // With reuse: the shared broad phase finds the pairs once for boxes grown by this many
+  // rope radii and keeps them while every box stays within its grown one, each batch
+  // keeping those whose boxes meet (no sort per batch). 0: the pairs found anew per batch.
+  // The same candidates either way, so the same tests and report.
+  double fatMargin = 4;
 };
 
 // What the certificate checked, for reports.

@@ -205,6 +205,40 @@ void addBoxes(const MotionState& st, double segReach, double fingerReach, const 
   }
 }
 
+// Whether two closed boxes meet.
+bool boxesMeet(const Box& a, const Box& b) {
+  return a.lo.x() <= b.hi.x() && b.lo.x() <= a.hi.x() && a.lo.y() <= b.hi.y() && b.lo.y() <= a.hi.y() &&
+         a.lo.z() <= b.hi.z() && b.lo.z() <= a.hi.z();
+}
+
+// A uniform grid's cells: cubes of side h from `origin`, keyed by their three indices.
+struct GridFrame {
+  static constexpr long kSpan = 1 << 20;  // cells per axis the key holds
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  double h = 0;
+  Eigen::Vector3d cellOf(const Eigen::Vector3d& p) const {
+    return Eigen::Vector3d(std::floor((p.x() - origin.x()) / h), std::floor((p.y() - origin.y()) / h),
+                           std::floor((p.z() - origin.z()) / h));
+  }
+  static std::uint64_t key(long x, long y, long z) {
+    return (static_cast<std::uint64_t>(x) << 42) | (static_cast<std::uint64_t>(y) << 21) | static_cast<std::uint64_t>(z);
+  }
+  std::uint64_t keyOf(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d c = cellOf(p);
+    return key(long(c.x()), long(c.y()), long(c.z()));
+  }
+  // Twice the median extent of the segments' boxes (queries' boxes are points, or rods).
+  static double cellSize(const std::vector<Box>& boxes) {
+    std::vector<double> extents;
+    extents.reserve(boxes.size());
+    for (const Box& b : boxes)
+      if (b.info >= 0) extents.push_back((b.hi - b.lo).maxCoeff());
+    if (extents.empty()) extents.push_back(0);
+    std::nth_element(extents.begin(), extents.begin() + extents.size() / 2, extents.end());
+    return 2 * extents[extents.size() / 2];
+  }
+};
+
 // The same pairs as sweepAndPrune, found through a uniform grid: a box is entered in
 // every cell it meets (cells twice the segments' boxes' median extent), a pair of boxes that meet
 // is reported in one cell only (the one holding the low corner of their intersection),
@@ -213,38 +247,21 @@ void addBoxes(const MotionState& st, double segReach, double fingerReach, const 
 // flat diagram); the grid does not.
 template <class Report>
 void gridPairs(const std::vector<Box>& boxes, Report&& report) {
-  std::vector<double> extents;  // of the segments' boxes (fingers' are points)
-  extents.reserve(boxes.size());
-  for (const Box& b : boxes)
-    if (b.info >= 0) extents.push_back((b.hi - b.lo).maxCoeff());
-  if (extents.empty()) extents.push_back(0);
-  std::nth_element(extents.begin(), extents.begin() + extents.size() / 2, extents.end());
-  const double h = 2 * extents[extents.size() / 2];
-  Eigen::Vector3d origin = boxes.front().lo;
-  for (const Box& b : boxes) origin = origin.cwiseMin(b.lo);
-  constexpr long kSpan = 1 << 20;  // cells per axis the key holds
-  auto cellOf = [&](const Eigen::Vector3d& p) {
-    return Eigen::Vector3d(std::floor((p.x() - origin.x()) / h), std::floor((p.y() - origin.y()) / h),
-                           std::floor((p.z() - origin.z()) / h));
-  };
-  auto key = [](long x, long y, long z) {
-    return (static_cast<std::uint64_t>(x) << 42) | (static_cast<std::uint64_t>(y) << 21) | static_cast<std::uint64_t>(z);
-  };
-  auto meet = [](const Box& a, const Box& b) {
-    return a.lo.x() <= b.hi.x() && b.lo.x() <= a.hi.x() && a.lo.y() <= b.hi.y() && b.lo.y() <= a.hi.y() &&
-           a.lo.z() <= b.hi.z() && b.lo.z() <= a.hi.z();
-  };
+  GridFrame g;
+  g.h = GridFrame::cellSize(boxes);
+  g.origin = boxes.front().lo;
+  for (const Box& b : boxes) g.origin = g.origin.cwiseMin(b.lo);
   std::vector<std::pair<std::uint64_t, std::size_t>> entries;
   std::vector<std::size_t> large;
   for (std::size_t k = 0; k < boxes.size(); ++k) {
-    const Eigen::Vector3d lo = cellOf(boxes[k].lo), hi = cellOf(boxes[k].hi);
-    if (!(h > 0) || (hi - lo).maxCoeff() > 3 || hi.maxCoeff() >= kSpan) {
+    const Eigen::Vector3d lo = g.cellOf(boxes[k].lo), hi = g.cellOf(boxes[k].hi);
+    if (!(g.h > 0) || (hi - lo).maxCoeff() > 3 || hi.maxCoeff() >= GridFrame::kSpan) {
       large.push_back(k);
       continue;
     }
     for (long x = long(lo.x()); x <= long(hi.x()); ++x)
       for (long y = long(lo.y()); y <= long(hi.y()); ++y)
-        for (long z = long(lo.z()); z <= long(hi.z()); ++z) entries.emplace_back(key(x, y, z), k);
+        for (long z = long(lo.z()); z <= long(hi.z()); ++z) entries.emplace_back(GridFrame::key(x, y, z), k);
   }
   std::sort(entries.begin(), entries.end());
   for (std::size_t a = 0; a < entries.size();) {
@@ -253,9 +270,8 @@ void gridPairs(const std::vector<Box>& boxes, Report&& report) {
     for (std::size_t i = a; i < e; ++i)
       for (std::size_t j = i + 1; j < e; ++j) {
         const Box &p = boxes[entries[i].second], &q = boxes[entries[j].second];
-        if ((p.info < 0 && q.info < 0) || !meet(p, q)) continue;
-        const Eigen::Vector3d c = cellOf(p.lo.cwiseMax(q.lo));
-        if (key(long(c.x()), long(c.y()), long(c.z())) == entries[a].first) report(p, q);
+        if ((p.info < 0 && q.info < 0) || !boxesMeet(p, q)) continue;
+        if (g.keyOf(p.lo.cwiseMax(q.lo)) == entries[a].first) report(p, q);
       }
     a = e;
   }
@@ -265,38 +281,95 @@ void gridPairs(const std::vector<Box>& boxes, Report&& report) {
     for (std::size_t m = 0; m < boxes.size(); ++m) {
       if (m == k || (isLarge[m] && m < k)) continue;  // a pair of large boxes once
       const Box &p = boxes[k], &q = boxes[m];
-      if ((p.info < 0 && q.info < 0) || !meet(p, q)) continue;
+      if ((p.info < 0 && q.info < 0) || !boxesMeet(p, q)) continue;
       report(p, q);
     }
 }
 
-// The pairs the boxes' overlaps give (Candidates), sorted.
-Candidates candidatesOf(BoxSet set) {
-  Candidates out;
+// The pairs a broad phase reports, gathered: segment pairs, and (query, segment) hits.
+struct PairSink {
+  std::vector<std::pair<std::size_t, std::size_t>> segmentPairs;
   std::vector<std::pair<std::size_t, std::size_t>> hits;  // (query, segment)
-  auto pairs = [&](std::vector<Box>& boxes, auto&& report) {
-    if (boxes.size() > 64) gridPairs(boxes, report);
-    else sweepAndPrune(boxes, report);
-  };
-  pairs(set.boxes, [&](const Box& a, const Box& b) {
+  void operator()(const Box& a, const Box& b) {
     if (a.info >= 0 && b.info >= 0) {
-      out.segmentPairs.emplace_back(std::min(a.info, b.info), std::max(a.info, b.info));
+      segmentPairs.emplace_back(std::min(a.info, b.info), std::max(a.info, b.info));
       return;
     }
     const long s = a.info >= 0 ? a.info : b.info;
     hits.emplace_back(-1 - (a.info >= 0 ? b.info : a.info), s);
-  });
-  std::sort(out.segmentPairs.begin(), out.segmentPairs.end());
-  std::sort(hits.begin(), hits.end());
-  const std::size_t queries = set.fingers + set.fixtures;
-  out.start.assign(queries + 1, 0);
-  for (const auto& h : hits) {
-    ++out.start[h.first + 1];
-    out.near.push_back(h.second);
   }
-  for (std::size_t q = 0; q < queries; ++q) out.start[q + 1] += out.start[q];
-  return out;
+  // Every pair of `boxes` that meet (not two queries).
+  void allPairs(std::vector<Box>& boxes) {
+    if (boxes.size() > 64) gridPairs(boxes, *this);
+    else sweepAndPrune(boxes, *this);
+  }
+  // The pairs, sorted, as Candidates for `queries` fingers and fixtures.
+  Candidates sorted(std::size_t queries) {
+    Candidates out;
+    std::sort(segmentPairs.begin(), segmentPairs.end());
+    std::sort(hits.begin(), hits.end());
+    out.segmentPairs = std::move(segmentPairs);
+    out.start.assign(queries + 1, 0);
+    out.near.reserve(hits.size());
+    for (const auto& h : hits) {
+      ++out.start[h.first + 1];
+      out.near.push_back(h.second);
+    }
+    for (std::size_t q = 0; q < queries; ++q) out.start[q + 1] += out.start[q];
+    return out;
+  }
+};
+
+// The pairs the boxes' overlaps give (Candidates), sorted.
+Candidates candidatesOf(BoxSet set) {
+  PairSink sink;
+  sink.allPairs(set.boxes);
+  return sink.sorted(set.fingers + set.fixtures);
 }
+
+// The broad phase of batches of one shape, kept across batches (certify's shared broad
+// phase): the pairs are found once for the boxes grown by a margin (fat boxes), and while
+// every box of a batch lies within its fat box, the batch's pairs are those fat pairs
+// whose boxes meet: the pairs of boxes that meet are among the fat ones (boxes within
+// boxes that meet), so the same candidates as candidatesOf, in the same order, without a
+// sort per batch. A box that leaves its fat box has all fat boxes made anew.
+class FatCandidates {
+ public:
+  Candidates candidates(const BoxSet& set, double margin) {
+    const std::vector<Box>& boxes = set.boxes;
+    const std::size_t queries = set.fingers + set.fixtures;
+    bool within = fat_.size() == boxes.size() && fatQueries_ == queries;
+    for (std::size_t k = 0; within && k < boxes.size(); ++k)
+      within = (fat_[k].lo.array() <= boxes[k].lo.array()).all() && (boxes[k].hi.array() <= fat_[k].hi.array()).all();
+    if (!within) {
+      BoxSet grown = set;
+      const Eigen::Vector3d pad = Eigen::Vector3d::Constant(margin);
+      for (Box& b : grown.boxes) {
+        b.lo -= pad;
+        b.hi += pad;
+      }
+      fat_ = grown.boxes;
+      fatQueries_ = queries;
+      pairs_ = candidatesOf(std::move(grown));
+    }
+    Candidates out;
+    for (const auto& [i, j] : pairs_.segmentPairs)
+      if (boxesMeet(boxes[i], boxes[j])) out.segmentPairs.emplace_back(i, j);
+    const std::size_t n = boxes.size() - queries;  // segments first, then queries
+    out.start.assign(queries + 1, 0);
+    for (std::size_t q = 0; q < queries; ++q) {
+      for (std::size_t k = pairs_.start[q]; k < pairs_.start[q + 1]; ++k)
+        if (boxesMeet(boxes[n + q], boxes[pairs_.near[k]])) out.near.push_back(pairs_.near[k]);
+      out.start[q + 1] = out.near.size();
+    }
+    return out;
+  }
+
+ private:
+  std::vector<Box> fat_;
+  std::size_t fatQueries_ = 0;
+  Candidates pairs_;  // of the fat boxes
+};
 
 // Whether two states have the same shape: as many segments, the same fingers in order,
 // as many fixtures (so that boxes of one index bound the same thing in both).
@@ -626,6 +699,7 @@ Result<MotionCheckReport> certify(const Motion& m, double fps, const MotionCheck
   // phase: the boxes each part sweeps over the batch and the state checked before it.
   // The last state found is the batch's last (or `prev` when the batch is empty).
   std::vector<Sample> batch;
+  FatCandidates fat;  // the shared broad phase, across batches
   auto latest = [&]() -> const Sample& { return batch.empty() ? prev : batch.back(); };
   auto flush = [&]() -> std::optional<Error> {
     std::optional<Candidates> shared;
@@ -636,7 +710,11 @@ Result<MotionCheckReport> certify(const Motion& m, double fps, const MotionCheck
         BoxSet boxes;
         addBoxes(ck.prev, ck.segmentReach(), ck.fingerReach(), ck.fixtureReach(ck.prev), boxes);
         for (const Sample& p : batch) addBoxes(p.st, ck.segmentReach(), ck.fingerReach(), ck.fixtureReach(p.st), boxes);
-        shared = candidatesOf(std::move(boxes));
+        if (opt.fatMargin > 0) {
+          shared = fat.candidates(boxes, opt.fatMargin * m.ropeRadius);
+        } else {
+          shared = candidatesOf(std::move(boxes));
+        }
       }
     }
     for (const Sample& p : batch)

@@ -174,6 +174,19 @@ std::string culledEqualsBruteForce(const Motion& m, double fps, MotionCheckOptio
   } else if (!culled.ok() && !perState.ok()) {
     EXPECT_EQ(culled.error().message, perState.error().message);
   }
+  // The batches' pairs found anew per batch, not kept for fat boxes: the very same
+  // candidates, so the very same tests (their count too).
+  MotionCheckOptions anew = opt;
+  anew.fatMargin = 0;
+  auto perBatch = certifyMotion(m, fps, anew);
+  EXPECT_EQ(culled.ok(), perBatch.ok());
+  if (culled.ok() && perBatch.ok()) {
+    EXPECT_EQ(culled->statesChecked, perBatch->statesChecked);
+    EXPECT_EQ(culled->minClearance, perBatch->minClearance);
+    EXPECT_EQ(culled->distanceTests, perBatch->distanceTests);
+  } else if (!culled.ok() && !perBatch.ok()) {
+    EXPECT_EQ(culled.error().message, perBatch.error().message);
+  }
   opt.cull = false;
   auto brute = certifyMotion(m, fps, opt);
   EXPECT_EQ(culled.ok(), brute.ok());
@@ -295,4 +308,29 @@ TEST(MotionCheckCulled, EqualsBruteForceOnRealMotions) {
   }
   EXPECT_EQ(compared, 12);
   EXPECT_EQ(failed, 3);
+}
+
+// The fixed fingers' fold moves a long tail of links and fingers at once, for many
+// states (the motion whose certificate costs most): culled, with the batches' pairs kept
+// across batches (fat boxes), it decides as the brute force does; and with a rope too
+// thick for it, it fails at the same state with the same message.
+TEST(MotionCheckCulled, EqualsBruteForceOnAFixedFingerFold) {
+  auto knot = resolveKnot("figure-eight");
+  ASSERT_TRUE(knot.ok());
+  auto d = layoutPaper(knot->code.open);
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  auto lift = liftPolygonal(d.value());
+  ASSERT_TRUE(lift.ok()) << lift.error().message;
+  auto plan = planFixedFold(lift.value(), false);
+  ASSERT_TRUE(plan.ok()) << plan.error().message;
+  auto fold = foldFixed(plan.value());
+  ASSERT_TRUE(fold.ok()) << fold.error().message;
+  double saved = 1;
+  EXPECT_EQ(culledEqualsBruteForce(fold.value(), 24, {}, &saved), "ok");
+  EXPECT_LT(saved, 0.5);  // most pairs are never measured
+  Motion thick = fold.value();
+  thick.ropeRadius *= 3;
+  thick.fingerRadius *= 3;
+  const std::string outcome = culledEqualsBruteForce(thick, 24);
+  EXPECT_NE(outcome.find("come within"), std::string::npos) << outcome;
 }
