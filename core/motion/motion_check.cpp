@@ -342,12 +342,21 @@ class FatCandidates {
     for (std::size_t k = 0; within && k < boxes.size(); ++k)
       within = (fat_[k].lo.array() <= boxes[k].lo.array()).all() && (boxes[k].hi.array() <= fat_[k].hi.array()).all();
     if (!within) {
+      // A box that moved far since the last fat boxes were made gets a margin of up to
+      // twice that (at most four times `margin`), so that fast parts leave later.
+      const bool again = base_.size() == boxes.size();
       BoxSet grown = set;
-      const Eigen::Vector3d pad = Eigen::Vector3d::Constant(margin);
-      for (Box& b : grown.boxes) {
-        b.lo -= pad;
-        b.hi += pad;
+      for (std::size_t k = 0; k < grown.boxes.size(); ++k) {
+        Box& b = grown.boxes[k];
+        double pad = margin;
+        if (again) {
+          const double moved = std::max((b.lo - base_[k].lo).cwiseAbs().maxCoeff(), (b.hi - base_[k].hi).cwiseAbs().maxCoeff());
+          pad = std::clamp(2 * moved, margin, 4 * margin);
+        }
+        b.lo -= Eigen::Vector3d::Constant(pad);
+        b.hi += Eigen::Vector3d::Constant(pad);
       }
+      base_ = boxes;
       fat_ = grown.boxes;
       fatQueries_ = queries;
       pairs_ = candidatesOf(std::move(grown));
@@ -366,7 +375,7 @@ class FatCandidates {
   }
 
  private:
-  std::vector<Box> fat_;
+  std::vector<Box> fat_, base_;  // the fat boxes, and the boxes they were made from
   std::size_t fatQueries_ = 0;
   Candidates pairs_;  // of the fat boxes
 };
