@@ -47,27 +47,39 @@ void arcLengths(const std::vector<Eigen::Vector3d>& chain, std::vector<double>& 
 
 // Buffers maxDisplacement reuses.
 struct DisplacementScratch {
-  std::vector<double> ca, cb, params;
+  std::vector<double> params;
 };
 
-double maxDisplacement(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b,
+// One past `bound`: a squared distance above it has its root above `bound` (the factor
+// covers the rounding of the square and of the root).
+double squaredBound(double bound) {
+  return std::isfinite(bound) ? bound * bound * (1 + 1e-12) : std::numeric_limits<double>::infinity();
+}
+
+// The largest distance between string material of chains a and b (arc lengths ca, cb at
+// their vertices). The root of the largest squared distance is the largest distance, bit
+// for bit (the root is correctly rounded and never decreasing), so one root is taken.
+// Once the squared distance passes squaredBound(bound), it stops: any value above `bound`
+// (the caller only compares it with `bound`); within `bound` the exact value.
+double maxDisplacement(const std::vector<Eigen::Vector3d>& a, const std::vector<double>& ca,
+                       const std::vector<Eigen::Vector3d>& b, const std::vector<double>& cb, double bound,
                        DisplacementScratch& w) {
-  arcLengths(a, w.ca);
-  arcLengths(b, w.cb);
-  const auto &ca = w.ca, &cb = w.cb;
-  double m = 0;
+  const double stop = squaredBound(bound);
+  double m2 = 0;
   if (ca == cb) {
     // Vertices at the same arc lengths (fixed links): the material at a vertex's arc
     // length is that vertex in both, and between vertices both are linear.
-    for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, (a[i] - b[i]).norm());
-    return m;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if ((m2 = std::max(m2, (a[i] - b[i]).squaredNorm())) > stop) break;
+    return std::sqrt(m2);
   }
   w.params.resize(ca.size() + cb.size());
   std::merge(ca.begin(), ca.end(), cb.begin(), cb.end(), w.params.begin());
   std::size_t ja = 0, jb = 0;
   for (double s : w.params)
-    m = std::max(m, (pointAtLengthFrom(a, ca, s, ja) - pointAtLengthFrom(b, cb, s, jb)).norm());
-  return m;
+    if ((m2 = std::max(m2, (pointAtLengthFrom(a, ca, s, ja) - pointAtLengthFrom(b, cb, s, jb)).squaredNorm())) > stop)
+      break;
+  return std::sqrt(m2);
 }
 
 // Largest displacement of a finger between two states (fingers matched by id).
@@ -79,8 +91,8 @@ double fingerMaxDisplacement(const MotionState& a, const MotionState& b) {
   for (std::size_t i = 0; aligned && i < fa.size(); ++i)
     aligned = fa[i].id == fb[i].id && (i == 0 || fa[i - 1].id < fa[i].id);
   if (aligned) {
-    for (std::size_t i = 0; i < fa.size(); ++i) m = std::max(m, (fa[i].pos - fb[i].pos).norm());
-    return m;
+    for (std::size_t i = 0; i < fa.size(); ++i) m = std::max(m, (fa[i].pos - fb[i].pos).squaredNorm());
+    return std::sqrt(m);  // the largest distance, as in maxDisplacement
   }
   std::multimap<int, Eigen::Vector3d> byId;
   for (const FingerState& f : fb) byId.emplace(f.id, f.pos);
@@ -193,6 +205,40 @@ void addBoxes(const MotionState& st, double segReach, double fingerReach, const 
   }
 }
 
+// Whether two closed boxes meet.
+bool boxesMeet(const Box& a, const Box& b) {
+  return a.lo.x() <= b.hi.x() && b.lo.x() <= a.hi.x() && a.lo.y() <= b.hi.y() && b.lo.y() <= a.hi.y() &&
+         a.lo.z() <= b.hi.z() && b.lo.z() <= a.hi.z();
+}
+
+// A uniform grid's cells: cubes of side h from `origin`, keyed by their three indices.
+struct GridFrame {
+  static constexpr long kSpan = 1 << 20;  // cells per axis the key holds
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  double h = 0;
+  Eigen::Vector3d cellOf(const Eigen::Vector3d& p) const {
+    return Eigen::Vector3d(std::floor((p.x() - origin.x()) / h), std::floor((p.y() - origin.y()) / h),
+                           std::floor((p.z() - origin.z()) / h));
+  }
+  static std::uint64_t key(long x, long y, long z) {
+    return (static_cast<std::uint64_t>(x) << 42) | (static_cast<std::uint64_t>(y) << 21) | static_cast<std::uint64_t>(z);
+  }
+  std::uint64_t keyOf(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d c = cellOf(p);
+    return key(long(c.x()), long(c.y()), long(c.z()));
+  }
+  // Twice the median extent of the segments' boxes (queries' boxes are points, or rods).
+  static double cellSize(const std::vector<Box>& boxes) {
+    std::vector<double> extents;
+    extents.reserve(boxes.size());
+    for (const Box& b : boxes)
+      if (b.info >= 0) extents.push_back((b.hi - b.lo).maxCoeff());
+    if (extents.empty()) extents.push_back(0);
+    std::nth_element(extents.begin(), extents.begin() + extents.size() / 2, extents.end());
+    return 2 * extents[extents.size() / 2];
+  }
+};
+
 // The same pairs as sweepAndPrune, found through a uniform grid: a box is entered in
 // every cell it meets (cells twice the segments' boxes' median extent), a pair of boxes that meet
 // is reported in one cell only (the one holding the low corner of their intersection),
@@ -201,38 +247,21 @@ void addBoxes(const MotionState& st, double segReach, double fingerReach, const 
 // flat diagram); the grid does not.
 template <class Report>
 void gridPairs(const std::vector<Box>& boxes, Report&& report) {
-  std::vector<double> extents;  // of the segments' boxes (fingers' are points)
-  extents.reserve(boxes.size());
-  for (const Box& b : boxes)
-    if (b.info >= 0) extents.push_back((b.hi - b.lo).maxCoeff());
-  if (extents.empty()) extents.push_back(0);
-  std::nth_element(extents.begin(), extents.begin() + extents.size() / 2, extents.end());
-  const double h = 2 * extents[extents.size() / 2];
-  Eigen::Vector3d origin = boxes.front().lo;
-  for (const Box& b : boxes) origin = origin.cwiseMin(b.lo);
-  constexpr long kSpan = 1 << 20;  // cells per axis the key holds
-  auto cellOf = [&](const Eigen::Vector3d& p) {
-    return Eigen::Vector3d(std::floor((p.x() - origin.x()) / h), std::floor((p.y() - origin.y()) / h),
-                           std::floor((p.z() - origin.z()) / h));
-  };
-  auto key = [](long x, long y, long z) {
-    return (static_cast<std::uint64_t>(x) << 42) | (static_cast<std::uint64_t>(y) << 21) | static_cast<std::uint64_t>(z);
-  };
-  auto meet = [](const Box& a, const Box& b) {
-    return a.lo.x() <= b.hi.x() && b.lo.x() <= a.hi.x() && a.lo.y() <= b.hi.y() && b.lo.y() <= a.hi.y() &&
-           a.lo.z() <= b.hi.z() && b.lo.z() <= a.hi.z();
-  };
+  GridFrame g;
+  g.h = GridFrame::cellSize(boxes);
+  g.origin = boxes.front().lo;
+  for (const Box& b : boxes) g.origin = g.origin.cwiseMin(b.lo);
   std::vector<std::pair<std::uint64_t, std::size_t>> entries;
   std::vector<std::size_t> large;
   for (std::size_t k = 0; k < boxes.size(); ++k) {
-    const Eigen::Vector3d lo = cellOf(boxes[k].lo), hi = cellOf(boxes[k].hi);
-    if (!(h > 0) || (hi - lo).maxCoeff() > 3 || hi.maxCoeff() >= kSpan) {
+    const Eigen::Vector3d lo = g.cellOf(boxes[k].lo), hi = g.cellOf(boxes[k].hi);
+    if (!(g.h > 0) || (hi - lo).maxCoeff() > 3 || hi.maxCoeff() >= GridFrame::kSpan) {
       large.push_back(k);
       continue;
     }
     for (long x = long(lo.x()); x <= long(hi.x()); ++x)
       for (long y = long(lo.y()); y <= long(hi.y()); ++y)
-        for (long z = long(lo.z()); z <= long(hi.z()); ++z) entries.emplace_back(key(x, y, z), k);
+        for (long z = long(lo.z()); z <= long(hi.z()); ++z) entries.emplace_back(GridFrame::key(x, y, z), k);
   }
   std::sort(entries.begin(), entries.end());
   for (std::size_t a = 0; a < entries.size();) {
@@ -241,9 +270,8 @@ void gridPairs(const std::vector<Box>& boxes, Report&& report) {
     for (std::size_t i = a; i < e; ++i)
       for (std::size_t j = i + 1; j < e; ++j) {
         const Box &p = boxes[entries[i].second], &q = boxes[entries[j].second];
-        if ((p.info < 0 && q.info < 0) || !meet(p, q)) continue;
-        const Eigen::Vector3d c = cellOf(p.lo.cwiseMax(q.lo));
-        if (key(long(c.x()), long(c.y()), long(c.z())) == entries[a].first) report(p, q);
+        if ((p.info < 0 && q.info < 0) || !boxesMeet(p, q)) continue;
+        if (g.keyOf(p.lo.cwiseMax(q.lo)) == entries[a].first) report(p, q);
       }
     a = e;
   }
@@ -253,38 +281,104 @@ void gridPairs(const std::vector<Box>& boxes, Report&& report) {
     for (std::size_t m = 0; m < boxes.size(); ++m) {
       if (m == k || (isLarge[m] && m < k)) continue;  // a pair of large boxes once
       const Box &p = boxes[k], &q = boxes[m];
-      if ((p.info < 0 && q.info < 0) || !meet(p, q)) continue;
+      if ((p.info < 0 && q.info < 0) || !boxesMeet(p, q)) continue;
       report(p, q);
     }
 }
 
-// The pairs the boxes' overlaps give (Candidates), sorted.
-Candidates candidatesOf(BoxSet set) {
-  Candidates out;
+// The pairs a broad phase reports, gathered: segment pairs, and (query, segment) hits.
+struct PairSink {
+  std::vector<std::pair<std::size_t, std::size_t>> segmentPairs;
   std::vector<std::pair<std::size_t, std::size_t>> hits;  // (query, segment)
-  auto pairs = [&](std::vector<Box>& boxes, auto&& report) {
-    if (boxes.size() > 64) gridPairs(boxes, report);
-    else sweepAndPrune(boxes, report);
-  };
-  pairs(set.boxes, [&](const Box& a, const Box& b) {
+  void operator()(const Box& a, const Box& b) {
     if (a.info >= 0 && b.info >= 0) {
-      out.segmentPairs.emplace_back(std::min(a.info, b.info), std::max(a.info, b.info));
+      segmentPairs.emplace_back(std::min(a.info, b.info), std::max(a.info, b.info));
       return;
     }
     const long s = a.info >= 0 ? a.info : b.info;
     hits.emplace_back(-1 - (a.info >= 0 ? b.info : a.info), s);
-  });
-  std::sort(out.segmentPairs.begin(), out.segmentPairs.end());
-  std::sort(hits.begin(), hits.end());
-  const std::size_t queries = set.fingers + set.fixtures;
-  out.start.assign(queries + 1, 0);
-  for (const auto& h : hits) {
-    ++out.start[h.first + 1];
-    out.near.push_back(h.second);
   }
-  for (std::size_t q = 0; q < queries; ++q) out.start[q + 1] += out.start[q];
-  return out;
+  // Every pair of `boxes` that meet (not two queries).
+  void allPairs(std::vector<Box>& boxes) {
+    if (boxes.size() > 64) gridPairs(boxes, *this);
+    else sweepAndPrune(boxes, *this);
+  }
+  // The pairs, sorted, as Candidates for `queries` fingers and fixtures.
+  Candidates sorted(std::size_t queries) {
+    Candidates out;
+    std::sort(segmentPairs.begin(), segmentPairs.end());
+    std::sort(hits.begin(), hits.end());
+    out.segmentPairs = std::move(segmentPairs);
+    out.start.assign(queries + 1, 0);
+    out.near.reserve(hits.size());
+    for (const auto& h : hits) {
+      ++out.start[h.first + 1];
+      out.near.push_back(h.second);
+    }
+    for (std::size_t q = 0; q < queries; ++q) out.start[q + 1] += out.start[q];
+    return out;
+  }
+};
+
+// The pairs the boxes' overlaps give (Candidates), sorted.
+Candidates candidatesOf(BoxSet set) {
+  PairSink sink;
+  sink.allPairs(set.boxes);
+  return sink.sorted(set.fingers + set.fixtures);
 }
+
+// The broad phase of batches of one shape, kept across batches (certify's shared broad
+// phase): the pairs are found once for the boxes grown by a margin (fat boxes), and while
+// every box of a batch lies within its fat box, the batch's pairs are those fat pairs
+// whose boxes meet: the pairs of boxes that meet are among the fat ones (boxes within
+// boxes that meet), so the same candidates as candidatesOf, in the same order, without a
+// sort per batch. A box that leaves its fat box has all fat boxes made anew.
+class FatCandidates {
+ public:
+  Candidates candidates(const BoxSet& set, double margin) {
+    const std::vector<Box>& boxes = set.boxes;
+    const std::size_t queries = set.fingers + set.fixtures;
+    bool within = fat_.size() == boxes.size() && fatQueries_ == queries;
+    for (std::size_t k = 0; within && k < boxes.size(); ++k)
+      within = (fat_[k].lo.array() <= boxes[k].lo.array()).all() && (boxes[k].hi.array() <= fat_[k].hi.array()).all();
+    if (!within) {
+      // A box that moved far since the last fat boxes were made gets a margin of up to
+      // twice that (at most four times `margin`), so that fast parts leave later.
+      const bool again = base_.size() == boxes.size();
+      BoxSet grown = set;
+      for (std::size_t k = 0; k < grown.boxes.size(); ++k) {
+        Box& b = grown.boxes[k];
+        double pad = margin;
+        if (again) {
+          const double moved = std::max((b.lo - base_[k].lo).cwiseAbs().maxCoeff(), (b.hi - base_[k].hi).cwiseAbs().maxCoeff());
+          pad = std::clamp(2 * moved, margin, 4 * margin);
+        }
+        b.lo -= Eigen::Vector3d::Constant(pad);
+        b.hi += Eigen::Vector3d::Constant(pad);
+      }
+      base_ = boxes;
+      fat_ = grown.boxes;
+      fatQueries_ = queries;
+      pairs_ = candidatesOf(std::move(grown));
+    }
+    Candidates out;
+    for (const auto& [i, j] : pairs_.segmentPairs)
+      if (boxesMeet(boxes[i], boxes[j])) out.segmentPairs.emplace_back(i, j);
+    const std::size_t n = boxes.size() - queries;  // segments first, then queries
+    out.start.assign(queries + 1, 0);
+    for (std::size_t q = 0; q < queries; ++q) {
+      for (std::size_t k = pairs_.start[q]; k < pairs_.start[q + 1]; ++k)
+        if (boxesMeet(boxes[n + q], boxes[pairs_.near[k]])) out.near.push_back(pairs_.near[k]);
+      out.start[q + 1] = out.near.size();
+    }
+    return out;
+  }
+
+ private:
+  std::vector<Box> fat_, base_;  // the fat boxes, and the boxes they were made from
+  std::size_t fatQueries_ = 0;
+  Candidates pairs_;  // of the fat boxes
+};
 
 // Whether two states have the same shape: as many segments, the same fingers in order,
 // as many fixtures (so that boxes of one index bound the same thing in both).
@@ -360,13 +454,16 @@ struct Checker {
   // inputs are bit for bit those of the last state checked (segments with the same
   // vertices at the same arc lengths, a finger or fixture where it was with only such
   // segments near) are not repeated: they passed there and give the same numbers here.
-  std::optional<Error> check(const MotionState& st, double t, long frame, const Candidates* shared = nullptr) {
+  std::optional<Error> check(const MotionState& st, double t, long frame, const Candidates* shared,
+                             const std::vector<double>* arcs) {
     ++report.statesChecked;
     const auto& c = st.chain;
     if (c.size() < 2) return fail(t, frame, "the string has fewer than two vertices");
     const double r = motion.ropeRadius, diameter = 2 * r;
-    // Length.
-    const double len = polylineLength(c);
+    if (!arcs) arcLengths(c, cumBuf);
+    const std::vector<double>& cum = arcs ? *arcs : cumBuf;
+    // Length: the arc length at the end, the sum polylineLength makes in the same order.
+    const double len = cum.back();
     if (length0 < 0) length0 = len;
     if (std::abs(len - length0) > opt.lengthTolerance * length0)
       return fail(t, frame, "string length changed from " + fmt(length0) + " to " + fmt(len));
@@ -381,8 +478,6 @@ struct Checker {
                       "link " + std::to_string(i) + " changed length from " + fmt(links0[i]) + " to " + fmt(link));
       }
     }
-    arcLengths(c, cumBuf);
-    const std::vector<double>& cum = cumBuf;
     const std::size_t n = c.size() - 1;
     const double rf = motion.fingerRadius;
     // Reaches: a pair farther apart than its reach can neither fail nor lower the minimum.
@@ -592,63 +687,86 @@ Result<MotionCheckReport> certify(const Motion& m, double fps, const MotionCheck
   const long frames = static_cast<long>(std::floor(T * fps + 1e-9)) + 1;
   const double maxStep = opt.maxStepFraction * m.ropeRadius;
 
-  MotionState prev = m.at(0);
-  if (auto e = ck.check(prev, 0, 0)) return *e;
+  // A state of the motion with its arc lengths (computed once: the bisection compares it
+  // with the state before it, maybe more than once, and the check measures along it).
+  struct Sample {
+    double t = 0;
+    MotionState st;
+    std::vector<double> cum;
+    long frame = -1;
+  };
+  auto sample = [&](double t) {
+    Sample s{t, m.at(t), {}, -1};
+    arcLengths(s.st.chain, s.cum);
+    return s;
+  };
+  Sample prev = sample(0);
+  if (auto e = ck.check(prev.st, 0, 0, nullptr, &prev.cum)) return *e;
   DisplacementScratch scratch;
   // The states of a frame interval are found first (bisection by displacement alone, so
   // the same states in the same order), then checked in batches that share one broad
   // phase: the boxes each part sweeps over the batch and the state checked before it.
-  struct Pending {
-    double t;
-    MotionState st;
-    long frame;
-  };
-  std::vector<Pending> batch;
+  // The last state found is the batch's last (or `prev` when the batch is empty).
+  std::vector<Sample> batch;
+  FatCandidates fat;  // the shared broad phase, across batches
+  auto latest = [&]() -> const Sample& { return batch.empty() ? prev : batch.back(); };
   auto flush = [&]() -> std::optional<Error> {
     std::optional<Candidates> shared;
     if (opt.cull && opt.reuse && ck.culls() && ck.hasPrev && !batch.empty()) {
       bool same = true;
-      for (const Pending& p : batch) same = same && sameShape(p.st, ck.prev);
+      for (const Sample& p : batch) same = same && sameShape(p.st, ck.prev);
       if (same) {
         BoxSet boxes;
         addBoxes(ck.prev, ck.segmentReach(), ck.fingerReach(), ck.fixtureReach(ck.prev), boxes);
-        for (const Pending& p : batch) addBoxes(p.st, ck.segmentReach(), ck.fingerReach(), ck.fixtureReach(p.st), boxes);
-        shared = candidatesOf(std::move(boxes));
+        for (const Sample& p : batch) addBoxes(p.st, ck.segmentReach(), ck.fingerReach(), ck.fixtureReach(p.st), boxes);
+        if (opt.fatMargin > 0) {
+          shared = fat.candidates(boxes, opt.fatMargin * m.ropeRadius);
+        } else {
+          shared = candidatesOf(std::move(boxes));
+        }
       }
     }
-    for (const Pending& p : batch)
-      if (auto e = ck.check(p.st, p.t, p.frame, shared ? &*shared : nullptr)) return e;
+    for (const Sample& p : batch)
+      if (auto e = ck.check(p.st, p.t, p.frame, shared ? &*shared : nullptr, &p.cum)) return e;
+    if (!batch.empty()) prev = std::move(batch.back());
     batch.clear();
     return std::nullopt;
   };
+  std::vector<Sample> stack;
   for (long f = 1; f <= frames; ++f) {
     const double t1 = std::min(T, f / fps);
     const double t0 = (f - 1) / fps;
     if (t0 >= T) break;
     // Refine [t0, t1] until consecutive states move at most maxStep.
-    std::vector<std::pair<double, MotionState>> stack{{t1, m.at(t1)}};
+    stack.clear();
+    stack.push_back(sample(t1));
     double tcur = t0;
     int guard = 0;
     while (!stack.empty()) {
-      const double tn = stack.back().first;
-      const MotionState& sn = stack.back().second;
-      const double d = std::max(maxDisplacement(prev.chain, sn.chain, scratch), fingerMaxDisplacement(prev, sn));
+      const Sample& sn = stack.back();
+      const double tn = sn.t;
+      const Sample& from = latest();
+      double d = maxDisplacement(from.st.chain, from.cum, sn.st.chain, sn.cum, maxStep, scratch);
+      if (!(d > maxStep)) d = std::max(d, fingerMaxDisplacement(from.st, sn.st));
       if (d > maxStep) {
         if (tn - tcur <= 1e-9 || ++guard > 4000000) {
+          // The jump, measured whole for the message.
+          d = std::max(maxDisplacement(from.st.chain, from.cum, sn.st.chain, sn.cum,
+                                       std::numeric_limits<double>::infinity(), scratch),
+                       fingerMaxDisplacement(from.st, sn.st));
           if (auto e = flush()) return *e;  // the states before it come first
           std::ostringstream os;
           os << "motion certificate (" << motionKindName(m.kind) << "): at t = " << fmt(tcur)
              << " s: the string jumps by " << fmt(d) << " in " << fmt(tn - tcur) << " s (not continuous)";
           return Error::internal(os.str());
         }
-        const double tm = 0.5 * (tcur + tn);
-        stack.push_back({tm, m.at(tm)});
+        stack.push_back(sample(0.5 * (tcur + tn)));
         continue;
       }
       const bool isFrame = stack.size() == 1 && tn == t1 && t1 == f / fps;
-      prev = std::move(stack.back().second);
+      batch.push_back(std::move(stack.back()));
       stack.pop_back();
-      batch.push_back({tn, prev, isFrame ? f : -1});
+      batch.back().frame = isFrame ? f : -1;
       tcur = tn;
       if (batch.size() >= std::max<std::size_t>(1, opt.batch))
         if (auto e = flush()) return *e;
