@@ -21,6 +21,7 @@
 
 #include "core/diagram/certificate.hpp"
 #include "core/diagram/planar_embedding.hpp"
+#include "core/diagram/segment_tree.hpp"
 
 namespace knot::core {
 namespace {
@@ -515,7 +516,11 @@ Drawing extractDrawing(const Working& w, const DiagramEmbedding& e) {
   return d;
 }
 
-// A uniform grid over segments (the drawing's live edges) for local exact tests.
+// The drawing's live edges in a uniform grid, for local tests: the relaxation's force
+// sums and the readability measures follow the grid's order of visits. Edges and vertices
+// are also filed in SegmentTrees (cells that adapt to crowding, as in a Tutte drawing)
+// for the exact checks of a vertex's step (Guard::stepClear), whose yes/no answers do not
+// depend on the order in which things are tried.
 class SegmentGrid {
  public:
   SegmentGrid(const Drawing& d, double cell) : d_(d), minCell_(cell) { rebuild(); }
@@ -539,6 +544,8 @@ class SegmentGrid {
     span_.assign(d_.edges.size(), {-1, -1, -1, -1});
     stamp_.assign(d_.edges.size(), 0);
     now_ = 0;
+    edgeTree_.reset(lo, hi);
+    vertexTree_.reset(lo, hi);
     for (std::size_t id = 0; id < d_.edges.size(); ++id)
       if (d_.edges[id][0] >= 0) insert(static_cast<int>(id));
   }
@@ -555,6 +562,11 @@ class SegmentGrid {
     span_[static_cast<std::size_t>(id)] = r;
     for (int y = r[2]; y <= r[3]; ++y)
       for (int x = r[0]; x <= r[1]; ++x) cells_[cellAt(x, y)].push_back(id);
+    edgeTree_.insert(id, a, b);
+    // A vertex is filed with its first edge and stays (a removed bend has no edges left,
+    // which Guard::stepClear reads off the drawing).
+    for (int v : e)
+      if (!vertexTree_.filed(v)) vertexTree_.insert(v, d_.pos[static_cast<std::size_t>(v)], d_.pos[static_cast<std::size_t>(v)]);
   }
 
   void erase(int id) {
@@ -567,18 +579,35 @@ class SegmentGrid {
         c.pop_back();
       }
     r = {-1, -1, -1, -1};
+    edgeTree_.erase(id);
   }
 
   // Re-files the edges at v after v moved (only those whose cell range changed).
   void refresh(int v) {
+    const Vec& p = d_.pos[static_cast<std::size_t>(v)];
+    if (vertexTree_.filed(v)) vertexTree_.update(v, p, p);
     for (int id : d_.edgesAt[static_cast<std::size_t>(v)]) {
       const auto& e = d_.edges[static_cast<std::size_t>(id)];
       const Vec& a = d_.pos[static_cast<std::size_t>(e[0])];
       const Vec& b = d_.pos[static_cast<std::size_t>(e[1])];
+      if (edgeTree_.filed(id)) edgeTree_.update(id, a, b);
       if (range(a.cwiseMin(b), a.cwiseMax(b)) == span_[static_cast<std::size_t>(id)]) continue;
       erase(id);
       insert(id);
     }
+  }
+
+  // Calls f(id) for every edge with a point z in the box [lo, hi] where near(z, z), and
+  // perhaps for other edges, in no particular order, until f returns false
+  // (SegmentTree::visit). For tests whose answer does not depend on the order.
+  template <class Near, class F>
+  void visitEdgesNear(const Vec& lo, const Vec& hi, Near&& near, F&& f) const {
+    edgeTree_.visit(lo, hi, near, f);
+  }
+  // The same for the vertices that have (or had) an edge, as points.
+  template <class Near, class F>
+  void visitVerticesNear(const Vec& lo, const Vec& hi, Near&& near, F&& f) const {
+    vertexTree_.visit(lo, hi, near, f);
   }
 
   // Calls f(id) once for every edge filed in a cell that the box [lo, hi] touches.
@@ -620,6 +649,7 @@ class SegmentGrid {
   std::vector<std::array<int, 4>> span_;
   std::vector<unsigned> stamp_;
   unsigned now_ = 0;
+  SegmentTree edgeTree_{64}, vertexTree_{8};
 };
 
 // Exact local tests that keep the drawing a plane drawing of the same embedding.
@@ -658,7 +688,7 @@ class Guard {
       }
       swept[m++] = region(q, old, p, u, -1);
     }
-    return m == 0 || regionsClear(swept.data(), m, v);
+    return m == 0 || stepClear(swept.data(), m, v, old, p);
   }
 
   // Whether the closed segment ab meets no edge except those at vertex `skip`, and holds
@@ -695,6 +725,56 @@ class Guard {
       std::swap(r.apex[1], r.apex[2]);
     }
     return r;
+  }
+
+  // Whether regions r[0..n), the triangles (u_i, old, p) that the edges (u_i, v) sweep
+  // when v steps from old to p, meet nothing but edges at v and edges at u_i touching
+  // r[i] only at u_i: the same answer as regionsClear(r, n, v), found from fewer
+  // candidates. The drawing is a plane drawing (edges meet only at common ends, and no
+  // vertex lies on an edge not at it), so an edge e not at v that meets r[i] where it may
+  // not either has an end inside r[i], or meets the step [old, p]: it cannot meet the
+  // side [u_i, old], an edge of the drawing, so it enters and leaves r[i] (or, at u_i,
+  // leaves it) through the other two sides, and it cannot run along [u_i, p] alone
+  // without holding u_i or p. Conversely, an edge meeting [old, p] meets every r[i]
+  // beyond u_i, and a vertex inside r[i] other than v and u_i is a free end of the
+  // string or has an edge not at v that meets r[i] there. A long edge beside a long
+  // narrow sweep is never looked at.
+  bool stepClear(const Region* r, std::size_t n, int v, const Vec& old, const Vec& p) {
+    bool clear = true;
+    const auto anywhere = [](const Vec&, const Vec&) { return true; };
+    grid_.visitEdgesNear(old.cwiseMin(p), old.cwiseMax(p), anywhere, [&](int id) {
+      const auto& e = d_.edges[static_cast<std::size_t>(id)];
+      if (e[0] < 0 || e[0] == v || e[1] == v) return true;
+      if (segmentsMeet(old, p, d_.pos[static_cast<std::size_t>(e[0])], d_.pos[static_cast<std::size_t>(e[1])]))
+        clear = false;
+      return clear;
+    });
+    for (std::size_t i = 0; i < n && clear; ++i) {
+      const Region& t = r[i];
+      // Only parts of the plane that the triangle may meet: a box strictly outside one of
+      // its sides holds no point of it. orient(a, b, x) is linear in x, so the box is
+      // outside side ab iff its corner furthest to the left of ab is (decided exactly; the
+      // signs of the coordinate differences that pick that corner are exact).
+      auto near = [&](const Vec& blo, const Vec& bhi) {
+        for (std::size_t s = 0; s < 3; ++s) {
+          const Vec& a = t.t[s];
+          const Vec& b = t.t[(s + 1) % 3];
+          const Vec corner(b.y() < a.y() ? bhi.x() : blo.x(), b.x() > a.x() ? bhi.y() : blo.y());
+          if (orient(a, b, corner) < 0) return false;
+        }
+        return true;
+      };
+      grid_.visitVerticesNear(t.lo, t.hi, near, [&](int y) {
+        if (y == v || y == t.apex[0] || y == t.apex[1] || y == t.apex[2]) return true;
+        if (!inTriangle(d_.pos[static_cast<std::size_t>(y)], t.t)) return true;
+        bool blocks = y == d_.start || y == d_.end;
+        for (int id : d_.edgesAt[static_cast<std::size_t>(y)])
+          blocks = blocks || d_.other(id, y) != v;
+        if (blocks) clear = false;
+        return clear;
+      });
+    }
+    return clear;
   }
 
   // Whether edge `id` meets region r anywhere it may not.

@@ -1,0 +1,118 @@
+#include "core/diagram/segment_tree.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace knot::core {
+
+void SegmentTree::reset(const Vec& lo, const Vec& hi) {
+  nodes_.clear();
+  overflow_.clear();
+  std::fill(state_.begin(), state_.end(), kNone);
+  for (auto& l : leaves_) l.clear();
+  std::fill(stamp_.begin(), stamp_.end(), 0u);
+  now_ = 0;
+  Node root;
+  root.cx = 0.5 * (lo.x() + hi.x());
+  root.cy = 0.5 * (lo.y() + hi.y());
+  root.half = 0.75 * std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1e-300});
+  // Rounding errors of the corner tests are below 1e-15 of the coordinates' magnitude.
+  eta_ = 1e-9 * (root.half + std::abs(root.cx) + std::abs(root.cy));
+  nodes_.push_back(std::move(root));
+}
+
+bool SegmentTree::meets(const Seg& s, const Node& n) const {
+  const double r = n.half + eta_;
+  const double x0 = n.cx - r, x1 = n.cx + r, y0 = n.cy - r, y1 = n.cy + r;
+  if (std::max(s.p.x(), s.q.x()) < x0 || std::min(s.p.x(), s.q.x()) > x1 || std::max(s.p.y(), s.q.y()) < y0 ||
+      std::min(s.p.y(), s.q.y()) > y1)
+    return false;
+  const double dx = s.q.x() - s.p.x(), dy = s.q.y() - s.p.y();
+  if (dx == 0 && dy == 0) return true;
+  // The square's corners strictly on one side of the segment's line: apart. If the
+  // segment has a point in the square without the slack, the corners reach eta_ times its
+  // length to both sides, far beyond the rounding of these products.
+  auto side = [&](double x, double y) { return dx * (y - s.p.y()) - dy * (x - s.p.x()); };
+  const double a = side(x0, y0), b = side(x1, y0), c = side(x1, y1), d = side(x0, y1);
+  return !((a > 0 && b > 0 && c > 0 && d > 0) || (a < 0 && b < 0 && c < 0 && d < 0));
+}
+
+void SegmentTree::file(int id, int at) {
+  nodes_[static_cast<std::size_t>(at)].items.push_back(id);
+  leaves_[static_cast<std::size_t>(id)].push_back(at);
+}
+
+void SegmentTree::split(int at) {
+  std::vector<int> items;
+  items.swap(nodes_[static_cast<std::size_t>(at)].items);
+  for (int id : items) {
+    auto& l = leaves_[static_cast<std::size_t>(id)];
+    l.erase(std::find(l.begin(), l.end(), at));
+  }
+  for (int q = 0; q < 4; ++q) {
+    const Node& parent = nodes_[static_cast<std::size_t>(at)];
+    Node c;
+    c.half = 0.5 * parent.half;
+    c.cx = parent.cx + ((q & 1) ? c.half : -c.half);
+    c.cy = parent.cy + ((q & 2) ? c.half : -c.half);
+    c.parent = at;
+    c.depth = parent.depth + 1;
+    nodes_[static_cast<std::size_t>(at)].child[static_cast<std::size_t>(q)] = static_cast<int>(nodes_.size());
+    nodes_.push_back(std::move(c));
+  }
+  for (int id : items)
+    for (int c : nodes_[static_cast<std::size_t>(at)].child)
+      if (meets(seg_[static_cast<std::size_t>(id)], nodes_[static_cast<std::size_t>(c)])) file(id, c);
+}
+
+void SegmentTree::descend(int id, int at) {
+  const Seg& s = seg_[static_cast<std::size_t>(id)];
+  if (!meets(s, nodes_[static_cast<std::size_t>(at)])) return;
+  if (nodes_[static_cast<std::size_t>(at)].child[0] >= 0) {
+    const std::array<int, 4> child = nodes_[static_cast<std::size_t>(at)].child;
+    for (int c : child) descend(id, c);
+    return;
+  }
+  file(id, at);
+  const Node& n = nodes_[static_cast<std::size_t>(at)];
+  if (n.items.size() > leafSize_ && n.depth < kMaxDepth) split(at);
+}
+
+void SegmentTree::insert(int id, const Vec& p, const Vec& q) {
+  const std::size_t i = static_cast<std::size_t>(id);
+  if (i >= state_.size()) {
+    state_.resize(i + 1, kNone);
+    seg_.resize(i + 1);
+    leaves_.resize(i + 1);
+    stamp_.resize(i + 1, 0u);
+  }
+  seg_[i] = {p, q};
+  const Node& root = nodes_.front();
+  const Vec lo = p.cwiseMin(q), hi = p.cwiseMax(q);
+  if (lo.x() < root.cx - root.half || hi.x() > root.cx + root.half || lo.y() < root.cy - root.half ||
+      hi.y() > root.cy + root.half) {
+    state_[i] = kOverflow;
+    overflow_.push_back(id);
+    return;
+  }
+  state_[i] = kTree;
+  descend(id, 0);
+}
+
+void SegmentTree::erase(int id) {
+  const std::size_t i = static_cast<std::size_t>(id);
+  if (state_[i] == kOverflow) {
+    overflow_.erase(std::find(overflow_.begin(), overflow_.end(), id));
+  } else {
+    for (int at : leaves_[i]) {
+      auto& items = nodes_[static_cast<std::size_t>(at)].items;
+      auto it = std::find(items.begin(), items.end(), id);
+      *it = items.back();
+      items.pop_back();
+    }
+    leaves_[i].clear();
+  }
+  state_[i] = kNone;
+}
+
+}  // namespace knot::core
