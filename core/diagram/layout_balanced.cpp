@@ -751,19 +751,7 @@ class Guard {
     });
     for (std::size_t i = 0; i < n && clear; ++i) {
       const Region& t = r[i];
-      // Only parts of the plane that the triangle may meet: a box strictly outside one of
-      // its sides holds no point of it. orient(a, b, x) is linear in x, so the box is
-      // outside side ab iff its corner furthest to the left of ab is (decided exactly; the
-      // signs of the coordinate differences that pick that corner are exact).
-      auto near = [&](const Vec& blo, const Vec& bhi) {
-        for (std::size_t s = 0; s < 3; ++s) {
-          const Vec& a = t.t[s];
-          const Vec& b = t.t[(s + 1) % 3];
-          const Vec corner(b.y() < a.y() ? bhi.x() : blo.x(), b.x() > a.x() ? bhi.y() : blo.y());
-          if (orient(a, b, corner) < 0) return false;
-        }
-        return true;
-      };
+      auto near = [&](const Vec& blo, const Vec& bhi) { return mayMeet(t, blo, bhi); };
       grid_.visitVerticesNear(t.lo, t.hi, near, [&](int y) {
         if (y == v || y == t.apex[0] || y == t.apex[1] || y == t.apex[2]) return true;
         if (!inTriangle(d_.pos[static_cast<std::size_t>(y)], t.t)) return true;
@@ -775,6 +763,21 @@ class Guard {
       });
     }
     return clear;
+  }
+
+  // Whether region r may meet the box [lo, hi]: false only if the box lies strictly
+  // outside one of its sides (or apart from its bounding box). orient(a, b, x) is linear
+  // in x, so the box is outside side ab iff its corner furthest to the left of ab is
+  // (decided exactly; the signs of the coordinate differences that pick it are exact).
+  static bool mayMeet(const Region& r, const Vec& lo, const Vec& hi) {
+    if (hi.x() < r.lo.x() || hi.y() < r.lo.y() || lo.x() > r.hi.x() || lo.y() > r.hi.y()) return false;
+    for (std::size_t s = 0; s < 3; ++s) {
+      const Vec& a = r.t[s];
+      const Vec& b = r.t[(s + 1) % 3];
+      const Vec corner(b.y() < a.y() ? hi.x() : lo.x(), b.x() > a.x() ? hi.y() : lo.y());
+      if (orient(a, b, corner) < 0) return false;
+    }
+    return true;
   }
 
   // Whether edge `id` meets region r anywhere it may not.
@@ -811,8 +814,15 @@ class Guard {
             inTriangle(d_.pos[static_cast<std::size_t>(endVertex)], r[i].t))
           return false;
     }
+    // Every edge that blocks has a point in some region, so the edges near the regions
+    // (SegmentTree::visit) are all that need the exact test.
+    auto near = [&](const Vec& blo, const Vec& bhi) {
+      for (std::size_t i = 0; i < n; ++i)
+        if (mayMeet(r[i], blo, bhi)) return true;
+      return false;
+    };
     bool clear = true;
-    grid_.visit(lo, hi, [&](int id) {
+    grid_.visitEdgesNear(lo, hi, near, [&](int id) {
       const auto& e = d_.edges[static_cast<std::size_t>(id)];
       if (e[0] == skip || e[1] == skip) return true;
       for (std::size_t i = 0; i < n; ++i)

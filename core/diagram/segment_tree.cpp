@@ -38,16 +38,44 @@ bool SegmentTree::meets(const Seg& s, const Node& n) const {
 }
 
 void SegmentTree::file(int id, int at) {
-  nodes_[static_cast<std::size_t>(at)].items.push_back(id);
-  leaves_[static_cast<std::size_t>(id)].push_back(at);
+  auto& items = nodes_[static_cast<std::size_t>(at)].items;
+  auto& filings = leaves_[static_cast<std::size_t>(id)];
+  items.push_back({id, static_cast<int>(filings.size())});
+  filings.push_back({at, static_cast<int>(items.size()) - 1});
+}
+
+void SegmentTree::unfileLast(int id) {
+  auto& filings = leaves_[static_cast<std::size_t>(id)];
+  const Filing f = filings.back();
+  filings.pop_back();
+  auto& items = nodes_[static_cast<std::size_t>(f.leaf)].items;
+  if (static_cast<std::size_t>(f.slot) + 1 != items.size()) {  // another id fills the gap
+    const Entry moved = items.back();
+    items[static_cast<std::size_t>(f.slot)] = moved;
+    leaves_[static_cast<std::size_t>(moved.id)][static_cast<std::size_t>(moved.k)].slot = f.slot;
+  }
+  items.pop_back();
 }
 
 void SegmentTree::split(int at) {
-  std::vector<int> items;
-  items.swap(nodes_[static_cast<std::size_t>(at)].items);
-  for (int id : items) {
-    auto& l = leaves_[static_cast<std::size_t>(id)];
-    l.erase(std::find(l.begin(), l.end(), at));
+  // Take every entry out (its filing moved to the back of its id's list first), then file
+  // the ids in the children they meet.
+  std::vector<int> ids;
+  auto& items = nodes_[static_cast<std::size_t>(at)].items;
+  ids.reserve(items.size());
+  while (!items.empty()) {
+    const Entry e = items.back();
+    ids.push_back(e.id);
+    auto& filings = leaves_[static_cast<std::size_t>(e.id)];
+    // Move this filing to the back of the id's list, then drop it.
+    const int last = static_cast<int>(filings.size()) - 1;
+    if (e.k != last) {
+      const Filing other = filings[static_cast<std::size_t>(last)];
+      std::swap(filings[static_cast<std::size_t>(e.k)], filings[static_cast<std::size_t>(last)]);
+      nodes_[static_cast<std::size_t>(other.leaf)].items[static_cast<std::size_t>(other.slot)].k = e.k;
+      items.back().k = last;
+    }
+    unfileLast(e.id);
   }
   for (int q = 0; q < 4; ++q) {
     const Node& parent = nodes_[static_cast<std::size_t>(at)];
@@ -60,7 +88,7 @@ void SegmentTree::split(int at) {
     nodes_[static_cast<std::size_t>(at)].child[static_cast<std::size_t>(q)] = static_cast<int>(nodes_.size());
     nodes_.push_back(std::move(c));
   }
-  for (int id : items)
+  for (int id : ids)
     for (int c : nodes_[static_cast<std::size_t>(at)].child)
       if (meets(seg_[static_cast<std::size_t>(id)], nodes_[static_cast<std::size_t>(c)])) file(id, c);
 }
@@ -104,13 +132,7 @@ void SegmentTree::erase(int id) {
   if (state_[i] == kOverflow) {
     overflow_.erase(std::find(overflow_.begin(), overflow_.end(), id));
   } else {
-    for (int at : leaves_[i]) {
-      auto& items = nodes_[static_cast<std::size_t>(at)].items;
-      auto it = std::find(items.begin(), items.end(), id);
-      *it = items.back();
-      items.pop_back();
-    }
-    leaves_[i].clear();
+    while (!leaves_[i].empty()) unfileLast(id);
   }
   state_[i] = kNone;
 }

@@ -57,7 +57,8 @@ class SegmentTree {
       if (n.cx + r < lo.x() || n.cy + r < lo.y() || n.cx - r > hi.x() || n.cy - r > hi.y()) continue;
       if (!near(Vec(n.cx - r, n.cy - r), Vec(n.cx + r, n.cy + r))) continue;
       if (n.child[0] < 0) {
-        for (int id : n.items) {
+        for (const Entry& e : n.items) {
+          const int id = e.id;
           unsigned& s = stamp_[static_cast<std::size_t>(id)];
           if (s == now_) continue;
           s = now_;
@@ -84,16 +85,23 @@ class SegmentTree {
   struct Seg {
     Vec p, q;
   };
+  struct Entry {  // id in a leaf's list, and the index of that leaf in leaves_[id]
+    int id, k;
+  };
+  struct Filing {  // a leaf holding id, and id's index in that leaf's list
+    int leaf, slot;
+  };
   struct Node {
     double cx = 0, cy = 0, half = 1;  // the node's closed square: centre and half side
     int parent = -1, depth = 0;
     std::array<int, 4> child{-1, -1, -1, -1};  // none: a leaf
-    std::vector<int> items;                     // at a leaf
+    std::vector<Entry> items;                   // at a leaf
   };
 
   // Whether segment s may meet node n's square grown by eta_: never false when it does.
   bool meets(const Seg& s, const Node& n) const;
   void file(int id, int at);    // files id at leaf `at`
+  void unfileLast(int id);      // takes id out of the last leaf it was filed in
   void split(int at);           // turns leaf `at` into four leaves
   void descend(int id, int at);  // files id in the leaves under `at` that it meets
 
@@ -103,7 +111,7 @@ class SegmentTree {
   double eta_ = 0;             // slack of the square tests, far above rounding errors
   std::vector<Seg> seg_;       // by id
   std::vector<char> state_;    // kNone, kTree or kOverflow, by id
-  std::vector<std::vector<int>> leaves_;  // leaves holding id
+  std::vector<std::vector<Filing>> leaves_;  // leaves holding id
   mutable std::vector<unsigned> stamp_;   // last visit that met id
   mutable unsigned now_ = 0;
 };
