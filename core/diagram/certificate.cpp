@@ -170,10 +170,20 @@ Result<PolylineCrossings> findCrossings(const std::vector<Point>& v) {
   boxes.reserve(n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i) boxes.emplace_back(v[i].bbox() + v[i + 1].bbox(), i);
   std::vector<std::pair<std::size_t, std::size_t>> candidates;
+  // A pair whose boxes meet but where one segment lies strictly on one side of the
+  // other's line cannot meet (meetSegments would say None): dropped here, exactly, so that
+  // crowded drawings (long, nearly parallel segments whose boxes all overlap) do not sort
+  // and test millions of pairs.
+  auto apart = [&](std::size_t i, std::size_t j) {
+    const CGAL::Orientation o1 = CGAL::orientation(v[i], v[i + 1], v[j]);
+    if (o1 != CGAL::COLLINEAR && o1 == CGAL::orientation(v[i], v[i + 1], v[j + 1])) return true;
+    const CGAL::Orientation o3 = CGAL::orientation(v[j], v[j + 1], v[i]);
+    return o3 != CGAL::COLLINEAR && o3 == CGAL::orientation(v[j], v[j + 1], v[i + 1]);
+  };
   CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) {
     std::size_t i = a.info(), j = b.info();
     if (i > j) std::swap(i, j);
-    if (j >= i + 2) candidates.emplace_back(i, j);
+    if (j >= i + 2 && !apart(i, j)) candidates.emplace_back(i, j);
   });
   std::sort(candidates.begin(), candidates.end());
 

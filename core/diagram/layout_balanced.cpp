@@ -542,6 +542,7 @@ class SegmentGrid {
     ny_ = static_cast<int>((hi.y() - lo.y()) / cell) + 1;
     cells_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), {});
     span_.assign(d_.edges.size(), {-1, -1, -1, -1});
+    slots_.resize(d_.edges.size());
     stamp_.assign(d_.edges.size(), 0);
     now_ = 0;
     edgeTree_.reset(lo, hi);
@@ -553,6 +554,7 @@ class SegmentGrid {
   void insert(int id) {
     if (static_cast<std::size_t>(id) >= span_.size()) {
       span_.resize(static_cast<std::size_t>(id) + 1, {-1, -1, -1, -1});
+      slots_.resize(static_cast<std::size_t>(id) + 1);
       stamp_.resize(static_cast<std::size_t>(id) + 1, 0);
     }
     const auto& e = d_.edges[static_cast<std::size_t>(id)];
@@ -560,8 +562,14 @@ class SegmentGrid {
     const Vec& b = d_.pos[static_cast<std::size_t>(e[1])];
     const auto r = range(a.cwiseMin(b), a.cwiseMax(b));
     span_[static_cast<std::size_t>(id)] = r;
+    auto& slots = slots_[static_cast<std::size_t>(id)];
+    slots.clear();
     for (int y = r[2]; y <= r[3]; ++y)
-      for (int x = r[0]; x <= r[1]; ++x) cells_[cellAt(x, y)].push_back(id);
+      for (int x = r[0]; x <= r[1]; ++x) {
+        auto& c = cells_[cellAt(x, y)];
+        slots.push_back(static_cast<int>(c.size()));
+        c.push_back(id);
+      }
     edgeTree_.insert(id, a, b);
     // A vertex is filed with its first edge and stays (a removed bend has no edges left,
     // which Guard::stepClear reads off the drawing).
@@ -569,14 +577,23 @@ class SegmentGrid {
       if (!vertexTree_.filed(v)) vertexTree_.insert(v, d_.pos[static_cast<std::size_t>(v)], d_.pos[static_cast<std::size_t>(v)]);
   }
 
+  // Takes id out of its cells, the last edge of each cell filling its place (the order
+  // the relaxation's sums follow). Each edge knows its place in each of its cells.
   void erase(int id) {
     auto& r = span_[static_cast<std::size_t>(id)];
+    const auto& slots = slots_[static_cast<std::size_t>(id)];
+    std::size_t k = 0;
     for (int y = r[2]; y <= r[3]; ++y)
-      for (int x = r[0]; x <= r[1]; ++x) {
+      for (int x = r[0]; x <= r[1]; ++x, ++k) {
         auto& c = cells_[cellAt(x, y)];
-        auto it = std::find(c.begin(), c.end(), id);
-        *it = c.back();
+        const int s = slots[k];
+        const int moved = c.back();
+        c[static_cast<std::size_t>(s)] = moved;
         c.pop_back();
+        if (moved != id) {
+          const auto& m = span_[static_cast<std::size_t>(moved)];
+          slots_[static_cast<std::size_t>(moved)][static_cast<std::size_t>((y - m[2]) * (m[1] - m[0] + 1) + (x - m[0]))] = s;
+        }
       }
     r = {-1, -1, -1, -1};
     edgeTree_.erase(id);
@@ -647,6 +664,7 @@ class SegmentGrid {
   int nx_ = 1, ny_ = 1;
   std::vector<std::vector<int>> cells_;
   std::vector<std::array<int, 4>> span_;
+  std::vector<std::vector<int>> slots_;  // by edge: its index in each cell of its span, row by row
   std::vector<unsigned> stamp_;
   unsigned now_ = 0;
   SegmentTree edgeTree_{64}, vertexTree_{8};
