@@ -35,7 +35,12 @@ constexpr double kPi = 3.14159265358979323846;
 // collinear, -1 clockwise. A floating-point determinant whose magnitude exceeds
 // Shewchuk's error bound for orient2d has the exact sign; otherwise CGAL decides
 // exactly.
-int orient(const Vec& a, const Vec& b, const Vec& c) {
+[[gnu::noinline]] int orientExact(const Vec& a, const Vec& b, const Vec& c) {
+  return static_cast<int>(CGAL::orientation(Kernel::Point_2(a.x(), a.y()), Kernel::Point_2(b.x(), b.y()),
+                                            Kernel::Point_2(c.x(), c.y())));
+}
+
+inline int orient(const Vec& a, const Vec& b, const Vec& c) {
   const double detLeft = (a.x() - c.x()) * (b.y() - c.y());
   const double detRight = (a.y() - c.y()) * (b.x() - c.x());
   const double det = detLeft - detRight;
@@ -53,8 +58,7 @@ int orient(const Vec& a, const Vec& b, const Vec& c) {
   constexpr double kBound = (3.0 + 16.0 * kEps) * kEps;
   if (det >= kBound * detSum) return 1;
   if (-det >= kBound * detSum) return -1;
-  return static_cast<int>(CGAL::orientation(Kernel::Point_2(a.x(), a.y()), Kernel::Point_2(b.x(), b.y()),
-                                            Kernel::Point_2(c.x(), c.y())));
+  return orientExact(a, b, c);
 }
 
 // Whether segment pq meets the closed counter-clockwise triangle t (not degenerate),
@@ -614,6 +618,16 @@ class SegmentGrid {
     }
   }
 
+  // Whether the cells that the box [lo, hi] touches hold at most `few` filings in all.
+  bool filedIn(const Vec& lo, const Vec& hi, std::size_t few) const {
+    const auto r = range(lo, hi);
+    std::size_t total = 0;
+    for (int y = r[2]; y <= r[3]; ++y)
+      for (int x = r[0]; x <= r[1]; ++x)
+        if ((total += cells_[cellAt(x, y)].size()) > few) return false;
+    return true;
+  }
+
   // Calls f(id) for every edge with a point z in the box [lo, hi] where near(z, z), and
   // perhaps for other edges, in no particular order, until f returns false
   // (SegmentTree::visit). For tests whose answer does not depend on the order.
@@ -667,7 +681,7 @@ class SegmentGrid {
   std::vector<std::vector<int>> slots_;  // by edge: its index in each cell of its span, row by row
   std::vector<unsigned> stamp_;
   unsigned now_ = 0;
-  SegmentTree edgeTree_{64}, vertexTree_{8};
+  SegmentTree edgeTree_{160}, vertexTree_{8};
 };
 
 // Exact local tests that keep the drawing a plane drawing of the same embedding.
@@ -706,7 +720,16 @@ class Guard {
       }
       swept[m++] = region(q, old, p, u, -1);
     }
-    return m == 0 || stepClear(swept.data(), m, v, old, p);
+    if (m == 0) return true;
+    Vec lo = swept[0].lo, hi = swept[0].hi;
+    for (std::size_t i = 1; i < m; ++i) {
+      lo = lo.cwiseMin(swept[i].lo);
+      hi = hi.cwiseMax(swept[i].hi);
+    }
+    // The same answer either way: the direct test where the grid's cells hold few edges,
+    // else the step test on the segment trees.
+    return grid_.filedIn(lo, hi, kFewCandidates) ? regionsClear(swept.data(), m, v)
+                                                 : stepClear(swept.data(), m, v, old, p);
   }
 
   // Whether the closed segment ab meets no edge except those at vertex `skip`, and holds
@@ -840,7 +863,7 @@ class Guard {
       return false;
     };
     bool clear = true;
-    grid_.visitEdgesNear(lo, hi, near, [&](int id) {
+    auto test = [&](int id) {
       const auto& e = d_.edges[static_cast<std::size_t>(id)];
       if (e[0] == skip || e[1] == skip) return true;
       for (std::size_t i = 0; i < n; ++i)
@@ -849,9 +872,18 @@ class Guard {
           return false;
         }
       return true;
-    });
+    };
+    // Where the uniform grid's cells over the box hold few edges (an even part of the
+    // drawing) they are the cheaper candidates; either source gives the same answer.
+    if (grid_.filedIn(lo, hi, kFewCandidates))
+      grid_.visit(lo, hi, test);
+    else
+      grid_.visitEdgesNear(lo, hi, near, test);
     return clear;
   }
+
+  // Candidate edges in the grid's cells below which the grid is used.
+  static constexpr std::size_t kFewCandidates = 48;
 
  public:
   // Moves v to p if that is clear, updating the grid.
