@@ -530,6 +530,9 @@ class SegmentGrid {
   SegmentGrid(const Drawing& d, double cell) : d_(d), minCell_(cell) { rebuild(); }
 
   // Files every live edge afresh over the drawing's current bounding box.
+  // Filings a check takes from the grid's cells at most; beyond, it asks the trees.
+  static constexpr std::size_t kFewFilings = 48;
+
   void rebuild() {
     Vec lo(1e300, 1e300), hi(-1e300, -1e300);
     for (const Vec& p : d_.pos) {
@@ -551,8 +554,19 @@ class SegmentGrid {
     now_ = 0;
     edgeTree_.reset(lo, hi);
     vertexTree_.reset(lo, hi);
+    // The trees are kept only for a crowded drawing, where some cell holds more than a
+    // check takes from the grid (filedIn); an even drawing never asks them, and keeping
+    // them up to date at every move would cost it a third more time.
+    trees_ = false;
     for (std::size_t id = 0; id < d_.edges.size(); ++id)
       if (d_.edges[id][0] >= 0) insert(static_cast<int>(id));
+    std::size_t most = 0;
+    for (const auto& c : cells_) most = std::max(most, c.size());
+    if (most > kFewFilings) {
+      trees_ = true;
+      for (std::size_t id = 0; id < d_.edges.size(); ++id)
+        if (d_.edges[id][0] >= 0) fileInTrees(static_cast<int>(id));
+    }
   }
 
   void insert(int id) {
@@ -574,9 +588,15 @@ class SegmentGrid {
         slots.push_back(static_cast<int>(c.size()));
         c.push_back(id);
       }
-    edgeTree_.insert(id, a, b);
+    if (trees_) fileInTrees(id);
+  }
+
+  void fileInTrees(int id) {
+    const auto& e = d_.edges[static_cast<std::size_t>(id)];
+    edgeTree_.insert(id, d_.pos[static_cast<std::size_t>(e[0])], d_.pos[static_cast<std::size_t>(e[1])]);
     // A vertex is filed with its first edge and stays (a removed bend has no edges left,
-    // which Guard::stepClear reads off the drawing).
+    // which Guard::stepClear reads off the drawing; a vertex without edges that is not an
+    // end of the string blocks nothing, so one never filed is not missed).
     for (int v : e)
       if (!vertexTree_.filed(v)) vertexTree_.insert(v, d_.pos[static_cast<std::size_t>(v)], d_.pos[static_cast<std::size_t>(v)]);
   }
@@ -600,18 +620,18 @@ class SegmentGrid {
         }
       }
     r = {-1, -1, -1, -1};
-    edgeTree_.erase(id);
+    if (trees_) edgeTree_.erase(id);
   }
 
   // Re-files the edges at v after v moved (only those whose cell range changed).
   void refresh(int v) {
     const Vec& p = d_.pos[static_cast<std::size_t>(v)];
-    if (vertexTree_.filed(v)) vertexTree_.update(v, p, p);
+    if (trees_ && vertexTree_.filed(v)) vertexTree_.update(v, p, p);
     for (int id : d_.edgesAt[static_cast<std::size_t>(v)]) {
       const auto& e = d_.edges[static_cast<std::size_t>(id)];
       const Vec& a = d_.pos[static_cast<std::size_t>(e[0])];
       const Vec& b = d_.pos[static_cast<std::size_t>(e[1])];
-      if (edgeTree_.filed(id)) edgeTree_.update(id, a, b);
+      if (trees_ && edgeTree_.filed(id)) edgeTree_.update(id, a, b);
       if (range(a.cwiseMin(b), a.cwiseMax(b)) == span_[static_cast<std::size_t>(id)]) continue;
       erase(id);
       insert(id);
@@ -620,6 +640,7 @@ class SegmentGrid {
 
   // Whether the cells that the box [lo, hi] touches hold at most `few` filings in all.
   bool filedIn(const Vec& lo, const Vec& hi, std::size_t few) const {
+    if (!trees_) return true;  // no cell holds more than kFewFilings: the grid answers
     const auto r = range(lo, hi);
     std::size_t total = 0;
     for (int y = r[2]; y <= r[3]; ++y)
@@ -682,6 +703,7 @@ class SegmentGrid {
   std::vector<unsigned> stamp_;
   unsigned now_ = 0;
   SegmentTree edgeTree_{160}, vertexTree_{8};
+  bool trees_ = false;  // the trees are filed and kept (rebuild)
 };
 
 // Exact local tests that keep the drawing a plane drawing of the same embedding.
@@ -883,7 +905,7 @@ class Guard {
   }
 
   // Candidate edges in the grid's cells below which the grid is used.
-  static constexpr std::size_t kFewCandidates = 48;
+  static constexpr std::size_t kFewCandidates = SegmentGrid::kFewFilings;
 
  public:
   // Moves v to p if that is clear, updating the grid.
