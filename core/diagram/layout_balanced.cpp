@@ -21,6 +21,7 @@
 
 #include "core/diagram/certificate.hpp"
 #include "core/diagram/planar_embedding.hpp"
+#include "core/diagram/segment_tree.hpp"
 
 namespace knot::core {
 namespace {
@@ -34,7 +35,12 @@ constexpr double kPi = 3.14159265358979323846;
 // collinear, -1 clockwise. A floating-point determinant whose magnitude exceeds
 // Shewchuk's error bound for orient2d has the exact sign; otherwise CGAL decides
 // exactly.
-int orient(const Vec& a, const Vec& b, const Vec& c) {
+[[gnu::noinline]] int orientExact(const Vec& a, const Vec& b, const Vec& c) {
+  return static_cast<int>(CGAL::orientation(Kernel::Point_2(a.x(), a.y()), Kernel::Point_2(b.x(), b.y()),
+                                            Kernel::Point_2(c.x(), c.y())));
+}
+
+inline int orient(const Vec& a, const Vec& b, const Vec& c) {
   const double detLeft = (a.x() - c.x()) * (b.y() - c.y());
   const double detRight = (a.y() - c.y()) * (b.x() - c.x());
   const double det = detLeft - detRight;
@@ -52,8 +58,7 @@ int orient(const Vec& a, const Vec& b, const Vec& c) {
   constexpr double kBound = (3.0 + 16.0 * kEps) * kEps;
   if (det >= kBound * detSum) return 1;
   if (-det >= kBound * detSum) return -1;
-  return static_cast<int>(CGAL::orientation(Kernel::Point_2(a.x(), a.y()), Kernel::Point_2(b.x(), b.y()),
-                                            Kernel::Point_2(c.x(), c.y())));
+  return orientExact(a, b, c);
 }
 
 // Whether segment pq meets the closed counter-clockwise triangle t (not degenerate),
@@ -515,12 +520,19 @@ Drawing extractDrawing(const Working& w, const DiagramEmbedding& e) {
   return d;
 }
 
-// A uniform grid over segments (the drawing's live edges) for local exact tests.
+// The drawing's live edges in a uniform grid, for local tests: the relaxation's force
+// sums and the readability measures follow the grid's order of visits. Edges and vertices
+// are also filed in SegmentTrees (cells that adapt to crowding, as in a Tutte drawing)
+// for the exact checks of a vertex's step (Guard::stepClear), whose yes/no answers do not
+// depend on the order in which things are tried.
 class SegmentGrid {
  public:
   SegmentGrid(const Drawing& d, double cell) : d_(d), minCell_(cell) { rebuild(); }
 
   // Files every live edge afresh over the drawing's current bounding box.
+  // Filings a check takes from the grid's cells at most; beyond, it asks the trees.
+  static constexpr std::size_t kFewFilings = 48;
+
   void rebuild() {
     Vec lo(1e300, 1e300), hi(-1e300, -1e300);
     for (const Vec& p : d_.pos) {
@@ -537,15 +549,30 @@ class SegmentGrid {
     ny_ = static_cast<int>((hi.y() - lo.y()) / cell) + 1;
     cells_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), {});
     span_.assign(d_.edges.size(), {-1, -1, -1, -1});
+    slots_.resize(d_.edges.size());
     stamp_.assign(d_.edges.size(), 0);
     now_ = 0;
+    edgeTree_.reset(lo, hi);
+    vertexTree_.reset(lo, hi);
+    // The trees are kept only for a crowded drawing, where some cell holds more than a
+    // check takes from the grid (filedIn); an even drawing never asks them, and keeping
+    // them up to date at every move would cost it a third more time.
+    trees_ = false;
     for (std::size_t id = 0; id < d_.edges.size(); ++id)
       if (d_.edges[id][0] >= 0) insert(static_cast<int>(id));
+    std::size_t most = 0;
+    for (const auto& c : cells_) most = std::max(most, c.size());
+    if (most > kFewFilings) {
+      trees_ = true;
+      for (std::size_t id = 0; id < d_.edges.size(); ++id)
+        if (d_.edges[id][0] >= 0) fileInTrees(static_cast<int>(id));
+    }
   }
 
   void insert(int id) {
     if (static_cast<std::size_t>(id) >= span_.size()) {
       span_.resize(static_cast<std::size_t>(id) + 1, {-1, -1, -1, -1});
+      slots_.resize(static_cast<std::size_t>(id) + 1);
       stamp_.resize(static_cast<std::size_t>(id) + 1, 0);
     }
     const auto& e = d_.edges[static_cast<std::size_t>(id)];
@@ -553,32 +580,86 @@ class SegmentGrid {
     const Vec& b = d_.pos[static_cast<std::size_t>(e[1])];
     const auto r = range(a.cwiseMin(b), a.cwiseMax(b));
     span_[static_cast<std::size_t>(id)] = r;
-    for (int y = r[2]; y <= r[3]; ++y)
-      for (int x = r[0]; x <= r[1]; ++x) cells_[cellAt(x, y)].push_back(id);
-  }
-
-  void erase(int id) {
-    auto& r = span_[static_cast<std::size_t>(id)];
+    auto& slots = slots_[static_cast<std::size_t>(id)];
+    slots.clear();
     for (int y = r[2]; y <= r[3]; ++y)
       for (int x = r[0]; x <= r[1]; ++x) {
         auto& c = cells_[cellAt(x, y)];
-        auto it = std::find(c.begin(), c.end(), id);
-        *it = c.back();
+        slots.push_back(static_cast<int>(c.size()));
+        c.push_back(id);
+      }
+    if (trees_) fileInTrees(id);
+  }
+
+  void fileInTrees(int id) {
+    const auto& e = d_.edges[static_cast<std::size_t>(id)];
+    edgeTree_.insert(id, d_.pos[static_cast<std::size_t>(e[0])], d_.pos[static_cast<std::size_t>(e[1])]);
+    // A vertex is filed with its first edge and stays (a removed bend has no edges left,
+    // which Guard::stepClear reads off the drawing; a vertex without edges that is not an
+    // end of the string blocks nothing, so one never filed is not missed).
+    for (int v : e)
+      if (!vertexTree_.filed(v)) vertexTree_.insert(v, d_.pos[static_cast<std::size_t>(v)], d_.pos[static_cast<std::size_t>(v)]);
+  }
+
+  // Takes id out of its cells, the last edge of each cell filling its place (the order
+  // the relaxation's sums follow). Each edge knows its place in each of its cells.
+  void erase(int id) {
+    auto& r = span_[static_cast<std::size_t>(id)];
+    const auto& slots = slots_[static_cast<std::size_t>(id)];
+    std::size_t k = 0;
+    for (int y = r[2]; y <= r[3]; ++y)
+      for (int x = r[0]; x <= r[1]; ++x, ++k) {
+        auto& c = cells_[cellAt(x, y)];
+        const int s = slots[k];
+        const int moved = c.back();
+        c[static_cast<std::size_t>(s)] = moved;
         c.pop_back();
+        if (moved != id) {
+          const auto& m = span_[static_cast<std::size_t>(moved)];
+          slots_[static_cast<std::size_t>(moved)][static_cast<std::size_t>((y - m[2]) * (m[1] - m[0] + 1) + (x - m[0]))] = s;
+        }
       }
     r = {-1, -1, -1, -1};
+    if (trees_) edgeTree_.erase(id);
   }
 
   // Re-files the edges at v after v moved (only those whose cell range changed).
   void refresh(int v) {
+    const Vec& p = d_.pos[static_cast<std::size_t>(v)];
+    if (trees_ && vertexTree_.filed(v)) vertexTree_.update(v, p, p);
     for (int id : d_.edgesAt[static_cast<std::size_t>(v)]) {
       const auto& e = d_.edges[static_cast<std::size_t>(id)];
       const Vec& a = d_.pos[static_cast<std::size_t>(e[0])];
       const Vec& b = d_.pos[static_cast<std::size_t>(e[1])];
+      if (trees_ && edgeTree_.filed(id)) edgeTree_.update(id, a, b);
       if (range(a.cwiseMin(b), a.cwiseMax(b)) == span_[static_cast<std::size_t>(id)]) continue;
       erase(id);
       insert(id);
     }
+  }
+
+  // Whether the cells that the box [lo, hi] touches hold at most `few` filings in all.
+  bool filedIn(const Vec& lo, const Vec& hi, std::size_t few) const {
+    if (!trees_) return true;  // no cell holds more than kFewFilings: the grid answers
+    const auto r = range(lo, hi);
+    std::size_t total = 0;
+    for (int y = r[2]; y <= r[3]; ++y)
+      for (int x = r[0]; x <= r[1]; ++x)
+        if ((total += cells_[cellAt(x, y)].size()) > few) return false;
+    return true;
+  }
+
+  // Calls f(id) for every edge with a point z in the box [lo, hi] where near(z, z), and
+  // perhaps for other edges, in no particular order, until f returns false
+  // (SegmentTree::visit). For tests whose answer does not depend on the order.
+  template <class Near, class F>
+  void visitEdgesNear(const Vec& lo, const Vec& hi, Near&& near, F&& f) const {
+    edgeTree_.visit(lo, hi, near, f);
+  }
+  // The same for the vertices that have (or had) an edge, as points.
+  template <class Near, class F>
+  void visitVerticesNear(const Vec& lo, const Vec& hi, Near&& near, F&& f) const {
+    vertexTree_.visit(lo, hi, near, f);
   }
 
   // Calls f(id) once for every edge filed in a cell that the box [lo, hi] touches.
@@ -618,8 +699,11 @@ class SegmentGrid {
   int nx_ = 1, ny_ = 1;
   std::vector<std::vector<int>> cells_;
   std::vector<std::array<int, 4>> span_;
+  std::vector<std::vector<int>> slots_;  // by edge: its index in each cell of its span, row by row
   std::vector<unsigned> stamp_;
   unsigned now_ = 0;
+  SegmentTree edgeTree_{160}, vertexTree_{8};
+  bool trees_ = false;  // the trees are filed and kept (rebuild)
 };
 
 // Exact local tests that keep the drawing a plane drawing of the same embedding.
@@ -658,7 +742,16 @@ class Guard {
       }
       swept[m++] = region(q, old, p, u, -1);
     }
-    return m == 0 || regionsClear(swept.data(), m, v);
+    if (m == 0) return true;
+    Vec lo = swept[0].lo, hi = swept[0].hi;
+    for (std::size_t i = 1; i < m; ++i) {
+      lo = lo.cwiseMin(swept[i].lo);
+      hi = hi.cwiseMax(swept[i].hi);
+    }
+    // The same answer either way: the direct test where the grid's cells hold few edges,
+    // else the step test on the segment trees.
+    return grid_.filedIn(lo, hi, kFewCandidates) ? regionsClear(swept.data(), m, v)
+                                                 : stepClear(swept.data(), m, v, old, p);
   }
 
   // Whether the closed segment ab meets no edge except those at vertex `skip`, and holds
@@ -697,6 +790,59 @@ class Guard {
     return r;
   }
 
+  // Whether regions r[0..n), the triangles (u_i, old, p) that the edges (u_i, v) sweep
+  // when v steps from old to p, meet nothing but edges at v and edges at u_i touching
+  // r[i] only at u_i: the same answer as regionsClear(r, n, v), found from fewer
+  // candidates. The drawing is a plane drawing (edges meet only at common ends, and no
+  // vertex lies on an edge not at it), so an edge e not at v that meets r[i] where it may
+  // not either has an end inside r[i], or meets the step [old, p]: it cannot meet the
+  // side [u_i, old], an edge of the drawing, so it enters and leaves r[i] (or, at u_i,
+  // leaves it) through the other two sides, and it cannot run along [u_i, p] alone
+  // without holding u_i or p. Conversely, an edge meeting [old, p] meets every r[i]
+  // beyond u_i, and a vertex inside r[i] other than v and u_i is a free end of the
+  // string or has an edge not at v that meets r[i] there. A long edge beside a long
+  // narrow sweep is never looked at.
+  bool stepClear(const Region* r, std::size_t n, int v, const Vec& old, const Vec& p) {
+    bool clear = true;
+    const auto anywhere = [](const Vec&, const Vec&) { return true; };
+    grid_.visitEdgesNear(old.cwiseMin(p), old.cwiseMax(p), anywhere, [&](int id) {
+      const auto& e = d_.edges[static_cast<std::size_t>(id)];
+      if (e[0] < 0 || e[0] == v || e[1] == v) return true;
+      if (segmentsMeet(old, p, d_.pos[static_cast<std::size_t>(e[0])], d_.pos[static_cast<std::size_t>(e[1])]))
+        clear = false;
+      return clear;
+    });
+    for (std::size_t i = 0; i < n && clear; ++i) {
+      const Region& t = r[i];
+      auto near = [&](const Vec& blo, const Vec& bhi) { return mayMeet(t, blo, bhi); };
+      grid_.visitVerticesNear(t.lo, t.hi, near, [&](int y) {
+        if (y == v || y == t.apex[0] || y == t.apex[1] || y == t.apex[2]) return true;
+        if (!inTriangle(d_.pos[static_cast<std::size_t>(y)], t.t)) return true;
+        bool blocks = y == d_.start || y == d_.end;
+        for (int id : d_.edgesAt[static_cast<std::size_t>(y)])
+          blocks = blocks || d_.other(id, y) != v;
+        if (blocks) clear = false;
+        return clear;
+      });
+    }
+    return clear;
+  }
+
+  // Whether region r may meet the box [lo, hi]: false only if the box lies strictly
+  // outside one of its sides (or apart from its bounding box). orient(a, b, x) is linear
+  // in x, so the box is outside side ab iff its corner furthest to the left of ab is
+  // (decided exactly; the signs of the coordinate differences that pick it are exact).
+  static bool mayMeet(const Region& r, const Vec& lo, const Vec& hi) {
+    if (hi.x() < r.lo.x() || hi.y() < r.lo.y() || lo.x() > r.hi.x() || lo.y() > r.hi.y()) return false;
+    for (std::size_t s = 0; s < 3; ++s) {
+      const Vec& a = r.t[s];
+      const Vec& b = r.t[(s + 1) % 3];
+      const Vec corner(b.y() < a.y() ? hi.x() : lo.x(), b.x() > a.x() ? hi.y() : lo.y());
+      if (orient(a, b, corner) < 0) return false;
+    }
+    return true;
+  }
+
   // Whether edge `id` meets region r anywhere it may not.
   bool blocks(int id, const Region& r) const {
     const auto& e = d_.edges[static_cast<std::size_t>(id)];
@@ -731,8 +877,15 @@ class Guard {
             inTriangle(d_.pos[static_cast<std::size_t>(endVertex)], r[i].t))
           return false;
     }
+    // Every edge that blocks has a point in some region, so the edges near the regions
+    // (SegmentTree::visit) are all that need the exact test.
+    auto near = [&](const Vec& blo, const Vec& bhi) {
+      for (std::size_t i = 0; i < n; ++i)
+        if (mayMeet(r[i], blo, bhi)) return true;
+      return false;
+    };
     bool clear = true;
-    grid_.visit(lo, hi, [&](int id) {
+    auto test = [&](int id) {
       const auto& e = d_.edges[static_cast<std::size_t>(id)];
       if (e[0] == skip || e[1] == skip) return true;
       for (std::size_t i = 0; i < n; ++i)
@@ -741,9 +894,18 @@ class Guard {
           return false;
         }
       return true;
-    });
+    };
+    // Where the uniform grid's cells over the box hold few edges (an even part of the
+    // drawing) they are the cheaper candidates; either source gives the same answer.
+    if (grid_.filedIn(lo, hi, kFewCandidates))
+      grid_.visit(lo, hi, test);
+    else
+      grid_.visitEdgesNear(lo, hi, near, test);
     return clear;
   }
+
+  // Candidate edges in the grid's cells below which the grid is used.
+  static constexpr std::size_t kFewCandidates = SegmentGrid::kFewFilings;
 
  public:
   // Moves v to p if that is clear, updating the grid.
