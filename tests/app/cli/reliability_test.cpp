@@ -222,6 +222,10 @@ TEST(Reliability, AByteOrderMarkIsDropped) {
   EXPECT_EQ(r.out, "ok\n");
 }
 
+// The signal is sent again every second until the run ends: a background job of a
+// script starts with SIGINT ignored until the program installs its handler, so on a busy
+// machine a single signal sent before that was lost and the run went on to the end. A
+// second signal after the first ends the run at once with the same code.
 TEST(Reliability, ASignalEndsTheRunWithItsExitCodeAndNoTemporaryFiles) {
   const std::string dir = test::tempDir("reliability-signal");
   for (auto [sig, code] : {std::pair{"TERM", 143}, std::pair{"INT", 130}}) {
@@ -229,8 +233,10 @@ TEST(Reliability, ASignalEndsTheRunWithItsExitCodeAndNoTemporaryFiles) {
     const std::string script = test::tempDir("reliability-script") + "/kill.sh";
     std::ofstream(script) << "env " << kNoGl << " '" << KNOT_BINARY
                           << "' animate double-coin --frames 100000 --size 64x48 --progress none -o '" << out
-                          << ".mp4' >/dev/null 2>&1 &\npid=$!\nsleep 2\nkill -" << sig << " $pid\nwait $pid\necho $? > '"
-                          << out << ".rc'\n";
+                          << ".mp4' >/dev/null 2>&1 &\npid=$!\nsleep 2\nkill -" << sig << " $pid\n"
+                          << "while sleep 1; do s=$(cut -d' ' -f3 /proc/$pid/stat 2>/dev/null); "
+                          << "{ [ -n \"$s\" ] && [ \"$s\" != Z ]; } || break; kill -" << sig << " $pid; done\n"
+                          << "wait $pid\necho $? > '" << out << ".rc'\n";
     ASSERT_EQ(std::system(("bash '" + script + "'").c_str()), 0);
     EXPECT_EQ(test::readFile(out + ".rc"), std::to_string(code) + "\n") << sig;
   }
