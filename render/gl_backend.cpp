@@ -76,10 +76,19 @@ bool blends(const DrawMesh& dm) {
          std::any_of(dm.mesh->colors.begin(), dm.mesh->colors.end(), [](const Color& c) { return c.a < 1; });
 }
 
-// Whether a lit mesh's back faces are culled: a closed surface (DrawMesh::closed) drawn
-// opaque, whose back faces lie behind its front faces from every point of view. (A
-// translucent one shows its far side through its near side.)
-bool cullsBackFaces(const DrawMesh& dm) { return dm.closed && !blends(dm); }
+// Culls the back faces of a closed surface (DrawMesh::closed) drawn opaque, whose back
+// faces lie behind its front faces from every point of view (a translucent one shows its
+// far side through its near side); a model matrix that mirrors turns the winding over.
+// Otherwise draws both sides.
+void setCulling(const GlFunctions& g, const DrawMesh& dm, bool blended) {
+  if (!dm.closed || blended) {
+    g.Disable(GL_CULL_FACE);
+    return;
+  }
+  g.Enable(GL_CULL_FACE);
+  g.CullFace(GL_BACK);
+  g.FrontFace(dm.model.linear().determinant() < 0 ? GL_CW : GL_CCW);
+}
 
 }  // namespace
 
@@ -399,6 +408,10 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
   std::vector<GpuMesh> litGpu;
   litGpu.reserve(frame.lit.size());
   for (const DrawMesh& dm : frame.lit) litGpu.push_back(cachedUpload(dm));
+  // Whether each lit mesh blends (a scan of its vertex colours), once a frame.
+  std::vector<char> litBlends;
+  litBlends.reserve(frame.lit.size());
+  for (const DrawMesh& dm : frame.lit) litBlends.push_back(blends(dm));
   struct Sweep {
     GlRenderBackend& b;
     ~Sweep() { b.sweepMeshCache(); }
@@ -420,20 +433,15 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
     const Eigen::Matrix4f lvp = shadow->lightViewProj.cast<float>();
     g.UniformMatrix4fv(loc(prog, "u_lightViewProjection"), 1, GL_FALSE, lvp.data());
     // A closed mesh's nearest surface along the light faces the light, so its back faces
-    // add nothing to the map but their cost (cullsBackFaces).
-    g.CullFace(GL_BACK);
+    // add nothing to the map but their cost (setCulling).
     for (std::size_t i = 0; i < frame.lit.size(); ++i) {
       const DrawMesh& dm = frame.lit[i];
       const Eigen::Matrix4f model = dm.model.matrix().cast<float>();
       g.UniformMatrix4fv(loc(prog, "u_model"), 1, GL_FALSE, model.data());
-      const bool cull = cullsBackFaces(dm);
-      if (cull) {
-        g.Enable(GL_CULL_FACE);
-        g.FrontFace(dm.model.linear().determinant() < 0 ? GL_CW : GL_CCW);
-      }
+      setCulling(g, dm, litBlends[i]);
       drawUploaded(litGpu[i]);
-      if (cull) g.Disable(GL_CULL_FACE);
     }
+    g.Disable(GL_CULL_FACE);
     g.FrontFace(GL_CCW);
     g.Disable(GL_POLYGON_OFFSET_FILL);
     g.ActiveTexture(GL_TEXTURE1);
@@ -543,14 +551,14 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
     };
     // Opaque meshes skip blending (with 4x MSAA its read-modify-write is a large share of
     // the frame); a material with alpha < 1 blends.
-    auto setBlend = [&](const DrawMesh& dm) {
-      if (blends(dm)) g.Enable(GL_BLEND);
+    auto setBlend = [&](bool blended) {
+      if (blended) g.Enable(GL_BLEND);
       else g.Disable(GL_BLEND);
     };
     const GLuint plain = prog;
     useMesh(plain);
     for (const DrawMesh& dm : frame.flat) {
-      setBlend(dm);
+      setBlend(blends(dm));
       drawMesh(dm, nullptr);
     }
     g.Enable(GL_BLEND);
@@ -588,18 +596,12 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
     // shading the 4x4 blocks each triangle touches, for 3 to 8 pixels changed (where a
     // tight fillet's inner wall folds through itself; docs/rendering.md). A model matrix
     // that mirrors turns the winding over.
-    g.CullFace(GL_BACK);
     for (std::size_t i = 0; i < frame.lit.size(); ++i) {
-      const DrawMesh& dm = frame.lit[i];
-      setBlend(dm);
-      const bool cull = cullsBackFaces(dm);
-      if (cull) {
-        g.Enable(GL_CULL_FACE);
-        g.FrontFace(dm.model.linear().determinant() < 0 ? GL_CW : GL_CCW);
-      }
-      drawMesh(dm, &litGpu[i]);
-      if (cull) g.Disable(GL_CULL_FACE);
+      setBlend(litBlends[i]);
+      setCulling(g, frame.lit[i], litBlends[i]);
+      drawMesh(frame.lit[i], &litGpu[i]);
     }
+    g.Disable(GL_CULL_FACE);
     g.FrontFace(GL_CCW);
     g.Enable(GL_BLEND);
   }

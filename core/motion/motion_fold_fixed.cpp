@@ -303,9 +303,10 @@ Result<Measured> measure(std::vector<Joint> J) {
   return m;
 }
 
-// The figures of a certified lift's joints. jointsOf reads a pass of the lift for every
-// entry of its code, so a lift without them (one built from joints and never certified)
-// is refused here rather than read past its end.
+// The figures of the joints of a lift made here from the target (spread out, corners
+// cut). jointsOf reads a pass of the lift for every entry of its code, so a lift without
+// them (one built from joints and never certified) is refused rather than read past its
+// end.
 Result<Measured> measureLift(const Lift& lift) {
   if (lift.passes.size() != lift.code.size())
     return Error::internal("fold-fixed: the lift's passes do not match its code (" + std::to_string(lift.passes.size()) +
@@ -319,7 +320,7 @@ Result<FixedFoldPlan> planFixedFold(const Lift& target, bool fromEnd, bool sprea
   if (target.vertices.size() < 2) return Error::input("fold-fixed: the target chain is empty");
   if (target.passes.size() != target.code.size())
     return Error::input("fold-fixed: the target's passes do not match its code");
-  auto measured = measureLift(target);
+  auto measured = measure(jointsOf(target));  // its passes checked just above
   if (!measured) return measured.error();
   bool spread = false;
   // A lift so flat that its figures are those of the projection (heights a millionth of
