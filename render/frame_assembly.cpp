@@ -310,7 +310,7 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
     } else if (const auto* g = std::get_if<GridNode>(&node.kind)) {
       if (!grid) {
         const Vector3d c = xf * Vector3d::Zero();
-        grid = GroundPlane{c.z(), c.head<2>(), g->halfExtent * scale};
+        grid = GroundPlane{c.z(), c.head<2>(), g->halfExtent * scale, {}, 1};
       }
       const int n = std::max(1, int(std::floor(g->halfExtent / std::max(g->spacing, 1e-12) + 1e-9)));
       for (int pass = 0; pass < 2; ++pass) {
@@ -370,7 +370,7 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
     } else {
       const Eigen::AlignedBox3d box = meshBounds(fg.lit);
       const double size = std::max(box.diagonal().norm(), 1e-9);
-      ground = GroundPlane{box.min().z() - 0.02 * size, box.center().head<2>(), size};
+      ground = GroundPlane{box.min().z() - 0.02 * size, box.center().head<2>(), size, {}, 1};
     }
     const double contact = thinnestRope > 0 ? 6 * thinnestRope : 0.03 * 2 * ground.halfExtent;
     fg.shadow = shadowSetup(fg.lit, scene.lights, camera, ground, contact, W, H);
@@ -392,6 +392,7 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
       const Eigen::AlignedBox2d square(ground.center - Eigen::Vector2d::Constant(ground.halfExtent),
                                        ground.center + Eigen::Vector2d::Constant(ground.halfExtent));
       ground.area = area.intersection(square);
+      ground.layerScale = contact / 6 * ppu >= kGroundLayerRopePixels ? 2 : 1;
       fg.ground = ground;
     }
   }

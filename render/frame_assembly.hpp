@@ -75,7 +75,16 @@ struct GroundPlane {
   Eigen::Vector2d center = Eigen::Vector2d::Zero();
   double halfExtent = 1;
   Eigen::AlignedBox2d area;  // empty: the whole square
+  // The ground's shadows are shaded at every layerScale-th pixel across and down, then
+  // read back filtered (1: at every pixel). Coarser where the thinnest rope is wide on
+  // screen (kGroundLayerRopePixels): its shadow is then many pixels wide, and soft.
+  int layerScale = 1;
 };
+
+// The rope radius on screen (pixels) from which the ground's shadows are shaded at half
+// the picture's resolution (GroundPlane::layerScale 2): a rope's shadow is then at least
+// four texels of the layer wide.
+inline constexpr double kGroundLayerRopePixels = 4.0;
 
 // The text of one glyph size, laid out in pixels.
 struct TextBatch {

@@ -128,10 +128,13 @@ class GlRenderBackend final : public RenderBackend {
     const GlFunctions& g = gl();
     for (auto& [n, p] : programs) g.DeleteProgram(p);
     if (meshShadowed) g.DeleteProgram(meshShadowed);
+    if (groundLayerProg) g.DeleteProgram(groundLayerProg);
+    if (groundResolveProg) g.DeleteProgram(groundResolveProg);
     for (auto& [s, t] : textures) g.DeleteTextures(1, &t);
     for (auto& [m, c] : meshCache) release(c.gpu);
     releaseFramebuffer();
-    releaseShadowMap();
+    release(shadowMap);
+    release(groundLayer);
   }
 
   static Result<std::unique_ptr<RenderBackend>> create(GlBackend backend) {
@@ -152,6 +155,13 @@ class GlRenderBackend final : public RenderBackend {
     auto shadowed = buildProgram(*b->ctx, "mesh", "#define KB_SHADOWS 1\n");
     if (!shadowed) return shadowed.error();
     b->meshShadowed = shadowed.value();
+    // The ground's shadows at a coarser resolution (GroundPlane::layerScale), then read back.
+    auto layer = buildProgram(*b->ctx, "ground", "#define KB_GROUND_LAYER 1\n");
+    if (!layer) return layer.error();
+    b->groundLayerProg = layer.value();
+    auto resolve = buildProgram(*b->ctx, "ground", "#define KB_GROUND_RESOLVE 1\n");
+    if (!resolve) return resolve.error();
+    b->groundResolveProg = resolve.value();
     return std::unique_ptr<RenderBackend>(std::move(b));
   }
 
@@ -170,10 +180,9 @@ class GlRenderBackend final : public RenderBackend {
   RendererInfo info_;
   std::map<std::string, GLuint> programs;
   GLuint meshShadowed = 0;  // "mesh" built with KB_SHADOWS 1
+  GLuint groundLayerProg = 0, groundResolveProg = 0;  // "ground" with KB_GROUND_LAYER / _RESOLVE
   GLuint fbo = 0, colorRb = 0, depthRb = 0;
   int fbW = 0, fbH = 0, fbSamples = 0;
-  GLuint shadowFbo = 0, shadowTex = 0;  // the key light's depth map (Effects::shadows)
-  int shadowSize = 0;
   std::map<int, GLuint> textures;  // the glyph atlas of each pixel size
 
   // A mesh uploaded for one frame (drawn by the shadow, outline and lit passes).
@@ -227,37 +236,88 @@ class GlRenderBackend final : public RenderBackend {
     fbo = colorRb = depthRb = 0;
   }
 
-  void releaseShadowMap() {
+  // A texture drawn into through its own framebuffer: the key light's depth map, the
+  // ground's shadow layer.
+  struct TextureTarget {
+    GLuint fbo = 0, tex = 0;
+    int w = 0, h = 0;
+  };
+  void release(TextureTarget& t) {
     const GlFunctions& g = gl();
-    if (shadowFbo) g.DeleteFramebuffers(1, &shadowFbo);
-    if (shadowTex) g.DeleteTextures(1, &shadowTex);
-    shadowFbo = shadowTex = 0;
-    shadowSize = 0;
+    if (t.fbo) g.DeleteFramebuffers(1, &t.fbo);
+    if (t.tex) g.DeleteTextures(1, &t.tex);
+    t = {};
   }
-
-  // The depth texture and framebuffer of a size×size shadow map.
-  Result<void> ensureShadowMap(int size) {
-    if (shadowFbo && size == shadowSize) return core::success();
-    releaseShadowMap();
+  // Makes `t` a w×h texture of `internal` format (a depth map when `depth`, else one
+  // colour attachment), sampled with `filter`; kept while the size is the same.
+  Result<void> ensureTarget(TextureTarget& t, int w, int h, GLenum internal, bool depth, GLint filter,
+                            const char* what) {
+    if (t.fbo && w == t.w && h == t.h) return core::success();
+    release(t);
     const GlFunctions& g = gl();
-    g.GenTextures(1, &shadowTex);
-    g.BindTexture(GL_TEXTURE_2D, shadowTex);
-    g.TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, size, size, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
-    g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    g.GenTextures(1, &t.tex);
+    g.BindTexture(GL_TEXTURE_2D, t.tex);
+    g.TexImage2D(GL_TEXTURE_2D, 0, GLint(internal), w, h, 0, depth ? GL_DEPTH_COMPONENT : GL_RED,
+                 depth ? GL_UNSIGNED_INT : GL_UNSIGNED_BYTE, nullptr);
+    g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+    g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
     g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    g.GenFramebuffers(1, &shadowFbo);
-    g.BindFramebuffer(GL_FRAMEBUFFER, shadowFbo);
-    g.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadowTex, 0);
-    g.DrawBuffer(GL_NONE);
-    g.ReadBuffer(GL_NONE);
-    if (g.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-      releaseShadowMap();
-      return Error::runtime("Renderer::render(): the " + std::to_string(size) + "² shadow map framebuffer is incomplete");
+    g.GenFramebuffers(1, &t.fbo);
+    g.BindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+    g.FramebufferTexture2D(GL_FRAMEBUFFER, depth ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.tex, 0);
+    if (depth) {
+      g.DrawBuffer(GL_NONE);
+      g.ReadBuffer(GL_NONE);
     }
-    shadowSize = size;
+    if (g.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      release(t);
+      return Error::runtime("Renderer::render(): the " + std::to_string(w) + "x" + std::to_string(h) + " " + what +
+                            " framebuffer is incomplete");
+    }
+    t.w = w, t.h = h;
     return core::success();
+  }
+  TextureTarget shadowMap;    // the key light's depth map (Effects::shadows)
+  TextureTarget groundLayer;  // the ground's shadows at GroundPlane::layerScale
+
+  // Reads back the ground's shadow layer (w×h texels, `scale` pixels of a W×H picture
+  // each) and returns the rectangles of the picture, in normalized device coordinates (four
+  // corners of x, y, 0 each), whose filtered read of the layer can be other than 0: the
+  // runs of tiles of kTile texels with a texel above 0 in them or a texel around them.
+  // Blending 0 leaves a pixel as it was, so the rest need not be drawn.
+  std::vector<float> shadedRects(int w, int h, int scale, int W, int H) {
+    constexpr int kTile = 16;
+    const GlFunctions& g = gl();
+    std::vector<std::uint8_t> texels(std::size_t(w) * std::size_t(h));
+    g.ReadBuffer(GL_COLOR_ATTACHMENT0);
+    g.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    g.ReadPixels(0, 0, w, h, GL_RED, GL_UNSIGNED_BYTE, texels.data());
+    const int tw = (w + kTile - 1) / kTile, th = (h + kTile - 1) / kTile;
+    auto shaded = [&](int tx, int ty) {
+      for (int y = std::max(ty * kTile - 1, 0); y < std::min((ty + 1) * kTile + 1, h); ++y) {
+        const std::uint8_t* row = texels.data() + std::size_t(y) * std::size_t(w);
+        for (int x = std::max(tx * kTile - 1, 0); x < std::min((tx + 1) * kTile + 1, w); ++x)
+          if (row[x]) return true;
+      }
+      return false;
+    };
+    std::vector<float> rects;
+    auto ndc = [](int pixel, int size) { return float(2.0 * std::min(pixel, size) / size - 1.0); };
+    for (int ty = 0; ty < th; ++ty)
+      for (int tx = 0; tx < tw;) {
+        if (!shaded(tx, ty)) {
+          ++tx;
+          continue;
+        }
+        int end = tx + 1;
+        while (end < tw && shaded(end, ty)) ++end;
+        const float x0 = ndc(tx * kTile * scale, W), x1 = ndc(end * kTile * scale, W);
+        const float y0 = ndc(ty * kTile * scale, H), y1 = ndc((ty + 1) * kTile * scale, H);
+        rects.insert(rects.end(), {x0, y0, 0, x1, y0, 0, x1, y1, 0, x0, y1, 0});
+        tx = end;
+      }
+    return rects;
   }
 
   // Uploads a mesh (position, normal, colour: 10 floats a vertex) for this frame.
@@ -420,8 +480,11 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
   // The shadow pass: depth of the lit meshes along the key light.
   const ShadowSetup* shadow = frame.shadow ? &*frame.shadow : nullptr;
   if (shadow) {
-    if (auto ok = ensureShadowMap(shadow->size); !ok) return ok.error();
-    g.BindFramebuffer(GL_FRAMEBUFFER, shadowFbo);
+    if (auto ok = ensureTarget(shadowMap, shadow->size, shadow->size, GL_DEPTH_COMPONENT24, true, GL_NEAREST,
+                               "shadow map");
+        !ok)
+      return ok.error();
+    g.BindFramebuffer(GL_FRAMEBUFFER, shadowMap.fbo);
     g.Viewport(0, 0, shadow->size, shadow->size);
     g.Clear(GL_DEPTH_BUFFER_BIT);
     g.Enable(GL_DEPTH_TEST);
@@ -445,8 +508,50 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
     g.FrontFace(GL_CCW);
     g.Disable(GL_POLYGON_OFFSET_FILL);
     g.ActiveTexture(GL_TEXTURE1);
-    g.BindTexture(GL_TEXTURE_2D, shadowTex);
+    g.BindTexture(GL_TEXTURE_2D, shadowMap.tex);
     g.ActiveTexture(GL_TEXTURE0);
+  }
+
+  // The ground's quad (where shadows can fall: GroundPlane::area, else the whole square)
+  // drawn with one of the ground programs.
+  auto drawGround = [&](GLuint prog) {
+    const GroundPlane& gp = *frame.ground;
+    g.UseProgram(prog);
+    g.UniformMatrix4fv(loc(prog, "u_viewProjection"), 1, GL_FALSE, vpF.data());
+    setShadowUniforms(prog, *shadow);
+    g.Uniform2f(loc(prog, "u_groundCenter"), float(gp.center.x()), float(gp.center.y()));
+    g.Uniform1f(loc(prog, "u_halfExtent"), float(gp.halfExtent));
+    g.Uniform1f(loc(prog, "u_strength"), shadow->strength);
+    const Eigen::AlignedBox2d area =
+        gp.area.isEmpty() ? Eigen::AlignedBox2d(gp.center - Eigen::Vector2d::Constant(gp.halfExtent),
+                                                gp.center + Eigen::Vector2d::Constant(gp.halfExtent))
+                          : gp.area;
+    std::vector<float> quad;
+    for (auto [sx, sy] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}})
+      quad.insert(quad.end(), {float(sx ? area.max().x() : area.min().x()), float(sy ? area.max().y() : area.min().y()),
+                               float(gp.z)});
+    const std::uint32_t idx[6] = {0, 1, 2, 0, 2, 3};
+    g.DepthMask(GL_FALSE);
+    drawTriangles(quad.data(), quad.size(), 3, {{{0, 3, 0}}}, idx, 6);
+    g.DepthMask(GL_TRUE);
+  };
+  // The ground's shadows into a layer of 1/layerScale the picture's resolution, one
+  // sample a pixel: the taps are paid for a quarter of the pixels at layerScale 2.
+  std::vector<float> layerRects;  // where the layer is not empty (shadedRects)
+  const bool layered = shadow && frame.ground && frame.ground->layerScale > 1;
+  if (layered) {
+    const int s = frame.ground->layerScale;
+    const int lw = (W + s - 1) / s, lh = (H + s - 1) / s;
+    if (auto ok = ensureTarget(groundLayer, lw, lh, GL_R8, false, GL_LINEAR, "ground shadow layer"); !ok)
+      return ok.error();
+    g.BindFramebuffer(GL_FRAMEBUFFER, groundLayer.fbo);
+    g.Viewport(0, 0, lw, lh);
+    g.ClearColor(0, 0, 0, 0);
+    g.Clear(GL_COLOR_BUFFER_BIT);
+    g.Disable(GL_DEPTH_TEST);
+    g.Disable(GL_BLEND);
+    drawGround(groundLayerProg);
+    layerRects = shadedRects(lw, lh, s, W, H);
   }
 
   g.BindFramebuffer(GL_FRAMEBUFFER, fbo);
@@ -475,29 +580,27 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
     g.DepthMask(GL_TRUE);
   }
 
-  // Shadows on the ground, blended over the background and the grid.
+  // Shadows on the ground, blended over the background and the grid: taken at every
+  // pixel, or read back from the layer drawn above.
   if (shadow && frame.ground) {
-    const GroundPlane& gp = *frame.ground;
-    const GLuint prog = programs.at("ground");
-    g.UseProgram(prog);
-    g.UniformMatrix4fv(loc(prog, "u_viewProjection"), 1, GL_FALSE, vpF.data());
-    setShadowUniforms(prog, *shadow);
-    g.Uniform2f(loc(prog, "u_groundCenter"), float(gp.center.x()), float(gp.center.y()));
-    g.Uniform1f(loc(prog, "u_halfExtent"), float(gp.halfExtent));
-    g.Uniform1f(loc(prog, "u_strength"), shadow->strength);
-    // Only where shadows can fall (GroundPlane::area), else the whole square.
-    const Eigen::AlignedBox2d area =
-        gp.area.isEmpty() ? Eigen::AlignedBox2d(gp.center - Eigen::Vector2d::Constant(gp.halfExtent),
-                                                gp.center + Eigen::Vector2d::Constant(gp.halfExtent))
-                          : gp.area;
-    std::vector<float> quad;
-    for (auto [sx, sy] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}})
-      quad.insert(quad.end(), {float(sx ? area.max().x() : area.min().x()), float(sy ? area.max().y() : area.min().y()),
-                               float(gp.z)});
-    const std::uint32_t idx[6] = {0, 1, 2, 0, 2, 3};
-    g.DepthMask(GL_FALSE);
-    drawTriangles(quad.data(), quad.size(), 3, {{{0, 3, 0}}}, idx, 6);
-    g.DepthMask(GL_TRUE);
+    if (layered) {
+      g.UseProgram(groundResolveProg);
+      g.ActiveTexture(GL_TEXTURE2);
+      g.BindTexture(GL_TEXTURE_2D, groundLayer.tex);
+      g.ActiveTexture(GL_TEXTURE0);
+      g.Uniform1i(loc(groundResolveProg, "u_groundLayer"), 2);
+      g.Uniform2f(loc(groundResolveProg, "u_viewport"), float(W), float(H));
+      if (!layerRects.empty()) {
+        std::vector<std::uint32_t> idx;
+        for (std::uint32_t q = 0; q < layerRects.size() / 12; ++q)
+          idx.insert(idx.end(), {4 * q, 4 * q + 1, 4 * q + 2, 4 * q, 4 * q + 2, 4 * q + 3});
+        g.DepthMask(GL_FALSE);
+        drawTriangles(layerRects.data(), layerRects.size(), 3, {{{0, 3, 0}}}, idx.data(), idx.size());
+        g.DepthMask(GL_TRUE);
+      }
+    } else {
+      drawGround(programs.at("ground"));
+    }
   }
 
   // Meshes: flat diagram strokes, then the outline of the ropes, then lit meshes.

@@ -181,6 +181,25 @@ TEST(FrameAssembly, TheShadowMapHoldsEveryLitMeshAndTheGround) {
   EXPECT_NEAR(sh.texelWorld * sh.size, (2 / sh.lightViewProj.block<1, 3>(0, 0).norm()), 1e-9);
 }
 
+TEST(FrameAssembly, TheGroundsShadowsAreShadedCoarserOnlyWhereTheRopeIsWideOnScreen) {
+  // The same lift at three sizes: the ground's shadow layer is at half the resolution
+  // where the rope's radius covers kGroundLayerRopePixels or more, else at every pixel.
+  const Scene s = liftWith(true, false);
+  const Camera cam = liftCamera(s, ViewOptions{}, 16.0 / 9);
+  FrameAssembler a;
+  int coarse = 0, fine = 0;
+  for (auto [w, h] : {std::pair{160, 90}, {640, 360}, {1280, 720}}) {
+    auto f = a.assemble(s, cam, w, h);
+    ASSERT_TRUE(f.ok()) << f.error().message;
+    ASSERT_TRUE(f->ground.has_value());
+    const double ropePixels = f->shadow->contactRange / 6 * f->camera.ppu;  // 6 rope radii
+    EXPECT_EQ(f->ground->layerScale, ropePixels >= kGroundLayerRopePixels ? 2 : 1) << w << "x" << h;
+    (f->ground->layerScale == 2 ? coarse : fine) += 1;
+  }
+  EXPECT_GE(coarse, 1);  // 1280x720
+  EXPECT_GE(fine, 1);    // 160x90
+}
+
 TEST(FrameAssembly, DepthCuesOnlyWhenAsked) {
   const Camera cam = liftCamera(liftWith(false, false), ViewOptions{}, 16.0 / 9);
   FrameAssembler a;
