@@ -440,6 +440,26 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
   return fg;
 }
 
+int shadowMapSize(const Eigen::AlignedBox3d& casters, const GroundPlane& ground, const Camera& camera, double across,
+                  int W, int H) {
+  // Pixels per world unit where the shadows are nearest the eye: at the point of the
+  // casters' bounds, taken down to the ground, closest to it (in perspective; everywhere
+  // the same in orthographic), but never nearer than a quarter of the camera's distance.
+  double ppu = pixelsPerUnit(camera, H);
+  if (camera.projection != Projection::Orthographic) {
+    Eigen::AlignedBox3d near = casters;
+    near.extend(Vector3d(casters.min().x(), casters.min().y(), ground.z));
+    const Vector3d eye = camera.eye();
+    const double d = std::max((eye - eye.cwiseMax(near.min()).cwiseMin(near.max())).norm(), 0.25 * camera.distance);
+    ppu *= camera.distance / d;
+  }
+  // (16 more: the margin that shadowSetup adds around the casters, 16 texels in all.)
+  const double wanted = kShadowTexelsPerPixel * across * ppu + 16;
+  const int imageBound = 1 << int(std::ceil(std::log2(kShadowTexelsPerPixel * std::max(W, H))));
+  const int size = int(std::ceil(wanted / kShadowMapStep)) * kShadowMapStep;
+  return std::clamp(size, 512, std::clamp(imageBound, 512, 4096));
+}
+
 std::optional<ShadowSetup> shadowSetup(const std::vector<DrawMesh>& lit, const Lights& lights, const Camera& camera,
                                        const GroundPlane& ground, double contactRange, int W, int H) {
   const Eigen::AlignedBox3d casters = meshBounds(lit);
@@ -473,7 +493,7 @@ std::optional<ShadowSetup> shadowSetup(const std::vector<DrawMesh>& lit, const L
       extend(Vector3d(ground.center.x() + sx * ground.halfExtent, ground.center.y() + sy * ground.halfExtent, ground.z),
              false);
   // A square map with a margin of a few texels, so the PCF taps near its edge stay inside.
-  const int size = std::clamp(1 << int(std::ceil(std::log2(1.6 * std::max(W, H)))), 512, 4096);
+  const int size = shadowMapSize(casters, ground, camera, std::max({x1 - x0, y1 - y0, 1e-9}), W, H);
   const double half = 0.5 * std::max({x1 - x0, y1 - y0, 1e-9}) * (1 + 16.0 / size);
   const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
   const double pad = 0.01 * std::max(z1 - z0, 1e-9);

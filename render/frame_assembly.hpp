@@ -157,7 +157,21 @@ class FrameAssembler {
 // Where the key light's shadow map looks from and what it holds (GL-free, so tests can
 // check it): the lit meshes seen along the key light (Lights::key is in view space; it is
 // raised to at least 55 degrees above the ground so shadows stay short), with the ground
-// in its depth range. Its resolution follows the image size. Empty without lit meshes.
+// in its depth range. Its resolution follows what the casters cover on screen
+// (shadowMapSize). Empty without lit meshes.
+// Texels of the shadow map across the casters for each pixel they cover on screen, and
+// the step its side is rounded up to (so that it changes size seldom in an animation).
+inline constexpr double kShadowTexelsPerPixel = 1.6;
+inline constexpr int kShadowMapStep = 128;
+
+// The side of the shadow map: kShadowTexelsPerPixel texels for each pixel that the
+// casters' extent across the light (`across`, world units) covers on screen where it is
+// nearest the eye, rounded up to kShadowMapStep; at least 512, and at most the image's
+// larger side times kShadowTexelsPerPixel rounded up to a power of two (the size for
+// casters that fill the picture), itself at most 4096.
+int shadowMapSize(const Eigen::AlignedBox3d& casters, const GroundPlane& ground, const Camera& camera, double across,
+                  int imageWidth, int imageHeight);
+
 std::optional<ShadowSetup> shadowSetup(const std::vector<DrawMesh>& lit, const Lights& lights, const Camera& camera,
                                        const GroundPlane& ground, double contactRange, int imageWidth,
                                        int imageHeight);

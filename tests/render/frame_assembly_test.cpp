@@ -175,7 +175,7 @@ TEST(FrameAssembly, TheShadowMapHoldsEveryLitMeshAndTheGround) {
       EXPECT_TRUE(g.area.contains(Eigen::Vector2d(w.head<2>())));
       EXPECT_TRUE(g.area.contains(Eigen::Vector2d(cast.head<2>())) || !square.contains(Eigen::Vector2d(cast.head<2>())));
     }
-  EXPECT_EQ(sh.size, 1024);  // 1.6 × 640, to a power of two
+  EXPECT_EQ(sh.size, 1024);  // the lift fills the picture: 1.6 × 640 to a power of two
   EXPECT_GT(sh.contactRange, 0);
   // The map is square: its texel covers the same distance across and along.
   EXPECT_NEAR(sh.texelWorld * sh.size, (2 / sh.lightViewProj.block<1, 3>(0, 0).norm()), 1e-9);
@@ -198,6 +198,38 @@ TEST(FrameAssembly, TheGroundsShadowsAreShadedCoarserOnlyWhereTheRopeIsWideOnScr
   }
   EXPECT_GE(coarse, 1);  // 1280x720
   EXPECT_GE(fine, 1);    // 160x90
+}
+
+TEST(FrameAssembly, TheShadowMapHasTheTexelsTheCastersCoverOnScreen) {
+  // The same lift from ever further away: its map shrinks with what it covers on screen,
+  // in steps of kShadowMapStep, from the image's bound down to 512, and never grows.
+  const Scene s = liftWith(true, false);
+  const Camera near = liftCamera(s, ViewOptions{}, 16.0 / 9);
+  FrameAssembler a;
+  int last = 1 << 30;
+  std::vector<int> sizes;
+  for (double away : {1.0, 2.0, 4.0, 8.0}) {
+    Camera cam = near;
+    cam.distance *= away;
+    auto f = a.assemble(s, cam, 1280, 720);
+    ASSERT_TRUE(f.ok()) << f.error().message;
+    ASSERT_TRUE(f->shadow.has_value());
+    const int size = f->shadow->size;
+    EXPECT_LE(size, 2048);  // 1.6 × 1280 to a power of two
+    EXPECT_GE(size, 512);
+    EXPECT_TRUE(size % kShadowMapStep == 0) << size;
+    EXPECT_LE(size, last) << "camera distance × " << away;
+    // Each texel is at most 1 / kShadowTexelsPerPixel of a pixel at the target, unless
+    // the map is at a bound.
+    if (size > 512 && size < 2048) {
+      EXPECT_LE(f->shadow->texelWorld * f->camera.ppu, 1 / kShadowTexelsPerPixel + 1e-9) << away;
+    }
+    last = size;
+    sizes.push_back(size);
+  }
+  EXPECT_EQ(sizes.front(), 2048);
+  EXPECT_LT(sizes.back(), sizes.front());
+  EXPECT_TRUE(std::any_of(sizes.begin(), sizes.end(), [](int n) { return n > 512 && n < 2048; }));
 }
 
 TEST(FrameAssembly, DepthCuesOnlyWhenAsked) {
