@@ -74,8 +74,12 @@ bool segmentMeetsTriangle(const Vec& p, const Vec& q, const std::array<Vec, 3>& 
   return !((s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0));
 }
 
-// Whether the closed segments ab and cd meet, exactly.
+// Whether the closed segments ab and cd meet, exactly (segments whose boxes are apart
+// do not, which the comparisons of coordinates decide without the orientations).
 bool segmentsMeet(const Vec& a, const Vec& b, const Vec& c, const Vec& d) {
+  if (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) || std::max(c.x(), d.x()) < std::min(a.x(), b.x()) ||
+      std::max(a.y(), b.y()) < std::min(c.y(), d.y()) || std::max(c.y(), d.y()) < std::min(a.y(), b.y()))
+    return false;
   const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
   if (o1 * o2 < 0 && o3 * o4 < 0) return true;
   auto within = [](const Vec& p, const Vec& q, const Vec& x) {  // x collinear with pq: on it?
@@ -88,6 +92,11 @@ bool segmentsMeet(const Vec& a, const Vec& b, const Vec& c, const Vec& d) {
 
 // Whether p lies in the closed counter-clockwise triangle t.
 bool inTriangle(const Vec& p, const std::array<Vec, 3>& t) {
+  if ((p.x() < t[0].x() && p.x() < t[1].x() && p.x() < t[2].x()) ||
+      (p.x() > t[0].x() && p.x() > t[1].x() && p.x() > t[2].x()) ||
+      (p.y() < t[0].y() && p.y() < t[1].y() && p.y() < t[2].y()) ||
+      (p.y() > t[0].y() && p.y() > t[1].y() && p.y() > t[2].y()))
+    return false;  // outside its box
   return orient(t[0], t[1], p) >= 0 && orient(t[1], t[2], p) >= 0 && orient(t[2], t[0], p) >= 0;
 }
 
@@ -550,8 +559,6 @@ class SegmentGrid {
     cells_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), {});
     span_.assign(d_.edges.size(), {-1, -1, -1, -1});
     slots_.resize(d_.edges.size());
-    stamp_.assign(d_.edges.size(), 0);
-    now_ = 0;
     edgeTree_.reset(lo, hi);
     vertexTree_.reset(lo, hi);
     // The trees are kept only for a crowded drawing, where some cell holds more than a
@@ -573,7 +580,6 @@ class SegmentGrid {
     if (static_cast<std::size_t>(id) >= span_.size()) {
       span_.resize(static_cast<std::size_t>(id) + 1, {-1, -1, -1, -1});
       slots_.resize(static_cast<std::size_t>(id) + 1);
-      stamp_.resize(static_cast<std::size_t>(id) + 1, 0);
     }
     const auto& e = d_.edges[static_cast<std::size_t>(id)];
     const Vec& a = d_.pos[static_cast<std::size_t>(e[0])];
@@ -586,7 +592,7 @@ class SegmentGrid {
       for (int x = r[0]; x <= r[1]; ++x) {
         auto& c = cells_[cellAt(x, y)];
         slots.push_back(static_cast<int>(c.size()));
-        c.push_back(id);
+        c.push_back(entry(id, x == r[0], y == r[2]));
       }
     if (trees_) fileInTrees(id);
   }
@@ -611,8 +617,8 @@ class SegmentGrid {
       for (int x = r[0]; x <= r[1]; ++x, ++k) {
         auto& c = cells_[cellAt(x, y)];
         const int s = slots[k];
-        const int moved = c.back();
-        c[static_cast<std::size_t>(s)] = moved;
+        const int moved = idOf(c.back());
+        c[static_cast<std::size_t>(s)] = c.back();
         c.pop_back();
         if (moved != id) {
           const auto& m = span_[static_cast<std::size_t>(moved)];
@@ -662,21 +668,35 @@ class SegmentGrid {
     vertexTree_.visit(lo, hi, near, f);
   }
 
-  // Calls f(id) once for every edge filed in a cell that the box [lo, hi] touches.
+  // Calls f(id) once for every edge filed in a cell that the box [lo, hi] touches, in
+  // the order of its first filing met walking those cells row by row (the order the
+  // relaxation's sums follow), until f returns false. An edge is filed in every cell of
+  // a rectangle (its span), so the first of them met is the corner of its span's overlap
+  // with the box's cells: the edge is taken in the box's first cell, in the rest of the
+  // box's first row where its span's first column is, in the rest of the box's first
+  // column where its span's first row is, and elsewhere in its span's first cell. Each
+  // filing says whether it is in its span's first column and row, so no edge met again
+  // in a later cell is looked up.
   template <class F>
-  void visit(const Vec& lo, const Vec& hi, F&& f) {
-    ++now_;
+  void visit(const Vec& lo, const Vec& hi, F&& f) const {
     const auto r = range(lo, hi);
     for (int y = r[2]; y <= r[3]; ++y)
-      for (int x = r[0]; x <= r[1]; ++x)
-        for (int id : cells_[cellAt(x, y)]) {
-          if (stamp_[static_cast<std::size_t>(id)] == now_) continue;
-          stamp_[static_cast<std::size_t>(id)] = now_;
-          if (!f(id)) return;
-        }
+      for (int x = r[0]; x <= r[1]; ++x) {
+        const unsigned need = (x > r[0] ? kFirstColumn : 0u) | (y > r[2] ? kFirstRow : 0u);
+        for (unsigned filing : cells_[cellAt(x, y)])
+          if ((filing & need) == need && !f(idOf(filing))) return;
+      }
   }
 
  private:
+  // A filing of edge id in a cell: the id and whether the cell is in the first column
+  // (kFirstColumn) and the first row (kFirstRow) of the edge's span.
+  static constexpr unsigned kFirstColumn = 1, kFirstRow = 2;
+  static unsigned entry(int id, bool firstColumn, bool firstRow) {
+    return static_cast<unsigned>(id) << 2 | (firstColumn ? kFirstColumn : 0u) | (firstRow ? kFirstRow : 0u);
+  }
+  static int idOf(unsigned filing) { return static_cast<int>(filing >> 2); }
+
   std::size_t cellAt(int x, int y) const {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x);
   }
@@ -697,11 +717,9 @@ class SegmentGrid {
   Vec lo_{0, 0};
   double cell_ = 1;
   int nx_ = 1, ny_ = 1;
-  std::vector<std::vector<int>> cells_;
+  std::vector<std::vector<unsigned>> cells_;  // filings (entry), by cell
   std::vector<std::array<int, 4>> span_;
   std::vector<std::vector<int>> slots_;  // by edge: its index in each cell of its span, row by row
-  std::vector<unsigned> stamp_;
-  unsigned now_ = 0;
   SegmentTree edgeTree_{160}, vertexTree_{8};
   bool trees_ = false;  // the trees are filed and kept (rebuild)
 };
@@ -812,19 +830,33 @@ class Guard {
         clear = false;
       return clear;
     });
-    for (std::size_t i = 0; i < n && clear; ++i) {
-      const Region& t = r[i];
-      auto near = [&](const Vec& blo, const Vec& bhi) { return mayMeet(t, blo, bhi); };
-      grid_.visitVerticesNear(t.lo, t.hi, near, [&](int y) {
-        if (y == v || y == t.apex[0] || y == t.apex[1] || y == t.apex[2]) return true;
-        if (!inTriangle(d_.pos[static_cast<std::size_t>(y)], t.t)) return true;
-        bool blocks = y == d_.start || y == d_.end;
-        for (int id : d_.edgesAt[static_cast<std::size_t>(y)])
-          blocks = blocks || d_.other(id, y) != v;
-        if (blocks) clear = false;
-        return clear;
-      });
+    if (!clear) return false;
+    // The vertices in the regions, found in one walk of the tree for all of them.
+    Vec lo = r[0].lo, hi = r[0].hi;
+    for (std::size_t i = 1; i < n; ++i) {
+      lo = lo.cwiseMin(r[i].lo);
+      hi = hi.cwiseMax(r[i].hi);
     }
+    auto near = [&](const Vec& blo, const Vec& bhi) {
+      for (std::size_t i = 0; i < n; ++i)
+        if (mayMeet(r[i], blo, bhi)) return true;
+      return false;
+    };
+    grid_.visitVerticesNear(lo, hi, near, [&](int y) {
+      if (y == v) return true;
+      const Vec& q = d_.pos[static_cast<std::size_t>(y)];
+      bool inside = false;
+      for (std::size_t i = 0; i < n && !inside; ++i) {
+        const Region& t = r[i];
+        inside = y != t.apex[0] && y != t.apex[1] && y != t.apex[2] && inTriangle(q, t.t);
+      }
+      if (!inside) return true;
+      bool blocks = y == d_.start || y == d_.end;
+      for (int id : d_.edgesAt[static_cast<std::size_t>(y)])
+        blocks = blocks || d_.other(id, y) != v;
+      if (blocks) clear = false;
+      return clear;
+    });
     return clear;
   }
 
@@ -1027,6 +1059,15 @@ class Relaxer {
     }
     // Clearance: (R/dist - 1)^2 between a vertex and each nearby edge not at it (a barrier).
     const double radius = kRadius * len_;
+    // An edge whose box or line is further than `far` from the vertex is further than R
+    // from it, and so is its computed distance: rounding moves the computed distance by
+    // less than 1e-14 of the coordinates' magnitude, far below the slack. Such an edge
+    // adds nothing to the sums (not even a zero), so it is passed over without the
+    // division and the root; the edges that add keep their order.
+    double magnitude = 0;
+    for (const Vec& p : pos) magnitude = std::max(magnitude, p.cwiseAbs().maxCoeff());
+    const double far = radius + 1e-9 * (magnitude + radius);
+    const double far2 = far * far;
     for (std::size_t x = 0; x < pos.size(); ++x) {
       const Vec& p = pos[x];
       const Vec r(radius, radius);
@@ -1035,9 +1076,15 @@ class Relaxer {
         if (e[0] == static_cast<int>(x) || e[1] == static_cast<int>(x)) return true;
         const Vec& a = pos[static_cast<std::size_t>(e[0])];
         const Vec& b = pos[static_cast<std::size_t>(e[1])];
+        if (std::min(a.x(), b.x()) - p.x() > far || p.x() - std::max(a.x(), b.x()) > far ||
+            std::min(a.y(), b.y()) - p.y() > far || p.y() - std::max(a.y(), b.y()) > far)
+          return true;
         const Vec ab = b - a;
+        const Vec pa = p - a;
         const double len2 = ab.squaredNorm();
-        const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+        const double cross = ab.x() * pa.y() - ab.y() * pa.x();
+        if (cross * cross > far2 * len2) return true;  // the line is further than `far`
+        const double t = len2 > 0 ? std::clamp(pa.dot(ab) / len2, 0.0, 1.0) : 0.0;
         const Vec off = p - (a + t * ab);
         const double dist = off.norm();
         if (dist >= radius || !(dist > 0)) return true;
@@ -1223,10 +1270,25 @@ double localClearance(const Drawing& d, SegmentGrid& grid, int v, double radius)
   const Vec& p = d.pos[static_cast<std::size_t>(v)];
   double best = radius;
   const Vec r(2 * radius, 2 * radius);
+  // An edge whose box is further than radius plus a slack from the box of v and its
+  // neighbours is further than radius from all of them, and so are the computed
+  // distances (rounding moves them by less than 1e-14 of the coordinates' magnitude, far
+  // below the slack): it cannot lower the minimum, so it is passed over.
+  Vec nlo = p, nhi = p;
+  for (int f : d.edgesAt[static_cast<std::size_t>(v)]) {
+    const Vec& q = d.pos[static_cast<std::size_t>(d.other(f, v))];
+    nlo = nlo.cwiseMin(q);
+    nhi = nhi.cwiseMax(q);
+  }
+  const double magnitude = radius + std::max(nlo.cwiseAbs().maxCoeff(), nhi.cwiseAbs().maxCoeff());
   grid.visit(p - r, p + r, [&](int id) {
     const auto& e = d.edges[static_cast<std::size_t>(id)];
     const Vec& a = d.pos[static_cast<std::size_t>(e[0])];
     const Vec& b = d.pos[static_cast<std::size_t>(e[1])];
+    const Vec elo = a.cwiseMin(b), ehi = a.cwiseMax(b);
+    const double gap = std::max({elo.x() - nhi.x(), nlo.x() - ehi.x(), elo.y() - nhi.y(), nlo.y() - ehi.y()});
+    if (gap > radius + 1e-9 * (magnitude + std::max(elo.cwiseAbs().maxCoeff(), ehi.cwiseAbs().maxCoeff())))
+      return true;
     if (e[0] != v && e[1] != v) {
       best = std::min(best, pointSegmentDistance(p, a, b));
       for (int f : d.edgesAt[static_cast<std::size_t>(v)]) {
