@@ -8,6 +8,7 @@ namespace knot::core {
 void SegmentTree::reset(const Vec& lo, const Vec& hi) {
   nodes_.clear();
   overflow_.clear();
+  mark_.clear();
   std::fill(state_.begin(), state_.end(), kNone);
   for (auto& l : leaves_) l.clear();
   std::fill(stamp_.begin(), stamp_.end(), 0u);
@@ -104,6 +105,58 @@ void SegmentTree::descend(int id, int at) {
   file(id, at);
   const Node& n = nodes_[static_cast<std::size_t>(at)];
   if (n.items.size() > leafSize_ && n.depth < kMaxDepth) split(at);
+}
+
+void SegmentTree::collect(const Seg& s, int at) {
+  const Node& n = nodes_[static_cast<std::size_t>(at)];
+  if (!meets(s, n)) return;
+  if (n.child[0] < 0) {
+    met_.push_back(at);
+    return;
+  }
+  for (int c : n.child) collect(s, c);
+}
+
+void SegmentTree::update(int id, const Vec& p, const Vec& q) {
+  const std::size_t i = static_cast<std::size_t>(id);
+  const Node& root = nodes_.front();
+  const Vec lo = p.cwiseMin(q), hi = p.cwiseMax(q);
+  if (state_[i] != kTree || lo.x() < root.cx - root.half || hi.x() > root.cx + root.half ||
+      lo.y() < root.cy - root.half || hi.y() > root.cy + root.half) {
+    erase(id);
+    insert(id, p, q);
+    return;
+  }
+  const auto& filings = leaves_[i];
+  const Seg s{p, q};
+  if (filings.size() == 1) {
+    // Inside its one leaf's square, narrowed by twice the slack, the segment meets no
+    // other leaf's grown square: its filing is unchanged.
+    const Node& n = nodes_[static_cast<std::size_t>(filings.front().leaf)];
+    const double r = n.half - 2 * eta_;
+    if (lo.x() > n.cx - r && hi.x() < n.cx + r && lo.y() > n.cy - r && hi.y() < n.cy + r) {
+      seg_[i] = s;
+      return;
+    }
+  }
+  met_.clear();
+  collect(s, 0);
+  bool same = met_.size() == filings.size();
+  if (same) {
+    mark_.resize(nodes_.size(), 0u);
+    if (++marked_ == 0) {  // the counter wrapped: clear the marks
+      std::fill(mark_.begin(), mark_.end(), 0u);
+      marked_ = 1;
+    }
+    for (const Filing& f : filings) mark_[static_cast<std::size_t>(f.leaf)] = marked_;
+    for (int leaf : met_) same = same && mark_[static_cast<std::size_t>(leaf)] == marked_;
+  }
+  if (same) {
+    seg_[i] = s;
+    return;
+  }
+  erase(id);
+  insert(id, p, q);
 }
 
 void SegmentTree::insert(int id, const Vec& p, const Vec& q) {

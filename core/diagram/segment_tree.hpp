@@ -28,11 +28,9 @@ class SegmentTree {
   void insert(int id, const Vec& p, const Vec& q);
   // Removes id (which must be filed).
   void erase(int id);
-  // Moves id (filed) to the segment [p, q].
-  void update(int id, const Vec& p, const Vec& q) {
-    erase(id);
-    insert(id, p, q);
-  }
+  // Moves id (filed) to the segment [p, q]. Where the segment meets the same leaves as
+  // before (a short move inside a leaf, say) its filings stay as they are.
+  void update(int id, const Vec& p, const Vec& q);
   bool filed(int id) const {
     return id >= 0 && static_cast<std::size_t>(id) < state_.size() && state_[static_cast<std::size_t>(id)] != kNone;
   }
@@ -104,6 +102,7 @@ class SegmentTree {
   void unfileLast(int id);      // takes id out of the last leaf it was filed in
   void split(int at);           // turns leaf `at` into four leaves
   void descend(int id, int at);  // files id in the leaves under `at` that it meets
+  void collect(const Seg& s, int at);  // appends to met_ the leaves under `at` that s meets
 
   std::size_t leafSize_;
   std::vector<Node> nodes_;
@@ -113,6 +112,9 @@ class SegmentTree {
   std::vector<char> state_;    // kNone, kTree or kOverflow, by id
   std::vector<std::vector<Filing>> leaves_;  // leaves holding id
   mutable std::vector<unsigned> stamp_;   // last visit that met id
+  std::vector<int> met_;                  // scratch of update: the leaves a segment meets
+  std::vector<unsigned> mark_;            // scratch of update: by node, marked_ if id is filed there
+  unsigned marked_ = 0;
   mutable unsigned now_ = 0;
 };
 

@@ -176,5 +176,38 @@ TEST(SegmentTree, APointInABundleOfLongDiagonalsMeetsFewOfThem) {
   EXPECT_TRUE(seen.count(250)) << "the diagonal through (0, -0.05) was missed";
 }
 
+TEST(SegmentTree, SmallMovesKeepTheirFilingsUntilTheyLeaveTheirLeaves) {
+  // Crowded enough for small leaves; one point and one short segment creep across the
+  // square in steps far smaller than a leaf. A move inside the same leaves keeps the
+  // filings (update does not re-file), so the filings must follow once the steps add up
+  // to a crossing into other leaves: the visits at each position find them.
+  std::mt19937 rng(3);
+  std::vector<Seg> segs = crowdedSegments(rng, 2000);
+  SegmentTree tree = treeOf(segs);
+  const int point = 2000, shortSeg = 2001;
+  Vec p(-0.9, -0.85);
+  const Vec along(0.003, 0.0027), piece(2e-4, -1e-4);
+  tree.insert(point, p, p);
+  tree.insert(shortSeg, p, p + piece);
+  std::size_t kept = 0;
+  for (int k = 0; k < 600; ++k) {
+    const std::size_t before = tree.leavesOf(shortSeg);
+    p += along;
+    tree.update(point, p, p);
+    tree.update(shortSeg, p, p + piece);
+    kept += tree.leavesOf(shortSeg) == before;
+    for (int id : {point, shortSeg}) {
+      bool found = false;
+      tree.visit(p, p, [&](int seen) { return !(found = seen == id); });
+      ASSERT_TRUE(found) << "id " << id << " lost at step " << k << " (" << p.transpose() << ")";
+    }
+  }
+  EXPECT_GT(kept, 300u) << "most steps stay inside the same leaves";
+  // And everything else is still found where it is.
+  segs.push_back({p, p, true});
+  segs.push_back({p, p + piece, true});
+  expectVisitsCover(tree, segs, Vec(-1, -1), Vec(1, 1), "after the creep");
+}
+
 }  // namespace
 }  // namespace knot::core
