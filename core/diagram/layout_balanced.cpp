@@ -1071,6 +1071,10 @@ class Relaxer {
     for (std::size_t x = 0; x < pos.size(); ++x) {
       const Vec& p = pos[x];
       const Vec r(radius, radius);
+      // x's own force and clearance are kept here while its edges are visited (no edge
+      // visited is at x, so nothing else changes them): the same sums, in the same order.
+      Vec forceX = force[x];
+      double nearestX = nearest_[x];
       grid_.visit(p - r, p + r, [&](int id) {
         const auto& e = d_.edges[static_cast<std::size_t>(id)];
         if (e[0] == static_cast<int>(x) || e[1] == static_cast<int>(x)) return true;
@@ -1084,19 +1088,28 @@ class Relaxer {
         const double len2 = ab.squaredNorm();
         const double cross = ab.x() * pa.y() - ab.y() * pa.x();
         if (cross * cross > far2 * len2) return true;  // the line is further than `far`
-        const double t = len2 > 0 ? std::clamp(pa.dot(ab) / len2, 0.0, 1.0) : 0.0;
+        // The parameter of the nearest point, clamped to [0, 1]. Where the quotient is
+        // clamped its value is not needed: it is at least 1 if dot >= len2 > 0, and
+        // below -1e-306 (not a negative zero) if dot <= -1e-300 and len2 <= 1e6.
+        const double dot = pa.dot(ab);
+        const double t = !(len2 > 0)                       ? 0.0
+                         : dot >= len2                     ? 1.0
+                         : (dot <= -1e-300 && len2 <= 1e6) ? 0.0
+                                                           : std::clamp(dot / len2, 0.0, 1.0);
         const Vec off = p - (a + t * ab);
         const double dist = off.norm();
         if (dist >= radius || !(dist > 0)) return true;
-        nearest_[x] = std::min(nearest_[x], dist);
+        nearestX = std::min(nearestX, dist);
         nearest_[static_cast<std::size_t>(e[0])] = std::min(nearest_[static_cast<std::size_t>(e[0])], dist);
         nearest_[static_cast<std::size_t>(e[1])] = std::min(nearest_[static_cast<std::size_t>(e[1])], dist);
         const Vec f = kRepel * 2.0 * (radius / dist - 1.0) * radius / (dist * dist) * off / dist;
-        force[x] += f;
+        forceX += f;
         force[static_cast<std::size_t>(e[0])] -= (1.0 - t) * f;
         force[static_cast<std::size_t>(e[1])] -= t * f;
         return true;
       });
+      force[x] = forceX;
+      nearest_[x] = nearestX;
     }
   }
 
@@ -1270,10 +1283,11 @@ double localClearance(const Drawing& d, SegmentGrid& grid, int v, double radius)
   const Vec& p = d.pos[static_cast<std::size_t>(v)];
   double best = radius;
   const Vec r(2 * radius, 2 * radius);
-  // An edge whose box is further than radius plus a slack from the box of v and its
-  // neighbours is further than radius from all of them, and so are the computed
-  // distances (rounding moves them by less than 1e-14 of the coordinates' magnitude, far
-  // below the slack): it cannot lower the minimum, so it is passed over.
+  // A distance whose boxes are further apart than the minimum so far plus a slack is
+  // further than it, and so is its computed value (rounding moves it by less than 1e-14
+  // of the coordinates' magnitude, far below the slack): it cannot lower the minimum, so
+  // it is not computed. An edge whose box is that far from the box of v and its
+  // neighbours is passed over.
   Vec nlo = p, nhi = p;
   for (int f : d.edgesAt[static_cast<std::size_t>(v)]) {
     const Vec& q = d.pos[static_cast<std::size_t>(d.other(f, v))];
@@ -1286,16 +1300,22 @@ double localClearance(const Drawing& d, SegmentGrid& grid, int v, double radius)
     const Vec& a = d.pos[static_cast<std::size_t>(e[0])];
     const Vec& b = d.pos[static_cast<std::size_t>(e[1])];
     const Vec elo = a.cwiseMin(b), ehi = a.cwiseMax(b);
-    const double gap = std::max({elo.x() - nhi.x(), nlo.x() - ehi.x(), elo.y() - nhi.y(), nlo.y() - ehi.y()});
-    if (gap > radius + 1e-9 * (magnitude + std::max(elo.cwiseAbs().maxCoeff(), ehi.cwiseAbs().maxCoeff())))
-      return true;
+    const double slack = 1e-9 * (magnitude + std::max(elo.cwiseAbs().maxCoeff(), ehi.cwiseAbs().maxCoeff()));
+    auto gap = [](const Vec& lo1, const Vec& hi1, const Vec& lo2, const Vec& hi2) {
+      return std::max({lo1.x() - hi2.x(), lo2.x() - hi1.x(), lo1.y() - hi2.y(), lo2.y() - hi1.y()});
+    };
+    if (gap(elo, ehi, nlo, nhi) > best + slack) return true;
     if (e[0] != v && e[1] != v) {
-      best = std::min(best, pointSegmentDistance(p, a, b));
+      if (gap(elo, ehi, p, p) <= best + slack) best = std::min(best, pointSegmentDistance(p, a, b));
       for (int f : d.edgesAt[static_cast<std::size_t>(v)]) {
         const int u = d.other(f, v);
         const Vec& q = d.pos[static_cast<std::size_t>(u)];
-        for (int x : e)
-          if (x != u) best = std::min(best, pointSegmentDistance(d.pos[static_cast<std::size_t>(x)], p, q));
+        const Vec flo = p.cwiseMin(q), fhi = p.cwiseMax(q);
+        for (int x : e) {
+          const Vec& px = d.pos[static_cast<std::size_t>(x)];
+          if (x != u && gap(px, px, flo, fhi) <= best + slack)
+            best = std::min(best, pointSegmentDistance(px, p, q));
+        }
       }
     }
     return true;
