@@ -866,13 +866,11 @@ class Guard {
   // (decided exactly; the signs of the coordinate differences that pick it are exact).
   static bool mayMeet(const Region& r, const Vec& lo, const Vec& hi) {
     if (hi.x() < r.lo.x() || hi.y() < r.lo.y() || lo.x() > r.hi.x() || lo.y() > r.hi.y()) return false;
-    for (std::size_t s = 0; s < 3; ++s) {
-      const Vec& a = r.t[s];
-      const Vec& b = r.t[(s + 1) % 3];
+    auto outside = [&](const Vec& a, const Vec& b) {
       const Vec corner(b.y() < a.y() ? hi.x() : lo.x(), b.x() > a.x() ? hi.y() : lo.y());
-      if (orient(a, b, corner) < 0) return false;
-    }
-    return true;
+      return orient(a, b, corner) < 0;
+    };
+    return !outside(r.t[0], r.t[1]) && !outside(r.t[1], r.t[2]) && !outside(r.t[2], r.t[0]);
   }
 
   // Whether edge `id` meets region r anywhere it may not.
