@@ -16,6 +16,7 @@
 #pragma GCC diagnostic pop
 #include <cmath>
 #include <cstdint>
+#include <emmintrin.h>
 #include <string>
 #include <vector>
 
@@ -1004,6 +1005,63 @@ class Relaxer {
     return l > 0 ? Vec(d / l) : Vec(0, 0);
   }
 
+  // An edge near a vertex, and its clearance term: the parameter t of the nearest point,
+  // the distance, and the force on the vertex.
+  struct NearEdge {
+    int id;
+    Vec a, b;
+  };
+  struct Term {
+    double t, dist, fx, fy;
+  };
+
+  // The clearance terms of vertex p and edges e[0..n): t = clamp(((p - a) . ab) / |ab|^2,
+  // 0, 1) (0 for a point), off = p - (a + t ab), dist = |off|, and the force
+  // kRepel 2 (R/dist - 1) R / dist^2 off / dist, each operation rounded as in scalar
+  // code (SSE2 lanes are IEEE operations; no fused multiply-add), two edges at a time.
+  void repulsion(const Vec& p, double radius, const NearEdge* e, Term* out, std::size_t n) const {
+    const __m128d px = _mm_set1_pd(p.x()), py = _mm_set1_pd(p.y()), zero = _mm_setzero_pd(),
+                  one = _mm_set1_pd(1.0), rad = _mm_set1_pd(radius), weight = _mm_set1_pd(kRepel * 2.0);
+    auto select = [](__m128d mask, __m128d yes, __m128d no) {
+      return _mm_or_pd(_mm_and_pd(mask, yes), _mm_andnot_pd(mask, no));
+    };
+    std::size_t k = 0;
+    for (; k + 1 < n; k += 2) {
+      const NearEdge &e0 = e[k], &e1 = e[k + 1];
+      const __m128d ax = _mm_set_pd(e1.a.x(), e0.a.x()), ay = _mm_set_pd(e1.a.y(), e0.a.y());
+      const __m128d abx = _mm_sub_pd(_mm_set_pd(e1.b.x(), e0.b.x()), ax);
+      const __m128d aby = _mm_sub_pd(_mm_set_pd(e1.b.y(), e0.b.y()), ay);
+      const __m128d len2 = _mm_add_pd(_mm_mul_pd(abx, abx), _mm_mul_pd(aby, aby));
+      const __m128d dot = _mm_add_pd(_mm_mul_pd(_mm_sub_pd(px, ax), abx), _mm_mul_pd(_mm_sub_pd(py, ay), aby));
+      // std::clamp(q, 0, 1): q < 0 gives 0, 1 < q gives 1, else q (a negative zero stays).
+      const __m128d q = _mm_div_pd(dot, len2);
+      __m128d t = select(_mm_cmplt_pd(q, zero), zero, select(_mm_cmplt_pd(one, q), one, q));
+      t = select(_mm_cmpgt_pd(len2, zero), t, zero);
+      const __m128d offx = _mm_sub_pd(px, _mm_add_pd(ax, _mm_mul_pd(t, abx)));
+      const __m128d offy = _mm_sub_pd(py, _mm_add_pd(ay, _mm_mul_pd(t, aby)));
+      const __m128d dist = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(offx, offx), _mm_mul_pd(offy, offy)));
+      __m128d w = _mm_mul_pd(weight, _mm_sub_pd(_mm_div_pd(rad, dist), one));
+      w = _mm_div_pd(_mm_mul_pd(w, rad), _mm_mul_pd(dist, dist));
+      const __m128d fx = _mm_div_pd(_mm_mul_pd(w, offx), dist), fy = _mm_div_pd(_mm_mul_pd(w, offy), dist);
+      alignas(16) double lanes[4][2];
+      _mm_store_pd(lanes[0], t);
+      _mm_store_pd(lanes[1], dist);
+      _mm_store_pd(lanes[2], fx);
+      _mm_store_pd(lanes[3], fy);
+      for (int l = 0; l < 2; ++l) out[k + static_cast<std::size_t>(l)] = {lanes[0][l], lanes[1][l], lanes[2][l], lanes[3][l]};
+    }
+    for (; k < n; ++k) {
+      const Vec& a = e[k].a;
+      const Vec ab = e[k].b - a;
+      const double len2 = ab.squaredNorm();
+      const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+      const Vec off = p - (a + t * ab);
+      const double dist = off.norm();
+      const Vec f = kRepel * 2.0 * (radius / dist - 1.0) * radius / (dist * dist) * off / dist;
+      out[k] = {t, dist, f.x(), f.y()};
+    }
+  }
+
   void accumulate(std::vector<Vec>& force) {
     const auto& pos = d_.pos;
     // Springs: (|e|/L - 1)^2; the free ends' edges aim at tail × L.
@@ -1069,10 +1127,9 @@ class Relaxer {
     for (std::size_t x = 0; x < pos.size(); ++x) {
       const Vec& p = pos[x];
       const Vec r(radius, radius);
-      // x's own force and clearance are kept here while its edges are visited (no edge
-      // visited is at x, so nothing else changes them): the same sums, in the same order.
-      Vec forceX = force[x];
-      double nearestX = nearest_[x];
+      // The edges that may be within R, in the grid's order; their terms are computed
+      // two at a time (the same operations on each, in SIMD lanes) and added in that order.
+      near_.clear();
       grid_.visit(p - r, p + r, [&](int id) {
         const auto& e = d_.edges[static_cast<std::size_t>(id)];
         if (e[0] == static_cast<int>(x) || e[1] == static_cast<int>(x)) return true;
@@ -1083,29 +1140,31 @@ class Relaxer {
           return true;
         const Vec ab = b - a;
         const Vec pa = p - a;
-        const double len2 = ab.squaredNorm();
         const double cross = ab.x() * pa.y() - ab.y() * pa.x();
-        if (cross * cross > far2 * len2) return true;  // the line is further than `far`
-        // The parameter of the nearest point, clamped to [0, 1]. Where the quotient is
-        // clamped its value is not needed: it is at least 1 if dot >= len2 > 0, and
-        // below -1e-306 (not a negative zero) if dot <= -1e-300 and len2 <= 1e6.
-        const double dot = pa.dot(ab);
-        const double t = !(len2 > 0)                       ? 0.0
-                         : dot >= len2                     ? 1.0
-                         : (dot <= -1e-300 && len2 <= 1e6) ? 0.0
-                                                           : std::clamp(dot / len2, 0.0, 1.0);
-        const Vec off = p - (a + t * ab);
-        const double dist = off.norm();
-        if (dist >= radius || !(dist > 0)) return true;
+        if (cross * cross > far2 * ab.squaredNorm()) return true;  // the line is further than `far`
+        near_.push_back({id, a, b});
+        return true;
+      });
+      terms_.resize(near_.size());
+      repulsion(p, radius, near_.data(), terms_.data(), near_.size());
+      // x's own force and clearance are kept here while its edges are added (no edge
+      // here is at x, so nothing else changes them): the same sums, in the same order.
+      Vec forceX = force[x];
+      double nearestX = nearest_[x];
+      for (std::size_t k = 0; k < near_.size(); ++k) {
+        const Term& term = terms_[k];
+        const double dist = term.dist;
+        if (dist >= radius || !(dist > 0)) continue;
+        const auto& e = d_.edges[static_cast<std::size_t>(near_[k].id)];
         nearestX = std::min(nearestX, dist);
         nearest_[static_cast<std::size_t>(e[0])] = std::min(nearest_[static_cast<std::size_t>(e[0])], dist);
         nearest_[static_cast<std::size_t>(e[1])] = std::min(nearest_[static_cast<std::size_t>(e[1])], dist);
-        const Vec f = kRepel * 2.0 * (radius / dist - 1.0) * radius / (dist * dist) * off / dist;
+        const Vec f(term.fx, term.fy);
+        const double t = term.t;
         forceX += f;
         force[static_cast<std::size_t>(e[0])] -= (1.0 - t) * f;
         force[static_cast<std::size_t>(e[1])] -= t * f;
-        return true;
-      });
+      }
       force[x] = forceX;
       nearest_[x] = nearestX;
     }
@@ -1127,6 +1186,8 @@ class Relaxer {
   double tail_ = 1.0;
   std::vector<double>
       nearest_;  // distance of each vertex (or its edges) to the nearest other edge, capped at R
+  std::vector<NearEdge> near_;  // scratch of accumulate
+  std::vector<Term> terms_;
 };
 
 // Smallest angle between consecutive edges at crossing c if its neighbours were `nb`
