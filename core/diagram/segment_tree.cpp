@@ -129,18 +129,23 @@ void SegmentTree::update(int id, const Vec& p, const Vec& q) {
   }
   const auto& filings = leaves_[i];
   const Seg s{p, q};
-  if (filings.size() == 1) {
-    // Inside its one leaf's square, narrowed by twice the slack, the segment meets no
-    // other leaf's grown square: its filing is unchanged.
-    const Node& n = nodes_[static_cast<std::size_t>(filings.front().leaf)];
+  // Inside a node's square narrowed by twice the slack, the segment meets no leaf's grown
+  // square outside that node: the leaves it meets are found from there.
+  auto holds = [&](const Node& n) {
     const double r = n.half - 2 * eta_;
-    if (lo.x() > n.cx - r && hi.x() < n.cx + r && lo.y() > n.cy - r && hi.y() < n.cy + r) {
-      seg_[i] = s;
+    return lo.x() > n.cx - r && hi.x() < n.cx + r && lo.y() > n.cy - r && hi.y() < n.cy + r;
+  };
+  int from = 0;
+  if (!filings.empty()) {
+    from = filings.front().leaf;
+    if (filings.size() == 1 && holds(nodes_[static_cast<std::size_t>(from)])) {
+      seg_[i] = s;  // still inside its one leaf: its filing is unchanged
       return;
     }
+    while (from != 0 && !holds(nodes_[static_cast<std::size_t>(from)])) from = nodes_[static_cast<std::size_t>(from)].parent;
   }
   met_.clear();
-  collect(s, 0);
+  collect(s, from);
   bool same = met_.size() == filings.size();
   if (same) {
     mark_.resize(nodes_.size(), 0u);
