@@ -16,6 +16,7 @@
 #pragma GCC diagnostic pop
 #include <cmath>
 #include <cstdint>
+#include <emmintrin.h>
 #include <string>
 #include <vector>
 
@@ -74,8 +75,12 @@ bool segmentMeetsTriangle(const Vec& p, const Vec& q, const std::array<Vec, 3>& 
   return !((s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0));
 }
 
-// Whether the closed segments ab and cd meet, exactly.
+// Whether the closed segments ab and cd meet, exactly (segments whose boxes are apart
+// do not, which the comparisons of coordinates decide without the orientations).
 bool segmentsMeet(const Vec& a, const Vec& b, const Vec& c, const Vec& d) {
+  if (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) || std::max(c.x(), d.x()) < std::min(a.x(), b.x()) ||
+      std::max(a.y(), b.y()) < std::min(c.y(), d.y()) || std::max(c.y(), d.y()) < std::min(a.y(), b.y()))
+    return false;
   const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
   if (o1 * o2 < 0 && o3 * o4 < 0) return true;
   auto within = [](const Vec& p, const Vec& q, const Vec& x) {  // x collinear with pq: on it?
@@ -88,6 +93,11 @@ bool segmentsMeet(const Vec& a, const Vec& b, const Vec& c, const Vec& d) {
 
 // Whether p lies in the closed counter-clockwise triangle t.
 bool inTriangle(const Vec& p, const std::array<Vec, 3>& t) {
+  if ((p.x() < t[0].x() && p.x() < t[1].x() && p.x() < t[2].x()) ||
+      (p.x() > t[0].x() && p.x() > t[1].x() && p.x() > t[2].x()) ||
+      (p.y() < t[0].y() && p.y() < t[1].y() && p.y() < t[2].y()) ||
+      (p.y() > t[0].y() && p.y() > t[1].y() && p.y() > t[2].y()))
+    return false;  // outside its box
   return orient(t[0], t[1], p) >= 0 && orient(t[1], t[2], p) >= 0 && orient(t[2], t[0], p) >= 0;
 }
 
@@ -550,8 +560,6 @@ class SegmentGrid {
     cells_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), {});
     span_.assign(d_.edges.size(), {-1, -1, -1, -1});
     slots_.resize(d_.edges.size());
-    stamp_.assign(d_.edges.size(), 0);
-    now_ = 0;
     edgeTree_.reset(lo, hi);
     vertexTree_.reset(lo, hi);
     // The trees are kept only for a crowded drawing, where some cell holds more than a
@@ -573,7 +581,6 @@ class SegmentGrid {
     if (static_cast<std::size_t>(id) >= span_.size()) {
       span_.resize(static_cast<std::size_t>(id) + 1, {-1, -1, -1, -1});
       slots_.resize(static_cast<std::size_t>(id) + 1);
-      stamp_.resize(static_cast<std::size_t>(id) + 1, 0);
     }
     const auto& e = d_.edges[static_cast<std::size_t>(id)];
     const Vec& a = d_.pos[static_cast<std::size_t>(e[0])];
@@ -586,7 +593,7 @@ class SegmentGrid {
       for (int x = r[0]; x <= r[1]; ++x) {
         auto& c = cells_[cellAt(x, y)];
         slots.push_back(static_cast<int>(c.size()));
-        c.push_back(id);
+        c.push_back(entry(id, x == r[0], y == r[2]));
       }
     if (trees_) fileInTrees(id);
   }
@@ -611,8 +618,8 @@ class SegmentGrid {
       for (int x = r[0]; x <= r[1]; ++x, ++k) {
         auto& c = cells_[cellAt(x, y)];
         const int s = slots[k];
-        const int moved = c.back();
-        c[static_cast<std::size_t>(s)] = moved;
+        const int moved = idOf(c.back());
+        c[static_cast<std::size_t>(s)] = c.back();
         c.pop_back();
         if (moved != id) {
           const auto& m = span_[static_cast<std::size_t>(moved)];
@@ -662,21 +669,35 @@ class SegmentGrid {
     vertexTree_.visit(lo, hi, near, f);
   }
 
-  // Calls f(id) once for every edge filed in a cell that the box [lo, hi] touches.
+  // Calls f(id) once for every edge filed in a cell that the box [lo, hi] touches, in
+  // the order of its first filing met walking those cells row by row (the order the
+  // relaxation's sums follow), until f returns false. An edge is filed in every cell of
+  // a rectangle (its span), so the first of them met is the corner of its span's overlap
+  // with the box's cells: the edge is taken in the box's first cell, in the rest of the
+  // box's first row where its span's first column is, in the rest of the box's first
+  // column where its span's first row is, and elsewhere in its span's first cell. Each
+  // filing says whether it is in its span's first column and row, so no edge met again
+  // in a later cell is looked up.
   template <class F>
-  void visit(const Vec& lo, const Vec& hi, F&& f) {
-    ++now_;
+  void visit(const Vec& lo, const Vec& hi, F&& f) const {
     const auto r = range(lo, hi);
     for (int y = r[2]; y <= r[3]; ++y)
-      for (int x = r[0]; x <= r[1]; ++x)
-        for (int id : cells_[cellAt(x, y)]) {
-          if (stamp_[static_cast<std::size_t>(id)] == now_) continue;
-          stamp_[static_cast<std::size_t>(id)] = now_;
-          if (!f(id)) return;
-        }
+      for (int x = r[0]; x <= r[1]; ++x) {
+        const unsigned need = (x > r[0] ? kFirstColumn : 0u) | (y > r[2] ? kFirstRow : 0u);
+        for (unsigned filing : cells_[cellAt(x, y)])
+          if ((filing & need) == need && !f(idOf(filing))) return;
+      }
   }
 
  private:
+  // A filing of edge id in a cell: the id and whether the cell is in the first column
+  // (kFirstColumn) and the first row (kFirstRow) of the edge's span.
+  static constexpr unsigned kFirstColumn = 1, kFirstRow = 2;
+  static unsigned entry(int id, bool firstColumn, bool firstRow) {
+    return static_cast<unsigned>(id) << 2 | (firstColumn ? kFirstColumn : 0u) | (firstRow ? kFirstRow : 0u);
+  }
+  static int idOf(unsigned filing) { return static_cast<int>(filing >> 2); }
+
   std::size_t cellAt(int x, int y) const {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x);
   }
@@ -697,11 +718,9 @@ class SegmentGrid {
   Vec lo_{0, 0};
   double cell_ = 1;
   int nx_ = 1, ny_ = 1;
-  std::vector<std::vector<int>> cells_;
+  std::vector<std::vector<unsigned>> cells_;  // filings (entry), by cell
   std::vector<std::array<int, 4>> span_;
   std::vector<std::vector<int>> slots_;  // by edge: its index in each cell of its span, row by row
-  std::vector<unsigned> stamp_;
-  unsigned now_ = 0;
   SegmentTree edgeTree_{160}, vertexTree_{8};
   bool trees_ = false;  // the trees are filed and kept (rebuild)
 };
@@ -812,19 +831,33 @@ class Guard {
         clear = false;
       return clear;
     });
-    for (std::size_t i = 0; i < n && clear; ++i) {
-      const Region& t = r[i];
-      auto near = [&](const Vec& blo, const Vec& bhi) { return mayMeet(t, blo, bhi); };
-      grid_.visitVerticesNear(t.lo, t.hi, near, [&](int y) {
-        if (y == v || y == t.apex[0] || y == t.apex[1] || y == t.apex[2]) return true;
-        if (!inTriangle(d_.pos[static_cast<std::size_t>(y)], t.t)) return true;
-        bool blocks = y == d_.start || y == d_.end;
-        for (int id : d_.edgesAt[static_cast<std::size_t>(y)])
-          blocks = blocks || d_.other(id, y) != v;
-        if (blocks) clear = false;
-        return clear;
-      });
+    if (!clear) return false;
+    // The vertices in the regions, found in one walk of the tree for all of them.
+    Vec lo = r[0].lo, hi = r[0].hi;
+    for (std::size_t i = 1; i < n; ++i) {
+      lo = lo.cwiseMin(r[i].lo);
+      hi = hi.cwiseMax(r[i].hi);
     }
+    auto near = [&](const Vec& blo, const Vec& bhi) {
+      for (std::size_t i = 0; i < n; ++i)
+        if (mayMeet(r[i], blo, bhi)) return true;
+      return false;
+    };
+    grid_.visitVerticesNear(lo, hi, near, [&](int y) {
+      if (y == v) return true;
+      const Vec& q = d_.pos[static_cast<std::size_t>(y)];
+      bool inside = false;
+      for (std::size_t i = 0; i < n && !inside; ++i) {
+        const Region& t = r[i];
+        inside = y != t.apex[0] && y != t.apex[1] && y != t.apex[2] && inTriangle(q, t.t);
+      }
+      if (!inside) return true;
+      bool blocks = y == d_.start || y == d_.end;
+      for (int id : d_.edgesAt[static_cast<std::size_t>(y)])
+        blocks = blocks || d_.other(id, y) != v;
+      if (blocks) clear = false;
+      return clear;
+    });
     return clear;
   }
 
@@ -834,13 +867,11 @@ class Guard {
   // (decided exactly; the signs of the coordinate differences that pick it are exact).
   static bool mayMeet(const Region& r, const Vec& lo, const Vec& hi) {
     if (hi.x() < r.lo.x() || hi.y() < r.lo.y() || lo.x() > r.hi.x() || lo.y() > r.hi.y()) return false;
-    for (std::size_t s = 0; s < 3; ++s) {
-      const Vec& a = r.t[s];
-      const Vec& b = r.t[(s + 1) % 3];
+    auto outside = [&](const Vec& a, const Vec& b) {
       const Vec corner(b.y() < a.y() ? hi.x() : lo.x(), b.x() > a.x() ? hi.y() : lo.y());
-      if (orient(a, b, corner) < 0) return false;
-    }
-    return true;
+      return orient(a, b, corner) < 0;
+    };
+    return !outside(r.t[0], r.t[1]) && !outside(r.t[1], r.t[2]) && !outside(r.t[2], r.t[0]);
   }
 
   // Whether edge `id` meets region r anywhere it may not.
@@ -974,6 +1005,63 @@ class Relaxer {
     return l > 0 ? Vec(d / l) : Vec(0, 0);
   }
 
+  // An edge near a vertex, and its clearance term: the parameter t of the nearest point,
+  // the distance, and the force on the vertex.
+  struct NearEdge {
+    int id;
+    Vec a, b;
+  };
+  struct Term {
+    double t, dist, fx, fy;
+  };
+
+  // The clearance terms of vertex p and edges e[0..n): t = clamp(((p - a) . ab) / |ab|^2,
+  // 0, 1) (0 for a point), off = p - (a + t ab), dist = |off|, and the force
+  // kRepel 2 (R/dist - 1) R / dist^2 off / dist, each operation rounded as in scalar
+  // code (SSE2 lanes are IEEE operations; no fused multiply-add), two edges at a time.
+  void repulsion(const Vec& p, double radius, const NearEdge* e, Term* out, std::size_t n) const {
+    const __m128d px = _mm_set1_pd(p.x()), py = _mm_set1_pd(p.y()), zero = _mm_setzero_pd(),
+                  one = _mm_set1_pd(1.0), rad = _mm_set1_pd(radius), weight = _mm_set1_pd(kRepel * 2.0);
+    auto select = [](__m128d mask, __m128d yes, __m128d no) {
+      return _mm_or_pd(_mm_and_pd(mask, yes), _mm_andnot_pd(mask, no));
+    };
+    std::size_t k = 0;
+    for (; k + 1 < n; k += 2) {
+      const NearEdge &e0 = e[k], &e1 = e[k + 1];
+      const __m128d ax = _mm_set_pd(e1.a.x(), e0.a.x()), ay = _mm_set_pd(e1.a.y(), e0.a.y());
+      const __m128d abx = _mm_sub_pd(_mm_set_pd(e1.b.x(), e0.b.x()), ax);
+      const __m128d aby = _mm_sub_pd(_mm_set_pd(e1.b.y(), e0.b.y()), ay);
+      const __m128d len2 = _mm_add_pd(_mm_mul_pd(abx, abx), _mm_mul_pd(aby, aby));
+      const __m128d dot = _mm_add_pd(_mm_mul_pd(_mm_sub_pd(px, ax), abx), _mm_mul_pd(_mm_sub_pd(py, ay), aby));
+      // std::clamp(q, 0, 1): q < 0 gives 0, 1 < q gives 1, else q (a negative zero stays).
+      const __m128d q = _mm_div_pd(dot, len2);
+      __m128d t = select(_mm_cmplt_pd(q, zero), zero, select(_mm_cmplt_pd(one, q), one, q));
+      t = select(_mm_cmpgt_pd(len2, zero), t, zero);
+      const __m128d offx = _mm_sub_pd(px, _mm_add_pd(ax, _mm_mul_pd(t, abx)));
+      const __m128d offy = _mm_sub_pd(py, _mm_add_pd(ay, _mm_mul_pd(t, aby)));
+      const __m128d dist = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(offx, offx), _mm_mul_pd(offy, offy)));
+      __m128d w = _mm_mul_pd(weight, _mm_sub_pd(_mm_div_pd(rad, dist), one));
+      w = _mm_div_pd(_mm_mul_pd(w, rad), _mm_mul_pd(dist, dist));
+      const __m128d fx = _mm_div_pd(_mm_mul_pd(w, offx), dist), fy = _mm_div_pd(_mm_mul_pd(w, offy), dist);
+      alignas(16) double lanes[4][2];
+      _mm_store_pd(lanes[0], t);
+      _mm_store_pd(lanes[1], dist);
+      _mm_store_pd(lanes[2], fx);
+      _mm_store_pd(lanes[3], fy);
+      for (int l = 0; l < 2; ++l) out[k + static_cast<std::size_t>(l)] = {lanes[0][l], lanes[1][l], lanes[2][l], lanes[3][l]};
+    }
+    for (; k < n; ++k) {
+      const Vec& a = e[k].a;
+      const Vec ab = e[k].b - a;
+      const double len2 = ab.squaredNorm();
+      const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+      const Vec off = p - (a + t * ab);
+      const double dist = off.norm();
+      const Vec f = kRepel * 2.0 * (radius / dist - 1.0) * radius / (dist * dist) * off / dist;
+      out[k] = {t, dist, f.x(), f.y()};
+    }
+  }
+
   void accumulate(std::vector<Vec>& force) {
     const auto& pos = d_.pos;
     // Springs: (|e|/L - 1)^2; the free ends' edges aim at tail × L.
@@ -1027,29 +1115,58 @@ class Relaxer {
     }
     // Clearance: (R/dist - 1)^2 between a vertex and each nearby edge not at it (a barrier).
     const double radius = kRadius * len_;
+    // An edge whose box or line is further than `far` from the vertex is further than R
+    // from it, and so is its computed distance: rounding moves the computed distance by
+    // less than 1e-14 of the coordinates' magnitude, far below the slack. Such an edge
+    // adds nothing to the sums (not even a zero), so it is passed over without the
+    // division and the root; the edges that add keep their order.
+    double magnitude = 0;
+    for (const Vec& p : pos) magnitude = std::max(magnitude, p.cwiseAbs().maxCoeff());
+    const double far = radius + 1e-9 * (magnitude + radius);
+    const double far2 = far * far;
     for (std::size_t x = 0; x < pos.size(); ++x) {
       const Vec& p = pos[x];
       const Vec r(radius, radius);
+      // The edges that may be within R, in the grid's order; their terms are computed
+      // two at a time (the same operations on each, in SIMD lanes) and added in that order.
+      near_.clear();
       grid_.visit(p - r, p + r, [&](int id) {
         const auto& e = d_.edges[static_cast<std::size_t>(id)];
         if (e[0] == static_cast<int>(x) || e[1] == static_cast<int>(x)) return true;
         const Vec& a = pos[static_cast<std::size_t>(e[0])];
         const Vec& b = pos[static_cast<std::size_t>(e[1])];
+        if (std::min(a.x(), b.x()) - p.x() > far || p.x() - std::max(a.x(), b.x()) > far ||
+            std::min(a.y(), b.y()) - p.y() > far || p.y() - std::max(a.y(), b.y()) > far)
+          return true;
         const Vec ab = b - a;
-        const double len2 = ab.squaredNorm();
-        const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-        const Vec off = p - (a + t * ab);
-        const double dist = off.norm();
-        if (dist >= radius || !(dist > 0)) return true;
-        nearest_[x] = std::min(nearest_[x], dist);
-        nearest_[static_cast<std::size_t>(e[0])] = std::min(nearest_[static_cast<std::size_t>(e[0])], dist);
-        nearest_[static_cast<std::size_t>(e[1])] = std::min(nearest_[static_cast<std::size_t>(e[1])], dist);
-        const Vec f = kRepel * 2.0 * (radius / dist - 1.0) * radius / (dist * dist) * off / dist;
-        force[x] += f;
-        force[static_cast<std::size_t>(e[0])] -= (1.0 - t) * f;
-        force[static_cast<std::size_t>(e[1])] -= t * f;
+        const Vec pa = p - a;
+        const double cross = ab.x() * pa.y() - ab.y() * pa.x();
+        if (cross * cross > far2 * ab.squaredNorm()) return true;  // the line is further than `far`
+        near_.push_back({id, a, b});
         return true;
       });
+      terms_.resize(near_.size());
+      repulsion(p, radius, near_.data(), terms_.data(), near_.size());
+      // x's own force and clearance are kept here while its edges are added (no edge
+      // here is at x, so nothing else changes them): the same sums, in the same order.
+      Vec forceX = force[x];
+      double nearestX = nearest_[x];
+      for (std::size_t k = 0; k < near_.size(); ++k) {
+        const Term& term = terms_[k];
+        const double dist = term.dist;
+        if (dist >= radius || !(dist > 0)) continue;
+        const auto& e = d_.edges[static_cast<std::size_t>(near_[k].id)];
+        nearestX = std::min(nearestX, dist);
+        nearest_[static_cast<std::size_t>(e[0])] = std::min(nearest_[static_cast<std::size_t>(e[0])], dist);
+        nearest_[static_cast<std::size_t>(e[1])] = std::min(nearest_[static_cast<std::size_t>(e[1])], dist);
+        const Vec f(term.fx, term.fy);
+        const double t = term.t;
+        forceX += f;
+        force[static_cast<std::size_t>(e[0])] -= (1.0 - t) * f;
+        force[static_cast<std::size_t>(e[1])] -= t * f;
+      }
+      force[x] = forceX;
+      nearest_[x] = nearestX;
     }
   }
 
@@ -1069,6 +1186,8 @@ class Relaxer {
   double tail_ = 1.0;
   std::vector<double>
       nearest_;  // distance of each vertex (or its edges) to the nearest other edge, capped at R
+  std::vector<NearEdge> near_;  // scratch of accumulate
+  std::vector<Term> terms_;
 };
 
 // Smallest angle between consecutive edges at crossing c if its neighbours were `nb`
@@ -1223,17 +1342,39 @@ double localClearance(const Drawing& d, SegmentGrid& grid, int v, double radius)
   const Vec& p = d.pos[static_cast<std::size_t>(v)];
   double best = radius;
   const Vec r(2 * radius, 2 * radius);
+  // A distance whose boxes are further apart than the minimum so far plus a slack is
+  // further than it, and so is its computed value (rounding moves it by less than 1e-14
+  // of the coordinates' magnitude, far below the slack): it cannot lower the minimum, so
+  // it is not computed. An edge whose box is that far from the box of v and its
+  // neighbours is passed over.
+  Vec nlo = p, nhi = p;
+  for (int f : d.edgesAt[static_cast<std::size_t>(v)]) {
+    const Vec& q = d.pos[static_cast<std::size_t>(d.other(f, v))];
+    nlo = nlo.cwiseMin(q);
+    nhi = nhi.cwiseMax(q);
+  }
+  const double magnitude = radius + std::max(nlo.cwiseAbs().maxCoeff(), nhi.cwiseAbs().maxCoeff());
   grid.visit(p - r, p + r, [&](int id) {
     const auto& e = d.edges[static_cast<std::size_t>(id)];
     const Vec& a = d.pos[static_cast<std::size_t>(e[0])];
     const Vec& b = d.pos[static_cast<std::size_t>(e[1])];
+    const Vec elo = a.cwiseMin(b), ehi = a.cwiseMax(b);
+    const double slack = 1e-9 * (magnitude + std::max(elo.cwiseAbs().maxCoeff(), ehi.cwiseAbs().maxCoeff()));
+    auto gap = [](const Vec& lo1, const Vec& hi1, const Vec& lo2, const Vec& hi2) {
+      return std::max({lo1.x() - hi2.x(), lo2.x() - hi1.x(), lo1.y() - hi2.y(), lo2.y() - hi1.y()});
+    };
+    if (gap(elo, ehi, nlo, nhi) > best + slack) return true;
     if (e[0] != v && e[1] != v) {
-      best = std::min(best, pointSegmentDistance(p, a, b));
+      if (gap(elo, ehi, p, p) <= best + slack) best = std::min(best, pointSegmentDistance(p, a, b));
       for (int f : d.edgesAt[static_cast<std::size_t>(v)]) {
         const int u = d.other(f, v);
         const Vec& q = d.pos[static_cast<std::size_t>(u)];
-        for (int x : e)
-          if (x != u) best = std::min(best, pointSegmentDistance(d.pos[static_cast<std::size_t>(x)], p, q));
+        const Vec flo = p.cwiseMin(q), fhi = p.cwiseMax(q);
+        for (int x : e) {
+          const Vec& px = d.pos[static_cast<std::size_t>(x)];
+          if (x != u && gap(px, px, flo, fhi) <= best + slack)
+            best = std::min(best, pointSegmentDistance(px, p, q));
+        }
       }
     }
     return true;
