@@ -184,25 +184,31 @@ void addBoxes(const MotionState& st, double segReach, double fingerReach, const 
   auto margin = [&](double reach) { return reach * (1 + 1e-6) + slack; };
   const std::size_t F = st.fingers.size();
   const double hs = margin(segReach);
-  std::vector<Box> boxes;
-  boxes.reserve(n + F + st.fixtures.size());
-  for (std::size_t i = 0; i < n; ++i) boxes.push_back(inflatedBox(c[i], c[i + 1], hs, static_cast<long>(i)));
-  for (std::size_t f = 0; f < F; ++f)
-    boxes.push_back(inflatedBox(st.fingers[f].pos, st.fingers[f].pos, std::max(0.0, margin(fingerReach) - hs) + slack,
-                                -1 - static_cast<long>(f)));
-  for (std::size_t x = 0; x < st.fixtures.size(); ++x)
-    boxes.push_back(inflatedBox(st.fixtures[x].a, st.fixtures[x].b,
-                                std::max(0.0, margin(fixtureReach[x]) - hs) + slack, -1 - static_cast<long>(F + x)));
-  if (into.boxes.empty()) {
-    into.boxes = std::move(boxes);
+  // Written into `into` as they are made (no box list of their own): the first state's
+  // boxes, or their union with those there.
+  const bool first = into.boxes.empty();
+  if (first) {
+    into.boxes.resize(n + F + st.fixtures.size());
     into.fingers = F;
     into.fixtures = st.fixtures.size();
-    return;
   }
-  for (std::size_t k = 0; k < boxes.size(); ++k) {
-    into.boxes[k].lo = into.boxes[k].lo.cwiseMin(boxes[k].lo);
-    into.boxes[k].hi = into.boxes[k].hi.cwiseMax(boxes[k].hi);
-  }
+  std::size_t k = 0;
+  auto put = [&](const Box& b) {
+    Box& to = into.boxes[k++];
+    if (first) {
+      to = b;
+      return;
+    }
+    to.lo = to.lo.cwiseMin(b.lo);
+    to.hi = to.hi.cwiseMax(b.hi);
+  };
+  for (std::size_t i = 0; i < n; ++i) put(inflatedBox(c[i], c[i + 1], hs, static_cast<long>(i)));
+  for (std::size_t f = 0; f < F; ++f)
+    put(inflatedBox(st.fingers[f].pos, st.fingers[f].pos, std::max(0.0, margin(fingerReach) - hs) + slack,
+                    -1 - static_cast<long>(f)));
+  for (std::size_t x = 0; x < st.fixtures.size(); ++x)
+    put(inflatedBox(st.fixtures[x].a, st.fixtures[x].b, std::max(0.0, margin(fixtureReach[x]) - hs) + slack,
+                    -1 - static_cast<long>(F + x)));
 }
 
 // Whether two closed boxes meet.
@@ -223,10 +229,6 @@ struct GridFrame {
   static std::uint64_t key(long x, long y, long z) {
     return (static_cast<std::uint64_t>(x) << 42) | (static_cast<std::uint64_t>(y) << 21) | static_cast<std::uint64_t>(z);
   }
-  std::uint64_t keyOf(const Eigen::Vector3d& p) const {
-    const Eigen::Vector3d c = cellOf(p);
-    return key(long(c.x()), long(c.y()), long(c.z()));
-  }
   // Twice the median extent of the segments' boxes (queries' boxes are points, or rods).
   static double cellSize(const std::vector<Box>& boxes) {
     std::vector<double> extents;
@@ -238,6 +240,29 @@ struct GridFrame {
     return 2 * extents[extents.size() / 2];
   }
 };
+
+// Stable counting sort of `v` by key(x) < range: O(v + range), the order std::stable_sort
+// gives by that key.
+template <class T, class Key>
+void countingSort(std::vector<T>& v, std::size_t range, Key&& key) {
+  std::vector<std::size_t> count(range + 1, 0);
+  for (const T& x : v) ++count[key(x) + 1];
+  for (std::size_t b = 0; b < range; ++b) count[b + 1] += count[b];
+  std::vector<T> out(v.size());
+  for (const T& x : v) out[count[key(x)]++] = x;
+  v.swap(out);
+}
+
+// Sorts pairs of indices below `range` as std::sort does (by first, then second): two
+// passes of counting sort, in linear time.
+void sortIndexPairs(std::vector<std::pair<std::size_t, std::size_t>>& v, std::size_t range) {
+  if (v.size() < 64) {
+    std::sort(v.begin(), v.end());
+    return;
+  }
+  countingSort(v, range, [](const auto& p) { return p.second; });
+  countingSort(v, range, [](const auto& p) { return p.first; });
+}
 
 // The same pairs as sweepAndPrune, found through a uniform grid: a box is entered in
 // every cell it meets (cells twice the segments' boxes' median extent), a pair of boxes that meet
@@ -253,8 +278,12 @@ void gridPairs(const std::vector<Box>& boxes, Report&& report) {
   for (const Box& b : boxes) g.origin = g.origin.cwiseMin(b.lo);
   std::vector<std::pair<std::uint64_t, std::size_t>> entries;
   std::vector<std::size_t> large;
+  // The cell of each box's low corner: the cell of the low corner of two boxes'
+  // intersection is their componentwise max (cellOf never decreases along an axis).
+  std::vector<Eigen::Vector3d> loCell(boxes.size());
+  Eigen::Vector3d top = Eigen::Vector3d::Zero();  // the highest cell of an entry
   for (std::size_t k = 0; k < boxes.size(); ++k) {
-    const Eigen::Vector3d lo = g.cellOf(boxes[k].lo), hi = g.cellOf(boxes[k].hi);
+    const Eigen::Vector3d lo = loCell[k] = g.cellOf(boxes[k].lo), hi = g.cellOf(boxes[k].hi);
     if (!(g.h > 0) || (hi - lo).maxCoeff() > 3 || hi.maxCoeff() >= GridFrame::kSpan) {
       large.push_back(k);
       continue;
@@ -262,16 +291,32 @@ void gridPairs(const std::vector<Box>& boxes, Report&& report) {
     for (long x = long(lo.x()); x <= long(hi.x()); ++x)
       for (long y = long(lo.y()); y <= long(hi.y()); ++y)
         for (long z = long(lo.z()); z <= long(hi.z()); ++z) entries.emplace_back(GridFrame::key(x, y, z), k);
+    top = top.cwiseMax(hi);
   }
-  std::sort(entries.begin(), entries.end());
+  // Grouped by cell (a pair is reported once whatever the order of the cells): by a
+  // counting sort of the cells of the grid's bounding box where it is not much larger than
+  // the entries, else by their keys.
+  const double cells = (top.x() + 1) * (top.y() + 1) * (top.z() + 1);
+  if (!entries.empty() && cells <= 8.0 * static_cast<double>(entries.size()) + 4096) {
+    const std::size_t ny = std::size_t(top.y()) + 1, nz = std::size_t(top.z()) + 1;
+    auto cellIndex = [&](const std::pair<std::uint64_t, std::size_t>& en) {
+      const std::uint64_t m = (std::uint64_t(1) << 21) - 1;
+      return (std::size_t(en.first >> 42) * ny + std::size_t((en.first >> 21) & m)) * nz + std::size_t(en.first & m);
+    };
+    countingSort(entries, static_cast<std::size_t>(cells), cellIndex);
+  } else {
+    std::sort(entries.begin(), entries.end());
+  }
   for (std::size_t a = 0; a < entries.size();) {
     std::size_t e = a;
     while (e < entries.size() && entries[e].first == entries[a].first) ++e;
     for (std::size_t i = a; i < e; ++i)
       for (std::size_t j = i + 1; j < e; ++j) {
-        const Box &p = boxes[entries[i].second], &q = boxes[entries[j].second];
+        const std::size_t pk = entries[i].second, qk = entries[j].second;
+        const Box &p = boxes[pk], &q = boxes[qk];
         if ((p.info < 0 && q.info < 0) || !boxesMeet(p, q)) continue;
-        if (g.keyOf(p.lo.cwiseMax(q.lo)) == entries[a].first) report(p, q);
+        const Eigen::Vector3d c = loCell[pk].cwiseMax(loCell[qk]);
+        if (GridFrame::key(long(c.x()), long(c.y()), long(c.z())) == entries[a].first) report(p, q);
       }
     a = e;
   }
@@ -306,8 +351,11 @@ struct PairSink {
   // The pairs, sorted, as Candidates for `queries` fingers and fixtures.
   Candidates sorted(std::size_t queries) {
     Candidates out;
-    std::sort(segmentPairs.begin(), segmentPairs.end());
-    std::sort(hits.begin(), hits.end());
+    std::size_t range = queries;
+    for (const auto& [i, j] : segmentPairs) range = std::max(range, j + 1);
+    for (const auto& [q, i] : hits) range = std::max(range, i + 1);
+    sortIndexPairs(segmentPairs, range);
+    sortIndexPairs(hits, range);
     out.segmentPairs = std::move(segmentPairs);
     out.start.assign(queries + 1, 0);
     out.near.reserve(hits.size());
@@ -579,6 +627,22 @@ struct Checker {
         }
         return nearest;
       };
+      const double window = minGap + rf;
+      if (f.holding && cull && near.begin() != near.end()) {
+        // Every candidate within the window of a grip on any of them (candidates are sorted,
+        // so their arc lengths span [cum[first], cum[last + 1]]), with a margin for the
+        // rounding of the grip's arc length: the loop below would skip each of them, so
+        // only the grip is to be shown, by any candidate within the holding reach.
+        const double sLo = cum[*near.begin()], sHi = cum[*(near.end() - 1) + 1];
+        if (sHi - sLo <= 0.999 * window - 1e-12 * cum.back()) {
+          bool holds = false;
+          for (std::size_t i : near) {
+            ++report.distanceTests;
+            if ((holds = pointSegmentDistance(f.pos, c[i], c[i + 1]) <= (r + rf) * 1.02)) break;
+          }
+          if (holds) continue;  // the same decision as the tests below, which pass
+        }
+      }
       double gripAt = 0;
       double nearest = f.holding ? nearestOf(near, gripAt, true) : 0.0;
       if (f.holding && nearest > (r + rf) * 1.02) {
@@ -587,7 +651,6 @@ struct Checker {
                       "finger " + std::to_string(f.id) + " holds nothing: the string is " + fmt(nearest) + " away",
                       MotionCheckFailure::Kind::Finger, 0, 0, f.id, {f.pos});
       }
-      const double window = minGap + rf;
       for (std::size_t k = 0; k < static_cast<std::size_t>(near.end() - near.begin()); ++k) {
         const std::size_t i = near.begin()[k];
         ++report.distanceTests;
