@@ -128,6 +128,13 @@ constexpr double kFixedFoldStatesMost = 3e5;
 // gave a plan of 963 links and 1.7e5 states, some minutes), so that the planner, and the
 // pipeline's other layouts, go on to plans that certify in seconds.
 constexpr double kFixedFoldWork = 5e7;
+// The pipeline's last resort, where no layout certifies a fold within the bounds above:
+// the plans those bounds left out, within kFixedFoldStatesLast states and
+// kFixedFoldWorkLast link-states by the same estimates, certified the least work first
+// while their work adds up to at most kFixedFoldWorkLast (about 40 s of CPU:
+// docs/motions.md, "Fixed fingers at 100 crossings").
+constexpr double kFixedFoldStatesLast = 1e6;
+constexpr double kFixedFoldWorkLast = 2e8;
 
 // The plans of a fixed-finger fold from both ends, each with its rope and (where that gives
 // fewer links) one half as thick, of the diagram as laid out (spread: spread in the plane
@@ -155,10 +162,12 @@ std::optional<int> firstCertifiedLinks(const FixedFoldPlans& laidOut);
 // reached only if it fails). `laidOut`, if given, is planFixedFolds(target, false, opt),
 // planned already. The last error if none passes (and in `failure` where the last
 // certificate failed, if one ran); if every plan in reach was left out for its work, an
-// error naming the least of it.
+// error naming the least of it. With `largerBounds` (the last resort), only the plans
+// left out by kFixedFoldStatesMost or kFixedFoldWork are certified, within the larger
+// bounds above, the least work first.
 Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt = {},
                                   MotionCheckReport* report = nullptr, MotionCheckFailure* failure = nullptr,
                                   int linksBelow = std::numeric_limits<int>::max(),
-                                  const FixedFoldPlans* laidOut = nullptr);
+                                  const FixedFoldPlans* laidOut = nullptr, bool largerBounds = false);
 
 }  // namespace knot::core

@@ -817,7 +817,8 @@ std::optional<int> firstCertifiedLinks(const FixedFoldPlans& laidOut) {
 }
 
 Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt, MotionCheckReport* report,
-                                  MotionCheckFailure* failure, int linksBelow, const FixedFoldPlans* laidOutPlanned) {
+                                  MotionCheckFailure* failure, int linksBelow, const FixedFoldPlans* laidOutPlanned,
+                                  bool largerBounds) {
   Error last = Error::internal("fold-fixed: no plan");
   const auto& states = fixedFoldStates;
   const auto& work = fixedFoldWork;
@@ -871,6 +872,45 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
     }
     return std::nullopt;
   };
+  if (largerBounds) {
+    // The last resort: the plans the bounds left out, within the larger ones, the least
+    // work first, while their work adds up to at most kFixedFoldWorkLast.
+    std::vector<FixedFoldPlan> all = plansOf(false), spread = plansOf(true);
+    all.insert(all.end(), spread.begin(), spread.end());
+    std::vector<const FixedFoldPlan*> plans;
+    for (const FixedFoldPlan& p : all)
+      if ((states(p) > kFixedFoldStatesMost || work(p) > kFixedFoldWork) && states(p) <= kFixedFoldStatesLast &&
+          work(p) <= kFixedFoldWorkLast)
+        plans.push_back(&p);
+    std::stable_sort(plans.begin(), plans.end(),
+                     [&](const FixedFoldPlan* a, const FixedFoldPlan* b) { return work(*a) < work(*b); });
+    double spent = 0;
+    for (const FixedFoldPlan* p : plans) {
+      if ((spent += work(*p)) > kFixedFoldWorkLast) break;
+      auto m = foldFixed(*p, opt);
+      if (!m) {
+        last = m.error();
+        continue;
+      }
+      MotionCheckFailure found;
+      auto cert = certifyMotion(m.value(), fps, {}, &found);
+      if (cert) {
+        if (report) *report = cert.value();
+        return std::move(m).value();
+      }
+      last = cert.error();
+      if (failure) *failure = found;
+    }
+    if (plans.empty()) {
+      if (failure) *failure = MotionCheckFailure{};
+      std::ostringstream os;
+      os.precision(3);
+      os << "fold-fixed: no plan within the larger bounds (" << kFixedFoldStatesLast << " states, "
+         << kFixedFoldWorkLast << " link-states)";
+      return Error::internal(os.str());
+    }
+    return last;
+  }
   // The diagram as laid out, then spread (spreading costs many certified moves), each
   // within kFixedFoldStates in order of links; then the plans up to kFixedFoldStatesMost,
   // the quickest first.

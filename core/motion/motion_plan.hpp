@@ -103,9 +103,12 @@ constexpr int kMaxTriesPerTarget = 12;
 // `fixedBound` (fixed fingers only): certify only plans of fewer than linksBelow links
 // (foldFixedCertified), and, if laidOut is set, take it as the first try's plans
 // (planFixedFolds of liftPolygonal(diagram) as laid out, planned already by the caller).
+// With largerBounds, foldFixedCertified's last resort (the plans its bounds leave out,
+// within kFixedFoldStatesLast and kFixedFoldWorkLast).
 struct FixedFoldBound {
   int linksBelow = std::numeric_limits<int>::max();
   const FixedFoldPlans* laidOut = nullptr;
+  bool largerBounds = false;
 };
 Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double fps,
                                  std::vector<MotionAttempt>* attempts = nullptr, const FixedFoldBound& fixedBound = {});

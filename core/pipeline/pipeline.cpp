@@ -347,6 +347,27 @@ std::optional<MotionBuild> fewestLinks(const BuildSpec& spec, const MotionSpec& 
       bestAt = i;
     }
   }
+  if (!best && motion.kind == MotionKind::FoldFixed) {
+    // Where no layout certifies a fold within the bounds: the plans the bounds left out,
+    // within the larger ones (foldFixedCertified's last resort), layout by layout in the
+    // same order, the first certified kept. Where none is, the answer is as before.
+    for (std::size_t i : byFewest) {
+      Layout& l = all[i];
+      if (!l.built) continue;
+      FixedFoldBound bound;
+      bound.largerBounds = true;
+      if (l.planned) bound.laidOut = &l.plans;
+      std::vector<MotionAttempt> tries;
+      auto planned = planMotion(motion.kind, l.built->diagram, motion.fps, &tries, bound);
+      if (!planned) continue;
+      for (MotionAttempt& t : tries) {
+        t.change += ", larger bounds";
+        l.attempts.push_back({layouts[i], t, t.succeeded, t.failure});
+      }
+      best = MotionBuild{*l.built, std::move(planned).value(), {}};
+      break;
+    }
+  }
   for (Layout& l : all) attempts.insert(attempts.end(), l.attempts.begin(), l.attempts.end());
   // The failures of the layouts of `order`, in its order, as planMotionFor reports them.
   for (LayoutMethod m : order) {

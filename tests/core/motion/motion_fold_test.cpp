@@ -276,6 +276,24 @@ TEST(MotionFold, FixedFoldMovesOnlyOverTheLinkTheRayOrTheSlot) {
   EXPECT_TRUE(kinds.count("thread the tail below") || kinds.count("thread the tail above"));
 }
 
+// The last resort (largerBounds) certifies only the plans the bounds left out: on the
+// overhand every plan is within them (and one certifies), so it has nothing to certify.
+TEST(MotionFold, AFixedFoldsLastResortLeavesThePlansWithinTheBoundsAlone) {
+  const Lift target = paperLift("overhand");
+  const FixedFoldPlans plans = planFixedFolds(target, false);
+  ASSERT_FALSE(plans.plans.empty());
+  for (const FixedFoldPlan& p : plans.plans) EXPECT_LE(p.travel / (0.5 * p.ropeRadius) * p.links(), kFixedFoldWork);
+  MotionCheckReport report;
+  MotionCheckFailure failure;
+  failure.kind = MotionCheckFailure::Kind::SelfContact;
+  auto m = foldFixedCertified(target, 30, {}, &report, &failure, std::numeric_limits<int>::max(), nullptr, true);
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.error().message, "fold-fixed: no plan within the larger bounds (1e+06 states, 2e+08 link-states)");
+  EXPECT_EQ(failure.kind, MotionCheckFailure::Kind::None);  // no certificate ran
+  EXPECT_EQ(report.statesChecked, 0u);
+  EXPECT_TRUE(foldFixedCertified(target, 30).ok());
+}
+
 // The knots the chord-following fold could not tie (docs/motions.md): Theorem 12's
 // placement certifies them within 6k − 3 links.
 TEST(MotionFold, FixedFingersFoldTheFigureEightAndTheDoubleCoin) {
