@@ -832,6 +832,24 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
     if (p.last) last = *p.last;
     return std::move(p.plans);
   };
+  // The motion of a plan, if it passes its certificate (else the error is kept in `last`).
+  auto certifyPlan = [&](const FixedFoldPlan& p) -> std::optional<Motion> {
+    auto m = foldFixed(p, opt);
+    if (!m) {
+      last = m.error();
+      return std::nullopt;
+    }
+    MotionCheckFailure found;
+    certified = true;
+    auto cert = certifyMotion(m.value(), fps, {}, &found);
+    if (cert) {
+      if (report) *report = cert.value();
+      return std::move(m).value();
+    }
+    last = cert.error();
+    if (failure) *failure = found;
+    return std::nullopt;
+  };
   // Certifies the plans whose certificate needs more than `above` and at most `most`
   // states, in order of links (or, byStates, of states), until one passes.
   auto certifyFirst = [&](const std::vector<FixedFoldPlan>& all, double above, double most,
@@ -855,20 +873,7 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
         bounded = true;
         return std::nullopt;
       }
-      auto m = foldFixed(*p, opt);
-      if (!m) {
-        last = m.error();
-        continue;
-      }
-      MotionCheckFailure found;
-      certified = true;
-      auto cert = certifyMotion(m.value(), fps, {}, &found);
-      if (cert) {
-        if (report) *report = cert.value();
-        return std::move(m).value();
-      }
-      last = cert.error();
-      if (failure) *failure = found;
+      if (auto m = certifyPlan(*p)) return m;
     }
     return std::nullopt;
   };
@@ -887,19 +892,7 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
     double spent = 0;
     for (const FixedFoldPlan* p : plans) {
       if ((spent += work(*p)) > kFixedFoldWorkLast) break;
-      auto m = foldFixed(*p, opt);
-      if (!m) {
-        last = m.error();
-        continue;
-      }
-      MotionCheckFailure found;
-      auto cert = certifyMotion(m.value(), fps, {}, &found);
-      if (cert) {
-        if (report) *report = cert.value();
-        return std::move(m).value();
-      }
-      last = cert.error();
-      if (failure) *failure = found;
+      if (auto m = certifyPlan(*p)) return *m;
     }
     if (plans.empty()) {
       if (failure) *failure = MotionCheckFailure{};
