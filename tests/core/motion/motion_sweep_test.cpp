@@ -177,6 +177,33 @@ TEST(MotionSweepLimits, AFixedFoldOfAHundredCrossingsIsRefusedWithItsReason) {
   EXPECT_TRUE(weave.ok()) << weave.error().message;
 }
 
+// Where no layout certifies a fixed fold within the bounds, the last resort certifies a
+// plan they left out (within kFixedFoldWorkLast): the box code of 100 crossings, refused
+// before it ("too many links to certify"), folds with its 616 links (about 20 s of CPU).
+TEST(MotionSweepLimits, AFixedFoldOfAHundredCrossingsOverTheBoundsCertifiesAsALastResort) {
+  const knot::test::RandomKnot knot = knot::test::randomKnot({knot::test::RandomFamily::Box, 100, 1});
+  BuildSpec spec;
+  spec.knot.code = knot.code;
+  spec.knot.text = knot.code.toString();
+  auto m = planMotionFor(spec, MotionSpec{MotionKind::FoldFixed, 30});
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  const Motion& motion = m->planned.motion;
+  EXPECT_EQ(motion.links, 616);
+  EXPECT_GT(m->planned.statesChecked * static_cast<double>(motion.links), kFixedFoldWork);
+  EXPECT_EQ(shows(knot.code, motion.at(motion.duration()).chain), "");
+  // The first pass's refusals are kept among the tries, and the last resort's, which say
+  // so: one of them certified, and no try of the first pass did.
+  EXPECT_TRUE(std::any_of(m->attempts.begin(), m->attempts.end(), [](const Attempt& a) {
+    return !a.succeeded && a.failure.find("too many links to certify") != std::string::npos;
+  }));
+  for (const Attempt& a : m->attempts)
+    if (a.succeeded) {
+      ASSERT_TRUE(a.motion.has_value());
+      EXPECT_NE(a.motion->change.find(", larger bounds"), std::string::npos) << a.motion->change;
+    }
+  EXPECT_EQ(std::count_if(m->attempts.begin(), m->attempts.end(), [](const Attempt& a) { return a.succeeded; }), 1);
+}
+
 // A fixed fold's plan of many links is not certified (kFixedFoldWork): on this
 // 10-crossing walk the minimal layout's first plan has 963 links and about 1.7e5 states
 // (its certificate ran for minutes); the plan from the other end certifies instead, and
