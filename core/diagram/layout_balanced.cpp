@@ -16,7 +16,9 @@
 #pragma GCC diagnostic pop
 #include <cmath>
 #include <cstdint>
+#if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
 #include <string>
 #include <vector>
 
@@ -1019,13 +1021,15 @@ class Relaxer {
   // 0, 1) (0 for a point), off = p - (a + t ab), dist = |off|, and the force
   // kRepel 2 (R/dist - 1) R / dist^2 off / dist, each operation rounded as in scalar
   // code (SSE2 lanes are IEEE operations; no fused multiply-add), two edges at a time.
+  // Without SSE2 (not an x86-64 build) every term takes the scalar loop at the end.
   void repulsion(const Vec& p, double radius, const NearEdge* e, Term* out, std::size_t n) const {
+    std::size_t k = 0;
+#if defined(__SSE2__)
     const __m128d px = _mm_set1_pd(p.x()), py = _mm_set1_pd(p.y()), zero = _mm_setzero_pd(),
                   one = _mm_set1_pd(1.0), rad = _mm_set1_pd(radius), weight = _mm_set1_pd(kRepel * 2.0);
     auto select = [](__m128d mask, __m128d yes, __m128d no) {
       return _mm_or_pd(_mm_and_pd(mask, yes), _mm_andnot_pd(mask, no));
     };
-    std::size_t k = 0;
     for (; k + 1 < n; k += 2) {
       const NearEdge &e0 = e[k], &e1 = e[k + 1];
       const __m128d ax = _mm_set_pd(e1.a.x(), e0.a.x()), ay = _mm_set_pd(e1.a.y(), e0.a.y());
@@ -1050,6 +1054,7 @@ class Relaxer {
       _mm_store_pd(lanes[3], fy);
       for (int l = 0; l < 2; ++l) out[k + static_cast<std::size_t>(l)] = {lanes[0][l], lanes[1][l], lanes[2][l], lanes[3][l]};
     }
+#endif
     for (; k < n; ++k) {
       const Vec& a = e[k].a;
       const Vec ab = e[k].b - a;

@@ -147,10 +147,14 @@ TEST(TessellateTest, AdaptiveSidesFollowScreenSize) {
   for (double r = 0.5; r < 200; r *= 1.07) {
     const int s = sidesForSilhouette(r);
     EXPECT_LE(sagitta(r, s), kSilhouettePixels) << r;
-    if (s > 3) EXPECT_GT(sagitta(r, s - 1), kSilhouettePixels) << r;
+    if (s > 3) {
+      EXPECT_GT(sagitta(r, s - 1), kSilhouettePixels) << r;
+    }
     const int a = adaptiveSides(r);
     EXPECT_EQ(a % 2, 0) << r;
-    if (a < 40) EXPECT_LE(sagitta(r, a), kSilhouettePixels) << r;
+    if (a < 40) {
+      EXPECT_LE(sagitta(r, a), kSilhouettePixels) << r;
+    }
   }
 }
 
