@@ -392,7 +392,8 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
       const Eigen::AlignedBox2d square(ground.center - Eigen::Vector2d::Constant(ground.halfExtent),
                                        ground.center + Eigen::Vector2d::Constant(ground.halfExtent));
       ground.area = area.intersection(square);
-      ground.layerScale = contact / 6 * ppu >= kGroundLayerRopePixels ? 2 : 1;
+      // (Without a rope, every pixel: the rule is the rope's.)
+      ground.layerScale = thinnestRope > 0 && thinnestRope * ppu >= kGroundLayerRopePixels ? 2 : 1;
       fg.ground = ground;
     }
   }
@@ -454,7 +455,7 @@ int shadowMapSize(const Eigen::AlignedBox3d& casters, const GroundPlane& ground,
     ppu *= camera.distance / d;
   }
   // (16 more: the margin that shadowSetup adds around the casters, 16 texels in all.)
-  const double wanted = kShadowTexelsPerPixel * across * ppu + 16;
+  const double wanted = std::min(kShadowTexelsPerPixel * across * ppu + 16, 4096.0);
   const int imageBound = 1 << int(std::ceil(std::log2(kShadowTexelsPerPixel * std::max(W, H))));
   const int size = int(std::ceil(wanted / kShadowMapStep)) * kShadowMapStep;
   return std::clamp(size, 512, std::clamp(imageBound, 512, 4096));

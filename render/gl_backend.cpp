@@ -125,6 +125,9 @@ class GlRenderBackend final : public RenderBackend {
  public:
   ~GlRenderBackend() override {
     if (!ctx) return;
+    // Its objects are deleted in its own context, which another renderer's may have
+    // replaced as the current one since its last frame.
+    if (!ctx->prepare(std::max(fbW, 1), std::max(fbH, 1))) return;
     const GlFunctions& g = gl();
     for (auto& [n, p] : programs) g.DeleteProgram(p);
     if (meshShadowed) g.DeleteProgram(meshShadowed);

@@ -16,7 +16,7 @@
 #pragma GCC diagnostic pop
 #include <cmath>
 #include <cstdint>
-#if defined(__SSE2__)
+#if defined(__SSE2__) && defined(__x86_64__)
 #include <emmintrin.h>
 #endif
 #include <string>
@@ -1021,10 +1021,11 @@ class Relaxer {
   // 0, 1) (0 for a point), off = p - (a + t ab), dist = |off|, and the force
   // kRepel 2 (R/dist - 1) R / dist^2 off / dist, each operation rounded as in scalar
   // code (SSE2 lanes are IEEE operations; no fused multiply-add), two edges at a time.
-  // Without SSE2 (not an x86-64 build) every term takes the scalar loop at the end.
+  // Outside x86-64 (where SSE2 lanes and scalar code round alike) every term takes the
+  // scalar loop at the end.
   void repulsion(const Vec& p, double radius, const NearEdge* e, Term* out, std::size_t n) const {
     std::size_t k = 0;
-#if defined(__SSE2__)
+#if defined(__SSE2__) && defined(__x86_64__)
     const __m128d px = _mm_set1_pd(p.x()), py = _mm_set1_pd(p.y()), zero = _mm_setzero_pd(),
                   one = _mm_set1_pd(1.0), rad = _mm_set1_pd(radius), weight = _mm_set1_pd(kRepel * 2.0);
     auto select = [](__m128d mask, __m128d yes, __m128d no) {

@@ -162,12 +162,12 @@ std::optional<int> firstCertifiedLinks(const FixedFoldPlans& laidOut);
 // reached only if it fails). `laidOut`, if given, is planFixedFolds(target, false, opt),
 // planned already. The last error if none passes (and in `failure` where the last
 // certificate failed, if one ran); if every plan in reach was left out for its work, an
-// error naming the least of it. With `largerBounds` (the last resort), only the plans
+// error naming the least of it. With `lastResortWork` (the last resort), only the plans
 // left out by kFixedFoldStatesMost or kFixedFoldWork are certified, within the larger
 // bounds above, the least work first.
 Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt = {},
                                   MotionCheckReport* report = nullptr, MotionCheckFailure* failure = nullptr,
                                   int linksBelow = std::numeric_limits<int>::max(),
-                                  const FixedFoldPlans* laidOut = nullptr, bool largerBounds = false);
+                                  const FixedFoldPlans* laidOut = nullptr, double* lastResortWork = nullptr);
 
 }  // namespace knot::core

@@ -818,7 +818,7 @@ std::optional<int> firstCertifiedLinks(const FixedFoldPlans& laidOut) {
 
 Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOptions& opt, MotionCheckReport* report,
                                   MotionCheckFailure* failure, int linksBelow, const FixedFoldPlans* laidOutPlanned,
-                                  bool largerBounds) {
+                                  double* lastResortWork) {
   Error last = Error::internal("fold-fixed: no plan");
   const auto& states = fixedFoldStates;
   const auto& work = fixedFoldWork;
@@ -877,9 +877,10 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
     }
     return std::nullopt;
   };
-  if (largerBounds) {
+  if (lastResortWork) {
     // The last resort: the plans the bounds left out, within the larger ones, the least
-    // work first, while their work adds up to at most kFixedFoldWorkLast.
+    // work first, while the work of what it certifies, over every call that shares the
+    // budget, adds up to at most kFixedFoldWorkLast.
     std::vector<FixedFoldPlan> all = plansOf(false), spread = plansOf(true);
     all.insert(all.end(), spread.begin(), spread.end());
     std::vector<const FixedFoldPlan*> plans;
@@ -889,9 +890,18 @@ Result<Motion> foldFixedCertified(const Lift& target, double fps, const FoldOpti
         plans.push_back(&p);
     std::stable_sort(plans.begin(), plans.end(),
                      [&](const FixedFoldPlan* a, const FixedFoldPlan* b) { return work(*a) < work(*b); });
-    double spent = 0;
     for (const FixedFoldPlan* p : plans) {
-      if ((spent += work(*p)) > kFixedFoldWorkLast) break;
+      if (work(*p) > *lastResortWork) {
+        *lastResortWork = 0;
+        if (!certified) {
+          std::ostringstream os;
+          os.precision(3);
+          os << "fold-fixed: the larger bounds' work (" << kFixedFoldWorkLast << " link-states) is spent";
+          return Error::internal(os.str());
+        }
+        break;
+      }
+      *lastResortWork -= work(*p);
       if (auto m = certifyPlan(*p)) return *m;
     }
     if (plans.empty()) {

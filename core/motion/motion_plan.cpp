@@ -149,7 +149,7 @@ struct Try {
 };
 
 Try runTry(MotionKind kind, const std::string& method, const Target& target, const WeaveResult& w, double fps,
-           double ropeScale, int fixedLinksBelow, const FixedFoldPlans* fixedLaidOut, bool fixedLargerBounds) {
+           double ropeScale, int fixedLinksBelow, const FixedFoldPlans* fixedLaidOut, double* fixedLastResortWork) {
   Try t;
   FoldOptions options;
   if (ropeScale < 1 && kind != MotionKind::FoldFixed)
@@ -158,7 +158,7 @@ Try runTry(MotionKind kind, const std::string& method, const Target& target, con
     case MotionKind::FoldSliding: t.motion = foldSliding(target.lift, options); break;
     case MotionKind::FoldFixed:
       t.motion = foldFixedCertified(target.lift, fps, {}, &t.report, &t.failure, fixedLinksBelow, fixedLaidOut,
-                                    fixedLargerBounds);
+                                    fixedLastResortWork);
       break;
     case MotionKind::Weave:
       t.motion = target.isAligned ? weaveMotion(target.aligned, w, options) : layWarpMotion(target.lift, options);
@@ -297,7 +297,7 @@ Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double
         // The caller's plans are of the first target as laid out: the first try only.
         const bool first = tried.empty() && tries == 0;
         Try t = runTry(kind, method, cur, w, fps, a.ropeScale, fixedBound.linksBelow,
-                       first ? fixedBound.laidOut : nullptr, fixedBound.largerBounds);
+                       first ? fixedBound.laidOut : nullptr, fixedBound.lastResortWork);
         if (t.motion) {
           a.succeeded = true;
           record(a);

@@ -103,12 +103,13 @@ constexpr int kMaxTriesPerTarget = 12;
 // `fixedBound` (fixed fingers only): certify only plans of fewer than linksBelow links
 // (foldFixedCertified), and, if laidOut is set, take it as the first try's plans
 // (planFixedFolds of liftPolygonal(diagram) as laid out, planned already by the caller).
-// With largerBounds, foldFixedCertified's last resort (the plans its bounds leave out,
-// within kFixedFoldStatesLast and kFixedFoldWorkLast).
+// With lastResortWork, foldFixedCertified's last resort (the plans its bounds leave out,
+// within kFixedFoldStatesLast and kFixedFoldWorkLast), its certificates' estimated work
+// taken from *lastResortWork, which every try and layout of one last resort shares.
 struct FixedFoldBound {
   int linksBelow = std::numeric_limits<int>::max();
   const FixedFoldPlans* laidOut = nullptr;
-  bool largerBounds = false;
+  double* lastResortWork = nullptr;
 };
 Result<PlannedMotion> planMotion(MotionKind kind, const Diagram& diagram, double fps,
                                  std::vector<MotionAttempt>* attempts = nullptr, const FixedFoldBound& fixedBound = {});

@@ -350,12 +350,14 @@ std::optional<MotionBuild> fewestLinks(const BuildSpec& spec, const MotionSpec& 
   if (!best && motion.kind == MotionKind::FoldFixed) {
     // Where no layout certifies a fold within the bounds: the plans the bounds left out,
     // within the larger ones (foldFixedCertified's last resort), layout by layout in the
-    // same order, the first certified kept. Where none is, the answer is as before.
+    // same order, the first certified kept, their certificates' work within one budget.
+    // Where none is, the answer is as before.
+    double workLeft = kFixedFoldWorkLast;
     for (std::size_t i : byFewest) {
       Layout& l = all[i];
       if (!l.built) continue;
       FixedFoldBound bound;
-      bound.largerBounds = true;
+      bound.lastResortWork = &workLeft;
       if (l.planned) bound.laidOut = &l.plans;
       std::vector<MotionAttempt> tries;
       auto planned = planMotion(motion.kind, l.built->diagram, motion.fps, &tries, bound);

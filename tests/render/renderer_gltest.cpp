@@ -292,60 +292,65 @@ TEST(RendererGLTest, TheGroundsShadowLayerMatchesShadowsTakenAtEveryPixel) {
   // filtered) drawn both ways: the two pictures differ only by the filtering, by a few
   // grey levels, and where no shadow falls not at all (the layer's empty tiles are not
   // drawn, which leaves the same bytes as blending nothing).
-  Camera cam;
-  cam.elevationDeg = 40;
-  cam.azimuthDeg = -70;
-  RenderSettings rs;
-  rs.width = 960;
-  rs.height = 540;
-  const Scene plainScene = ropeOverGround(0.15, false), shadowed = ropeOverGround(0.15, true);
-  const Camera c = fitToScene(cam, plainScene, double(rs.width) / rs.height);
-  FrameAssembler assembler;
-  auto frame = assembler.assemble(shadowed, c, rs.width, rs.height);
-  ASSERT_TRUE(frame.ok()) << frame.error().message;
-  ASSERT_TRUE(frame->ground.has_value());
-  ASSERT_EQ(frame->ground->layerScale, 2);
-  auto backend = createGlBackend(GlBackend::OSMesa);
-  ASSERT_TRUE(backend.ok()) << backend.error().message;
-  auto layered = (*backend)->draw(*frame, rs);
-  Frame everyPixel = *frame;
-  everyPixel.ground->layerScale = 1;
-  auto direct = (*backend)->draw(everyPixel, rs);
-  auto plain = test::sharedRenderer().render(plainScene, c, rs);
-  ASSERT_TRUE(layered.ok() && direct.ok() && plain.ok());
-  // In shadow: darker than without shadows when taken at every pixel. Near it: within
-  // three pixels of such a pixel (the filter's reach at half the resolution).
-  const int W = rs.width, H = rs.height;
-  std::vector<char> inShadow(std::size_t(W) * H, 0), nearShadow(std::size_t(W) * H, 0);
-  int shaded = 0;
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x)
-      if (direct->at(x, y)[0] != plain->at(x, y)[0]) {
-        inShadow[std::size_t(y) * W + x] = 1;
-        ++shaded;
-        for (int v = std::max(y - 3, 0); v <= std::min(y + 3, H - 1); ++v)
-          for (int u = std::max(x - 3, 0); u <= std::min(x + 3, W - 1); ++u) nearShadow[std::size_t(v) * W + u] = 1;
+  // Also at an odd size, where a texel of the layer covers a little less than two pixels.
+  for (auto [width, height] : {std::pair{960, 540}, {961, 541}}) {
+    SCOPED_TRACE(std::to_string(width) + "x" + std::to_string(height));
+    Camera cam;
+    cam.elevationDeg = 40;
+    cam.azimuthDeg = -70;
+    RenderSettings rs;
+    rs.width = width;
+    rs.height = height;
+    const Scene plainScene = ropeOverGround(0.15, false), shadowed = ropeOverGround(0.15, true);
+    const Camera c = fitToScene(cam, plainScene, double(rs.width) / rs.height);
+    FrameAssembler assembler;
+    auto frame = assembler.assemble(shadowed, c, rs.width, rs.height);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    ASSERT_TRUE(frame->ground.has_value());
+    ASSERT_EQ(frame->ground->layerScale, 2);
+    auto backend = createGlBackend(GlBackend::OSMesa);
+    ASSERT_TRUE(backend.ok()) << backend.error().message;
+    auto layered = (*backend)->draw(*frame, rs);
+    Frame everyPixel = *frame;
+    everyPixel.ground->layerScale = 1;
+    auto direct = (*backend)->draw(everyPixel, rs);
+    auto plain = test::sharedRenderer().render(plainScene, c, rs);
+    ASSERT_TRUE(layered.ok() && direct.ok() && plain.ok())
+        << (!layered.ok() ? layered.error().message : !direct.ok() ? direct.error().message : plain.error().message);
+    // In shadow: darker than without shadows when taken at every pixel. Near it: within
+    // three pixels of such a pixel (the filter's reach at half the resolution).
+    const int W = rs.width, H = rs.height;
+    std::vector<char> inShadow(std::size_t(W) * H, 0), nearShadow(std::size_t(W) * H, 0);
+    int shaded = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x)
+        if (direct->at(x, y)[0] != plain->at(x, y)[0]) {
+          inShadow[std::size_t(y) * W + x] = 1;
+          ++shaded;
+          for (int v = std::max(y - 3, 0); v <= std::min(y + 3, H - 1); ++v)
+            for (int u = std::max(x - 3, 0); u <= std::min(x + 3, W - 1); ++u) nearShadow[std::size_t(v) * W + u] = 1;
+        }
+    int differ = 0, most = 0, farDiffer = 0, far = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const std::uint8_t *a = layered->at(x, y), *b = direct->at(x, y);
+        int d = 0;
+        for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a[k]) - int(b[k])));
+        differ += d > 0;
+        most = std::max(most, d);
+        farDiffer += d > 0 && !nearShadow[std::size_t(y) * W + x];
+        far += d > 20;
       }
-  int differ = 0, most = 0, farDiffer = 0, far = 0;
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      const std::uint8_t *a = layered->at(x, y), *b = direct->at(x, y);
-      int d = 0;
-      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a[k]) - int(b[k])));
-      differ += d > 0;
-      most = std::max(most, d);
-      farDiffer += d > 0 && !nearShadow[std::size_t(y) * W + x];
-      far += d > 20;
-    }
-  std::cout << "ground shadow layer against every pixel: " << differ << " of " << W * H
-            << " pixels differ, by at most " << most << ", " << far << " by more than 20; " << shaded
-            << " pixels in shadow\n";
-  EXPECT_EQ(farDiffer, 0);
-  EXPECT_GT(shaded, 5000);             // there is a shadow to compare
-  // Only along the shadow's edge, where filtering moves it by a pixel: a tile of the layer
-  // left out (32 by 32 pixels) would differ by the shadow's depth in every pixel.
-  EXPECT_LE(most, 64);
-  EXPECT_LT(far, 400);
+    std::cout << "ground shadow layer against every pixel: " << differ << " of " << W * H
+              << " pixels differ, by at most " << most << ", " << far << " by more than 20; " << shaded
+              << " pixels in shadow\n";
+    EXPECT_EQ(farDiffer, 0);
+    EXPECT_GT(shaded, 5000);             // there is a shadow to compare
+    // Only along the shadow's edge, where filtering moves it by a pixel: a tile of the layer
+    // left out (32 by 32 pixels) would differ by the shadow's depth in every pixel.
+    EXPECT_LE(most, 64);
+    EXPECT_LT(far, 400);
+  }
 }
 
 TEST(RendererGLTest, TheOutlineDarkensTheRopesSilhouette) {

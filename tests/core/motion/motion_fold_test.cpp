@@ -276,7 +276,7 @@ TEST(MotionFold, FixedFoldMovesOnlyOverTheLinkTheRayOrTheSlot) {
   EXPECT_TRUE(kinds.count("thread the tail below") || kinds.count("thread the tail above"));
 }
 
-// The last resort (largerBounds) certifies only the plans the bounds left out: on the
+// The last resort (lastResortWork) certifies only the plans the bounds left out: on the
 // overhand every plan is within them (and one certifies), so it has nothing to certify.
 TEST(MotionFold, AFixedFoldsLastResortLeavesThePlansWithinTheBoundsAlone) {
   const Lift target = paperLift("overhand");
@@ -286,11 +286,13 @@ TEST(MotionFold, AFixedFoldsLastResortLeavesThePlansWithinTheBoundsAlone) {
   MotionCheckReport report;
   MotionCheckFailure failure;
   failure.kind = MotionCheckFailure::Kind::SelfContact;
-  auto m = foldFixedCertified(target, 30, {}, &report, &failure, std::numeric_limits<int>::max(), nullptr, true);
+  double workLeft = kFixedFoldWorkLast;
+  auto m = foldFixedCertified(target, 30, {}, &report, &failure, std::numeric_limits<int>::max(), nullptr, &workLeft);
   ASSERT_FALSE(m.ok());
   EXPECT_EQ(m.error().message, "fold-fixed: no plan within the larger bounds (1e+06 states, 2e+08 link-states)");
   EXPECT_EQ(failure.kind, MotionCheckFailure::Kind::None);  // no certificate ran
   EXPECT_EQ(report.statesChecked, 0u);
+  EXPECT_EQ(workLeft, kFixedFoldWorkLast);  // none of the budget spent
   EXPECT_TRUE(foldFixedCertified(target, 30).ok());
 }
 
