@@ -131,7 +131,9 @@ constexpr double kFixedFoldWork = 5e7;
 // The pipeline's last resort, where no layout certifies a fold within the bounds above:
 // the plans those bounds left out, within kFixedFoldStatesLast states and
 // kFixedFoldWorkLast link-states by the same estimates, certified the least work first
-// while their work adds up to at most kFixedFoldWorkLast (about 40 s of CPU:
+// while the work of all it certifies (over every layout, target and try of the last
+// resort: one budget, FixedFoldBound::lastResortWork) adds up to at most
+// kFixedFoldWorkLast (about 40 s of CPU:
 // docs/motions.md, "Fixed fingers at 100 crossings").
 constexpr double kFixedFoldStatesLast = 1e6;
 constexpr double kFixedFoldWorkLast = 2e8;
