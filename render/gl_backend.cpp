@@ -318,7 +318,7 @@ class GlRenderBackend final : public RenderBackend {
         const float x0 = ndc(tx * kTile * scale, W), x1 = ndc(end * kTile * scale, W);
         const float y0 = ndc(ty * kTile * scale, H), y1 = ndc((ty + 1) * kTile * scale, H);
         rects.insert(rects.end(), {x0, y0, 0, x1, y0, 0, x1, y1, 0, x0, y1, 0});
-        tx = end;
+        tx = end + 1;  // the tile at `end`, if any, was found empty: not scanned again
       }
     return rects;
   }
