@@ -4,6 +4,7 @@
 #include <EGL/eglext.h>
 #include <GL/osmesa.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -43,6 +44,59 @@ Result<void> loadFunctions(GlFunctions& gl, void* (*getProc)(const char*), std::
   return core::success();
 }
 
+// The single-sampled RGBA8 framebuffer a finished frame is resolved (blitted) into and read
+// back from, the same for both back ends. OSMesa's own client buffer is not the target:
+// a resolve into it cost about 1.5 ms more a 1280x720 frame than into this framebuffer
+// and a read with a flip (docs/performance.md).
+class ResolveTarget {
+ public:
+  unsigned framebuffer() const { return fbo_; }
+  bool fits(int width, int height) const { return fbo_ && width == width_ && height == height_; }
+
+  Result<void> make(const GlFunctions& gl, int width, int height, const char* who) {
+    release(gl);
+    width_ = width;
+    height_ = height;
+    gl.GenRenderbuffers(1, &color_);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, color_);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    gl.GenFramebuffers(1, &fbo_);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      release(gl);
+      return Error::runtime(std::string("GL context: the ") + who + " resolve framebuffer is incomplete");
+    }
+    return core::success();
+  }
+
+  void release(const GlFunctions& gl) {
+    if (!gl.DeleteFramebuffers) return;
+    if (fbo_) gl.DeleteFramebuffers(1, &fbo_);
+    if (color_) gl.DeleteRenderbuffers(1, &color_);
+    fbo_ = color_ = 0;
+  }
+
+  // The resolved frame, top row first (GL rows run bottom-up: flipped in place).
+  Result<std::vector<std::uint8_t>> read(const GlFunctions& gl) const {
+    const std::size_t row = static_cast<std::size_t>(width_) * 4;
+    std::vector<std::uint8_t> out(row * static_cast<std::size_t>(height_));
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+    if (gl.GetError() != GL_NO_ERROR) return Error::runtime("GL context: glReadPixels failed");
+    for (int y = 0; y < height_ / 2; ++y)
+      std::swap_ranges(out.begin() + std::ptrdiff_t(row * y), out.begin() + std::ptrdiff_t(row * (y + 1)),
+                       out.begin() + std::ptrdiff_t(row * (height_ - 1 - y)));
+    return out;
+  }
+
+ private:
+  GLuint fbo_ = 0, color_ = 0;
+  int width_ = 0, height_ = 0;
+};
+
 // ---- OSMesa ---------------------------------------------------------------------------
 
 void* osmesaProc(const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
@@ -50,7 +104,10 @@ void* osmesaProc(const char* name) { return reinterpret_cast<void*>(OSMesaGetPro
 class OsMesaContext final : public GlContext {
  public:
   ~OsMesaContext() override {
-    if (ctx_) OSMesaDestroyContext(ctx_);
+    if (!ctx_) return;
+    if (OSMesaGetCurrentContext() == ctx_ || OSMesaMakeCurrent(ctx_, pixel_, GL_UNSIGNED_BYTE, 1, 1))
+      target_.release(*gl_);
+    OSMesaDestroyContext(ctx_);
   }
   GlBackend backend() const override { return GlBackend::OSMesa; }
 
@@ -63,39 +120,30 @@ class OsMesaContext final : public GlContext {
       return Error::runtime(
           "GL context: OSMesaCreateContextAttribs returned no OpenGL 3.3 core-profile context "
           "(is libosmesa6 installed with the llvmpipe driver?)");
-    auto made = prepare(1, 1);
-    if (!made) return made.error();
+    if (!OSMesaMakeCurrent(ctx_, pixel_, GL_UNSIGNED_BYTE, 1, 1))
+      return Error::runtime("GL context: OSMesaMakeCurrent failed");
     return loadFunctions(*gl_, osmesaProc, renderer_, version_);
   }
 
   Result<void> prepare(int width, int height) override {
     if (width <= 0 || height <= 0) return Error::input("GL context: image size must be positive");
-    // Re-binding the client buffer costs a reallocation in the driver: only on a new size
-    // or when another context was made current in between.
-    if (width == width_ && height == height_ && OSMesaGetCurrentContext() == ctx_) return core::success();
-    width_ = width;
-    height_ = height;
-    buffer_.assign(static_cast<std::size_t>(width) * height * 4, 0);
-    if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width, height))
-      return Error::runtime("GL context: OSMesaMakeCurrent failed for " + std::to_string(width) + "x" +
-                            std::to_string(height));
-    // Top row first, ready for PNG.
-    OSMesaPixelStore(OSMESA_Y_UP, 0);
-    return core::success();
+    // The client buffer is one pixel: frames are drawn into the renderer's framebuffers and
+    // resolved into target_. Making the context current again only when another context
+    // was made current in between.
+    if (OSMesaGetCurrentContext() != ctx_ && !OSMesaMakeCurrent(ctx_, pixel_, GL_UNSIGNED_BYTE, 1, 1))
+      return Error::runtime("GL context: OSMesaMakeCurrent failed");
+    if (target_.fits(width, height)) return core::success();
+    return target_.make(*gl_, width, height, "OSMesa");
   }
 
-  unsigned resolveFramebuffer() const override { return 0; }
+  unsigned resolveFramebuffer() const override { return target_.framebuffer(); }
 
-  Result<std::vector<std::uint8_t>> readPixels() override {
-    // Pixels reach the client buffer only once rendering has finished.
-    gl_->Finish();
-    return buffer_;
-  }
+  Result<std::vector<std::uint8_t>> readPixels() override { return target_.read(*gl_); }
 
  private:
   OSMesaContext ctx_ = nullptr;
-  std::vector<std::uint8_t> buffer_;
-  int width_ = 0, height_ = 0;
+  std::uint8_t pixel_[4] = {0, 0, 0, 0};  // the client buffer (1x1)
+  ResolveTarget target_;
 };
 
 // ---- EGL surfaceless ------------------------------------------------------------------
@@ -107,7 +155,7 @@ class EglContext final : public GlContext {
   ~EglContext() override {
     if (display_ != EGL_NO_DISPLAY) {
       if (context_ != EGL_NO_CONTEXT) {
-        releaseTarget();
+        target_.release(*gl_);
         eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         eglDestroyContext(display_, context_);
       }
@@ -140,39 +188,13 @@ class EglContext final : public GlContext {
     if (width <= 0 || height <= 0) return Error::input("GL context: image size must be positive");
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
       return Error::runtime("GL context: eglMakeCurrent failed");
-    if (width == width_ && height == height_ && fbo_) return core::success();
-    releaseTarget();
-    width_ = width;
-    height_ = height;
-    const GlFunctions& gl = *gl_;
-    gl.GenRenderbuffers(1, &color_);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, color_);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-    gl.GenFramebuffers(1, &fbo_);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
-    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      return Error::runtime("GL context: the EGL resolve framebuffer is incomplete");
-    return core::success();
+    if (target_.fits(width, height)) return core::success();
+    return target_.make(*gl_, width, height, "EGL");
   }
 
-  unsigned resolveFramebuffer() const override { return fbo_; }
+  unsigned resolveFramebuffer() const override { return target_.framebuffer(); }
 
-  Result<std::vector<std::uint8_t>> readPixels() override {
-    const GlFunctions& gl = *gl_;
-    gl.Finish();
-    const std::size_t row = static_cast<std::size_t>(width_) * 4;
-    std::vector<std::uint8_t> flipped(row * height_), out(row * height_);
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-    gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
-    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-    gl.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, flipped.data());
-    if (gl.GetError() != GL_NO_ERROR) return Error::runtime("GL context: glReadPixels failed");
-    // GL rows run bottom-up; images run top-down.
-    for (int y = 0; y < height_; ++y)
-      std::memcpy(out.data() + row * y, flipped.data() + row * (height_ - 1 - y), row);
-    return out;
-  }
+  Result<std::vector<std::uint8_t>> readPixels() override { return target_.read(*gl_); }
 
  private:
   static std::string hex(EGLint v) {
@@ -180,16 +202,9 @@ class EglContext final : public GlContext {
     std::snprintf(buf, sizeof buf, "%x", static_cast<unsigned>(v));
     return buf;
   }
-  void releaseTarget() {
-    if (!gl_->DeleteFramebuffers) return;
-    if (fbo_) gl_->DeleteFramebuffers(1, &fbo_);
-    if (color_) gl_->DeleteRenderbuffers(1, &color_);
-    fbo_ = color_ = 0;
-  }
   EGLDisplay display_ = EGL_NO_DISPLAY;
   EGLContext context_ = EGL_NO_CONTEXT;
-  GLuint fbo_ = 0, color_ = 0;
-  int width_ = 0, height_ = 0;
+  ResolveTarget target_;
 };
 
 }  // namespace
