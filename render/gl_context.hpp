@@ -16,8 +16,8 @@ struct GlFunctions;
 
 // Which off-screen back end provides the context.
 enum class GlBackend {
-  OSMesa,           // libOSMesa, llvmpipe; pixels land in a client buffer
-  EglSurfaceless,   // EGL_PLATFORM_SURFACELESS_MESA; pixels read back from an FBO
+  OSMesa,           // libOSMesa, llvmpipe (a one-pixel client buffer; frames read back from an FBO)
+  EglSurfaceless,   // EGL_PLATFORM_SURFACELESS_MESA; frames read back from an FBO
 };
 
 // "osmesa" or "egl".
