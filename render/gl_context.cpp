@@ -46,7 +46,7 @@ Result<void> loadFunctions(GlFunctions& gl, void* (*getProc)(const char*), std::
 
 // The single-sampled RGBA8 framebuffer a finished frame is resolved (blitted) into and read
 // back from, the same for both back ends. OSMesa's own client buffer is not the target:
-// a resolve into it cost about 1.5 ms more a 1280x720 frame than into this framebuffer
+// a resolve into it cost about 1 ms more a 1280x720 frame than into this framebuffer
 // and a read with a flip (docs/performance.md).
 class ResolveTarget {
  public:
