@@ -3,6 +3,7 @@
 // never decided here: that is the exact certificate's job.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -21,8 +22,15 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> segmentSegmentClosestPoints(const Ei
 // The point of segment [a, b] closest to x.
 Eigen::Vector3d closestPointOnSegment(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 
-// Distance from point x to segment [a, b].
-double pointSegmentDistance(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+// Distance from point x to segment [a, b]. Inline: the motion certificate measures it
+// millions of times.
+inline double pointSegmentDistance(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double l2 = ab.squaredNorm();
+  double t = l2 > 0 ? (x - a).dot(ab) / l2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return (a + t * ab - x).norm();
+}
 
 // Total length of a polyline.
 double polylineLength(const std::vector<Eigen::Vector3d>& chain);

@@ -112,6 +112,10 @@ struct MotionCheckReport {
   // Distances computed (segment pairs, segment–finger, segment–fixture): the work the
   // culling saves; the only field that differs between culled and brute force.
   std::size_t distanceTests = 0;
+  // Of those, the culled tests decided by a bound without measuring a distance (adjacent
+  // segments, and a holding finger's segments next to its grip, whose parts that count
+  // are provably far enough): each would have passed without lowering the minimum.
+  std::size_t testsBounded = 0;
 };
 
 // Where and how a certificate failed, for a planner that changes its target there.

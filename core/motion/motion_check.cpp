@@ -1,6 +1,7 @@
 // The motion certificate: continuous collision check, length, and the final knot.
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cstdint>
@@ -59,13 +60,34 @@ double squaredBound(double bound) {
 // The largest distance between string material of chains a and b (arc lengths ca, cb at
 // their vertices). The root of the largest squared distance is the largest distance, bit
 // for bit (the root is correctly rounded and never decreasing), so one root is taken.
-// Once the squared distance passes squaredBound(bound), it stops: any value above `bound`
-// (the caller only compares it with `bound`); within `bound` the exact value.
+// With a finite `bound` the caller only compares the value with it: a value above `bound`
+// where the largest distance is above it, else a value within it (not always the exact
+// one); with an infinite `bound` the exact value.
+//
+// Chains of as many vertices are first compared vertex by vertex: with v the largest
+// distance of vertices of one index and `shift` the largest difference of their arc
+// lengths, the largest distance lies within v ± shift (the material at arc length s of a
+// chain is within |s - s'| of its material at s', and at ca[i] it is a[i]). Only where
+// that leaves the comparison with `bound` open (within a margin for the rounding) is the
+// material compared at every arc length of both.
 double maxDisplacement(const std::vector<Eigen::Vector3d>& a, const std::vector<double>& ca,
                        const std::vector<Eigen::Vector3d>& b, const std::vector<double>& cb, double bound,
                        DisplacementScratch& w) {
   const double stop = squaredBound(bound);
   double m2 = 0;
+  if (std::isfinite(bound) && a.size() == b.size() && !a.empty()) {
+    double shift = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      m2 = std::max(m2, (a[i] - b[i]).squaredNorm());
+      shift = std::max(shift, std::abs(ca[i] - cb[i]));
+    }
+    // Every coordinate of either chain is within its length of its first vertex.
+    const double scale = std::max(a[0].cwiseAbs().maxCoeff() + ca.back(), b[0].cwiseAbs().maxCoeff() + cb.back());
+    const double v = std::sqrt(m2), slack = 1e-9 * scale + 1e-9 * shift;
+    if ((v + shift + slack) * (1 + 1e-9) <= bound) return v;       // within it
+    if ((v - shift - slack) * (1 - 1e-9) > bound) return v;        // above it
+    m2 = 0;
+  }
   if (ca == cb) {
     // Vertices at the same arc lengths (fixed links): the material at a vertex's arc
     // length is that vertex in both, and between vertices both are linear.
@@ -119,6 +141,24 @@ double nonAdjacentDistance(const Chain& c, const std::vector<double>& cum, std::
   if (la > need) d = std::min(d, segmentSegmentDistance(a0, a0 + (a1 - a0) * ((la - need) / la), b0, b1));
   if (lb > need) d = std::min(d, segmentSegmentDistance(a0, a1, b0 + (b1 - b0) * (need / lb), b1));
   return d;
+}
+
+// Adjacent segments i and i + 1 of the chain (sharing v = c[i + 1], nothing between them
+// along the string): whether the distance nonAdjacentDistance measures for them is
+// provably above `above`. The parts it measures lie on one segment at least minGap from v
+// along it, so at least minGap from v in space (the segment is straight), and the other
+// segment runs straight from v at an angle phi to that one: they are at least minGap apart
+// where phi >= 90 degrees, else minGap * sin(phi). `above` carries the margins for the
+// rounding of the arc lengths the parts are cut at and of the distance itself.
+bool adjacentPairClear(const Chain& c, std::size_t i, double minGap, double above) {
+  const Eigen::Vector3d& v = c[i + 1];
+  const Eigen::Vector3d a = c[i] - v, b = c[i + 2] - v;
+  const double need = minGap * (1 - 1e-9);
+  if (a.dot(b) <= 0) return need > above;
+  const double a2 = a.squaredNorm(), b2 = b.squaredNorm();
+  if (!(a2 > 0 && b2 > 0)) return false;
+  // sin(phi)^2 = |a x b|^2 / (|a|^2 |b|^2).
+  return need * need * a.cross(b).squaredNorm() > above * above * (a2 * b2) * (1 + 1e-9);
 }
 
 // The pairs a state's distance tests need: pairs of segments whose boxes, inflated by
@@ -445,6 +485,7 @@ struct Checker {
   const MotionCheckOptions& opt;
   double length0 = -1;
   std::vector<double> links0;
+  std::vector<std::pair<double, double>> links2;  // squared lengths that pass, for each link
   MotionCheckReport report;
   // Smallest non-adjacent distance so far (absolute); +inf until one is seen.
   double minSoFar = std::numeric_limits<double>::infinity();
@@ -516,12 +557,22 @@ struct Checker {
     if (std::abs(len - length0) > opt.lengthTolerance * length0)
       return fail(t, frame, "string length changed from " + fmt(length0) + " to " + fmt(len));
     if (motion.linkLengthsFixed) {
-      if (links0.empty())
+      const double most = opt.lengthTolerance * length0;
+      if (links0.empty()) {
         for (std::size_t i = 1; i < c.size(); ++i) links0.push_back((c[i] - c[i - 1]).norm());
+        // A squared length within these passes the test below with half its margin to
+        // spare (far more than the rounding of the root), so the root is not taken.
+        for (double l : links0) {
+          const double lo = std::max(0.0, l - 0.5 * most), hi = l + 0.5 * most;
+          links2.emplace_back(lo * lo, hi * hi);
+        }
+      }
       if (c.size() != links0.size() + 1) return fail(t, frame, "the number of links changed with fixed fingers");
       for (std::size_t i = 0; i < links0.size(); ++i) {
+        const double l2 = (c[i + 1] - c[i]).squaredNorm();
+        if (l2 >= links2[i].first && l2 <= links2[i].second) continue;
         const double link = (c[i + 1] - c[i]).norm();
-        if (std::abs(link - links0[i]) > opt.lengthTolerance * length0)
+        if (std::abs(link - links0[i]) > most)
           return fail(t, frame,
                       "link " + std::to_string(i) + " changed length from " + fmt(links0[i]) + " to " + fmt(link));
       }
@@ -573,10 +624,24 @@ struct Checker {
       }
       return std::nullopt;
     };
+    // Culled, a pair of adjacent segments whose distance is provably above both the rope
+    // diameter and the least distance so far is not measured: it would neither fail nor
+    // lower the minimum (the brute force measures it; MotionCheckCulled.* compare them).
+    // The margin covers the rounding of arc lengths and distances (of the coordinates' and
+    // the string's size).
+    const double scale = c[0].cwiseAbs().maxCoeff() + cum.back();  // every coordinate is within it
+    const double tol = 1e-9 * scale;
+    const double clearAbove = std::max(diameter, minSoFar) * (1 + 1e-9) + tol;
     if (cull) {
       for (auto [i, j] : cand.segmentPairs)
-        if (!(stillSeg(i) && stillSeg(j)))
+        if (!(stillSeg(i) && stillSeg(j))) {
+          if (j == i + 1 && adjacentPairClear(c, i, minGap, clearAbove)) {
+            ++report.distanceTests;
+            ++report.testsBounded;
+            continue;
+          }
           if (auto e = testPair(i, j)) return e;
+        }
     } else {
       for (std::size_t i = 0; i < n; ++i)
         for (std::size_t j = i + 1; j < n; ++j)
@@ -610,7 +675,7 @@ struct Checker {
       // The nearest segment (first of equals): among the candidates whenever it is within
       // the holding reach, the only case in which it is used.
       // `keep`: the distances are kept in nearDist for the loop below.
-      auto nearestOf = [&](const Span& segs, double& gripAt, bool keep) {
+      auto nearestOf = [&](const Span& segs, double& gripAt, std::size_t& gripSeg, bool keep) {
         double nearest = std::numeric_limits<double>::infinity();
         if (keep) nearDist.clear();
         for (std::size_t i : segs) {
@@ -619,6 +684,7 @@ struct Checker {
           if (keep) nearDist.push_back(d);
           if (d < nearest) {
             nearest = d;
+            gripSeg = i;
             const Eigen::Vector3d ab = c[i + 1] - c[i];
             const double u =
                 ab.squaredNorm() > 0 ? std::clamp((f.pos - c[i]).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
@@ -642,15 +708,46 @@ struct Checker {
           }
           if (holds) continue;  // the same decision as the tests below, which pass
         }
+        if (near.end() - near.begin() == 2 && near.begin()[1] == near.begin()[0] + 1) {
+          // Two segments meeting at joint v, the finger d = |f - v| from it: their nearest
+          // point g to f, the grip, is no farther than v (d), so within 2d of v along its
+          // segment; the parts of them the tests below measure, a window or more from g
+          // along the string, are then at least window - 2d from v along their straight
+          // segments, at least window - 3d from f. Where that clears the finger and d is
+          // within the holding reach, those tests pass whichever point is the grip.
+          const double d = (f.pos - c[near.begin()[1]]).norm();
+          if ((d + tol) * (1 + 1e-9) <= (r + rf) * 1.02 && window - 3 * d - 2 * tol > (r + rf)) {
+            report.distanceTests += 2;
+            ++report.testsBounded;
+            continue;
+          }
+        }
       }
       double gripAt = 0;
-      double nearest = f.holding ? nearestOf(near, gripAt, true) : 0.0;
+      std::size_t gripSeg = 0;
+      double nearest = f.holding ? nearestOf(near, gripAt, gripSeg, true) : 0.0;
       if (f.holding && nearest > (r + rf) * 1.02) {
-        if (cull) nearest = nearestOf(every, gripAt, false);  // the message names the true distance
+        if (cull) nearest = nearestOf(every, gripAt, gripSeg, false);  // the message names the true distance
         return failAt(t, frame,
                       "finger " + std::to_string(f.id) + " holds nothing: the string is " + fmt(nearest) + " away",
                       MotionCheckFailure::Kind::Finger, 0, 0, f.id, {f.pos});
       }
+      // Culled: whether the part of segment i beyond the window's end `sigma` (above the
+      // grip, or below it) is provably clear of the finger. Where the part lies on the
+      // grip's own segment, or on the next one along the string from it, every point p of
+      // the part is, along straight segments, at least |sigma - grip| minus the way
+      // between the grip and the joint apart from the grip point g (the string bends only
+      // at that joint), and |p - f| >= |p - g| - |g - f| (|g - f| is `nearest`). Then the
+      // distance test below would pass: not measured (the brute force measures it).
+      auto partClear = [&](std::size_t i, double sigma, bool upper) {
+        if (!cull) return false;
+        double away;
+        if (i == gripSeg) away = upper ? sigma - gripAt : gripAt - sigma;
+        else if (upper && i == gripSeg + 1) away = (sigma - cum[i]) - (cum[i] - gripAt);
+        else if (!upper && i + 1 == gripSeg) away = (cum[i + 1] - sigma) - (gripAt - cum[i + 1]);
+        else return false;
+        return away - nearest - tol > (r + rf);
+      };
       for (std::size_t k = 0; k < static_cast<std::size_t>(near.end() - near.begin()); ++k) {
         const std::size_t i = near.begin()[k];
         ++report.distanceTests;
@@ -661,6 +758,10 @@ struct Checker {
           const double lo = gripAt - window, hi = gripAt + window;
           if (s0 >= lo && s1 <= hi) continue;
           if (len > 0 && s0 < lo && s1 > hi) {
+            if (partClear(i, lo, false) && partClear(i, hi, true)) {
+              ++report.testsBounded;
+              continue;
+            }
             // The window cuts the segment in two: check both ends' parts.
             const Eigen::Vector3d q0 = c[i] + (c[i + 1] - c[i]) * ((lo - s0) / len);
             const Eigen::Vector3d q1 = c[i] + (c[i + 1] - c[i]) * ((hi - s0) / len);
@@ -676,8 +777,20 @@ struct Checker {
             }
             continue;
           }
-          if (len > 0 && s1 > lo && s0 < lo) p1 = c[i] + (c[i + 1] - c[i]) * ((lo - s0) / len);
-          if (len > 0 && s0 < hi && s1 > hi) p0 = c[i] + (c[i + 1] - c[i]) * ((hi - s0) / len);
+          if (len > 0 && s1 > lo && s0 < lo) {
+            if (partClear(i, lo, false)) {
+              ++report.testsBounded;
+              continue;
+            }
+            p1 = c[i] + (c[i + 1] - c[i]) * ((lo - s0) / len);
+          }
+          if (len > 0 && s0 < hi && s1 > hi) {
+            if (partClear(i, hi, true)) {
+              ++report.testsBounded;
+              continue;
+            }
+            p0 = c[i] + (c[i + 1] - c[i]) * ((hi - s0) / len);
+          }
         }
         // The whole segment, measured already when the nearest was sought.
         const bool whole = f.holding && p0 == c[i] && p1 == c[i + 1];

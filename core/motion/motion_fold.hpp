@@ -133,10 +133,12 @@ constexpr double kFixedFoldWork = 5e7;
 // kFixedFoldWorkLast link-states by the same estimates, certified the least work first
 // while the work of all it certifies (over every layout, target and try of the last
 // resort: one budget, FixedFoldBound::lastResortWork) adds up to at most
-// kFixedFoldWorkLast (about 40 s of CPU:
+// kFixedFoldWorkLast (6e8: the walk of 100 crossings' plan of 5.2e8, which certifies in
+// about 34 s of certificate at about 0.046 us per link and state, the estimate running 1.44
+// times low there; so a fold that cannot certify spends at most about 40-60 s here:
 // docs/motions.md, "Fixed fingers at 100 crossings").
 constexpr double kFixedFoldStatesLast = 1e6;
-constexpr double kFixedFoldWorkLast = 2e8;
+constexpr double kFixedFoldWorkLast = 6e8;
 
 // The plans of a fixed-finger fold from both ends, each with its rope and (where that gives
 // fewer links) one half as thick, of the diagram as laid out (spread: spread in the plane

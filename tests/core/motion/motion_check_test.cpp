@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cstdio>
 #include <map>
 
 #include "core/diagram/certificate.hpp"
@@ -333,4 +334,127 @@ TEST(MotionCheckCulled, EqualsBruteForceOnAFixedFingerFold) {
   thick.fingerRadius *= 3;
   const std::string outcome = culledEqualsBruteForce(thick, 24);
   EXPECT_NE(outcome.find("come within"), std::string::npos) << outcome;
+}
+
+namespace {
+
+// A seeded random zigzag: links of 5 to 14 rope radii (about the window a holding
+// finger is exempt within, 8.5 radii, so the windows cut them), corners from `sharpest`
+// degrees to straight, bending into other corners and turning as a whole while a finger
+// holds every joint (a little off it: grips inside links too). The corners near 14.5
+// degrees are where a bound of adjacent segments (minGap sin(phi) against a diameter)
+// decides, and those near the least distance so far decide against the minimum.
+Motion zigzagMotion(std::uint64_t seed, double sharpest) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double r = 0.01;
+  const int n = 8 + static_cast<int>(rng() % 24);
+  std::vector<double> length(n), turn0(n), turn1(n), tilt(n);
+  const double pi = std::acos(-1.0);
+  for (int i = 0; i < n; ++i) {
+    length[i] = r * (5 + 9 * u(rng));
+    // The interior angle at a joint is pi - |turn|: a sharp corner (sharpest to 40
+    // degrees) at one joint in five, else a gentle one, turning left and right in turn so
+    // that the string goes on.
+    auto corner = [&]() { return (u(rng) < 0.2 ? sharpest + (40 - sharpest) * u(rng) : 120 + 60 * u(rng)) * pi / 180; };
+    const double side = i % 2 ? 1 : -1;
+    turn0[i] = side * (pi - corner());
+    turn1[i] = side * (pi - corner());
+    tilt[i] = 0.6 * (u(rng) - 0.5);
+  }
+  std::vector<Eigen::Vector3d> offset(n + 1);
+  for (auto& o : offset) o = 0.4 * r * Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+  const double spin = 0.5 * (u(rng) - 0.5);
+  Motion m;
+  m.kind = MotionKind::FoldFixed;
+  m.ropeRadius = r;
+  m.fingerRadius = 0.5 * r;
+  m.finalIsUnknot = true;
+  MotionPhase ph;
+  ph.duration = 1;
+  ph.state = [=](double s) {
+    MotionState st;
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(spin * s, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    double heading = 0;
+    st.chain.push_back(p);
+    for (int i = 0; i < n; ++i) {
+      if (i > 0) heading += (1 - s) * turn0[i] + s * turn1[i];
+      p += length[i] * Eigen::Vector3d(std::cos(heading), std::sin(heading), tilt[i]).normalized();
+      st.chain.push_back(p);
+    }
+    for (auto& q : st.chain) q = R * q;
+    for (int j = 0; j <= n; ++j) st.fingers.push_back({j, st.chain[j] + offset[j], true});
+    return st;
+  };
+  m.phases.push_back(ph);
+  return m;
+}
+
+}  // namespace
+
+// The culled check decides some tests by a bound instead of a distance (testsBounded):
+// a pair of adjacent segments whose counted parts are provably farther apart than both the
+// diameter and the least distance so far, a holding finger's segments beyond its window,
+// and a finger near the joint of its only two candidate segments. On zigzags whose corners come near those bounds, culled and brute force give
+// the same outcome (the same failing pair, or the same minimum bit for bit), so every
+// bound that decided held: a bound too optimistic would pass a corner the brute force
+// fails, or keep a minimum from being lowered.
+TEST(MotionCheckCulled, BoundedTestsDecideAsTheBruteForce) {
+  MotionCheckOptions opt;
+  opt.lengthTolerance = 1e9;  // the links bend only, but the test is of the clearances
+  int passed = 0, failedCorner = 0, failedFinger = 0;
+  std::size_t bounded = 0;
+  for (std::uint64_t seed = 1; seed <= 120; ++seed) {
+    // Sharpest corners of 8 to 30 degrees: some below 14.5 (8 radii times sin(phi) under
+    // a diameter), so the corner fails; others just above.
+    const double sharpest = 8 + static_cast<double>(seed % 12) * 2;
+    const Motion m = zigzagMotion(seed, sharpest);
+    const std::string outcome = culledEqualsBruteForce(m, 12, opt);
+    if (outcome == "ok" || outcome.find("not untangled") != std::string::npos) ++passed;  // every state passed
+    int a = -1, b = -1;
+    if (std::sscanf(outcome.c_str(), "motion certificate (fold-fixed): at t = %*s s%*[^:]: segments %d and %d", &a, &b) ==
+            2 &&
+        b <= a + 2)
+      ++failedCorner;  // at a sharp corner: segments next to each other, or to one between
+    if (outcome.find("finger") != std::string::npos) ++failedFinger;
+    auto culled = certifyMotion(m, 12, opt);
+    MotionCheckOptions brute = opt;
+    brute.cull = false;
+    auto all = certifyMotion(m, 12, brute);
+    if (all.ok()) {
+      EXPECT_EQ(all->testsBounded, 0u);
+    }  // the brute force measures every test
+    if (culled.ok()) bounded += culled->testsBounded;
+  }
+  EXPECT_GT(passed, 10);
+  EXPECT_GT(failedCorner, 5);
+  EXPECT_GT(bounded, 1000u);  // the bounds did decide, on the motions that passed
+  RecordProperty("failed_finger", failedFinger);
+}
+
+// One corner, moving rigidly: its two links' parts four diameters from the joint along
+// them are 8 r sin(phi) apart. Just over a diameter it passes with that minimum, which
+// the bound cannot give (it is not above the minimum), just under it fails at the corner:
+// culled as by brute force.
+TEST(MotionCheckCulled, ACornerAtTheBoundDecidesAsTheBruteForce) {
+  const double r = 0.01, critical = std::asin(0.25);  // 8 r sin(phi) = 2 r
+  for (double phi : {critical * (1 + 1e-6), critical * (1 - 1e-6), 2 * critical}) {
+    const Eigen::Vector3d v(0, 0, 0), a = 12 * r * Eigen::Vector3d(1, 0, 0),
+                          b = 12 * r * Eigen::Vector3d(std::cos(phi), std::sin(phi), 0);
+    std::vector<Eigen::Vector3d> c0{a, v, b}, c1 = c0;
+    for (auto& p : c1) p += Eigen::Vector3d(0.1, 0.05, 0.02);
+    Motion m = straightLine(c0, c1);
+    m.ropeRadius = r;
+    m.fingerRadius = 0.5 * r;
+    const std::string outcome = culledEqualsBruteForce(m, 12);
+    if (phi < critical) {
+      EXPECT_NE(outcome.find("segments 0 and 1 of the string come within"), std::string::npos) << outcome;
+    } else {
+      EXPECT_EQ(outcome, "ok");
+      auto rep = certifyMotion(m, 12);
+      ASSERT_TRUE(rep.ok());
+      EXPECT_NEAR(rep->minClearance, 4 * std::sin(phi), 1e-9);
+    }
+  }
 }

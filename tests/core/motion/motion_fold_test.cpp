@@ -289,7 +289,7 @@ TEST(MotionFold, AFixedFoldsLastResortLeavesThePlansWithinTheBoundsAlone) {
   double workLeft = kFixedFoldWorkLast;
   auto m = foldFixedCertified(target, 30, {}, &report, &failure, std::numeric_limits<int>::max(), nullptr, &workLeft);
   ASSERT_FALSE(m.ok());
-  EXPECT_EQ(m.error().message, "fold-fixed: no plan within the larger bounds (1e+06 states, 2e+08 link-states)");
+  EXPECT_EQ(m.error().message, "fold-fixed: no plan within the larger bounds (1e+06 states, 6e+08 link-states)");
   EXPECT_EQ(failure.kind, MotionCheckFailure::Kind::None);  // no certificate ran
   EXPECT_EQ(report.statesChecked, 0u);
   EXPECT_EQ(workLeft, kFixedFoldWorkLast);  // none of the budget spent
