@@ -94,8 +94,10 @@ struct MotionCheckOptions {
   // With cull: find the states of a frame interval first and give each batch of them one
   // broad phase over the boxes they sweep, and do not repeat tests whose inputs are bit
   // for bit those of the last state checked (unmoved segments at the same arc lengths, an
-  // unmoved finger or fixture with only such segments near). false: a broad phase per
-  // state and every candidate tested (the same decision and report, slower).
+  // unmoved finger or fixture with only such segments near), and decide a sub-step's
+  // displacement vertex by vertex where that settles it. false: a broad phase per state,
+  // every candidate tested and every displacement measured at every arc length (the same
+  // states, decision and report, slower).
   bool reuse = true;
   std::size_t batch = 4;  // reuse: states sharing one broad phase, at most
   // With reuse: the shared broad phase finds the pairs once for boxes grown by this many

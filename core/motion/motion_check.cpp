@@ -70,12 +70,13 @@ double squaredBound(double bound) {
 // chain is within |s - s'| of its material at s', and at ca[i] it is a[i]). Only where
 // that leaves the comparison with `bound` open (within a margin for the rounding) is the
 // material compared at every arc length of both.
+// `vertexFirst` false: every arc length at once (the same decisions; for the suite).
 double maxDisplacement(const std::vector<Eigen::Vector3d>& a, const std::vector<double>& ca,
                        const std::vector<Eigen::Vector3d>& b, const std::vector<double>& cb, double bound,
-                       DisplacementScratch& w) {
+                       DisplacementScratch& w, bool vertexFirst = true) {
   const double stop = squaredBound(bound);
   double m2 = 0;
-  if (std::isfinite(bound) && a.size() == b.size() && !a.empty()) {
+  if (vertexFirst && std::isfinite(bound) && a.size() == b.size() && !a.empty()) {
     double shift = 0;
     for (std::size_t i = 0; i < a.size(); ++i) {
       m2 = std::max(m2, (a[i] - b[i]).squaredNorm());
@@ -922,7 +923,7 @@ Result<MotionCheckReport> certify(const Motion& m, double fps, const MotionCheck
       const Sample& sn = stack.back();
       const double tn = sn.t;
       const Sample& from = latest();
-      double d = maxDisplacement(from.st.chain, from.cum, sn.st.chain, sn.cum, maxStep, scratch);
+      double d = maxDisplacement(from.st.chain, from.cum, sn.st.chain, sn.cum, maxStep, scratch, opt.reuse);
       if (!(d > maxStep)) d = std::max(d, fingerMaxDisplacement(from.st, sn.st));
       if (d > maxStep) {
         if (tn - tcur <= 1e-9 || ++guard > 4000000) {

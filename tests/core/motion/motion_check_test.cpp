@@ -164,7 +164,8 @@ std::string culledEqualsBruteForce(const Motion& m, double fps, MotionCheckOptio
                                    double* saved = nullptr) {
   opt.cull = true;
   auto culled = certifyMotion(m, fps, opt);
-  // Without reusing a batch's broad phase and the last state's tests: the same again.
+  // Without reusing a batch's broad phase and the last state's tests, every displacement
+  // measured at every arc length: the same states and report again.
   MotionCheckOptions fresh = opt;
   fresh.reuse = false;
   auto perState = certifyMotion(m, fps, fresh);
@@ -341,7 +342,7 @@ namespace {
 // A seeded random zigzag: links of 5 to 14 rope radii (about the window a holding
 // finger is exempt within, 8.5 radii, so the windows cut them), corners from `sharpest`
 // degrees to straight, bending into other corners and turning as a whole while a finger
-// holds every joint (a little off it: grips inside links too). The corners near 14.5
+// holds every joint or a point inside the link after it (a little off the string). The corners near 14.5
 // degrees are where a bound of adjacent segments (minGap sin(phi) against a diameter)
 // decides, and those near the least distance so far decide against the minimum.
 Motion zigzagMotion(std::uint64_t seed, double sharpest) {
@@ -364,6 +365,8 @@ Motion zigzagMotion(std::uint64_t seed, double sharpest) {
   }
   std::vector<Eigen::Vector3d> offset(n + 1);
   for (auto& o : offset) o = 0.4 * r * Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+  std::vector<double> along(n + 1, 0.0);
+  for (auto& w : along) w = u(rng) < 0.5 ? 0.0 : u(rng);
   const double spin = 0.5 * (u(rng) - 0.5);
   Motion m;
   m.kind = MotionKind::FoldFixed;
@@ -384,7 +387,13 @@ Motion zigzagMotion(std::uint64_t seed, double sharpest) {
       st.chain.push_back(p);
     }
     for (auto& q : st.chain) q = R * q;
-    for (int j = 0; j <= n; ++j) st.fingers.push_back({j, st.chain[j] + offset[j], true});
+    // At a joint, or (one finger in two) inside the link after it: the grip inside a link,
+    // a sharp corner after it.
+    for (int j = 0; j <= n; ++j) {
+      const Eigen::Vector3d at = j < n && along[j] > 0 ? st.chain[j] + along[j] * (st.chain[j + 1] - st.chain[j])
+                                                      : st.chain[j];
+      st.fingers.push_back({j, at + offset[j], true});
+    }
     return st;
   };
   m.phases.push_back(ph);
@@ -457,4 +466,33 @@ TEST(MotionCheckCulled, ACornerAtTheBoundDecidesAsTheBruteForce) {
       EXPECT_NEAR(rep->minClearance, 4 * std::sin(phi), 1e-9);
     }
   }
+}
+
+// A finger grips a link 0.01 from its start, 0.04 before a corner that closes from 60 to
+// 3 degrees: the link after it comes back past the finger. Its part beyond the finger's
+// window (8.5 rope radii from the grip along the string) starts 0.045 past the corner,
+// about 0.0055 from the finger at the end: through it. The bound on that part (at least
+// 0.085 - 2 x 0.04 = 0.005 from the grip) is below the finger's reach, so it is measured,
+// and the check fails as by brute force, after its first state (which is brute force).
+TEST(MotionCheckCulled, AGripBeforeASharpCornerDecidesAsTheBruteForce) {
+  const double r = 0.01, pi = std::acos(-1.0);
+  Motion m;
+  m.kind = MotionKind::FoldFixed;
+  m.ropeRadius = r;
+  m.fingerRadius = 0.5 * r;
+  m.finalIsUnknot = true;
+  MotionPhase ph;
+  ph.duration = 1;
+  ph.state = [pi](double s) {
+    const double phi = (60 - 57 * s) * pi / 180;
+    MotionState st;
+    st.chain = {Eigen::Vector3d(-0.05, 0, 0), Eigen::Vector3d(0, 0, 0),
+                0.15 * Eigen::Vector3d(-std::cos(phi), std::sin(phi), 0)};
+    st.fingers.push_back({0, Eigen::Vector3d(-0.04, 0, 0), true});
+    return st;
+  };
+  m.phases.push_back(ph);
+  const std::string outcome = culledEqualsBruteForce(m, 12);
+  EXPECT_NE(outcome.find("segment 1 passes through finger 0"), std::string::npos) << outcome;
+  EXPECT_EQ(outcome.find("t = 0 s"), std::string::npos) << outcome;  // not in the first state
 }
