@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdio>
+#include <functional>
 #include <map>
 
 #include "core/diagram/certificate.hpp"
@@ -16,6 +17,21 @@ namespace {
 
 // A hand-made overhand diagram: the string 1+ 2- 3+ 1- 2+ 3- with crossings inside
 // segments (a star-like trefoil polyline, opened at one edge).
+
+// A motion of one phase of a second (its states `state`), with rope radius r and
+// fingers half as thick, ending untangled.
+Motion onePhase(MotionKind kind, double r, std::function<MotionState(double)> state) {
+  Motion m;
+  m.kind = kind;
+  m.ropeRadius = r;
+  m.fingerRadius = 0.5 * r;
+  m.finalIsUnknot = true;
+  MotionPhase ph;
+  ph.duration = 1;
+  ph.state = std::move(state);
+  m.phases.push_back(ph);
+  return m;
+}
 
 Motion straightLine(std::vector<Eigen::Vector3d> a, std::vector<Eigen::Vector3d> b) {
   Motion m;
@@ -233,14 +249,7 @@ Motion randomMotion(std::uint64_t seed, double ropeRadius) {
   const int held = static_cast<int>(rng() % n), drifting = static_cast<int>(rng() % n);
   const bool drifts = seed % 5 == 0;
   const Eigen::Vector3d post(3 * u(rng), u(rng), 0);
-  Motion m;
-  m.kind = MotionKind::Weave;
-  m.ropeRadius = ropeRadius;
-  m.fingerRadius = 0.5 * ropeRadius;
-  m.finalIsUnknot = true;
-  MotionPhase ph;
-  ph.duration = 1;
-  ph.state = [=](double s) {
+  return onePhase(MotionKind::Weave, ropeRadius, [=](double s) {
     MotionState st;
     const Eigen::Matrix3d R = Eigen::AngleAxisd(angle * s, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     for (int i = 0; i < n; ++i) st.chain.push_back(R * ((1 - s) * a[i] + s * b[i]) + s * shift);
@@ -253,9 +262,7 @@ Motion randomMotion(std::uint64_t seed, double ropeRadius) {
     fx.radius = ropeRadius;
     st.fixtures.push_back(fx);
     return st;
-  };
-  m.phases.push_back(ph);
-  return m;
+  });
 }
 
 }  // namespace
@@ -368,14 +375,7 @@ Motion zigzagMotion(std::uint64_t seed, double sharpest) {
   std::vector<double> along(n + 1, 0.0);
   for (auto& w : along) w = u(rng) < 0.5 ? 0.0 : u(rng);
   const double spin = 0.5 * (u(rng) - 0.5);
-  Motion m;
-  m.kind = MotionKind::FoldFixed;
-  m.ropeRadius = r;
-  m.fingerRadius = 0.5 * r;
-  m.finalIsUnknot = true;
-  MotionPhase ph;
-  ph.duration = 1;
-  ph.state = [=](double s) {
+  return onePhase(MotionKind::FoldFixed, r, [=](double s) {
     MotionState st;
     const Eigen::Matrix3d R = Eigen::AngleAxisd(spin * s, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
@@ -395,9 +395,7 @@ Motion zigzagMotion(std::uint64_t seed, double sharpest) {
       st.fingers.push_back({j, at + offset[j], true});
     }
     return st;
-  };
-  m.phases.push_back(ph);
-  return m;
+  });
 }
 
 }  // namespace
@@ -476,22 +474,14 @@ TEST(MotionCheckCulled, ACornerAtTheBoundDecidesAsTheBruteForce) {
 // and the check fails as by brute force, after its first state (which is brute force).
 TEST(MotionCheckCulled, AGripBeforeASharpCornerDecidesAsTheBruteForce) {
   const double r = 0.01, pi = std::acos(-1.0);
-  Motion m;
-  m.kind = MotionKind::FoldFixed;
-  m.ropeRadius = r;
-  m.fingerRadius = 0.5 * r;
-  m.finalIsUnknot = true;
-  MotionPhase ph;
-  ph.duration = 1;
-  ph.state = [pi](double s) {
+  const Motion m = onePhase(MotionKind::FoldFixed, r, [pi](double s) {
     const double phi = (60 - 57 * s) * pi / 180;
     MotionState st;
     st.chain = {Eigen::Vector3d(-0.05, 0, 0), Eigen::Vector3d(0, 0, 0),
                 0.15 * Eigen::Vector3d(-std::cos(phi), std::sin(phi), 0)};
     st.fingers.push_back({0, Eigen::Vector3d(-0.04, 0, 0), true});
     return st;
-  };
-  m.phases.push_back(ph);
+  });
   const std::string outcome = culledEqualsBruteForce(m, 12);
   EXPECT_NE(outcome.find("segment 1 passes through finger 0"), std::string::npos) << outcome;
   EXPECT_EQ(outcome.find("t = 0 s"), std::string::npos) << outcome;  // not in the first state
