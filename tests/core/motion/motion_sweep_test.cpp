@@ -151,10 +151,11 @@ INSTANTIATE_TEST_SUITE_P(
 }  // namespace
 
 // A motion the planners cannot find is a refusal on the input's side (exit 2), never a
-// bug: fixed fingers on a 100-crossing code would need a rope too thin for their motion
-// (the proof's flips swing the whole unplaced tail; more certified states than
-// kFixedFoldStatesMost). The refusal names the reason and the last try's failure, and
-// every try is recorded.
+// bug: fixed fingers on a 100-crossing code, on one layout (no last resort), would need a
+// rope too thin for their motion (the proof's flips swing the whole unplaced tail; more
+// certified states than kFixedFoldStatesMost). The refusal names the reason and the last
+// try's failure, and every try is recorded. (Without a layout the last resort certifies
+// it: below.)
 TEST(MotionSweepLimits, AFixedFoldOfAHundredCrossingsIsRefusedWithItsReason) {
   const knot::test::RandomKnot knot = knot::test::randomKnot({knot::test::RandomFamily::Walk, 100, 1});
   BuildSpec spec;
@@ -177,31 +178,48 @@ TEST(MotionSweepLimits, AFixedFoldOfAHundredCrossingsIsRefusedWithItsReason) {
   EXPECT_TRUE(weave.ok()) << weave.error().message;
 }
 
-// Where no layout certifies a fixed fold within the bounds, the last resort certifies a
-// plan they left out (within kFixedFoldWorkLast): the box code of 100 crossings, refused
-// before it ("too many links to certify"), folds with its 616 links (about 20 s of CPU).
-TEST(MotionSweepLimits, AFixedFoldOfAHundredCrossingsOverTheBoundsCertifiesAsALastResort) {
-  const knot::test::RandomKnot knot = knot::test::randomKnot({knot::test::RandomFamily::Box, 100, 1});
+namespace {
+
+// The fixed-finger fold of seed 1 of `family` at 100 crossings as `knotbench motion CODE
+// --motion fold-fixed` plans it (no layout), expected from the last resort: certified,
+// ending at the code, and the one certified try the last resort's (", larger bounds").
+std::optional<MotionBuild> lastResortFoldOfAHundred(knot::test::RandomFamily family) {
+  const knot::test::RandomKnot knot = knot::test::randomKnot({family, 100, 1});
   BuildSpec spec;
   spec.knot.code = knot.code;
   spec.knot.text = knot.code.toString();
   auto m = planMotionFor(spec, MotionSpec{MotionKind::FoldFixed, 30});
-  ASSERT_TRUE(m.ok()) << m.error().message;
+  EXPECT_TRUE(m.ok()) << m.error().message;
+  if (!m.ok()) return std::nullopt;
+  const Motion& motion = m->planned.motion;
+  EXPECT_EQ(shows(knot.code, motion.at(motion.duration()).chain), "");
+  for (const Attempt& a : m->attempts)
+    if (a.succeeded) {
+      EXPECT_TRUE(a.motion.has_value());
+      if (a.motion) {
+        EXPECT_NE(a.motion->change.find(", larger bounds"), std::string::npos) << a.motion->change;
+      }
+    }
+  EXPECT_EQ(std::count_if(m->attempts.begin(), m->attempts.end(), [](const Attempt& a) { return a.succeeded; }), 1);
+  return std::move(m).value();
+}
+
+}  // namespace
+
+// Where no layout certifies a fixed fold within the bounds, the last resort certifies a
+// plan they left out (within kFixedFoldWorkLast): the box code of 100 crossings, refused
+// before it ("too many links to certify"), folds with its 616 links (about 20 s of CPU).
+TEST(MotionSweepLimits, AFixedFoldOfAHundredCrossingsOverTheBoundsCertifiesAsALastResort) {
+  const auto m = lastResortFoldOfAHundred(knot::test::RandomFamily::Box);
+  ASSERT_TRUE(m);
   const Motion& motion = m->planned.motion;
   EXPECT_EQ(motion.links, 616);
   EXPECT_GT(m->planned.statesChecked * static_cast<double>(motion.links), kFixedFoldWork);
-  EXPECT_EQ(shows(knot.code, motion.at(motion.duration()).chain), "");
   // The first pass's refusals are kept among the tries, and the last resort's, which say
   // so: one of them certified, and no try of the first pass did.
   EXPECT_TRUE(std::any_of(m->attempts.begin(), m->attempts.end(), [](const Attempt& a) {
     return !a.succeeded && a.failure.find("too many links to certify") != std::string::npos;
   }));
-  for (const Attempt& a : m->attempts)
-    if (a.succeeded) {
-      ASSERT_TRUE(a.motion.has_value());
-      EXPECT_NE(a.motion->change.find(", larger bounds"), std::string::npos) << a.motion->change;
-    }
-  EXPECT_EQ(std::count_if(m->attempts.begin(), m->attempts.end(), [](const Attempt& a) { return a.succeeded; }), 1);
 }
 
 // A fixed fold's plan of many links is not certified (kFixedFoldWork): on this
@@ -231,4 +249,14 @@ TEST(MotionSweepLimits, AFixedFoldLeavesOutAPlanOfTooManyLinksAndCertifiesAnothe
     return a.layout == LayoutMethod::Minimal &&
            (a.succeeded || a.failure.rfind("fold-fixed: the next plan to certify has ", 0) == 0);
   }));
+}
+
+// The walk of 100 crossings, too thin for the bounds of the first pass, is certified by the
+// last resort within its budget (kFixedFoldWorkLast): its plan of least work, 734 links and
+// about 10^6 states (about 45 s of CPU, the benchmark's BM_PlanMotion/1/100/0).
+TEST(MotionSweepLimits, TheWalkOfAHundredCrossingsFoldsWithFixedFingersAsALastResort) {
+  const auto m = lastResortFoldOfAHundred(knot::test::RandomFamily::Walk);
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->planned.motion.links, 734);
+  EXPECT_EQ(m->planned.statesChecked, 1020592u);
 }
