@@ -94,8 +94,10 @@ struct MotionCheckOptions {
   // With cull: find the states of a frame interval first and give each batch of them one
   // broad phase over the boxes they sweep, and do not repeat tests whose inputs are bit
   // for bit those of the last state checked (unmoved segments at the same arc lengths, an
-  // unmoved finger or fixture with only such segments near). false: a broad phase per
-  // state and every candidate tested (the same decision and report, slower).
+  // unmoved finger or fixture with only such segments near), and decide a sub-step's
+  // displacement vertex by vertex where that settles it. false: a broad phase per state,
+  // every candidate tested and every displacement measured at every arc length (the same
+  // states, decision and report, slower).
   bool reuse = true;
   std::size_t batch = 4;  // reuse: states sharing one broad phase, at most
   // With reuse: the shared broad phase finds the pairs once for boxes grown by this many
@@ -112,6 +114,10 @@ struct MotionCheckReport {
   // Distances computed (segment pairs, segment–finger, segment–fixture): the work the
   // culling saves; the only field that differs between culled and brute force.
   std::size_t distanceTests = 0;
+  // Of those, the culled tests decided by a bound without measuring a distance (adjacent
+  // segments, and a holding finger's segments next to its grip, whose parts that count
+  // are provably far enough): each would have passed without lowering the minimum.
+  std::size_t testsBounded = 0;
 };
 
 // Where and how a certificate failed, for a planner that changes its target there.
