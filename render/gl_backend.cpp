@@ -127,7 +127,7 @@ class GlRenderBackend final : public RenderBackend {
     if (!ctx) return;
     // Its objects are deleted in its own context, which another renderer's may have
     // replaced as the current one since its last frame.
-    if (!ctx->prepare(std::max(fbW, 1), std::max(fbH, 1))) return;
+    if (!ctx->makeCurrent()) return;
     const GlFunctions& g = gl();
     for (auto& [n, p] : programs) g.DeleteProgram(p);
     if (meshShadowed) g.DeleteProgram(meshShadowed);

@@ -105,8 +105,7 @@ class OsMesaContext final : public GlContext {
  public:
   ~OsMesaContext() override {
     if (!ctx_) return;
-    if (OSMesaGetCurrentContext() == ctx_ || OSMesaMakeCurrent(ctx_, pixel_, GL_UNSIGNED_BYTE, 1, 1))
-      target_.release(*gl_);
+    if (makeCurrent()) target_.release(*gl_);
     OSMesaDestroyContext(ctx_);
   }
   GlBackend backend() const override { return GlBackend::OSMesa; }
@@ -120,18 +119,21 @@ class OsMesaContext final : public GlContext {
       return Error::runtime(
           "GL context: OSMesaCreateContextAttribs returned no OpenGL 3.3 core-profile context "
           "(is libosmesa6 installed with the llvmpipe driver?)");
-    if (!OSMesaMakeCurrent(ctx_, pixel_, GL_UNSIGNED_BYTE, 1, 1))
-      return Error::runtime("GL context: OSMesaMakeCurrent failed");
+    if (auto made = makeCurrent(); !made) return made;
     return loadFunctions(*gl_, osmesaProc, renderer_, version_);
+  }
+
+  // The client buffer is one pixel: frames are drawn into the renderer's framebuffers and
+  // resolved into target_. Made current again only when another context was in between.
+  Result<void> makeCurrent() override {
+    if (OSMesaGetCurrentContext() != ctx_ && !OSMesaMakeCurrent(ctx_, pixel_, GL_UNSIGNED_BYTE, 1, 1))
+      return Error::runtime("GL context: OSMesaMakeCurrent failed");
+    return core::success();
   }
 
   Result<void> prepare(int width, int height) override {
     if (width <= 0 || height <= 0) return Error::input("GL context: image size must be positive");
-    // The client buffer is one pixel: frames are drawn into the renderer's framebuffers and
-    // resolved into target_. Making the context current again only when another context
-    // was made current in between.
-    if (OSMesaGetCurrentContext() != ctx_ && !OSMesaMakeCurrent(ctx_, pixel_, GL_UNSIGNED_BYTE, 1, 1))
-      return Error::runtime("GL context: OSMesaMakeCurrent failed");
+    if (auto made = makeCurrent(); !made) return made;
     if (target_.fits(width, height)) return core::success();
     return target_.make(*gl_, width, height, "OSMesa");
   }
@@ -184,10 +186,15 @@ class EglContext final : public GlContext {
     return loadFunctions(*gl_, eglProc, renderer_, version_);
   }
 
-  Result<void> prepare(int width, int height) override {
-    if (width <= 0 || height <= 0) return Error::input("GL context: image size must be positive");
+  Result<void> makeCurrent() override {
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
       return Error::runtime("GL context: eglMakeCurrent failed");
+    return core::success();
+  }
+
+  Result<void> prepare(int width, int height) override {
+    if (width <= 0 || height <= 0) return Error::input("GL context: image size must be positive");
+    if (auto made = makeCurrent(); !made) return made;
     if (target_.fits(width, height)) return core::success();
     return target_.make(*gl_, width, height, "EGL");
   }

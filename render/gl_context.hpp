@@ -31,6 +31,8 @@ class GlContext {
  public:
   virtual ~GlContext();
   virtual GlBackend backend() const = 0;
+  // Makes the context current (if another one is), without touching its target.
+  virtual core::Result<void> makeCurrent() = 0;
   // Makes the context current with a w×h target to resolve into; call before drawing.
   virtual core::Result<void> prepare(int width, int height) = 0;
   // The framebuffer object to resolve (blit) the finished frame into.
