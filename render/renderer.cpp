@@ -32,6 +32,22 @@ Result<std::unique_ptr<Renderer>> Renderer::fromEnvironment() {
   return create(backend.value());
 }
 
+Result<std::unique_ptr<Renderer>> Renderer::parallelTwin() const {
+  const RendererInfo& mine = info();
+  GlBackend other;
+  if (mine.backend == "osmesa") other = GlBackend::EglSurfaceless;
+  else if (mine.backend == "egl") other = GlBackend::OSMesa;
+  else return Error::runtime("Renderer::parallelTwin(): a " + mine.backend + " renderer has no twin");
+  auto twin = create(other);
+  if (!twin) return twin.error();
+  const RendererInfo& theirs = (*twin)->info();
+  if (theirs.glRenderer != mine.glRenderer || theirs.glVersion != mine.glVersion || theirs.maxSamples != mine.maxSamples)
+    return Error::runtime("Renderer::parallelTwin(): the " + theirs.backend + " back end draws with '" +
+                          theirs.glRenderer + "' (" + theirs.glVersion + "), not '" + mine.glRenderer + "' (" +
+                          mine.glVersion + ")");
+  return twin;
+}
+
 const RendererInfo& Renderer::info() const { return backend_->info(); }
 
 std::vector<std::string> Renderer::programNames() const { return backend_->programNames(); }

@@ -9,8 +9,10 @@
 #include "app/exec/interrupt.hpp"
 #include "render/output_file.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <condition_variable>
-#include <deque>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -46,62 +48,72 @@ std::string sizeText(const std::vector<std::string>& files) {
   return buf;
 }
 
-// The bounded queue between the rendering thread and the encoder thread: push waits while
-// it is full, pop while it is empty; close ends the frames, fail stops both sides.
-class EncoderQueue {
+// The frames between the rendering threads and the encoder thread. Rendering threads take
+// frame numbers in order (take) and hand each frame back when drawn (put), which waits while
+// the frame is `window` or more frames ahead of the encoder; the encoder gets them in frame
+// order (pop). The first failure (a frame's, the encoder's, an interrupt) stops every side.
+class FrameQueue {
  public:
-  explicit EncoderQueue(int capacity) : capacity_(std::size_t(capacity)) {}
-  // False when the encoder has failed (the frame is dropped).
-  bool push(int n, std::vector<std::uint8_t> px) {
+  FrameQueue(core::FrameRange range, int window) : nextTake_(range.first), nextPop_(range.first), last_(range.last), window_(window) {}
+  // The next frame to render; nothing once every frame is taken or the job has stopped.
+  std::optional<int> take() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (error_ || nextTake_ > last_) return std::nullopt;
+    return nextTake_++;
+  }
+  // False when the job has stopped (the frame is dropped).
+  bool put(int n, std::vector<std::uint8_t> px) {
     std::unique_lock<std::mutex> lock(mutex_);
-    changed_.wait(lock, [&] { return items_.size() < capacity_ || error_; });
+    changed_.wait(lock, [&] { return n < nextPop_ + window_ || error_; });
     if (error_) return false;
-    items_.emplace_back(n, std::move(px));
+    items_.emplace(n, std::move(px));
     changed_.notify_all();
     return true;
   }
-  // The next frame, or nothing once the queue is closed and empty.
+  // The next frame in order; nothing once the last is popped or the job has stopped.
   std::optional<std::pair<int, std::vector<std::uint8_t>>> pop() {
     std::unique_lock<std::mutex> lock(mutex_);
-    changed_.wait(lock, [&] { return !items_.empty() || closed_; });
-    if (items_.empty()) return std::nullopt;
-    auto item = std::move(items_.front());
-    items_.pop_front();
+    changed_.wait(lock, [&] { return error_ || nextPop_ > last_ || items_.count(nextPop_) > 0; });
+    if (error_ || nextPop_ > last_) return std::nullopt;
+    auto it = items_.find(nextPop_++);
+    std::pair<int, std::vector<std::uint8_t>> item(it->first, std::move(it->second));
+    items_.erase(it);
     changed_.notify_all();
     return item;
   }
-  void close() {
+  // Stops every side; the first reason is kept.
+  void stop(Error e, bool interrupt = false) {
     std::lock_guard<std::mutex> lock(mutex_);
-    closed_ = true;
-    changed_.notify_all();
-  }
-  void fail(Error e) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    error_ = std::move(e);
+    if (!error_) {
+      error_ = std::move(e);
+      interrupted_ = interrupt;
+    }
     items_.clear();
     changed_.notify_all();
-  }
-  bool failed() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return error_.has_value();
   }
   std::optional<Error> error() {
     std::lock_guard<std::mutex> lock(mutex_);
     return error_;
   }
+  bool interrupted() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return interrupted_;
+  }
 
  private:
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<std::pair<int, std::vector<std::uint8_t>>> items_;
-  std::size_t capacity_;
-  bool closed_ = false;
+  std::map<int, std::vector<std::uint8_t>> items_;
+  int nextTake_, nextPop_;
+  const int last_, window_;
   std::optional<Error> error_;
+  bool interrupted_ = false;
 };
 
 }  // namespace
 
-Result<AnimationReport> runAnimation(const AnimationJob& job, const FrameSource& frames, std::ostream& progressOut) {
+Result<AnimationReport> runAnimation(const AnimationJob& job, const FrameSource& frames, std::ostream& progressOut,
+                                     const FrameSourceMaker& more) {
   auto range = job.timeline.resolve(job.range);
   if (!range) return range.error();
   if (job.outputs.empty()) return Error::input("animate: no output given (e.g. -o orbit.mp4)");
@@ -132,9 +144,9 @@ Result<AnimationReport> runAnimation(const AnimationJob& job, const FrameSource&
     progress.frameDone(n);
     return core::success();
   };
-  // Renders frame n (in the calling thread) and checks its size.
-  auto renderFrame = [&](int n) -> Result<std::vector<std::uint8_t>> {
-    auto px = frames(job.timeline.at(n));
+  // Renders frame n with `source` (in the thread that calls it) and checks its size.
+  auto renderFrame = [&](const FrameSource& source, int n) -> Result<std::vector<std::uint8_t>> {
+    auto px = source(job.timeline.at(n));
     if (!px) return px.error();
     if (px->size() != std::size_t(video.width) * video.height * 4)
       return Error::internal("runAnimation(): frame " + std::to_string(n) + " has the wrong size");
@@ -147,6 +159,7 @@ Result<AnimationReport> runAnimation(const AnimationJob& job, const FrameSource&
 
   std::optional<Error> failed;
   bool wasInterrupted = false;
+  int renderingThreads = 1;
   if (!job.overlapEncoding) {
     for (int n = range->first; n <= range->last && !failed; ++n) {
       if (interruptRequested()) {
@@ -154,41 +167,53 @@ Result<AnimationReport> runAnimation(const AnimationJob& job, const FrameSource&
         wasInterrupted = true;
         break;
       }
-      auto px = renderFrame(n);
+      auto px = renderFrame(frames, n);
       if (!px) failed = px.error();
       else if (auto ok = writeAll(n, *px); !ok) failed = ok.error();
     }
   } else {
-    EncoderQueue queue(std::max(1, job.queueFrames));
+    FrameQueue queue(*range, std::max(1, job.queueFrames) + std::max(0, job.renderThreads - 1));
     std::thread encoder([&] {
       while (auto item = queue.pop()) {
         if (auto ok = writeAll(item->first, item->second); !ok) {
-          queue.fail(ok.error());
+          queue.stop(ok.error());
           return;
         }
       }
     });
-    for (int n = range->first; n <= range->last; ++n) {
-      if (queue.failed()) break;
-      if (interruptRequested()) {
-        failed = interrupted(n);
-        wasInterrupted = true;
-        break;
+    // Each rendering thread takes the next frame until none is left or the job stops.
+    std::atomic<int> threadsThatRendered{0};
+    auto renderFrames = [&](const FrameSource& source) {
+      bool rendered = false;
+      while (auto n = queue.take()) {
+        if (!rendered) ++threadsThatRendered;
+        rendered = true;
+        if (interruptRequested()) {
+          queue.stop(interrupted(*n), true);
+          return;
+        }
+        auto px = renderFrame(source, *n);
+        if (!px) {
+          queue.stop(px.error());
+          return;
+        }
+        if (!queue.put(*n, std::move(px).value())) return;
       }
-      auto px = renderFrame(n);
-      if (!px) {
-        failed = px.error();
-        break;
-      }
-      if (!queue.push(n, std::move(px).value())) break;  // the encoder failed
-    }
-    queue.close();
+    };
+    std::vector<std::thread> renderers;
+    if (more)
+      for (int k = 1; k < job.renderThreads && k < range->count(); ++k)
+        renderers.emplace_back([&] {
+          // Made, used and destroyed in this thread (its renderer's context is current here).
+          auto source = more();
+          if (source) renderFrames(*source);
+        });
+    renderFrames(frames);
+    for (std::thread& t : renderers) t.join();
     encoder.join();
-    // A writer's failure comes first: it happened to an earlier frame.
-    if (auto e = queue.error()) {
-      failed = *e;
-      wasInterrupted = false;
-    }
+    failed = queue.error();
+    wasInterrupted = queue.interrupted();
+    renderingThreads = std::max(1, threadsThatRendered.load());
   }
   if (failed) {
     abortAll();
@@ -198,6 +223,7 @@ Result<AnimationReport> runAnimation(const AnimationJob& job, const FrameSource&
 
   AnimationReport report;
   report.range = *range;
+  report.renderingThreads = renderingThreads;
   const std::string dims = std::to_string(video.width) + "x" + std::to_string(video.height);
   const std::string frameWord = range->count() == 1 ? " frame, " : " frames, ";
   for (std::size_t i = 0; i < writers.size(); ++i) {

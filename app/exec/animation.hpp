@@ -31,10 +31,22 @@ struct AnimationJob {
   // thread before the next is rendered.
   bool overlapEncoding = true;
   int queueFrames = 3;
+  // With overlapEncoding, frames may also be rendered by up to renderThreads - 1 more
+  // threads, each with a frame source of its own (FrameSourceMaker below), while the
+  // calling thread renders too: each thread takes the next frame not yet taken, and the
+  // encoder gets them in frame order. The files are byte-identical to one thread's
+  // (tested); this only fills the cores that one renderer leaves idle between its passes.
+  int renderThreads = 1;
 };
 
 // The pixels of one frame at a sample: tightly packed RGBA of the job's size.
 using FrameSource = std::function<core::Result<std::vector<std::uint8_t>>(const core::FrameTime&)>;
+
+// Makes another frame source that draws the same frames with resources of its own (its
+// own renderer), for another rendering thread: it is called in that thread, and the source
+// is used and destroyed there. A thread whose maker fails renders nothing, and the others
+// render its share.
+using FrameSourceMaker = std::function<core::Result<FrameSource>()>;
 
 // What a finished job wrote.
 struct AnimationReport {
@@ -42,6 +54,7 @@ struct AnimationReport {
   std::vector<std::string> files;  // every file written, in output order
   // One line per output for the user: "wrote orbit.mp4 (120 frames, 1280x720, 30 fps)".
   std::vector<std::string> summary;
+  int renderingThreads = 1;  // the threads that rendered frames (AnimationJob::renderThreads)
 };
 
 // Runs a job: opens every output first (so a bad path fails before any rendering), then
@@ -50,7 +63,9 @@ struct AnimationReport {
 // appears under a video's final name, and PNG sequences keep only whole frames.
 // Progress goes to `progressOut` (stderr in the CLI); with overlapEncoding it is
 // reported from the encoder thread as each frame is written.
+// `more` makes the sources of the job's further rendering threads (empty: the calling
+// thread renders every frame).
 core::Result<AnimationReport> runAnimation(const AnimationJob& job, const FrameSource& frames,
-                                           std::ostream& progressOut);
+                                           std::ostream& progressOut, const FrameSourceMaker& more = {});
 
 }  // namespace knot::app

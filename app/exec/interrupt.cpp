@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <csignal>
 
 #include "render/output_file.hpp"
@@ -10,16 +11,18 @@ namespace knot::app {
 
 namespace {
 
-volatile std::sig_atomic_t gInterrupted = 0;
-volatile std::sig_atomic_t gSignal = 0;
-volatile std::sig_atomic_t gGuards = 0;
+// Atomic: the handler writes them, and every rendering thread reads the flag. Lock-free
+// atomics are async-signal-safe.
+static_assert(std::atomic<int>::is_always_lock_free);
+std::atomic<int> gInterrupted{0};
+std::atomic<int> gSignal{0};
+std::atomic<int> gGuards{0};
 
 extern "C" void onSignal(int sig) {
   gSignal = sig;
-  if (gGuards > 0 && !gInterrupted) {
-    gInterrupted = 1;  // the render stops between frames and cleans up
-    return;
-  }
+  int clear = 0;
+  // The first signal under a guard: the render stops between frames and cleans up.
+  if (gGuards > 0 && gInterrupted.compare_exchange_strong(clear, 1)) return;
   // No render to stop, or a second signal: clean up and end now (async-signal-safe).
   render::removeTemporaryFilesNow();
   _exit(128 + sig);
@@ -38,10 +41,10 @@ void installSignalHandlers() {
 InterruptGuard::InterruptGuard() {
   gInterrupted = 0;
   gSignal = 0;
-  gGuards = gGuards + 1;
+  ++gGuards;
 }
 
-InterruptGuard::~InterruptGuard() { gGuards = gGuards - 1; }
+InterruptGuard::~InterruptGuard() { --gGuards; }
 
 bool interruptRequested() { return gInterrupted != 0; }
 

@@ -1,9 +1,11 @@
 #include "app/exec/session.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
+#include <thread>
 
 #include "app/exec/analyze_report.hpp"
 #include "app/exec/animate_render.hpp"
@@ -304,6 +306,11 @@ Result<Written> Session::exportFile(const ExportArgs& e) {
 
 namespace {
 
+// Rendering threads of an animation when the user gave no number: two where the machine
+// has two cores or more (docs/performance.md: one renderer leaves a sixth of two cores
+// idle). Never more: a renderer has one twin (render::Renderer::parallelTwin).
+int defaultRenderThreads() { return std::thread::hardware_concurrency() >= 2 ? 2 : 1; }
+
 std::string fmt(double x, const char* spec = "%.4g") {
   char buf[64];
   std::snprintf(buf, sizeof buf, spec, x);
@@ -564,9 +571,31 @@ Result<Session::PreparedAnimation> Session::prepareAnimation(AnimateArgs a) {
   job.overlapEncoding = a.overlapEncoding;
   auto r = renderer();
   if (!r) return r.error();
-  prepared.frames = setup ? tyingFrames(**r, *plan, *setup, view, look)
-                          : renderedFrames(**r, std::make_shared<const render::Scene>(std::move(scene)), *plan, look);
+  auto shared = std::make_shared<const render::Scene>(std::move(scene));
+  auto sourceFor = [plan = *plan, setup, shared, view, look](render::Renderer& with) {
+    return setup ? tyingFrames(with, plan, *setup, view, look) : renderedFrames(with, shared, plan, look);
+  };
+  prepared.frames = sourceFor(**r);
   prepared.setup = setup;
+  // A second rendering thread draws with the renderer's twin (render::Renderer::
+  // parallelTwin: the same pixels on rasterizer threads of its own); where there is none,
+  // its maker fails in that thread and this thread renders every frame.
+  job.renderThreads = std::clamp(a.renderThreads > 0 ? a.renderThreads : defaultRenderThreads(), 1, 2);
+  if (job.renderThreads > 1)
+    prepared.moreFrames = [primary = *r, sourceFor]() -> Result<FrameSource> {
+      auto made = primary->parallelTwin();
+      if (!made) return made.error();
+      // The source goes before its renderer; both in the thread that used them.
+      struct Owned {
+        std::unique_ptr<render::Renderer> renderer;
+        FrameSource source;
+        ~Owned() { source = nullptr; }
+      };
+      auto owned = std::make_shared<Owned>();
+      owned->renderer = std::move(made).value();
+      owned->source = sourceFor(*owned->renderer);
+      return FrameSource([owned](const core::FrameTime& ft) { return owned->source(ft); });
+    };
   return prepared;
 }
 
@@ -577,7 +606,7 @@ Result<std::vector<std::string>> Session::animate(AnimateArgs a, std::ostream& p
   const std::shared_ptr<const TyingSetup>& setup = prepared->setup;
   const std::optional<std::string>& motionJson = prepared->motionJson;
   InterruptGuard guard;
-  auto report = runAnimation(prepared->job, prepared->frames, progressOut);
+  auto report = runAnimation(prepared->job, prepared->frames, progressOut, prepared->moreFrames);
   if (!report) return report.error();
   if (setup) lines.push_back(setup->summary);
   written_.insert(written_.end(), report->files.begin(), report->files.end());

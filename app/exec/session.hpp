@@ -132,6 +132,7 @@ class Session {
   struct PreparedAnimation {
     AnimationJob job;
     FrameSource frames;                      // valid while the session lives
+    FrameSourceMaker moreFrames;             // the same frames for another rendering thread
     std::vector<std::string> lines;          // printed before the files (the web-size note)
     std::shared_ptr<const TyingSetup> setup;  // a tying motion's
     std::optional<std::string> motionJson;   // where its certified motion goes

@@ -5,7 +5,9 @@
 //   mode 0: end to end, encoding overlapped with rendering (the default);
 //   mode 1: end to end, each frame encoded before the next is rendered (the sequential path);
 //   mode 2: the same preparation and frames, rendered only (no encoder);
-//   mode 3: the sequential path with x264's `medium` preset (the encoding of before).
+//   mode 3: the sequential path with x264's `medium` preset (the encoding of before);
+//   mode 4: end to end, overlapped, with one rendering thread (mode 0 has two: the
+//           renderer and its twin, render::Renderer::parallelTwin).
 // fps is frames per second of wall-clock time for the whole job, planning included;
 // cpu_ms is the CPU time of the whole process (every thread: llvmpipe's, the encoder's,
 // the caller's) per frame, and fps_2cores = 2000 / cpu_ms the rate two idle cores would
@@ -92,7 +94,8 @@ void BM_Animate(benchmark::State& state) {
     options.renderer = [] { return render::Renderer::create(render::GlBackend::OSMesa); };
     app::Session s(options);
     app::AnimateArgs a = sessionFor(s, c, height);
-    a.overlapEncoding = mode == 0;
+    a.overlapEncoding = mode == 0 || mode == 4;
+    a.renderThreads = mode == 4 ? 1 : 0;
     if (mode == 3) a.preset = "medium";
     const auto t0 = std::chrono::steady_clock::now();
     auto prepared = s.prepareAnimation(a);
@@ -113,7 +116,7 @@ void BM_Animate(benchmark::State& state) {
       }
     } else {
       std::ostringstream progress;
-      auto r = app::runAnimation(prepared->job, prepared->frames, progress);
+      auto r = app::runAnimation(prepared->job, prepared->frames, progress, prepared->moreFrames);
       if (!r) {
         state.SkipWithError(r.error().message.c_str());
         return;
@@ -127,7 +130,8 @@ void BM_Animate(benchmark::State& state) {
   state.counters["prepare_s"] = prepare / double(state.iterations());
   state.counters["cpu_ms"] = 1e3 * cpu / std::max(frames, 1.0);
   state.counters["fps_2cores"] = 2 * std::max(frames, 1.0) / std::max(cpu, 1e-9);
-  static const char* modes[] = {"overlapped", "sequential", "render only", "sequential, x264 medium"};
+  static const char* modes[] = {"overlapped", "sequential", "render only", "sequential, x264 medium",
+                                "overlapped, one rendering thread"};
   state.SetLabel(std::string(c.label) + ", " + std::to_string(height * 16 / 9) + "x" + std::to_string(height) + ", " +
                  modes[mode]);
 }
@@ -135,7 +139,7 @@ void BM_Animate(benchmark::State& state) {
 void animateArgs(benchmark::internal::Benchmark* b) {
   for (int c = 0; c < int(std::size(kCases)); ++c)
     for (int h : {720, 360})
-      for (int mode : {0, 1, 2, 3}) b->Args({c, h, mode});
+      for (int mode : {0, 1, 2, 3, 4}) b->Args({c, h, mode});
 }
 BENCHMARK(BM_Animate)->Apply(animateArgs)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 

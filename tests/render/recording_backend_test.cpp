@@ -68,5 +68,13 @@ TEST(RecordingBackend, TheEnvironmentSelectsItAndItWritesJsonLines) {
   EXPECT_EQ(text.rfind("{\"width\":8,", 0), 0u) << text;
 }
 
+TEST(RecordingBackend, HasNoParallelTwin) {
+  // Its records would interleave: an animation draws all its frames with it alone.
+  auto r = Renderer::recording(std::make_shared<FrameRecorder>(""));
+  auto twin = r->parallelTwin();
+  ASSERT_FALSE(twin.ok());
+  EXPECT_EQ(twin.error().message, "Renderer::parallelTwin(): a recording renderer has no twin");
+}
+
 }  // namespace
 }  // namespace knot::render

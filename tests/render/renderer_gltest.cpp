@@ -390,6 +390,27 @@ TEST(RendererGLTest, EglBackendMatchesOSMesa) {
   EXPECT_EQ(a->rgba, b->rgba);  // same llvmpipe, same rows (top first)
 }
 
+TEST(RendererGLTest, ParallelTwinDrawsTheSamePixelsOnTheOtherBackEnd) {
+  auto twin = test::sharedRenderer().parallelTwin();
+  if (!twin) GTEST_SKIP() << "no twin here: " << twin.error().message;
+  EXPECT_NE((*twin)->info().backend, test::sharedRenderer().info().backend);
+  EXPECT_EQ((*twin)->info().glRenderer, test::sharedRenderer().info().glRenderer);
+  SceneSpec o;
+  o.width = 240;
+  o.height = 136;
+  o.style.shadows = true;  // the shadow map, the ground's layer and the 4x MSAA resolve
+  const core::Diagram d = test::overhandDiagram();
+  const core::BuildResult built = test::built(d, test::simpleLift(d, 0.5));
+  auto a = renderScene(test::sharedRenderer(), {built, std::nullopt}, o);
+  auto b = renderScene(**twin, {built, std::nullopt}, o);
+  ASSERT_TRUE(a.ok() && b.ok()) << (a.ok() ? b.error().message : a.error().message);
+  EXPECT_EQ(a->rgba, b->rgba);
+  // And the twin's twin is on the first back end again.
+  auto back = (*twin)->parallelTwin();
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ((*back)->info().backend, test::sharedRenderer().info().backend);
+}
+
 TEST(RendererGLTest, BadSizeIsAnInputError) {
   RenderSettings rs;
   rs.width = 0;

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 
 #include "app/exec/interrupt.hpp"
 #include "render/video_probe.hpp"
@@ -21,6 +24,25 @@ FrameSource greyFrames(int w, int h, std::vector<int>* seen = nullptr) {
     if (seen) seen->push_back(ft.frame);
     std::vector<std::uint8_t> px(std::size_t(w) * h * 4, 255);
     for (std::size_t i = 0; i < px.size(); i += 4) px[i] = px[i + 1] = px[i + 2] = static_cast<std::uint8_t>(ft.frame * 5);
+    return px;
+  };
+}
+
+// Frames with detail that moves (a diagonal ramp sliding with the frame number), so that
+// the encoders' rate control and motion search have work to do; each frame takes
+// `delayMs` (so that every rendering thread gets some), and `count` counts them.
+FrameSource movingRamp(int w, int h, int delayMs = 0, std::atomic<int>* count = nullptr) {
+  return [=](const core::FrameTime& ft) -> core::Result<std::vector<std::uint8_t>> {
+    if (delayMs > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delayMs));
+    if (count) ++*count;
+    std::vector<std::uint8_t> px(std::size_t(w) * h * 4, 255);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        std::uint8_t* p = &px[(std::size_t(y) * w + x) * 4];
+        p[0] = static_cast<std::uint8_t>((x + y + 3 * ft.frame) * 4);
+        p[1] = static_cast<std::uint8_t>((x * y + ft.frame * 7) & 0xff);
+        p[2] = static_cast<std::uint8_t>(((x - ft.frame) / 8 + y / 8) % 2 ? 30 : 220);
+      }
     return px;
   };
 }
@@ -121,20 +143,8 @@ TEST(Animation, BadOutputFailsBeforeRendering) {
 }
 
 TEST(Animation, OverlappedEncodingWritesTheSameBytesAsSequential) {
-  // Frames with detail that moves (a diagonal ramp sliding with the frame number), so that
-  // the encoders' rate control and motion search have work to do.
   const int w = 96, h = 64;
-  auto source = [](const core::FrameTime& ft) -> core::Result<std::vector<std::uint8_t>> {
-    std::vector<std::uint8_t> px(std::size_t(w) * h * 4, 255);
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        std::uint8_t* p = &px[(std::size_t(y) * w + x) * 4];
-        p[0] = static_cast<std::uint8_t>((x + y + 3 * ft.frame) * 4);
-        p[1] = static_cast<std::uint8_t>((x * y + ft.frame * 7) & 0xff);
-        p[2] = static_cast<std::uint8_t>(((x - ft.frame) / 8 + y / 8) % 2 ? 30 : 220);
-      }
-    return px;
-  };
+  const FrameSource source = movingRamp(w, h);
   std::vector<std::string> bytes[2];
   for (int overlap = 0; overlap < 2; ++overlap) {
     const std::string dir = knot::test::tempDir(overlap ? "animoverlap" : "animseq");
@@ -155,6 +165,69 @@ TEST(Animation, OverlappedEncodingWritesTheSameBytesAsSequential) {
     EXPECT_GT(bytes[0][i].size(), 100u) << "file " << i;
     EXPECT_TRUE(bytes[0][i] == bytes[1][i]) << "file " << i << " differs between the sequential and overlapped paths";
   }
+}
+
+TEST(Animation, SeveralRenderingThreadsWriteTheSameBytesAsOne) {
+  const int w = 64, h = 48, frames = 30;
+  std::vector<std::string> bytes[2];
+  std::atomic<int> byMain{0}, byOthers{0}, made{0};
+  for (int many = 0; many < 2; ++many) {
+    const std::string dir = knot::test::tempDir(many ? "animthreads" : "animonethread");
+    fs::create_directory(dir + "/f");
+    AnimationJob j = job({dir + "/a.mp4", dir + "/a.gif", dir + "/f/%02d.png"}, frames);
+    j.video.width = w;
+    j.video.height = h;
+    j.renderThreads = many ? 3 : 1;
+    j.queueFrames = 2;
+    FrameSourceMaker more;
+    if (many) more = [&]() -> core::Result<FrameSource> {
+      ++made;
+      return movingRamp(w, h, 3, &byOthers);
+    };
+    std::ostringstream progress;
+    auto r = runAnimation(j, movingRamp(w, h, 3, many ? &byMain : nullptr), progress, more);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_EQ(r->files.size(), 2u + frames);
+    for (const std::string& f : r->files) bytes[many].push_back(knot::test::readFile(f));
+  }
+  EXPECT_EQ(made.load(), 2);  // two more threads, a source each
+  EXPECT_EQ(byMain + byOthers, frames);
+  EXPECT_GT(byOthers.load(), 0);
+  ASSERT_EQ(bytes[0].size(), bytes[1].size());
+  for (std::size_t i = 0; i < bytes[0].size(); ++i)
+    EXPECT_TRUE(bytes[0][i] == bytes[1][i]) << "file " << i << " differs between one rendering thread and three";
+}
+
+TEST(Animation, AThreadWhoseSourceCannotBeMadeLeavesItsFramesToTheOthers) {
+  const std::string dir = knot::test::tempDir("animnomaker");
+  AnimationJob j = job({dir + "/a.mp4"}, 12);
+  j.renderThreads = 2;
+  std::atomic<int> drawn{0};
+  auto more = []() -> core::Result<FrameSource> { return core::Error::runtime("no second context here"); };
+  std::ostringstream progress;
+  auto r = runAnimation(j, movingRamp(32, 24, 3, &drawn), progress, more);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(drawn.load(), 12);
+  auto mp4 = render::probeVideo(dir + "/a.mp4");
+  ASSERT_TRUE(mp4.ok());
+  EXPECT_EQ(mp4->frames, 12);
+}
+
+TEST(Animation, AFrameFailingInAnotherThreadLeavesNoVideo) {
+  const std::string dir = knot::test::tempDir("animotherfail");
+  AnimationJob j = job({dir + "/a.mp4", dir + "/a.gif"}, 40);
+  j.renderThreads = 2;
+  // Only the other thread fails, at the first frame it draws.
+  auto more = []() -> core::Result<FrameSource> {
+    return FrameSource([](const core::FrameTime& ft) -> core::Result<std::vector<std::uint8_t>> {
+      return core::Error::runtime("the other renderer failed at frame " + std::to_string(ft.frame));
+    });
+  };
+  std::ostringstream progress;
+  auto r = runAnimation(j, movingRamp(32, 24, 3), progress, more);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message.rfind("the other renderer failed at frame ", 0), 0u) << r.error().message;
+  EXPECT_TRUE(knot::test::listDir(dir).empty());
 }
 
 TEST(Animation, AFailingEncoderStopsTheOverlappedRender) {
