@@ -307,9 +307,23 @@ core::Result<TriMesh> readFingertip(const std::string& file) {
 }  // namespace
 
 core::Result<TriMesh> fingertipMesh(int level) {
-  static const core::Result<TriMesh> cached[kFingertipLevels] = {
-      readFingertip("fingertip.obj"), readFingertip("fingertip-lod1.obj"), readFingertip("fingertip-lod2.obj")};
-  return cached[std::clamp(level, 0, kFingertipLevels - 1)];
+  // Each level is read once, when first asked for, so that a picture pays only for the
+  // level it draws: assimp's OBJ reader takes about 30 ms a file, however small.
+  static_assert(kFingertipLevels == 3, "a file per level");
+  switch (std::clamp(level, 0, kFingertipLevels - 1)) {
+    case 0: {
+      static const core::Result<TriMesh> fine = readFingertip("fingertip.obj");
+      return fine;
+    }
+    case 1: {
+      static const core::Result<TriMesh> middle = readFingertip("fingertip-lod1.obj");
+      return middle;
+    }
+    default: {
+      static const core::Result<TriMesh> coarse = readFingertip("fingertip-lod2.obj");
+      return coarse;
+    }
+  }
 }
 
 int fingertipLevel(double radiusPixels) {
