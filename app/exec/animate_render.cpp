@@ -103,26 +103,27 @@ FrameComposer::FrameComposer(render::Renderer& renderer, const core::Timeline& t
                              const FrameBands& bands)
     : renderer_(&renderer), timeline_(timeline), look_(look), bands_(bands) {}
 
-Result<const render::Image*> FrameComposer::band(const std::vector<render::BandLine>& lines, int height) {
+Result<std::shared_ptr<const render::Image>> FrameComposer::band(const std::vector<render::BandLine>& lines,
+                                                                  int height) {
   for (const auto& [key, image] : cache_)
-    if (key == lines && image.height == height) return &image;
+    if (key == lines && image->height == height) return image;
   auto img = render::renderBand(*renderer_, look_.settings.width, height, lines, look_.settings.background,
                                 look_.settings.samples);
   if (!img) return img.error();
   if (cache_.size() >= 4) cache_.erase(cache_.begin());
-  cache_.emplace_back(lines, std::move(img).value());
-  return &cache_.back().second;
+  cache_.emplace_back(lines, std::make_shared<const render::Image>(std::move(img).value()));
+  return cache_.back().second;
 }
 
 Result<std::vector<std::uint8_t>> FrameComposer::compose(const render::Image& picture, double t) {
   if (bands_.title.height == 0 && bands_.captionHeight == 0) return picture.rgba;
-  std::vector<const render::Image*> parts;
+  // The bands are held here: drawing the caption band may push the title band out of the cache.
+  std::shared_ptr<const render::Image> top, bottom;
   if (bands_.title.height > 0) {
-    auto top = band(bands_.title.lines, bands_.title.height);
-    if (!top) return top.error();
-    parts.push_back(*top);
+    auto made = band(bands_.title.lines, bands_.title.height);
+    if (!made) return made.error();
+    top = *made;
   }
-  parts.push_back(&picture);
   if (bands_.captionHeight > 0) {
     // The user's caption first, then the motion's own, each wrapped onto two lines.
     std::vector<render::BandLine> lines;
@@ -136,10 +137,14 @@ Result<std::vector<std::uint8_t>> FrameComposer::compose(const render::Image& pi
           both && track == core::kMotionTrack ? render::Color::hex(0x4a5059) : render::Color::hex(0x1b1b1b);
       for (const std::string& l : w->lines) lines.push_back({l, w->pixelSize, colour});
     }
-    auto bottom = band(lines, bands_.captionHeight);
-    if (!bottom) return bottom.error();
-    parts.push_back(*bottom);
+    auto made = band(lines, bands_.captionHeight);
+    if (!made) return made.error();
+    bottom = *made;
   }
+  std::vector<const render::Image*> parts;
+  if (top) parts.push_back(top.get());
+  parts.push_back(&picture);
+  if (bottom) parts.push_back(bottom.get());
   return render::stackImages(parts).rgba;
 }
 

@@ -60,13 +60,15 @@ class FrameComposer {
   core::Result<std::vector<std::uint8_t>> compose(const render::Image& picture, double t);
 
  private:
-  core::Result<const render::Image*> band(const std::vector<render::BandLine>& lines, int height);
+  // The band of `lines`, drawn now or kept; shared, so that a band pushed out of the kept
+  // ones by the next band of the same frame stays alive while that frame is composed.
+  core::Result<std::shared_ptr<const render::Image>> band(const std::vector<render::BandLine>& lines, int height);
 
   render::Renderer* renderer_;
   core::Timeline timeline_;
   AnimationLook look_;
   FrameBands bands_;
-  std::vector<std::pair<std::vector<render::BandLine>, render::Image>> cache_;  // the last few bands drawn
+  std::vector<std::pair<std::vector<render::BandLine>, std::shared_ptr<const render::Image>>> cache_;  // the last few bands drawn
 };
 
 // Plans an animation whose camera looks at the centre of the scene's bounds from
