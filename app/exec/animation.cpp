@@ -81,11 +81,15 @@ class FrameQueue {
     changed_.notify_all();
     return item;
   }
-  // Stops every side; the first reason is kept.
-  void stop(Error e, bool interrupt = false) {
+  // Stops every side. The reason kept is that of the earliest frame (frame n's, for a
+  // failure while rendering or writing frame n): the frames in flight when the job stopped
+  // still end, so a frame failing in one thread after a later frame failed in another is
+  // reported as with one thread.
+  void stop(Error e, int frame, bool interrupt = false) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!error_) {
+    if (!error_ || frame < errorFrame_) {
       error_ = std::move(e);
+      errorFrame_ = frame;
       interrupted_ = interrupt;
     }
     items_.clear();
@@ -107,6 +111,7 @@ class FrameQueue {
   int nextTake_, nextPop_;
   const int last_, window_;
   std::optional<Error> error_;
+  int errorFrame_ = 0;
   bool interrupted_ = false;
 };
 
@@ -176,7 +181,7 @@ Result<AnimationReport> runAnimation(const AnimationJob& job, const FrameSource&
     std::thread encoder([&] {
       while (auto item = queue.pop()) {
         if (auto ok = writeAll(item->first, item->second); !ok) {
-          queue.stop(ok.error());
+          queue.stop(ok.error(), item->first);
           return;
         }
       }
@@ -189,12 +194,12 @@ Result<AnimationReport> runAnimation(const AnimationJob& job, const FrameSource&
         if (!rendered) ++threadsThatRendered;
         rendered = true;
         if (interruptRequested()) {
-          queue.stop(interrupted(*n), true);
+          queue.stop(interrupted(*n), *n, true);
           return;
         }
         auto px = renderFrame(source, *n);
         if (!px) {
-          queue.stop(px.error());
+          queue.stop(px.error(), *n);
           return;
         }
         if (!queue.put(*n, std::move(px).value())) return;

@@ -230,6 +230,36 @@ TEST(Animation, AFrameFailingInAnotherThreadLeavesNoVideo) {
   EXPECT_TRUE(knot::test::listDir(dir).empty());
 }
 
+TEST(Animation, TheEarliestFrameThatFailsIsReportedAsWithOneThread) {
+  // Every frame from 5 on fails. This thread takes frame 5 and is slow to fail it; the
+  // other thread fails frame 6 first. One thread alone reports frame 5, and so must two.
+  const std::string dir = knot::test::tempDir("animearliest");
+  AnimationJob j = job({dir + "/a.mp4"}, 40);
+  j.renderThreads = 2;
+  auto failsFrom5 = [](int delayMs) {
+    return FrameSource([delayMs](const core::FrameTime& ft) -> core::Result<std::vector<std::uint8_t>> {
+      if (ft.frame < 5) return std::vector<std::uint8_t>(32 * 24 * 4, 128);
+      std::this_thread::sleep_for(std::chrono::milliseconds(delayMs));
+      return core::Error::runtime("frame " + std::to_string(ft.frame) + " failed");
+    });
+  };
+  // The other thread waits for frame 5 to be taken here, then takes 6.
+  std::atomic<bool> fiveTaken{false};
+  FrameSource mine = [&, slow = failsFrom5(200)](const core::FrameTime& ft) {
+    if (ft.frame == 5) fiveTaken = true;
+    return slow(ft);
+  };
+  auto more = [&]() -> core::Result<FrameSource> {
+    while (!fiveTaken) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return failsFrom5(0);
+  };
+  std::ostringstream progress;
+  auto r = runAnimation(j, mine, progress, more);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message, "frame 5 failed");
+  EXPECT_TRUE(knot::test::listDir(dir).empty());
+}
+
 TEST(Animation, AFailingEncoderStopsTheOverlappedRender) {
   // A PNG sequence into a folder removed after the outputs were opened: the encoder thread's
   // first write fails, rendering stops soon after, and the error is the writer's.
