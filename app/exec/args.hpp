@@ -77,7 +77,7 @@ struct AnimateArgs {
   render::VideoKind standardOutputKind = render::VideoKind::Mp4;
   std::string preset;                     // x264 preset (empty: render::VideoOptions' default)
   bool overlapEncoding = true;            // AnimationJob::overlapEncoding (false: the sequential path)
-  int renderThreads = 0;                  // AnimationJob::renderThreads, 1 or 2 (0: 2 where there are two cores)
+  int renderThreads = 0;                  // AnimationJob::renderThreads, 1 or 2 (0: KNOT_RENDER_THREADS, else 2 on two cores)
 };
 
 }  // namespace knot::app

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <ostream>
 #include <thread>
@@ -306,10 +308,17 @@ Result<Written> Session::exportFile(const ExportArgs& e) {
 
 namespace {
 
-// Rendering threads of an animation when the user gave no number: two where the machine
-// has two cores or more (docs/performance.md: one renderer leaves a sixth of two cores
-// idle). Never more: a renderer has one twin (render::Renderer::parallelTwin).
-int defaultRenderThreads() { return std::thread::hardware_concurrency() >= 2 ? 2 : 1; }
+// Rendering threads of an animation when the caller gave no number: KNOT_RENDER_THREADS
+// (1 or 2), else two where the machine has two cores or more (docs/performance.md: one
+// renderer leaves a sixth of two cores idle). Never more: a renderer has one twin
+// (render::Renderer::parallelTwin).
+Result<int> defaultRenderThreads() {
+  const char* v = std::getenv("KNOT_RENDER_THREADS");
+  if (!v || !*v) return std::thread::hardware_concurrency() >= 2 ? 2 : 1;
+  if (std::strcmp(v, "1") == 0) return 1;
+  if (std::strcmp(v, "2") == 0) return 2;
+  return Error::input(std::string("KNOT_RENDER_THREADS: '") + v + "' is not 1 or 2 (the threads that render an animation)");
+}
 
 std::string fmt(double x, const char* spec = "%.4g") {
   char buf[64];
@@ -502,6 +511,11 @@ std::optional<std::string> webGifSize(const AnimateArgs& a, render::SceneSpec& s
 
 Result<Session::PreparedAnimation> Session::prepareAnimation(AnimateArgs a) {
   if (auto ok = checkAnimate(a); !ok) return ok.error();
+  if (a.renderThreads <= 0) {
+    auto n = defaultRenderThreads();
+    if (!n) return n.error();
+    a.renderThreads = *n;
+  }
   const bool tying = isTyingMotion(a.options.motion);
   auto built = build();
   if (!built) return built.error();
@@ -580,7 +594,7 @@ Result<Session::PreparedAnimation> Session::prepareAnimation(AnimateArgs a) {
   // A second rendering thread draws with the renderer's twin (render::Renderer::
   // parallelTwin: the same pixels on rasterizer threads of its own); where there is none,
   // its maker fails in that thread and this thread renders every frame.
-  job.renderThreads = std::clamp(a.renderThreads > 0 ? a.renderThreads : defaultRenderThreads(), 1, 2);
+  job.renderThreads = std::clamp(a.renderThreads, 1, 2);
   if (job.renderThreads > 1)
     prepared.moreFrames = [primary = *r, sourceFor]() -> Result<FrameSource> {
       auto made = primary->parallelTwin();

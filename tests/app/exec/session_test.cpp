@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <sstream>
 
 #include "render/video_probe.hpp"
@@ -70,6 +71,34 @@ TEST(Session, TheBothViewIsTheDiagramBesideTheLift) {
     EXPECT_NE(std::find(texts.begin(), texts.end(), t), texts.end()) << t;
   EXPECT_EQ(frames[1].width, 640);  // the lift, right
   EXPECT_EQ(frames[1].meshesOf("rope").size(), 1u);
+}
+
+TEST(Session, KnotRenderThreadsChoosesTheAnimationsRenderingThreads) {
+  Recorded r(test::tempDir("session"));
+  ASSERT_TRUE(r.session.setKnot(knot("overhand")).ok());
+  AnimateArgs a;
+  a.options.motion = "orbit";
+  a.outputs = {"o.mp4"};
+  auto threadsWith = [&](const char* value) -> core::Result<int> {
+    setenv("KNOT_RENDER_THREADS", value, 1);
+    auto p = r.session.prepareAnimation(a);
+    unsetenv("KNOT_RENDER_THREADS");
+    if (!p) return p.error();
+    EXPECT_EQ(bool(p->moreFrames), p->job.renderThreads == 2) << value;
+    return p->job.renderThreads;
+  };
+  EXPECT_EQ(threadsWith("1").value(), 1);
+  EXPECT_EQ(threadsWith("2").value(), 2);
+  for (const char* bad : {"3", "0", "two"}) {
+    auto n = threadsWith(bad);
+    ASSERT_FALSE(n.ok()) << bad;
+    EXPECT_EQ(n.error().kind, core::ErrorKind::Input);
+    EXPECT_EQ(n.error().message,
+              std::string("KNOT_RENDER_THREADS: '") + bad + "' is not 1 or 2 (the threads that render an animation)");
+  }
+  // Asked for in the arguments, the variable is not read.
+  a.renderThreads = 1;
+  EXPECT_EQ(threadsWith("two").value(), 1);
 }
 
 TEST(Session, ErrorsSayWhatTheyAreAbout) {
