@@ -206,7 +206,7 @@ Result<AnimationReport> runAnimation(const AnimationJob& job, const FrameSource&
       }
     };
     std::vector<std::thread> renderers;
-    if (more)
+    if (more && range->count() >= std::max(2, job.framesForMoreThreads))
       for (int k = 1; k < job.renderThreads && k < range->count(); ++k)
         renderers.emplace_back([&] {
           // Made, used and destroyed in this thread (its renderer's context is current here).

@@ -37,6 +37,10 @@ struct AnimationJob {
   // encoder gets them in frame order. The files are byte-identical to one thread's
   // (tested); this only fills the cores that one renderer leaves idle between its passes.
   int renderThreads = 1;
+  // The further threads start only for a job of at least this many frames: over fewer, a
+  // renderer's start (its context, shaders and first frame) costs about what it saves
+  // (docs/performance.md, "Two rendering threads").
+  int framesForMoreThreads = 32;
 };
 
 // The pixels of one frame at a sample: tightly packed RGBA of the job's size.

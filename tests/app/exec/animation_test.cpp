@@ -178,6 +178,7 @@ TEST(Animation, SeveralRenderingThreadsWriteTheSameBytesAsOne) {
     j.video.width = w;
     j.video.height = h;
     j.renderThreads = many ? 3 : 1;
+    j.framesForMoreThreads = 1;
     j.queueFrames = 2;
     FrameSourceMaker more;
     if (many) more = [&]() -> core::Result<FrameSource> {
@@ -202,6 +203,7 @@ TEST(Animation, AThreadWhoseSourceCannotBeMadeLeavesItsFramesToTheOthers) {
   const std::string dir = knot::test::tempDir("animnomaker");
   AnimationJob j = job({dir + "/a.mp4"}, 12);
   j.renderThreads = 2;
+  j.framesForMoreThreads = 1;
   std::atomic<int> drawn{0};
   auto more = []() -> core::Result<FrameSource> { return core::Error::runtime("no second context here"); };
   std::ostringstream progress;
@@ -217,6 +219,7 @@ TEST(Animation, AFrameFailingInAnotherThreadLeavesNoVideo) {
   const std::string dir = knot::test::tempDir("animotherfail");
   AnimationJob j = job({dir + "/a.mp4", dir + "/a.gif"}, 40);
   j.renderThreads = 2;
+  j.framesForMoreThreads = 1;
   // Only the other thread fails, at the first frame it draws.
   auto more = []() -> core::Result<FrameSource> {
     return FrameSource([](const core::FrameTime& ft) -> core::Result<std::vector<std::uint8_t>> {
@@ -236,6 +239,7 @@ TEST(Animation, TheEarliestFrameThatFailsIsReportedAsWithOneThread) {
   const std::string dir = knot::test::tempDir("animearliest");
   AnimationJob j = job({dir + "/a.mp4"}, 40);
   j.renderThreads = 2;
+  j.framesForMoreThreads = 1;
   auto failsFrom5 = [](int delayMs) {
     return FrameSource([delayMs](const core::FrameTime& ft) -> core::Result<std::vector<std::uint8_t>> {
       if (ft.frame < 5) return std::vector<std::uint8_t>(32 * 24 * 4, 128);
@@ -258,6 +262,24 @@ TEST(Animation, TheEarliestFrameThatFailsIsReportedAsWithOneThread) {
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().message, "frame 5 failed");
   EXPECT_TRUE(knot::test::listDir(dir).empty());
+}
+
+TEST(Animation, AJobOfFewFramesRendersInOneThread) {
+  const std::string dir = knot::test::tempDir("animshort");
+  for (int frames : {31, 32}) {
+    AnimationJob j = job({dir + "/a" + std::to_string(frames) + ".mp4"}, frames);
+    j.renderThreads = 2;
+    int made = 0;
+    auto more = [&]() -> core::Result<FrameSource> {
+      ++made;
+      return movingRamp(32, 24, 3);
+    };
+    std::ostringstream progress;
+    auto r = runAnimation(j, movingRamp(32, 24, 3), progress, more);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(made, frames >= j.framesForMoreThreads ? 1 : 0) << frames << " frames";
+    EXPECT_EQ(r->renderingThreads, made + 1) << frames << " frames";
+  }
 }
 
 TEST(Animation, AFailingEncoderStopsTheOverlappedRender) {
