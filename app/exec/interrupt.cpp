@@ -44,7 +44,11 @@ InterruptGuard::InterruptGuard() {
   ++gGuards;
 }
 
-InterruptGuard::~InterruptGuard() { --gGuards; }
+// The last guard ends the interrupt it saw (its render has stopped), so that a later render
+// in the same process starts clean; the signal stays for interruptExitCode().
+InterruptGuard::~InterruptGuard() {
+  if (--gGuards == 0) gInterrupted = 0;
+}
 
 bool interruptRequested() { return gInterrupted != 0; }
 

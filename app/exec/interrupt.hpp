@@ -19,7 +19,8 @@ class InterruptGuard {
   InterruptGuard& operator=(const InterruptGuard&) = delete;
 };
 
-// True once SIGINT or SIGTERM arrived under an InterruptGuard (cleared when a guard is made).
+// True once SIGINT or SIGTERM arrived under an InterruptGuard (cleared when a guard is made,
+// and when the last guard ends).
 bool interruptRequested();
 
 // Sets the flag as a signal would (for tests and for callers that stop a render).
