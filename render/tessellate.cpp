@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <mutex>
+#include <optional>
 
 #include "render/embedded_assets.hpp"
 
@@ -309,21 +311,12 @@ core::Result<TriMesh> readFingertip(const std::string& file) {
 core::Result<TriMesh> fingertipMesh(int level) {
   // Each level is read once, when first asked for, so that a picture pays only for the
   // level it draws: assimp's OBJ reader takes about 30 ms a file, however small.
-  static_assert(kFingertipLevels == 3, "a file per level");
-  switch (std::clamp(level, 0, kFingertipLevels - 1)) {
-    case 0: {
-      static const core::Result<TriMesh> fine = readFingertip("fingertip.obj");
-      return fine;
-    }
-    case 1: {
-      static const core::Result<TriMesh> middle = readFingertip("fingertip-lod1.obj");
-      return middle;
-    }
-    default: {
-      static const core::Result<TriMesh> coarse = readFingertip("fingertip-lod2.obj");
-      return coarse;
-    }
-  }
+  static const char* const files[kFingertipLevels] = {"fingertip.obj", "fingertip-lod1.obj", "fingertip-lod2.obj"};
+  static std::once_flag read[kFingertipLevels];
+  static std::optional<core::Result<TriMesh>> meshes[kFingertipLevels];
+  const int l = std::clamp(level, 0, kFingertipLevels - 1);
+  std::call_once(read[l], [l] { meshes[l] = readFingertip(files[l]); });
+  return *meshes[l];
 }
 
 int fingertipLevel(double radiusPixels) {

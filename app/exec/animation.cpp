@@ -51,7 +51,7 @@ std::string sizeText(const std::vector<std::string>& files) {
 // The frames between the rendering threads and the encoder thread. Rendering threads take
 // frame numbers in order (take) and hand each frame back when drawn (put), which waits while
 // the frame is `window` or more frames ahead of the encoder; the encoder gets them in frame
-// order (pop). The first failure (a frame's, the encoder's, an interrupt) stops every side.
+// order (pop). A failure (a frame's, the encoder's, an interrupt) stops every side.
 class FrameQueue {
  public:
   FrameQueue(core::FrameRange range, int window) : nextTake_(range.first), nextPop_(range.first), last_(range.last), window_(window) {}

@@ -599,11 +599,11 @@ Result<Session::PreparedAnimation> Session::prepareAnimation(AnimateArgs a) {
     prepared.moreFrames = [primary = *r, sourceFor]() -> Result<FrameSource> {
       auto made = primary->parallelTwin();
       if (!made) return made.error();
-      // The source goes before its renderer; both in the thread that used them.
+      // Both destroyed in the thread that used them, the source first (members go in
+      // reverse order).
       struct Owned {
         std::unique_ptr<render::Renderer> renderer;
         FrameSource source;
-        ~Owned() { source = nullptr; }
       };
       auto owned = std::make_shared<Owned>();
       owned->renderer = std::move(made).value();
