@@ -49,7 +49,8 @@ target_sources(knot_app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/random
                                       ${CMAKE_CURRENT_SOURCE_DIR}/support/random_moves.cpp)
 # The rope measure (coverage and width from a frame's pixels) of the framing tests.
 target_sources(knot_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/rope_measure.cpp)
-target_sources(knot_app_gltests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/rope_measure.cpp)
+target_sources(knot_app_gltests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/rope_measure.cpp
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/support/random_knots.cpp)
 
 # Every script in tests/scripts/ is checked, and the scripts run as one suite through
 # `knotbench test` against the goldens in tests/golden/ (knotbench.conf at the root; docs/cli.md):

@@ -115,8 +115,8 @@ Result<std::shared_ptr<const render::Image>> FrameComposer::band(const std::vect
   return cache_.back().second;
 }
 
-Result<std::vector<std::uint8_t>> FrameComposer::compose(const render::Image& picture, double t) {
-  if (bands_.title.height == 0 && bands_.captionHeight == 0) return picture.rgba;
+Result<std::vector<std::uint8_t>> FrameComposer::compose(render::Image picture, double t) {
+  if (bands_.title.height == 0 && bands_.captionHeight == 0) return std::move(picture.rgba);
   // The bands are held here: drawing the caption band may push the title band out of the cache.
   std::shared_ptr<const render::Image> top, bottom;
   if (bands_.title.height > 0) {
@@ -159,7 +159,7 @@ FrameSource renderedFrames(render::Renderer& renderer, std::shared_ptr<const ren
     const render::Camera camera = frameCamera(plan, ft, look);
     auto image = renderer.render(*scene, camera, pictureSettings(look, *bands));
     if (!image) return image.error();
-    return composer->compose(*image, ft.t);
+    return composer->compose(std::move(image).value(), ft.t);
   };
 }
 

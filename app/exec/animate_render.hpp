@@ -57,7 +57,8 @@ class FrameComposer {
   FrameComposer(render::Renderer& renderer, const core::Timeline& timeline, const AnimationLook& look,
                 const FrameBands& bands);
   // The frame at timeline time `t` around `picture` (as wide as the frame, bands.pictureHeight tall).
-  core::Result<std::vector<std::uint8_t>> compose(const render::Image& picture, double t);
+  // Taken by value: without bands the frame is the picture's own pixels, moved, not copied.
+  core::Result<std::vector<std::uint8_t>> compose(render::Image picture, double t);
 
  private:
   // The band of `lines`, drawn now or kept; shared, so that a band pushed out of the kept

@@ -276,7 +276,7 @@ FrameSource tyingFrames(render::Renderer& renderer, const AnimationPlan& plan, c
     if (inClosingShot(plan, ft.t)) {
       auto image = closingPicture(renderer, plan, ft, setup, view, look, picture);
       if (!image) return image.error();
-      return composer->compose(*image, ft.t);
+      return composer->compose(std::move(image).value(), ft.t);
     }
     const double motionTime = motionTimeAt(plan, ft.t);
     const core::MotionState state = plan.motion->at(motionTime);
@@ -285,7 +285,7 @@ FrameSource tyingFrames(render::Renderer& renderer, const AnimationPlan& plan, c
     const render::Camera camera = tyingCamera(plan, ft, setup, view, look, aspect);
     auto image = renderer.render(scene, camera, picture);
     if (!image) return image.error();
-    return composer->compose(*image, ft.t);
+    return composer->compose(std::move(image).value(), ft.t);
   };
 }
 

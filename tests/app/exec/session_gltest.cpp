@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/exec/animation.hpp"
+#include "support/random_knots.hpp"
 #include "test_support.hpp"
 
 namespace knot::app {
@@ -71,6 +72,30 @@ TEST(SessionAnimateGLTest, TwoRenderingThreadsWriteTheSameVideoAsOne) {
     EXPECT_EQ(two.threads, 2);
     EXPECT_GT(one.bytes.size(), 1000u);
     EXPECT_TRUE(one.bytes == two.bytes) << "the two threads' video differs from one thread's";
+  }
+}
+
+// Random realizable codes (tests/support/random_knots.hpp), a random walk and a chain of
+// long segments, each woven and folded with fixed fingers: whole videos, every frame,
+// from layouts and motions no catalog test was written for.
+TEST(SessionAnimateGLTest, TwoRenderingThreadsWriteTheSameVideoAsOneForRandomCodes) {
+  auto probe = render::Renderer::create(render::GlBackend::OSMesa);
+  ASSERT_TRUE(probe.ok()) << probe.error().message;
+  if (auto twin = (*probe)->parallelTwin(); !twin) GTEST_SKIP() << "no twin here: " << twin.error().message;
+  probe->reset();
+  for (test::RandomFamily family : {test::RandomFamily::Walk, test::RandomFamily::LongSegments}) {
+    const test::SweepCase c{family, 8, 1};
+    const std::string code = test::randomKnot(c).code.toString();
+    for (const char* motion : {"weave", "fold-fixed"}) {
+      SCOPED_TRACE(c.label() + " (" + code + ") " + motion);
+      const std::string dir = test::tempDir("sessionthreadsrandom");
+      const Rendered one = animate(code, motion, 0, 1, dir);
+      const Rendered two = animate(code, motion, 0, 2, dir);
+      EXPECT_EQ(one.threads, 1);
+      EXPECT_EQ(two.threads, 2);
+      EXPECT_GT(one.bytes.size(), 1000u);
+      EXPECT_TRUE(one.bytes == two.bytes) << "the two threads' video differs from one thread's";
+    }
   }
 }
 
