@@ -27,6 +27,14 @@ constexpr double kMaxStrandTurnDeg = 10;  // readable turn of a strand through a
 // picture and leaves no room for a rope (docs/diagrams.md).
 constexpr double kMinCrossingClearance = 0.005;
 
+// The largest distance between two vertices of v.
+double diameterOf(const std::vector<Vec>& v) {
+  double best = 0;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (std::size_t j = i + 1; j < v.size(); ++j) best = std::max(best, (v[i] - v[j]).squaredNorm());
+  return std::sqrt(best);
+}
+
 // The polyline without the vertices `drop` (sorted indices, no end among them).
 std::vector<Vec> without(const std::vector<Vec>& v, const std::vector<std::size_t>& drop) {
   std::vector<Vec> out;
@@ -316,12 +324,6 @@ class Compactor {
     return cost;
   }
 
-  static double diameterOf(const std::vector<Vec>& v) {
-    double best = 0;
-    for (std::size_t i = 0; i < v.size(); ++i)
-      for (std::size_t j = i + 1; j < v.size(); ++j) best = std::max(best, (v[i] - v[j]).squaredNorm());
-    return std::sqrt(best);
-  }
   double diameter() const { return diameterOf(current_.vertices); }
 
 
@@ -521,6 +523,7 @@ Result<Diagram> layoutMinimal(const GaussCode& code, const CompactOptions& optio
   auto compact = layoutCompact(code, options);
   if (!compact) return compact.error();
   const std::size_t floor = lemma4(static_cast<std::size_t>(k));
+  const double compactDiameter = diameterOf(compact->vertices);
   Compactor c(code, options);
   c.trackClearest();
   c.set(std::move(compact).value());
@@ -546,6 +549,14 @@ Result<Diagram> layoutMinimal(const GaussCode& code, const CompactOptions& optio
   // without one.
   Diagram d = c.current();
   if (crossingClearance(d) < kMinCrossingClearance && c.clearest()) d = *c.clearest();
+  // The annealing moves vertices freely (moves that keep the word's cost are all taken),
+  // so the drawing can drift to many times the compact one's size (5-crossing random
+  // walks: 13 times), and what is measured in diagram units with it (a tying motion's
+  // feed of one unit per second: 107 s instead of 15). Scaled back by the power of two
+  // nearest the compact drawing's size: exact, so the certificate decides the same.
+  const int exponent = static_cast<int>(std::lround(std::log2(compactDiameter / diameterOf(d.vertices))));
+  if (exponent != 0)
+    for (Vec& p : d.vertices) p = Vec(std::ldexp(p.x(), exponent), std::ldexp(p.y(), exponent));
   d.method = "minimal";
   auto out = certifyDiagram(code, d.vertices, "minimal");
   if (!out) return out.error();

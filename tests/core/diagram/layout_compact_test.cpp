@@ -233,4 +233,34 @@ TEST(LayoutMinimal, KeepsCrossingsClearOfThirdStrands) {
   }
 }
 
+double diameter(const Diagram& d) {
+  double diam = 0;
+  for (const auto& a : d.vertices)
+    for (const auto& b : d.vertices) diam = std::max(diam, (a - b).norm());
+  return diam;
+}
+
+// The minimal search's annealing takes every move that keeps the word's cost, so its
+// vertices wander: the 5-crossing random walks of seeds 1 and 3 ended 13 times the size of
+// their compact drawing, the box of 9 crossings (seed 1) 4 times, and their fixed-finger
+// folds, fed one diagram unit per second, ran 107 s, 121 s and 61 s where others of their
+// size run 15 s to 25 s. The minimal drawing now keeps the compact one's size (within the
+// power of two it is scaled by).
+TEST(LayoutMinimal, KeepsTheCompactDrawingsSize) {
+  using knot::test::RandomFamily;
+  for (const knot::test::SweepCase& sc : {knot::test::SweepCase{RandomFamily::Walk, 5, 1},
+                                          knot::test::SweepCase{RandomFamily::Walk, 5, 3},
+                                          knot::test::SweepCase{RandomFamily::Box, 9, 1}}) {
+    const GaussCode g = knot::test::randomKnot(sc).code;
+    SCOPED_TRACE(sc.label() + ": " + g.toString());
+    auto m = layoutMinimal(g);
+    auto c = layoutCompact(g);
+    ASSERT_TRUE(m.ok() && c.ok()) << (m.ok() ? c.error().message : m.error().message);
+    expectCompact(g, *m, "minimal");
+    const double ratio = diameter(*m) / diameter(*c);
+    EXPECT_GT(ratio, 0.7);
+    EXPECT_LT(ratio, 1.42);
+  }
+}
+
 }  // namespace
