@@ -477,6 +477,10 @@ Result<void> Session::checkAnimate(const AnimateArgs& a) const {
   if (auto early = planAnimation(optionsForEarlyCheck(a.options), core::CameraPose{}); !early) return early.error();
   if (a.motionJson && !isTyingMotion(a.options.motion))
     return Error::input("the motion JSON needs a tying motion (fold-sliding, fold-fixed, weave, untangle)");
+  // A tying motion draws the rope it certified, straight between its fingers.
+  if (isTyingMotion(a.options.motion) && lift_.kind == core::LiftKind::Smooth)
+    return Error::input("a tying motion draws the rope it certified, straight between its fingers; the smooth lift "
+                        "(--smooth, 'lift smooth') is drawn by render and the camera motions only");
   return checkBuild();
 }
 

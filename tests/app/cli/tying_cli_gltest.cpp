@@ -199,6 +199,17 @@ TEST(TyingCliErrors, ErrorsComeBeforeAnyFile) {
   auto framing = runKnotbench("animate overhand --motion fold-sliding --framing wide -o " + quoted(dir + "/w.mp4"));
   EXPECT_EQ(framing.exitCode, 2) << framing.err;
   EXPECT_NE(framing.err.find("--framing takes work, follow or stage"), std::string::npos) << framing.err;
+  // A tying motion draws the rope it certified, straight between fingers: --smooth changed
+  // no pixel (the overhand's woven frames were the same bytes with it and without), and an
+  // option that does not apply is an error (docs/cli.md). In a script too.
+  auto smooth = runKnotbench("animate overhand --motion weave --smooth --size 64x48 -o " + quoted(dir + "/s.mp4"));
+  EXPECT_EQ(smooth.exitCode, 2) << smooth.err;
+  EXPECT_NE(smooth.err.find("the smooth lift"), std::string::npos) << smooth.err;
+  const std::string scriptDir = knot::test::tempDir("tying-errors-script");
+  std::ofstream(scriptDir + "/s.kb") << "knot overhand\nlift smooth\nsize 64 48\nanimate fold-fixed \"s.mp4\"\n";
+  auto script = runKnotbench("run " + quoted(scriptDir + "/s.kb") + " --out " + quoted(dir));
+  EXPECT_EQ(script.exitCode, 2) << script.err;
+  EXPECT_NE(script.err.find("the smooth lift"), std::string::npos) << script.err;
   EXPECT_TRUE(listDir(dir).empty());
 }
 
