@@ -125,10 +125,11 @@ std::vector<Vector2d> placeCrossingLabels(const DiagramDrawing& drawing,
   double widest = size.halfHeight;
   for (const CrossingMark& m : drawing.crossings)
     widest = std::max(widest, size.digitHalfWidth * static_cast<double>(std::to_string(m.label).size()));
-  // Candidates: rings from just clear of the crossing's strokes out to a few label sizes.
-  constexpr int kDirections = 48, kRings = 12;
+  // Candidates: rings from just clear of the crossing's strokes out to a few label sizes,
+  // and twice as far for a label that finds no spot clear of the other labels in them.
+  constexpr int kDirections = 48, kRings = 12, kFarRings = 2 * kRings;
   const double step = 0.35 * std::max(widest, 1e-12);
-  const double reach = strokeHalf + margin + widest + kRings * step;
+  const double reach = strokeHalf + margin + widest + kFarRings * step;
   const SegmentBuckets buckets(polyline, std::max(reach, 1e-12));
   std::vector<Vector2d> crossingPoints;
   for (const CrossingMark& m : drawing.crossings) crossingPoints.push_back(m.point);
@@ -140,15 +141,24 @@ std::vector<Vector2d> placeCrossingLabels(const DiagramDrawing& drawing,
                         size.halfHeight);
     const double r0 = strokeHalf + margin + std::min(half.x(), half.y());
     const std::vector<std::size_t> segs = buckets.near(m.point, reach + half.norm() + strokeHalf + margin);
+    // Room from the strokes and end markers, and from the labels and boxes placed.
+    struct Room {
+      double strokes, labels;
+      double least() const { return std::min(strokes, labels); }
+    };
     auto room = [&](const Box& b) {
-      double r = std::numeric_limits<double>::infinity();
+      Room r{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
       for (std::size_t i : segs)
-        r = std::min(r, segmentBoxDistance(polyline[i], polyline[i + 1], b) - strokeHalf);
+        r.strokes = std::min(r.strokes, segmentBoxDistance(polyline[i], polyline[i + 1], b) - strokeHalf);
       for (const Vector2d& e : {drawing.start, drawing.end})
-        r = std::min(r, pointBoxDistance(e, b) - endRadius);
-      for (const Box& p : placed) r = std::min(r, boxBoxDistance(p, b));
+        r.strokes = std::min(r.strokes, pointBoxDistance(e, b) - endRadius);
+      for (const Box& p : placed) r.labels = std::min(r.labels, boxBoxDistance(p, b));
       return r;
     };
+    // Without a clear candidate: one clear of the other labels comes first (a number over
+    // a stroke keeps its halo and stays readable, two numbers on each other are neither),
+    // then the most room.
+    auto fallbackRank = [&](const Room& r) { return std::pair(r.labels >= margin, r.least()); };
     auto ownCrossing = [&](const Vector2d& c) {
       const double own = (c - m.point).norm();
       for (const Vector2d& q : crossingPoints)
@@ -157,24 +167,45 @@ std::vector<Vector2d> placeCrossingLabels(const DiagramDrawing& drawing,
     };
     Vector2d best = m.point + m.labelDirection * (r0 + half.y());
     double bestRoom = -std::numeric_limits<double>::infinity();
+    std::pair<bool, double> bestFallback{false, -std::numeric_limits<double>::infinity()};
     bool found = false;
-    for (int ring = 0; ring <= kRings && !found; ++ring) {
+    // The candidate box on ring `ring` in direction i (0: the widest free angle's bisector,
+    // then every direction around), pushed out along it until its near edge, not its
+    // centre, is the ring's radius away.
+    auto candidate = [&](int ring, int i) {
       const double r = r0 + ring * step;
+      const double a = i == 0 ? std::atan2(m.labelDirection.y(), m.labelDirection.x()) : 2 * kPi * (i - 1) / kDirections;
+      const Vector2d u(std::cos(a), std::sin(a));
+      const double extent = std::abs(u.x()) * half.x() + std::abs(u.y()) * half.y();
+      return Box{m.point + u * (r - std::min(half.x(), half.y()) + extent), half};
+    };
+    for (int ring = 0; !found && (ring <= kRings || (!bestFallback.first && ring <= kFarRings)); ++ring) {
       for (int i = 0; i < kDirections + 1; ++i) {
-        // The widest free angle's bisector first, then every direction around.
-        const double a =
-            i == 0 ? std::atan2(m.labelDirection.y(), m.labelDirection.x()) : 2 * kPi * (i - 1) / kDirections;
-        const Vector2d u(std::cos(a), std::sin(a));
-        // Push the box out along u until its near edge, not its centre, is r away.
-        const double extent = std::abs(u.x()) * half.x() + std::abs(u.y()) * half.y();
-        const Box b{m.point + u * (r - std::min(half.x(), half.y()) + extent), half};
+        const Box b = candidate(ring, i);
         if (!ownCrossing(b.centre) || (inFrame && !inFrame(b.centre, b.half))) continue;
-        const double free = room(b);
-        const bool clear = free >= margin;
-        if ((clear && (!found || free > bestRoom)) || (!found && !clear && free > bestRoom)) {
-          found = found || clear;
+        const Room free = room(b);
+        const bool clear = free.least() >= margin;
+        if (clear && (!found || free.least() > bestRoom)) {
+          found = true;
           best = b.centre;
-          bestRoom = free;
+          bestRoom = free.least();
+        } else if (!found && !clear && fallbackRank(free) > bestFallback) {
+          best = b.centre;
+          bestFallback = fallbackRank(free);
+        }
+      }
+    }
+    // Crossings closer together than their numbers: no spot nearer this crossing than the
+    // other is clear of the other's number, and one would hide the other. The nearest ring
+    // with a spot clear of the numbers gives it, though nearer another crossing.
+    for (int ring = 0; !found && !bestFallback.first && ring <= kFarRings; ++ring) {
+      for (int i = 0; i < kDirections + 1; ++i) {
+        const Box b = candidate(ring, i);
+        if (inFrame && !inFrame(b.centre, b.half)) continue;
+        const Room free = room(b);
+        if (free.labels >= margin && fallbackRank(free) > bestFallback) {
+          best = b.centre;
+          bestFallback = fallbackRank(free);
         }
       }
     }

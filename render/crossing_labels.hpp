@@ -25,7 +25,10 @@ struct LabelBoxSize {
 // boxes (e.g. cell letters, given by centre and half size) wins, ties going to the widest
 // free angle; a candidate must also be nearer its own crossing than any other and, given
 // `inFrame` (box centre and half size), lie in the image. If no candidate is clear, the
-// one with the most room is used.
+// one with the most room among those clear of the other labels is used (a number over a
+// stroke stays readable, two numbers on each other do not), looking twice as far out if
+// need be; if none is clear of them, the nearest one that is, even nearer another crossing
+// (two crossings closer than their numbers); else the one with the most room.
 using LabelFrameTest = std::function<bool(const Eigen::Vector2d& centre, const Eigen::Vector2d& half)>;
 std::vector<Eigen::Vector2d> placeCrossingLabels(
     const DiagramDrawing& drawing, const std::vector<Eigen::Vector2d>& polyline, const LabelBoxSize& size,

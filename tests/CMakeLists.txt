@@ -48,7 +48,8 @@ knot_add_test_dir(app "knot_app;LibXml2::LibXml2")
 target_sources(knot_app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/random_knots.cpp
                                       ${CMAKE_CURRENT_SOURCE_DIR}/support/random_moves.cpp)
 # The rope measure (coverage and width from a frame's pixels) of the framing tests.
-target_sources(knot_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/rope_measure.cpp)
+target_sources(knot_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/rope_measure.cpp
+                                         ${CMAKE_CURRENT_SOURCE_DIR}/support/random_knots.cpp)
 target_sources(knot_app_gltests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/rope_measure.cpp
                                         ${CMAKE_CURRENT_SOURCE_DIR}/support/random_knots.cpp)
 

@@ -7,6 +7,9 @@
 
 #include "core/codes/catalog.hpp"
 #include "core/diagram/layout_balanced.hpp"
+#include "render/frame_assembly.hpp"
+#include "render/views.hpp"
+#include "support/random_knots.hpp"
 #include "test_scenes.hpp"
 
 namespace knot::render {
@@ -109,5 +112,38 @@ TEST(CrossingLabelsTest, LabelsStayInTheFrame) {
   for (std::size_t i = 0; i < at.size(); ++i)
     EXPECT_LE(at[i].y() + size.halfHeight, limit + 1e-12) << "label " << dd.crossings[i].label;
 }
+
+TEST(CrossingLabelsTest, NoTwoLabelsOverlapOnCrowdedRandomCodes) {
+  // Reviewed by eye: in 640x360 pictures of 30-crossing random walks (`render CODE --view
+  // both`), where no spot beside a crossing was clear, its number took the spot with the
+  // most room even when that lay on another number ("14" on "15"). A number over a stroke
+  // stays readable; two numbers on each other do not. The diagram as that picture draws
+  // it: its half, 320x360, with 18-pixel labels. (The old rule: 28 pairs, in 14 of the 18.)
+  for (const test::SweepCase& c : test::sweepCases({20, 30}, 3)) {
+    SCOPED_TRACE(c.label());
+    const test::RandomKnot k = test::randomKnot(c);
+    auto d = core::layoutBalanced(k.code);
+    ASSERT_TRUE(d.ok()) << d.error().message;
+    ViewOptions o;
+    o.width = 320;
+    o.height = 360;
+    const Scene s = diagramScene(d.value(), o);
+    FrameAssembler a;
+    auto f = a.assemble(s, diagramCamera(s, o, 320.0 / 360), 320, 360);
+    ASSERT_TRUE(f.ok()) << f.error().message;
+    ASSERT_EQ(f->labels.size(), static_cast<std::size_t>(d->code.crossingCount()));
+    // Label boxes in pixels (DejaVu Sans digits: 0.64 em wide, 0.73 em tall).
+    auto half = [](const FrameLabel& l) {
+      return Vector2d(0.32 * l.pixelSize * double(l.text.size()), 0.37 * l.pixelSize);
+    };
+    for (std::size_t i = 0; i < f->labels.size(); ++i)
+      for (std::size_t j = i + 1; j < f->labels.size(); ++j)
+        EXPECT_GT(((f->labels[i].pixel - f->labels[j].pixel).cwiseAbs() - half(f->labels[i]) - half(f->labels[j]))
+                      .maxCoeff(),
+                  0.0)
+            << f->labels[i].text << " and " << f->labels[j].text;
+  }
+}
+
 }  // namespace
 }  // namespace knot::render
