@@ -97,6 +97,13 @@ class ResolveTarget {
   int width_ = 0, height_ = 0;
 };
 
+// The context this thread last made current. OSMesa and EGL share the thread's GL
+// dispatch, but EGL keeps its own record of its current context and does nothing when asked
+// for the one it believes current, even where an OSMesa context made current since has
+// replaced it: that context's draws would then go to the OSMesa one (glUseProgram of a
+// program it does not have: GL_INVALID_VALUE).
+thread_local const GlContext* tCurrent = nullptr;
+
 // ---- OSMesa ---------------------------------------------------------------------------
 
 void* osmesaProc(const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
@@ -107,6 +114,7 @@ class OsMesaContext final : public GlContext {
     if (!ctx_) return;
     if (makeCurrent()) target_.release(*gl_);
     OSMesaDestroyContext(ctx_);
+    if (tCurrent == this) tCurrent = nullptr;
   }
   GlBackend backend() const override { return GlBackend::OSMesa; }
 
@@ -128,6 +136,7 @@ class OsMesaContext final : public GlContext {
   Result<void> makeCurrent() override {
     if (OSMesaGetCurrentContext() != ctx_ && !OSMesaMakeCurrent(ctx_, pixel_, GL_UNSIGNED_BYTE, 1, 1))
       return Error::runtime("GL context: OSMesaMakeCurrent failed");
+    tCurrent = this;
     return core::success();
   }
 
@@ -157,12 +166,13 @@ class EglContext final : public GlContext {
   ~EglContext() override {
     if (display_ != EGL_NO_DISPLAY) {
       if (context_ != EGL_NO_CONTEXT) {
-        target_.release(*gl_);
+        if (makeCurrent()) target_.release(*gl_);
         eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         eglDestroyContext(display_, context_);
       }
       eglTerminate(display_);
     }
+    if (tCurrent == this) tCurrent = nullptr;
   }
   GlBackend backend() const override { return GlBackend::EglSurfaceless; }
 
@@ -183,12 +193,18 @@ class EglContext final : public GlContext {
                             hex(eglGetError()) + ")");
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
       return Error::runtime("GL context: eglMakeCurrent without a surface failed");
+    tCurrent = this;
     return loadFunctions(*gl_, eglProc, renderer_, version_);
   }
 
+  // Made current again only when another context was in between; where EGL still
+  // believes this one current (tCurrent), released first so that it binds it again.
   Result<void> makeCurrent() override {
+    if (tCurrent == this) return core::success();
+    if (eglGetCurrentContext() == context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
       return Error::runtime("GL context: eglMakeCurrent failed");
+    tCurrent = this;
     return core::success();
   }
 

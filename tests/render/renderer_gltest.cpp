@@ -411,6 +411,42 @@ TEST(RendererGLTest, ParallelTwinDrawsTheSamePixelsOnTheOtherBackEnd) {
   EXPECT_EQ((*back)->info().backend, test::sharedRenderer().info().backend);
 }
 
+TEST(RendererGLTest, RenderersOfBothBackEndsTakeTurnsInOneThread) {
+  // Run as one process, the test binary failed the twin's test after this file's EGL test
+  // (GL_INVALID_VALUE in glUseProgram): EGL did nothing when asked for the context it
+  // believed current, though an OSMesa one had replaced it, so the EGL renderer's draws
+  // went to the OSMesa context. An EGL renderer made and dropped, then another one taking
+  // turns with an OSMesa renderer in the same thread, each frame in its own context.
+  if (auto probe = Renderer::create(GlBackend::EglSurfaceless); !probe)
+    GTEST_SKIP() << "no EGL surfaceless context here: " << probe.error().message;
+  SceneSpec o;
+  o.width = 160;
+  o.height = 90;
+  const core::Diagram d = test::overhandDiagram();
+  const core::BuildResult built = test::built(d, test::simpleLift(d, 0.5));
+  auto osmesa = Renderer::create(GlBackend::OSMesa);
+  ASSERT_TRUE(osmesa.ok()) << osmesa.error().message;
+  {
+    auto first = Renderer::create(GlBackend::EglSurfaceless);
+    ASSERT_TRUE(first.ok()) << first.error().message;
+    auto a = renderScene(**osmesa, {built, std::nullopt}, o);
+    auto b = renderScene(**first, {built, std::nullopt}, o);
+    ASSERT_TRUE(a.ok() && b.ok()) << (a.ok() ? b.error().message : a.error().message);
+  }
+  auto egl = Renderer::create(GlBackend::EglSurfaceless);
+  ASSERT_TRUE(egl.ok()) << egl.error().message;
+  std::vector<std::uint8_t> first;
+  for (int turn = 0; turn < 3; ++turn) {
+    SCOPED_TRACE("turn " + std::to_string(turn));
+    auto a = renderScene(**osmesa, {built, std::nullopt}, o);
+    auto b = renderScene(**egl, {built, std::nullopt}, o);
+    ASSERT_TRUE(a.ok() && b.ok()) << (a.ok() ? b.error().message : a.error().message);
+    EXPECT_EQ(a->rgba, b->rgba);
+    if (turn == 0) first = a->rgba;
+    EXPECT_EQ(a->rgba, first);
+  }
+}
+
 TEST(RendererGLTest, BadSizeIsAnInputError) {
   RenderSettings rs;
   rs.width = 0;
