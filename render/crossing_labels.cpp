@@ -129,7 +129,8 @@ std::vector<Vector2d> placeCrossingLabels(const DiagramDrawing& drawing,
   // and twice as far for a label that finds no spot clear of the other labels in them.
   constexpr int kDirections = 48, kRings = 12, kFarRings = 2 * kRings;
   const double step = 0.35 * std::max(widest, 1e-12);
-  const double reach = strokeHalf + margin + widest + kFarRings * step;
+  const double reach = strokeHalf + margin + widest + kRings * step;
+  const double farReach = strokeHalf + margin + widest + kFarRings * step;
   const SegmentBuckets buckets(polyline, std::max(reach, 1e-12));
   std::vector<Vector2d> crossingPoints;
   for (const CrossingMark& m : drawing.crossings) crossingPoints.push_back(m.point);
@@ -140,7 +141,14 @@ std::vector<Vector2d> placeCrossingLabels(const DiagramDrawing& drawing,
     const Vector2d half(size.digitHalfWidth * static_cast<double>(std::to_string(m.label).size()),
                         size.halfHeight);
     const double r0 = strokeHalf + margin + std::min(half.x(), half.y());
-    const std::vector<std::size_t> segs = buckets.near(m.point, reach + half.norm() + strokeHalf + margin);
+    // The strokes near the rings; those near the far rings only for a number that needs them.
+    std::vector<std::size_t> segs = buckets.near(m.point, reach + half.norm() + strokeHalf + margin);
+    bool farSegs = false;
+    auto needFar = [&](int ring) {
+      if (ring <= kRings || farSegs) return;
+      segs = buckets.near(m.point, farReach + half.norm() + strokeHalf + margin);
+      farSegs = true;
+    };
     // Room from the strokes and end markers, and from the labels and boxes placed.
     struct Room {
       double strokes, labels;
@@ -180,6 +188,7 @@ std::vector<Vector2d> placeCrossingLabels(const DiagramDrawing& drawing,
       return Box{m.point + u * (r - std::min(half.x(), half.y()) + extent), half};
     };
     for (int ring = 0; !found && (ring <= kRings || (!bestFallback.first && ring <= kFarRings)); ++ring) {
+      needFar(ring);
       for (int i = 0; i < kDirections + 1; ++i) {
         const Box b = candidate(ring, i);
         if (!ownCrossing(b.centre) || (inFrame && !inFrame(b.centre, b.half))) continue;
@@ -199,6 +208,7 @@ std::vector<Vector2d> placeCrossingLabels(const DiagramDrawing& drawing,
     // other is clear of the other's number, and one would hide the other. The nearest ring
     // with a spot clear of the numbers gives it, though nearer another crossing.
     for (int ring = 0; !found && !bestFallback.first && ring <= kFarRings; ++ring) {
+      needFar(ring);
       for (int i = 0; i < kDirections + 1; ++i) {
         const Box b = candidate(ring, i);
         if (inFrame && !inFrame(b.centre, b.half)) continue;

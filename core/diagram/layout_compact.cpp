@@ -61,9 +61,7 @@ double turnDeg(const std::vector<Vec>& v, std::size_t i) {
 // DiagramQuality does not see a crossing inside two segments that lies near a third.
 double crossingClearance(const Diagram& d) {
   const auto& v = d.vertices;
-  double diam = 0;
-  for (std::size_t i = 0; i < v.size(); ++i)
-    for (std::size_t j = i + 1; j < v.size(); ++j) diam = std::max(diam, (v[i] - v[j]).norm());
+  const double diam = diameterOf(v);
   if (!(diam > 0)) return 1;
   double least = diam;
   for (std::size_t i = 0; i < d.code.size(); ++i) {
