@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
-"""Writes fingertip.obj: the finger marker of knotbench's renders and mesh exports.
+"""Writes fingertip.ply: the finger marker of knotbench's renders and mesh exports.
 
 A fingertip of radius 1 whose pad touches the origin, the finger running along +z:
 a rounded tip, a slightly widening shaft of elliptical section (wider than thick) closed
 at the top, and a fingernail on the back (+y) as a flattened ellipsoid. Every part is a
 closed surface, so the exports can be 3D printed. Run: python3 make_fingertip.py
 
-Also writes the same fingertip at two coarser levels of detail, fingertip-lod1.obj and
-fingertip-lod2.obj, which frames draw where a fingertip covers few pixels
+Also writes the same fingertip at two coarser levels of detail, fingertip-lod1.ply and
+fingertip-lod2.ply, which frames draw where a fingertip covers few pixels
 (render/tessellate.hpp, fingertipLevel). The shaft is a cone, so one ring along it gives
 the same surface as six.
 """
@@ -92,25 +92,33 @@ def nail(rings=8, seg=16):
 
 # The levels of detail: file, finger (around, tip rings, shaft rings), nail (rings, around).
 LEVELS = [
-    ("fingertip.obj", (SEG, TIP_RINGS, SHAFT_RINGS), (8, 16), ""),
-    ("fingertip-lod1.obj", (16, 5, 1), (6, 10), " Level of detail 1 (of 0 … 2)."),
-    ("fingertip-lod2.obj", (10, 3, 1), (4, 6), " Level of detail 2 (of 0 … 2)."),
+    ("fingertip.ply", (SEG, TIP_RINGS, SHAFT_RINGS), (8, 16), ""),
+    ("fingertip-lod1.ply", (16, 5, 1), (6, 10), " Level of detail 1 (of 0 ... 2)."),
+    ("fingertip-lod2.ply", (10, 3, 1), (4, 6), " Level of detail 2 (of 0 ... 2)."),
 ]
 
 
 def write(path, finger_args, nail_args, note):
-    out = ["# knotbench fingertip marker, written by make_fingertip.py (do not edit by hand).",
-           "# Radius 1, pad at the origin, finger along +z. Units: one fingertip radius." + note]
-    offset = 0
-    for name, (v, n, f) in (("finger", finger(*finger_args)), ("nail", nail(*nail_args))):
-        out.append("o " + name)
-        out += ["v %.6f %.6f %.6f" % p for p in v]
-        out += ["vn %.6f %.6f %.6f" % p for p in n]
-        out += ["f %d//%d %d//%d %d//%d" % (a + 1 + offset, a + 1 + offset, b + 1 + offset, b + 1 + offset,
-                                            c + 1 + offset, c + 1 + offset) for a, b, c in f]
-        offset += len(v)
+    """ASCII PLY: the finger, then the nail, one mesh. Each part's vertices are listed in
+    the order its faces first use them (the order an OBJ import of the same parts gave)."""
+    verts, faces = [], []
+    for v, n, f in (finger(*finger_args), nail(*nail_args)):
+        order = {}
+        for face in f:
+            for i in face:
+                if i not in order:
+                    order[i] = len(verts) + len(order)
+        first = sorted(order, key=order.get)
+        verts += ["%.6f %.6f %.6f %.6f %.6f %.6f" % (v[i] + n[i]) for i in first]
+        faces += ["3 %d %d %d" % tuple(order[i] for i in face) for face in f]
+    out = ["ply", "format ascii 1.0",
+           "comment knotbench fingertip marker, written by make_fingertip.py (do not edit by hand).",
+           "comment Radius 1, pad at the origin, finger along +z. Units: one fingertip radius." + note,
+           "element vertex %d" % len(verts)]
+    out += ["property float " + c for c in ("x", "y", "z", "nx", "ny", "nz")]
+    out += ["element face %d" % len(faces), "property list uchar int vertex_indices", "end_header"]
     with open(path + ".tmp", "w") as fh:
-        fh.write("\n".join(out) + "\n")
+        fh.write("\n".join(out + verts + faces) + "\n")
     import os
     os.replace(path + ".tmp", path)
 

@@ -1,6 +1,6 @@
 # Writes OUT, a C++ file defining NAMESPACE::FUNC(name) over FILES (FUNC defaults to
 # embeddedShader, NAMESPACE to knot::render): each file's text, by its file name.
-# render/ embeds shaders (embeddedShader) and assets/*.obj (embeddedAsset); core/ embeds
+# render/ embeds shaders (embeddedShader) and assets/*.ply (embeddedAsset); core/ embeds
 # the knot table assets/knots/*.tsv (knot::core::embeddedKnotData).
 string(REPLACE "|" ";" FILES "${FILES}")
 if(NOT FUNC)

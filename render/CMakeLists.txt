@@ -22,7 +22,7 @@ add_custom_command(
   COMMENT "Embedding GLSL shaders" VERBATIM)
 
 # Meshes in assets/ (the fingertip) are embedded the same way.
-file(GLOB KNOT_ASSET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/*.obj)
+file(GLOB KNOT_ASSET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/*.ply)
 set(KNOT_EMBEDDED_ASSETS ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp)
 string(REPLACE ";" "|" KNOT_ASSET_LIST "${KNOT_ASSET_FILES}")
 add_custom_command(

@@ -6,7 +6,7 @@
 
 namespace knot::render {
 
-// The text of assets/<name> (e.g. "fingertip.obj"), or an empty string if unknown.
+// The text of assets/<name> (e.g. "fingertip.ply"), or an empty string if unknown.
 std::string embeddedAsset(const std::string& name);
 
 }  // namespace knot::render

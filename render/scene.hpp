@@ -94,7 +94,7 @@ struct RopeNode {
 
 // The shape of a finger marker.
 enum class FingerShape {
-  Fingertip,  // the fingertip mesh of assets/fingertip.obj
+  Fingertip,  // the fingertip mesh of assets/fingertip.ply
   Sphere,     // a plain sphere
 };
 

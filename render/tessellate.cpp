@@ -280,13 +280,19 @@ TriMesh cylinderMesh(const Vector3d& a, const Vector3d& b, double radius, int si
 
 namespace {
 
+// The assets are PLY rather than OBJ: assimp's OBJ reader sets up a 16 MB stream buffer
+// (its IOStreamBuffer's default cache) however small the file, which costs a process about
+// 35 ms of first-touch page faults here; its PLY reader reads the full fingertip in about
+// 2 ms (docs/performance.md, "Fixed costs of a process"). The PLY files list each part's
+// vertices in the order its faces first use them, so the mesh is the same, bit for bit, as
+// the OBJ import it replaces.
 core::Result<TriMesh> readFingertip(const std::string& file) {
   const std::string text = embeddedAsset(file);
   if (text.empty()) return core::Error::internal("fingertipMesh(): assets/" + file + " is not embedded");
   Assimp::Importer importer;
   const aiScene* s = importer.ReadFileFromMemory(
       text.data(), text.size(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals,
-      "obj");
+      "ply");
   if (!s || s->mNumMeshes == 0)
     return core::Error::internal("fingertipMesh(): assimp cannot read " + file + ": " + importer.GetErrorString());
   TriMesh out;
@@ -310,8 +316,8 @@ core::Result<TriMesh> readFingertip(const std::string& file) {
 
 core::Result<TriMesh> fingertipMesh(int level) {
   // Each level is read once, when first asked for, so that a picture pays only for the
-  // level it draws: assimp's OBJ reader takes about 30 ms a file, however small.
-  static const char* const files[kFingertipLevels] = {"fingertip.obj", "fingertip-lod1.obj", "fingertip-lod2.obj"};
+  // level it draws.
+  static const char* const files[kFingertipLevels] = {"fingertip.ply", "fingertip-lod1.ply", "fingertip-lod2.ply"};
   static std::once_flag read[kFingertipLevels];
   static std::optional<core::Result<TriMesh>> meshes[kFingertipLevels];
   const int l = std::clamp(level, 0, kFingertipLevels - 1);

@@ -80,9 +80,9 @@ TriMesh sphereMesh(const Eigen::Vector3d& center, double radius, int rings = 12,
 // A capped cylinder from a to b.
 TriMesh cylinderMesh(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, int sides = 20);
 
-// The fingertip asset (assets/fingertip.obj, embedded at build time, read with assimp):
+// The fingertip asset (assets/fingertip.ply, embedded at build time, read with assimp):
 // tip at the origin, the finger along +z, radius 1. Levels of detail 1 and 2 are the same
-// fingertip with fewer triangles (assets/fingertip-lod1.obj, -lod2.obj: 24, 16 and 10
+// fingertip with fewer triangles (assets/fingertip-lod1.ply, -lod2.ply: 24, 16 and 10
 // vertices around, 896, 292 and 116 triangles).
 core::Result<TriMesh> fingertipMesh(int level = 0);
 constexpr int kFingertipLevels = 3;
