@@ -49,7 +49,7 @@ struct VideoOptions {
   int height = 0;
   double fps = 30;  // frames per second (the time base is 1/fps, rational approximation)
   int h264Crf = 18;                    // x264 constant rate factor (0 = lossless .. 51)
-  std::string h264Preset = "veryfast"; // x264 preset (docs/animation.md: the size, quality and speed of each)
+  std::string h264Preset = "superfast"; // x264 preset (docs/animation.md: the size, quality and speed of each)
   int vp9Crf = 32;                     // libvpx-vp9 constant quality (0..63)
   int gifColors = 256;                 // palette entries (one is kept for transparency)
   GifDither gifDither = GifDither::None;

@@ -219,7 +219,7 @@ const std::vector<Subcommand>& subcommands() {
                {"--caption", "T:TEXT", "a named keyframe at T seconds, drawn as a caption (repeat)"},
                {"--no-captions", "", "do not draw captions"},
                {"--crf", "N", "H.264 quality, 0 to 51 (default 18)"},
-               {"--preset", "NAME", "x264 preset: ultrafast ... placebo (default veryfast; docs/animation.md)"},
+               {"--preset", "NAME", "x264 preset: ultrafast ... placebo (default superfast; docs/animation.md)"},
                {"--progress", "MODE", "auto (default): a bar if stderr is a terminal and not --quiet; bar;\n"
                                       "json: one JSON line per event on stderr, and no other note; none"},
                layoutOption(kLayoutText), cutOption(), tableOption(), columnOption(), smoothOption()},

@@ -1,13 +1,15 @@
 // Whole animations as `knotbench animate` makes them (app::Session: the knot laid out and
 // lifted, a tying motion planned and certified, the camera fitted, every frame rendered
 // and encoded), for the README's tying motions and the double coin's orbit with
-// fingertips, all with shadows and 4x MSAA. Three ways, in the same run:
+// fingertips, all with shadows and 4x MSAA. Six ways, in the same run:
 //   mode 0: end to end, encoding overlapped with rendering (the default);
 //   mode 1: end to end, each frame encoded before the next is rendered (the sequential path);
 //   mode 2: the same preparation and frames, rendered only (no encoder);
 //   mode 3: the sequential path with x264's `medium` preset (the encoding of before);
 //   mode 4: end to end, overlapped, with one rendering thread (mode 0 has two: the
-//           renderer and its twin, render::Renderer::parallelTwin).
+//           renderer and its twin, render::Renderer::parallelTwin);
+//   mode 5: end to end, overlapped, with x264's `veryfast` preset (the default before
+//           `superfast`).
 // fps is frames per second of wall-clock time for the whole job, planning included;
 // cpu_ms is the CPU time of the whole process (every thread: llvmpipe's, the encoder's,
 // the caller's) per frame, and fps_2cores = 2000 / cpu_ms the rate two idle cores would
@@ -94,9 +96,10 @@ void BM_Animate(benchmark::State& state) {
     options.renderer = [] { return render::Renderer::create(render::GlBackend::OSMesa); };
     app::Session s(options);
     app::AnimateArgs a = sessionFor(s, c, height);
-    a.overlapEncoding = mode == 0 || mode == 4;
+    a.overlapEncoding = mode == 0 || mode == 4 || mode == 5;
     a.renderThreads = mode == 4 ? 1 : 0;
     if (mode == 3) a.preset = "medium";
+    if (mode == 5) a.preset = "veryfast";
     const auto t0 = std::chrono::steady_clock::now();
     auto prepared = s.prepareAnimation(a);
     if (!prepared) {
@@ -131,7 +134,7 @@ void BM_Animate(benchmark::State& state) {
   state.counters["cpu_ms"] = 1e3 * cpu / std::max(frames, 1.0);
   state.counters["fps_2cores"] = 2 * std::max(frames, 1.0) / std::max(cpu, 1e-9);
   static const char* modes[] = {"overlapped", "sequential", "render only", "sequential, x264 medium",
-                                "overlapped, one rendering thread"};
+                                "overlapped, one rendering thread", "overlapped, x264 veryfast"};
   state.SetLabel(std::string(c.label) + ", " + std::to_string(height * 16 / 9) + "x" + std::to_string(height) + ", " +
                  modes[mode]);
 }
@@ -139,7 +142,7 @@ void BM_Animate(benchmark::State& state) {
 void animateArgs(benchmark::internal::Benchmark* b) {
   for (int c = 0; c < int(std::size(kCases)); ++c)
     for (int h : {720, 360})
-      for (int mode : {0, 1, 2, 3, 4}) b->Args({c, h, mode});
+      for (int mode : {0, 1, 2, 3, 4, 5}) b->Args({c, h, mode});
 }
 BENCHMARK(BM_Animate)->Apply(animateArgs)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
