@@ -3,11 +3,13 @@
 // against a floor: a minimal OSMesa program that draws the very same triangles with the
 // same shaders and MSAA, from buffers uploaded once, and reads the pixels back. And the
 // cost of the depth cues: a frame of the double coin's weave with and without shadows
-// (and the outline), as a ratio.
+// (and the outline), as a ratio. And the parts of a shadowed lift frame with fingertips (the
+// orbit's picture), each left out in turn through the options a user has.
 // Run: build/tests/bench/render_bench  (figures in docs/performance.md)
 
 #include <GL/osmesa.h>
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <iostream>
@@ -271,7 +273,85 @@ void BM_DepthCuesWeaveFrame(benchmark::State& state) {
   state.SetLabel("double-coin-paper weave, middle frame, " + (*r)->info().glRenderer);
 }
 
+// CPU time of the whole process so far (every thread: llvmpipe's rasterizers do most of
+// the work), in ms.
+double processCpuMs() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return 1e3 * double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-3 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// The double coin's lift as its orbit draws it at 1280x720 (shadows, a fingertip at every
+// grasp vertex, the grid, 4x MSAA), and the same frame with one part left out, through
+// the options a user has (--no-shadows, --no-fingers, --no-grid, --samples 1): each variant
+// timed on its own within every iteration, as wall and process CPU per frame, and the
+// CPU ratio to the full frame.
+void BM_LiftFrameParts(benchmark::State& state) {
+  auto r = render::Renderer::create();
+  if (!r) {
+    state.SkipWithError(r.error().message.c_str());
+    return;
+  }
+  auto built = core::build([] {
+    core::BuildSpec spec;
+    spec.knot.text = "double-coin";
+    return spec;
+  }());
+  if (!built) {
+    state.SkipWithError(built.error().message.c_str());
+    return;
+  }
+  struct Variant {
+    const char* name;
+    bool shadows, fingers, grid;
+    int samples;
+  };
+  static const Variant variants[] = {{"full", true, true, true, 4},         {"no_shadows", false, true, true, 4},
+                                     {"no_fingers", true, false, true, 4},  {"no_grid", true, true, false, 4},
+                                     {"one_sample", true, true, true, 1},   {"plain_one_sample", false, true, true, 1}};
+  constexpr int kVariants = int(std::size(variants));
+  std::vector<render::Scene> scenes;
+  std::vector<render::RenderSettings> settings;
+  render::Camera camera;
+  for (const Variant& v : variants) {
+    render::ViewOptions o;
+    o.width = kWidth;
+    o.height = kHeight;
+    o.shadows = v.shadows;
+    o.fingers = v.fingers;
+    o.grid = v.grid;
+    scenes.push_back(render::liftScene(built->lift, o));
+    if (scenes.size() == 1) camera = render::liftCamera(scenes[0], o, double(kWidth) / kHeight);
+    render::RenderSettings rs;
+    rs.width = kWidth;
+    rs.height = kHeight;
+    rs.samples = v.samples;
+    settings.push_back(rs);
+  }
+  for (int i = 0; i < kVariants; ++i) (void)(*r)->render(scenes[std::size_t(i)], camera, settings[std::size_t(i)]);
+  double wall[kVariants] = {}, cpu[kVariants] = {};
+  for (auto _ : state) {
+    for (int i = 0; i < kVariants; ++i) {
+      const double c0 = processCpuMs();
+      const auto t0 = std::chrono::steady_clock::now();
+      auto img = (*r)->render(scenes[std::size_t(i)], camera, settings[std::size_t(i)]);
+      benchmark::DoNotOptimize(img);
+      wall[i] += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      cpu[i] += processCpuMs() - c0;
+    }
+  }
+  const double n = double(state.iterations());
+  for (int i = 0; i < kVariants; ++i) {
+    const std::string name = variants[i].name;
+    state.counters[name + "_cpu_ms"] = cpu[i] / n;
+    state.counters[name + "_ms"] = wall[i] / n;
+    if (i > 0) state.counters[name + "_cpu_ratio"] = cpu[i] / cpu[0];
+  }
+  state.SetLabel("double-coin lift, 1280x720, " + (*r)->info().glRenderer);
+}
+
 BENCHMARK(BM_RendererDoubleCoinLift)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_LiftFrameParts)->Unit(benchmark::kMillisecond)->MinTime(5.0)->UseRealTime();
 BENCHMARK(BM_DepthCuesWeaveFrame)->Unit(benchmark::kMillisecond)->MinTime(5.0);
 BENCHMARK(BM_FloorMinimalOsmesa)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
