@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 
 #include "render/gl_functions.hpp"
 
@@ -161,6 +162,13 @@ class OsMesaContext final : public GlContext {
 
 void* eglProc(const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); }
 
+// Every EGL context of the process shares the one surfaceless display, and EGL counts no
+// references to it: eglTerminate would end every context on it, another thread's too. So
+// the display is initialized under a lock with a count of the contexts that hold it, and
+// terminated when the last of them goes.
+std::mutex gEglDisplayLock;
+int gEglDisplayUsers = 0;
+
 class EglContext final : public GlContext {
  public:
   ~EglContext() override {
@@ -170,7 +178,10 @@ class EglContext final : public GlContext {
         eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         eglDestroyContext(display_, context_);
       }
-      eglTerminate(display_);
+      if (holdsDisplay_) {
+        std::lock_guard<std::mutex> lock(gEglDisplayLock);
+        if (--gEglDisplayUsers == 0) eglTerminate(display_);
+      }
     }
     if (tCurrent == this) tCurrent = nullptr;
   }
@@ -181,9 +192,14 @@ class EglContext final : public GlContext {
         reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (!getPlatformDisplay) return Error::runtime("GL context: EGL has no eglGetPlatformDisplayEXT");
     display_ = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-    EGLint major = 0, minor = 0;
-    if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, &major, &minor))
-      return Error::runtime("GL context: no EGL surfaceless display (EGL_MESA_platform_surfaceless)");
+    {
+      std::lock_guard<std::mutex> lock(gEglDisplayLock);
+      EGLint major = 0, minor = 0;
+      if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, &major, &minor))
+        return Error::runtime("GL context: no EGL surfaceless display (EGL_MESA_platform_surfaceless)");
+      holdsDisplay_ = true;
+      ++gEglDisplayUsers;
+    }
     if (!eglBindAPI(EGL_OPENGL_API)) return Error::runtime("GL context: EGL cannot bind the OpenGL API");
     const EGLint attrs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
                             EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
@@ -227,6 +243,7 @@ class EglContext final : public GlContext {
   }
   EGLDisplay display_ = EGL_NO_DISPLAY;
   EGLContext context_ = EGL_NO_CONTEXT;
+  bool holdsDisplay_ = false;  // counted in gEglDisplayUsers
   ResolveTarget target_;
 };
 

@@ -3,8 +3,8 @@
 // against a floor: a minimal OSMesa program that draws the very same triangles with the
 // same shaders and MSAA, from buffers uploaded once, and reads the pixels back. And the
 // cost of the depth cues: a frame of the double coin's weave with and without shadows
-// (and the outline), as a ratio. And the parts of a shadowed lift frame with fingertips (the
-// orbit's picture), each left out in turn through the options a user has.
+// (and the outline), as a ratio. And the parts of the double coin's shadowed lift frame with
+// fingertips, each left out in turn through the options a user has.
 // Run: build/tests/bench/render_bench  (figures in docs/performance.md)
 
 #include <GL/osmesa.h>
@@ -281,8 +281,8 @@ double processCpuMs() {
   return 1e3 * double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-3 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-// The double coin's lift as its orbit draws it at 1280x720 (shadows, a fingertip at every
-// grasp vertex, the grid, 4x MSAA), and the same frame with one part left out, through
+// The double coin's lift view at 1280x720 from its still camera (shadows, a fingertip at
+// every grasp vertex, the grid, 4x MSAA), and the same frame with one part left out, through
 // the options a user has (--no-shadows, --no-fingers, --no-grid, --samples 1): each variant
 // timed on its own within every iteration, as wall and process CPU per frame, and the
 // CPU ratio to the full frame.

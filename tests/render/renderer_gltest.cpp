@@ -447,6 +447,34 @@ TEST(RendererGLTest, RenderersOfBothBackEndsTakeTurnsInOneThread) {
   }
 }
 
+TEST(RendererGLTest, AnEglRendererDroppedLeavesAnotherOneDrawing) {
+  // Every EGL context shares the one surfaceless display, and eglTerminate ends every
+  // context on it: the first renderer's destructor used to terminate the display under the
+  // second one, whose next frame then failed in eglMakeCurrent.
+  if (auto probe = Renderer::create(GlBackend::EglSurfaceless); !probe)
+    GTEST_SKIP() << "no EGL surfaceless context here: " << probe.error().message;
+  SceneSpec o;
+  o.width = 160;
+  o.height = 90;
+  const core::Diagram d = test::overhandDiagram();
+  const core::BuildResult built = test::built(d, test::simpleLift(d, 0.5));
+  auto second = Renderer::create(GlBackend::EglSurfaceless);
+  ASSERT_TRUE(second.ok()) << second.error().message;
+  std::vector<std::uint8_t> before;
+  {
+    auto first = Renderer::create(GlBackend::EglSurfaceless);
+    ASSERT_TRUE(first.ok()) << first.error().message;
+    auto a = renderScene(**first, {built, std::nullopt}, o);
+    auto b = renderScene(**second, {built, std::nullopt}, o);
+    ASSERT_TRUE(a.ok() && b.ok()) << (a.ok() ? b.error().message : a.error().message);
+    EXPECT_EQ(a->rgba, b->rgba);
+    before = b->rgba;
+  }
+  auto after = renderScene(**second, {built, std::nullopt}, o);
+  ASSERT_TRUE(after.ok()) << after.error().message;
+  EXPECT_EQ(after->rgba, before);
+}
+
 TEST(RendererGLTest, BadSizeIsAnInputError) {
   RenderSettings rs;
   rs.width = 0;
