@@ -411,26 +411,36 @@ TEST(RendererGLTest, ParallelTwinDrawsTheSamePixelsOnTheOtherBackEnd) {
   EXPECT_EQ((*back)->info().backend, test::sharedRenderer().info().backend);
 }
 
-TEST(RendererGLTest, RenderersOfBothBackEndsTakeTurnsInOneThread) {
+// Tests of EGL renderers beside other renderers: skipped where no EGL surfaceless context
+// can be made; each draws a small frame of the overhand's lift.
+class EglRenderersGLTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (auto probe = Renderer::create(GlBackend::EglSurfaceless); !probe)
+      GTEST_SKIP() << "no EGL surfaceless context here: " << probe.error().message;
+    o.width = 160;
+    o.height = 90;
+  }
+  core::Result<Image> draw(Renderer& r) const { return renderScene(r, {built, std::nullopt}, o); }
+
+  SceneSpec o;
+  const core::Diagram d = test::overhandDiagram();
+  const core::BuildResult built = test::built(d, test::simpleLift(d, 0.5));
+};
+
+TEST_F(EglRenderersGLTest, RenderersOfBothBackEndsTakeTurnsInOneThread) {
   // Run as one process, the test binary failed the twin's test after this file's EGL test
   // (GL_INVALID_VALUE in glUseProgram): EGL did nothing when asked for the context it
   // believed current, though an OSMesa one had replaced it, so the EGL renderer's draws
   // went to the OSMesa context. An EGL renderer made and dropped, then another one taking
   // turns with an OSMesa renderer in the same thread, each frame in its own context.
-  if (auto probe = Renderer::create(GlBackend::EglSurfaceless); !probe)
-    GTEST_SKIP() << "no EGL surfaceless context here: " << probe.error().message;
-  SceneSpec o;
-  o.width = 160;
-  o.height = 90;
-  const core::Diagram d = test::overhandDiagram();
-  const core::BuildResult built = test::built(d, test::simpleLift(d, 0.5));
   auto osmesa = Renderer::create(GlBackend::OSMesa);
   ASSERT_TRUE(osmesa.ok()) << osmesa.error().message;
   {
     auto first = Renderer::create(GlBackend::EglSurfaceless);
     ASSERT_TRUE(first.ok()) << first.error().message;
-    auto a = renderScene(**osmesa, {built, std::nullopt}, o);
-    auto b = renderScene(**first, {built, std::nullopt}, o);
+    auto a = draw(**osmesa);
+    auto b = draw(**first);
     ASSERT_TRUE(a.ok() && b.ok()) << (a.ok() ? b.error().message : a.error().message);
   }
   auto egl = Renderer::create(GlBackend::EglSurfaceless);
@@ -438,8 +448,8 @@ TEST(RendererGLTest, RenderersOfBothBackEndsTakeTurnsInOneThread) {
   std::vector<std::uint8_t> first;
   for (int turn = 0; turn < 3; ++turn) {
     SCOPED_TRACE("turn " + std::to_string(turn));
-    auto a = renderScene(**osmesa, {built, std::nullopt}, o);
-    auto b = renderScene(**egl, {built, std::nullopt}, o);
+    auto a = draw(**osmesa);
+    auto b = draw(**egl);
     ASSERT_TRUE(a.ok() && b.ok()) << (a.ok() ? b.error().message : a.error().message);
     EXPECT_EQ(a->rgba, b->rgba);
     if (turn == 0) first = a->rgba;
@@ -447,30 +457,23 @@ TEST(RendererGLTest, RenderersOfBothBackEndsTakeTurnsInOneThread) {
   }
 }
 
-TEST(RendererGLTest, AnEglRendererDroppedLeavesAnotherOneDrawing) {
+TEST_F(EglRenderersGLTest, AnEglRendererDroppedLeavesAnotherOneDrawing) {
   // Every EGL context shares the one surfaceless display, and eglTerminate ends every
   // context on it: the first renderer's destructor used to terminate the display under the
   // second one, whose next frame then failed in eglMakeCurrent.
-  if (auto probe = Renderer::create(GlBackend::EglSurfaceless); !probe)
-    GTEST_SKIP() << "no EGL surfaceless context here: " << probe.error().message;
-  SceneSpec o;
-  o.width = 160;
-  o.height = 90;
-  const core::Diagram d = test::overhandDiagram();
-  const core::BuildResult built = test::built(d, test::simpleLift(d, 0.5));
   auto second = Renderer::create(GlBackend::EglSurfaceless);
   ASSERT_TRUE(second.ok()) << second.error().message;
   std::vector<std::uint8_t> before;
   {
     auto first = Renderer::create(GlBackend::EglSurfaceless);
     ASSERT_TRUE(first.ok()) << first.error().message;
-    auto a = renderScene(**first, {built, std::nullopt}, o);
-    auto b = renderScene(**second, {built, std::nullopt}, o);
+    auto a = draw(**first);
+    auto b = draw(**second);
     ASSERT_TRUE(a.ok() && b.ok()) << (a.ok() ? b.error().message : a.error().message);
     EXPECT_EQ(a->rgba, b->rgba);
     before = b->rgba;
   }
-  auto after = renderScene(**second, {built, std::nullopt}, o);
+  auto after = draw(**second);
   ASSERT_TRUE(after.ok()) << after.error().message;
   EXPECT_EQ(after->rgba, before);
 }
