@@ -552,7 +552,10 @@ Result<Diagram> layoutMinimal(const GaussCode& code, const CompactOptions& optio
   // walks: 13 times), and what is measured in diagram units with it (a tying motion's
   // feed of one unit per second: 107 s instead of 15). Scaled back by the power of two
   // nearest the compact drawing's size: exact, so the certificate decides the same.
-  const int exponent = static_cast<int>(std::lround(std::log2(compactDiameter / diameterOf(d.vertices))));
+  const double minimalDiameter = diameterOf(d.vertices);
+  const int exponent = compactDiameter > 0 && minimalDiameter > 0
+                           ? static_cast<int>(std::lround(std::log2(compactDiameter / minimalDiameter)))
+                           : 0;
   if (exponent != 0)
     for (Vec& p : d.vertices) p = Vec(std::ldexp(p.x(), exponent), std::ldexp(p.y(), exponent));
   d.method = "minimal";

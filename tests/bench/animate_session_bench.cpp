@@ -18,7 +18,6 @@
 // Run: build/tests/bench/animate_session_bench (figures and commands in docs/performance.md).
 #include <benchmark/benchmark.h>
 
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -28,6 +27,7 @@
 #include <stdexcept>
 
 #include "app/exec/session.hpp"
+#include "bench/bench_cpu.hpp"
 #include "render/motion_view.hpp"
 
 namespace {
@@ -50,13 +50,6 @@ const Case kCases[] = {
     {"7_1 untangle", "7_1", "untangle"},
     {"8_18 orbit (fingertips)", "double-coin", "orbit"},
 };
-
-// CPU seconds of this process so far (all threads).
-double processCpu() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
 
 std::string benchDir() {
   std::string t = (std::filesystem::temp_directory_path() / "knotbench-session-bench-XXXXXX").string();
@@ -91,7 +84,7 @@ void BM_Animate(benchmark::State& state) {
   const int height = int(state.range(1)), mode = int(state.range(2));
   double frames = 0, prepare = 0, cpu = 0;
   for (auto _ : state) {
-    const double cpu0 = processCpu();
+    const double cpu0 = bench::processCpuSeconds();
     app::SessionOptions options;
     options.renderer = [] { return render::Renderer::create(render::GlBackend::OSMesa); };
     app::Session s(options);
@@ -126,7 +119,7 @@ void BM_Animate(benchmark::State& state) {
       }
     }
     frames += tl.frameCount;
-    cpu += processCpu() - cpu0;
+    cpu += bench::processCpuSeconds() - cpu0;
   }
   state.counters["frames"] = frames / double(state.iterations());
   state.counters["fps"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);

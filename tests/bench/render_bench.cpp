@@ -9,11 +9,11 @@
 
 #include <GL/osmesa.h>
 #include <benchmark/benchmark.h>
-#include <sys/resource.h>
 
 #include <chrono>
 #include <iostream>
 
+#include "bench/bench_cpu.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "render/camera.hpp"
 #include "render/embedded_shaders.hpp"
@@ -273,14 +273,6 @@ void BM_DepthCuesWeaveFrame(benchmark::State& state) {
   state.SetLabel("double-coin-paper weave, middle frame, " + (*r)->info().glRenderer);
 }
 
-// CPU time of the whole process so far (every thread: llvmpipe's rasterizers do most of
-// the work), in ms.
-double processCpuMs() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return 1e3 * double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-3 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
 // The double coin's lift view at 1280x720 from its still camera (shadows, a fingertip at
 // every grasp vertex, the grid, 4x MSAA), and the same frame with one part left out, through
 // the options a user has (--no-shadows, --no-fingers, --no-grid, --samples 1): each variant
@@ -332,12 +324,12 @@ void BM_LiftFrameParts(benchmark::State& state) {
   double wall[kVariants] = {}, cpu[kVariants] = {};
   for (auto _ : state) {
     for (int i = 0; i < kVariants; ++i) {
-      const double c0 = processCpuMs();
+      const double c0 = bench::processCpuSeconds();  // every thread: llvmpipe's do most of it
       const auto t0 = std::chrono::steady_clock::now();
       auto img = (*r)->render(scenes[std::size_t(i)], camera, settings[std::size_t(i)]);
       benchmark::DoNotOptimize(img);
       wall[i] += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      cpu[i] += processCpuMs() - c0;
+      cpu[i] += 1e3 * (bench::processCpuSeconds() - c0);
     }
   }
   const double n = double(state.iterations());
