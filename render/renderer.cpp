@@ -48,6 +48,15 @@ Result<std::unique_ptr<Renderer>> Renderer::parallelTwin() const {
   return twin;
 }
 
+TwinRasterizerThreads::TwinRasterizerThreads() {
+  if (std::getenv("LP_NUM_THREADS")) return;
+  set_ = ::setenv("LP_NUM_THREADS", "0", 0) == 0;
+}
+
+TwinRasterizerThreads::~TwinRasterizerThreads() {
+  if (set_) ::unsetenv("LP_NUM_THREADS");
+}
+
 const RendererInfo& Renderer::info() const { return backend_->info(); }
 
 std::vector<std::string> Renderer::programNames() const { return backend_->programNames(); }

@@ -59,4 +59,28 @@ class Renderer {
   std::unique_ptr<RenderBackend> backend_;
 };
 
+// While one lives, the screen a renderer's twin opens (Renderer::parallelTwin) has no
+// rasterizer threads of its own: llvmpipe's LP_NUM_THREADS=0, so the thread that draws with
+// the twin rasterizes its frames itself. With two renderers on two cores, a second set of
+// rasterizer threads only contends with the first: a 1280x720 orbit takes about 5 % longer
+// with it (docs/performance.md). The renderer already made keeps its screen and its
+// threads, so a single image, drawn with no twin, keeps them too. Nothing changes where the
+// environment already sets LP_NUM_THREADS.
+//
+// llvmpipe reads the variable when a screen opens, so this sets the process's environment
+// and restores it when it goes: make it, and let it go, while no other thread of the
+// process can read the environment (before an animation's threads start, after they end).
+class TwinRasterizerThreads {
+ public:
+  TwinRasterizerThreads();
+  ~TwinRasterizerThreads();
+  TwinRasterizerThreads(const TwinRasterizerThreads&) = delete;
+  TwinRasterizerThreads& operator=(const TwinRasterizerThreads&) = delete;
+  // Whether this one set the variable (false where the environment had it).
+  bool active() const { return set_; }
+
+ private:
+  bool set_ = false;
+};
+
 }  // namespace knot::render

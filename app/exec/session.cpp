@@ -599,6 +599,10 @@ Result<Session::PreparedAnimation> Session::prepareAnimation(AnimateArgs a) {
   // parallelTwin: the same pixels on rasterizer threads of its own); where there is none,
   // its maker fails in that thread and this thread renders every frame.
   job.renderThreads = std::clamp(a.renderThreads, 1, 2);
+  // The twin opens its screen in its own thread, after this returns: with no rasterizer
+  // threads of its own (render::TwinRasterizerThreads; the first renderer's screen is open
+  // already and keeps its threads). Set here, before any thread of the job starts.
+  if (job.renderThreads > 1) prepared.twinThreads = std::make_shared<const render::TwinRasterizerThreads>();
   if (job.renderThreads > 1)
     prepared.moreFrames = [primary = *r, sourceFor]() -> Result<FrameSource> {
       auto made = primary->parallelTwin();

@@ -136,6 +136,9 @@ class Session {
     std::vector<std::string> lines;          // printed before the files (the web-size note)
     std::shared_ptr<const TyingSetup> setup;  // a tying motion's
     std::optional<std::string> motionJson;   // where its certified motion goes
+    // With a second rendering thread: its twin's screen without rasterizer threads of its
+    // own, while this lives (render::TwinRasterizerThreads; keep it past runAnimation).
+    std::shared_ptr<const render::TwinRasterizerThreads> twinThreads;
   };
   // Everything `animate` does before the first frame (tests/bench/animate_bench.cpp times
   // the parts apart).

@@ -1,7 +1,7 @@
 // Whole animations as `knotbench animate` makes them (app::Session: the knot laid out and
 // lifted, a tying motion planned and certified, the camera fitted, every frame rendered
 // and encoded), for the README's tying motions and the double coin's orbit with
-// fingertips, all with shadows and 4x MSAA. Six ways, in the same run:
+// fingertips, all with shadows and 4x MSAA. Seven ways, in the same run:
 //   mode 0: end to end, encoding overlapped with rendering (the default);
 //   mode 1: end to end, each frame encoded before the next is rendered (the sequential path);
 //   mode 2: the same preparation and frames, rendered only (no encoder);
@@ -9,7 +9,10 @@
 //   mode 4: end to end, overlapped, with one rendering thread (mode 0 has two: the
 //           renderer and its twin, render::Renderer::parallelTwin);
 //   mode 5: end to end, overlapped, with x264's `veryfast` preset (the default before
-//           `superfast`).
+//           `superfast`);
+//   mode 6: mode 0 with the twin's rasterizer threads of its own, as many as cores
+//           (LP_NUM_THREADS set for the run, so render::TwinRasterizerThreads leaves it;
+//           the twin had them before).
 // fps is frames per second of wall-clock time for the whole job, planning included;
 // cpu_ms is the CPU time of the whole process (every thread: llvmpipe's, the encoder's,
 // the caller's) per frame, and fps_2cores = 2000 / cpu_ms the rate two idle cores would
@@ -23,8 +26,11 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <thread>
 
 #include "app/exec/session.hpp"
 #include "bench/bench_cpu.hpp"
@@ -85,11 +91,23 @@ void BM_Animate(benchmark::State& state) {
   double frames = 0, prepare = 0, cpu = 0;
   for (auto _ : state) {
     const double cpu0 = bench::processCpuSeconds();
+    struct OwnThreads {  // mode 6; a value the caller set comes back after the run
+      bool on;
+      const char* before = std::getenv("LP_NUM_THREADS");
+      std::string kept = before ? before : "";
+      explicit OwnThreads(bool o) : on(o) {
+        if (on) setenv("LP_NUM_THREADS", std::to_string(std::max(1u, std::thread::hardware_concurrency())).c_str(), 1);
+      }
+      ~OwnThreads() {
+        if (on && before) setenv("LP_NUM_THREADS", kept.c_str(), 1);
+        else if (on) unsetenv("LP_NUM_THREADS");
+      }
+    } ownThreads(mode == 6);
     app::SessionOptions options;
     options.renderer = [] { return render::Renderer::create(render::GlBackend::OSMesa); };
     app::Session s(options);
     app::AnimateArgs a = sessionFor(s, c, height);
-    a.overlapEncoding = mode == 0 || mode == 4 || mode == 5;
+    a.overlapEncoding = mode == 0 || mode == 4 || mode == 5 || mode == 6;
     a.renderThreads = mode == 4 ? 1 : 0;
     if (mode == 3) a.preset = "medium";
     if (mode == 5) a.preset = "veryfast";
@@ -127,7 +145,8 @@ void BM_Animate(benchmark::State& state) {
   state.counters["cpu_ms"] = 1e3 * cpu / std::max(frames, 1.0);
   state.counters["fps_2cores"] = 2 * std::max(frames, 1.0) / std::max(cpu, 1e-9);
   static const char* modes[] = {"overlapped", "sequential", "render only", "sequential, x264 medium",
-                                "overlapped, one rendering thread", "overlapped, x264 veryfast"};
+                                "overlapped, one rendering thread", "overlapped, x264 veryfast",
+                                "overlapped, the twin's own rasterizer threads"};
   state.SetLabel(std::string(c.label) + ", " + std::to_string(height * 16 / 9) + "x" + std::to_string(height) + ", " +
                  modes[mode]);
 }
@@ -135,7 +154,7 @@ void BM_Animate(benchmark::State& state) {
 void animateArgs(benchmark::internal::Benchmark* b) {
   for (int c = 0; c < int(std::size(kCases)); ++c)
     for (int h : {720, 360})
-      for (int mode : {0, 1, 2, 3, 4, 5}) b->Args({c, h, mode});
+      for (int mode : {0, 1, 2, 3, 4, 5, 6}) b->Args({c, h, mode});
 }
 BENCHMARK(BM_Animate)->Apply(animateArgs)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 

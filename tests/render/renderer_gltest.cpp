@@ -4,7 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
+#include <iterator>
+#include <string>
+#include <thread>
 
 #include "render/camera.hpp"
 #include "render/diagram_geometry.hpp"
@@ -409,6 +414,67 @@ TEST(RendererGLTest, ParallelTwinDrawsTheSamePixelsOnTheOtherBackEnd) {
   auto back = (*twin)->parallelTwin();
   ASSERT_TRUE(back.ok()) << back.error().message;
   EXPECT_EQ((*back)->info().backend, test::sharedRenderer().info().backend);
+}
+
+// The threads of this process (each one a folder of /proc/self/task).
+std::size_t processThreads() {
+  const std::filesystem::directory_iterator tasks("/proc/self/task");
+  return std::size_t(std::distance(tasks, std::filesystem::directory_iterator{}));
+}
+
+TEST(TwinRasterizerThreadsTest, SetsNoRasterizerThreadsWhileItLivesAndLeavesAValueTheUserSet) {
+  const char* before = std::getenv("LP_NUM_THREADS");
+  const std::string kept = before ? before : "";
+  unsetenv("LP_NUM_THREADS");
+  {
+    const TwinRasterizerThreads none;
+    EXPECT_TRUE(none.active());
+    ASSERT_NE(std::getenv("LP_NUM_THREADS"), nullptr);
+    EXPECT_STREQ(std::getenv("LP_NUM_THREADS"), "0");
+  }
+  EXPECT_EQ(std::getenv("LP_NUM_THREADS"), nullptr);
+  setenv("LP_NUM_THREADS", "3", 1);
+  {
+    const TwinRasterizerThreads none;
+    EXPECT_FALSE(none.active());
+    EXPECT_STREQ(std::getenv("LP_NUM_THREADS"), "3");
+  }
+  EXPECT_STREQ(std::getenv("LP_NUM_THREADS"), "3");
+  if (before) setenv("LP_NUM_THREADS", kept.c_str(), 1);
+  else unsetenv("LP_NUM_THREADS");
+}
+
+// A twin made while the setting lives starts no rasterizer threads (llvmpipe starts one
+// per core otherwise) and draws the same pixels as one made without it.
+TEST(TwinRasterizerThreadsTest, ATwinMadeWhileItLivesStartsNoRasterizerThreadsAndDrawsTheSamePixels) {
+  if (std::getenv("LP_NUM_THREADS")) GTEST_SKIP() << "LP_NUM_THREADS is set for this run";
+  SceneSpec o;
+  o.width = 240;
+  o.height = 136;
+  o.style.shadows = true;
+  const core::Diagram d = test::overhandDiagram();
+  const core::BuildResult built = test::built(d, test::simpleLift(d, 0.5));
+  // The twin's back end opens its screen anew for each twin here: no other renderer of
+  // that back end lives in this test.
+  std::size_t startedWith = 0, startedWithout = 0;
+  std::vector<std::uint8_t> with, without;
+  for (bool setting : {false, true}) {
+    std::optional<TwinRasterizerThreads> none;
+    if (setting) none.emplace();
+    const std::size_t threads = processThreads();
+    auto twin = test::sharedRenderer().parallelTwin();
+    if (!twin) GTEST_SKIP() << "no twin here: " << twin.error().message;
+    auto img = renderScene(**twin, {built, std::nullopt}, o);
+    ASSERT_TRUE(img.ok()) << img.error().message;
+    (setting ? startedWith : startedWithout) = processThreads() - threads;
+    (setting ? with : without) = img->rgba;
+  }
+  EXPECT_EQ(with, without);
+  if (std::thread::hardware_concurrency() >= 2) {
+    EXPECT_LE(startedWith + 2, startedWithout) << "with the setting " << startedWith << " threads, without "
+                                               << startedWithout;
+  }
+  EXPECT_EQ(std::getenv("LP_NUM_THREADS"), nullptr);
 }
 
 // Tests of EGL renderers beside other renderers: skipped where no EGL surfaceless context
