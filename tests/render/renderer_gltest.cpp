@@ -417,9 +417,9 @@ TEST(RendererGLTest, ParallelTwinDrawsTheSamePixelsOnTheOtherBackEnd) {
 }
 
 // The threads of this process (each one a folder of /proc/self/task).
-std::size_t processThreads() {
+long processThreads() {
   const std::filesystem::directory_iterator tasks("/proc/self/task");
-  return std::size_t(std::distance(tasks, std::filesystem::directory_iterator{}));
+  return long(std::distance(tasks, std::filesystem::directory_iterator{}));
 }
 
 TEST(TwinRasterizerThreadsTest, SetsNoRasterizerThreadsWhileItLivesAndLeavesAValueTheUserSet) {
@@ -456,12 +456,12 @@ TEST(TwinRasterizerThreadsTest, ATwinMadeWhileItLivesStartsNoRasterizerThreadsAn
   const core::BuildResult built = test::built(d, test::simpleLift(d, 0.5));
   // The twin's back end opens its screen anew for each twin here: no other renderer of
   // that back end lives in this test.
-  std::size_t startedWith = 0, startedWithout = 0;
+  long startedWith = 0, startedWithout = 0;
   std::vector<std::uint8_t> with, without;
   for (bool setting : {false, true}) {
     std::optional<TwinRasterizerThreads> none;
     if (setting) none.emplace();
-    const std::size_t threads = processThreads();
+    const long threads = processThreads();
     auto twin = test::sharedRenderer().parallelTwin();
     if (!twin) GTEST_SKIP() << "no twin here: " << twin.error().message;
     auto img = renderScene(**twin, {built, std::nullopt}, o);
