@@ -30,12 +30,13 @@ class Renderer {
   static core::Result<std::unique_ptr<Renderer>> fromEnvironment();
   // A renderer that draws nothing and records each frame into `recorder`: no GL needed.
   static std::unique_ptr<Renderer> recording(std::shared_ptr<FrameRecorder> recorder);
-  // Another renderer drawing the same pixels as this one on rasterizer threads of its own,
-  // so that two threads can render frames at once and fill each other's idle time (an
-  // animation's frames: app/exec/animation.hpp). llvmpipe runs one set of rasterizer
-  // threads per screen, and a process has one screen per back end, so the twin is on the
-  // other GL back end (OSMesa's twin is on EGL, EGL's on OSMesa), and only when its
-  // GL_RENDERER, GL_VERSION and sample limit are this one's. Error::runtime when there is
+  // Another renderer drawing the same pixels as this one on a screen of its own, so that
+  // two threads can render frames at once and fill each other's idle time (an animation's
+  // frames: app/exec/animation.hpp). llvmpipe's rasterizer threads belong to a screen, and
+  // a process has one screen per back end, so a second renderer on the same back end would
+  // share this one's; the twin is on the other GL back end (OSMesa's twin is on EGL, EGL's
+  // on OSMesa), and only when its GL_RENDERER, GL_VERSION and sample limit are this one's. An animation opens it with no rasterizer threads of its own
+  // (TwinRasterizerThreads, below). Error::runtime when there is
   // none: a recording renderer, the other back end missing, or another driver behind it.
   // Made current in the calling thread, like create().
   core::Result<std::unique_ptr<Renderer>> parallelTwin() const;

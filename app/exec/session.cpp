@@ -596,14 +596,14 @@ Result<Session::PreparedAnimation> Session::prepareAnimation(AnimateArgs a) {
   prepared.frames = sourceFor(**r);
   prepared.setup = setup;
   // A second rendering thread draws with the renderer's twin (render::Renderer::
-  // parallelTwin: the same pixels on rasterizer threads of its own); where there is none,
+  // parallelTwin: the same pixels on the other GL back end's screen); where there is none,
   // its maker fails in that thread and this thread renders every frame.
   job.renderThreads = std::clamp(a.renderThreads, 1, 2);
-  // The twin opens its screen in its own thread, after this returns: with no rasterizer
-  // threads of its own (render::TwinRasterizerThreads; the first renderer's screen is open
-  // already and keeps its threads). Set here, before any thread of the job starts.
-  if (job.renderThreads > 1) prepared.twinThreads = std::make_shared<const render::TwinRasterizerThreads>();
-  if (job.renderThreads > 1)
+  if (job.renderThreads > 1) {
+    // The twin opens its screen in its own thread, after this returns: with no rasterizer
+    // threads of its own (render::TwinRasterizerThreads; the first renderer's screen is
+    // open already and keeps its threads). Set here, before any thread of the job starts.
+    prepared.twinThreads = std::make_shared<const render::TwinRasterizerThreads>();
     prepared.moreFrames = [primary = *r, sourceFor]() -> Result<FrameSource> {
       auto made = primary->parallelTwin();
       if (!made) return made.error();
@@ -618,6 +618,7 @@ Result<Session::PreparedAnimation> Session::prepareAnimation(AnimateArgs a) {
       owned->source = sourceFor(*owned->renderer);
       return FrameSource([owned](const core::FrameTime& ft) { return owned->source(ft); });
     };
+  }
   return prepared;
 }
 

@@ -26,7 +26,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <cstdlib>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -34,6 +34,7 @@
 
 #include "app/exec/session.hpp"
 #include "bench/bench_cpu.hpp"
+#include "support/scoped_env.hpp"
 #include "render/motion_view.hpp"
 
 namespace {
@@ -91,18 +92,10 @@ void BM_Animate(benchmark::State& state) {
   double frames = 0, prepare = 0, cpu = 0;
   for (auto _ : state) {
     const double cpu0 = bench::processCpuSeconds();
-    struct OwnThreads {  // mode 6; a value the caller set comes back after the run
-      bool on;
-      const char* before = std::getenv("LP_NUM_THREADS");
-      std::string kept = before ? before : "";
-      explicit OwnThreads(bool o) : on(o) {
-        if (on) setenv("LP_NUM_THREADS", std::to_string(std::max(1u, std::thread::hardware_concurrency())).c_str(), 1);
-      }
-      ~OwnThreads() {
-        if (on && before) setenv("LP_NUM_THREADS", kept.c_str(), 1);
-        else if (on) unsetenv("LP_NUM_THREADS");
-      }
-    } ownThreads(mode == 6);
+    // Mode 6: the twin's own threads, one per core (a value the caller set comes back after).
+    std::optional<test::ScopedEnv> ownThreads;
+    if (mode == 6)
+      ownThreads.emplace("LP_NUM_THREADS", std::to_string(std::max(1u, std::thread::hardware_concurrency())).c_str());
     app::SessionOptions options;
     options.renderer = [] { return render::Renderer::create(render::GlBackend::OSMesa); };
     app::Session s(options);

@@ -9,6 +9,7 @@
 #include "render/renderer.hpp"
 #include "render/views.hpp"
 #include "test_scenes.hpp"
+#include "support/scoped_env.hpp"
 #include "test_support.hpp"
 
 namespace knot::render {
@@ -52,11 +53,10 @@ TEST(RecordingBackend, RecordsWhatAFrameWouldDraw) {
 
 TEST(RecordingBackend, TheEnvironmentSelectsItAndItWritesJsonLines) {
   const std::string file = test::tempDir("recording") + "/frames.jsonl";
-  setenv("KNOT_GL_BACKEND", "recording", 1);
-  setenv("KNOT_RECORD", file.c_str(), 1);
-  auto r = Renderer::fromEnvironment();
-  unsetenv("KNOT_GL_BACKEND");
-  unsetenv("KNOT_RECORD");
+  auto r = [&] {
+    const test::ScopedEnv backend("KNOT_GL_BACKEND", "recording"), record("KNOT_RECORD", file.c_str());
+    return Renderer::fromEnvironment();
+  }();
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_EQ((*r)->info().backend, "recording");
   RenderSettings rs;

@@ -20,6 +20,7 @@
 #include "render/scene_spec.hpp"
 #include "render/views.hpp"
 #include "gl_support.hpp"
+#include "support/scoped_env.hpp"
 #include "test_scenes.hpp"
 
 namespace knot::render {
@@ -423,25 +424,23 @@ long processThreads() {
 }
 
 TEST(TwinRasterizerThreadsTest, SetsNoRasterizerThreadsWhileItLivesAndLeavesAValueTheUserSet) {
-  const char* before = std::getenv("LP_NUM_THREADS");
-  const std::string kept = before ? before : "";
-  unsetenv("LP_NUM_THREADS");
   {
-    const TwinRasterizerThreads none;
-    EXPECT_TRUE(none.active());
-    ASSERT_NE(std::getenv("LP_NUM_THREADS"), nullptr);
-    EXPECT_STREQ(std::getenv("LP_NUM_THREADS"), "0");
+    const test::ScopedEnv unset("LP_NUM_THREADS", nullptr);
+    {
+      const TwinRasterizerThreads none;
+      EXPECT_TRUE(none.active());
+      ASSERT_NE(std::getenv("LP_NUM_THREADS"), nullptr);
+      EXPECT_STREQ(std::getenv("LP_NUM_THREADS"), "0");
+    }
+    EXPECT_EQ(std::getenv("LP_NUM_THREADS"), nullptr);
   }
-  EXPECT_EQ(std::getenv("LP_NUM_THREADS"), nullptr);
-  setenv("LP_NUM_THREADS", "3", 1);
+  const test::ScopedEnv three("LP_NUM_THREADS", "3");
   {
     const TwinRasterizerThreads none;
     EXPECT_FALSE(none.active());
     EXPECT_STREQ(std::getenv("LP_NUM_THREADS"), "3");
   }
   EXPECT_STREQ(std::getenv("LP_NUM_THREADS"), "3");
-  if (before) setenv("LP_NUM_THREADS", kept.c_str(), 1);
-  else unsetenv("LP_NUM_THREADS");
 }
 
 // A twin made while the setting lives starts no rasterizer threads (llvmpipe starts one

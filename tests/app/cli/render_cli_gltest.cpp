@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "render/image.hpp"
+#include "support/scoped_env.hpp"
 #include "test_support.hpp"
 
 namespace knot::app {
@@ -19,13 +20,8 @@ namespace {
 
 // Runs knotbench with one environment variable set (inherited by the child).
 test::RunResult runWithEnv(const char* name, const char* value, const std::string& args) {
-  const char* old = std::getenv(name);
-  const std::string saved = old ? old : "";
-  setenv(name, value, 1);
-  test::RunResult r = test::runKnotbench(args);
-  if (old) setenv(name, saved.c_str(), 1);
-  else unsetenv(name);
-  return r;
+  const test::ScopedEnv set(name, value);
+  return test::runKnotbench(args);
 }
 
 TEST(RenderCliGLTest, NoGlContextIsARuntimeErrorWithAReason) {

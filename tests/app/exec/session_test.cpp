@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "render/video_probe.hpp"
+#include "support/scoped_env.hpp"
 #include "test_support.hpp"
 
 namespace knot::app {
@@ -80,9 +81,10 @@ TEST(Session, KnotRenderThreadsChoosesTheAnimationsRenderingThreads) {
   a.options.motion = "orbit";
   a.outputs = {"o.mp4"};
   auto threadsWith = [&](const char* value) -> core::Result<int> {
-    setenv("KNOT_RENDER_THREADS", value, 1);
-    auto p = r.session.prepareAnimation(a);
-    unsetenv("KNOT_RENDER_THREADS");
+    auto p = [&] {
+      const test::ScopedEnv set("KNOT_RENDER_THREADS", value);
+      return r.session.prepareAnimation(a);
+    }();
     if (!p) return p.error();
     EXPECT_EQ(bool(p->moreFrames), p->job.renderThreads == 2) << value;
     return p->job.renderThreads;
