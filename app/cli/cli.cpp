@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "app/exec/interrupt.hpp"
+#include "app/exec/process_memory.hpp"
 #include "app/exec/verbosity.hpp"
 #include "core/base/suggest.hpp"
 
@@ -261,6 +262,7 @@ std::string unknownOptionMessage(const Subcommand& s, const std::vector<std::str
 }
 
 int runCli(int argc, char** argv) {
+  configureProcessMemory();  // before any thread allocates
   installSignalHandlers();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {

@@ -111,7 +111,8 @@ std::string versionText();
 // The general help: the commands, the common options, the exit codes.
 void printTopHelp(std::ostream& os);
 
-// Entry point used by main().
+// Entry point used by main(). Sets the process up first: the allocator
+// (configureProcessMemory, app/exec/process_memory.hpp) and the signal handlers.
 int runCli(int argc, char** argv);
 
 // Subcommand entry points, one file each (app/cmd_*.cpp).

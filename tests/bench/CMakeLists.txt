@@ -12,3 +12,9 @@ endforeach()
 add_executable(motion_sweep ${CMAKE_CURRENT_SOURCE_DIR}/motion_sweep.cpp ${PROJECT_SOURCE_DIR}/tests/support/random_knots.cpp)
 target_link_libraries(motion_sweep PRIVATE knot_core knot_warnings)
 target_include_directories(motion_sweep PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# process_bench starts the built knotbench itself (whole processes, as a user runs them).
+if(TARGET process_bench)
+  target_compile_definitions(process_bench PRIVATE KNOT_BINARY="$<TARGET_FILE:knotbench>")
+  add_dependencies(process_bench knotbench)
+endif()

@@ -6,6 +6,8 @@
 // Run: build/tests/bench/animate_bench (figures in docs/performance.md).
 #include <benchmark/benchmark.h>
 
+#include "bench/bench_main.hpp"
+
 #include <unistd.h>
 
 #include <filesystem>
@@ -137,4 +139,4 @@ BENCHMARK(BM_EncodeGifOnly)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRe
 
 }  // namespace
 
-BENCHMARK_MAIN();
+KNOT_BENCHMARK_MAIN()

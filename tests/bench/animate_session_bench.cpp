@@ -34,6 +34,7 @@
 
 #include "app/exec/session.hpp"
 #include "bench/bench_cpu.hpp"
+#include "bench/bench_main.hpp"
 #include "support/scoped_env.hpp"
 #include "render/motion_view.hpp"
 
@@ -184,4 +185,4 @@ BENCHMARK(BM_WorkCamera)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterati
 
 }  // namespace
 
-BENCHMARK_MAIN();
+KNOT_BENCHMARK_MAIN()

@@ -5,6 +5,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench/bench_main.hpp"
+
 #include "core/codes/alexander.hpp"
 #include "core/codes/builtin_knots.hpp"
 #include "core/codes/identify.hpp"
@@ -80,4 +82,4 @@ BENCHMARK(BM_IdentifyTable)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+KNOT_BENCHMARK_MAIN()

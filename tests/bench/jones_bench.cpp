@@ -3,6 +3,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench/bench_main.hpp"
+
 #include "core/codes/jones.hpp"
 #include "core/codes/pd_code.hpp"
 
@@ -64,4 +66,4 @@ BENCHMARK(BM_JonesAlternating4Braid)->Arg(5)->Arg(9)->Arg(17)->Unit(benchmark::k
 
 }  // namespace
 
-BENCHMARK_MAIN();
+KNOT_BENCHMARK_MAIN()

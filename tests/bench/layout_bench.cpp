@@ -2,6 +2,8 @@
 // Run: build/tests/bench/layout_bench (figures in docs/performance.md).
 #include <benchmark/benchmark.h>
 
+#include "bench/bench_main.hpp"
+
 #include <CGAL/Box_intersection_d/Box_with_info_d.h>
 #include <CGAL/box_intersection_d.h>
 
@@ -184,4 +186,4 @@ BENCHMARK(BM_AnalyzeBalanced)->KNOT_SIZES;
 
 }  // namespace
 
-BENCHMARK_MAIN();
+KNOT_BENCHMARK_MAIN()

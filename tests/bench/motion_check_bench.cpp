@@ -18,6 +18,7 @@
 #include "core/motion/motion_fold.hpp"
 #include "core/motion/motion_weave.hpp"
 #include "bench/bench_cpu.hpp"
+#include "bench/bench_main.hpp"
 #include "support/random_knots.hpp"
 #include "core/weave/weaving.hpp"
 
@@ -142,4 +143,4 @@ BENCHMARK(BM_CertifyMotion)->DenseRange(0, 5)->UseManualTime()->Unit(benchmark::
 
 }  // namespace
 
-BENCHMARK_MAIN();
+KNOT_BENCHMARK_MAIN()

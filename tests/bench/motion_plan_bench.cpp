@@ -15,6 +15,7 @@
 
 #include "core/pipeline/pipeline.hpp"
 #include "bench/bench_cpu.hpp"
+#include "bench/bench_main.hpp"
 #include "support/random_knots.hpp"
 
 namespace {
@@ -102,4 +103,4 @@ BENCHMARK(BM_PlanMotion)->Apply(motionArgs)->UseManualTime()->Iterations(1)->Uni
 
 }  // namespace
 
-BENCHMARK_MAIN();
+KNOT_BENCHMARK_MAIN()

@@ -14,6 +14,7 @@
 #include <iostream>
 
 #include "bench/bench_cpu.hpp"
+#include "bench/bench_main.hpp"
 #include "core/pipeline/pipeline.hpp"
 #include "render/camera.hpp"
 #include "render/embedded_shaders.hpp"
@@ -349,4 +350,4 @@ BENCHMARK(BM_FloorMinimalOsmesa)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+KNOT_BENCHMARK_MAIN()

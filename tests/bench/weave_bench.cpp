@@ -11,6 +11,8 @@
 // crossings in the paper's notation and exits (to time the command line on the same codes).
 #include <benchmark/benchmark.h>
 
+#include "bench/bench_main.hpp"
+
 #include <cstdio>
 #include <ctime>
 #include <cstdlib>
@@ -152,9 +154,5 @@ int main(int argc, char** argv) {
     std::cout << randomCode(k, seed, f).toString(knot::core::Notation::Paper) << '\n';
     return 0;
   }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return knot::bench::runBenchmarks(argc, argv);
 }

@@ -1,0 +1,78 @@
+#include "app/exec/process_memory.hpp"
+
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+
+#if defined(__GLIBC__) && defined(__linux__)
+#include <malloc.h>
+#include <sys/mman.h>
+#include <sys/resource.h>
+#include <unistd.h>
+#define KNOT_TUNE_GLIBC_MALLOC 1
+#endif
+
+#if defined(__SANITIZE_ADDRESS__)
+#define KNOT_SANITIZED_ALLOCATOR 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer) || __has_feature(thread_sanitizer)
+#define KNOT_SANITIZED_ALLOCATOR 1
+#endif
+#endif
+
+namespace knot::app {
+
+namespace {
+
+#if defined(KNOT_TUNE_GLIBC_MALLOC) && !defined(KNOT_SANITIZED_ALLOCATOR)
+ProcessMemory configure(std::size_t reserve) {
+  ProcessMemory result;
+  if (const char* v = std::getenv("KNOT_LARGE_PAGES"); v && std::strcmp(v, "0") == 0) return result;
+  constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;  // a PMD huge page on x86-64 and arm64
+  constexpr int kMmapThreshold = 32 << 20;  // glibc's largest (half a non-main heap)
+  constexpr int kDefaultTopPad = 128 << 10;
+  if (mallopt(M_ARENA_MAX, 1) != 1 || mallopt(M_MMAP_THRESHOLD, kMmapThreshold) != 1 ||
+      mallopt(M_TRIM_THRESHOLD, 0x7fffffff) != 1)
+    return result;
+  result.configured = true;
+  // Under a limit on the address space or the data segment (ulimit -v, -d), reserve at
+  // most a quarter of it, so that the reserve does not take the room other mappings need.
+  for (int resource : {RLIMIT_AS, RLIMIT_DATA}) {
+    rlimit lim{};
+    if (getrlimit(resource, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY && lim.rlim_cur / 4 < reserve)
+      reserve = static_cast<std::size_t>(lim.rlim_cur / 4);
+  }
+  if (reserve < (std::size_t(64) << 20) || reserve > (std::size_t(1) << 40)) return result;
+  // Grow the heap now, by the reserve: the next block that does not fit in the heap's top
+  // makes glibc extend it by the block plus the top pad. The pointer is volatile so that
+  // the compiler cannot drop the pair of calls.
+  mallopt(M_TOP_PAD, static_cast<int>(reserve < 0x7fffffff ? reserve : 0x7fffffff));
+  const auto before = reinterpret_cast<std::uintptr_t>(sbrk(0));
+  void* volatile block = std::malloc(1 << 20);
+  std::free(block);
+  const auto after = reinterpret_cast<std::uintptr_t>(sbrk(0));
+  mallopt(M_TOP_PAD, kDefaultTopPad);  // later growth (past the reserve) as glibc's default
+  // No growth of the break (glibc fell back to mappings, or the address space was
+  // refused): nothing to advise.
+  if (before == std::uintptr_t(-1) || after == std::uintptr_t(-1) || after <= before) return result;
+  const std::uintptr_t first = (before + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t last = after & ~(kHuge - 1);
+  if (last <= first) return result;
+  if (madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE) == 0) result.advised = last - first;
+  return result;
+}
+#else
+ProcessMemory configure(std::size_t) { return {}; }
+#endif
+
+}  // namespace
+
+ProcessMemory configureProcessMemory(std::size_t reserve) {
+  static std::once_flag once;
+  static ProcessMemory result;
+  std::call_once(once, [&] { result = configure(reserve); });
+  return result;
+}
+
+}  // namespace knot::app
