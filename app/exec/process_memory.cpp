@@ -29,7 +29,6 @@ namespace {
 ProcessMemory configure(std::size_t reserve) {
   ProcessMemory result;
   if (const char* v = std::getenv("KNOT_LARGE_PAGES"); v && std::strcmp(v, "0") == 0) return result;
-  constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;  // a PMD huge page on x86-64 and arm64
   constexpr int kMmapThreshold = 32 << 20;  // glibc's largest (half a non-main heap)
   constexpr int kDefaultTopPad = 128 << 10;
   if (mallopt(M_ARENA_MAX, 1) != 1 || mallopt(M_MMAP_THRESHOLD, kMmapThreshold) != 1 ||
@@ -56,8 +55,10 @@ ProcessMemory configure(std::size_t reserve) {
   // No growth of the break (glibc fell back to mappings, or the address space was
   // refused): nothing to advise.
   if (before == std::uintptr_t(-1) || after == std::uintptr_t(-1) || after <= before) return result;
-  const std::uintptr_t first = (before + kHuge - 1) & ~(kHuge - 1);
-  const std::uintptr_t last = after & ~(kHuge - 1);
+  // madvise takes whole pages; the kernel puts huge pages where they fit in the range.
+  const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  const std::uintptr_t first = (before + page - 1) & ~(page - 1);
+  const std::uintptr_t last = after & ~(page - 1);
   if (last <= first) return result;
   if (madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE) == 0) result.advised = last - first;
   return result;

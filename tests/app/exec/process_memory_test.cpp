@@ -114,8 +114,9 @@ TEST_F(ProcessMemoryTest, UnderALimitOnTheDataSegmentTheReserveIsAQuarterOfIt) {
         if (setrlimit(RLIMIT_DATA, &lim) != 0) std::exit(2);
         const ProcessMemory m = configureProcessMemory();
         const std::size_t quarter = std::size_t(1) << 28;
-        // The reserve rounded in to whole huge pages: at most 2 MB less at each end.
-        std::exit(m.configured && m.advised <= quarter && m.advised + (std::size_t(4) << 20) >= quarter ? 0 : 1);
+        // The reserve and the 1 MB block that grew the heap by it, in whole pages.
+        const std::size_t slack = std::size_t(4) << 20;
+        std::exit(m.configured && m.advised + slack >= quarter && m.advised <= quarter + slack ? 0 : 1);
       },
       ::testing::ExitedWithCode(0), "");
 }
