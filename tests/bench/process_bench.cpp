@@ -70,8 +70,8 @@ struct Run {
 
 double secondsOf(const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); }
 
-// Runs knotbench with `args`, the environment as this process's plus `largePages` off if
-// asked; throws if it does not exit with 0.
+// Runs the job's knotbench command in this process's environment, with KNOT_LARGE_PAGES=0
+// added if `glibcDefaults`; throws if it does not exit with 0.
 Run runKnotbench(const Job& job, bool glibcDefaults) {
   std::vector<std::string> argv{KNOT_BINARY};
   for (const std::string& a : job.args) argv.push_back(a == "OUT" ? dir() + "/" + job.output : a);
