@@ -262,7 +262,8 @@ std::string unknownOptionMessage(const Subcommand& s, const std::vector<std::str
 }
 
 int runCli(int argc, char** argv) {
-  configureProcessMemory();  // before any thread allocates
+  // Before any thread allocates; a bad KNOT_LARGE_PAGES is an input error before any work.
+  if (const ProcessMemory m = configureProcessMemory(); !m.error.empty()) return reportUsage(m.error);
   installSignalHandlers();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {

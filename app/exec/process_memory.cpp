@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
+#include <string>
 
 #if defined(__GLIBC__) && defined(__linux__)
 #include <malloc.h>
@@ -25,10 +26,18 @@ namespace knot::app {
 
 namespace {
 
+// The input error of KNOT_LARGE_PAGES's value ("" where it is unset, empty, 0 or 1).
+std::string valueError(const char* v) {
+  if (!v || !*v || std::strcmp(v, "0") == 0 || std::strcmp(v, "1") == 0) return {};
+  return std::string("KNOT_LARGE_PAGES: '") + v + "' is not 0 or 1 (0 keeps the C library's allocator settings)";
+}
+
 #if defined(KNOT_TUNE_GLIBC_MALLOC) && !defined(KNOT_SANITIZED_ALLOCATOR)
 ProcessMemory configure(std::size_t reserve) {
   ProcessMemory result;
-  if (const char* v = std::getenv("KNOT_LARGE_PAGES"); v && std::strcmp(v, "0") == 0) return result;
+  const char* v = std::getenv("KNOT_LARGE_PAGES");
+  result.error = valueError(v);
+  if (!result.error.empty() || (v && std::strcmp(v, "0") == 0)) return result;
   constexpr int kMmapThreshold = 32 << 20;  // glibc's largest (half a non-main heap)
   constexpr int kDefaultTopPad = 128 << 10;
   if (mallopt(M_ARENA_MAX, 1) != 1 || mallopt(M_MMAP_THRESHOLD, kMmapThreshold) != 1 ||
@@ -64,7 +73,11 @@ ProcessMemory configure(std::size_t reserve) {
   return result;
 }
 #else
-ProcessMemory configure(std::size_t) { return {}; }
+ProcessMemory configure(std::size_t) {
+  ProcessMemory result;
+  result.error = valueError(std::getenv("KNOT_LARGE_PAGES"));
+  return result;
+}
 #endif
 
 }  // namespace

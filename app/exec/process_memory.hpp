@@ -23,17 +23,20 @@
 // orbit and the README's tying videos 4-6 % less; the steady rate of frames
 // inside a long animation hardly moves (docs/performance.md, "Frame buffers in huge pages").
 //
-// KNOT_LARGE_PAGES=0 in the environment leaves the allocator as the C library set it up.
-// Where the C library is not glibc, or under a sanitizer's allocator, nothing is changed.
-// Never fails: what cannot be set up is left as it was.
+// KNOT_LARGE_PAGES=0 in the environment leaves the allocator as the C library set it up (1,
+// or the variable unset or empty, is the default; another value is an input error, which
+// the CLI reports before anything else, exit 2). Where the C library is not glibc, or under
+// a sanitizer's allocator, nothing is changed. What cannot be set up is left as it was.
 
 #include <cstddef>
+#include <string>
 
 namespace knot::app {
 
 struct ProcessMemory {
   bool configured = false;      // the allocator's settings above were made
   std::size_t advised = 0;      // bytes of the heap advised for huge pages (0: none)
+  std::string error;            // KNOT_LARGE_PAGES is neither 0 nor 1 (nothing was changed)
 };
 
 constexpr std::size_t kLargePageReserve = std::size_t(1) << 30;  // address space, not memory

@@ -145,5 +145,20 @@ TEST(CliVersion, NamesTheVersionAndTheCommit) {
       << commit;
 }
 
+// KNOT_LARGE_PAGES (app/exec/process_memory.hpp): 0 or 1, else an input error before any work.
+TEST(CliEnvironment, KnotLargePagesTakesZeroOrOneAndRefusesAnythingElse) {
+  for (const char* good : {"0", "1", ""}) {
+    const auto r = runKnotbench("analyze overhand", "", std::string("KNOT_LARGE_PAGES=") + good);
+    EXPECT_EQ(r.exitCode, 0) << good << ": " << r.err;
+  }
+  for (const char* bad : {"off", "yes", "2"}) {
+    const auto r = runKnotbench("analyze overhand", "", std::string("KNOT_LARGE_PAGES=") + bad);
+    EXPECT_EQ(r.exitCode, 2) << bad;
+    EXPECT_EQ(r.err, std::string("knotbench: error: KNOT_LARGE_PAGES: '") + bad +
+                         "' is not 0 or 1 (0 keeps the C library's allocator settings)\n");
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+}
+
 }  // namespace
 }  // namespace knot::app

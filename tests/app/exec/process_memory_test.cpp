@@ -121,12 +121,25 @@ TEST_F(ProcessMemoryTest, UnderALimitOnTheDataSegmentTheReserveIsAQuarterOfIt) {
       ::testing::ExitedWithCode(0), "");
 }
 
+TEST_F(ProcessMemoryTest, ABadKnotLargePagesIsAnErrorAndLeavesTheAllocatorAlone) {
+  EXPECT_EXIT(
+      {
+        test::ScopedEnv bad("KNOT_LARGE_PAGES", "off");
+        const ProcessMemory m = configureProcessMemory();
+        std::exit(m.error == "KNOT_LARGE_PAGES: 'off' is not 0 or 1 (0 keeps the C library's allocator settings)" &&
+                          !m.configured && !frameBufferAdvised()
+                      ? 0
+                      : 1);
+      },
+      ::testing::ExitedWithCode(0), "");
+}
+
 TEST_F(ProcessMemoryTest, KnotLargePagesZeroLeavesTheAllocatorAlone) {
   EXPECT_EXIT(
       {
         test::ScopedEnv off("KNOT_LARGE_PAGES", "0");
         const ProcessMemory m = configureProcessMemory();
-        std::exit(!m.configured && m.advised == 0 && !frameBufferAdvised() ? 0 : 1);
+        std::exit(!m.configured && m.advised == 0 && m.error.empty() && !frameBufferAdvised() ? 0 : 1);
       },
       ::testing::ExitedWithCode(0), "");
 }
