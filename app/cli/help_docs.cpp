@@ -68,6 +68,24 @@ std::string zshText(const std::string& text) {
 
 }  // namespace
 
+const std::vector<EnvironmentVariable>& environmentVariables() {
+  static const std::vector<EnvironmentVariable> vars = {
+      {"KNOT_RENDER_THREADS",
+       "1 or 2: the threads that render an animation (default: 2 where the machine has two cores or more; "
+       "the frames are the same bytes either way)."},
+      {"KNOT_LARGE_PAGES",
+       "0 or 1: 0 keeps the C library's allocator settings; 1, the default, puts frame buffers in one heap "
+       "advised for transparent huge pages (the same bytes, fewer page faults)."},
+      {"KNOT_GL_BACKEND",
+       "osmesa (the default), egl (EGL surfaceless) or recording (no GL: each frame's draw list is recorded "
+       "instead of drawn)."},
+      {"KNOT_RECORD", "With KNOT_GL_BACKEND=recording: the file each frame's record is appended to, as a JSON line."},
+      {"LP_NUM_THREADS",
+       "Mesa's llvmpipe: its rasterizer threads. Pictures and videos are the same bytes for any value."},
+  };
+  return vars;
+}
+
 std::string manPage() {
   std::ostringstream os;
   os << ".TH KNOTBENCH 1 \"\" \"knotbench " << KNOTBENCH_VERSION << "\" \"User Commands\"\n"
@@ -91,7 +109,10 @@ std::string manPage() {
   os << ".SH EXIT STATUS\n"
      << roff("0 ok; 1 a golden frame did not match; 2 a usage or input error; 3 a runtime or internal "
              "error; 130 and 143 after SIGINT and SIGTERM.")
-     << "\n.SH SEE ALSO\n"
+     << "\n.SH ENVIRONMENT\n";
+  for (const EnvironmentVariable& v : environmentVariables())
+    os << ".TP\n.B " << v.name << "\n" << roff(v.text) << '\n';
+  os << ".SH SEE ALSO\n"
      << roff("The documentation installed with knotbench (docs/cli.md, docs/language.md, docs/notation.md).")
      << '\n';
   return os.str();

@@ -5,6 +5,7 @@
 // (app/docgen.cpp) and installed with the binary.
 
 #include <string>
+#include <vector>
 
 namespace knot::app {
 
@@ -16,5 +17,13 @@ std::string bashCompletion();
 std::string zshCompletion();
 // The Markdown table of docs/cli.md: a row per command, its options and what it does.
 std::string commandTable();
+
+// The environment variables knotbench reads, for the man page's ENVIRONMENT section and
+// docs/cli.md's "Environment" (help_docs_test checks that both name every one).
+struct EnvironmentVariable {
+  std::string name;
+  std::string text;
+};
+const std::vector<EnvironmentVariable>& environmentVariables();
 
 }  // namespace knot::app

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "app/cli/cli.hpp"
+#include "test_support.hpp"
 
 namespace knot::app {
 namespace {
@@ -42,6 +43,20 @@ TEST(HelpDocs, EveryCommandAndOptionIsInEachDocument) {
       EXPECT_TRUE(has(table, "`" + o.names)) << s.name << " " << o.names;
     }
   }
+}
+
+TEST(HelpDocs, TheManPageAndDocsCliNameEveryEnvironmentVariable) {
+  const std::string man = manPage();
+  const std::string doc = test::readFile(std::string(KNOT_SOURCE_DIR) + "/docs/cli.md");
+  const std::size_t env = doc.find("\n## Environment\n");
+  ASSERT_NE(env, std::string::npos);
+  const std::string section = doc.substr(env, doc.find("\n## ", env + 1) - env);
+  ASSERT_FALSE(environmentVariables().empty());
+  for (const EnvironmentVariable& v : environmentVariables()) {
+    EXPECT_TRUE(has(man, ".TP\n.B " + v.name + "\n")) << v.name;
+    EXPECT_TRUE(has(section, "\n| `" + v.name + "` | ")) << v.name;
+  }
+  EXPECT_LT(man.find(".SH EXIT STATUS"), man.find(".SH ENVIRONMENT"));
 }
 
 TEST(HelpDocs, TextIsEscapedForEachFormat) {
