@@ -80,6 +80,7 @@ const std::vector<EnvironmentVariable>& environmentVariables() {
        "osmesa (the default), egl (EGL surfaceless) or recording (no GL: each frame's draw list is recorded "
        "instead of drawn)."},
       {"KNOT_RECORD", "With KNOT_GL_BACKEND=recording: the file each frame's record is appended to, as a JSON line."},
+      {"HOME", "knotbench repl keeps its line history in $HOME/.knotbench_history (with readline)."},
       {"LP_NUM_THREADS",
        "Mesa's llvmpipe: its rasterizer threads. Pictures and videos are the same bytes for any value."},
   };
