@@ -6,20 +6,11 @@
 #include <mutex>
 #include <string>
 
-#if defined(__GLIBC__) && defined(__linux__)
+#if defined(KNOT_PROCESS_MEMORY_TUNABLE)
 #include <malloc.h>
 #include <sys/mman.h>
 #include <sys/resource.h>
 #include <unistd.h>
-#define KNOT_TUNE_GLIBC_MALLOC 1
-#endif
-
-#if defined(__SANITIZE_ADDRESS__)
-#define KNOT_SANITIZED_ALLOCATOR 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer) || __has_feature(thread_sanitizer)
-#define KNOT_SANITIZED_ALLOCATOR 1
-#endif
 #endif
 
 namespace knot::app {
@@ -32,17 +23,14 @@ std::string valueError(const char* v) {
   return std::string("KNOT_LARGE_PAGES: '") + v + "' is not 0 or 1 (0 keeps the C library's allocator settings)";
 }
 
-#if defined(KNOT_TUNE_GLIBC_MALLOC) && !defined(KNOT_SANITIZED_ALLOCATOR)
-ProcessMemory configure(std::size_t reserve) {
-  ProcessMemory result;
-  const char* v = std::getenv("KNOT_LARGE_PAGES");
-  result.error = valueError(v);
-  if (!result.error.empty() || (v && std::strcmp(v, "0") == 0)) return result;
+#if defined(KNOT_PROCESS_MEMORY_TUNABLE)
+// The settings of the header's comment; `result.configured` and `advised` say what was made.
+void tuneAllocator(std::size_t reserve, ProcessMemory& result) {
   constexpr int kMmapThreshold = 32 << 20;  // glibc's largest (half a non-main heap)
   constexpr int kDefaultTopPad = 128 << 10;
   if (mallopt(M_ARENA_MAX, 1) != 1 || mallopt(M_MMAP_THRESHOLD, kMmapThreshold) != 1 ||
       mallopt(M_TRIM_THRESHOLD, 0x7fffffff) != 1)
-    return result;
+    return;
   result.configured = true;
   // Under a limit on the address space or the data segment (ulimit -v, -d), reserve at
   // most a quarter of it, so that the reserve does not take the room other mappings need.
@@ -51,7 +39,7 @@ ProcessMemory configure(std::size_t reserve) {
     if (getrlimit(resource, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY && lim.rlim_cur / 4 < reserve)
       reserve = static_cast<std::size_t>(lim.rlim_cur / 4);
   }
-  if (reserve < (std::size_t(64) << 20) || reserve > (std::size_t(1) << 40)) return result;
+  if (reserve < (std::size_t(64) << 20) || reserve > (std::size_t(1) << 40)) return;
   // Grow the heap now, by the reserve: the next block that does not fit in the heap's top
   // makes glibc extend it by the block plus the top pad. The pointer is volatile so that
   // the compiler cannot drop the pair of calls.
@@ -63,22 +51,25 @@ ProcessMemory configure(std::size_t reserve) {
   mallopt(M_TOP_PAD, kDefaultTopPad);  // later growth (past the reserve) as glibc's default
   // No growth of the break (glibc fell back to mappings, or the address space was
   // refused): nothing to advise.
-  if (before == std::uintptr_t(-1) || after == std::uintptr_t(-1) || after <= before) return result;
+  if (before == std::uintptr_t(-1) || after == std::uintptr_t(-1) || after <= before) return;
   // madvise takes whole pages; the kernel puts huge pages where they fit in the range.
   const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
   const std::uintptr_t first = (before + page - 1) & ~(page - 1);
   const std::uintptr_t last = after & ~(page - 1);
-  if (last <= first) return result;
-  if (madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE) == 0) result.advised = last - first;
-  return result;
+  if (last > first && madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE) == 0)
+    result.advised = last - first;
 }
 #else
-ProcessMemory configure(std::size_t) {
+void tuneAllocator(std::size_t, ProcessMemory&) {}
+#endif
+
+ProcessMemory configure(std::size_t reserve) {
   ProcessMemory result;
-  result.error = valueError(std::getenv("KNOT_LARGE_PAGES"));
+  const char* v = std::getenv("KNOT_LARGE_PAGES");
+  result.error = valueError(v);
+  if (result.error.empty() && !(v && std::strcmp(v, "0") == 0)) tuneAllocator(reserve, result);
   return result;
 }
-#endif
 
 }  // namespace
 

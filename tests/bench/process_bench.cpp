@@ -2,8 +2,8 @@
 // its outputs written, the process ended. Each iteration runs the same command twice, as
 // knotbench sets its allocator up (app/exec/process_memory.hpp) and with
 // KNOT_LARGE_PAGES=0 (glibc's defaults), in alternating order, so the ratio of the two comes
-// from one run. A long-lived benchmark process (animate_session_bench) cannot show this:
-// after its first animation, glibc has raised its own thresholds and the pages are mapped.
+// from one run. animate_session_bench, which times frames inside one process, shows no
+// change: what the set-up saves lies outside the frames it times (docs/performance.md).
 // Counters: s_* are wall seconds of one process, cpu_* its CPU seconds (every thread, user
 // and system), sys_* the system part; ratio = s_default / s_glibc; for animations,
 // fps_default is the whole process's frames a second, start-up and planning included.

@@ -30,17 +30,6 @@ bool hugePagesPossible() {
   return !s.empty() && s.find("[never]") == std::string::npos;
 }
 
-bool sanitized() {
-#if defined(__SANITIZE_ADDRESS__)
-  return true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-  return true;
-#endif
-#endif
-  return false;
-}
-
 // True if the mapping holding p is advised for huge pages ("hg" in its VmFlags).
 bool advisedForHugePages(const void* p) {
   const auto a = reinterpret_cast<std::uintptr_t>(p);
@@ -72,7 +61,7 @@ bool frameBufferAdvised() {
 class ProcessMemoryTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (sanitized()) GTEST_SKIP() << "a sanitizer's allocator is not glibc's";
+    if (!kProcessMemoryTunable) GTEST_SKIP() << "not glibc's allocator here (another C library, or a sanitizer's)";
     if (!hugePagesPossible()) GTEST_SKIP() << "this kernel has transparent huge pages off";
     GTEST_FLAG_SET(death_test_style, "threadsafe");
   }
