@@ -192,12 +192,13 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
     idx.insert(idx.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
   };
   auto addMesh = [&](std::vector<DrawMesh>& list, Result<std::shared_ptr<const TriMesh>> m, const Eigen::Affine3d& xf,
-                     const Material& material, const std::string& node, bool outline = false, bool closed = false) {
+                     const Material& material, const std::string& node, bool outline = false, bool closed = false,
+                     bool vertexShadows = false) {
     if (!m) {
       status = m.error();
       return;
     }
-    list.push_back({std::move(m).value(), xf, material, node, outline, closed});
+    list.push_back({std::move(m).value(), xf, material, node, outline, closed, vertexShadows});
   };
   // For the shadows: the ground (the first visible grid's plane) and the thinnest rope.
   std::optional<GroundPlane> grid;
@@ -297,7 +298,7 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
       Key key('f');
       key.add(fn->tips).add(fn->directions).add(static_cast<int>(fn->shape)).add(size).add(level);
       addMesh(fg.lit, mesh(key.take(), [&] { return fingersMesh(*fn, size, level); }), xf, node.material, node.name,
-              false, true);
+              false, true, true);
     } else if (const auto* fx = std::get_if<FixturesNode>(&node.kind)) {
       Key key('x');
       key.add(fx->posts.size());

@@ -51,6 +51,13 @@ struct DrawMesh {
   // spheres, fixtures): its back faces are never seen from outside, so the renderer culls
   // them when it draws the mesh opaque.
   bool closed = false;
+  // With shadows, look the shadow up at each vertex and interpolate it, instead of at every
+  // pixel: for meshes whose vertices lie a few pixels apart on screen wherever they are
+  // drawn (the fingertips, whose level of detail follows their size on screen), on which
+  // that interpolation loses nothing a viewer sees, while the lookup at every pixel costs
+  // several times over on their small triangles (docs/performance.md). Only for a closed
+  // mesh drawn opaque: a vertex does not know which side of its surface is seen.
+  bool vertexShadows = false;
 };
 
 // The shadow map of a frame (Effects::shadows): an orthographic view along the key

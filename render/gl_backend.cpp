@@ -131,6 +131,7 @@ class GlRenderBackend final : public RenderBackend {
     const GlFunctions& g = gl();
     for (auto& [n, p] : programs) g.DeleteProgram(p);
     if (meshShadowed) g.DeleteProgram(meshShadowed);
+    if (meshVertexShadowed) g.DeleteProgram(meshVertexShadowed);
     if (groundLayerProg) g.DeleteProgram(groundLayerProg);
     if (groundResolveProg) g.DeleteProgram(groundResolveProg);
     for (auto& [s, t] : textures) g.DeleteTextures(1, &t);
@@ -154,10 +155,14 @@ class GlRenderBackend final : public RenderBackend {
       if (!prog) return prog.error();
       b->programs[name] = prog.value();
     }
-    // The lit meshes of a frame with shadows (mesh.frag with its shadow code compiled in).
+    // The lit meshes of a frame with shadows (mesh.frag with its shadow code compiled in):
+    // looked up at every pixel, or at every vertex (DrawMesh::vertexShadows).
     auto shadowed = buildProgram(*b->ctx, "mesh", "#define KB_SHADOWS 1\n");
     if (!shadowed) return shadowed.error();
     b->meshShadowed = shadowed.value();
+    auto vertexShadowed = buildProgram(*b->ctx, "mesh", "#define KB_SHADOWS 2\n");
+    if (!vertexShadowed) return vertexShadowed.error();
+    b->meshVertexShadowed = vertexShadowed.value();
     // The ground's shadows at a coarser resolution (GroundPlane::layerScale), then read back.
     auto layer = buildProgram(*b->ctx, "ground", "#define KB_GROUND_LAYER 1\n");
     if (!layer) return layer.error();
@@ -182,7 +187,8 @@ class GlRenderBackend final : public RenderBackend {
   std::unique_ptr<GlContext> ctx;
   RendererInfo info_;
   std::map<std::string, GLuint> programs;
-  GLuint meshShadowed = 0;  // "mesh" built with KB_SHADOWS 1
+  GLuint meshShadowed = 0;        // "mesh" built with KB_SHADOWS 1 (per pixel)
+  GLuint meshVertexShadowed = 0;  // "mesh" built with KB_SHADOWS 2 (per vertex)
   GLuint groundLayerProg = 0, groundResolveProg = 0;  // "ground" with KB_GROUND_LAYER / _RESOLVE
   GLuint fbo = 0, colorRb = 0, depthRb = 0;
   int fbW = 0, fbH = 0, fbSamples = 0;
@@ -693,16 +699,23 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
       g.Enable(GL_BLEND);
       useMesh(plain);
     }
-    if (shadow) {
-      useMesh(meshShadowed);
+    // With shadows, each lit mesh takes the program of its lookup: at each vertex where
+    // the mesh asks for it and is drawn with its back faces culled (mesh.vert), else at
+    // every pixel.
+    auto useLit = [&](const DrawMesh& dm, bool blended) {
+      if (!shadow) return;
+      const GLuint want = dm.vertexShadows && dm.closed && !blended ? meshVertexShadowed : meshShadowed;
+      if (want == prog) return;
+      useMesh(want);
       setShadowUniforms(prog, *shadow);
-    }
+    };
     // The back faces of an opaque closed mesh are hidden behind its front faces, so they
     // are culled: about a third of a shadowed 720p tying frame's CPU time, which goes to
     // shading the 4x4 blocks each triangle touches, for 3 to 8 pixels changed (where a
     // tight fillet's inner wall folds through itself; docs/rendering.md). A model matrix
     // that mirrors turns the winding over.
     for (std::size_t i = 0; i < frame.lit.size(); ++i) {
+      useLit(frame.lit[i], litBlends[i]);
       setBlend(litBlends[i]);
       setCulling(g, frame.lit[i], litBlends[i]);
       drawMesh(frame.lit[i], &litGpu[i]);

@@ -1,23 +1,30 @@
 #version 330 core
 // Shading: ambient + a fixed key light (Lambert and Blinn-Phong highlight) + a rim light
 // that brightens silhouettes, so the tube reads as round. u_lit = 0 gives flat colour.
-// Built twice (render/gl_backend.cpp): with KB_SHADOWS 1 the key light is shadowed by the
-// shadow map (shadow_lib.glsl) and the ambient term darkens where another part passes close
-// above (contact darkening); with KB_SHADOWS 0 there is no shadow code at all. (A uniform
-// switch would not do: llvmpipe runs both sides of every branch under a mask, so the
-// shadow taps would be paid, on whatever texture unit 0 holds, by frames without shadows.)
+// Built three ways (render/gl_backend.cpp): with KB_SHADOWS 1 the key light is shadowed by
+// the shadow map (shadow_lib.glsl), looked up at every pixel, and the ambient term darkens
+// where another part passes close above (contact darkening); with KB_SHADOWS 2 the same, from
+// the lookup made at each vertex (mesh.vert); with KB_SHADOWS 0 there is no shadow code at
+// all. (A uniform switch would not do: llvmpipe runs both sides of every branch under a
+// mask, so the shadow taps would be paid, on whatever texture unit 0 holds, by frames
+// without shadows.)
 #ifndef KB_SHADOWS
 #define KB_SHADOWS 0
 #endif
-#if KB_SHADOWS
+#if KB_SHADOWS == 1
 #include "shadow_lib.glsl"
 #endif
 
 in vec3 v_viewPosition;
 in vec3 v_normal;
 in vec4 v_color;
-in vec3 v_world;
+#if KB_SHADOWS == 1
 in vec3 v_worldNormal;
+in vec3 v_lightPosition;
+in vec3 v_lightNormal;
+#elif KB_SHADOWS == 2
+in vec2 v_shadow;
+#endif
 
 uniform int u_lit;
 uniform int u_orthographic;
@@ -44,8 +51,13 @@ void main() {
   vec3 base = v_color.rgb;
   float keyShare = 1.0, ambientShare = 1.0;
 #if KB_SHADOWS
-  vec3 wn = normalize(v_worldNormal) * (gl_FrontFacing ? 1.0 : -1.0);
-  vec2 sc = shadowAt(v_world, wn);
+#if KB_SHADOWS == 1
+  // shadowAt(v_world, normalize(v_worldNormal) * side), its transform made in mesh.vert.
+  float side = gl_FrontFacing ? 1.0 : -1.0;
+  vec2 sc = shadowAtClip(v_lightPosition + v_lightNormal * (side / length(v_worldNormal) * shadowNormalOffset()));
+#else
+  vec2 sc = v_shadow;
+#endif
   keyShare = 1.0 - 0.85 * sc.x;
   ambientShare = 1.0 - 0.45 * sc.x * sc.y;
 #endif

@@ -18,14 +18,15 @@ const vec2 kPoisson[12] = vec2[](vec2(-0.326, -0.406), vec2(-0.840, -0.074), vec
                                  vec2(0.519, 0.767), vec2(0.185, -0.893), vec2(0.507, 0.064),
                                  vec2(0.896, 0.412), vec2(-0.322, -0.933), vec2(-0.792, -0.598));
 
-// (shadow, contact) at world point p with world normal n: shadow is the share of the
-// taps that see an occluder (0 … 1), contact how close the occluder is (1: touching,
-// 0: u_contactRange or more away).
-vec2 shadowAt(vec3 p, vec3 n) {
-  // Offset along the normal by a texel and a half, so a surface does not shadow itself.
-  vec3 q = p + n * (1.5 * u_shadowTexel / u_uvPerWorld);
-  vec4 c = u_lightViewProjection * vec4(q, 1.0);
-  vec3 s = c.xyz / c.w * 0.5 + 0.5;
+// The world distance a receiver is moved along its normal before the lookup, a texel and
+// a half, so that a surface does not shadow itself.
+float shadowNormalOffset() { return 1.5 * u_shadowTexel / u_uvPerWorld; }
+
+// (shadow, contact) at the point whose light clip coordinates are c (the light's view is
+// orthographic, so w is 1): shadow is the share of the taps that see an occluder (0 … 1),
+// contact how close the occluder is (1: touching, 0: u_contactRange or more away).
+vec2 shadowAtClip(vec3 c) {
+  vec3 s = c * 0.5 + 0.5;
   if (s.x < 0.0 || s.y < 0.0 || s.x > 1.0 || s.y > 1.0) return vec2(0.0);
   float bias = 1.5 * u_shadowTexel / u_uvPerWorld / u_depthSpan;
   // Blocker search: the mean depth of what lies nearer the light, over a wide disc.
@@ -57,4 +58,10 @@ vec2 shadowAt(vec3 p, vec3 n) {
   float shadow = 1.0 - lit / 12.0;
   float contact = 1.0 - smoothstep(0.0, u_contactRange, gap);
   return vec2(shadow, contact);
+}
+
+// The same at world point p with world normal n (unit).
+vec2 shadowAt(vec3 p, vec3 n) {
+  vec4 c = u_lightViewProjection * vec4(p + n * shadowNormalOffset(), 1.0);
+  return shadowAtClip(c.xyz / c.w);
 }

@@ -60,10 +60,15 @@ TEST(RendererGLTest, ThePlainMeshProgramHasNoShadowLookupAndItsShadowedVariantHa
   ASSERT_TRUE(plain.ok()) << plain.error().message;
   auto shadowed = buildProgram(*ctx.value(), "mesh", "#define KB_SHADOWS 1\n");
   ASSERT_TRUE(shadowed.ok()) << shadowed.error().message;
+  // The variant that looks the shadow up at each vertex (DrawMesh::vertexShadows).
+  auto atVertices = buildProgram(*ctx.value(), "mesh", "#define KB_SHADOWS 2\n");
+  ASSERT_TRUE(atVertices.ok()) << atVertices.error().message;
   for (const char* uniform : {"u_shadowMap", "u_lightViewProjection"}) {
     EXPECT_EQ(gl.GetUniformLocation(plain.value(), uniform), -1) << uniform;
     EXPECT_NE(gl.GetUniformLocation(shadowed.value(), uniform), -1) << uniform;
+    EXPECT_NE(gl.GetUniformLocation(atVertices.value(), uniform), -1) << uniform;
   }
+  gl.DeleteProgram(atVertices.value());
   EXPECT_EQ(gl.GetUniformLocation(plain.value(), "u_shadows"), -1);  // no switch left
   EXPECT_NE(gl.GetUniformLocation(plain.value(), "u_keyDirection"), -1);
   gl.DeleteProgram(plain.value());
@@ -356,6 +361,90 @@ TEST(RendererGLTest, TheGroundsShadowLayerMatchesShadowsTakenAtEveryPixel) {
     // left out (32 by 32 pixels) would differ by the shadow's depth in every pixel.
     EXPECT_LE(most, 64);
     EXPECT_LT(far, 400);
+  }
+}
+
+// The fingertips' shadows are looked up at their vertices and interpolated
+// (DrawMesh::vertexShadows), the rope's at every pixel. Drawn both ways, the pictures
+// differ only on the fingertips, by little on average, and the fingertips are as much in
+// shadow either way. At 1280x720 the fingertips keep their full mesh; at 320x180 they
+// have their coarsest level of detail.
+TEST(RendererGLTest, FingertipShadowsLookedUpAtTheirVerticesMatchTheLookupAtEveryPixel) {
+  auto backend = createGlBackend(GlBackend::OSMesa);
+  ASSERT_TRUE(backend.ok()) << backend.error().message;
+  for (auto [width, height] : {std::pair{1280, 720}, {320, 180}}) {
+    SCOPED_TRACE(std::to_string(width) + "x" + std::to_string(height));
+    ViewOptions o;
+    o.width = width;
+    o.height = height;
+    o.shadows = true;
+    const Scene s = liftScene(test::simpleLift(test::roseDiagram(), 0.5), o);
+    const Camera c = liftCamera(s, o, double(width) / height);
+    RenderSettings rs;
+    rs.width = width;
+    rs.height = height;
+    FrameAssembler assembler;
+    auto frame = assembler.assemble(s, c, width, height);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    ASSERT_TRUE(frame->shadow.has_value());
+    // The fingers, and only they, ask for the lookup at their vertices.
+    int fingers = 0;
+    for (const DrawMesh& dm : frame->lit) {
+      EXPECT_EQ(dm.vertexShadows, dm.node == "fingers") << dm.node;
+      fingers += dm.vertexShadows;
+    }
+    ASSERT_EQ(fingers, 1);
+    Frame everyPixel = *frame;
+    for (DrawMesh& dm : everyPixel.lit) dm.vertexShadows = false;
+    Frame unshadowed = *frame;
+    unshadowed.shadow.reset();
+    Frame bare = unshadowed;  // without the fingers: where they cover the picture
+    bare.lit.erase(std::remove_if(bare.lit.begin(), bare.lit.end(), [](const DrawMesh& dm) { return dm.vertexShadows; }),
+                   bare.lit.end());
+    auto atVertices = (*backend)->draw(*frame, rs);
+    auto atPixels = (*backend)->draw(everyPixel, rs);
+    auto plain = (*backend)->draw(unshadowed, rs);
+    auto noFingers = (*backend)->draw(bare, rs);
+    ASSERT_TRUE(atVertices.ok() && atPixels.ok() && plain.ok() && noFingers.ok());
+    auto delta = [](const std::uint8_t* a, const std::uint8_t* b) {
+      int d = 0;
+      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a[k]) - int(b[k])));
+      return d;
+    };
+    const int W = width, H = height;
+    std::vector<char> finger(std::size_t(W) * H, 0), nearFinger(std::size_t(W) * H, 0);
+    int fingerPixels = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x)
+        if (delta(plain->at(x, y), noFingers->at(x, y)) > 0) {
+          finger[std::size_t(y) * W + x] = 1;
+          ++fingerPixels;
+          for (int v = std::max(y - 1, 0); v <= std::min(y + 1, H - 1); ++v)
+            for (int u = std::max(x - 1, 0); u <= std::min(x + 1, W - 1); ++u) nearFinger[std::size_t(v) * W + u] = 1;
+        }
+    int differ = 0, elsewhere = 0, shadedAtVertices = 0, shadedAtPixels = 0;
+    long sum = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const std::size_t i = std::size_t(y) * W + x;
+        const int d = delta(atVertices->at(x, y), atPixels->at(x, y));
+        differ += d > 0;
+        elsewhere += d > 0 && !nearFinger[i];
+        if (!finger[i]) continue;
+        sum += d;
+        shadedAtVertices += delta(plain->at(x, y), atVertices->at(x, y)) > 16;
+        shadedAtPixels += delta(plain->at(x, y), atPixels->at(x, y)) > 16;
+      }
+    const double mean = double(sum) / std::max(fingerPixels, 1);
+    std::cout << "fingertip shadows at the vertices against every pixel: " << differ << " pixels differ, "
+              << elsewhere << " off the fingertips; mean difference " << mean << " over " << fingerPixels
+              << " fingertip pixels; " << shadedAtVertices << " against " << shadedAtPixels
+              << " fingertip pixels in shadow\n";
+    EXPECT_EQ(elsewhere, 0);
+    EXPECT_GT(fingerPixels, width * height / 400);  // there are fingertips to compare
+    EXPECT_GT(shadedAtPixels, fingerPixels / 20);    // and shadows on them
+    EXPECT_NEAR(shadedAtVertices, shadedAtPixels, 0.25 * shadedAtPixels);
+    EXPECT_LT(mean, 3.0);
   }
 }
 
