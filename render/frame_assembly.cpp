@@ -277,9 +277,14 @@ Result<Frame> FrameAssembler::Impl::assemble(const Scene& scene, const Camera& c
     } else if (const auto* rn = std::get_if<RopeNode>(&node.kind)) {
       TubeOptions o;
       o.radius = ropeRadius(*rn);
-      o.sides = rn->sides > 0 ? rn->sides : adaptiveSides(o.radius * scale * ppu);
+      const double radiusPixels = o.radius * scale * ppu;
+      o.sides = rn->sides > 0 ? rn->sides : adaptiveSides(radiusPixels);
       o.smooth = rn->smooth;
-      o.angleTolerance = rn->angleTolerance;
+      // The bends' rings, like the sides, as few as keep the silhouette within a quarter
+      // pixel of the true tube's (smoothed curves keep the default: their bends are wider).
+      o.angleTolerance = rn->angleTolerance > 0 ? rn->angleTolerance
+                         : rn->smooth           ? kDefaultAngleTolerance
+                                                : adaptiveRingAngle(radiusPixels);
       o.gradient = rn->gradient;
       o.startColor = rn->startColor;
       o.endColor = rn->endColor;

@@ -46,7 +46,7 @@ std::vector<NamedMesh> sceneMeshes(const Scene& scene, int sides) {
       o.radius = ropeRadius(*r);
       o.sides = r->sides > 0 ? r->sides : sides;
       o.smooth = r->smooth;
-      o.angleTolerance = r->angleTolerance;
+      o.angleTolerance = ropeAngleTolerance(*r);
       o.gradient = r->gradient;
       o.startColor = r->startColor;
       o.endColor = r->endColor;

@@ -89,7 +89,9 @@ struct RopeNode {
   Color startColor = Color::hex(0x2a6fdb);
   Color endColor = Color::hex(0xd9352b);
   int sides = 0;                        // sides of the tube; 0 = adaptive (from on-screen size)
-  double angleTolerance = 8.0;          // degrees per ring at bends and on smoothed curves
+  // Degrees per ring at most, at bends and on smoothed curves; 0 = adaptive: at sharp bends
+  // from the tube's size on screen (adaptiveRingAngle), else kDefaultAngleTolerance.
+  double angleTolerance = 0;
 };
 
 // The shape of a finger marker.

@@ -216,6 +216,10 @@ TriMesh tubeMesh(const std::vector<Vector3d>& chain, const TubeOptions& o) {
   return mesh;
 }
 
+double ropeAngleTolerance(const RopeNode& rope) {
+  return rope.angleTolerance > 0 ? rope.angleTolerance : kDefaultAngleTolerance;
+}
+
 double ropeRadius(const RopeNode& rope) {
   if (rope.radius > 0) return rope.radius;
   Eigen::AlignedBox3d box;
@@ -235,6 +239,14 @@ int sidesForSilhouette(double radiusPixels) {
 int adaptiveSides(double radiusPixels) {
   int s = std::clamp(sidesForSilhouette(radiusPixels), 8, 40);
   return s + (s % 2);
+}
+
+double adaptiveRingAngle(double radiusPixels) {
+  const double outer = 2.5 * std::max(0.0, radiusPixels);
+  const double most = outer <= kSilhouettePixels ? 180.0 : 2 * std::acos(1.0 - kSilhouettePixels / outer) * 180.0 / kPi;
+  // n rings a full turn: the fewest with no more than `most` degrees each.
+  const int n = std::clamp(static_cast<int>(std::ceil(360.0 / most - 1e-9)), 8, 90);
+  return 360.0 / n;
 }
 
 TriMesh sphereMesh(const Vector3d& c, double radius, int rings, int segments) {

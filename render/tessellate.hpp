@@ -35,12 +35,16 @@ struct NamedMesh {
   Material material;
 };
 
+// Degrees of turning per ring of a tube where nothing asks for fewer or more (exports,
+// smoothed curves, the centre line that fingers are placed on).
+constexpr double kDefaultAngleTolerance = 8.0;
+
 // How a tube is tessellated.
 struct TubeOptions {
   double radius = 0.02;
   int sides = 16;               // vertices around the tube
   bool smooth = false;          // Catmull-Rom through the vertices instead of sharp bends
-  double angleTolerance = 8.0;  // degrees of turning per ring, at bends and along curves
+  double angleTolerance = kDefaultAngleTolerance;  // degrees of turning per ring, at bends and along curves
   bool caps = true;             // flat discs at both ends
   bool gradient = false;        // per-vertex colour from startColor to endColor
   Color startColor, endColor;
@@ -61,6 +65,9 @@ TriMesh tubeMesh(const std::vector<Eigen::Vector3d>& chain, const TubeOptions& o
 
 // The tube radius a rope node uses (its own, or 1.2 % of the chain's diameter).
 double ropeRadius(const RopeNode& rope);
+// The degrees per ring a rope node uses where there is no screen to fit (exports, the centre
+// line fingers are placed on): its own, or kDefaultAngleTolerance.
+double ropeAngleTolerance(const RopeNode& rope);
 
 // How far, in pixels, a tube's or fingertip's polygon may depart from its circle on
 // screen (the silhouette and the shading are then as the true circle's to within one
@@ -74,6 +81,14 @@ int sidesForSilhouette(double radiusPixels);
 // Sides around a tube whose radius covers `radiusPixels` on screen: sidesForSilhouette,
 // rounded up to even, between 8 and 40 (18 at 15 px, 26 at 30 px).
 int adaptiveSides(double radiusPixels);
+
+// Degrees of turning per ring at the sharp bends of a tube whose radius covers
+// `radiusPixels` on screen: the most whose polygon departs from the fillet's arc by at most
+// kSilhouettePixels on its outer wall, 2.5 tube radii from the fillet's centre (fillets
+// have 1.5 tube radii or less): 2.5 r (1 - cos(a / 2)) <= 0.25 px. Rounded down to 360 / n
+// for a whole n (so it changes seldom in an animation), between 4 and 45 degrees
+// (about 19 at 7 px, 13 at 15 px, 9 at 30 px).
+double adaptiveRingAngle(double radiusPixels);
 
 // A UV sphere.
 TriMesh sphereMesh(const Eigen::Vector3d& center, double radius, int rings = 12, int segments = 20);

@@ -111,7 +111,7 @@ std::optional<Node> fingersNode(const core::Lift& graspIn, const ViewOptions& o)
   TubeOptions tube;
   tube.radius = radius;
   tube.smooth = rope.smooth;
-  tube.angleTolerance = rope.angleTolerance;
+  tube.angleTolerance = ropeAngleTolerance(rope);
   const CenterLine line = tubeCenterLine(rope.points, tube);
   for (const Vector3d& p : graspPoints(lift)) {
     Vector3d out = p - c;

@@ -87,6 +87,30 @@ TEST(FrameAssembly, FingertipsGetFewerTrianglesWhenSmallOnScreen) {
   EXPECT_LT(fingers(640, 360), 896 * tips + 1);
 }
 
+TEST(FrameAssembly, TheRopesBendsGetFewerRingsWhenSmallOnScreenUnlessAToleranceIsSet) {
+  // The rope's rings at its bends follow its size on screen (adaptiveRingAngle), as its
+  // sides do; a rope node's own angleTolerance is kept at every size. (Its sides are fixed
+  // here, so the triangle count changes with the rings alone.)
+  const core::Diagram d = test::overhandDiagram();
+  Scene s = liftOf(test::simpleLift(d, 0.5));
+  const Camera cam = liftCamera(s, ViewOptions{}, 16.0 / 9);
+  ASSERT_EQ(s.root.children.at(0).name, "rope");
+  RopeNode& rope = std::get<RopeNode>(s.root.children.at(0).kind);
+  rope.sides = 12;
+  FrameAssembler a;
+  auto ropeTriangles = [&](int w, int h) {
+    auto f = a.assemble(s, cam, w, h);
+    EXPECT_TRUE(f.ok());
+    return f->lit.at(0).mesh->triangleCount();
+  };
+  const std::size_t large = ropeTriangles(3840, 2160), small = ropeTriangles(640, 360);
+  EXPECT_GT(large, small);
+  rope.angleTolerance = 8;
+  const std::size_t fixedLarge = ropeTriangles(3840, 2160), fixedSmall = ropeTriangles(640, 360);
+  EXPECT_EQ(fixedLarge, fixedSmall);
+  EXPECT_GT(fixedSmall, small);
+}
+
 TEST(FrameAssembly, ADiagramsLabelsAreLaidOutInPixels) {
   const core::Diagram d = test::overhandDiagram();
   ViewOptions o;

@@ -158,6 +158,37 @@ TEST(TessellateTest, AdaptiveSidesFollowScreenSize) {
   }
 }
 
+TEST(TessellateTest, AdaptiveRingAnglesFollowScreenSize) {
+  // As for the sides: the coarsest turn per ring at a sharp bend whose polygon stays within
+  // a quarter pixel of the fillet's arc on its outer wall (2.5 tube radii from the centre).
+  constexpr double kPi = 3.14159265358979323846;
+  auto sagitta = [&](double rPixels, double degrees) { return 2.5 * rPixels * (1 - std::cos(degrees * kPi / 360)); };
+  EXPECT_NEAR(adaptiveRingAngle(7.1), 360.0 / 19, 1e-12);  // the double coin's orbit at 1280x720
+  EXPECT_NEAR(adaptiveRingAngle(15), 360.0 / 28, 1e-12);
+  EXPECT_NEAR(adaptiveRingAngle(30), 360.0 / 39, 1e-12);
+  EXPECT_DOUBLE_EQ(adaptiveRingAngle(0.1), 45.0);
+  EXPECT_DOUBLE_EQ(adaptiveRingAngle(1e6), 4.0);
+  for (double r = 0.5; r < 200; r *= 1.07) {
+    const double a = adaptiveRingAngle(r);
+    const int n = int(std::lround(360 / a));
+    EXPECT_NEAR(360.0 / n, a, 1e-12) << r;  // a whole number of rings a turn
+    if (n > 8 && n < 90) {
+      EXPECT_LE(sagitta(r, a), kSilhouettePixels + 1e-12) << r;
+      EXPECT_GT(sagitta(r, 360.0 / (n - 1)), kSilhouettePixels) << r;  // and no finer
+    }
+    EXPECT_LE(adaptiveRingAngle(r * 1.07), a) << r;
+  }
+  // A bend of a tube drawn at that angle has as many rings as the angle asks for.
+  TubeOptions o;
+  o.radius = 0.05;
+  o.sides = 8;
+  o.caps = false;
+  o.angleTolerance = adaptiveRingAngle(7.1);
+  const std::vector<Eigen::Vector3d> bend = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}};
+  const CenterLine line = tubeCenterLine(bend, o);
+  EXPECT_EQ(line.points.size(), 2u + 1u + std::size_t(std::ceil(90 / o.angleTolerance - 1e-9)));
+}
+
 TEST(TessellateTest, LitMeshesAreClosedAndWoundOutward) {
   // The renderer culls their back faces (DrawMesh::closed): a mesh wound the other way
   // round, or with a hole, would lose faces one can see.
