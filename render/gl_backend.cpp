@@ -76,12 +76,15 @@ bool blends(const DrawMesh& dm) {
          std::any_of(dm.mesh->colors.begin(), dm.mesh->colors.end(), [](const Color& c) { return c.a < 1; });
 }
 
-// Culls the back faces of a closed surface (DrawMesh::closed) drawn opaque, whose back
-// faces lie behind its front faces from every point of view (a translucent one shows its
-// far side through its near side); a model matrix that mirrors turns the winding over.
-// Otherwise draws both sides.
+// Whether a lit mesh is drawn with its back faces culled: a closed surface
+// (DrawMesh::closed) drawn opaque, whose back faces lie behind its front faces from every
+// point of view (a translucent one shows its far side through its near side).
+bool culled(const DrawMesh& dm, bool blended) { return dm.closed && !blended; }
+
+// Culls the back faces of a mesh where `culled` says so; a model matrix that mirrors turns
+// the winding over. Otherwise draws both sides.
 void setCulling(const GlFunctions& g, const DrawMesh& dm, bool blended) {
-  if (!dm.closed || blended) {
+  if (!culled(dm, blended)) {
     g.Disable(GL_CULL_FACE);
     return;
   }
@@ -704,7 +707,7 @@ Result<Image> GlRenderBackend::draw(const Frame& frame, const RenderSettings& se
     // every pixel.
     auto useLit = [&](const DrawMesh& dm, bool blended) {
       if (!shadow) return;
-      const GLuint want = dm.vertexShadows && dm.closed && !blended ? meshVertexShadowed : meshShadowed;
+      const GLuint want = dm.vertexShadows && culled(dm, blended) ? meshVertexShadowed : meshShadowed;
       if (want == prog) return;
       useMesh(want);
       setShadowUniforms(prog, *shadow);

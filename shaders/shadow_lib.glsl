@@ -28,7 +28,7 @@ float shadowNormalOffset() { return 1.5 * u_shadowTexel / u_uvPerWorld; }
 vec2 shadowAtClip(vec3 c) {
   vec3 s = c * 0.5 + 0.5;
   if (s.x < 0.0 || s.y < 0.0 || s.x > 1.0 || s.y > 1.0) return vec2(0.0);
-  float bias = 1.5 * u_shadowTexel / u_uvPerWorld / u_depthSpan;
+  float bias = shadowNormalOffset() / u_depthSpan;  // the same offset, in depth units
   // Blocker search: the mean depth of what lies nearer the light, over a wide disc.
   float searchR = 0.25 * u_contactRange * u_uvPerWorld + 3.0 * u_shadowTexel;
   float blockers = 0.0, blockerDepth = 0.0;

@@ -252,6 +252,19 @@ Scene ropeOverGround(double height, bool shadows, bool outline = false) {
   return s;
 }
 
+// The largest difference of two pixels' red, green and blue.
+int channelDelta(const std::uint8_t* a, const std::uint8_t* b) {
+  int d = 0;
+  for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a[k]) - int(b[k])));
+  return d;
+}
+
+// Marks in a W×H mask the pixels within `reach` of (x, y), across and down.
+void markAround(std::vector<char>& mask, int W, int H, int x, int y, int reach) {
+  for (int v = std::max(y - reach, 0); v <= std::min(y + reach, H - 1); ++v)
+    for (int u = std::max(x - reach, 0); u <= std::min(x + reach, W - 1); ++u) mask[std::size_t(v) * W + u] = 1;
+}
+
 // How much darker the ground gets with shadows: the largest drop in grey level from
 // `plain` to `shadowed` over the pixels that are ground or grid in `plain` (grey, light).
 int shadowDepth(const Image& plain, const Image& shadowed) {
@@ -338,15 +351,12 @@ TEST(RendererGLTest, TheGroundsShadowLayerMatchesShadowsTakenAtEveryPixel) {
         if (direct->at(x, y)[0] != plain->at(x, y)[0]) {
           inShadow[std::size_t(y) * W + x] = 1;
           ++shaded;
-          for (int v = std::max(y - 3, 0); v <= std::min(y + 3, H - 1); ++v)
-            for (int u = std::max(x - 3, 0); u <= std::min(x + 3, W - 1); ++u) nearShadow[std::size_t(v) * W + u] = 1;
+          markAround(nearShadow, W, H, x, y, 3);
         }
     int differ = 0, most = 0, farDiffer = 0, far = 0;
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x) {
-        const std::uint8_t *a = layered->at(x, y), *b = direct->at(x, y);
-        int d = 0;
-        for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a[k]) - int(b[k])));
+        const int d = channelDelta(layered->at(x, y), direct->at(x, y));
         differ += d > 0;
         most = std::max(most, d);
         farDiffer += d > 0 && !nearShadow[std::size_t(y) * W + x];
@@ -406,34 +416,28 @@ TEST(RendererGLTest, FingertipShadowsLookedUpAtTheirVerticesMatchTheLookupAtEver
     auto plain = (*backend)->draw(unshadowed, rs);
     auto noFingers = (*backend)->draw(bare, rs);
     ASSERT_TRUE(atVertices.ok() && atPixels.ok() && plain.ok() && noFingers.ok());
-    auto delta = [](const std::uint8_t* a, const std::uint8_t* b) {
-      int d = 0;
-      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a[k]) - int(b[k])));
-      return d;
-    };
     const int W = width, H = height;
     std::vector<char> finger(std::size_t(W) * H, 0), nearFinger(std::size_t(W) * H, 0);
     int fingerPixels = 0;
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x)
-        if (delta(plain->at(x, y), noFingers->at(x, y)) > 0) {
+        if (channelDelta(plain->at(x, y), noFingers->at(x, y)) > 0) {
           finger[std::size_t(y) * W + x] = 1;
           ++fingerPixels;
-          for (int v = std::max(y - 1, 0); v <= std::min(y + 1, H - 1); ++v)
-            for (int u = std::max(x - 1, 0); u <= std::min(x + 1, W - 1); ++u) nearFinger[std::size_t(v) * W + u] = 1;
+          markAround(nearFinger, W, H, x, y, 1);
         }
     int differ = 0, elsewhere = 0, shadedAtVertices = 0, shadedAtPixels = 0;
     long sum = 0;
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x) {
         const std::size_t i = std::size_t(y) * W + x;
-        const int d = delta(atVertices->at(x, y), atPixels->at(x, y));
+        const int d = channelDelta(atVertices->at(x, y), atPixels->at(x, y));
         differ += d > 0;
         elsewhere += d > 0 && !nearFinger[i];
         if (!finger[i]) continue;
         sum += d;
-        shadedAtVertices += delta(plain->at(x, y), atVertices->at(x, y)) > 16;
-        shadedAtPixels += delta(plain->at(x, y), atPixels->at(x, y)) > 16;
+        shadedAtVertices += channelDelta(plain->at(x, y), atVertices->at(x, y)) > 16;
+        shadedAtPixels += channelDelta(plain->at(x, y), atPixels->at(x, y)) > 16;
       }
     const double mean = double(sum) / std::max(fingerPixels, 1);
     std::cout << "fingertip shadows at the vertices against every pixel: " << differ << " pixels differ, "
